@@ -1,0 +1,50 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file FiberMacrocellGrid.h
+ * @brief Plain C++ macrocell min/max reduction over a 2-field point grid (no VTK types).
+ *
+ * A macrocell of edge n covers the cells [m*n, (m+1)*n) of each axis, i.e. the points
+ * m*n ... min((m+1)*n, dim-1) inclusive: its own n^3 voxels plus the forward neighbour points
+ * that trilinear interpolation inside its last cells reads. So every value a ray can
+ * interpolate inside a macrocell lies in its [min, max] box and skipping never drops a hit.
+ * Axes of one point (1-voxel-thick volumes) get one macrocell that covers that point.
+ *
+ * Non-finite values are ignored (comparisons with NaN are false); a macrocell with no finite
+ * value gets min = +inf, max = -inf (an empty box that no polygon can cross).
+ */
+#ifndef FiberMacrocellGrid_h
+#define FiberMacrocellGrid_h
+
+#include "FiberSurfacesFiltersModule.h" // for export macro
+
+#include <cstddef>
+
+namespace fibersurfaces
+{
+struct FIBERSURFACESFILTERS_EXPORT MacrocellLayout
+{
+  int PointDims[3] = { 1, 1, 1 };
+  int CellSize = 1;
+  int Cells[3] = { 1, 1, 1 };
+
+  static MacrocellLayout Make(const int pointDims[3], int cellSize);
+  std::size_t NumberOfMacrocells() const
+  {
+    return static_cast<std::size_t>(this->Cells[0]) * this->Cells[1] * this->Cells[2];
+  }
+  /// First and last point index (inclusive) of macrocell m along axis a.
+  void PointRange(int axis, int m, int* first, int* last) const;
+};
+
+/**
+ * Computes (min1, max1, min2, max2) per macrocell, x fastest, into `out`
+ * (4 * NumberOfMacrocells() values). `pair` holds interleaved (f1, f2) per point, x fastest.
+ * Multithreaded over z slabs with vtkSMPTools.
+ */
+FIBERSURFACESFILTERS_EXPORT void ComputeMacrocellRanges(
+  const float* pair, const MacrocellLayout& layout, float* out);
+FIBERSURFACESFILTERS_EXPORT void ComputeMacrocellRanges(
+  const double* pair, const MacrocellLayout& layout, double* out);
+} // namespace fibersurfaces
+
+#endif

@@ -1,0 +1,551 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "FiberReferenceTracer.h"
+
+#include "vtkFiberPolygonSet.h"
+
+#include "vtkDataArray.h"
+#include "vtkDataArrayRange.h"
+#include "vtkImageData.h"
+#include "vtkMatrix3x3.h"
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace fibersurfaces
+{
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+
+double Dot(const Vec3& a, const Vec3& b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+Vec3 Cross(const Vec3& a, const Vec3& b)
+{
+  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
+}
+Vec3 Normalized(const Vec3& a)
+{
+  const double n = std::sqrt(Dot(a, a));
+  return n > 0 ? Vec3{ a[0] / n, a[1] / n, a[2] / n } : Vec3{ 0.0, 0.0, 0.0 };
+}
+Vec3 Along(const Vec3& o, const Vec3& d, double t)
+{
+  return { o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2] };
+}
+void MultiplyMatrix(const double m[9], const Vec3& v, Vec3& out)
+{
+  for (int r = 0; r < 3; ++r)
+  {
+    out[r] = m[3 * r] * v[0] + m[3 * r + 1] * v[1] + m[3 * r + 2] * v[2];
+  }
+}
+
+/// Uniform cubic B-spline weights for fraction t of the interval [1, 2] of 4 samples.
+void BSplineWeights(double t, double w[4])
+{
+  const double t2 = t * t, t3 = t2 * t;
+  w[0] = (1.0 - 3.0 * t + 3.0 * t2 - t3) / 6.0;
+  w[1] = (4.0 - 6.0 * t2 + 3.0 * t3) / 6.0;
+  w[2] = (1.0 + 3.0 * t + 3.0 * t2 - 3.0 * t3) / 6.0;
+  w[3] = t3 / 6.0;
+}
+}
+
+void TracerCamera::Ray(double x, double y, int width, int height, Vec3& origin, Vec3& direction) const
+{
+  const Vec3 forward = Normalized({ this->FocalPoint[0] - this->Position[0],
+    this->FocalPoint[1] - this->Position[1], this->FocalPoint[2] - this->Position[2] });
+  const double upDot = Dot(this->ViewUp, forward);
+  const Vec3 up = Normalized({ this->ViewUp[0] - upDot * forward[0],
+    this->ViewUp[1] - upDot * forward[1], this->ViewUp[2] - upDot * forward[2] });
+  const Vec3 right = Cross(forward, up);
+  const double aspect = static_cast<double>(width) / height;
+  const double nx = 2.0 * x / width - 1.0;
+  const double ny = 2.0 * y / height - 1.0;
+  if (this->Parallel)
+  {
+    const double sx = nx * this->ParallelScale * aspect;
+    const double sy = ny * this->ParallelScale;
+    for (int c = 0; c < 3; ++c)
+    {
+      origin[c] = this->Position[c] + sx * right[c] + sy * up[c];
+    }
+    direction = forward;
+    return;
+  }
+  const double halfHeight = std::tan(this->ViewAngle * Pi / 360.0);
+  origin = this->Position;
+  direction = Normalized({ forward[0] + nx * halfHeight * aspect * right[0] + ny * halfHeight * up[0],
+    forward[1] + nx * halfHeight * aspect * right[1] + ny * halfHeight * up[1],
+    forward[2] + nx * halfHeight * aspect * right[2] + ny * halfHeight * up[2] });
+}
+
+TracerGrid TracerGrid::FromImage(vtkImageData* image)
+{
+  TracerGrid grid;
+  image->GetDimensions(grid.Dims);
+  int extent[6];
+  image->GetExtent(extent);
+  image->TransformIndexToPhysicalPoint(extent[0], extent[2], extent[4], grid.Origin.data());
+  image->GetSpacing(grid.Spacing.data());
+  vtkMatrix3x3* direction = image->GetDirectionMatrix();
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      grid.Direction[3 * r + c] = direction->GetElement(r, c);
+    }
+  }
+  grid.Update();
+  return grid;
+}
+
+TracerGrid TracerGrid::ForTestVolume(const int dims[3])
+{
+  TracerGrid grid;
+  for (int a = 0; a < 3; ++a)
+  {
+    grid.Dims[a] = std::max(1, dims[a]);
+    grid.Origin[a] = grid.Dims[a] > 1 ? -1.0 : 0.0;
+    grid.Spacing[a] = grid.Dims[a] > 1 ? 2.0 / (grid.Dims[a] - 1) : 1.0;
+  }
+  grid.Update();
+  return grid;
+}
+
+void TracerGrid::Update()
+{
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      this->IndexToWorldMatrix[3 * r + c] = this->Direction[3 * r + c] * this->Spacing[c];
+    }
+  }
+  double m[3][3], inv[3][3];
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      m[r][c] = this->IndexToWorldMatrix[3 * r + c];
+    }
+  }
+  vtkMatrix3x3::Invert(&m[0][0], &inv[0][0]);
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      this->WorldToIndexMatrix[3 * r + c] = inv[r][c];
+    }
+  }
+}
+
+void TracerGrid::WorldToIndex(const Vec3& world, Vec3& index) const
+{
+  const Vec3 d = { world[0] - this->Origin[0], world[1] - this->Origin[1], world[2] - this->Origin[2] };
+  MultiplyMatrix(this->WorldToIndexMatrix, d, index);
+}
+
+void TracerGrid::WorldToIndexVector(const Vec3& world, Vec3& index) const
+{
+  MultiplyMatrix(this->WorldToIndexMatrix, world, index);
+}
+
+void TracerGrid::IndexToWorld(const Vec3& index, Vec3& world) const
+{
+  MultiplyMatrix(this->IndexToWorldMatrix, index, world);
+  for (int c = 0; c < 3; ++c)
+  {
+    world[c] += this->Origin[c];
+  }
+}
+
+double TracerGrid::MinimumSpacing() const
+{
+  return std::min({ std::abs(this->Spacing[0]), std::abs(this->Spacing[1]), std::abs(this->Spacing[2]) });
+}
+
+bool AnalyticSampler::Evaluate(const Vec3& world, double f[2]) const
+{
+  EvaluateTestPreset(this->Preset, world.data(), f);
+  return std::isfinite(f[0]) && std::isfinite(f[1]);
+}
+
+ImageSampler::ImageSampler(vtkImageData* image, vtkDataArray* field1, vtkDataArray* field2, Interpolation interpolation)
+  : Grid(TracerGrid::FromImage(image))
+  , Mode(interpolation)
+{
+  vtkDataArray* fields[2] = { field1, field2 };
+  for (int c = 0; c < 2; ++c)
+  {
+    const auto values = vtk::DataArrayValueRange<1>(fields[c]);
+    this->Values[c].assign(values.begin(), values.end());
+  }
+}
+
+double ImageSampler::Value(int component, int i, int j, int k) const
+{
+  const int* d = this->Grid.Dims;
+  i = std::min(d[0] - 1, std::max(0, i));
+  j = std::min(d[1] - 1, std::max(0, j));
+  k = std::min(d[2] - 1, std::max(0, k));
+  return this->Values[component][(static_cast<std::size_t>(k) * d[1] + j) * d[0] + i];
+}
+
+bool ImageSampler::Evaluate(const Vec3& world, double f[2]) const
+{
+  Vec3 c;
+  this->Grid.WorldToIndex(world, c);
+  const int* d = this->Grid.Dims;
+  int base[3];
+  double frac[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    // A tolerance of 1e-9 voxel keeps rays that start exactly on the box face inside.
+    if (c[a] < -1e-9 || c[a] > d[a] - 1 + 1e-9)
+    {
+      return false;
+    }
+    const double x = std::min(static_cast<double>(d[a] - 1), std::max(0.0, c[a]));
+    base[a] = std::min(std::max(0, d[a] - 2), static_cast<int>(std::floor(x)));
+    frac[a] = d[a] > 1 ? x - base[a] : 0.0;
+  }
+  for (int comp = 0; comp < 2; ++comp)
+  {
+    double sum = 0.0;
+    if (this->Mode == Interpolation::Linear)
+    {
+      for (int corner = 0; corner < 8; ++corner)
+      {
+        const int di = corner & 1, dj = (corner >> 1) & 1, dk = (corner >> 2) & 1;
+        const double w = (di ? frac[0] : 1.0 - frac[0]) * (dj ? frac[1] : 1.0 - frac[1]) *
+          (dk ? frac[2] : 1.0 - frac[2]);
+        if (w != 0.0)
+        {
+          sum += w * this->Value(comp, base[0] + di, base[1] + dj, base[2] + dk);
+        }
+      }
+    }
+    else
+    {
+      double w[3][4];
+      for (int a = 0; a < 3; ++a)
+      {
+        BSplineWeights(frac[a], w[a]);
+      }
+      for (int k = 0; k < 4; ++k)
+      {
+        for (int j = 0; j < 4; ++j)
+        {
+          for (int i = 0; i < 4; ++i)
+          {
+            sum += w[0][i] * w[1][j] * w[2][k] *
+              this->Value(comp, base[0] - 1 + i, base[1] - 1 + j, base[2] - 1 + k);
+          }
+        }
+      }
+    }
+    f[comp] = sum;
+  }
+  return std::isfinite(f[0]) && std::isfinite(f[1]);
+}
+
+std::size_t TraceResult::HitCount() const
+{
+  return static_cast<std::size_t>(std::count_if(this->Polygon.begin(), this->Polygon.end(), [](int p) { return p >= 0; }));
+}
+
+void ReferenceTracer::SetPolygons(vtkFiberPolygonSet* polygons)
+{
+  this->Polygons.clear();
+  for (int p = 0; polygons && p < polygons->GetNumberOfPolygons(); ++p)
+  {
+    TracerPolygon polygon;
+    polygon.Closed = polygons->GetClosed(p);
+    if (polygons->IsValid(p))
+    {
+      for (const Point2& v : polygons->GetCleanVertices(p))
+      {
+        polygon.Vertices.push_back(this->RangeMap.Normalise(v));
+      }
+    }
+    this->Polygons.push_back(polygon);
+  }
+}
+
+bool ReferenceTracer::ClipToGrid(const TracerGrid& grid, const Vec3& origin, const Vec3& direction, double* t0, double* t1)
+{
+  Vec3 o, d;
+  grid.WorldToIndex(origin, o);
+  grid.WorldToIndexVector(direction, d);
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 3; ++a)
+  {
+    const double upper = grid.Dims[a] - 1;
+    if (d[a] == 0.0)
+    {
+      if (o[a] < 0.0 || o[a] > upper)
+      {
+        return false;
+      }
+      continue;
+    }
+    double ta = (0.0 - o[a]) / d[a];
+    double tb = (upper - o[a]) / d[a];
+    if (ta > tb)
+    {
+      std::swap(ta, tb);
+    }
+    lo = std::max(lo, ta);
+    hi = std::min(hi, tb);
+  }
+  lo = std::max(lo, 0.0);
+  if (!(lo <= hi))
+  {
+    return false;
+  }
+  *t0 = lo;
+  *t1 = hi;
+  return true;
+}
+
+double ReferenceTracer::Side(int polygon, const Point2& u, std::size_t segment) const
+{
+  const TracerPolygon& p = this->Polygons[polygon];
+  if (p.Closed)
+  {
+    return SignedDistance(p.Vertices, true, u);
+  }
+  const Point2& a = p.Vertices[segment];
+  const Point2& b = p.Vertices[segment + 1];
+  const double length = std::hypot(b[0] - a[0], b[1] - a[1]);
+  return length > 0.0 ? Orient(a, b, u) / length : 0.0;
+}
+
+bool ReferenceTracer::TraceRay(const FieldSampler& field, const Vec3& origin, const Vec3& direction,
+  double tMin, double tMax, double step, double* tHit, int* polygonHit) const
+{
+  const std::size_t polygonCount = this->Polygons.size();
+  std::vector<char> inside(polygonCount, 0);
+  auto rangePoint = [&](double t, Point2& u) {
+    double f[2];
+    if (!field.Evaluate(Along(origin, direction, t), f))
+    {
+      return false;
+    }
+    u = { this->RangeMap.Normalise(0, f[0]), this->RangeMap.Normalise(1, f[1]) };
+    return true;
+  };
+
+  bool havePrevious = false;
+  Point2 previous = { 0.0, 0.0 };
+  double tPrevious = tMin;
+  const std::size_t steps = static_cast<std::size_t>(std::ceil((tMax - tMin) / step));
+  for (std::size_t s = 0; s <= steps; ++s)
+  {
+    const double t = std::min(tMax, tMin + s * step);
+    Point2 u;
+    if (!rangePoint(t, u))
+    {
+      havePrevious = false;
+      continue;
+    }
+    double best = std::numeric_limits<double>::infinity();
+    int bestPolygon = -1;
+    for (std::size_t p = 0; p < polygonCount; ++p)
+    {
+      const TracerPolygon& polygon = this->Polygons[p];
+      if (polygon.Vertices.empty())
+      {
+        continue;
+      }
+      if (polygon.Closed)
+      {
+        const char now = IsInside(polygon.Vertices, u) ? 1 : 0;
+        if (havePrevious && now != inside[p])
+        {
+          // Bisection on the exact inside predicate: it flips exactly on the boundary.
+          double lo = tPrevious, hi = t;
+          for (int it = 0; it < this->BisectionIterations; ++it)
+          {
+            const double mid = 0.5 * (lo + hi);
+            Point2 um;
+            const bool ok = rangePoint(mid, um);
+            if (ok && (IsInside(polygon.Vertices, um) ? 1 : 0) == now)
+            {
+              hi = mid;
+            }
+            else
+            {
+              lo = mid;
+            }
+          }
+          if (hi < best)
+          {
+            best = hi;
+            bestPolygon = static_cast<int>(p);
+          }
+        }
+        inside[p] = now;
+      }
+      else if (havePrevious)
+      {
+        std::size_t segment = 0;
+        const double chord = FirstChordCrossing(polygon.Vertices, false, previous, u, &segment);
+        if (chord < 0.0)
+        {
+          continue;
+        }
+        double lo = tPrevious, hi = t;
+        const double sideLo = this->Side(static_cast<int>(p), previous, segment);
+        const double sideHi = this->Side(static_cast<int>(p), u, segment);
+        double hit = tPrevious + chord * (t - tPrevious);
+        if ((sideLo < 0.0) != (sideHi < 0.0))
+        {
+          for (int it = 0; it < this->BisectionIterations; ++it)
+          {
+            const double mid = 0.5 * (lo + hi);
+            Point2 um;
+            if (rangePoint(mid, um) &&
+              (this->Side(static_cast<int>(p), um, segment) < 0.0) == (sideHi < 0.0))
+            {
+              hi = mid;
+            }
+            else
+            {
+              lo = mid;
+            }
+          }
+          hit = hi;
+        }
+        if (hit < best)
+        {
+          best = hit;
+          bestPolygon = static_cast<int>(p);
+        }
+      }
+    }
+    if (bestPolygon >= 0)
+    {
+      *tHit = best;
+      *polygonHit = bestPolygon;
+      return true;
+    }
+    havePrevious = true;
+    previous = u;
+    tPrevious = t;
+    if (t >= tMax)
+    {
+      break;
+    }
+  }
+  return false;
+}
+
+Vec3 ReferenceTracer::Normal(const FieldSampler& field, int polygon, const Vec3& point, double h) const
+{
+  const TracerPolygon& p = this->Polygons[polygon];
+  auto rangePoint = [&](const Vec3& x, Point2& u) {
+    double f[2];
+    if (!field.Evaluate(x, f))
+    {
+      return false;
+    }
+    u = { this->RangeMap.Normalise(0, f[0]), this->RangeMap.Normalise(1, f[1]) };
+    return true;
+  };
+  std::size_t segment = 0;
+  if (!p.Closed)
+  {
+    Point2 u;
+    if (!rangePoint(point, u))
+    {
+      return { 0.0, 0.0, 0.0 };
+    }
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t s = 0; s + 1 < p.Vertices.size(); ++s)
+    {
+      const double d = SegmentDistanceSquared(u, p.Vertices[s], p.Vertices[s + 1]);
+      if (d < best)
+      {
+        best = d;
+        segment = s;
+      }
+    }
+  }
+  Vec3 gradient = { 0.0, 0.0, 0.0 };
+  for (int a = 0; a < 3; ++a)
+  {
+    Vec3 plus = point, minus = point;
+    plus[a] += h;
+    minus[a] -= h;
+    Point2 up, um;
+    const bool okPlus = rangePoint(plus, up);
+    const bool okMinus = rangePoint(minus, um);
+    if (!okPlus || !okMinus)
+    {
+      // One-sided difference at the border of the data.
+      Point2 u0;
+      if (!rangePoint(point, u0))
+      {
+        return { 0.0, 0.0, 0.0 };
+      }
+      gradient[a] = okPlus ? (this->Side(polygon, up, segment) - this->Side(polygon, u0, segment)) / h
+        : okMinus ? (this->Side(polygon, u0, segment) - this->Side(polygon, um, segment)) / h
+                  : 0.0;
+      continue;
+    }
+    gradient[a] = (this->Side(polygon, up, segment) - this->Side(polygon, um, segment)) / (2.0 * h);
+  }
+  return Normalized(gradient);
+}
+
+TraceResult ReferenceTracer::Trace(const FieldSampler& field, const TracerGrid& grid) const
+{
+  TraceResult result;
+  result.Width = this->Width;
+  result.Height = this->Height;
+  const std::size_t pixels = static_cast<std::size_t>(this->Width) * this->Height;
+  result.Distance.assign(pixels, std::numeric_limits<double>::infinity());
+  result.Polygon.assign(pixels, -1);
+  result.Normal.assign(pixels, Vec3{ 0.0, 0.0, 0.0 });
+  const double step = this->StepVoxels * grid.MinimumSpacing();
+  const double h = 1e-4 * grid.MinimumSpacing();
+  vtkSMPTools::For(0, this->Height, [&](vtkIdType rowBegin, vtkIdType rowEnd) {
+    for (vtkIdType j = rowBegin; j < rowEnd; ++j)
+    {
+      for (int i = 0; i < this->Width; ++i)
+      {
+        Vec3 origin, direction;
+        this->Camera.Ray(i + 0.5, j + 0.5, this->Width, this->Height, origin, direction);
+        double t0, t1;
+        if (!ClipToGrid(grid, origin, direction, &t0, &t1))
+        {
+          continue;
+        }
+        double t;
+        int polygon;
+        if (!this->TraceRay(field, origin, direction, t0, t1, step, &t, &polygon))
+        {
+          continue;
+        }
+        const std::size_t pixel = static_cast<std::size_t>(j) * this->Width + i;
+        result.Distance[pixel] = t;
+        result.Polygon[pixel] = polygon;
+        Vec3 n = this->Normal(field, polygon, Along(origin, direction, t), h);
+        if (Dot(n, direction) > 0.0)
+        {
+          n = { -n[0], -n[1], -n[2] };
+        }
+        result.Normal[pixel] = n;
+      }
+    }
+  });
+  return result;
+}
+} // namespace fibersurfaces

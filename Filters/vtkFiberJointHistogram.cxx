@@ -1,0 +1,192 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkFiberJointHistogram.h"
+
+#include "FiberRangeGeometry.h"
+#include "vtkFiberFieldPair.h"
+
+#include "vtkDataArrayRange.h"
+#include "vtkDataSet.h"
+#include "vtkDoubleArray.h"
+#include "vtkExtractHistogram2D.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkTable.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <cmath>
+
+vtkStandardNewMacro(vtkFiberJointHistogram);
+
+vtkFiberJointHistogram::vtkFiberJointHistogram()
+{
+  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "f1");
+  this->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "f2");
+}
+
+vtkFiberJointHistogram::~vtkFiberJointHistogram() = default;
+
+int vtkFiberJointHistogram::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+  return 1;
+}
+
+int vtkFiberJointHistogram::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const int extent[6] = { 0, std::max(1, this->NumberOfBins[0]) - 1, 0,
+    std::max(1, this->NumberOfBins[1]) - 1, 0, 0 };
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  return 1;
+}
+
+int vtkFiberJointHistogram::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  if (inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+      inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+  }
+  return 1;
+}
+
+int vtkFiberJointHistogram::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkImageData* output = vtkImageData::GetData(outputVector);
+  vtkDataArray* fields[2] = { this->GetInputArrayToProcess(0, inputVector),
+    this->GetInputArrayToProcess(1, inputVector) };
+  for (int c = 0; c < 2; ++c)
+  {
+    if (!fields[c])
+    {
+      vtkErrorMacro(<< "Array " << c + 1 << " for the joint histogram is missing.");
+      return 0;
+    }
+    if (fields[c]->GetNumberOfComponents() != 1)
+    {
+      vtkErrorMacro(<< "Array '" << fields[c]->GetName() << "' has "
+                    << fields[c]->GetNumberOfComponents() << " components; need 1.");
+      return 0;
+    }
+  }
+  if (fields[0]->GetNumberOfTuples() != fields[1]->GetNumberOfTuples())
+  {
+    vtkErrorMacro(<< "The two arrays have different lengths.");
+    return 0;
+  }
+  const int bins[2] = { std::max(1, this->NumberOfBins[0]), std::max(1, this->NumberOfBins[1]) };
+
+  // Ranges: custom, or finite data ranges widened like the renderer's for constant fields.
+  double ranges[2][2];
+  this->NumberOfNonFinite = 0;
+  for (int c = 0; c < 2; ++c)
+  {
+    vtkFiberFieldPair::ComputeFiniteRange(fields[c], ranges[c]);
+    if (this->UseCustomRanges)
+    {
+      const double* custom = c == 0 ? this->Range1 : this->Range2;
+      ranges[c][0] = custom[0];
+      ranges[c][1] = custom[1];
+    }
+  }
+  const auto map = fibersurfaces::FiberRangeMap::FromDataRange(ranges[0], ranges[1]);
+
+  // Rows with a NaN/inf in either field are masked: vtkExtractHistogram2D would otherwise
+  // turn them into an invalid bin index.
+  const vtkIdType n = fields[0]->GetNumberOfTuples();
+  vtkNew<vtkUnsignedCharArray> mask;
+  mask->SetNumberOfTuples(n);
+  {
+    const auto v1 = vtk::DataArrayValueRange<1>(fields[0]);
+    const auto v2 = vtk::DataArrayValueRange<1>(fields[1]);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      const bool finite = std::isfinite(static_cast<double>(v1[i])) && std::isfinite(static_cast<double>(v2[i]));
+      mask->SetValue(i, finite ? 1 : 0);
+      this->NumberOfNonFinite += finite ? 0 : 1;
+    }
+  }
+
+  // Columns under names of our own (shallow copies): the input arrays may be unnamed or share
+  // one name, and vtkExtractHistogram2D selects columns by name.
+  vtkNew<vtkTable> table;
+  const char* columnNames[2] = { "FiberField1", "FiberField2" };
+  for (int c = 0; c < 2; ++c)
+  {
+    auto column = vtkSmartPointer<vtkDataArray>::Take(fields[c]->NewInstance());
+    column->ShallowCopy(fields[c]);
+    column->SetName(columnNames[c]);
+    table->AddColumn(column);
+  }
+  vtkNew<vtkExtractHistogram2D> histogram;
+  histogram->SetInputData(table);
+  histogram->AddColumnPair(columnNames[0], columnNames[1]);
+  histogram->SetNumberOfBins(bins[0], bins[1]);
+  histogram->SetUseCustomHistogramExtents(true);
+  histogram->SetCustomHistogramExtents(
+    map.Min[0], map.Min[0] + map.Width[0], map.Min[1], map.Min[1] + map.Width[1]);
+  histogram->SetScalarTypeToDouble();
+  histogram->SetRowMask(mask);
+  histogram->SetLearnOption(true);
+  histogram->Update();
+  vtkImageData* image = histogram->GetOutputHistogramImage();
+  vtkDataArray* counts = image ? image->GetPointData()->GetScalars() : nullptr;
+  if (!counts || counts->GetNumberOfTuples() != static_cast<vtkIdType>(bins[0]) * bins[1])
+  {
+    vtkErrorMacro(<< "vtkExtractHistogram2D produced no histogram.");
+    return 0;
+  }
+
+  vtkNew<vtkDoubleArray> count;
+  count->SetName("Count");
+  count->DeepCopy(counts);
+  count->SetName("Count");
+  vtkNew<vtkDoubleArray> logCount;
+  logCount->SetName("LogCount");
+  logCount->SetNumberOfTuples(count->GetNumberOfTuples());
+  this->MaximumCount = 0.0;
+  for (vtkIdType i = 0; i < count->GetNumberOfTuples(); ++i)
+  {
+    const double c = count->GetValue(i);
+    this->MaximumCount = std::max(this->MaximumCount, c);
+    logCount->SetValue(i, std::log10(1.0 + c));
+  }
+
+  const double width[2] = { map.Width[0] / bins[0], map.Width[1] / bins[1] };
+  output->SetExtent(0, bins[0] - 1, 0, bins[1] - 1, 0, 0);
+  output->SetOrigin(map.Min[0] + 0.5 * width[0], map.Min[1] + 0.5 * width[1], 0.0);
+  output->SetSpacing(width[0], width[1], 1.0);
+  output->GetPointData()->AddArray(count);
+  output->GetPointData()->AddArray(logCount);
+  output->GetPointData()->SetActiveScalars(this->LogScale ? "LogCount" : "Count");
+  for (int c = 0; c < 2; ++c)
+  {
+    vtkNew<vtkDoubleArray> range;
+    range->SetName(c == 0 ? "FiberRange1" : "FiberRange2");
+    range->InsertNextValue(map.Min[c]);
+    range->InsertNextValue(map.Min[c] + map.Width[c]);
+    output->GetFieldData()->AddArray(range);
+  }
+  return 1;
+}
+
+void vtkFiberJointHistogram::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfBins: " << this->NumberOfBins[0] << " " << this->NumberOfBins[1] << "\n";
+  os << indent << "UseCustomRanges: " << this->UseCustomRanges << "\n";
+  os << indent << "Range1: " << this->Range1[0] << " " << this->Range1[1] << "\n";
+  os << indent << "Range2: " << this->Range2[0] << " " << this->Range2[1] << "\n";
+  os << indent << "LogScale: " << this->LogScale << "\n";
+  os << indent << "MaximumCount: " << this->MaximumCount << "\n";
+}

@@ -1,0 +1,82 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class vtkFiberJointHistogram
+ * @brief Joint 2D histogram of two point arrays, as an image in data units.
+ *
+ * A thin wrapper over VTK's vtkExtractHistogram2D (the statistics filter) that adds what the
+ * fiber surface editor needs: point arrays of any dataset selected with
+ * SetInputArrayToProcess(0/1, ...), NaN/inf rows masked out instead of binned, constant fields
+ * given the same widened range as the renderer (FiberRangeMap), an optional custom (global)
+ * range, and a log-scaled count array.
+ *
+ * Output: vtkImageData of NumberOfBins[0] x NumberOfBins[1] x 1 points, one per bin, placed at
+ * the bin CENTRES in data units (origin = min + width/2, spacing = bin width), with point
+ * arrays "Count" (double) and "LogCount" = log10(1 + Count). The active scalars are
+ * "LogCount" when LogScale is on (default), else "Count". Field data "FiberRange1" and
+ * "FiberRange2" hold the binned ranges.
+ */
+#ifndef vtkFiberJointHistogram_h
+#define vtkFiberJointHistogram_h
+
+#include "FiberSurfacesFiltersModule.h" // for export macro
+#include "vtkImageAlgorithm.h"
+
+class FIBERSURFACESFILTERS_EXPORT vtkFiberJointHistogram : public vtkImageAlgorithm
+{
+public:
+  static vtkFiberJointHistogram* New();
+  vtkTypeMacro(vtkFiberJointHistogram, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Bins along each axis (default 256 x 256).
+  vtkSetVector2Macro(NumberOfBins, int);
+  vtkGetVector2Macro(NumberOfBins, int);
+  ///@}
+
+  ///@{
+  /// Bin over Range1 x Range2 instead of the arrays' finite ranges (e.g. the global range).
+  /// Values outside the range are not counted.
+  vtkSetMacro(UseCustomRanges, bool);
+  vtkGetMacro(UseCustomRanges, bool);
+  vtkBooleanMacro(UseCustomRanges, bool);
+  vtkSetVector2Macro(Range1, double);
+  vtkGetVector2Macro(Range1, double);
+  vtkSetVector2Macro(Range2, double);
+  vtkGetVector2Macro(Range2, double);
+  ///@}
+
+  ///@{
+  /// Make "LogCount" the active scalars (default on).
+  vtkSetMacro(LogScale, bool);
+  vtkGetMacro(LogScale, bool);
+  vtkBooleanMacro(LogScale, bool);
+  ///@}
+
+  /// Largest bin count and the number of samples skipped as non-finite, after an update.
+  vtkGetMacro(MaximumCount, double);
+  vtkGetMacro(NumberOfNonFinite, vtkIdType);
+
+protected:
+  vtkFiberJointHistogram();
+  ~vtkFiberJointHistogram() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+  vtkFiberJointHistogram(const vtkFiberJointHistogram&) = delete;
+  void operator=(const vtkFiberJointHistogram&) = delete;
+
+  int NumberOfBins[2] = { 256, 256 };
+  bool UseCustomRanges = false;
+  double Range1[2] = { 0.0, 1.0 };
+  double Range2[2] = { 0.0, 1.0 };
+  bool LogScale = true;
+  double MaximumCount = 0.0;
+  vtkIdType NumberOfNonFinite = 0;
+};
+
+#endif

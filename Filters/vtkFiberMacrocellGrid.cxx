@@ -1,0 +1,139 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkFiberMacrocellGrid.h"
+
+#include "FiberMacrocellGrid.h"
+
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDataArrayRange.h"
+#include "vtkDoubleArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <vector>
+
+vtkStandardNewMacro(vtkFiberMacrocellGrid);
+
+vtkFiberMacrocellGrid::vtkFiberMacrocellGrid()
+{
+  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "f1");
+  this->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "f2");
+}
+
+vtkFiberMacrocellGrid::~vtkFiberMacrocellGrid() = default;
+
+int vtkFiberMacrocellGrid::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  return 1;
+}
+
+int vtkFiberMacrocellGrid::RequestInformation(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  int extent[6];
+  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
+  const int dims[3] = { extent[1] - extent[0] + 1, extent[3] - extent[2] + 1,
+    extent[5] - extent[4] + 1 };
+  const auto layout = fibersurfaces::MacrocellLayout::Make(dims, this->MacrocellSize);
+  const int outExtent[6] = { 0, layout.Cells[0], 0, layout.Cells[1], 0, layout.Cells[2] };
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), outExtent, 6);
+  return 1;
+}
+
+int vtkFiberMacrocellGrid::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // Macrocells need the whole input (ranges of every block); ask for all of it.
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+    inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+  return 1;
+}
+
+int vtkFiberMacrocellGrid::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
+  vtkImageData* output = vtkImageData::GetData(outputVector);
+  if (!input)
+  {
+    vtkErrorMacro(<< "Input is not image data.");
+    return 0;
+  }
+  vtkDataArray* fields[2] = { this->GetInputArrayToProcess(0, inputVector),
+    this->GetInputArrayToProcess(1, inputVector) };
+  for (int c = 0; c < 2; ++c)
+  {
+    if (!fields[c])
+    {
+      vtkErrorMacro(<< "Point array " << c + 1
+                    << " is missing: select two single-component point arrays.");
+      return 0;
+    }
+    if (fields[c]->GetNumberOfComponents() != 1)
+    {
+      vtkErrorMacro(<< "Array '" << fields[c]->GetName() << "' has "
+                    << fields[c]->GetNumberOfComponents() << " components; need 1.");
+      return 0;
+    }
+    if (fields[c]->GetNumberOfTuples() != input->GetNumberOfPoints())
+    {
+      vtkErrorMacro(<< "Array '" << fields[c]->GetName() << "' is not a point array.");
+      return 0;
+    }
+  }
+  int dims[3];
+  input->GetDimensions(dims);
+  const auto layout = fibersurfaces::MacrocellLayout::Make(dims, this->MacrocellSize);
+
+  // The filter reports data units, so pack (f1, f2) as doubles rather than normalised floats.
+  const vtkIdType n = input->GetNumberOfPoints();
+  std::vector<double> pair(2 * static_cast<std::size_t>(n));
+  for (int c = 0; c < 2; ++c)
+  {
+    const auto values = vtk::DataArrayValueRange<1>(fields[c]);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      pair[2 * i + c] = values[i];
+    }
+  }
+  vtkNew<vtkDoubleArray> ranges;
+  ranges->SetName("MacrocellRange");
+  ranges->SetNumberOfComponents(4);
+  ranges->SetComponentName(0, "Min1");
+  ranges->SetComponentName(1, "Max1");
+  ranges->SetComponentName(2, "Min2");
+  ranges->SetComponentName(3, "Max2");
+  ranges->SetNumberOfTuples(static_cast<vtkIdType>(layout.NumberOfMacrocells()));
+  fibersurfaces::ComputeMacrocellRanges(pair.data(), layout, ranges->GetPointer(0));
+
+  double spacing[3];
+  input->GetSpacing(spacing);
+  for (double& s : spacing)
+  {
+    s *= this->MacrocellSize;
+  }
+  output->SetExtent(0, layout.Cells[0], 0, layout.Cells[1], 0, layout.Cells[2]);
+  // The first point of the input extent (which need not start at 0) is the output's origin.
+  int extent[6];
+  input->GetExtent(extent);
+  double origin[3];
+  input->TransformIndexToPhysicalPoint(extent[0], extent[2], extent[4], origin);
+  output->SetOrigin(origin);
+  output->SetSpacing(spacing);
+  output->SetDirectionMatrix(input->GetDirectionMatrix());
+  output->GetCellData()->AddArray(ranges);
+  return 1;
+}
+
+void vtkFiberMacrocellGrid::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "MacrocellSize: " << this->MacrocellSize << "\n";
+}

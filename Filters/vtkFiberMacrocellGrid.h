@@ -1,0 +1,50 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class vtkFiberMacrocellGrid
+ * @brief Min/max of two point fields over n^3-voxel macrocells, as a coarse image.
+ *
+ * Input: vtkImageData with two single-component point arrays, chosen with
+ * SetInputArrayToProcess(0, ...) and (1, ...). Output: vtkImageData whose CELLS are the
+ * macrocells (point dimensions = macrocells + 1, spacing = n * input spacing, same origin and
+ * direction; the last cell of an axis may cover fewer than n voxels of the input), with a
+ * 4-component double cell array "MacrocellRange" = (min1, max1, min2, max2) in data units.
+ * Each range includes the forward-neighbour points (see FiberMacrocellGrid.h), so it bounds
+ * every trilinear sample inside the macrocell. The mapper calls the same core routine on
+ * its normalised float pair; this filter is for inspection in ParaView and for tests.
+ */
+#ifndef vtkFiberMacrocellGrid_h
+#define vtkFiberMacrocellGrid_h
+
+#include "FiberSurfacesFiltersModule.h" // for export macro
+#include "vtkImageAlgorithm.h"
+
+class FIBERSURFACESFILTERS_EXPORT vtkFiberMacrocellGrid : public vtkImageAlgorithm
+{
+public:
+  static vtkFiberMacrocellGrid* New();
+  vtkTypeMacro(vtkFiberMacrocellGrid, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Voxels per macrocell edge (default 2, the reference paper's best; clamped to [1, 256]).
+  vtkSetClampMacro(MacrocellSize, int, 1, 256);
+  vtkGetMacro(MacrocellSize, int);
+  ///@}
+
+protected:
+  vtkFiberMacrocellGrid();
+  ~vtkFiberMacrocellGrid() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+  vtkFiberMacrocellGrid(const vtkFiberMacrocellGrid&) = delete;
+  void operator=(const vtkFiberMacrocellGrid&) = delete;
+
+  int MacrocellSize = 2;
+};
+
+#endif

@@ -1,0 +1,508 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkFiberPolygonSet.h"
+
+#include "vtkObjectFactory.h"
+
+#include <cmath>
+#include <sstream>
+
+using fibersurfaces::Point2;
+
+struct vtkFiberPolygonSet::vtkInternals
+{
+  struct Polygon
+  {
+    std::vector<Point2> Vertices;
+    bool Closed = true;
+    double Color[4] = { 1.0, 1.0, 1.0, 1.0 };
+  };
+  std::vector<Polygon> Polygons;
+};
+
+vtkStandardNewMacro(vtkFiberPolygonSet);
+
+vtkFiberPolygonSet::vtkFiberPolygonSet()
+  : Internals(new vtkInternals)
+{
+}
+
+vtkFiberPolygonSet::~vtkFiberPolygonSet()
+{
+  delete this->Internals;
+}
+
+bool vtkFiberPolygonSet::CheckIndex(int polygon, const char* caller) const
+{
+  if (polygon < 0 || polygon >= this->GetNumberOfPolygons())
+  {
+    vtkErrorMacro(<< caller << ": polygon index " << polygon << " is out of range [0, "
+                  << this->GetNumberOfPolygons() << ").");
+    return false;
+  }
+  return true;
+}
+
+int vtkFiberPolygonSet::AddPolygon(const double* xy, int count, bool closed)
+{
+  const double white[4] = { 1.0, 1.0, 1.0, 1.0 };
+  return this->AddPolygon(xy, count, closed, white);
+}
+
+int vtkFiberPolygonSet::AddPolygon(const double* xy, int count, bool closed, const double rgba[4])
+{
+  vtkInternals::Polygon polygon;
+  for (int i = 0; i < count && xy; ++i)
+  {
+    polygon.Vertices.push_back({ xy[2 * i], xy[2 * i + 1] });
+  }
+  polygon.Closed = closed;
+  for (int c = 0; c < 4; ++c)
+  {
+    polygon.Color[c] = rgba[c];
+  }
+  this->Internals->Polygons.push_back(polygon);
+  this->Modified();
+  return this->GetNumberOfPolygons() - 1;
+}
+
+void vtkFiberPolygonSet::RemovePolygon(int polygon)
+{
+  if (this->CheckIndex(polygon, "RemovePolygon"))
+  {
+    this->Internals->Polygons.erase(this->Internals->Polygons.begin() + polygon);
+    this->Modified();
+  }
+}
+
+void vtkFiberPolygonSet::RemoveAllPolygons()
+{
+  if (!this->Internals->Polygons.empty())
+  {
+    this->Internals->Polygons.clear();
+    this->Modified();
+  }
+}
+
+int vtkFiberPolygonSet::GetNumberOfPolygons() const
+{
+  return static_cast<int>(this->Internals->Polygons.size());
+}
+
+int vtkFiberPolygonSet::GetNumberOfVertices(int polygon) const
+{
+  return this->CheckIndex(polygon, "GetNumberOfVertices")
+    ? static_cast<int>(this->Internals->Polygons[polygon].Vertices.size())
+    : 0;
+}
+
+void vtkFiberPolygonSet::GetVertex(int polygon, int vertex, double xy[2]) const
+{
+  if (!this->CheckIndex(polygon, "GetVertex"))
+  {
+    return;
+  }
+  const auto& verts = this->Internals->Polygons[polygon].Vertices;
+  if (vertex < 0 || vertex >= static_cast<int>(verts.size()))
+  {
+    vtkErrorMacro(<< "GetVertex: vertex index " << vertex << " out of range.");
+    return;
+  }
+  xy[0] = verts[vertex][0];
+  xy[1] = verts[vertex][1];
+}
+
+void vtkFiberPolygonSet::SetVertex(int polygon, int vertex, double v1, double v2)
+{
+  if (!this->CheckIndex(polygon, "SetVertex"))
+  {
+    return;
+  }
+  auto& verts = this->Internals->Polygons[polygon].Vertices;
+  if (vertex < 0 || vertex >= static_cast<int>(verts.size()))
+  {
+    vtkErrorMacro(<< "SetVertex: vertex index " << vertex << " out of range.");
+    return;
+  }
+  if (verts[vertex][0] != v1 || verts[vertex][1] != v2)
+  {
+    verts[vertex] = { v1, v2 };
+    this->Modified();
+  }
+}
+
+void vtkFiberPolygonSet::InsertVertex(int polygon, int vertex, double v1, double v2)
+{
+  if (!this->CheckIndex(polygon, "InsertVertex"))
+  {
+    return;
+  }
+  auto& verts = this->Internals->Polygons[polygon].Vertices;
+  if (vertex < 0 || vertex > static_cast<int>(verts.size()))
+  {
+    vtkErrorMacro(<< "InsertVertex: vertex index " << vertex << " out of range.");
+    return;
+  }
+  verts.insert(verts.begin() + vertex, Point2{ v1, v2 });
+  this->Modified();
+}
+
+void vtkFiberPolygonSet::RemoveVertex(int polygon, int vertex)
+{
+  if (!this->CheckIndex(polygon, "RemoveVertex"))
+  {
+    return;
+  }
+  auto& verts = this->Internals->Polygons[polygon].Vertices;
+  if (vertex < 0 || vertex >= static_cast<int>(verts.size()))
+  {
+    vtkErrorMacro(<< "RemoveVertex: vertex index " << vertex << " out of range.");
+    return;
+  }
+  verts.erase(verts.begin() + vertex);
+  this->Modified();
+}
+
+void vtkFiberPolygonSet::ScalePolygon(int polygon, double factor)
+{
+  if (!this->CheckIndex(polygon, "ScalePolygon"))
+  {
+    return;
+  }
+  auto& verts = this->Internals->Polygons[polygon].Vertices;
+  if (verts.empty())
+  {
+    return;
+  }
+  double centre[2] = { 0.0, 0.0 };
+  for (const auto& v : verts)
+  {
+    centre[0] += v[0] / verts.size();
+    centre[1] += v[1] / verts.size();
+  }
+  for (auto& v : verts)
+  {
+    v = { centre[0] + factor * (v[0] - centre[0]), centre[1] + factor * (v[1] - centre[1]) };
+  }
+  this->Modified();
+}
+
+void vtkFiberPolygonSet::TranslatePolygon(int polygon, double d1, double d2)
+{
+  if (!this->CheckIndex(polygon, "TranslatePolygon"))
+  {
+    return;
+  }
+  for (auto& v : this->Internals->Polygons[polygon].Vertices)
+  {
+    v = { v[0] + d1, v[1] + d2 };
+  }
+  this->Modified();
+}
+
+void vtkFiberPolygonSet::SetClosed(int polygon, bool closed)
+{
+  if (this->CheckIndex(polygon, "SetClosed") && this->Internals->Polygons[polygon].Closed != closed)
+  {
+    this->Internals->Polygons[polygon].Closed = closed;
+    this->Modified();
+  }
+}
+
+bool vtkFiberPolygonSet::GetClosed(int polygon) const
+{
+  return this->CheckIndex(polygon, "GetClosed") && this->Internals->Polygons[polygon].Closed;
+}
+
+void vtkFiberPolygonSet::SetColor(int polygon, double r, double g, double b, double a)
+{
+  if (!this->CheckIndex(polygon, "SetColor"))
+  {
+    return;
+  }
+  double* color = this->Internals->Polygons[polygon].Color;
+  const double rgba[4] = { r, g, b, a };
+  bool changed = false;
+  for (int c = 0; c < 4; ++c)
+  {
+    changed = changed || color[c] != rgba[c];
+    color[c] = rgba[c];
+  }
+  if (changed)
+  {
+    this->Modified();
+  }
+}
+
+void vtkFiberPolygonSet::GetColor(int polygon, double rgba[4]) const
+{
+  if (this->CheckIndex(polygon, "GetColor"))
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      rgba[c] = this->Internals->Polygons[polygon].Color[c];
+    }
+  }
+}
+
+bool vtkFiberPolygonSet::SetFromTriplets(const double* triplets, int count)
+{
+  if (count < 0 || count % 3 != 0 || (count > 0 && !triplets))
+  {
+    vtkErrorMacro(<< "SetFromTriplets: expected (polygon index, value1, value2) triplets, got "
+                  << count << " numbers.");
+    return false;
+  }
+  std::vector<vtkInternals::Polygon> polygons;
+  int previous = -1;
+  for (int i = 0; i < count; i += 3)
+  {
+    const double index = triplets[i];
+    if (!(index >= 0.0) || index != std::floor(index) || index > 1e6 || index < previous)
+    {
+      vtkErrorMacro(<< "SetFromTriplets: polygon index " << index << " at triplet " << i / 3
+                    << " must be a non-negative whole number, not smaller than the one before.");
+      return false;
+    }
+    const int polygon = static_cast<int>(index);
+    if (polygon != previous)
+    {
+      vtkInternals::Polygon p;
+      if (polygon < this->GetNumberOfPolygons())
+      {
+        p.Closed = this->Internals->Polygons[polygon].Closed;
+        std::copy(this->Internals->Polygons[polygon].Color,
+          this->Internals->Polygons[polygon].Color + 4, p.Color);
+      }
+      polygons.push_back(p);
+      previous = polygon;
+    }
+    polygons.back().Vertices.push_back({ triplets[i + 1], triplets[i + 2] });
+  }
+  this->Internals->Polygons = polygons;
+  this->Modified();
+  return true;
+}
+
+std::vector<double> vtkFiberPolygonSet::GetTriplets() const
+{
+  std::vector<double> triplets;
+  for (std::size_t p = 0; p < this->Internals->Polygons.size(); ++p)
+  {
+    for (const auto& v : this->Internals->Polygons[p].Vertices)
+    {
+      triplets.insert(triplets.end(), { static_cast<double>(p), v[0], v[1] });
+    }
+  }
+  return triplets;
+}
+
+const std::vector<Point2>& vtkFiberPolygonSet::GetVertices(int polygon) const
+{
+  static const std::vector<Point2> empty;
+  return this->CheckIndex(polygon, "GetVertices") ? this->Internals->Polygons[polygon].Vertices
+                                                   : empty;
+}
+
+std::vector<Point2> vtkFiberPolygonSet::GetCleanVertices(int polygon) const
+{
+  std::vector<Point2> clean;
+  for (const auto& v : this->GetVertices(polygon))
+  {
+    if (clean.empty() || clean.back() != v)
+    {
+      clean.push_back(v);
+    }
+  }
+  if (clean.size() > 1 && this->GetClosed(polygon) && clean.front() == clean.back())
+  {
+    clean.pop_back();
+  }
+  return clean;
+}
+
+bool vtkFiberPolygonSet::IsValid(int polygon, std::string* reason) const
+{
+  auto fail = [reason](const std::string& why) {
+    if (reason)
+    {
+      *reason = why;
+    }
+    return false;
+  };
+  if (polygon < 0 || polygon >= this->GetNumberOfPolygons())
+  {
+    return fail("no such polygon");
+  }
+  for (const auto& v : this->GetVertices(polygon))
+  {
+    if (!std::isfinite(v[0]) || !std::isfinite(v[1]))
+    {
+      return fail("a vertex is NaN or infinite");
+    }
+  }
+  const std::vector<Point2> clean = this->GetCleanVertices(polygon);
+  if (!this->GetClosed(polygon))
+  {
+    return clean.size() >= 2 ? true : fail("an open polyline needs at least 2 distinct vertices");
+  }
+  if (clean.size() < 3)
+  {
+    return fail("a closed polygon needs at least 3 distinct vertices");
+  }
+  // Zero area means every vertex lies on one line: no inside, so no surface. The tolerance is
+  // relative to the bounding box so that it works for any data units.
+  double lo[2] = { clean[0][0], clean[0][1] };
+  double hi[2] = { lo[0], lo[1] };
+  for (const auto& v : clean)
+  {
+    for (int c = 0; c < 2; ++c)
+    {
+      lo[c] = std::min(lo[c], v[c]);
+      hi[c] = std::max(hi[c], v[c]);
+    }
+  }
+  const double w = hi[0] - lo[0];
+  const double h = hi[1] - lo[1];
+  bool collinear = true;
+  for (std::size_t i = 2; i < clean.size() && collinear; ++i)
+  {
+    // Orientation in box-relative units: scale-free and safe for huge values.
+    const Point2 a = { (clean[0][0] - lo[0]) / (w > 0 ? w : 1), (clean[0][1] - lo[1]) / (h > 0 ? h : 1) };
+    const Point2 b = { (clean[1][0] - lo[0]) / (w > 0 ? w : 1), (clean[1][1] - lo[1]) / (h > 0 ? h : 1) };
+    const Point2 c = { (clean[i][0] - lo[0]) / (w > 0 ? w : 1), (clean[i][1] - lo[1]) / (h > 0 ? h : 1) };
+    collinear = std::abs(fibersurfaces::Orient(a, b, c)) <= 1e-12;
+  }
+  if (!(w > 0.0) || !(h > 0.0) || collinear)
+  {
+    return fail("a closed polygon has zero area (all vertices on one line)");
+  }
+  return true;
+}
+
+bool vtkFiberPolygonSet::IsSelfIntersecting(int polygon) const
+{
+  const std::vector<Point2> verts = this->GetCleanVertices(polygon);
+  const bool closed = this->GetClosed(polygon);
+  const std::size_t n = verts.size();
+  const std::size_t segments = fibersurfaces::SegmentCount(n, closed);
+  for (std::size_t i = 0; i < segments; ++i)
+  {
+    for (std::size_t j = i + 2; j < segments; ++j)
+    {
+      if (closed && i == 0 && j == segments - 1)
+      {
+        continue; // adjacent through the closing vertex
+      }
+      if (fibersurfaces::SegmentsProperlyCross(verts[i], verts[(i + 1) % n], verts[j], verts[(j + 1) % n]))
+      {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+bool vtkFiberPolygonSet::ReadFromString(const std::string& text, std::string* error)
+{
+  std::vector<vtkInternals::Polygon> polygons;
+  std::istringstream lines(text);
+  std::string line;
+  int lineNumber = 0;
+  auto fail = [&](const std::string& why) {
+    if (error)
+    {
+      *error = "line " + std::to_string(lineNumber) + ": " + why;
+    }
+    return false;
+  };
+  while (std::getline(lines, line))
+  {
+    ++lineNumber;
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#')
+    {
+      continue;
+    }
+    std::istringstream words(line);
+    std::string keyword;
+    words >> keyword;
+    if (keyword == "polygon")
+    {
+      vtkInternals::Polygon p;
+      std::string kind;
+      words >> kind;
+      if (kind != "closed" && kind != "open")
+      {
+        return fail("expected 'closed' or 'open' after 'polygon'");
+      }
+      p.Closed = kind == "closed";
+      for (double& c : p.Color)
+      {
+        if (!(words >> c))
+        {
+          return fail("expected four colour components (r g b a)");
+        }
+      }
+      polygons.push_back(p);
+      continue;
+    }
+    if (polygons.empty())
+    {
+      return fail("a vertex before the first 'polygon' line");
+    }
+    std::istringstream numbers(line);
+    Point2 v;
+    std::string rest;
+    if (!(numbers >> v[0] >> v[1]) || (numbers >> rest))
+    {
+      return fail("expected a vertex as two numbers");
+    }
+    polygons.back().Vertices.push_back(v);
+  }
+  this->Internals->Polygons = polygons;
+  this->Modified();
+  return true;
+}
+
+std::string vtkFiberPolygonSet::WriteToString() const
+{
+  std::ostringstream out;
+  out.precision(17);
+  for (const auto& p : this->Internals->Polygons)
+  {
+    out << "polygon " << (p.Closed ? "closed" : "open");
+    for (double c : p.Color)
+    {
+      out << ' ' << c;
+    }
+    out << '\n';
+    for (const auto& v : p.Vertices)
+    {
+      out << v[0] << ' ' << v[1] << '\n';
+    }
+  }
+  return out.str();
+}
+
+void vtkFiberPolygonSet::DeepCopy(vtkFiberPolygonSet* other)
+{
+  if (other && other != this)
+  {
+    this->Internals->Polygons = other->Internals->Polygons;
+    this->Modified();
+  }
+}
+
+void vtkFiberPolygonSet::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfPolygons: " << this->GetNumberOfPolygons() << "\n";
+  for (int p = 0; p < this->GetNumberOfPolygons(); ++p)
+  {
+    const auto& polygon = this->Internals->Polygons[p];
+    os << indent.GetNextIndent() << "Polygon " << p << ": " << polygon.Vertices.size()
+       << " vertices, " << (polygon.Closed ? "closed" : "open") << ", rgba (" << polygon.Color[0]
+       << ", " << polygon.Color[1] << ", " << polygon.Color[2] << ", " << polygon.Color[3] << ")"
+       << (this->IsValid(p) ? "" : " [invalid]") << "\n";
+  }
+}

@@ -1,0 +1,88 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="sources">
+    <SourceProxy name="FiberTestVolume" class="vtkFiberTestVolume" label="Fiber Test Volume">
+      <Documentation short_help="Analytic bivariate volume with known fiber surfaces.">
+        Samples an analytic pair of fields (f1, f2) on [-1, 1]^3: Prism, Revolution,
+        Sphere-Plane, Molecular Orbital, Marschner-Lobb or Turbulence.
+      </Documentation>
+      <IntVectorProperty name="Preset" command="SetPreset" number_of_elements="1" default_values="3">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Prism"/>
+          <Entry value="1" text="Revolution"/>
+          <Entry value="2" text="Sphere-Plane"/>
+          <Entry value="3" text="Molecular Orbital"/>
+          <Entry value="4" text="Marschner-Lobb"/>
+          <Entry value="5" text="Turbulence"/>
+        </EnumerationDomain>
+      </IntVectorProperty>
+      <IntVectorProperty name="Dimensions" command="SetDimensions" number_of_elements="3" default_values="64 64 64">
+        <IntRangeDomain name="range" min="1 1 1"/>
+      </IntVectorProperty>
+      <IntVectorProperty name="OutputScalarType" command="SetOutputScalarType" number_of_elements="1" default_values="10">
+        <EnumerationDomain name="enum">
+          <Entry value="10" text="float"/>
+          <Entry value="11" text="double"/>
+        </EnumerationDomain>
+      </IntVectorProperty>
+    </SourceProxy>
+  </ProxyGroup>
+
+  <ProxyGroup name="filters">
+    <SourceProxy name="FiberJointHistogram" class="vtkFiberJointHistogram" label="Fiber Joint Histogram">
+      <Documentation short_help="Joint 2D histogram of two point arrays (log-scaled counts).">
+        Bins two point arrays into a 2D histogram image in data units, with Count and
+        LogCount arrays. NaN/inf samples are skipped.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkDataSet"/></DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1"/>
+      </InputProperty>
+      <StringVectorProperty name="Array1" label="Array 1" command="SetInputArrayToProcess"
+        number_of_elements="5" element_types="0 0 0 0 2" default_values="0 0 0 0 f1">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+          <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
+        </ArrayListDomain>
+      </StringVectorProperty>
+      <StringVectorProperty name="Array2" label="Array 2" command="SetInputArrayToProcess"
+        number_of_elements="5" element_types="0 0 0 0 2" default_values="1 0 0 0 f2">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+          <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
+        </ArrayListDomain>
+      </StringVectorProperty>
+      <IntVectorProperty name="NumberOfBins" command="SetNumberOfBins" number_of_elements="2" default_values="256 256">
+        <IntRangeDomain name="range" min="1 1" max="4096 4096"/>
+      </IntVectorProperty>
+      <IntVectorProperty name="LogScale" command="SetLogScale" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+      </IntVectorProperty>
+    </SourceProxy>
+
+    <SourceProxy name="FiberMacrocellGrid" class="vtkFiberMacrocellGrid" label="Fiber Macrocell Grid">
+      <Documentation short_help="Min/max of two point arrays over n^3-voxel macrocells.">
+        One cell per macrocell with MacrocellRange = (min1, max1, min2, max2), including the
+        forward-neighbour voxels, as the fiber surface renderer uses for empty-space skipping.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkImageData"/></DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1"/>
+      </InputProperty>
+      <StringVectorProperty name="Array1" label="Array 1" command="SetInputArrayToProcess"
+        number_of_elements="5" element_types="0 0 0 0 2" default_values="0 0 0 0 f1">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+          <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
+        </ArrayListDomain>
+      </StringVectorProperty>
+      <StringVectorProperty name="Array2" label="Array 2" command="SetInputArrayToProcess"
+        number_of_elements="5" element_types="0 0 0 0 2" default_values="1 0 0 0 f2">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+          <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
+        </ArrayListDomain>
+      </StringVectorProperty>
+      <IntVectorProperty name="MacrocellSize" command="SetMacrocellSize" number_of_elements="1" default_values="2">
+        <IntRangeDomain name="range" min="1" max="256"/>
+      </IntVectorProperty>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

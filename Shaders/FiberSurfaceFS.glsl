@@ -1,0 +1,2 @@
+//VTK::System::Dec
+// Fiber surface fragment code, injected into vtkOpenGLGPUVolumeRayCastMapper's shader.

@@ -18,7 +18,7 @@ set(FIBERSURFACES_SANITIZE "" CACHE STRING
 if (NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python used by ParaView")
 endif ()
-find_package(Python3 3.11 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(Python3 3.11 REQUIRED COMPONENTS Interpreter Development.Module Development.Embed)
 
 # A bare find_package(ParaView) pulls in optional I/O dependencies (HDF5, NetCDF, GDAL)
 # whose dev files are not needed here: name only the components we use.

@@ -36,6 +36,7 @@ using Point2 = std::array<double, 2>;
 struct FiberRangeMap
 {
   double Min[2] = { 0.0, 0.0 };
+  double Max[2] = { 1.0, 1.0 }; // the data maximum itself (not Min + Width, which may round)
   double Width[2] = { 1.0, 1.0 };
 
   /// Builds a map from finite data ranges. A zero-width (constant) range is widened
@@ -58,10 +59,12 @@ struct FiberRangeMap
       if (!(width > 0.0) || !std::isfinite(width))
       {
         const double pad = std::max(std::abs(lo), 1.0) * 1e-6;
+        hi = lo + pad;
         lo -= pad;
-        width = 2.0 * pad;
+        width = hi - lo;
       }
       map.Min[c] = lo;
+      map.Max[c] = hi;
       map.Width[c] = width;
     }
     return map;

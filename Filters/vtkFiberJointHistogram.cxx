@@ -133,8 +133,7 @@ int vtkFiberJointHistogram::RequestData(
   histogram->AddColumnPair(columnNames[0], columnNames[1]);
   histogram->SetNumberOfBins(bins[0], bins[1]);
   histogram->SetUseCustomHistogramExtents(true);
-  histogram->SetCustomHistogramExtents(
-    map.Min[0], map.Min[0] + map.Width[0], map.Min[1], map.Min[1] + map.Width[1]);
+  histogram->SetCustomHistogramExtents(map.Min[0], map.Max[0], map.Min[1], map.Max[1]);
   histogram->SetScalarTypeToDouble();
   histogram->SetRowMask(mask);
   histogram->SetLearnOption(true);
@@ -174,7 +173,7 @@ int vtkFiberJointHistogram::RequestData(
     vtkNew<vtkDoubleArray> range;
     range->SetName(c == 0 ? "FiberRange1" : "FiberRange2");
     range->InsertNextValue(map.Min[c]);
-    range->InsertNextValue(map.Min[c] + map.Width[c]);
+    range->InsertNextValue(map.Max[c]);
     output->GetFieldData()->AddArray(range);
   }
   return 1;

@@ -39,13 +39,13 @@
         <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1"/>
       </InputProperty>
       <StringVectorProperty name="Array1" label="Array 1" command="SetInputArrayToProcess"
-        number_of_elements="5" element_types="0 0 0 0 2" default_values="0 0 0 0 f1">
+        number_of_elements="5" element_types="0 0 0 0 2" default_values_delimiter=";" default_values="0;0;0;0;f1">
         <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
           <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
         </ArrayListDomain>
       </StringVectorProperty>
       <StringVectorProperty name="Array2" label="Array 2" command="SetInputArrayToProcess"
-        number_of_elements="5" element_types="0 0 0 0 2" default_values="1 0 0 0 f2">
+        number_of_elements="5" element_types="0 0 0 0 2" default_values_delimiter=";" default_values="1;0;0;0;f2">
         <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
           <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
         </ArrayListDomain>
@@ -69,13 +69,13 @@
         <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1"/>
       </InputProperty>
       <StringVectorProperty name="Array1" label="Array 1" command="SetInputArrayToProcess"
-        number_of_elements="5" element_types="0 0 0 0 2" default_values="0 0 0 0 f1">
+        number_of_elements="5" element_types="0 0 0 0 2" default_values_delimiter=";" default_values="0;0;0;0;f1">
         <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
           <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
         </ArrayListDomain>
       </StringVectorProperty>
       <StringVectorProperty name="Array2" label="Array 2" command="SetInputArrayToProcess"
-        number_of_elements="5" element_types="0 0 0 0 2" default_values="1 0 0 0 f2">
+        number_of_elements="5" element_types="0 0 0 0 2" default_values_delimiter=";" default_values="1;0;0;0;f2">
         <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
           <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
         </ArrayListDomain>

@@ -1,0 +1,210 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "FiberMacrocellGrid.h"
+#include "FiberTestHelpers.h"
+#include "vtkFiberMacrocellGrid.h"
+
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+namespace fs = fibersurfaces;
+
+namespace
+{
+std::vector<float> RandomPair(const int dims[3], unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> value(-1.0f, 1.0f);
+  std::vector<float> pair(2 * static_cast<std::size_t>(dims[0]) * dims[1] * dims[2]);
+  for (float& v : pair)
+  {
+    v = value(rng);
+  }
+  return pair;
+}
+
+/// Brute force: every point that a trilinear sample inside the macrocell can read.
+void BruteForce(const std::vector<float>& pair, const int dims[3], int n, const int m[3], float out[4])
+{
+  const float inf = std::numeric_limits<float>::infinity();
+  out[0] = out[2] = inf;
+  out[1] = out[3] = -inf;
+  for (int k = 0; k < dims[2]; ++k)
+    for (int j = 0; j < dims[1]; ++j)
+      for (int i = 0; i < dims[0]; ++i)
+      {
+        const int ijk[3] = { i, j, k };
+        bool inside = true;
+        for (int a = 0; a < 3; ++a)
+        {
+          // Point p belongs to macrocell m if it is a corner of one of its cells, or the
+          // axis has a single point.
+          const int first = std::min(m[a] * n, dims[a] - 1);
+          const int last = std::min((m[a] + 1) * n, dims[a] - 1);
+          inside = inside && ijk[a] >= first && ijk[a] <= last;
+        }
+        if (!inside)
+          continue;
+        const std::size_t id = (static_cast<std::size_t>(k) * dims[1] + j) * dims[0] + i;
+        const float v1 = pair[2 * id], v2 = pair[2 * id + 1];
+        if (!std::isnan(v1))
+        {
+          out[0] = std::min(out[0], v1);
+          out[1] = std::max(out[1], v1);
+        }
+        if (!std::isnan(v2))
+        {
+          out[2] = std::min(out[2], v2);
+          out[3] = std::max(out[3], v2);
+        }
+      }
+}
+
+void CheckAgainstBruteForce(const std::vector<float>& pair, const int dims[3], int n)
+{
+  const auto layout = fs::MacrocellLayout::Make(dims, n);
+  std::vector<float> out(4 * layout.NumberOfMacrocells());
+  fs::ComputeMacrocellRanges(pair.data(), layout, out.data());
+  for (int mz = 0; mz < layout.Cells[2]; ++mz)
+    for (int my = 0; my < layout.Cells[1]; ++my)
+      for (int mx = 0; mx < layout.Cells[0]; ++mx)
+      {
+        const int m[3] = { mx, my, mz };
+        float expected[4];
+        BruteForce(pair, dims, n, m, expected);
+        const float* got = &out[4 * ((static_cast<std::size_t>(mz) * layout.Cells[1] + my) * layout.Cells[0] + mx)];
+        for (int c = 0; c < 4; ++c)
+        {
+          ASSERT_EQ(got[c], expected[c]) << "dims " << dims[0] << "x" << dims[1] << "x" << dims[2]
+                                         << " n " << n << " macrocell " << mx << "," << my << "," << mz
+                                         << " component " << c;
+        }
+      }
+}
+}
+
+TEST(MacrocellGrid, LayoutCounts)
+{
+  const int dims[3] = { 9, 10, 1 };
+  const auto layout = fs::MacrocellLayout::Make(dims, 2);
+  EXPECT_EQ(layout.Cells[0], 4); // 8 cells -> 4 macrocells
+  EXPECT_EQ(layout.Cells[1], 5); // 9 cells -> 5 (the last covers one cell)
+  EXPECT_EQ(layout.Cells[2], 1); // a single point still gets one macrocell
+  int first, last;
+  layout.PointRange(1, 4, &first, &last);
+  EXPECT_EQ(first, 8);
+  EXPECT_EQ(last, 9);
+}
+
+TEST(MacrocellGrid, MatchesBruteForceForAnyDimsAndSize)
+{
+  const int cases[][3] = { { 8, 8, 8 }, { 9, 7, 5 }, { 1, 6, 7 }, { 5, 1, 1 }, { 1, 1, 1 }, { 2, 2, 2 },
+    { 17, 3, 4 } };
+  unsigned seed = 1;
+  for (const auto& dims : cases)
+  {
+    const std::vector<float> pair = RandomPair(dims, seed++);
+    for (int n = 1; n <= 5; ++n)
+    {
+      CheckAgainstBruteForce(pair, dims, n);
+    }
+    CheckAgainstBruteForce(pair, dims, 64); // one macrocell for everything
+  }
+}
+
+TEST(MacrocellGrid, NaNsAreIgnoredAndAllNaNIsEmpty)
+{
+  const int dims[3] = { 5, 5, 5 };
+  std::vector<float> pair = RandomPair(dims, 42);
+  pair[2 * 7] = std::numeric_limits<float>::quiet_NaN();
+  pair[2 * 60 + 1] = std::numeric_limits<float>::quiet_NaN();
+  CheckAgainstBruteForce(pair, dims, 2);
+
+  std::vector<float> allNaN(pair.size(), std::numeric_limits<float>::quiet_NaN());
+  const auto layout = fs::MacrocellLayout::Make(dims, 2);
+  std::vector<float> out(4 * layout.NumberOfMacrocells());
+  fs::ComputeMacrocellRanges(allNaN.data(), layout, out.data());
+  EXPECT_EQ(out[0], std::numeric_limits<float>::infinity());
+  EXPECT_EQ(out[1], -std::numeric_limits<float>::infinity());
+}
+
+TEST(MacrocellGrid, FilterOutputInDataUnits)
+{
+  vtkNew<vtkImageData> image;
+  image->SetExtent(2, 8, 0, 4, 0, 2); // 7 x 5 x 3, extent not starting at 0
+  image->SetOrigin(10.0, 20.0, 30.0);
+  image->SetSpacing(0.5, 1.0, 2.0);
+  vtkNew<vtkIntArray> a;
+  a->SetName("a");
+  vtkNew<vtkDoubleArray> b;
+  b->SetName("b");
+  const vtkIdType n = image->GetNumberOfPoints();
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    a->InsertNextValue(static_cast<int>(i));
+    b->InsertNextValue(-0.5 * i);
+  }
+  image->GetPointData()->AddArray(a);
+  image->GetPointData()->AddArray(b);
+
+  vtkNew<vtkFiberMacrocellGrid> grid;
+  grid->SetInputData(image);
+  grid->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "a");
+  grid->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "b");
+  grid->SetMacrocellSize(2);
+  grid->Update();
+  vtkImageData* out = grid->GetOutput();
+  int dims[3];
+  out->GetDimensions(dims);
+  EXPECT_EQ(dims[0], 4); // 3 macrocells + 1
+  EXPECT_EQ(dims[1], 3);
+  EXPECT_EQ(dims[2], 2);
+  double origin[3];
+  out->GetOrigin(origin);
+  EXPECT_DOUBLE_EQ(origin[0], 11.0); // first point of the input extent
+  EXPECT_DOUBLE_EQ(out->GetSpacing()[2], 4.0);
+  vtkDataArray* ranges = out->GetCellData()->GetArray("MacrocellRange");
+  ASSERT_NE(ranges, nullptr);
+  ASSERT_EQ(ranges->GetNumberOfTuples(), 3 * 2 * 1);
+  // Macrocell (0,0,0) covers points i in 0..2, j in 0..2, k in 0..2 (all z).
+  double r[4];
+  ranges->GetTuple(0, r);
+  EXPECT_EQ(r[0], 0.0);
+  EXPECT_EQ(r[1], 2 + 2 * 7 + 2 * 35);
+  EXPECT_EQ(r[2], -0.5 * (2 + 2 * 7 + 2 * 35));
+  EXPECT_EQ(r[3], 0.0);
+}
+
+TEST(MacrocellGrid, FilterRefusesBadArrays)
+{
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(3, 3, 3);
+  vtkNew<vtkFloatArray> vectors;
+  vectors->SetName("v");
+  vectors->SetNumberOfComponents(3);
+  vectors->SetNumberOfTuples(27);
+  vectors->FillValue(1.0f);
+  image->GetPointData()->AddArray(vectors);
+  vtkNew<vtkFiberMacrocellGrid> grid;
+  vtkNew<fibertest::MessageCollector> messages;
+  messages->Attach(grid);
+  grid->SetInputData(image);
+  grid->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "v");
+  grid->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "v");
+  grid->Update();
+  EXPECT_TRUE(messages->ErrorContains("has 3 components"));
+  grid->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "missing");
+  grid->Update();
+  EXPECT_TRUE(messages->ErrorContains("is missing"));
+}

@@ -4,7 +4,7 @@ set(classes
 # GLSL lives in Shaders/*.glsl and is embedded as C strings at build time.
 set(sources)
 set(private_headers)
-foreach (shader IN ITEMS FiberSurfaceFS)
+foreach (shader IN ITEMS FiberSurfaceDeclarations FiberSurfaceFunctions FiberSurfaceRayCast FiberSurfaceExit)
   vtk_encode_string(
     INPUT         "${PROJECT_SOURCE_DIR}/Shaders/${shader}.glsl"
     NAME          "${shader}"

@@ -1,17 +1,508 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFiberSurfaceVolumeMapper.h"
 
-#include "FiberSurfaceFS.h"
+#include "FiberMacrocellGrid.h"
+#include "FiberRangeGeometry.h"
+#include "vtkFiberFieldPair.h"
+#include "vtkFiberPolygonSet.h"
+#include "vtkFiberSignedDistanceField.h"
 
+#include "FiberSurfaceDeclarations.h"
+#include "FiberSurfaceExit.h"
+#include "FiberSurfaceFunctions.h"
+#include "FiberSurfaceRayCast.h"
+
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
 #include "vtkObjectFactory.h"
+#include "vtkOpenGLActor.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkPointData.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProperty.h"
+#include "vtkTextureObject.h"
+#include "vtkUniforms.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtkWeakPointer.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+#include <chrono>
+#include <vector>
+
+namespace
+{
+const char* const PackedArrayName = "FiberFieldPair";
+
+double MillisecondsSince(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+}
+
+struct vtkFiberSurfaceVolumeMapper::vtkInternals
+{
+  vtkSmartPointer<vtkFiberPolygonSet> Polygons = vtkSmartPointer<vtkFiberPolygonSet>::New();
+  vtkNew<vtkFiberFieldPair> Pair;
+  vtkNew<vtkFiberSignedDistanceField> Distance;
+  vtkSmartPointer<vtkTextureObject> DistanceTexture;
+  vtkSmartPointer<vtkTextureObject> MacrocellTexture;
+  fibersurfaces::MacrocellLayout Layout;
+  vtkMTimeType MacrocellPairTime = 0; // MTime of the packed array the macrocells came from
+  int MacrocellSizeBuilt = 0;
+  vtkMTimeType DistanceUploadTime = 0;
+  vtkWeakPointer<vtkShaderProperty> InstalledOn;
+  int Dims[3] = { 1, 1, 1 };
+  vtkMTimeType WarnedPolygonsTime = 0;
+
+  // Uniform values prepared on the CPU.
+  int PolygonCount = 0;
+  float Closed[4] = { 1, 1, 1, 1 };
+  float Colors[4][4] = {};
+  std::vector<float> Vertices = std::vector<float>(2 * MaximumNumberOfOpenVertices, 0.0f);
+  int VertexStart[4] = { 0, 0, 0, 0 };
+  int VertexCount[4] = { 0, 0, 0, 0 };
+};
 
 vtkStandardNewMacro(vtkFiberSurfaceVolumeMapper);
 
-vtkFiberSurfaceVolumeMapper::vtkFiberSurfaceVolumeMapper() = default;
-vtkFiberSurfaceVolumeMapper::~vtkFiberSurfaceVolumeMapper() = default;
+vtkFiberSurfaceVolumeMapper::vtkFiberSurfaceVolumeMapper()
+  : Internals(new vtkInternals)
+{
+  this->SetFiberArray1("f1");
+  this->SetFiberArray2("f2");
+  // The base class would render interactive frames into a reduced-size buffer and blit it
+  // without depth; fiber surfaces write depth, so they always render at full resolution.
+  this->SetAutoAdjustSampleDistances(0);
+  this->SetImageSampleDistance(1.0f);
+  this->SetBlendModeToComposite();
+}
+
+vtkFiberSurfaceVolumeMapper::~vtkFiberSurfaceVolumeMapper()
+{
+  this->SetFiberArray1(nullptr);
+  this->SetFiberArray2(nullptr);
+  delete this->Internals;
+}
+
+void vtkFiberSurfaceVolumeMapper::SetPolygons(vtkFiberPolygonSet* polygons)
+{
+  if (polygons && this->Internals->Polygons != polygons)
+  {
+    // Not Modified(): a new polygon set is a new SDF texture, not a new shader.
+    this->Internals->Polygons = polygons;
+    this->Internals->Distance->SetPolygons(polygons);
+  }
+}
+
+vtkFiberPolygonSet* vtkFiberSurfaceVolumeMapper::GetPolygons()
+{
+  return this->Internals->Polygons;
+}
+
+void vtkFiberSurfaceVolumeMapper::SetUseCustomRanges(bool use)
+{
+  this->Internals->Pair->SetUseCustomRanges(use);
+}
+
+bool vtkFiberSurfaceVolumeMapper::GetUseCustomRanges()
+{
+  return this->Internals->Pair->GetUseCustomRanges();
+}
+
+void vtkFiberSurfaceVolumeMapper::SetRange1(double lo, double hi)
+{
+  this->Internals->Pair->SetRange1(lo, hi);
+}
+
+void vtkFiberSurfaceVolumeMapper::SetRange2(double lo, double hi)
+{
+  this->Internals->Pair->SetRange2(lo, hi);
+}
+
+void vtkFiberSurfaceVolumeMapper::SetSegmentSize(double voxels)
+{
+  this->SegmentSize = std::min(64.0, std::max(1e-3, voxels));
+}
+
+void vtkFiberSurfaceVolumeMapper::SetRefinementIterations(int iterations)
+{
+  this->RefinementIterations = std::min(32, std::max(0, iterations));
+}
+
+void vtkFiberSurfaceVolumeMapper::SetSkipEmptySpace(bool skip)
+{
+  this->SkipEmptySpace = skip;
+}
+
+void vtkFiberSurfaceVolumeMapper::SetMacrocellSize(int voxels)
+{
+  this->MacrocellSize = std::min(64, std::max(1, voxels));
+}
+
+void vtkFiberSurfaceVolumeMapper::SetDistanceFieldResolution(int texels)
+{
+  this->Internals->Distance->SetResolution(texels);
+}
+
+int vtkFiberSurfaceVolumeMapper::GetDistanceFieldResolution()
+{
+  return this->Internals->Distance->GetResolution();
+}
+
+bool vtkFiberSurfaceVolumeMapper::PrepareInput()
+{
+  this->LastInputValid = false;
+  vtkAlgorithm* producer = this->GetInputAlgorithm();
+  if (!producer)
+  {
+    vtkErrorMacro(<< "No input: connect a vtkImageData with two point arrays.");
+    return false;
+  }
+  producer->Update();
+  vtkImageData* image = vtkImageData::SafeDownCast(this->GetInputDataObject(0, 0));
+  if (!image)
+  {
+    vtkDataObject* data = this->GetInputDataObject(0, 0);
+    vtkErrorMacro(<< "Fiber surfaces need vtkImageData input, not "
+                  << (data ? data->GetClassName() : "nothing") << ".");
+    return false;
+  }
+  const char* names[2] = { this->FiberArray1, this->FiberArray2 };
+  vtkDataArray* arrays[2] = { nullptr, nullptr };
+  for (int c = 0; c < 2; ++c)
+  {
+    if (!names[c] || !*names[c])
+    {
+      vtkErrorMacro(<< "FiberArray" << c + 1 << " is not set.");
+      return false;
+    }
+    arrays[c] = image->GetPointData()->GetArray(names[c]);
+    if (!arrays[c])
+    {
+      if (image->GetCellData()->GetArray(names[c]))
+      {
+        vtkErrorMacro(<< "'" << names[c]
+                      << "' is cell data; fiber surfaces need point data (apply Cell Data to "
+                         "Point Data first).");
+      }
+      else
+      {
+        vtkErrorMacro(<< "The input has no point array named '" << names[c] << "' (it has "
+                      << image->GetPointData()->GetNumberOfArrays() << " point arrays).");
+      }
+      return false;
+    }
+  }
+  int dims[3];
+  image->GetDimensions(dims);
+  if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
+  {
+    vtkErrorMacro(<< "Fiber surfaces need at least 2 points along each axis; the input is "
+                  << dims[0] << " x " << dims[1] << " x " << dims[2] << ".");
+    return false;
+  }
+  vtkFiberFieldPair* pair = this->Internals->Pair;
+  pair->SetField1(arrays[0]);
+  pair->SetField2(arrays[1]);
+  if (!pair->Update())
+  {
+    return false; // the pair has reported why
+  }
+  std::copy(dims, dims + 3, this->Internals->Dims);
+
+  // Hand the packed pair to the base class as its scalars, on its private shallow copy of
+  // the input so that the user's dataset is left alone.
+  this->CloneInputs();
+  vtkDataSet* clone = this->GetTransformedInput(0);
+  if (!clone)
+  {
+    return false;
+  }
+  if (clone->GetPointData()->GetAbstractArray(PackedArrayName) != pair->GetOutput())
+  {
+    clone->GetPointData()->AddArray(pair->GetOutput());
+  }
+  this->SetScalarMode(VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
+  this->SelectScalarArray(PackedArrayName);
+  this->LastInputValid = true;
+  return true;
+}
+
+void vtkFiberSurfaceVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
+{
+  if (!this->PrepareInput())
+  {
+    return;
+  }
+  this->Superclass::Render(ren, vol);
+}
+
+void vtkFiberSurfaceVolumeMapper::InstallShaderReplacements(vtkVolume* vol)
+{
+  vtkShaderProperty* shaderProperty = vol->GetShaderProperty();
+  if (this->Internals->InstalledOn == shaderProperty)
+  {
+    return; // re-adding would change the shader MTime and force a rebuild
+  }
+  // Pre-replacements (replaceFirst = true) run before the mapper's own substitutions, so a
+  // replacement that keeps its tag still gets the mapper's code after ours.
+  shaderProperty->AddFragmentShaderReplacement(
+    "//VTK::CustomUniforms::Dec", true, FiberSurfaceDeclarations, false);
+  shaderProperty->AddFragmentShaderReplacement(
+    "//VTK::Shading::Dec", true, FiberSurfaceFunctions, false);
+  shaderProperty->AddFragmentShaderReplacement(
+    "//VTK::Shading::Init", true, FiberSurfaceRayCast, false);
+  shaderProperty->AddFragmentShaderReplacement("//VTK::Base::Exit", true, FiberSurfaceExit, false);
+  this->Internals->InstalledOn = shaderProperty;
+}
+
+void vtkFiberSurfaceVolumeMapper::UpdateTextures(vtkRenderer* ren)
+{
+  vtkInternals& in = *this->Internals;
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+
+  // Macrocells: from the packed pair, only when the data or the cell size changed.
+  vtkFloatArray* packed = in.Pair->GetOutput();
+  if (!in.MacrocellTexture || packed->GetMTime() != in.MacrocellPairTime ||
+    in.MacrocellSizeBuilt != this->MacrocellSize)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    in.Layout = fibersurfaces::MacrocellLayout::Make(in.Dims, this->MacrocellSize);
+    std::vector<float> ranges(4 * in.Layout.NumberOfMacrocells());
+    fibersurfaces::ComputeMacrocellRanges(packed->GetPointer(0), in.Layout, ranges.data());
+    if (!in.MacrocellTexture)
+    {
+      in.MacrocellTexture = vtkSmartPointer<vtkTextureObject>::New();
+    }
+    in.MacrocellTexture->SetContext(window);
+    in.MacrocellTexture->SetMinificationFilter(vtkTextureObject::Nearest);
+    in.MacrocellTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
+    in.MacrocellTexture->SetWrapS(vtkTextureObject::ClampToEdge);
+    in.MacrocellTexture->SetWrapT(vtkTextureObject::ClampToEdge);
+    in.MacrocellTexture->SetWrapR(vtkTextureObject::ClampToEdge);
+    in.MacrocellTexture->Create3DFromRaw(in.Layout.Cells[0], in.Layout.Cells[1],
+      in.Layout.Cells[2], 4, VTK_FLOAT, ranges.data());
+    in.MacrocellPairTime = packed->GetMTime();
+    in.MacrocellSizeBuilt = this->MacrocellSize;
+    this->LastMacrocellMilliseconds = MillisecondsSince(start);
+  }
+
+  // Signed distance fields: rebuilt by the SDF object only when polygons or ranges changed.
+  vtkFiberSignedDistanceField* distance = in.Distance;
+  distance->SetPolygons(in.Polygons);
+  distance->SetRange1(in.Pair->GetUsedRange1());
+  distance->SetRange2(in.Pair->GetUsedRange2());
+  const auto start = std::chrono::steady_clock::now();
+  distance->Update();
+  const vtkMTimeType sdfTime = std::max(distance->GetMTime(), in.Polygons->GetMTime());
+  if (!in.DistanceTexture || sdfTime != in.DistanceUploadTime)
+  {
+    const int r = distance->GetResolution();
+    const std::size_t texels = static_cast<std::size_t>(r) * r;
+    std::vector<float> rgba(4 * texels, static_cast<float>(distance->GetMaximumDistance()));
+    const int planes = std::min(distance->GetNumberOfPlanes(), MaximumNumberOfPolygons);
+    for (int p = 0; p < planes; ++p)
+    {
+      const float* plane = distance->GetPlane(p);
+      for (std::size_t t = 0; t < texels; ++t)
+      {
+        rgba[4 * t + p] = plane[t];
+      }
+    }
+    if (!in.DistanceTexture)
+    {
+      in.DistanceTexture = vtkSmartPointer<vtkTextureObject>::New();
+    }
+    in.DistanceTexture->SetContext(window);
+    in.DistanceTexture->SetMinificationFilter(vtkTextureObject::Linear);
+    in.DistanceTexture->SetMagnificationFilter(vtkTextureObject::Linear);
+    in.DistanceTexture->SetWrapS(vtkTextureObject::ClampToEdge);
+    in.DistanceTexture->SetWrapT(vtkTextureObject::ClampToEdge);
+    in.DistanceTexture->Create2DFromRaw(r, r, 4, VTK_FLOAT, rgba.data());
+    in.DistanceUploadTime = sdfTime;
+    this->LastDistanceFieldMilliseconds = MillisecondsSince(start);
+  }
+}
+
+void vtkFiberSurfaceVolumeMapper::UpdateUniforms(vtkVolume* vol)
+{
+  vtkInternals& in = *this->Internals;
+  vtkFiberPolygonSet* polygons = in.Polygons;
+  const int total = polygons->GetNumberOfPolygons();
+  const bool warn = polygons->GetMTime() != in.WarnedPolygonsTime;
+  in.WarnedPolygonsTime = polygons->GetMTime();
+  if (total > MaximumNumberOfPolygons && warn)
+  {
+    vtkWarningMacro(<< total << " control polygons given; this mapper draws at most "
+                    << MaximumNumberOfPolygons << ", polygons " << MaximumNumberOfPolygons
+                    << " to " << total - 1 << " are not drawn.");
+  }
+  in.PolygonCount = std::min(total, MaximumNumberOfPolygons);
+  const auto map = fibersurfaces::FiberRangeMap::FromDataRange(
+    in.Pair->GetUsedRange1(), in.Pair->GetUsedRange2());
+  int used = 0;
+  for (int p = 0; p < MaximumNumberOfPolygons; ++p)
+  {
+    in.VertexStart[p] = used;
+    in.VertexCount[p] = 0;
+    in.Closed[p] = 1.0f;
+    std::fill(in.Colors[p], in.Colors[p] + 4, 0.0f);
+    if (p >= in.PolygonCount)
+    {
+      continue;
+    }
+    double rgba[4];
+    polygons->GetColor(p, rgba);
+    for (int c = 0; c < 4; ++c)
+    {
+      in.Colors[p][c] = static_cast<float>(std::min(1.0, std::max(0.0, rgba[c])));
+    }
+    in.Closed[p] = polygons->GetClosed(p) ? 1.0f : 0.0f;
+    if (polygons->GetClosed(p) || !polygons->IsValid(p))
+    {
+      continue; // closed polygons live in the SDF; invalid ones were reported by it
+    }
+    const auto vertices = polygons->GetCleanVertices(p);
+    if (used + static_cast<int>(vertices.size()) > MaximumNumberOfOpenVertices)
+    {
+      if (warn)
+      {
+        vtkWarningMacro(<< "Open polyline " << p << " is not drawn: open polylines may have "
+                        << MaximumNumberOfOpenVertices << " vertices in all.");
+      }
+      continue;
+    }
+    for (const auto& v : vertices)
+    {
+      const auto u = map.Normalise(v);
+      in.Vertices[2 * used] = static_cast<float>(u[0]);
+      in.Vertices[2 * used + 1] = static_cast<float>(u[1]);
+      ++used;
+    }
+    in.VertexCount[p] = static_cast<int>(vertices.size());
+  }
+
+  vtkUniforms* uniforms = vol->GetShaderProperty()->GetFragmentCustomUniforms();
+  const float dims[3] = { static_cast<float>(in.Dims[0]), static_cast<float>(in.Dims[1]),
+    static_cast<float>(in.Dims[2]) };
+  const float cells[3] = { static_cast<float>(in.Layout.Cells[0]),
+    static_cast<float>(in.Layout.Cells[1]), static_cast<float>(in.Layout.Cells[2]) };
+  uniforms->SetUniform3f("fiber_dims", dims);
+  uniforms->SetUniform3f("fiber_macrocellCount", cells);
+  uniforms->SetUniformf("fiber_macrocellSize", static_cast<float>(in.Layout.CellSize));
+  uniforms->SetUniformf("fiber_segment", static_cast<float>(this->SegmentSize));
+  uniforms->SetUniformi("fiber_refineSteps", this->RefinementIterations);
+  uniforms->SetUniformi("fiber_skipEmpty", this->SkipEmptySpace ? 1 : 0);
+  uniforms->SetUniformi("fiber_polygonCount", in.PolygonCount);
+  uniforms->SetUniform4f("fiber_closed", in.Closed);
+  uniforms->SetUniform4fv("fiber_colors", 4, in.Colors);
+  uniforms->SetUniform2fv("fiber_vertices", MaximumNumberOfOpenVertices,
+    reinterpret_cast<const float(*)[2]>(in.Vertices.data()));
+  uniforms->SetUniform1iv("fiber_vertexStart", 4, in.VertexStart);
+  uniforms->SetUniform1iv("fiber_vertexCount", 4, in.VertexCount);
+  uniforms->SetUniformf("fiber_sdfResolution", static_cast<float>(in.Distance->GetResolution()));
+  vtkVolumeProperty* property = vol->GetProperty();
+  const float material[4] = { static_cast<float>(property->GetAmbient()),
+    static_cast<float>(property->GetDiffuse()), static_cast<float>(property->GetSpecular()),
+    static_cast<float>(std::max(1.0, property->GetSpecularPower())) };
+  uniforms->SetUniform4f("fiber_material", material);
+  uniforms->SetUniformi("fiber_sdf", in.DistanceTexture->GetTextureUnit());
+  uniforms->SetUniformi("fiber_macrocells", in.MacrocellTexture->GetTextureUnit());
+}
+
+void vtkFiberSurfaceVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
+{
+  if (!this->LastInputValid)
+  {
+    return;
+  }
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  if (!window)
+  {
+    vtkErrorMacro(<< "Fiber surfaces need an OpenGL render window.");
+    return;
+  }
+  this->InstallShaderReplacements(vol);
+  this->UpdateTextures(ren);
+  this->Internals->DistanceTexture->Activate();
+  this->Internals->MacrocellTexture->Activate();
+  this->UpdateUniforms(vol);
+
+  // Fiber surfaces write depth: ask the base class to leave the GL state to us, and set the
+  // state a surface with premultiplied colour needs.
+  vtkInformation* keys = vol->GetPropertyKeys();
+  if (!keys)
+  {
+    vtkNew<vtkInformation> newKeys;
+    vol->SetPropertyKeys(newKeys);
+    keys = newKeys;
+  }
+  const bool hadOverride = keys->Has(vtkOpenGLActor::GLDepthMaskOverride()) != 0;
+  const int previousOverride = hadOverride ? keys->Get(vtkOpenGLActor::GLDepthMaskOverride()) : 0;
+  keys->Set(vtkOpenGLActor::GLDepthMaskOverride(), 2);
+  {
+    vtkOpenGLState* state = window->GetState();
+    vtkOpenGLState::ScopedglDepthMask depthMask(state);
+    vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
+    vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
+    vtkOpenGLState::ScopedglEnableDisable cull(state, GL_CULL_FACE);
+    vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(state);
+    vtkOpenGLState::ScopedglDepthFunc depthFunc(state);
+    state->vtkglDepthMask(GL_TRUE);
+    state->vtkglEnable(GL_DEPTH_TEST);
+    state->vtkglDepthFunc(GL_LEQUAL);
+    state->vtkglEnable(GL_BLEND);
+    state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    state->vtkglEnable(GL_CULL_FACE);
+    state->vtkglCullFace(GL_BACK);
+    this->Superclass::GPURender(ren, vol);
+  }
+  if (hadOverride)
+  {
+    keys->Set(vtkOpenGLActor::GLDepthMaskOverride(), previousOverride);
+  }
+  else
+  {
+    keys->Remove(vtkOpenGLActor::GLDepthMaskOverride());
+  }
+  this->Internals->MacrocellTexture->Deactivate();
+  this->Internals->DistanceTexture->Deactivate();
+}
+
+void vtkFiberSurfaceVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  if (this->Internals->DistanceTexture)
+  {
+    this->Internals->DistanceTexture->ReleaseGraphicsResources(window);
+    this->Internals->DistanceTexture = nullptr;
+  }
+  if (this->Internals->MacrocellTexture)
+  {
+    this->Internals->MacrocellTexture->ReleaseGraphicsResources(window);
+    this->Internals->MacrocellTexture = nullptr;
+  }
+  this->Internals->MacrocellPairTime = 0;
+  this->Internals->DistanceUploadTime = 0;
+  this->Superclass::ReleaseGraphicsResources(window);
+}
 
 void vtkFiberSurfaceVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "FiberShaderBytes: " << std::char_traits<char>::length(FiberSurfaceFS) << "\n";
+  os << indent << "FiberArray1: " << (this->FiberArray1 ? this->FiberArray1 : "(none)") << "\n";
+  os << indent << "FiberArray2: " << (this->FiberArray2 ? this->FiberArray2 : "(none)") << "\n";
+  os << indent << "NumberOfPolygons: " << this->Internals->Polygons->GetNumberOfPolygons() << "\n";
+  os << indent << "SegmentSize: " << this->SegmentSize << "\n";
+  os << indent << "RefinementIterations: " << this->RefinementIterations << "\n";
+  os << indent << "SkipEmptySpace: " << this->SkipEmptySpace << "\n";
+  os << indent << "MacrocellSize: " << this->MacrocellSize << "\n";
+  os << indent << "DistanceFieldResolution: " << this->Internals->Distance->GetResolution() << "\n";
+  os << indent << "LastDistanceFieldMilliseconds: " << this->LastDistanceFieldMilliseconds << "\n";
+  os << indent << "LastMacrocellMilliseconds: " << this->LastMacrocellMilliseconds << "\n";
 }

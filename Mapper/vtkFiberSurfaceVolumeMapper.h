@@ -1,13 +1,49 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class vtkFiberSurfaceVolumeMapper
- * @brief GPU ray casting of fiber surfaces of bivariate image data.
+ * @brief Direct GPU ray casting of fiber surfaces of bivariate image data.
+ *
+ * Renders, for each control polygon P of a vtkFiberPolygonSet, the fiber surface
+ * {x : (f1(x), f2(x)) lies on the boundary of P} of two point arrays of a vtkImageData,
+ * without extracting a mesh. It is a vtkOpenGLGPUVolumeRayCastMapper whose fragment shader
+ * gets the fiber code of Shaders/ injected through the volume's shader property; the base
+ * class keeps doing ray setup, cropping, clipping planes and termination against opaque
+ * geometry.
+ *
+ * Per pixel the ray walks a uniform grid of macrocells (3D DDA) and skips every macrocell
+ * whose (f1, f2) range box no polygon boundary can cross: with a 1-Lipschitz signed distance
+ * field d, when |d(box centre)| exceeds the half diagonal. In live macrocells it samples every
+ * SegmentSize voxels, and a sign change of a closed polygon's d between two samples (or a
+ * range-space chord crossing an open polyline) is refined on real samples with
+ * RefinementIterations secant/bisection steps. Hits are shaded with the chain-rule normal
+ * dd/du1 grad u1 + dd/du2 grad u2 (the volume property's ambient/diffuse/specular, a
+ * headlight, two-sided) and composited front to back in the polygons' RGBA; the first opaque
+ * hit ends the ray and writes gl_FragDepth, so fiber surfaces and polygonal actors occlude
+ * each other in both directions.
+ *
+ * What a change costs (the "model only what the scene needs" rule):
+ * - a polygon edit or colour change rebuilds the SDF (vtkFiberSignedDistanceField, a few ms at
+ *   256^2) and re-uploads one 2D texture: no per-voxel work, no shader rebuild;
+ * - SegmentSize, RefinementIterations, SkipEmptySpace are uniforms: they do not modify the
+ *   mapper (no shader rebuild) and take effect at the next render;
+ * - a new field array, range or MacrocellSize repacks the fields / rebuilds the macrocells;
+ * - the number of polygons is a uniform too (up to MaximumNumberOfPolygons).
+ *
+ * Input errors (no image data, missing or multi-component arrays, cell data, too many
+ * polygons or open-polyline vertices) are reported with vtkErrorMacro and nothing is drawn.
  */
 #ifndef vtkFiberSurfaceVolumeMapper_h
 #define vtkFiberSurfaceVolumeMapper_h
 
 #include "FiberSurfacesMapperModule.h" // for export macro
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
+#include "vtkSmartPointer.h" // for vtkSmartPointer
+
+class vtkFiberFieldPair;
+class vtkFiberPolygonSet;
+class vtkFiberSignedDistanceField;
+class vtkImageData;
+class vtkTextureObject;
 
 class FIBERSURFACESMAPPER_EXPORT vtkFiberSurfaceVolumeMapper : public vtkOpenGLGPUVolumeRayCastMapper
 {
@@ -16,13 +52,104 @@ public:
   vtkTypeMacro(vtkFiberSurfaceVolumeMapper, vtkOpenGLGPUVolumeRayCastMapper);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /// Polygons per render (one SDF channel each).
+  static constexpr int MaximumNumberOfPolygons = 4;
+  /// Vertices of all open polylines together (a uniform array in the shader).
+  static constexpr int MaximumNumberOfOpenVertices = 256;
+
+  ///@{
+  /// Names of the two single-component point arrays (default "f1" and "f2").
+  vtkSetStringMacro(FiberArray1);
+  vtkGetStringMacro(FiberArray1);
+  vtkSetStringMacro(FiberArray2);
+  vtkGetStringMacro(FiberArray2);
+  ///@}
+
+  ///@{
+  /// The control polygons, in data units. Editing them only rebuilds the SDF texture.
+  void SetPolygons(vtkFiberPolygonSet* polygons);
+  vtkFiberPolygonSet* GetPolygons();
+  ///@}
+
+  ///@{
+  /// Normalise over these ranges instead of the arrays' own (pass the global range when the
+  /// volume is split across ranks).
+  void SetUseCustomRanges(bool use);
+  bool GetUseCustomRanges();
+  void SetRange1(double lo, double hi);
+  void SetRange2(double lo, double hi);
+  ///@}
+
+  ///@{
+  /// March segment in voxels (default 0.25; clamped to [1e-3, 64]). A uniform: no shader rebuild.
+  void SetSegmentSize(double voxels);
+  double GetSegmentSize() const { return this->SegmentSize; }
+  ///@}
+
+  ///@{
+  /// Secant/bisection steps per bracket (default 6, [0, 32]). A uniform.
+  void SetRefinementIterations(int iterations);
+  int GetRefinementIterations() const { return this->RefinementIterations; }
+  ///@}
+
+  ///@{
+  /// Skip macrocells no boundary can cross (default on). Off still walks the same cells and
+  /// samples the same points, so on/off differ only by the skipping. A uniform.
+  void SetSkipEmptySpace(bool skip);
+  bool GetSkipEmptySpace() const { return this->SkipEmptySpace; }
+  ///@}
+
+  ///@{
+  /// Voxels per macrocell edge (default 2, the reference paper's best; [1, 64]).
+  void SetMacrocellSize(int voxels);
+  int GetMacrocellSize() const { return this->MacrocellSize; }
+  ///@}
+
+  ///@{
+  /// Texels per side of the signed distance fields (default 256).
+  void SetDistanceFieldResolution(int texels);
+  int GetDistanceFieldResolution();
+  ///@}
+
+  /// Milliseconds the last SDF rebuild + upload took (the cost of a polygon edit), and the
+  /// last macrocell build (the cost of a data change).
+  double GetLastDistanceFieldMilliseconds() const { return this->LastDistanceFieldMilliseconds; }
+  double GetLastMacrocellMilliseconds() const { return this->LastMacrocellMilliseconds; }
+
+  /// Did the last render find its input acceptable? (false after a reported input error)
+  bool GetLastInputValid() const { return this->LastInputValid; }
+
+  void Render(vtkRenderer* ren, vtkVolume* vol) override;
+  void GPURender(vtkRenderer* ren, vtkVolume* vol) override;
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
 protected:
   vtkFiberSurfaceVolumeMapper();
   ~vtkFiberSurfaceVolumeMapper() override;
 
+  /// Checks the input and arrays, packs the field pair and hands it to the base class as its
+  /// scalars. False (after an error message) when there is nothing valid to draw.
+  bool PrepareInput();
+  void InstallShaderReplacements(vtkVolume* vol);
+  void UpdateTextures(vtkRenderer* ren);
+  void UpdateUniforms(vtkVolume* vol);
+
+  char* FiberArray1 = nullptr;
+  char* FiberArray2 = nullptr;
+  double SegmentSize = 0.25;
+  int RefinementIterations = 6;
+  bool SkipEmptySpace = true;
+  int MacrocellSize = 2;
+  double LastDistanceFieldMilliseconds = 0.0;
+  double LastMacrocellMilliseconds = 0.0;
+  bool LastInputValid = false;
+
 private:
   vtkFiberSurfaceVolumeMapper(const vtkFiberSurfaceVolumeMapper&) = delete;
   void operator=(const vtkFiberSurfaceVolumeMapper&) = delete;
+
+  struct vtkInternals;
+  vtkInternals* Internals;
 };
 
 #endif

@@ -1,2 +1,0 @@
-//VTK::System::Dec
-// Fiber surface fragment code, injected into vtkOpenGLGPUVolumeRayCastMapper's shader.

@@ -1,0 +1,352 @@
+//VTK::Shading::Dec
+// Fiber surfaces: helpers, inserted after the ray caster's own declarations. All marching
+// happens in voxel index space q (point (i, j, k) at q = (i, j, k)), along a unit direction,
+// so segment sizes are in voxels whatever the spacing.
+
+vec3 g_fiberQ0;        // ray start, index space
+vec3 g_fiberDir;       // unit ray direction, index space
+vec3 g_fiberRayDirDs;  // ray direction, dataset space (for lighting)
+float g_fiberT0;       // where the global sample grid starts
+bool g_fiberHavePrev = false;
+float g_fiberPrevT;
+vec4 g_fiberPrevD;
+vec2 g_fiberPrevU;
+bool g_fiberDone = false;
+float g_fiberFirstHit = -1.0;
+float g_fiberOpaqueHit = -1.0;
+float g_fiberDepth = 1.0;
+
+/// Normalised (f1, f2) at index-space point q: hardware trilinear on the RG32F texture.
+vec2 fiberField(vec3 q)
+{
+  return texture(in_volume[0], (q + vec3(0.5)) / fiber_dims).rg;
+}
+
+/// NaN/inf samples were packed below 0 ("no data"); interpolation towards them too.
+bool fiberValid(vec2 u)
+{
+  return u.x > -0.25 && u.y > -0.25;
+}
+
+vec4 fiberDistance(vec2 u)
+{
+  return texture(fiber_sdf, u);
+}
+
+float fiberCross(vec2 a, vec2 b)
+{
+  return a.x * b.y - a.y * b.x;
+}
+
+/// First crossing of the range-space chord [p, q] with open polyline `poly`: the chord
+/// parameter in [0, 1], or -1. `segment` receives the crossed segment.
+float fiberChord(int poly, vec2 p, vec2 q, out int segment)
+{
+  float best = -1.0;
+  segment = 0;
+  vec2 r = q - p;
+  int start = fiber_vertexStart[poly];
+  for (int s = 0; s + 1 < fiber_vertexCount[poly]; ++s)
+  {
+    vec2 a = fiber_vertices[start + s];
+    vec2 e = fiber_vertices[start + s + 1] - a;
+    float denom = fiberCross(r, e);
+    if (denom == 0.0)
+    {
+      continue; // parallel: a grazing chord, left to the next bracket
+    }
+    vec2 w = a - p;
+    float t = fiberCross(w, e) / denom;
+    float v = fiberCross(w, r) / denom;
+    if (t >= 0.0 && t <= 1.0 && v >= 0.0 && v <= 1.0 && (best < 0.0 || t < best))
+    {
+      best = t;
+      segment = s;
+    }
+  }
+  return best;
+}
+
+/// Signed side of u relative to segment `segment` of open polyline `poly`.
+float fiberSide(int poly, int segment, vec2 u)
+{
+  int start = fiber_vertexStart[poly];
+  vec2 a = fiber_vertices[start + segment];
+  vec2 b = fiber_vertices[start + segment + 1];
+  return fiberCross(b - a, u - a);
+}
+
+/// The boundary function of polygon `poly` at parameter t: signed distance for closed
+/// polygons, side of the crossed segment for open ones.
+float fiberBoundaryValue(int poly, int segment, float t)
+{
+  vec2 u = fiberField(g_fiberQ0 + t * g_fiberDir);
+  if (fiber_closed[poly] > 0.5)
+  {
+    return fiberDistance(u)[poly];
+  }
+  return fiberSide(poly, segment, u);
+}
+
+/// Refines a sign change of the boundary function in [ta, tb] on real samples: secant steps
+/// (kept inside the bracket) alternating with bisection, then a final secant.
+float fiberRefine(int poly, int segment, float ta, float va, float tb, float vb)
+{
+  for (int i = 0; i < fiber_refineSteps; ++i)
+  {
+    float w = (i % 2 == 0) ? clamp(va / (va - vb), 0.05, 0.95) : 0.5;
+    float tm = mix(ta, tb, w);
+    float vm = fiberBoundaryValue(poly, segment, tm);
+    if ((vm < 0.0) == (va < 0.0))
+    {
+      ta = tm;
+      va = vm;
+    }
+    else
+    {
+      tb = tm;
+      vb = vm;
+    }
+  }
+  float denom = va - vb;
+  return denom != 0.0 ? mix(ta, tb, clamp(va / denom, 0.0, 1.0)) : 0.5 * (ta + tb);
+}
+
+/// Window depth of index-space point q, through the mapper's own matrices (including the
+/// point-data texture offset that in_cellToPoint encodes).
+float fiberWindowDepth(vec3 q)
+{
+  vec4 tex = vec4((q + vec3(0.5)) / fiber_dims, 1.0);
+  vec4 dataset = in_textureDatasetMatrix[0] * inverse(in_cellToPoint[0]) * tex;
+  vec4 clip = in_projectionMatrix * in_modelViewMatrix * in_volumeMatrix[0] * dataset;
+  float ndcZ = clip.z / clip.w;
+  return (ndcZ * gl_DepthRange.diff + gl_DepthRange.near + gl_DepthRange.far) * 0.5;
+}
+
+/// Shades the hit of polygon `poly` at t and composites it front to back.
+void fiberComposite(int poly, int segment, float t)
+{
+  vec3 q = g_fiberQ0 + t * g_fiberDir;
+  vec2 u = fiberField(q);
+  // dd/du: central differences on the SDF for closed polygons; the crossed segment's normal
+  // for open polylines (their unsigned distance has no gradient on the curve).
+  vec2 dd;
+  if (fiber_closed[poly] > 0.5)
+  {
+    float e = 1.0 / fiber_sdfResolution;
+    dd.x = fiberDistance(u + vec2(e, 0.0))[poly] - fiberDistance(u - vec2(e, 0.0))[poly];
+    dd.y = fiberDistance(u + vec2(0.0, e))[poly] - fiberDistance(u - vec2(0.0, e))[poly];
+  }
+  else
+  {
+    int start = fiber_vertexStart[poly];
+    vec2 edge = fiber_vertices[start + segment + 1] - fiber_vertices[start + segment];
+    dd = vec2(-edge.y, edge.x);
+  }
+  // Chain rule: n = dd/du1 grad u1 + dd/du2 grad u2, gradients by central differences.
+  vec2 gx = fiberField(q + vec3(1.0, 0.0, 0.0)) - fiberField(q - vec3(1.0, 0.0, 0.0));
+  vec2 gy = fiberField(q + vec3(0.0, 1.0, 0.0)) - fiberField(q - vec3(0.0, 1.0, 0.0));
+  vec2 gz = fiberField(q + vec3(0.0, 0.0, 1.0)) - fiberField(q - vec3(0.0, 0.0, 1.0));
+  vec3 normalIndex = dd.x * vec3(gx.x, gy.x, gz.x) + dd.y * vec3(gx.y, gy.y, gz.y);
+  // Gradients transform with the transpose of d(index)/d(dataset).
+  vec3 normal = transpose(mat3(ip_inverseTextureDataAdjusted)) * (normalIndex * fiber_dims);
+  vec3 view = -normalize(g_fiberRayDirDs);
+  float len = length(normal);
+  normal = len > 0.0 ? normal / len : view;
+  if (dot(normal, view) < 0.0)
+  {
+    normal = -normal; // two-sided
+  }
+  // Headlight: the light sits at the camera, so L = V and H = V.
+  float cosine = max(dot(normal, view), 0.0);
+  vec3 color = fiber_colors[poly].rgb * (fiber_material.x + fiber_material.y * cosine) +
+    vec3(fiber_material.z * pow(cosine, fiber_material.w));
+  float alpha = fiber_colors[poly].a;
+  g_fragColor.rgb += (1.0 - g_fragColor.a) * alpha * color;
+  g_fragColor.a += (1.0 - g_fragColor.a) * alpha;
+  if (g_fiberFirstHit < 0.0)
+  {
+    g_fiberFirstHit = t;
+  }
+  if (alpha >= 0.999 || g_fragColor.a >= 0.999)
+  {
+    g_fiberOpaqueHit = t;
+    g_fiberDone = true;
+  }
+}
+
+/// Tests the bracket from the previous sample to (t1, d1, u1) for boundary crossings of every
+/// polygon, composites them in order along the ray and makes the new sample the previous one.
+void fiberBracket(float t1, vec4 d1, vec2 u1, bool valid1)
+{
+  if (g_fiberHavePrev && valid1)
+  {
+    float hitT[4];
+    int hitPoly[4];
+    int hitSeg[4];
+    int hits = 0;
+    for (int poly = 0; poly < fiber_polygonCount; ++poly)
+    {
+      if (fiber_closed[poly] > 0.5)
+      {
+        float d0 = g_fiberPrevD[poly];
+        if ((d0 < 0.0) != (d1[poly] < 0.0))
+        {
+          hitT[hits] = fiberRefine(poly, 0, g_fiberPrevT, d0, t1, d1[poly]);
+          hitPoly[hits] = poly;
+          hitSeg[hits] = 0;
+          ++hits;
+        }
+      }
+      else
+      {
+        int segment;
+        float s = fiberChord(poly, g_fiberPrevU, u1, segment);
+        if (s >= 0.0)
+        {
+          float v0 = fiberSide(poly, segment, g_fiberPrevU);
+          float v1 = fiberSide(poly, segment, u1);
+          hitT[hits] = ((v0 < 0.0) != (v1 < 0.0))
+            ? fiberRefine(poly, segment, g_fiberPrevT, v0, t1, v1)
+            : mix(g_fiberPrevT, t1, s);
+          hitPoly[hits] = poly;
+          hitSeg[hits] = segment;
+          ++hits;
+        }
+      }
+    }
+    // Insertion sort: at most 4 hits.
+    for (int i = 1; i < hits; ++i)
+    {
+      for (int j = i; j > 0 && hitT[j] < hitT[j - 1]; --j)
+      {
+        float t = hitT[j];
+        hitT[j] = hitT[j - 1];
+        hitT[j - 1] = t;
+        int p = hitPoly[j];
+        hitPoly[j] = hitPoly[j - 1];
+        hitPoly[j - 1] = p;
+        int s = hitSeg[j];
+        hitSeg[j] = hitSeg[j - 1];
+        hitSeg[j - 1] = s;
+      }
+    }
+    for (int i = 0; i < hits && !g_fiberDone; ++i)
+    {
+      fiberComposite(hitPoly[i], hitSeg[i], hitT[i]);
+    }
+  }
+  g_fiberHavePrev = valid1;
+  g_fiberPrevT = t1;
+  g_fiberPrevD = d1;
+  g_fiberPrevU = u1;
+}
+
+void fiberSample(float t)
+{
+  vec2 u = fiberField(g_fiberQ0 + t * g_fiberDir);
+  bool valid = fiberValid(u);
+  fiberBracket(t, valid ? fiberDistance(u) : vec4(2.0), u, valid);
+}
+
+/// Samples the global grid t0 + k * segment inside [a, b] (a live stretch of the ray).
+void fiberMarch(float a, float b)
+{
+  if (!g_fiberHavePrev)
+  {
+    fiberSample(a);
+  }
+  float k = floor((a - g_fiberT0) / fiber_segment) + 1.0;
+  for (int i = 0; i < 1000000 && !g_fiberDone; ++i)
+  {
+    float t = g_fiberT0 + k * fiber_segment;
+    if (t > b)
+    {
+      break;
+    }
+    fiberSample(t);
+    k += 1.0;
+  }
+}
+
+/// Could some polygon boundary cross the range box (min1, max1, min2, max2)? The SDF is
+/// 1-Lipschitz, so no when |d(centre)| exceeds the half diagonal (plus two texels for the
+/// bilinear lookup); empty boxes (no finite value: +inf/-inf) never are.
+bool fiberLive(vec4 box)
+{
+  vec2 lo = box.xz;
+  vec2 hi = box.yw;
+  if (!(lo.x <= hi.x && lo.y <= hi.y))
+  {
+    return false;
+  }
+  vec2 centre = 0.5 * (lo + hi);
+  vec2 clamped = clamp(centre, vec2(0.0), vec2(1.0));
+  float reach = 0.5 * length(hi - lo) + length(centre - clamped) + 2.0 / fiber_sdfResolution;
+  vec4 d = abs(fiberDistance(clamped));
+  for (int poly = 0; poly < fiber_polygonCount; ++poly)
+  {
+    if (d[poly] <= reach)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+/// 3D DDA over the macrocells between tStart and tEnd.
+void fiberTraverse(float tStart, float tEnd)
+{
+  float n = fiber_macrocellSize;
+  vec3 safeDir = vec3(abs(g_fiberDir.x) > 1e-12 ? g_fiberDir.x : 1e-12,
+    abs(g_fiberDir.y) > 1e-12 ? g_fiberDir.y : 1e-12, abs(g_fiberDir.z) > 1e-12 ? g_fiberDir.z : 1e-12);
+  vec3 inv = 1.0 / safeDir;
+  vec3 stepDir = sign(safeDir);
+  vec3 cell = clamp(floor((g_fiberQ0 + tStart * g_fiberDir) / n), vec3(0.0), fiber_macrocellCount - vec3(1.0));
+  vec3 tNext = ((cell + max(stepDir, vec3(0.0))) * n - g_fiberQ0) * inv;
+  vec3 tDelta = n * abs(inv);
+  float tIn = tStart;
+  for (int i = 0; i < 100000; ++i)
+  {
+    float tOut = min(min(tNext.x, tNext.y), min(tNext.z, tEnd));
+    bool live = fiber_skipEmpty == 0 || fiberLive(texelFetch(fiber_macrocells, ivec3(cell), 0));
+    if (live)
+    {
+      fiberMarch(tIn, tOut);
+    }
+    else if (g_fiberHavePrev)
+    {
+      // Close the bracket at the border of the live stretch, then forget it.
+      fiberSample(tIn);
+      g_fiberHavePrev = false;
+    }
+    if (g_fiberDone || tOut >= tEnd)
+    {
+      break;
+    }
+    if (tNext.x <= tNext.y && tNext.x <= tNext.z)
+    {
+      cell.x += stepDir.x;
+      tNext.x += tDelta.x;
+    }
+    else if (tNext.y <= tNext.z)
+    {
+      cell.y += stepDir.y;
+      tNext.y += tDelta.y;
+    }
+    else
+    {
+      cell.z += stepDir.z;
+      tNext.z += tDelta.z;
+    }
+    tIn = tOut;
+    if (any(lessThan(cell, vec3(0.0))) || any(greaterThanEqual(cell, fiber_macrocellCount)))
+    {
+      break;
+    }
+  }
+  if (!g_fiberDone && g_fiberHavePrev)
+  {
+    fiberSample(tEnd); // close the last bracket at the end of the ray
+  }
+}

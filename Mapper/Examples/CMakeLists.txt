@@ -7,11 +7,6 @@ set(_fibersurfaces_render_vtk_modules
   CommonDataModel
   CommonExecutionModel
   ChartsCore
-  # vtkFiberJointHistogram wraps vtkExtractHistogram2D (VTK::FiltersImaging), which
-  # Filters/vtk.module does not list, so libFiberSurfacesFilters has an unresolved
-  # vtkExtractHistogram2D::New. Linking it here keeps this program loadable; drop it once
-  # the Filters module names VTK::FiltersImaging itself.
-  FiltersImaging
   IOImage
   ImagingCore
   InteractionStyle
@@ -39,6 +34,13 @@ add_executable(FiberSurfacesRender FiberSurfacesRender.cxx)
 target_link_libraries(FiberSurfacesRender PRIVATE
   FiberSurfaces::Filters
   ${_fibersurfaces_render_vtk_targets})
+# With Xlib the program checks that an X display is reachable before VTK (which would
+# crash) tries to open one.
+find_package(X11 QUIET)
+if (X11_FOUND)
+  target_link_libraries(FiberSurfacesRender PRIVATE X11::X11)
+  target_compile_definitions(FiberSurfacesRender PRIVATE FIBERSURFACES_RENDER_HAVE_X11)
+endif ()
 # Registers the object factory overrides (OpenGL render window, context device, FreeType
 # text renderer, interactor style) that a plain executable would otherwise lack.
 vtk_module_autoinit(
@@ -47,9 +49,16 @@ vtk_module_autoinit(
 
 if (FIBERSURFACES_BUILD_TESTING)
   # Regression image of the histogram mode: Prism, f = (x, y), 32^3 samples in 32 bins (one
-  # sample column per bin: a uniform square) with its arrow head polygon. The program itself
-  # compares the PNG with the baseline (vtkTesting) and fails above the threshold. Run under
-  # a display (xvfb-run -a ctest ...).
+  # sample column per bin: a uniform square over [-1, 1]^2) with its arrow head polygon. The
+  # program itself compares the PNG with the baseline (vtkTesting / vtkImageDifference, which
+  # forgives 2-pixel shifts) and exits non-zero above the threshold. Run under a display
+  # (xvfb-run -a ctest ...).
+  #
+  # Threshold 10 (vtkTesting's "ImageError"), measured with Xvfb + llvmpipe at 400x400:
+  # reruns 0; legend font size +-1 pt 1.8-3.5; line width 1..6 px 0; one polygon vertex moved
+  # by 0.05 data units 1.3-10; moved by 0.1 data units (any vertex, either axis) 25-77;
+  # histogram drawn half a bin off (the bin-centre/corner mix-up) 740.
+  set(_fibersurfaces_histogram_image_threshold 10)
   add_test(NAME Main.HistogramImage
     COMMAND FiberSurfacesRender
       --histogram
@@ -59,7 +68,7 @@ if (FIBERSURFACES_BUILD_TESTING)
       --size 400x400
       --output "${CMAKE_CURRENT_BINARY_DIR}/MainHistogramPrism.png"
       --compare "${PROJECT_SOURCE_DIR}/Testing/Baselines/MainHistogramPrism.png"
-      --threshold 0.05)
+      --threshold ${_fibersurfaces_histogram_image_threshold})
   set_tests_properties(Main.HistogramImage PROPERTIES
     TIMEOUT 120
     LABELS "main;rendering")

@@ -1,0 +1,719 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * FiberSurfacesRender: the main job program.
+ *
+ * Generates an analytic bivariate test volume (vtkFiberTestVolume), and renders an image of it
+ * offscreen into a PNG. Modes:
+ *
+ *   --histogram (default, the only mode for now)
+ *       the joint histogram of (f1, f2) (vtkFiberJointHistogram, log10(1 + count)) with the
+ *       preset's default fiber surface control polygons drawn on top in data units.
+ *
+ * A later "surface" mode (GPU ray casting with vtkFiberSurfaceVolumeMapper) goes beside
+ * RenderHistogram(): add an enumerator to Mode, an option in ParseArguments() and a
+ * RenderSurface(const Options&) called from main().
+ *
+ * With --compare BASELINE the written PNG is compared against BASELINE with vtkTesting (the
+ * image comparison of VTK's regression tests); the exit status is non-zero when the difference
+ * exceeds --threshold. This is what the ctest "Main.HistogramImage" runs.
+ */
+
+#include "FiberTestFunctions.h"
+#include "vtkFiberJointHistogram.h"
+#include "vtkFiberPolygonSet.h"
+#include "vtkFiberTestVolume.h"
+
+#include "vtkAxis.h"
+#include "vtkChartHistogram2D.h"
+#include "vtkColorLegend.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkContext2D.h"
+#include "vtkContextItem.h"
+#include "vtkContextScene.h"
+#include "vtkContextView.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkGenericRenderWindowInteractor.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPNGWriter.h"
+#include "vtkPlotLine.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkTable.h"
+#include "vtkTesting.h"
+#include "vtkTextProperty.h"
+#include "vtkVector.h"
+#include "vtkWindowToImageFilter.h"
+#include "vtksys/SystemTools.hxx"
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#ifdef FIBERSURFACES_RENDER_HAVE_X11
+#include <X11/Xlib.h> // last: it defines macros such as None and Status
+#endif
+
+namespace
+{
+/// A line of text at a fixed scene position (pixels from the lower left corner).
+class FiberTextItem : public vtkContextItem
+{
+public:
+  static FiberTextItem* New();
+  vtkTypeMacro(FiberTextItem, vtkContextItem);
+
+  std::string Text;
+  vtkVector2f Position{ 0.f, 0.f };
+  vtkNew<vtkTextProperty> TextProperties;
+
+  bool Paint(vtkContext2D* painter) override
+  {
+    if (this->Text.empty())
+    {
+      return true;
+    }
+    painter->ApplyTextProp(this->TextProperties);
+    painter->DrawString(this->Position.GetX(), this->Position.GetY(), this->Text);
+    return true;
+  }
+
+protected:
+  FiberTextItem() = default;
+  ~FiberTextItem() override = default;
+
+private:
+  FiberTextItem(const FiberTextItem&) = delete;
+  void operator=(const FiberTextItem&) = delete;
+};
+vtkStandardNewMacro(FiberTextItem);
+
+enum class Mode
+{
+  Histogram
+  // Surface: the GPU fiber surface rendering (vtkFiberSurfaceVolumeMapper), to come.
+};
+
+struct Options
+{
+  Mode RenderMode = Mode::Histogram;
+  fibersurfaces::TestPreset Preset = fibersurfaces::TestPreset::MolecularOrbital;
+  int Dimensions = 64;
+  int Bins = 256;
+  int Width = 800;
+  int Height = 700;
+  std::string Output = "fibersurface.png";
+  std::string Baseline; // --compare: empty means no comparison
+  double Threshold = 10.0; // vtkTesting's ImageError; see Mapper/Examples/CMakeLists.txt
+};
+
+constexpr int MinDimensions = 2, MaxDimensions = 1024;
+constexpr int MinBins = 1, MaxBins = 4096;
+constexpr int MinSize = 64, MaxSize = 8192;
+
+void PrintUsage(std::ostream& os, const char* program)
+{
+  os << "Usage: " << program
+     << " [--histogram] [--preset NAME] [--dims N] [--bins N] [--size WxH] [--output PATH]\n"
+        "       [--compare BASELINE.png [--threshold T]]\n"
+        "\n"
+        "  --histogram       render the joint histogram of (f1, f2) with the preset's default\n"
+        "                    control polygons (the default, and for now the only mode)\n"
+        "  --preset NAME     test volume preset (default \"Molecular Orbital\"); one of:\n"
+        "                   ";
+  for (int i = 0; i < fibersurfaces::NumberOfTestPresets; ++i)
+  {
+    os << (i ? ", " : " ") << '"'
+       << fibersurfaces::TestPresetName(static_cast<fibersurfaces::TestPreset>(i)) << '"';
+  }
+  os << "\n"
+        "                    (case, spaces and dashes are ignored)\n"
+        "  --dims N          grid points per axis, "
+     << MinDimensions << ".." << MaxDimensions
+     << " (default 64)\n"
+        "  --bins N          histogram bins per axis, "
+     << MinBins << ".." << MaxBins
+     << " (default 256)\n"
+        "  --size WxH        image size in pixels, each "
+     << MinSize << ".." << MaxSize
+     << " (default 800x700)\n"
+        "  --output PATH     PNG to write (default fibersurface.png)\n"
+        "  --compare PATH    compare the written PNG with this baseline (vtkTesting);\n"
+        "                    exit status 1 when the difference exceeds the threshold\n"
+        "  --threshold T     allowed vtkTesting image difference (its ImageError; default 10,\n"
+        "                    which a polygon vertex moved by 0.1 data units exceeds)\n"
+        "  --help            this text\n";
+}
+
+bool ParseInt(const std::string& text, int lo, int hi, int* value)
+{
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text[0])))
+  {
+    return false;
+  }
+  errno = 0;
+  char* end = nullptr;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (errno != 0 || !end || *end != '\0' || v < lo || v > hi)
+  {
+    return false;
+  }
+  *value = static_cast<int>(v);
+  return true;
+}
+
+bool ParseDouble(const std::string& text, double* value)
+{
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text[0])))
+  {
+    return false;
+  }
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (errno != 0 || !end || *end != '\0' || !std::isfinite(v) || v < 0.0)
+  {
+    return false;
+  }
+  *value = v;
+  return true;
+}
+
+bool ParseSize(const std::string& text, int* width, int* height)
+{
+  const auto x = text.find_first_of("xX");
+  if (x == std::string::npos)
+  {
+    return false;
+  }
+  return ParseInt(text.substr(0, x), MinSize, MaxSize, width) &&
+    ParseInt(text.substr(x + 1), MinSize, MaxSize, height);
+}
+
+/// Returns 0 on success, -1 for --help (exit 0), else 1 with a message on stderr.
+int ParseArguments(int argc, char* argv[], Options* options)
+{
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    auto value = [&](std::string* out) {
+      if (i + 1 >= argc)
+      {
+        std::cerr << "Error: option " << arg << " needs a value.\n";
+        return false;
+      }
+      *out = argv[++i];
+      return true;
+    };
+    std::string v;
+    if (arg == "--help" || arg == "-h")
+    {
+      return -1;
+    }
+    else if (arg == "--histogram")
+    {
+      options->RenderMode = Mode::Histogram;
+    }
+    else if (arg == "--preset")
+    {
+      if (!value(&v))
+      {
+        return 1;
+      }
+      if (!fibersurfaces::TestPresetFromName(v, &options->Preset))
+      {
+        std::cerr << "Error: unknown preset '" << v << "'. Known presets:";
+        for (int p = 0; p < fibersurfaces::NumberOfTestPresets; ++p)
+        {
+          std::cerr << (p ? ", " : " ") << '"'
+                    << fibersurfaces::TestPresetName(static_cast<fibersurfaces::TestPreset>(p))
+                    << '"';
+        }
+        std::cerr << ".\n";
+        return 1;
+      }
+    }
+    else if (arg == "--dims")
+    {
+      if (!value(&v))
+      {
+        return 1;
+      }
+      if (!ParseInt(v, MinDimensions, MaxDimensions, &options->Dimensions))
+      {
+        std::cerr << "Error: --dims wants an integer in " << MinDimensions << ".."
+                  << MaxDimensions << ", got '" << v << "'.\n";
+        return 1;
+      }
+    }
+    else if (arg == "--bins")
+    {
+      if (!value(&v))
+      {
+        return 1;
+      }
+      if (!ParseInt(v, MinBins, MaxBins, &options->Bins))
+      {
+        std::cerr << "Error: --bins wants an integer in " << MinBins << ".." << MaxBins
+                  << ", got '" << v << "'.\n";
+        return 1;
+      }
+    }
+    else if (arg == "--size")
+    {
+      if (!value(&v))
+      {
+        return 1;
+      }
+      if (!ParseSize(v, &options->Width, &options->Height))
+      {
+        std::cerr << "Error: --size wants WxH with each in " << MinSize << ".." << MaxSize
+                  << ", got '" << v << "'.\n";
+        return 1;
+      }
+    }
+    else if (arg == "--output" || arg == "-o")
+    {
+      if (!value(&v))
+      {
+        return 1;
+      }
+      if (v.empty())
+      {
+        std::cerr << "Error: --output wants a file name.\n";
+        return 1;
+      }
+      options->Output = v;
+    }
+    else if (arg == "--compare")
+    {
+      if (!value(&v))
+      {
+        return 1;
+      }
+      if (v.empty())
+      {
+        std::cerr << "Error: --compare wants a baseline PNG.\n";
+        return 1;
+      }
+      options->Baseline = v;
+    }
+    else if (arg == "--threshold")
+    {
+      if (!value(&v))
+      {
+        return 1;
+      }
+      if (!ParseDouble(v, &options->Threshold))
+      {
+        std::cerr << "Error: --threshold wants a non-negative number, got '" << v << "'.\n";
+        return 1;
+      }
+    }
+    else
+    {
+      std::cerr << "Error: unknown argument '" << arg << "'.\n";
+      return 1;
+    }
+  }
+  return 0;
+}
+
+/// Checks what can be checked before any work: the output folder and the baseline exist.
+bool ValidateOptions(const Options& options)
+{
+  const std::string folder = vtksys::SystemTools::GetFilenamePath(
+    vtksys::SystemTools::CollapseFullPath(options.Output));
+  if (!folder.empty() && !vtksys::SystemTools::FileIsDirectory(folder))
+  {
+    std::cerr << "Error: the folder of --output '" << options.Output << "' does not exist.\n";
+    return false;
+  }
+  if (vtksys::SystemTools::FileIsDirectory(options.Output))
+  {
+    std::cerr << "Error: --output '" << options.Output << "' is a folder.\n";
+    return false;
+  }
+  if (!options.Baseline.empty() && !vtksys::SystemTools::FileExists(options.Baseline, true))
+  {
+    // vtkTesting would silently create a missing baseline; refuse instead.
+    std::cerr << "Error: baseline '" << options.Baseline << "' does not exist.\n";
+    return false;
+  }
+  return true;
+}
+
+/**
+ * The X connection of the render window. VTK aborts (or crashes) when it cannot open a
+ * display, so the program opens it itself, reports a failure cleanly, and hands the
+ * connection to the window (which then does not open one of its own, nor close this one).
+ * Declare it before the window so that it is closed after the window is gone.
+ */
+class DisplayConnection
+{
+public:
+  DisplayConnection() = default;
+  ~DisplayConnection()
+  {
+#ifdef FIBERSURFACES_RENDER_HAVE_X11
+    if (this->Connection)
+    {
+      XCloseDisplay(this->Connection);
+    }
+#endif
+  }
+  DisplayConnection(const DisplayConnection&) = delete;
+  DisplayConnection& operator=(const DisplayConnection&) = delete;
+
+  /// False (with a message) when the window needs an X display and none can be opened.
+  bool Attach(vtkRenderWindow* window)
+  {
+#ifdef FIBERSURFACES_RENDER_HAVE_X11
+    if (window->IsA("vtkXOpenGLRenderWindow"))
+    {
+      this->Connection = XOpenDisplay(nullptr);
+      if (!this->Connection)
+      {
+        const char* name = std::getenv("DISPLAY");
+        std::cerr << "Error: cannot open the X display '" << (name ? name : "")
+                  << "'. Run under a (virtual) X server, e.g.\n"
+                     "  xvfb-run -a -s \"-screen 0 1280x1024x24\" FiberSurfacesRender ...\n";
+        return false;
+      }
+      window->SetDisplayId(this->Connection);
+    }
+#else
+    (void)window;
+#endif
+    return true;
+  }
+
+private:
+#ifdef FIBERSURFACES_RENDER_HAVE_X11
+  Display* Connection = nullptr;
+#endif
+};
+
+/// Colour map of log10(1 + count): white for empty bins through blue-grey to near black, so
+/// that the control polygons (saturated colours) stand out.
+vtkSmartPointer<vtkColorTransferFunction> MakeTransferFunction(double maximum)
+{
+  auto tf = vtkSmartPointer<vtkColorTransferFunction>::New();
+  // The top is rounded up to a tenth so that the legend's end label stays short.
+  const double top = maximum > 0.0 ? std::ceil(maximum * 10.0 - 1e-9) / 10.0 : 1.0;
+  tf->SetColorSpaceToLab();
+  tf->AddRGBPoint(0.0, 1.0, 1.0, 1.0);
+  tf->AddRGBPoint(0.15 * top, 0.80, 0.82, 0.86);
+  tf->AddRGBPoint(0.55 * top, 0.42, 0.45, 0.52);
+  tf->AddRGBPoint(top, 0.06, 0.06, 0.09);
+  tf->Build();
+  return tf;
+}
+
+void StyleAxis(vtkAxis* axis, const char* title, const double range[2])
+{
+  axis->SetTitle(title);
+  axis->SetBehavior(vtkAxis::FIXED);
+  axis->SetRange(range[0], range[1]);
+  axis->SetGridVisible(false);
+  axis->GetTitleProperties()->SetFontSize(16);
+  axis->GetTitleProperties()->SetBold(true);
+  axis->GetLabelProperties()->SetFontSize(13);
+}
+
+/// Writes the window's pixels to `path`; false (with a message) when that fails.
+bool WritePNG(vtkRenderWindow* window, const std::string& path)
+{
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetFileName(path.c_str());
+  writer->SetInputConnection(grab->GetOutputPort());
+  writer->Write();
+  if (writer->GetErrorCode() != 0 || !vtksys::SystemTools::FileExists(path, true))
+  {
+    std::cerr << "Error: could not write '" << path << "'.\n";
+    return false;
+  }
+  return true;
+}
+
+/// Compares `image` with `baseline` with vtkTesting; 0 when within `threshold`.
+int CompareWithBaseline(const std::string& image, const std::string& baseline, double threshold)
+{
+  if (!vtksys::SystemTools::FileExists(baseline, true))
+  {
+    // vtkTesting would silently create the missing baseline; refuse instead.
+    std::cerr << "Error: baseline '" << baseline << "' does not exist.\n";
+    return 1;
+  }
+  std::string tempDir = vtksys::SystemTools::GetFilenamePath(
+    vtksys::SystemTools::CollapseFullPath(image));
+  vtkNew<vtkTesting> testing;
+  testing->AddArgument("-V");
+  testing->AddArgument(baseline.c_str());
+  testing->AddArgument("-T");
+  testing->AddArgument(tempDir.c_str());
+  const int result = testing->RegressionTest(image, threshold);
+  const double difference = testing->GetImageDifference();
+  std::cout << std::endl; // vtkTesting's <DartMeasurement> output ends without one
+  if (result == vtkTesting::PASSED)
+  {
+    std::cout << "Image comparison passed: difference " << difference << " <= threshold "
+              << threshold << " (baseline " << baseline << ").\n";
+    return 0;
+  }
+  std::cerr << "Image comparison FAILED: difference " << difference << " > threshold "
+            << threshold << " (baseline " << baseline << "; difference images in " << tempDir
+            << ").\n";
+  return 1;
+}
+
+int RenderHistogram(const Options& options)
+{
+  const auto start = std::chrono::steady_clock::now();
+
+  vtkNew<vtkFiberTestVolume> volume;
+  volume->SetPreset(static_cast<int>(options.Preset));
+  volume->SetDimensions(options.Dimensions, options.Dimensions, options.Dimensions);
+
+  vtkNew<vtkFiberJointHistogram> histogram;
+  histogram->SetInputConnection(volume->GetOutputPort());
+  histogram->SetNumberOfBins(options.Bins, options.Bins);
+  histogram->SetLogScale(true);
+  histogram->Update();
+  vtkImageData* bins = histogram->GetOutput();
+  vtkDataArray* logCount = bins ? bins->GetPointData()->GetArray("LogCount") : nullptr;
+  if (!logCount || logCount->GetNumberOfTuples() == 0)
+  {
+    std::cerr << "Error: the joint histogram could not be computed.\n";
+    return 1;
+  }
+
+  // Binned ranges in data units.
+  double ranges[2][2];
+  for (int c = 0; c < 2; ++c)
+  {
+    vtkDataArray* range = bins->GetFieldData()->GetArray(c == 0 ? "FiberRange1" : "FiberRange2");
+    if (!range || range->GetNumberOfTuples() < 2)
+    {
+      std::cerr << "Error: the joint histogram has no FiberRange" << c + 1 << ".\n";
+      return 1;
+    }
+    ranges[c][0] = range->GetTuple1(0);
+    ranges[c][1] = range->GetTuple1(1);
+  }
+  double maxLog = logCount->GetRange()[1];
+
+  // vtkPlotHistogram2D draws point (i, j) of its image as the cell whose LOWER-LEFT corner
+  // is the point (GetBounds() adds one spacing at the top/right). The joint histogram puts
+  // its points at the bin centres, so hand the chart a shallow copy moved by half a bin: the
+  // drawn cells then cover exactly the bins [min + i w, min + (i + 1) w].
+  vtkNew<vtkImageData> drawn;
+  drawn->ShallowCopy(bins);
+  drawn->GetPointData()->SetActiveScalars("LogCount");
+  {
+    double origin[3], spacing[3];
+    bins->GetOrigin(origin);
+    bins->GetSpacing(spacing);
+    drawn->SetOrigin(origin[0] - 0.5 * spacing[0], origin[1] - 0.5 * spacing[1], origin[2]);
+  }
+
+  vtkNew<vtkFiberPolygonSet> polygons;
+  volume->GetDefaultPolygons(polygons);
+
+  // View: the binned range, widened to show every polygon vertex, plus a small margin.
+  double view[2][2] = { { ranges[0][0], ranges[0][1] }, { ranges[1][0], ranges[1][1] } };
+  for (int p = 0; p < polygons->GetNumberOfPolygons(); ++p)
+  {
+    for (const auto& v : polygons->GetVertices(p))
+    {
+      for (int c = 0; c < 2; ++c)
+      {
+        if (std::isfinite(v[c]))
+        {
+          view[c][0] = std::min(view[c][0], v[c]);
+          view[c][1] = std::max(view[c][1], v[c]);
+        }
+      }
+    }
+  }
+  for (int c = 0; c < 2; ++c)
+  {
+    const double margin = 0.03 * (view[c][1] - view[c][0]);
+    view[c][0] -= margin;
+    view[c][1] += margin;
+  }
+
+  DisplayConnection display; // before the view: outlives its window
+  vtkNew<vtkContextView> contextView;
+  // No X event handling is wanted, and vtkXRenderWindowInteractor::Initialize (run by the
+  // first Render) crashes in XSync when its X connection failed, which happened
+  // intermittently here under concurrent xvfb-run -a. A generic interactor makes no X calls.
+  vtkNew<vtkGenericRenderWindowInteractor> interactor;
+  contextView->SetInteractor(interactor);
+  vtkRenderWindow* window = contextView->GetRenderWindow();
+  if (!display.Attach(window))
+  {
+    return 1;
+  }
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(options.Width, options.Height);
+  window->SetWindowName("FiberSurfacesRender");
+  contextView->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
+
+  vtkNew<vtkChartHistogram2D> chart;
+  contextView->GetScene()->AddItem(chart);
+  chart->SetInputData(drawn);
+  auto transfer = MakeTransferFunction(maxLog);
+  chart->SetTransferFunction(transfer);
+  chart->SetRenderEmpty(true);
+  chart->SetAutoAxes(false);
+  // Fixed plot rectangle (the automatic layout ignores SetBorders), leaving room for the
+  // axis labels and titles, the chart title, and on the right for the colour legend, which
+  // vtkChartHistogram2D places just outside the plot area.
+  const float left = 75.f, bottom = 60.f, right = 130.f, top = 45.f;
+  chart->SetLayoutStrategy(vtkChart::AXES_TO_RECT);
+  chart->SetSize(vtkRectf(left, bottom, std::max(10.f, options.Width - left - right),
+    std::max(10.f, options.Height - bottom - top)));
+
+  std::ostringstream title;
+  title << fibersurfaces::TestPresetName(options.Preset) << " (" << options.Dimensions
+        << "^3 samples, " << options.Bins << "x" << options.Bins << " bins)";
+  chart->SetTitle(title.str());
+  chart->GetTitleProperties()->SetFontSize(options.Width < 600 ? 14 : 18);
+
+  const char* names[2] = { "f1", "f2" };
+  for (int c = 0; c < 2; ++c)
+  {
+    const char* arrayName = histogram->GetInputArrayInformation(c)->Get(
+      vtkDataObject::FIELD_NAME());
+    if (arrayName && *arrayName)
+    {
+      names[c] = arrayName;
+    }
+  }
+  StyleAxis(chart->GetAxis(vtkAxis::BOTTOM), names[0], view[0]);
+  StyleAxis(chart->GetAxis(vtkAxis::LEFT), names[1], view[1]);
+
+  // Colour legend: vtkColorLegend draws its own (vertical) title over its tick labels, so
+  // the title is a separate text item above the legend's top end instead.
+  chart->SetShowLegend(true);
+  if (auto* legend = vtkColorLegend::SafeDownCast(chart->GetLegend()))
+  {
+    legend->GetLabelProperties()->SetFontSize(12);
+  }
+  vtkNew<FiberTextItem> legendTitle;
+  legendTitle->Text = "log10(1 + count)";
+  legendTitle->Position = vtkVector2f(options.Width - 6.f, options.Height - top + 16.f);
+  legendTitle->TextProperties->SetFontSize(13);
+  legendTitle->TextProperties->SetColor(0.0, 0.0, 0.0);
+  legendTitle->TextProperties->SetJustificationToRight();
+  legendTitle->TextProperties->SetVerticalJustificationToBottom();
+  contextView->GetScene()->AddItem(legendTitle);
+
+  // Control polygons: one line plot each, closed ones closed by repeating the first vertex.
+  for (int p = 0; p < polygons->GetNumberOfPolygons(); ++p)
+  {
+    const auto vertices = polygons->GetCleanVertices(p);
+    if (vertices.empty())
+    {
+      continue;
+    }
+    const bool closed = polygons->GetClosed(p);
+    vtkNew<vtkTable> table;
+    vtkNew<vtkDoubleArray> xs, ys;
+    xs->SetName(names[0]);
+    ys->SetName(names[1]);
+    for (const auto& v : vertices)
+    {
+      xs->InsertNextValue(v[0]);
+      ys->InsertNextValue(v[1]);
+    }
+    if (closed && vertices.size() > 2)
+    {
+      xs->InsertNextValue(vertices.front()[0]);
+      ys->InsertNextValue(vertices.front()[1]);
+    }
+    table->AddColumn(xs);
+    table->AddColumn(ys);
+
+    double rgba[4];
+    polygons->GetColor(p, rgba);
+    auto* line = vtkPlotLine::SafeDownCast(chart->AddPlot(vtkChart::LINE));
+    if (!line)
+    {
+      std::cerr << "Error: could not add a line plot to the chart.\n";
+      return 1;
+    }
+    line->SetInputData(table, 0, 1);
+    line->SetColorF(rgba[0], rgba[1], rgba[2], rgba[3]);
+    line->SetWidth(3.0);
+    line->SetMarkerStyle(vtkPlotPoints::CIRCLE);
+    line->SetMarkerSize(8.0);
+    line->SetLabel("polygon " + std::to_string(p));
+  }
+
+  contextView->Render();
+  if (!WritePNG(window, options.Output))
+  {
+    return 1;
+  }
+
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cout << "Wrote " << options.Output << " (" << options.Width << "x" << options.Height
+            << ", preset " << fibersurfaces::TestPresetName(options.Preset) << ", "
+            << options.Dimensions << "^3, " << options.Bins << " bins, "
+            << polygons->GetNumberOfPolygons() << " polygons, max count "
+            << histogram->GetMaximumCount() << ") in " << seconds << " s\n";
+
+  if (!options.Baseline.empty())
+  {
+    return CompareWithBaseline(options.Output, options.Baseline, options.Threshold);
+  }
+  return 0;
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  Options options;
+  const int parsed = ParseArguments(argc, argv, &options);
+  if (parsed < 0)
+  {
+    PrintUsage(std::cout, argv[0]);
+    return 0;
+  }
+  if (parsed > 0)
+  {
+    std::cerr << "Run " << argv[0] << " --help for the options.\n";
+    return 2;
+  }
+  if (!ValidateOptions(options))
+  {
+    return 2;
+  }
+  switch (options.RenderMode)
+  {
+    case Mode::Histogram:
+      return RenderHistogram(options);
+  }
+  return 1;
+}

@@ -9,6 +9,7 @@ set(classes
 # Plain C++ cores (no VTK object model) that the VTK classes wrap and the tests drive directly.
 set(sources
   FiberMacrocellGrid.cxx
+  FiberMacrocellSpeed.cxx
   FiberReferenceTracer.cxx
   FiberTestFunctions.cxx)
 set(headers

@@ -45,6 +45,17 @@ FIBERSURFACESFILTERS_EXPORT void ComputeMacrocellRanges(
   const float* pair, const MacrocellLayout& layout, float* out);
 FIBERSURFACESFILTERS_EXPORT void ComputeMacrocellRanges(
   const double* pair, const MacrocellLayout& layout, double* out);
+/**
+ * Per macrocell, a bound G on how fast the range point u = (f1, f2) can move along any unit
+ * direction in index space (range units per voxel): for the trilinear interpolant,
+ * |du/ds| <= sqrt(sum over fields and axes of (largest edge difference in the macrocell)^2),
+ * because each partial derivative inside a cell interpolates that axis's edge differences.
+ * A 1-Lipschitz distance d in range space can then change by at most G per voxel, so a step
+ * of |d| / G never jumps over a boundary crossing (the guaranteed-hit mode). `out` receives
+ * NumberOfMacrocells() values; `pair` is as for ComputeMacrocellRanges.
+ */
+FIBERSURFACESFILTERS_EXPORT void ComputeMacrocellSpeedBounds(
+  const float* pair, const MacrocellLayout& layout, float* out);
 } // namespace fibersurfaces
 
 #endif

@@ -208,3 +208,82 @@ TEST(MacrocellGrid, FilterRefusesBadArrays)
   grid->Update();
   EXPECT_TRUE(messages->ErrorContains("is missing"));
 }
+
+namespace
+{
+/// Trilinear interpolation of component c of an interleaved pair at index-space point p.
+double Trilinear(const std::vector<float>& pair, const int dims[3], const double p[3], int c)
+{
+  int base[3];
+  double w[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    base[a] = std::min(dims[a] - 2, std::max(0, static_cast<int>(std::floor(p[a]))));
+    w[a] = p[a] - base[a];
+  }
+  double sum = 0.0;
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const int d[3] = { corner & 1, (corner >> 1) & 1, (corner >> 2) & 1 };
+    double weight = 1.0;
+    for (int a = 0; a < 3; ++a)
+    {
+      weight *= d[a] ? w[a] : 1.0 - w[a];
+    }
+    const std::size_t id =
+      (static_cast<std::size_t>(base[2] + d[2]) * dims[1] + base[1] + d[1]) * dims[0] + base[0] + d[0];
+    sum += weight * pair[2 * id + c];
+  }
+  return sum;
+}
+}
+
+TEST(MacrocellGrid, SpeedBoundHoldsForTrilinearMotionInAnyDirection)
+{
+  const int dims[3] = { 9, 7, 6 };
+  const std::vector<float> pair = RandomPair(dims, 99);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  for (int n : { 1, 2, 3 })
+  {
+    const auto layout = fs::MacrocellLayout::Make(dims, n);
+    std::vector<float> bound(layout.NumberOfMacrocells());
+    fs::ComputeMacrocellSpeedBounds(pair.data(), layout, bound.data());
+    double tightest = 0.0;
+    for (int trial = 0; trial < 4000; ++trial)
+    {
+      const int m[3] = { static_cast<int>(unit(rng) * layout.Cells[0]),
+        static_cast<int>(unit(rng) * layout.Cells[1]), static_cast<int>(unit(rng) * layout.Cells[2]) };
+      int lo[3], hi[3];
+      double p[3], q[3], s[3];
+      double norm = 0.0;
+      for (int a = 0; a < 3; ++a)
+      {
+        layout.PointRange(a, m[a], &lo[a], &hi[a]);
+        s[a] = gauss(rng);
+        norm += s[a] * s[a];
+      }
+      norm = std::sqrt(norm);
+      const double step = 1e-4;
+      bool inside = true;
+      for (int a = 0; a < 3; ++a)
+      {
+        s[a] /= norm;
+        p[a] = lo[a] + unit(rng) * (hi[a] - lo[a]);
+        q[a] = p[a] + step * s[a];
+        inside = inside && q[a] >= lo[a] && q[a] <= hi[a];
+      }
+      if (!inside)
+        continue;
+      const double du1 = Trilinear(pair, dims, q, 0) - Trilinear(pair, dims, p, 0);
+      const double du2 = Trilinear(pair, dims, q, 1) - Trilinear(pair, dims, p, 1);
+      const double speed = std::hypot(du1, du2) / step;
+      const float g = bound[(static_cast<std::size_t>(m[2]) * layout.Cells[1] + m[1]) * layout.Cells[0] + m[0]];
+      ASSERT_LE(speed, g * (1 + 1e-6)) << "macrocell size " << n;
+      tightest = std::max(tightest, speed / g);
+    }
+    // The bound is not vacuous: some motion comes within a factor 3 of it.
+    EXPECT_GT(tightest, 0.33) << "macrocell size " << n;
+  }
+}

@@ -52,6 +52,7 @@ struct vtkFiberSurfaceVolumeMapper::vtkInternals
   vtkNew<vtkFiberSignedDistanceField> Distance;
   vtkSmartPointer<vtkTextureObject> DistanceTexture;
   vtkSmartPointer<vtkTextureObject> MacrocellTexture;
+  vtkSmartPointer<vtkTextureObject> SpeedTexture;
   fibersurfaces::MacrocellLayout Layout;
   vtkMTimeType MacrocellPairTime = 0; // MTime of the packed array the macrocells came from
   int MacrocellSizeBuilt = 0;
@@ -64,9 +65,10 @@ struct vtkFiberSurfaceVolumeMapper::vtkInternals
   int PolygonCount = 0;
   float Closed[4] = { 1, 1, 1, 1 };
   float Colors[4][4] = {};
-  std::vector<float> Vertices = std::vector<float>(2 * MaximumNumberOfOpenVertices, 0.0f);
+  std::vector<float> Vertices = std::vector<float>(2 * MaximumNumberOfExactVertices, 0.0f);
   int VertexStart[4] = { 0, 0, 0, 0 };
   int VertexCount[4] = { 0, 0, 0, 0 };
+  bool Exact = true;
 };
 
 vtkStandardNewMacro(vtkFiberSurfaceVolumeMapper);
@@ -138,6 +140,21 @@ void vtkFiberSurfaceVolumeMapper::SetRefinementIterations(int iterations)
 void vtkFiberSurfaceVolumeMapper::SetSkipEmptySpace(bool skip)
 {
   this->SkipEmptySpace = skip;
+}
+
+void vtkFiberSurfaceVolumeMapper::SetGuaranteedHits(bool guaranteed)
+{
+  this->GuaranteedHits = guaranteed;
+}
+
+void vtkFiberSurfaceVolumeMapper::SetMinimumStep(double voxels)
+{
+  this->MinimumStep = std::min(1.0, std::max(1e-6, voxels));
+}
+
+void vtkFiberSurfaceVolumeMapper::SetExactDistance(bool exact)
+{
+  this->ExactDistance = exact;
 }
 
 void vtkFiberSurfaceVolumeMapper::SetMacrocellSize(int voxels)
@@ -240,6 +257,13 @@ void vtkFiberSurfaceVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     return;
   }
+  // The surface is the preimage of the polygon boundary under the trilinear interpolant;
+  // nearest-neighbour sampling (vtkVolumeProperty's default) would terrace it into voxels.
+  if (vol && vol->GetProperty() &&
+    vol->GetProperty()->GetInterpolationType() != VTK_LINEAR_INTERPOLATION)
+  {
+    vol->GetProperty()->SetInterpolationTypeToLinear();
+  }
   this->Superclass::Render(ren, vol);
 }
 
@@ -276,18 +300,24 @@ void vtkFiberSurfaceVolumeMapper::UpdateTextures(vtkRenderer* ren)
     in.Layout = fibersurfaces::MacrocellLayout::Make(in.Dims, this->MacrocellSize);
     std::vector<float> ranges(4 * in.Layout.NumberOfMacrocells());
     fibersurfaces::ComputeMacrocellRanges(packed->GetPointer(0), in.Layout, ranges.data());
-    if (!in.MacrocellTexture)
-    {
-      in.MacrocellTexture = vtkSmartPointer<vtkTextureObject>::New();
-    }
-    in.MacrocellTexture->SetContext(window);
-    in.MacrocellTexture->SetMinificationFilter(vtkTextureObject::Nearest);
-    in.MacrocellTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
-    in.MacrocellTexture->SetWrapS(vtkTextureObject::ClampToEdge);
-    in.MacrocellTexture->SetWrapT(vtkTextureObject::ClampToEdge);
-    in.MacrocellTexture->SetWrapR(vtkTextureObject::ClampToEdge);
-    in.MacrocellTexture->Create3DFromRaw(in.Layout.Cells[0], in.Layout.Cells[1],
-      in.Layout.Cells[2], 4, VTK_FLOAT, ranges.data());
+    std::vector<float> speeds(in.Layout.NumberOfMacrocells());
+    fibersurfaces::ComputeMacrocellSpeedBounds(packed->GetPointer(0), in.Layout, speeds.data());
+    auto upload = [&](vtkSmartPointer<vtkTextureObject>& texture, int components, float* data) {
+      if (!texture)
+      {
+        texture = vtkSmartPointer<vtkTextureObject>::New();
+      }
+      texture->SetContext(window);
+      texture->SetMinificationFilter(vtkTextureObject::Nearest);
+      texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+      texture->SetWrapS(vtkTextureObject::ClampToEdge);
+      texture->SetWrapT(vtkTextureObject::ClampToEdge);
+      texture->SetWrapR(vtkTextureObject::ClampToEdge);
+      texture->Create3DFromRaw(in.Layout.Cells[0], in.Layout.Cells[1], in.Layout.Cells[2],
+        components, VTK_FLOAT, data);
+    };
+    upload(in.MacrocellTexture, 4, ranges.data());
+    upload(in.SpeedTexture, 1, speeds.data());
     in.MacrocellPairTime = packed->GetMTime();
     in.MacrocellSizeBuilt = this->MacrocellSize;
     this->LastMacrocellMilliseconds = MillisecondsSince(start);
@@ -346,6 +376,25 @@ void vtkFiberSurfaceVolumeMapper::UpdateUniforms(vtkVolume* vol)
   in.PolygonCount = std::min(total, MaximumNumberOfPolygons);
   const auto map = fibersurfaces::FiberRangeMap::FromDataRange(
     in.Pair->GetUsedRange1(), in.Pair->GetUsedRange2());
+  // Vertices of every drawn polygon, normalised: open polylines need them for the chord
+  // test, closed polygons for exact distances. Invalid polygons get none (never hit).
+  int totalVertices = 0;
+  for (int p = 0; p < in.PolygonCount; ++p)
+  {
+    if (polygons->IsValid(p))
+    {
+      totalVertices += static_cast<int>(polygons->GetCleanVertices(p).size());
+    }
+  }
+  const bool fits = totalVertices <= MaximumNumberOfExactVertices;
+  in.Exact = this->ExactDistance && fits;
+  if (!fits && warn)
+  {
+    vtkWarningMacro(<< "The polygons have " << totalVertices << " vertices, more than the "
+                    << MaximumNumberOfExactVertices
+                    << " the shader holds: distances come from the SDF texture, and open "
+                       "polylines that do not fit are not drawn.");
+  }
   int used = 0;
   for (int p = 0; p < MaximumNumberOfPolygons; ++p)
   {
@@ -364,17 +413,17 @@ void vtkFiberSurfaceVolumeMapper::UpdateUniforms(vtkVolume* vol)
       in.Colors[p][c] = static_cast<float>(std::min(1.0, std::max(0.0, rgba[c])));
     }
     in.Closed[p] = polygons->GetClosed(p) ? 1.0f : 0.0f;
-    if (polygons->GetClosed(p) || !polygons->IsValid(p))
+    if (!polygons->IsValid(p))
     {
-      continue; // closed polygons live in the SDF; invalid ones were reported by it
+      continue; // reported by the SDF builder
     }
     const auto vertices = polygons->GetCleanVertices(p);
-    if (used + static_cast<int>(vertices.size()) > MaximumNumberOfOpenVertices)
+    if (used + static_cast<int>(vertices.size()) > MaximumNumberOfExactVertices)
     {
-      if (warn)
+      if (!polygons->GetClosed(p) && warn)
       {
-        vtkWarningMacro(<< "Open polyline " << p << " is not drawn: open polylines may have "
-                        << MaximumNumberOfOpenVertices << " vertices in all.");
+        vtkWarningMacro(<< "Open polyline " << p << " is not drawn: the shader holds "
+                        << MaximumNumberOfExactVertices << " vertices in all.");
       }
       continue;
     }
@@ -399,10 +448,13 @@ void vtkFiberSurfaceVolumeMapper::UpdateUniforms(vtkVolume* vol)
   uniforms->SetUniformf("fiber_segment", static_cast<float>(this->SegmentSize));
   uniforms->SetUniformi("fiber_refineSteps", this->RefinementIterations);
   uniforms->SetUniformi("fiber_skipEmpty", this->SkipEmptySpace ? 1 : 0);
+  uniforms->SetUniformi("fiber_guaranteed", this->GuaranteedHits ? 1 : 0);
+  uniforms->SetUniformi("fiber_exact", in.Exact ? 1 : 0);
+  uniforms->SetUniformf("fiber_minimumStep", static_cast<float>(this->MinimumStep));
   uniforms->SetUniformi("fiber_polygonCount", in.PolygonCount);
   uniforms->SetUniform4f("fiber_closed", in.Closed);
   uniforms->SetUniform4fv("fiber_colors", 4, in.Colors);
-  uniforms->SetUniform2fv("fiber_vertices", MaximumNumberOfOpenVertices,
+  uniforms->SetUniform2fv("fiber_vertices", MaximumNumberOfExactVertices,
     reinterpret_cast<const float(*)[2]>(in.Vertices.data()));
   uniforms->SetUniform1iv("fiber_vertexStart", 4, in.VertexStart);
   uniforms->SetUniform1iv("fiber_vertexCount", 4, in.VertexCount);
@@ -414,6 +466,7 @@ void vtkFiberSurfaceVolumeMapper::UpdateUniforms(vtkVolume* vol)
   uniforms->SetUniform4f("fiber_material", material);
   uniforms->SetUniformi("fiber_sdf", in.DistanceTexture->GetTextureUnit());
   uniforms->SetUniformi("fiber_macrocells", in.MacrocellTexture->GetTextureUnit());
+  uniforms->SetUniformi("fiber_macrocellSpeed", in.SpeedTexture->GetTextureUnit());
 }
 
 void vtkFiberSurfaceVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
@@ -432,6 +485,7 @@ void vtkFiberSurfaceVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   this->UpdateTextures(ren);
   this->Internals->DistanceTexture->Activate();
   this->Internals->MacrocellTexture->Activate();
+  this->Internals->SpeedTexture->Activate();
   this->UpdateUniforms(vol);
 
   // Fiber surfaces write depth: ask the base class to leave the GL state to us, and set the
@@ -471,6 +525,7 @@ void vtkFiberSurfaceVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   {
     keys->Remove(vtkOpenGLActor::GLDepthMaskOverride());
   }
+  this->Internals->SpeedTexture->Deactivate();
   this->Internals->MacrocellTexture->Deactivate();
   this->Internals->DistanceTexture->Deactivate();
 }
@@ -482,10 +537,13 @@ void vtkFiberSurfaceVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
     this->Internals->DistanceTexture->ReleaseGraphicsResources(window);
     this->Internals->DistanceTexture = nullptr;
   }
-  if (this->Internals->MacrocellTexture)
+  for (auto* texture : { &this->Internals->MacrocellTexture, &this->Internals->SpeedTexture })
   {
-    this->Internals->MacrocellTexture->ReleaseGraphicsResources(window);
-    this->Internals->MacrocellTexture = nullptr;
+    if (*texture)
+    {
+      (*texture)->ReleaseGraphicsResources(window);
+      *texture = nullptr;
+    }
   }
   this->Internals->MacrocellPairTime = 0;
   this->Internals->DistanceUploadTime = 0;
@@ -501,6 +559,9 @@ void vtkFiberSurfaceVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SegmentSize: " << this->SegmentSize << "\n";
   os << indent << "RefinementIterations: " << this->RefinementIterations << "\n";
   os << indent << "SkipEmptySpace: " << this->SkipEmptySpace << "\n";
+  os << indent << "GuaranteedHits: " << this->GuaranteedHits << "\n";
+  os << indent << "ExactDistance: " << this->ExactDistance << "\n";
+  os << indent << "MinimumStep: " << this->MinimumStep << "\n";
   os << indent << "MacrocellSize: " << this->MacrocellSize << "\n";
   os << indent << "DistanceFieldResolution: " << this->Internals->Distance->GetResolution() << "\n";
   os << indent << "LastDistanceFieldMilliseconds: " << this->LastDistanceFieldMilliseconds << "\n";

@@ -54,8 +54,9 @@ public:
 
   /// Polygons per render (one SDF channel each).
   static constexpr int MaximumNumberOfPolygons = 4;
-  /// Vertices of all open polylines together (a uniform array in the shader).
-  static constexpr int MaximumNumberOfOpenVertices = 256;
+  /// Vertices of all polygons together that the shader can hold (a uniform array): open
+  /// polylines need them; closed polygons use them for exact distances.
+  static constexpr int MaximumNumberOfExactVertices = 256;
 
   ///@{
   /// Names of the two single-component point arrays (default "f1" and "f2").
@@ -100,6 +101,28 @@ public:
   ///@}
 
   ///@{
+  /// Guaranteed hits (default off): instead of fixed segments, step |d| / (sqrt 2 * G) where
+  /// G bounds |du/ds| in the macrocell (range-space sphere tracing), never less than
+  /// MinimumStep voxels. No crossing thicker than MinimumStep is stepped over, whatever its
+  /// shape; grazing rays cost more steps. Uniforms.
+  void SetGuaranteedHits(bool guaranteed);
+  bool GetGuaranteedHits() const { return this->GuaranteedHits; }
+  void SetMinimumStep(double voxels);
+  double GetMinimumStep() const { return this->MinimumStep; }
+  ///@}
+
+  ///@{
+  /// Exact distances (default on): each sample's signed distance is computed from the
+  /// polygon vertices in the shader (O(vertices) per sample, sharp corners). Off: the
+  /// bilinear SDF texture lookup of the reference paper (O(1) per sample; corners are rounded
+  /// by about a texel). Empty-space skipping always uses the texture. Falls back to the
+  /// texture, with a warning, when the polygons have more than MaximumNumberOfExactVertices
+  /// vertices. A uniform.
+  void SetExactDistance(bool exact);
+  bool GetExactDistance() const { return this->ExactDistance; }
+  ///@}
+
+  ///@{
   /// Voxels per macrocell edge (default 2, the reference paper's best; [1, 64]).
   void SetMacrocellSize(int voxels);
   int GetMacrocellSize() const { return this->MacrocellSize; }
@@ -139,6 +162,9 @@ protected:
   double SegmentSize = 0.25;
   int RefinementIterations = 6;
   bool SkipEmptySpace = true;
+  bool GuaranteedHits = false;
+  bool ExactDistance = true;
+  double MinimumStep = 1e-3;
   int MacrocellSize = 2;
   double LastDistanceFieldMilliseconds = 0.0;
   double LastMacrocellMilliseconds = 0.0;

@@ -3,6 +3,9 @@
 // fragment custom uniforms (which would otherwise declare samplers as int).
 uniform sampler2D fiber_sdf;          // RGBA32F, one signed distance field per polygon
 uniform sampler3D fiber_macrocells;   // RGBA32F, (min1, max1, min2, max2) per macrocell
+uniform sampler3D fiber_macrocellSpeed; // R32F, bound on |du/ds| per macrocell (range/voxel)
+uniform int fiber_guaranteed;         // 1: range-space sphere tracing, no missed crossings
+uniform float fiber_minimumStep;      // voxels, the floor of a guaranteed step
 uniform vec3 fiber_dims;              // point dimensions of the volume
 uniform vec3 fiber_macrocellCount;    // macrocells per axis
 uniform float fiber_macrocellSize;    // voxels per macrocell edge
@@ -12,7 +15,8 @@ uniform int fiber_skipEmpty;          // 1: skip macrocells no boundary can cros
 uniform int fiber_polygonCount;
 uniform vec4 fiber_closed;            // per polygon: 1 closed, 0 open polyline
 uniform vec4 fiber_colors[4];         // per polygon RGBA (A < 1: translucent)
-uniform vec2 fiber_vertices[256];     // open polylines' vertices, normalised range space
+uniform int fiber_exact;              // 1: exact distances from the vertices, 0: SDF texture
+uniform vec2 fiber_vertices[256];     // polygon vertices, normalised range space
 uniform int fiber_vertexStart[4];
 uniform int fiber_vertexCount[4];
 uniform float fiber_sdfResolution;

@@ -28,14 +28,57 @@ bool fiberValid(vec2 u)
   return u.x > -0.25 && u.y > -0.25;
 }
 
-vec4 fiberDistance(vec2 u)
-{
-  return texture(fiber_sdf, u);
-}
-
 float fiberCross(vec2 a, vec2 b)
 {
   return a.x * b.y - a.y * b.x;
+}
+
+/// Exact signed distance of u to polygon `poly` (negative inside, even-odd rule with the
+/// same half-open crossing test as FiberRangeGeometry.h); unsigned for open polylines.
+float fiberExactDistance(int poly, vec2 u)
+{
+  int start = fiber_vertexStart[poly];
+  int count = fiber_vertexCount[poly];
+  bool closed = fiber_closed[poly] > 0.5;
+  int segments = closed ? count : count - 1;
+  float best = 1e30;
+  bool inside = false;
+  for (int s = 0; s < segments; ++s)
+  {
+    vec2 a = fiber_vertices[start + s];
+    vec2 b = fiber_vertices[start + (s + 1 == count ? 0 : s + 1)];
+    vec2 e = b - a;
+    vec2 w = u - a;
+    float len2 = dot(e, e);
+    float t = len2 > 0.0 ? clamp(dot(w, e) / len2, 0.0, 1.0) : 0.0;
+    vec2 r = w - t * e;
+    best = min(best, dot(r, r));
+    if (closed && ((a.y <= u.y) != (b.y <= u.y)))
+    {
+      float x = a.x + (u.y - a.y) * e.x / e.y;
+      if (x > u.x)
+      {
+        inside = !inside;
+      }
+    }
+  }
+  float d = count > 0 ? sqrt(best) : 2.0;
+  return inside ? -d : d;
+}
+
+/// Distances of u to every polygon: exact from the vertices, or the SDF texture lookup.
+vec4 fiberDistance(vec2 u)
+{
+  if (fiber_exact == 0)
+  {
+    return texture(fiber_sdf, u);
+  }
+  vec4 d = vec4(2.0);
+  for (int poly = 0; poly < fiber_polygonCount; ++poly)
+  {
+    d[poly] = fiberExactDistance(poly, u);
+  }
+  return d;
 }
 
 /// First crossing of the range-space chord [p, q] with open polyline `poly`: the chord
@@ -133,7 +176,7 @@ void fiberComposite(int poly, int segment, float t)
   vec2 dd;
   if (fiber_closed[poly] > 0.5)
   {
-    float e = 1.0 / fiber_sdfResolution;
+    float e = fiber_exact == 1 ? 1e-3 : 1.0 / fiber_sdfResolution;
     dd.x = fiberDistance(u + vec2(e, 0.0))[poly] - fiberDistance(u - vec2(e, 0.0))[poly];
     dd.y = fiberDistance(u + vec2(0.0, e))[poly] - fiberDistance(u - vec2(0.0, e))[poly];
   }
@@ -249,12 +292,36 @@ void fiberSample(float t)
   fiberBracket(t, valid ? fiberDistance(u) : vec4(2.0), u, valid);
 }
 
-/// Samples the global grid t0 + k * segment inside [a, b] (a live stretch of the ray).
-void fiberMarch(float a, float b)
+/// Samples a live stretch [a, b] of the ray. Fixed mode: the global grid t0 + k * segment,
+/// so that skipping on or off samples the same points. Guaranteed mode: range-space sphere
+/// tracing; `speed` bounds |du/ds| in this macrocell, and the bilinear SDF lookup is at most
+/// sqrt(2)-Lipschitz, so no step of |d| / (sqrt(2) speed) can jump over a sign change.
+void fiberMarch(float a, float b, float speed)
 {
   if (!g_fiberHavePrev)
   {
     fiberSample(a);
+  }
+  if (fiber_guaranteed == 1)
+  {
+    float t = a;
+    for (int i = 0; i < 1000000 && !g_fiberDone && t < b; ++i)
+    {
+      float step = fiber_segment;
+      if (g_fiberHavePrev)
+      {
+        vec4 d = abs(g_fiberPrevD);
+        float nearest = d.x;
+        for (int poly = 1; poly < fiber_polygonCount; ++poly)
+        {
+          nearest = min(nearest, d[poly]);
+        }
+        step = speed > 0.0 ? max(nearest / (1.41421356 * speed), fiber_minimumStep) : (b - t);
+      }
+      t = min(t + step, b);
+      fiberSample(t);
+    }
+    return;
   }
   float k = floor((a - g_fiberT0) / fiber_segment) + 1.0;
   for (int i = 0; i < 1000000 && !g_fiberDone; ++i)
@@ -270,8 +337,9 @@ void fiberMarch(float a, float b)
 }
 
 /// Could some polygon boundary cross the range box (min1, max1, min2, max2)? The SDF is
-/// 1-Lipschitz, so no when |d(centre)| exceeds the half diagonal (plus two texels for the
-/// bilinear lookup); empty boxes (no finite value: +inf/-inf) never are.
+/// 1-Lipschitz, so no when |d(centre)| exceeds the half diagonal, plus two texels: the
+/// bilinear lookup is within sqrt(2) texels of the exact distance, so the test is
+/// conservative for exact distances too. Empty boxes (no finite value: +inf/-inf) never are.
 bool fiberLive(vec4 box)
 {
   vec2 lo = box.xz;
@@ -283,7 +351,7 @@ bool fiberLive(vec4 box)
   vec2 centre = 0.5 * (lo + hi);
   vec2 clamped = clamp(centre, vec2(0.0), vec2(1.0));
   float reach = 0.5 * length(hi - lo) + length(centre - clamped) + 2.0 / fiber_sdfResolution;
-  vec4 d = abs(fiberDistance(clamped));
+  vec4 d = abs(texture(fiber_sdf, clamped));
   for (int poly = 0; poly < fiber_polygonCount; ++poly)
   {
     if (d[poly] <= reach)
@@ -312,7 +380,7 @@ void fiberTraverse(float tStart, float tEnd)
     bool live = fiber_skipEmpty == 0 || fiberLive(texelFetch(fiber_macrocells, ivec3(cell), 0));
     if (live)
     {
-      fiberMarch(tIn, tOut);
+      fiberMarch(tIn, tOut, texelFetch(fiber_macrocellSpeed, ivec3(cell), 0).r);
     }
     else if (g_fiberHavePrev)
     {

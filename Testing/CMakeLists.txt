@@ -22,6 +22,8 @@ gtest_discover_tests(FiberFiltersTests
   DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 300)
 
+add_subdirectory(Rendering)
+
 if (FIBERSURFACES_BUILD_BENCHMARKS)
   add_subdirectory(Benchmarks)
 endif ()

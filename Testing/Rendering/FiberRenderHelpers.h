@@ -1,0 +1,229 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// A fiber surface scene for the rendering tests: test volume -> mapper -> volume -> offscreen
+// window, depth read-back, distance along each pixel's ray, and baseline comparison.
+#ifndef FiberRenderHelpers_h
+#define FiberRenderHelpers_h
+
+#include "FiberReferenceTracer.h"
+#include "vtkFiberPolygonSet.h"
+#include "vtkFiberSurfaceVolumeMapper.h"
+#include "vtkFiberTestVolume.h"
+
+#include "vtkCamera.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPNGWriter.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkTesting.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtkWindowToImageFilter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <cstdlib>
+#include <limits>
+#include <string>
+
+namespace fibertest
+{
+struct FiberScene
+{
+  vtkNew<vtkFiberTestVolume> Source;
+  vtkNew<vtkFiberPolygonSet> Polygons;
+  vtkNew<vtkFiberSurfaceVolumeMapper> Mapper;
+  vtkNew<vtkVolumeProperty> Property;
+  vtkNew<vtkVolume> Volume;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkRenderWindow> Window;
+
+  FiberScene(int preset, int dims, int width, int height)
+  {
+    this->Source->SetPreset(preset);
+    this->Source->SetDimensions(dims, dims, dims);
+    this->Source->GetDefaultPolygons(this->Polygons);
+    this->Mapper->SetInputConnection(this->Source->GetOutputPort());
+    this->Mapper->SetPolygons(this->Polygons);
+    this->Property->SetAmbient(0.25);
+    this->Property->SetDiffuse(0.75);
+    this->Property->SetSpecular(0.25);
+    this->Property->SetSpecularPower(24.0);
+    this->Volume->SetMapper(this->Mapper);
+    this->Volume->SetProperty(this->Property);
+    this->Renderer->AddVolume(this->Volume);
+    this->Renderer->SetBackground(0.1, 0.1, 0.15);
+    this->Window->SetOffScreenRendering(1);
+    this->Window->SetMultiSamples(0); // depth read-back must be the pixel centre's
+    this->Window->SetSize(width, height);
+    this->Window->AddRenderer(this->Renderer);
+    vtkCamera* camera = this->Renderer->GetActiveCamera();
+    camera->SetPosition(3.2, -4.0, 2.6);
+    camera->SetFocalPoint(0.0, 0.0, 0.0);
+    camera->SetViewUp(0.0, 0.0, 1.0);
+    camera->SetViewAngle(30.0);
+  }
+
+  void Render()
+  {
+    this->Renderer->ResetCameraClippingRange(-1.5, 1.5, -1.5, 1.5, -1.5, 1.5);
+    this->Window->Render();
+  }
+
+  /// The reference tracer's camera for the renderer's camera.
+  fibersurfaces::TracerCamera TracerCamera()
+  {
+    vtkCamera* c = this->Renderer->GetActiveCamera();
+    fibersurfaces::TracerCamera camera;
+    c->GetPosition(camera.Position.data());
+    c->GetFocalPoint(camera.FocalPoint.data());
+    c->GetViewUp(camera.ViewUp.data());
+    camera.ViewAngle = c->GetViewAngle();
+    camera.Parallel = c->GetParallelProjection() != 0;
+    camera.ParallelScale = c->GetParallelScale();
+    return camera;
+  }
+
+  /// Per pixel, the distance along the pixel's ray to the rendered surface (+inf: nothing),
+  /// from the depth buffer.
+  std::vector<double> RenderedDistances()
+  {
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(this->Window);
+    grab->SetInputBufferTypeToZBuffer();
+    grab->ReadFrontBufferOff();
+    grab->Update();
+    vtkDataArray* z = grab->GetOutput()->GetPointData()->GetScalars();
+    int* size = this->Window->GetSize();
+    const fibersurfaces::TracerCamera camera = this->TracerCamera();
+    std::vector<double> distances(static_cast<std::size_t>(size[0]) * size[1],
+      std::numeric_limits<double>::infinity());
+    for (int j = 0; j < size[1]; ++j)
+    {
+      for (int i = 0; i < size[0]; ++i)
+      {
+        const double depth = z->GetTuple1(j * size[0] + i);
+        if (depth >= 1.0)
+        {
+          continue;
+        }
+        this->Renderer->SetDisplayPoint(i + 0.5, j + 0.5, depth);
+        this->Renderer->DisplayToWorld();
+        double world[4];
+        this->Renderer->GetWorldPoint(world);
+        fibersurfaces::Vec3 origin, direction;
+        camera.Ray(i + 0.5, j + 0.5, size[0], size[1], origin, direction);
+        double t = 0.0;
+        for (int c = 0; c < 3; ++c)
+        {
+          t += (world[c] / world[3] - origin[c]) * direction[c];
+        }
+        distances[j * size[0] + i] = t;
+      }
+    }
+    return distances;
+  }
+
+  /// Saves the colour buffer as PNG (for looking at it, and for new baselines).
+  void SavePNG(const std::string& path)
+  {
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(this->Window);
+    grab->ReadFrontBufferOff();
+    vtkNew<vtkPNGWriter> writer;
+    writer->SetInputConnection(grab->GetOutputPort());
+    writer->SetFileName(path.c_str());
+    writer->Write();
+  }
+
+  /// vtkTesting image comparison against Testing/Baselines/<name>.png. On failure the test
+  /// image and the difference land in the build's Testing/Temporary.
+  bool MatchesBaseline(const std::string& name, double threshold)
+  {
+    vtkNew<vtkTesting> testing;
+    const std::string baseline = std::string(FIBERSURFACES_BASELINE_DIR) + "/" + name + ".png";
+    testing->AddArgument("-V");
+    testing->AddArgument(baseline.c_str());
+    testing->AddArgument("-T");
+    testing->AddArgument(FIBERSURFACES_TEMPORARY_DIR);
+    testing->SetRenderWindow(this->Window);
+    return testing->RegressionTest(threshold) == vtkTesting::PASSED;
+  }
+};
+
+/**
+ * DESIGN.md section 5 error measures, rendered vs reference distances (world units ->
+ * voxels). One refinement of the definitions: a pixel whose rendered hit lies more than
+ * WrongSurfaceVoxels (1 voxel) from the reference hit has stepped over the reference's first
+ * surface and hit another one behind it (or in front of it). It counts as a missed pixel
+ * (and separately in WrongSurfaceFraction), not in the depth errors, which measure how
+ * exactly a found surface is located.
+ */
+struct DepthErrors
+{
+  double RmsVoxels = 0.0;
+  double P99Voxels = 0.0;
+  double MissedFraction = 0.0;      // includes WrongSurfaceFraction
+  double FalseFraction = 0.0;
+  double WrongSurfaceFraction = 0.0;
+  std::size_t ReferenceHits = 0;
+};
+constexpr double WrongSurfaceVoxels = 1.0;
+
+inline void Report(const std::string& what, const DepthErrors& e)
+{
+  std::cout << what << ": rms_depth_err_vox " << e.RmsVoxels << " p99_depth_err_vox " << e.P99Voxels
+            << " missed_px_frac " << e.MissedFraction << " (wrong surface " << e.WrongSurfaceFraction
+            << ") false_px_frac " << e.FalseFraction << " reference_hits " << e.ReferenceHits << std::endl;
+}
+
+inline DepthErrors CompareDepths(const std::vector<double>& rendered, const std::vector<double>& reference, double voxel)
+{
+  DepthErrors e;
+  std::vector<double> errors;
+  std::size_t missed = 0, falseHits = 0, wrongSurface = 0;
+  for (std::size_t i = 0; i < reference.size(); ++i)
+  {
+    const bool refHit = std::isfinite(reference[i]);
+    const bool gotHit = std::isfinite(rendered[i]);
+    e.ReferenceHits += refHit;
+    missed += refHit && !gotHit;
+    falseHits += gotHit && !refHit;
+    if (refHit && gotHit)
+    {
+      const double error = std::abs(rendered[i] - reference[i]) / voxel;
+      if (error > WrongSurfaceVoxels)
+      {
+        ++wrongSurface;
+        ++missed;
+      }
+      else
+      {
+        errors.push_back(error);
+      }
+    }
+  }
+  double sum = 0.0;
+  for (double x : errors)
+  {
+    sum += x * x;
+  }
+  e.RmsVoxels = errors.empty() ? 0.0 : std::sqrt(sum / errors.size());
+  if (!errors.empty())
+  {
+    std::sort(errors.begin(), errors.end());
+    e.P99Voxels = errors[static_cast<std::size_t>(0.99 * (errors.size() - 1))];
+  }
+  const double hits = std::max<std::size_t>(1, e.ReferenceHits);
+  e.MissedFraction = missed / hits;
+  e.FalseFraction = falseHits / hits;
+  e.WrongSurfaceFraction = wrongSurface / hits;
+  return e;
+}
+}
+
+#endif

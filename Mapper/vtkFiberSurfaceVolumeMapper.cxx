@@ -12,7 +12,9 @@
 #include "FiberSurfaceFunctions.h"
 #include "FiberSurfaceRayCast.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkCellData.h"
+#include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -38,6 +40,22 @@
 namespace
 {
 const char* const PackedArrayName = "FiberFieldPair";
+
+/// Re-emits an internal helper's error or warning as the mapper's own, so that observers of
+/// the mapper (ParaView's output window, tests) see every input problem.
+void ForwardMessage(vtkObject*, unsigned long event, void* clientData, void* callData)
+{
+  auto* mapper = static_cast<vtkFiberSurfaceVolumeMapper*>(clientData);
+  const char* text = static_cast<const char*>(callData);
+  if (event == vtkCommand::ErrorEvent)
+  {
+    vtkErrorWithObjectMacro(mapper, << (text ? text : ""));
+  }
+  else
+  {
+    vtkWarningWithObjectMacro(mapper, << (text ? text : ""));
+  }
+}
 
 double MillisecondsSince(std::chrono::steady_clock::time_point start)
 {
@@ -83,6 +101,15 @@ vtkFiberSurfaceVolumeMapper::vtkFiberSurfaceVolumeMapper()
   this->SetAutoAdjustSampleDistances(0);
   this->SetImageSampleDistance(1.0f);
   this->SetBlendModeToComposite();
+  vtkNew<vtkCallbackCommand> forward;
+  forward->SetCallback(ForwardMessage);
+  forward->SetClientData(this);
+  for (vtkObject* helper : { static_cast<vtkObject*>(this->Internals->Pair.Get()),
+         static_cast<vtkObject*>(this->Internals->Distance.Get()) })
+  {
+    helper->AddObserver(vtkCommand::ErrorEvent, forward);
+    helper->AddObserver(vtkCommand::WarningEvent, forward);
+  }
 }
 
 vtkFiberSurfaceVolumeMapper::~vtkFiberSurfaceVolumeMapper()

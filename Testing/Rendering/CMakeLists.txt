@@ -7,6 +7,7 @@ add_executable(FiberRenderingTests
 target_link_libraries(FiberRenderingTests PRIVATE
   FiberSurfaces::Filters
   FiberSurfaces::Mapper
+  VTK::FiltersSources
   VTK::IOImage
   VTK::RenderingOpenGL2
   VTK::RenderingVolumeOpenGL2

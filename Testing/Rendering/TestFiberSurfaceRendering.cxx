@@ -1,14 +1,230 @@
 // SPDX-License-Identifier: BSD-3-Clause
+// Regression images (baselines in Testing/Baselines, inspected when made), empty-space
+// skipping that must never change the result, depth compositing with polygonal geometry in
+// both directions, and bad input that must be refused with a message.
 #include "FiberRenderHelpers.h"
+#include "FiberTestHelpers.h"
+
+#include "vtkActor.h"
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkSphereSource.h"
 
 #include <gtest/gtest.h>
 
 using fibertest::FiberScene;
 
-TEST(FiberSurfaceRendering, Smoke)
+namespace
 {
-  FiberScene scene(vtkFiberTestVolume::REVOLUTION, 64, 300, 300);
+// vtkTesting's image error: reruns give 0; see ChangedPolygonFailsTheBaseline for what a
+// real change scores.
+constexpr double ImageThreshold = 15.0;
+
+void ExpectBaseline(FiberScene& scene, const std::string& name)
+{
   scene.Render();
-  scene.SavePNG(std::string(FIBERSURFACES_TEMPORARY_DIR) + "/smoke.png");
+  scene.SavePNG(std::string(FIBERSURFACES_TEMPORARY_DIR) + "/" + name + "-rendered.png");
   EXPECT_TRUE(scene.Mapper->GetLastInputValid());
+  EXPECT_TRUE(scene.MatchesBaseline(name, ImageThreshold)) << name;
+}
+}
+
+TEST(FiberSurfaceRendering, PrismImage)
+{
+  FiberScene scene(vtkFiberTestVolume::PRISM, 48, 300, 300);
+  ExpectBaseline(scene, "FiberPrism");
+}
+
+TEST(FiberSurfaceRendering, ChangedPolygonFailsTheBaseline)
+{
+  // The tolerance must catch a real change: the arrow head's notch vertex moved by 0.1 of
+  // the 2-unit range (about 2 voxels).
+  FiberScene scene(vtkFiberTestVolume::PRISM, 48, 300, 300);
+  scene.Polygons->SetVertex(0, 2, 0.3, 0.0);
+  scene.Render();
+  EXPECT_FALSE(scene.MatchesBaseline("FiberPrism", ImageThreshold));
+}
+
+TEST(FiberSurfaceRendering, RevolutionImage)
+{
+  FiberScene scene(vtkFiberTestVolume::REVOLUTION, 48, 300, 300);
+  ExpectBaseline(scene, "FiberRevolution");
+}
+
+TEST(FiberSurfaceRendering, SpherePlaneImage)
+{
+  FiberScene scene(vtkFiberTestVolume::SPHERE_PLANE, 48, 300, 300);
+  ExpectBaseline(scene, "FiberSpherePlane");
+}
+
+TEST(FiberSurfaceRendering, MolecularOrbitalThreePolygonsOneTranslucent)
+{
+  FiberScene scene(vtkFiberTestVolume::MOLECULAR_ORBITAL, 48, 300, 300);
+  ASSERT_EQ(scene.Polygons->GetNumberOfPolygons(), 3);
+  ExpectBaseline(scene, "FiberMolecularOrbital");
+}
+
+TEST(FiberSurfaceRendering, OpenPolylineImage)
+{
+  // An open zigzag over the Prism range: the fiber surface is a folded wall.
+  FiberScene scene(vtkFiberTestVolume::PRISM, 48, 300, 300);
+  scene.Polygons->RemoveAllPolygons();
+  const double zigzag[] = { -0.7, -0.6, -0.2, 0.5, 0.2, -0.5, 0.7, 0.6 };
+  const double color[4] = { 0.9, 0.8, 0.2, 1.0 };
+  scene.Polygons->AddPolygon(zigzag, 4, false, color);
+  ExpectBaseline(scene, "FiberOpenPolyline");
+}
+
+TEST(FiberSurfaceRendering, SkippingNeverChangesTheSurface)
+{
+  for (bool guaranteed : { false, true })
+  {
+    FiberScene scene(vtkFiberTestVolume::MOLECULAR_ORBITAL, 40, 160, 160);
+    scene.Mapper->SetGuaranteedHits(guaranteed);
+    scene.Mapper->SetSkipEmptySpace(true);
+    scene.Render();
+    const std::vector<double> skipped = scene.RenderedDistances();
+    scene.Mapper->SetSkipEmptySpace(false);
+    scene.Render();
+    const std::vector<double> walked = scene.RenderedDistances();
+    std::size_t hits = 0, differ = 0;
+    for (std::size_t i = 0; i < walked.size(); ++i)
+    {
+      hits += std::isfinite(walked[i]);
+      const bool same = std::isfinite(walked[i]) == std::isfinite(skipped[i]) &&
+        (!std::isfinite(walked[i]) || std::abs(walked[i] - skipped[i]) < 1e-4);
+      differ += !same;
+    }
+    EXPECT_GT(hits, 2000u);
+    // Both sample the same grid; the only difference is where the refinement bracket ends
+    // at the border of a skipped macrocell.
+    EXPECT_EQ(differ, 0u) << (guaranteed ? "guaranteed" : "fixed") << " mode";
+  }
+}
+
+TEST(FiberSurfaceRendering, DepthCompositesWithPolygonalGeometryBothWays)
+{
+  // A sphere that pokes through the Revolution vase: in some pixels the sphere is in front,
+  // in others the fiber surface. The combined depth must be the nearer of the two.
+  auto addSphere = [](FiberScene& scene) {
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetCenter(0.62, -0.2, -0.1);
+    sphere->SetRadius(0.32);
+    sphere->SetThetaResolution(48);
+    sphere->SetPhiResolution(48);
+    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    mapper->SetInputConnection(sphere->GetOutputPort());
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(0.9, 0.9, 0.9);
+    scene.Renderer->AddActor(actor);
+  };
+  FiberScene surfaceOnly(vtkFiberTestVolume::REVOLUTION, 48, 200, 200);
+  surfaceOnly.Render();
+  const std::vector<double> surface = surfaceOnly.RenderedDistances();
+
+  FiberScene sphereOnly(vtkFiberTestVolume::REVOLUTION, 48, 200, 200);
+  sphereOnly.Polygons->RemoveAllPolygons();
+  addSphere(sphereOnly);
+  sphereOnly.Render();
+  const std::vector<double> sphere = sphereOnly.RenderedDistances();
+
+  FiberScene both(vtkFiberTestVolume::REVOLUTION, 48, 200, 200);
+  addSphere(both);
+  both.Render();
+  const std::vector<double> combined = both.RenderedDistances();
+
+  std::size_t sphereInFront = 0, surfaceInFront = 0, wrong = 0;
+  for (std::size_t i = 0; i < combined.size(); ++i)
+  {
+    const double nearer = std::min(surface[i], sphere[i]);
+    if (std::isfinite(surface[i]) && std::isfinite(sphere[i]))
+    {
+      (sphere[i] < surface[i] ? sphereInFront : surfaceInFront) += 1;
+    }
+    const bool ok = std::isfinite(nearer) ? std::abs(combined[i] - nearer) < 1e-3 : !std::isfinite(combined[i]);
+    wrong += !ok;
+  }
+  EXPECT_GT(sphereInFront, 200u);
+  EXPECT_GT(surfaceInFront, 200u);
+  // Silhouette pixels where the two depths are within the depth buffer's resolution of
+  // each other may go either way.
+  EXPECT_LE(wrong, combined.size() / 500);
+  both.SavePNG(std::string(FIBERSURFACES_TEMPORARY_DIR) + "/FiberWithSphere-rendered.png");
+  EXPECT_TRUE(both.MatchesBaseline("FiberWithSphere", ImageThreshold));
+}
+
+TEST(FiberSurfaceRendering, BadInputIsReportedAndNothingIsDrawn)
+{
+  FiberScene scene(vtkFiberTestVolume::PRISM, 16, 64, 64);
+  vtkNew<fibertest::MessageCollector> messages;
+  messages->Attach(scene.Mapper);
+  scene.Mapper->SetFiberArray2("nope");
+  scene.Render();
+  EXPECT_FALSE(scene.Mapper->GetLastInputValid());
+  EXPECT_TRUE(messages->ErrorContains("no point array named 'nope'"));
+
+  // Cell data only.
+  vtkNew<vtkImageData> cells;
+  cells->SetDimensions(5, 5, 5);
+  vtkNew<vtkDoubleArray> c1, c2;
+  c1->SetName("f1");
+  c2->SetName("f2");
+  c1->SetNumberOfTuples(cells->GetNumberOfCells());
+  c2->SetNumberOfTuples(cells->GetNumberOfCells());
+  c1->FillValue(1.0);
+  c2->FillValue(2.0);
+  cells->GetCellData()->AddArray(c1);
+  cells->GetCellData()->AddArray(c2);
+  scene.Mapper->SetInputData(cells);
+  scene.Mapper->SetFiberArray2("f2");
+  scene.Render();
+  EXPECT_TRUE(messages->ErrorContains("'f1' is cell data"));
+
+  // A 3-component array.
+  vtkNew<vtkImageData> vectors;
+  vectors->SetDimensions(5, 5, 5);
+  vtkNew<vtkDoubleArray> v, s;
+  v->SetName("f1");
+  v->SetNumberOfComponents(3);
+  v->SetNumberOfTuples(125);
+  v->FillValue(0.5);
+  s->SetName("f2");
+  s->SetNumberOfTuples(125);
+  s->FillValue(0.5);
+  vectors->GetPointData()->AddArray(v);
+  vectors->GetPointData()->AddArray(s);
+  scene.Mapper->SetInputData(vectors);
+  scene.Render();
+  EXPECT_FALSE(scene.Mapper->GetLastInputValid());
+  EXPECT_TRUE(messages->ErrorContains("('f1') has 3 components"));
+
+  // A flat (1 x N x M) volume.
+  vtkNew<vtkFiberTestVolume> flat;
+  flat->SetDimensions(1, 8, 8);
+  scene.Mapper->SetInputConnection(flat->GetOutputPort());
+  scene.Render();
+  EXPECT_TRUE(messages->ErrorContains("at least 2 points along each axis"));
+
+  // Too many polygons: drawn up to the limit, with a warning naming the rest.
+  scene.Mapper->SetInputConnection(scene.Source->GetOutputPort());
+  scene.Polygons->RemoveAllPolygons();
+  for (int p = 0; p < vtkFiberSurfaceVolumeMapper::MaximumNumberOfPolygons + 2; ++p)
+  {
+    const double square[] = { -0.9 + 0.2 * p, -0.5, -0.8 + 0.2 * p, -0.5, -0.8 + 0.2 * p, 0.5,
+      -0.9 + 0.2 * p, 0.5 };
+    scene.Polygons->AddPolygon(square, 4, true);
+  }
+  scene.Render();
+  EXPECT_TRUE(scene.Mapper->GetLastInputValid());
+  EXPECT_TRUE(messages->WarningContains("polygons 4 to 5 are not drawn"));
+
+  // An invalid polygon is reported (through the mapper) and simply not drawn.
+  const double line[] = { -0.5, 0.0, 0.0, 0.0, 0.5, 0.0 };
+  scene.Polygons->RemoveAllPolygons();
+  scene.Polygons->AddPolygon(line, 3, true);
+  scene.Render();
+  EXPECT_TRUE(messages->WarningContains("polygon 0 is ignored: a closed polygon has zero area"));
 }

@@ -66,17 +66,23 @@ float fiberExactDistance(int poly, vec2 u)
   return inside ? -d : d;
 }
 
-/// Distances of u to every polygon: exact from the vertices, or the SDF texture lookup.
+/// Distances of u to every polygon. The SDF texture lookup is within sqrt(2) texels of the
+/// exact distance, so where it says a polygon is more than two texels away its sign is
+/// right, and |d| minus 1.5 texels is a safe (smaller) distance for sphere tracing; only
+/// nearer than that does the exact mode evaluate the polygon's segments.
 vec4 fiberDistance(vec2 u)
 {
+  vec4 d = texture(fiber_sdf, u);
   if (fiber_exact == 0)
   {
-    return texture(fiber_sdf, u);
+    return d;
   }
-  vec4 d = vec4(2.0);
+  float texel = 1.0 / fiber_sdfResolution;
   for (int poly = 0; poly < fiber_polygonCount; ++poly)
   {
-    d[poly] = fiberExactDistance(poly, u);
+    float lookup = d[poly];
+    d[poly] = abs(lookup) < 2.0 * texel ? fiberExactDistance(poly, u)
+                                        : sign(lookup) * (abs(lookup) - 1.5 * texel);
   }
   return d;
 }

@@ -1,6 +1,6 @@
-# The main job program: FiberSurfacesRender (build/bin). For now it renders the joint
-# histogram of a test volume with its default control polygons into a PNG; the GPU surface
-# mode (FiberSurfaces::Mapper) will be added beside it.
+# The main job program: FiberSurfacesRender (build/bin). It renders a test volume's fiber
+# surfaces with the GPU mapper into a PNG (default), or with --histogram the joint
+# histogram with the control polygons.
 
 set(_fibersurfaces_render_vtk_modules
   CommonCore
@@ -17,6 +17,7 @@ set(_fibersurfaces_render_vtk_modules
   RenderingOpenGL2
   RenderingUI
   TestingRendering
+  RenderingVolumeOpenGL2
   ViewsContext2D)
 
 # The top-level find_package(ParaView) finds VTK with only what ParaView's named components
@@ -33,6 +34,7 @@ endforeach ()
 add_executable(FiberSurfacesRender FiberSurfacesRender.cxx)
 target_link_libraries(FiberSurfacesRender PRIVATE
   FiberSurfaces::Filters
+  FiberSurfaces::Mapper
   ${_fibersurfaces_render_vtk_targets})
 # With Xlib the program checks that an X display is reachable before VTK (which would
 # crash) tries to open one.
@@ -70,6 +72,21 @@ if (FIBERSURFACES_BUILD_TESTING)
       --compare "${PROJECT_SOURCE_DIR}/Testing/Baselines/MainHistogramPrism.png"
       --threshold ${_fibersurfaces_histogram_image_threshold})
   set_tests_properties(Main.HistogramImage PROPERTIES
+    TIMEOUT 120
+    LABELS "main;rendering")
+
+  # The main job's default (surface) mode, small: it must run, refuse nothing, and draw
+  # what the inspected baseline shows (the mapper's own regression images are in
+  # Testing/Rendering; this checks the program's scene set-up and exit status).
+  add_test(NAME Main.SurfaceImage
+    COMMAND FiberSurfacesRender
+      --preset Sphere-Plane
+      --dims 32
+      --size 240x240
+      --output "${CMAKE_CURRENT_BINARY_DIR}/MainSurfaceSpherePlane.png"
+      --compare "${PROJECT_SOURCE_DIR}/Testing/Baselines/MainSurfaceSpherePlane.png"
+      --threshold 15)
+  set_tests_properties(Main.SurfaceImage PROPERTIES
     TIMEOUT 120
     LABELS "main;rendering")
 endif ()

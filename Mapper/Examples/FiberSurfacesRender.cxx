@@ -21,9 +21,11 @@
 #include "FiberTestFunctions.h"
 #include "vtkFiberJointHistogram.h"
 #include "vtkFiberPolygonSet.h"
+#include "vtkFiberSurfaceVolumeMapper.h"
 #include "vtkFiberTestVolume.h"
 
 #include "vtkAxis.h"
+#include "vtkCamera.h"
 #include "vtkChartHistogram2D.h"
 #include "vtkColorLegend.h"
 #include "vtkColorTransferFunction.h"
@@ -49,6 +51,8 @@
 #include "vtkTesting.h"
 #include "vtkTextProperty.h"
 #include "vtkVector.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
 #include "vtkWindowToImageFilter.h"
 #include "vtksys/SystemTools.hxx"
 
@@ -102,13 +106,15 @@ vtkStandardNewMacro(FiberTextItem);
 
 enum class Mode
 {
-  Histogram
-  // Surface: the GPU fiber surface rendering (vtkFiberSurfaceVolumeMapper), to come.
+  Surface,  // the fiber surfaces, ray cast on the GPU by vtkFiberSurfaceVolumeMapper
+  Histogram // the joint histogram with the control polygons drawn over it
 };
 
 struct Options
 {
-  Mode RenderMode = Mode::Histogram;
+  Mode RenderMode = Mode::Surface;
+  double SegmentSize = 0.25; // voxels
+  bool Guaranteed = false;
   fibersurfaces::TestPreset Preset = fibersurfaces::TestPreset::MolecularOrbital;
   int Dimensions = 64;
   int Bins = 256;
@@ -127,10 +133,14 @@ void PrintUsage(std::ostream& os, const char* program)
 {
   os << "Usage: " << program
      << " [--histogram] [--preset NAME] [--dims N] [--bins N] [--size WxH] [--output PATH]\n"
-        "       [--compare BASELINE.png [--threshold T]]\n"
+        "       [--segment S] [--guaranteed] [--compare BASELINE.png [--threshold T]]\n"
         "\n"
-        "  --histogram       render the joint histogram of (f1, f2) with the preset's default\n"
-        "                    control polygons (the default, and for now the only mode)\n"
+        "  By default renders the preset's fiber surfaces (its default control polygons) with\n"
+        "  the GPU mapper, and prints the render times.\n"
+        "  --histogram       render the joint histogram of (f1, f2) with the control polygons\n"
+        "                    instead\n"
+        "  --segment S       march segment in voxels for the surfaces (default 0.25)\n"
+        "  --guaranteed      guaranteed-hit marching (range-space sphere tracing)\n"
         "  --preset NAME     test volume preset (default \"Molecular Orbital\"); one of:\n"
         "                   ";
   for (int i = 0; i < fibersurfaces::NumberOfTestPresets; ++i)
@@ -225,6 +235,23 @@ int ParseArguments(int argc, char* argv[], Options* options)
     else if (arg == "--histogram")
     {
       options->RenderMode = Mode::Histogram;
+    }
+    else if (arg == "--guaranteed")
+    {
+      options->Guaranteed = true;
+    }
+    else if (arg == "--segment")
+    {
+      if (!value(&v))
+      {
+        return 1;
+      }
+      if (!ParseDouble(v, &options->SegmentSize) || !(options->SegmentSize >= 1e-3) ||
+        !(options->SegmentSize <= 64.0))
+      {
+        std::cerr << "Error: --segment needs a number of voxels in [0.001, 64], not '" << v << "'.\n";
+        return 1;
+      }
     }
     else if (arg == "--preset")
     {
@@ -690,6 +717,94 @@ int RenderHistogram(const Options& options)
   }
   return 0;
 }
+/// The main job: the preset's fiber surfaces, ray cast by vtkFiberSurfaceVolumeMapper.
+int RenderSurface(const Options& options)
+{
+  const auto start = std::chrono::steady_clock::now();
+  vtkNew<vtkFiberTestVolume> volume;
+  volume->SetPreset(static_cast<int>(options.Preset));
+  volume->SetDimensions(options.Dimensions, options.Dimensions, options.Dimensions);
+  volume->Update();
+  vtkNew<vtkFiberPolygonSet> polygons;
+  volume->GetDefaultPolygons(polygons);
+
+  vtkNew<vtkFiberSurfaceVolumeMapper> mapper;
+  mapper->SetInputConnection(volume->GetOutputPort());
+  mapper->SetPolygons(polygons);
+  mapper->SetSegmentSize(options.SegmentSize);
+  mapper->SetGuaranteedHits(options.Guaranteed);
+  vtkNew<vtkVolumeProperty> property;
+  property->SetAmbient(0.25);
+  property->SetDiffuse(0.75);
+  property->SetSpecular(0.3);
+  property->SetSpecularPower(24.0);
+  vtkNew<vtkVolume> actor;
+  actor->SetMapper(mapper);
+  actor->SetProperty(property);
+
+  DisplayConnection display; // before the window: outlives it
+  vtkNew<vtkRenderWindow> window;
+  vtkNew<vtkGenericRenderWindowInteractor> interactor; // no X event handling wanted
+  interactor->SetRenderWindow(window);
+  if (!display.Attach(window))
+  {
+    return 1;
+  }
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(options.Width, options.Height);
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(0.1, 0.1, 0.15);
+  renderer->SetBackground2(0.3, 0.3, 0.38);
+  renderer->GradientBackgroundOn();
+  renderer->AddVolume(actor);
+  window->AddRenderer(renderer);
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetPosition(3.2, -4.0, 2.6);
+  camera->SetFocalPoint(0.0, 0.0, 0.0);
+  camera->SetViewUp(0.0, 0.0, 1.0);
+  renderer->ResetCamera();
+  camera->Zoom(1.3);
+
+  const auto firstStart = std::chrono::steady_clock::now();
+  window->Render();
+  const double first =
+    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - firstStart).count();
+  if (!mapper->GetLastInputValid())
+  {
+    std::cerr << "Error: the mapper refused its input (see the messages above).\n";
+    return 1;
+  }
+  // A second frame from another angle: what an interactive frame costs once the shader and
+  // the textures exist.
+  camera->Azimuth(1.0);
+  const auto secondStart = std::chrono::steady_clock::now();
+  window->Render();
+  const double second =
+    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - secondStart).count();
+  camera->Azimuth(-1.0);
+  window->Render();
+  if (!WritePNG(window, options.Output))
+  {
+    return 1;
+  }
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cout << "Wrote " << options.Output << " (" << options.Width << "x" << options.Height
+            << ", preset " << fibersurfaces::TestPresetName(options.Preset) << ", "
+            << options.Dimensions << "^3, " << polygons->GetNumberOfPolygons()
+            << " polygons, segment " << options.SegmentSize << " voxel"
+            << (options.Guaranteed ? ", guaranteed hits" : "") << ")\n"
+            << "  first frame " << first << " ms (shader compile, texture upload), next frame "
+            << second << " ms; SDF build " << mapper->GetLastDistanceFieldMilliseconds()
+            << " ms, macrocells " << mapper->GetLastMacrocellMilliseconds() << " ms; total "
+            << seconds << " s\n";
+  if (!options.Baseline.empty())
+  {
+    return CompareWithBaseline(options.Output, options.Baseline, options.Threshold);
+  }
+  return 0;
+}
 } // namespace
 
 int main(int argc, char* argv[])
@@ -714,6 +829,8 @@ int main(int argc, char* argv[])
   {
     case Mode::Histogram:
       return RenderHistogram(options);
+    case Mode::Surface:
+      return RenderSurface(options);
   }
   return 1;
 }

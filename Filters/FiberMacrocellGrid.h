@@ -25,14 +25,17 @@ struct FIBERSURFACESFILTERS_EXPORT MacrocellLayout
 {
   int PointDims[3] = { 1, 1, 1 };
   int CellSize = 1;
+  /// Extra points on each side of every macrocell: 0 for trilinear sampling, 1 for the
+  /// cubic B-spline, whose value inside a cell depends on the 4^3 points around it.
+  int Halo = 0;
   int Cells[3] = { 1, 1, 1 };
 
-  static MacrocellLayout Make(const int pointDims[3], int cellSize);
+  static MacrocellLayout Make(const int pointDims[3], int cellSize, int halo = 0);
   std::size_t NumberOfMacrocells() const
   {
     return static_cast<std::size_t>(this->Cells[0]) * this->Cells[1] * this->Cells[2];
   }
-  /// First and last point index (inclusive) of macrocell m along axis a.
+  /// First and last point index (inclusive) of macrocell m along axis a, halo included.
   void PointRange(int axis, int m, int* first, int* last) const;
 };
 

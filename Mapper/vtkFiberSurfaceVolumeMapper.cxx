@@ -179,6 +179,11 @@ void vtkFiberSurfaceVolumeMapper::SetMinimumStep(double voxels)
   this->MinimumStep = std::min(1.0, std::max(1e-6, voxels));
 }
 
+void vtkFiberSurfaceVolumeMapper::SetInterpolation(int interpolation)
+{
+  this->Interpolation = interpolation == CUBIC_BSPLINE ? CUBIC_BSPLINE : LINEAR;
+}
+
 void vtkFiberSurfaceVolumeMapper::SetExactDistance(bool exact)
 {
   this->ExactDistance = exact;
@@ -320,11 +325,12 @@ void vtkFiberSurfaceVolumeMapper::UpdateTextures(vtkRenderer* ren)
 
   // Macrocells: from the packed pair, only when the data or the cell size changed.
   vtkFloatArray* packed = in.Pair->GetOutput();
+  const int halo = this->Interpolation == CUBIC_BSPLINE ? 1 : 0;
   if (!in.MacrocellTexture || packed->GetMTime() != in.MacrocellPairTime ||
-    in.MacrocellSizeBuilt != this->MacrocellSize)
+    in.MacrocellSizeBuilt != this->MacrocellSize || in.Layout.Halo != halo)
   {
     const auto start = std::chrono::steady_clock::now();
-    in.Layout = fibersurfaces::MacrocellLayout::Make(in.Dims, this->MacrocellSize);
+    in.Layout = fibersurfaces::MacrocellLayout::Make(in.Dims, this->MacrocellSize, halo);
     std::vector<float> ranges(4 * in.Layout.NumberOfMacrocells());
     fibersurfaces::ComputeMacrocellRanges(packed->GetPointer(0), in.Layout, ranges.data());
     std::vector<float> speeds(in.Layout.NumberOfMacrocells());
@@ -470,6 +476,7 @@ void vtkFiberSurfaceVolumeMapper::UpdateUniforms(vtkVolume* vol)
   const float cells[3] = { static_cast<float>(in.Layout.Cells[0]),
     static_cast<float>(in.Layout.Cells[1]), static_cast<float>(in.Layout.Cells[2]) };
   uniforms->SetUniform3f("fiber_dims", dims);
+  uniforms->SetUniformi("fiber_interpolation", this->Interpolation);
   uniforms->SetUniform3f("fiber_macrocellCount", cells);
   uniforms->SetUniformf("fiber_macrocellSize", static_cast<float>(in.Layout.CellSize));
   uniforms->SetUniformf("fiber_segment", static_cast<float>(this->SegmentSize));
@@ -588,6 +595,7 @@ void vtkFiberSurfaceVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SkipEmptySpace: " << this->SkipEmptySpace << "\n";
   os << indent << "GuaranteedHits: " << this->GuaranteedHits << "\n";
   os << indent << "ExactDistance: " << this->ExactDistance << "\n";
+  os << indent << "Interpolation: " << (this->Interpolation == CUBIC_BSPLINE ? "Cubic B-Spline" : "Linear") << "\n";
   os << indent << "MinimumStep: " << this->MinimumStep << "\n";
   os << indent << "MacrocellSize: " << this->MacrocellSize << "\n";
   os << indent << "DistanceFieldResolution: " << this->Internals->Distance->GetResolution() << "\n";

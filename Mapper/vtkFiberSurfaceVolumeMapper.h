@@ -111,6 +111,21 @@ public:
   double GetMinimumStep() const { return this->MinimumStep; }
   ///@}
 
+  enum Interpolations
+  {
+    LINEAR = 0,       ///< trilinear (hardware filtering)
+    CUBIC_BSPLINE = 1 ///< tricubic B-spline (approximating, C2; 8 trilinear fetches per sample)
+  };
+
+  ///@{
+  /// Reconstruction filter of the fields (default LINEAR). The B-spline's macrocells include one
+  /// more voxel on each side (its support). Switching rebuilds the macrocells, not the shader.
+  void SetInterpolation(int interpolation);
+  int GetInterpolation() const { return this->Interpolation; }
+  void SetInterpolationToLinear() { this->SetInterpolation(LINEAR); }
+  void SetInterpolationToCubicBSpline() { this->SetInterpolation(CUBIC_BSPLINE); }
+  ///@}
+
   ///@{
   /// Exact distances (default on): each sample's signed distance is computed from the
   /// polygon vertices in the shader (O(vertices) per sample, sharp corners). Off: the
@@ -164,6 +179,7 @@ protected:
   bool SkipEmptySpace = true;
   bool GuaranteedHits = false;
   bool ExactDistance = true;
+  int Interpolation = LINEAR;
   double MinimumStep = 1e-3;
   int MacrocellSize = 2;
   double LastDistanceFieldMilliseconds = 0.0;

@@ -16,10 +16,44 @@ float g_fiberFirstHit = -1.0;
 float g_fiberOpaqueHit = -1.0;
 float g_fiberDepth = 1.0;
 
-/// Normalised (f1, f2) at index-space point q: hardware trilinear on the RG32F texture.
-vec2 fiberField(vec3 q)
+vec2 fiberTrilinear(vec3 q)
 {
   return texture(in_volume[0], (q + vec3(0.5)) / fiber_dims).rg;
+}
+
+/// Uniform cubic B-spline (approximating, C2) from 8 trilinear fetches instead of 64 texel
+/// reads (Sigg & Hadwiger, GPU Gems 2, ch. 20): per axis the 4 weights are folded into two
+/// linear lookups at offsets inside [i-1, i] and [i+1, i+2]. Clamp-to-edge repeats the border
+/// samples, as the CPU reference tracer's clamped indices do.
+vec2 fiberBSpline(vec3 q)
+{
+  vec3 i = floor(q);
+  vec3 f = q - i;
+  vec3 f2 = f * f;
+  vec3 f3 = f2 * f;
+  vec3 w0 = (1.0 - 3.0 * f + 3.0 * f2 - f3) / 6.0;
+  vec3 w1 = (4.0 - 6.0 * f2 + 3.0 * f3) / 6.0;
+  vec3 w2 = (1.0 + 3.0 * f + 3.0 * f2 - 3.0 * f3) / 6.0;
+  vec3 w3 = f3 / 6.0;
+  vec3 g0 = w0 + w1;
+  vec3 g1 = w2 + w3;
+  vec3 p0 = i - 1.0 + w1 / g0; // index positions of the two linear lookups per axis
+  vec3 p1 = i + 1.0 + w3 / g1;
+  vec2 sum = vec2(0.0);
+  for (int c = 0; c < 8; ++c)
+  {
+    bvec3 high = bvec3((c & 1) != 0, (c & 2) != 0, (c & 4) != 0);
+    vec3 p = mix(p0, p1, vec3(high));
+    vec3 g = mix(g0, g1, vec3(high));
+    sum += g.x * g.y * g.z * fiberTrilinear(p);
+  }
+  return sum;
+}
+
+/// Normalised (f1, f2) at index-space point q, with the chosen reconstruction filter.
+vec2 fiberField(vec3 q)
+{
+  return fiber_interpolation == 1 ? fiberBSpline(q) : fiberTrilinear(q);
 }
 
 /// NaN/inf samples were packed below 0 ("no data"); interpolation towards them too.

@@ -35,7 +35,7 @@ std::vector<float> RandomPair(const int dims[3], unsigned seed)
 }
 
 /// Brute force: every point that a trilinear sample inside the macrocell can read.
-void BruteForce(const std::vector<float>& pair, const int dims[3], int n, const int m[3], float out[4])
+void BruteForce(const std::vector<float>& pair, const int dims[3], int n, const int m[3], float out[4], int halo = 0)
 {
   const float inf = std::numeric_limits<float>::infinity();
   out[0] = out[2] = inf;
@@ -50,8 +50,8 @@ void BruteForce(const std::vector<float>& pair, const int dims[3], int n, const 
         {
           // Point p belongs to macrocell m if it is a corner of one of its cells, or the
           // axis has a single point.
-          const int first = std::min(m[a] * n, dims[a] - 1);
-          const int last = std::min((m[a] + 1) * n, dims[a] - 1);
+          const int first = std::max(0, std::min(m[a] * n, dims[a] - 1) - halo);
+          const int last = std::min((m[a] + 1) * n + halo, dims[a] - 1);
           inside = inside && ijk[a] >= first && ijk[a] <= last;
         }
         if (!inside)
@@ -71,9 +71,9 @@ void BruteForce(const std::vector<float>& pair, const int dims[3], int n, const 
       }
 }
 
-void CheckAgainstBruteForce(const std::vector<float>& pair, const int dims[3], int n)
+void CheckAgainstBruteForce(const std::vector<float>& pair, const int dims[3], int n, int halo = 0)
 {
-  const auto layout = fs::MacrocellLayout::Make(dims, n);
+  const auto layout = fs::MacrocellLayout::Make(dims, n, halo);
   std::vector<float> out(4 * layout.NumberOfMacrocells());
   fs::ComputeMacrocellRanges(pair.data(), layout, out.data());
   for (int mz = 0; mz < layout.Cells[2]; ++mz)
@@ -82,7 +82,7 @@ void CheckAgainstBruteForce(const std::vector<float>& pair, const int dims[3], i
       {
         const int m[3] = { mx, my, mz };
         float expected[4];
-        BruteForce(pair, dims, n, m, expected);
+        BruteForce(pair, dims, n, m, expected, halo);
         const float* got = &out[4 * ((static_cast<std::size_t>(mz) * layout.Cells[1] + my) * layout.Cells[0] + mx)];
         for (int c = 0; c < 4; ++c)
         {
@@ -120,6 +120,9 @@ TEST(MacrocellGrid, MatchesBruteForceForAnyDimsAndSize)
       CheckAgainstBruteForce(pair, dims, n);
     }
     CheckAgainstBruteForce(pair, dims, 64); // one macrocell for everything
+    // The B-spline's halo: one more point on each side.
+    CheckAgainstBruteForce(pair, dims, 2, 1);
+    CheckAgainstBruteForce(pair, dims, 3, 1);
   }
 }
 

@@ -39,12 +39,14 @@ std::vector<double> RevolutionReference(FiberScene& scene, int dims)
   return reference;
 }
 
-/// The CPU reference tracer on the very volume the mapper renders (trilinear, double).
-std::vector<double> TracerReference(FiberScene& scene, double stepVoxels)
+/// The CPU reference tracer on the very volume the mapper renders (double precision, the
+/// same reconstruction filter).
+std::vector<double> TracerReference(FiberScene& scene, double stepVoxels,
+  fibersurfaces::ImageSampler::Interpolation interpolation = fibersurfaces::ImageSampler::Interpolation::Linear)
 {
   vtkImageData* image = scene.Source->GetOutput();
   const fibersurfaces::ImageSampler field(image, image->GetPointData()->GetArray("f1"),
-    image->GetPointData()->GetArray("f2"));
+    image->GetPointData()->GetArray("f2"), interpolation);
   fibersurfaces::ReferenceTracer tracer;
   tracer.Camera = scene.TracerCamera();
   int* size = scene.Window->GetSize();
@@ -90,18 +92,26 @@ TEST(FiberSurfaceAccuracy, RevolutionGuaranteedAgainstClosedForm)
   EXPECT_LE(e.FalseFraction, 0.0005);
 }
 
-TEST(FiberSurfaceAccuracy, MolecularOrbitalAgainstReferenceTracer)
+namespace
 {
-  // Three polygons on smooth sampled data. All opaque here: with a translucent one in front
-  // the mapper's depth is the first opaque hit behind it, the tracer's the first of any.
-  const int dims = 48;
-  FiberScene scene(vtkFiberTestVolume::MOLECULAR_ORBITAL, dims, 160, 160);
+void MakeOpaque(FiberScene& scene)
+{
   for (int p = 0; p < scene.Polygons->GetNumberOfPolygons(); ++p)
   {
     double rgba[4];
     scene.Polygons->GetColor(p, rgba);
     scene.Polygons->SetColor(p, rgba[0], rgba[1], rgba[2], 1.0);
   }
+}
+}
+
+TEST(FiberSurfaceAccuracy, MolecularOrbitalAgainstReferenceTracer)
+{
+  // Three polygons on smooth sampled data. All opaque here: with a translucent one in front
+  // the mapper's depth is the first opaque hit behind it, the tracer's the first of any.
+  const int dims = 48;
+  FiberScene scene(vtkFiberTestVolume::MOLECULAR_ORBITAL, dims, 160, 160);
+  MakeOpaque(scene);
   scene.Mapper->SetSegmentSize(0.25);
   scene.Render();
   const DepthErrors e =
@@ -110,4 +120,27 @@ TEST(FiberSurfaceAccuracy, MolecularOrbitalAgainstReferenceTracer)
   EXPECT_GT(e.ReferenceHits, 3000u);
   EXPECT_LE(e.RmsVoxels, 0.02);
   EXPECT_LE(e.MissedFraction + e.FalseFraction, 0.005);
+}
+
+TEST(FiberSurfaceAccuracy, CubicBSplineAgainstReferenceTracer)
+{
+  // The B-spline mapper against the tracer with the same B-spline, on coarse data where the
+  // two filters differ visibly.
+  const int dims = 24;
+  FiberScene scene(vtkFiberTestVolume::MOLECULAR_ORBITAL, dims, 160, 160);
+  MakeOpaque(scene);
+  scene.Mapper->SetInterpolationToCubicBSpline();
+  scene.Mapper->SetSegmentSize(0.25);
+  scene.Render();
+  const std::vector<double> rendered = scene.RenderedDistances();
+  const DepthErrors e = CompareDepths(rendered,
+    TracerReference(scene, 0.02, fibersurfaces::ImageSampler::Interpolation::CubicBSpline), 2.0 / (dims - 1));
+  Report("Molecular Orbital 24^3 @160^2 B-spline vs B-spline tracer", e);
+  EXPECT_GT(e.ReferenceHits, 3000u);
+  EXPECT_LE(e.RmsVoxels, 0.02);
+  EXPECT_LE(e.MissedFraction + e.FalseFraction, 0.005);
+  // And it is really a different surface from the trilinear one.
+  const DepthErrors againstLinear = CompareDepths(rendered, TracerReference(scene, 0.02), 2.0 / (dims - 1));
+  Report("  same render vs the trilinear tracer", againstLinear);
+  EXPECT_GT(againstLinear.RmsVoxels, 0.05);
 }

@@ -77,6 +77,20 @@ TEST(FiberSurfaceRendering, OpenPolylineImage)
   ExpectBaseline(scene, "FiberOpenPolyline");
 }
 
+TEST(FiberSurfaceRendering, CubicBSplineAgainstLinearImage)
+{
+  // Coarse data (12^3) where trilinear reconstruction shows its cell facets and the
+  // B-spline is smooth (and slightly shrunk: it approximates rather than interpolates).
+  FiberScene linear(vtkFiberTestVolume::SPHERE_PLANE, 12, 300, 300);
+  ExpectBaseline(linear, "FiberSpherePlaneLinear12");
+  FiberScene bspline(vtkFiberTestVolume::SPHERE_PLANE, 12, 300, 300);
+  bspline.Mapper->SetInterpolationToCubicBSpline();
+  ExpectBaseline(bspline, "FiberSpherePlaneBSpline12");
+  // The outlines differ by a pixel or two, which vtkImageDifference forgives by design; that
+  // the B-spline really is another surface is asserted on depths in
+  // FiberSurfaceAccuracy.CubicBSplineAgainstReferenceTracer.
+}
+
 TEST(FiberSurfaceRendering, SkippingNeverChangesTheSurface)
 {
   for (bool guaranteed : { false, true })

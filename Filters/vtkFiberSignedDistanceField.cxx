@@ -76,6 +76,12 @@ struct PolygonPlaneBuilder
   int Resolution = 0;
   float MaxDistance = 2.0f;
   float* Plane = nullptr;
+  // The clamp of the segment parameter t. Kept as data members rather than literals on
+  // purpose: with literal 0 and 1, GCC (under the default -ftrapping-math) sinks `t * Dx` into
+  // the clamp's branches, folds it to `Dx * 0.0` there and then refuses to if-convert and
+  // vectorise the inner loop because that product "could trap". Loaded values cannot be folded.
+  float TMin = 0.0f;
+  float TMax = 1.0f;
 
   void Prepare()
   {
@@ -107,6 +113,8 @@ struct PolygonPlaneBuilder
   {
     const int r = this->Resolution;
     const float maxD2 = this->MaxDistance * this->MaxDistance;
+    const float tMin = this->TMin;
+    const float tMax = this->TMax;
     std::vector<float> best(r);
     std::vector<float> xs(r);
     std::vector<double> crossings;
@@ -121,18 +129,28 @@ struct PolygonPlaneBuilder
       std::fill(best.begin(), best.end(), maxD2);
       for (const ClippedSegment& s : this->Segments)
       {
+        // Copies in locals: `out` is a float* and could otherwise alias the segment's fields.
+        const float sx = s.Ax;
+        const float dx = s.Dx;
+        const float dy = s.Dy;
+        const float invLength2 = s.InvLength2;
         const float ay = py - s.Ay;
+        const float ayDy = ay * dy;
         const float* x = xs.data();
         float* out = best.data();
         for (int i = 0; i < r; ++i)
         {
-          const float ax = x[i] - s.Ax;
-          float t = (ax * s.Dx + ay * s.Dy) * s.InvLength2;
-          t = t < 0.0f ? 0.0f : (t > 1.0f ? 1.0f : t);
-          const float ex = ax - t * s.Dx;
-          const float ey = ay - t * s.Dy;
+          const float ax = x[i] - sx;
+          float t = (ax * dx + ayDy) * invLength2;
+          // One comparison per select (no nested ternary) so that if-conversion need not
+          // speculate a comparison either.
+          t = t > tMin ? t : tMin;
+          t = t < tMax ? t : tMax;
+          const float ex = ax - t * dx;
+          const float ey = ay - t * dy;
           const float d2 = ex * ex + ey * ey;
-          out[i] = d2 < out[i] ? d2 : out[i];
+          const float o = out[i];
+          out[i] = d2 < o ? d2 : o;
         }
       }
       float* row = this->Plane + static_cast<std::size_t>(j) * r;
@@ -213,18 +231,22 @@ int vtkFiberSignedDistanceField::Update()
   const std::size_t texels = static_cast<std::size_t>(this->Resolution) * this->Resolution;
   this->Planes.resize(polygonCount);
   this->Valid.assign(polygonCount, false);
-  int validCount = 0;
+  std::vector<PolygonPlaneBuilder> builders;
+  builders.reserve(polygonCount);
   for (int p = 0; p < polygonCount; ++p)
   {
     std::vector<float>& plane = this->Planes[p];
-    plane.assign(texels, static_cast<float>(this->MaximumDistance));
     std::string reason;
     if (!this->Polygons->IsValid(p, &reason))
     {
+      plane.assign(texels, static_cast<float>(this->MaximumDistance));
       vtkWarningMacro(<< "Control polygon " << p << " is ignored: " << reason << ".");
       continue;
     }
-    PolygonPlaneBuilder builder;
+    // Every texel of a valid polygon's plane is written by BuildRows.
+    plane.resize(texels);
+    builders.emplace_back();
+    PolygonPlaneBuilder& builder = builders.back();
     for (const Point2& v : this->Polygons->GetCleanVertices(p))
     {
       builder.Vertices.push_back(map.Normalise(v));
@@ -234,12 +256,34 @@ int vtkFiberSignedDistanceField::Update()
     builder.MaxDistance = static_cast<float>(this->MaximumDistance);
     builder.Plane = plane.data();
     builder.Prepare();
-    // Grain of 16 rows: enough work per task to hide scheduling cost at 64^2..1024^2.
-    vtkSMPTools::For(0, this->Resolution, 16,
-      [&builder](vtkIdType begin, vtkIdType end) { builder.BuildRows(static_cast<int>(begin), static_cast<int>(end)); });
     this->Valid[p] = true;
-    ++validCount;
   }
+  const int validCount = static_cast<int>(builders.size());
+
+  // One parallel loop over the rows of all planes: the STDThread backend of VTK 9.2 starts a
+  // fresh thread pool per vtkSMPTools::For (about 0.2 ms on 2 cores), more than a small
+  // plane costs. For the same reason a build of less work than that runs as one chunk, which
+  // every backend executes inline on the calling thread.
+  const vtkIdType r = this->Resolution;
+  const vtkIdType rows = r * validCount;
+  double work = 0.0; // texel x segment evaluations (+1 per texel for the root and the sign)
+  for (const PolygonPlaneBuilder& builder : builders)
+  {
+    work += static_cast<double>(r) * r * (builder.Segments.size() + 1);
+  }
+  const vtkIdType grain = work < 262144.0
+    ? std::max<vtkIdType>(rows, 1)
+    : std::max<vtkIdType>(16, rows / (8 * std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads())));
+  vtkSMPTools::For(0, rows, grain, [&builders, r](vtkIdType begin, vtkIdType end) {
+    while (begin < end)
+    {
+      const vtkIdType b = begin / r;
+      const vtkIdType rowBegin = begin % r;
+      const vtkIdType rowEnd = std::min(r, rowBegin + (end - begin));
+      builders[b].BuildRows(static_cast<int>(rowBegin), static_cast<int>(rowEnd));
+      begin += rowEnd - rowBegin;
+    }
+  });
   this->BuildTime = inputTime;
   this->LastBuildMilliseconds =
     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

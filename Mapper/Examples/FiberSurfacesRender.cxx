@@ -46,6 +46,7 @@
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkTable.h"
 #include "vtkTesting.h"
@@ -809,6 +810,10 @@ int RenderSurface(const Options& options)
 
 int main(int argc, char* argv[])
 {
+  // Debian's VTK defaults to the Sequential vtkSMPTools backend; use threads unless told
+  // otherwise (VTK_SMP_BACKEND_IN_USE).
+  const char* backend = std::getenv("VTK_SMP_BACKEND_IN_USE");
+  vtkSMPTools::SetBackend(backend && *backend ? backend : "STDThread");
   Options options;
   const int parsed = ParseArguments(argc, argv, &options);
   if (parsed < 0)

@@ -1,0 +1,177 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Renderer benchmark: frame time against error for vtkFiberSurfaceVolumeMapper, as markdown
+// tables (BENCHMARKS.md). Errors are DESIGN.md section 5 measures against the CPU reference
+// tracer on the very volume rendered (trilinear, double precision). Needs a display (run
+// under xvfb-run -a -s "-screen 0 1280x1024x24 -noreset"). Asserts nothing about time.
+//
+//   FiberRenderBenchmark [--quick]
+#include "FiberRenderHelpers.h"
+
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <string>
+#include <vector>
+
+using fibertest::CompareDepths;
+using fibertest::DepthErrors;
+using fibertest::FiberScene;
+
+namespace
+{
+struct Timing
+{
+  double Median = 0, Min = 0, Max = 0;
+};
+
+/// Renders `frames` times (after one warm-up frame that builds shaders and textures),
+/// nudging the camera so every frame really draws.
+Timing TimeFrames(FiberScene& scene, int frames)
+{
+  scene.Render();
+  std::vector<double> ms;
+  vtkCamera* camera = scene.Renderer->GetActiveCamera();
+  for (int f = 0; f < frames; ++f)
+  {
+    camera->Azimuth(f % 2 ? -0.5 : 0.5);
+    const auto start = std::chrono::steady_clock::now();
+    scene.Render();
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  }
+  if (frames % 2)
+  {
+    camera->Azimuth(-0.5);
+  }
+  std::sort(ms.begin(), ms.end());
+  return { ms[ms.size() / 2], ms.front(), ms.back() };
+}
+
+std::vector<double> Reference(FiberScene& scene, double stepVoxels)
+{
+  vtkImageData* image = scene.Source->GetOutput();
+  const fibersurfaces::ImageSampler field(
+    image, image->GetPointData()->GetArray("f1"), image->GetPointData()->GetArray("f2"));
+  fibersurfaces::ReferenceTracer tracer;
+  tracer.Camera = scene.TracerCamera();
+  int* size = scene.Window->GetSize();
+  tracer.Width = size[0];
+  tracer.Height = size[1];
+  tracer.StepVoxels = stepVoxels;
+  double r1[2], r2[2];
+  image->GetPointData()->GetArray("f1")->GetRange(r1);
+  image->GetPointData()->GetArray("f2")->GetRange(r2);
+  tracer.RangeMap = fibersurfaces::FiberRangeMap::FromDataRange(r1, r2);
+  tracer.SetPolygons(scene.Polygons);
+  return tracer.Trace(field, field.GetGrid()).Distance;
+}
+
+void MakeOpaque(FiberScene& scene)
+{
+  for (int p = 0; p < scene.Polygons->GetNumberOfPolygons(); ++p)
+  {
+    double rgba[4];
+    scene.Polygons->GetColor(p, rgba);
+    scene.Polygons->SetColor(p, rgba[0], rgba[1], rgba[2], 1.0);
+  }
+}
+}
+
+int main(int argc, char* argv[])
+{
+  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  // Debian's VTK defaults to the Sequential backend; use threads unless told otherwise.
+  const char* backend = std::getenv("VTK_SMP_BACKEND_IN_USE");
+  vtkSMPTools::SetBackend(backend && *backend ? backend : "STDThread");
+  const int image = quick ? 96 : 256;
+  const int frames = quick ? 1 : 5;
+  std::printf("# FiberRenderBenchmark%s: %dx%d images, median/min/max of %d frames, SMP %s x %d\n\n",
+    quick ? " (quick)" : "", image, image, frames, vtkSMPTools::GetBackend(),
+    vtkSMPTools::GetEstimatedNumberOfThreads());
+
+  // 1. Speed against error over segment sizes, fixed and guaranteed, on the hard case.
+  {
+    const int dims = quick ? 24 : 64;
+    const double referenceStep = quick ? 0.05 : 0.01;
+    std::printf("## Marschner-Lobb %d^3: segment size against error (reference: CPU tracer, step %g voxel)\n\n",
+      dims, referenceStep);
+    std::printf("| mode | segment (voxel) | ms median | ms min | ms max | rms_depth_err_vox | p99_depth_err_vox | missed_px_frac | of which wrong surface | false_px_frac |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+    FiberScene scene(vtkFiberTestVolume::MARSCHNER_LOBB, dims, image, image);
+    scene.Render();
+    const std::vector<double> reference = Reference(scene, referenceStep);
+    const std::vector<double> segments = quick ? std::vector<double>{ 1.0, 0.25 }
+                                               : std::vector<double>{ 2.0, 1.0, 0.5, 0.25, 0.1, 0.05 };
+    for (bool guaranteed : { false, true })
+    {
+      for (double segment : segments)
+      {
+        scene.Mapper->SetGuaranteedHits(guaranteed);
+        scene.Mapper->SetSegmentSize(segment);
+        const Timing t = TimeFrames(scene, frames);
+        const DepthErrors e = CompareDepths(scene.RenderedDistances(), reference, 2.0 / (dims - 1));
+        std::printf("| %s | %g | %.1f | %.1f | %.1f | %.2e | %.2e | %.5f | %.5f | %.5f |\n",
+          guaranteed ? "guaranteed" : "fixed", segment, t.Median, t.Min, t.Max, e.RmsVoxels,
+          e.P99Voxels, e.MissedFraction, e.WrongSurfaceFraction, e.FalseFraction);
+        if (guaranteed)
+        {
+          break; // the segment size only applies to no-data stretches in guaranteed mode
+        }
+      }
+    }
+    std::printf("\n");
+  }
+
+  // 2. Macrocell size (and skipping off) against frame time.
+  {
+    const int dims = quick ? 32 : 128;
+    std::printf("## Molecular Orbital %d^3, 3 polygons, segment 0.25: macrocell size\n\n", dims);
+    std::printf("| macrocell (voxels) | skipping | ms median | ms min | ms max | macrocell build ms |\n");
+    std::printf("|---|---|---|---|---|---|\n");
+    FiberScene scene(vtkFiberTestVolume::MOLECULAR_ORBITAL, dims, image, image);
+    MakeOpaque(scene);
+    for (int n : { 1, 2, 4, 8 })
+    {
+      scene.Mapper->SetMacrocellSize(n);
+      scene.Mapper->SetSkipEmptySpace(true);
+      const Timing t = TimeFrames(scene, frames);
+      std::printf("| %d | on | %.1f | %.1f | %.1f | %.1f |\n", n, t.Median, t.Min, t.Max,
+        scene.Mapper->GetLastMacrocellMilliseconds());
+    }
+    scene.Mapper->SetMacrocellSize(2);
+    scene.Mapper->SetSkipEmptySpace(false);
+    const Timing t = TimeFrames(scene, frames);
+    std::printf("| 2 | off | %.1f | %.1f | %.1f | - |\n\n", t.Median, t.Min, t.Max);
+  }
+
+  // 3. Volume size against frame time and edit latency (a polygon edit: SDF rebuild + upload).
+  {
+    std::printf("## Molecular Orbital, segment 0.25: volume size, frame time and polygon-edit latency\n\n");
+    std::printf("| volume | voxels | ms median | ms min | ms max | edit: SDF build+upload ms | edit: next frame ms |\n");
+    std::printf("|---|---|---|---|---|---|---|\n");
+    const std::vector<int> sizes = quick ? std::vector<int>{ 16, 32 } : std::vector<int>{ 64, 128, 256 };
+    for (int dims : sizes)
+    {
+      FiberScene scene(vtkFiberTestVolume::MOLECULAR_ORBITAL, dims, image, image);
+      MakeOpaque(scene);
+      const Timing t = TimeFrames(scene, frames);
+      // The edit: move one vertex, render once.
+      double v[2];
+      scene.Polygons->GetVertex(0, 0, v);
+      scene.Polygons->SetVertex(0, 0, v[0] + 0.01, v[1]);
+      const auto start = std::chrono::steady_clock::now();
+      scene.Render();
+      const double frame = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+      std::printf("| %d^3 | %.1fM | %.1f | %.1f | %.1f | %.2f | %.1f |\n", dims,
+        dims * static_cast<double>(dims) * dims / 1e6, t.Median, t.Min, t.Max,
+        scene.Mapper->GetLastDistanceFieldMilliseconds(), frame);
+    }
+    std::printf("\n");
+  }
+  std::printf("FiberRenderBenchmark: done\n");
+  return 0;
+}

@@ -1,1 +1,10 @@
-
+# pvpython tests: the plugin as ParaView users load it.
+set(_fibersurfaces_plugin
+  "${CMAKE_BINARY_DIR}/lib/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/FiberSurfaces/FiberSurfaces.so")
+add_test(NAME Python.PluginLoads
+  COMMAND ParaView::pvpython --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginLoads.py" "${_fibersurfaces_plugin}")
+set_tests_properties(Python.PluginLoads PROPERTIES
+  PASS_REGULAR_EXPRESSION "TestPluginLoads: ok"
+  TIMEOUT 120
+  LABELS "python")

@@ -19,6 +19,9 @@
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLActor.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -35,6 +38,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <vector>
 
 namespace
@@ -393,7 +397,7 @@ void vtkFiberSurfaceVolumeMapper::UpdateTextures(vtkRenderer* ren)
   }
 }
 
-void vtkFiberSurfaceVolumeMapper::UpdateUniforms(vtkVolume* vol)
+void vtkFiberSurfaceVolumeMapper::UpdateUniforms(vtkRenderer* ren, vtkVolume* vol)
 {
   vtkInternals& in = *this->Internals;
   vtkFiberPolygonSet* polygons = in.Polygons;
@@ -498,6 +502,45 @@ void vtkFiberSurfaceVolumeMapper::UpdateUniforms(vtkVolume* vol)
     static_cast<float>(property->GetDiffuse()), static_cast<float>(property->GetSpecular()),
     static_cast<float>(std::max(1.0, property->GetSpecularPower())) };
   uniforms->SetUniform4f("fiber_material", material);
+
+  // The renderer's lights, as directions towards the light in dataset space (positional
+  // lights are taken as directional, from their focal point).
+  float lightDirection[4][3] = {};
+  float lightColor[4][3] = {};
+  int lightCount = 0;
+  vtkNew<vtkMatrix4x4> worldToDataset;
+  vtkMatrix4x4::Invert(vol->GetMatrix(), worldToDataset);
+  vtkLightCollection* lights = ren->GetLights();
+  vtkCollectionSimpleIterator it;
+  lights->InitTraversal(it);
+  while (vtkLight* light = lights->GetNextLight(it))
+  {
+    if (!light->GetSwitch() || lightCount >= 4)
+    {
+      continue;
+    }
+    double position[3], focal[3];
+    light->GetTransformedPosition(position);
+    light->GetTransformedFocalPoint(focal);
+    const double world[4] = { position[0] - focal[0], position[1] - focal[1], position[2] - focal[2], 0.0 };
+    double dataset[4];
+    worldToDataset->MultiplyPoint(world, dataset);
+    const double length = std::sqrt(dataset[0] * dataset[0] + dataset[1] * dataset[1] + dataset[2] * dataset[2]);
+    if (!(length > 0.0))
+    {
+      continue;
+    }
+    const double* diffuse = light->GetDiffuseColor();
+    for (int c = 0; c < 3; ++c)
+    {
+      lightDirection[lightCount][c] = static_cast<float>(dataset[c] / length);
+      lightColor[lightCount][c] = static_cast<float>(diffuse[c] * light->GetIntensity());
+    }
+    ++lightCount;
+  }
+  uniforms->SetUniformi("fiber_lightCount", lightCount);
+  uniforms->SetUniform3fv("fiber_lightDirection", 4, lightDirection);
+  uniforms->SetUniform3fv("fiber_lightColor", 4, lightColor);
   uniforms->SetUniformi("fiber_sdf", in.DistanceTexture->GetTextureUnit());
   uniforms->SetUniformi("fiber_macrocells", in.MacrocellTexture->GetTextureUnit());
   uniforms->SetUniformi("fiber_macrocellSpeed", in.SpeedTexture->GetTextureUnit());
@@ -520,7 +563,7 @@ void vtkFiberSurfaceVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   this->Internals->DistanceTexture->Activate();
   this->Internals->MacrocellTexture->Activate();
   this->Internals->SpeedTexture->Activate();
-  this->UpdateUniforms(vol);
+  this->UpdateUniforms(ren, vol);
 
   // Fiber surfaces write depth: ask the base class to leave the GL state to us, and set the
   // state a surface with premultiplied colour needs.

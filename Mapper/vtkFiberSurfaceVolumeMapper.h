@@ -16,8 +16,8 @@
  * SegmentSize voxels, and a sign change of a closed polygon's d between two samples (or a
  * range-space chord crossing an open polyline) is refined on real samples with
  * RefinementIterations secant/bisection steps. Hits are shaded with the chain-rule normal
- * dd/du1 grad u1 + dd/du2 grad u2 (the volume property's ambient/diffuse/specular, a
- * headlight, two-sided) and composited front to back in the polygons' RGBA; the first opaque
+ * dd/du1 grad u1 + dd/du2 grad u2 (Blinn-Phong with the volume property's ambient, diffuse,
+ * specular and specular power and up to four of the renderer's lights, two-sided) and composited front to back in the polygons' RGBA; the first opaque
  * hit ends the ray and writes gl_FragDepth, so fiber surfaces and polygonal actors occlude
  * each other in both directions.
  *
@@ -170,7 +170,7 @@ protected:
   bool PrepareInput();
   void InstallShaderReplacements(vtkVolume* vol);
   void UpdateTextures(vtkRenderer* ren);
-  void UpdateUniforms(vtkVolume* vol);
+  void UpdateUniforms(vtkRenderer* ren, vtkVolume* vol);
 
   char* FiberArray1 = nullptr;
   char* FiberArray2 = nullptr;

@@ -22,3 +22,6 @@ uniform int fiber_vertexStart[4];
 uniform int fiber_vertexCount[4];
 uniform float fiber_sdfResolution;
 uniform vec4 fiber_material;          // ambient, diffuse, specular, specular power
+uniform int fiber_lightCount;         // the renderer's lights that are on (0: a headlight)
+uniform vec3 fiber_lightDirection[4]; // towards each light, dataset space
+uniform vec3 fiber_lightColor[4];     // diffuse colour times intensity

@@ -240,10 +240,19 @@ void fiberComposite(int poly, int segment, float t)
   {
     normal = -normal; // two-sided
   }
-  // Headlight: the light sits at the camera, so L = V and H = V.
-  float cosine = max(dot(normal, view), 0.0);
-  vec3 color = fiber_colors[poly].rgb * (fiber_material.x + fiber_material.y * cosine) +
-    vec3(fiber_material.z * pow(cosine, fiber_material.w));
+  // Blinn-Phong with the renderer's lights (directional, as VTK's default headlight is);
+  // with none switched on, a headlight at the camera.
+  vec3 base = fiber_colors[poly].rgb;
+  vec3 color = base * fiber_material.x;
+  int lights = fiber_lightCount;
+  for (int i = 0; i < max(lights, 1); ++i)
+  {
+    vec3 light = lights > 0 ? fiber_lightDirection[i] : view;
+    vec3 lightColor = lights > 0 ? fiber_lightColor[i] : vec3(1.0);
+    vec3 halfway = normalize(light + view);
+    color += lightColor * (base * fiber_material.y * max(dot(normal, light), 0.0) +
+      vec3(fiber_material.z * pow(max(dot(normal, halfway), 0.0), fiber_material.w)));
+  }
   float alpha = fiber_colors[poly].a;
   g_fragColor.rgb += (1.0 - g_fragColor.a) * alpha * color;
   g_fragColor.a += (1.0 - g_fragColor.a) * alpha;

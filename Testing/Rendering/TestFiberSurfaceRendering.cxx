@@ -7,6 +7,9 @@
 
 #include "vtkActor.h"
 #include "vtkCellData.h"
+#include "vtkLight.h"
+#include "vtkMath.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
@@ -89,6 +92,50 @@ TEST(FiberSurfaceRendering, CubicBSplineAgainstLinearImage)
   // The outlines differ by a pixel or two, which vtkImageDifference forgives by design; that
   // the B-spline really is another surface is asserted on depths in
   // FiberSurfaceAccuracy.CubicBSplineAgainstReferenceTracer.
+}
+
+TEST(FiberSurfaceRendering, SceneLightsShadeTheSurface)
+{
+  // One scene light from the camera's right, then one from its left: the lit side of the
+  // sphere-shell must follow it.
+  auto sideBrightness = [](double side, double* left, double* right) {
+    FiberScene scene(vtkFiberTestVolume::SPHERE_PLANE, 32, 160, 160);
+    scene.Renderer->AutomaticLightCreationOff();
+    vtkNew<vtkLight> light;
+    light->SetLightTypeToSceneLight();
+    vtkCamera* camera = scene.Renderer->GetActiveCamera();
+    double right3[3], forward[3], up[3];
+    camera->GetViewUp(up);
+    camera->GetDirectionOfProjection(forward);
+    vtkMath::Cross(forward, up, right3);
+    light->SetPosition(10 * side * right3[0], 10 * side * right3[1], 10 * side * right3[2]);
+    light->SetFocalPoint(0, 0, 0);
+    scene.Renderer->AddLight(light);
+    scene.Render();
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(scene.Window);
+    grab->ReadFrontBufferOff();
+    grab->Update();
+    vtkDataArray* rgb = grab->GetOutput()->GetPointData()->GetScalars();
+    double sums[2] = { 0, 0 };
+    for (int j = 0; j < 160; ++j)
+      for (int i = 0; i < 160; ++i)
+      {
+        const vtkIdType id = j * 160 + i;
+        // Light above the background's level (its RGB sum is 89).
+        const double sum = rgb->GetComponent(id, 0) + rgb->GetComponent(id, 1) + rgb->GetComponent(id, 2);
+        sums[i < 80 ? 0 : 1] += std::max(0.0, sum - 100.0);
+      }
+    *left = sums[0];
+    *right = sums[1];
+  };
+  double left1, right1, left2, right2;
+  sideBrightness(+1.0, &left1, &right1);
+  sideBrightness(-1.0, &left2, &right2);
+  // Moving the light from the right to the left moves the brightness with it (the surface
+  // itself is not symmetric, so compare the two renders rather than the halves).
+  EXPECT_GT(right1, 1.5 * right2);
+  EXPECT_GT(left2, 1.5 * left1);
 }
 
 TEST(FiberSurfaceRendering, SkippingNeverChangesTheSurface)

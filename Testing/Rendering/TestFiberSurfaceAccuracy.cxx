@@ -5,7 +5,11 @@
 #include "FiberClosedForms.h"
 #include "FiberRenderHelpers.h"
 
+#include "vtkDoubleArray.h"
+
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 using fibertest::CompareDepths;
 using fibertest::DepthErrors;
@@ -42,9 +46,10 @@ std::vector<double> RevolutionReference(FiberScene& scene, int dims)
 /// The CPU reference tracer on the very volume the mapper renders (double precision, the
 /// same reconstruction filter).
 std::vector<double> TracerReference(FiberScene& scene, double stepVoxels,
-  fibersurfaces::ImageSampler::Interpolation interpolation = fibersurfaces::ImageSampler::Interpolation::Linear)
+  fibersurfaces::ImageSampler::Interpolation interpolation = fibersurfaces::ImageSampler::Interpolation::Linear,
+  vtkImageData* input = nullptr)
 {
-  vtkImageData* image = scene.Source->GetOutput();
+  vtkImageData* image = input ? input : scene.Source->GetOutput();
   const fibersurfaces::ImageSampler field(image, image->GetPointData()->GetArray("f1"),
     image->GetPointData()->GetArray("f2"), interpolation);
   fibersurfaces::ReferenceTracer tracer;
@@ -143,4 +148,142 @@ TEST(FiberSurfaceAccuracy, CubicBSplineAgainstReferenceTracer)
   const DepthErrors againstLinear = CompareDepths(rendered, TracerReference(scene, 0.02), 2.0 / (dims - 1));
   Report("  same render vs the trilinear tracer", againstLinear);
   EXPECT_GT(againstLinear.RmsVoxels, 0.05);
+}
+
+namespace
+{
+/// Molecular Orbital sampled on an arbitrary grid: origin (1, 2, 3), anisotropic spacing and
+/// a direction matrix rotating the index axes 30 degrees about z. The fields are the preset
+/// at the point's position in [-1, 1]^3 index-normalised coordinates, so the same shapes
+/// appear, sheared and rotated in world space.
+vtkSmartPointer<vtkImageData> OrientedMolecularOrbital(const int dims[3])
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(dims[0], dims[1], dims[2]);
+  image->SetOrigin(1.0, 2.0, 3.0);
+  image->SetSpacing(0.05, 0.04, 0.065);
+  const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
+  image->SetDirectionMatrix(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0);
+  vtkNew<vtkDoubleArray> f1, f2;
+  f1->SetName("f1");
+  f2->SetName("f2");
+  for (int k = 0; k < dims[2]; ++k)
+    for (int j = 0; j < dims[1]; ++j)
+      for (int i = 0; i < dims[0]; ++i)
+      {
+        const double p[3] = { -1.0 + 2.0 * i / (dims[0] - 1), -1.0 + 2.0 * j / (dims[1] - 1),
+          -1.0 + 2.0 * k / (dims[2] - 1) };
+        double f[2];
+        fibersurfaces::EvaluateTestPreset(fibersurfaces::TestPreset::MolecularOrbital, p, f);
+        f1->InsertNextValue(f[0]);
+        f2->InsertNextValue(f[1]);
+      }
+  image->GetPointData()->AddArray(f1);
+  image->GetPointData()->AddArray(f2);
+  return image;
+}
+
+void LookAtImage(FiberScene& scene, vtkImageData* image, double distance, bool parallel)
+{
+  double bounds[6], centre[3];
+  image->GetBounds(bounds);
+  for (int a = 0; a < 3; ++a)
+  {
+    centre[a] = 0.5 * (bounds[2 * a] + bounds[2 * a + 1]);
+  }
+  vtkCamera* camera = scene.Renderer->GetActiveCamera();
+  camera->SetFocalPoint(centre);
+  camera->SetPosition(centre[0] + 0.8 * distance, centre[1] - distance, centre[2] + 0.6 * distance);
+  camera->SetViewUp(0, 0, 1);
+  camera->SetParallelProjection(parallel);
+  camera->SetParallelScale(1.1);
+  scene.Renderer->ResetCameraClippingRange(bounds);
+}
+}
+
+TEST(FiberSurfaceAccuracy, OrientedAnisotropicGridPerspectiveAndParallel)
+{
+  const int dims[3] = { 40, 44, 30 };
+  vtkSmartPointer<vtkImageData> image = OrientedMolecularOrbital(dims);
+  for (bool parallel : { false, true })
+  {
+    FiberScene scene(vtkFiberTestVolume::MOLECULAR_ORBITAL, 8, 160, 160);
+    MakeOpaque(scene);
+    scene.Mapper->SetInputData(image);
+    LookAtImage(scene, image, 3.0, parallel);
+    scene.Window->Render();
+    const double voxel = 0.04; // the smallest spacing
+    const DepthErrors e = CompareDepths(scene.RenderedDistances(),
+      TracerReference(scene, 0.02, fibersurfaces::ImageSampler::Interpolation::Linear, image), voxel);
+    Report(parallel ? "Oriented anisotropic grid, parallel" : "Oriented anisotropic grid, perspective", e);
+    EXPECT_GT(e.ReferenceHits, 2000u);
+    EXPECT_LE(e.RmsVoxels, 0.02);
+    EXPECT_LE(e.MissedFraction + e.FalseFraction, 0.005);
+  }
+}
+
+TEST(FiberSurfaceAccuracy, CameraInsideTheVolume)
+{
+  // The camera sits inside the Molecular Orbital volume, between the lobes; the mapper then
+  // starts rays on the near plane.
+  const int dims = 48;
+  FiberScene scene(vtkFiberTestVolume::MOLECULAR_ORBITAL, dims, 160, 160);
+  MakeOpaque(scene);
+  vtkCamera* camera = scene.Renderer->GetActiveCamera();
+  camera->SetPosition(0.55, -0.75, 0.1);
+  camera->SetFocalPoint(0.0, 0.0, 0.0);
+  camera->SetViewAngle(70.0);
+  camera->SetClippingRange(0.01, 5.0);
+  scene.Window->Render();
+  const DepthErrors e = CompareDepths(scene.RenderedDistances(), TracerReference(scene, 0.02), 2.0 / (dims - 1));
+  Report("Camera inside the volume", e);
+  EXPECT_GT(e.ReferenceHits, 3000u);
+  EXPECT_LE(e.RmsVoxels, 0.02);
+  EXPECT_LE(e.MissedFraction + e.FalseFraction, 0.005);
+}
+
+TEST(FiberSurfaceAccuracy, LargeOffsetsAndTinyRangesGiveTheSameSurface)
+{
+  // f1 -> 1e6 + 1e-3 f1 and f2 -> -1e-9 f2 (double arrays), with the polygons mapped the same
+  // way, describe the same fiber surfaces: the depths must not change. Float32 of the raw
+  // values could not even tell 1e6 + 1e-3 f1 apart; the mapper normalises in double first.
+  const int dims = 40;
+  FiberScene plain(vtkFiberTestVolume::MOLECULAR_ORBITAL, dims, 128, 128);
+  MakeOpaque(plain);
+  plain.Render();
+  const std::vector<double> expected = plain.RenderedDistances();
+
+  FiberScene shifted(vtkFiberTestVolume::MOLECULAR_ORBITAL, dims, 128, 128);
+  shifted.Source->Update();
+  vtkNew<vtkImageData> image;
+  image->CopyStructure(shifted.Source->GetOutput());
+  vtkDataArray* f1 = shifted.Source->GetOutput()->GetPointData()->GetArray("f1");
+  vtkDataArray* f2 = shifted.Source->GetOutput()->GetPointData()->GetArray("f2");
+  vtkNew<vtkDoubleArray> g1, g2;
+  g1->SetName("f1");
+  g2->SetName("f2");
+  for (vtkIdType i = 0; i < f1->GetNumberOfTuples(); ++i)
+  {
+    g1->InsertNextValue(1e6 + 1e-3 * f1->GetTuple1(i));
+    g2->InsertNextValue(-1e-9 * f2->GetTuple1(i));
+  }
+  image->GetPointData()->AddArray(g1);
+  image->GetPointData()->AddArray(g2);
+  shifted.Mapper->SetInputData(image);
+  MakeOpaque(shifted);
+  for (int p = 0; p < shifted.Polygons->GetNumberOfPolygons(); ++p)
+  {
+    for (int v = 0; v < shifted.Polygons->GetNumberOfVertices(p); ++v)
+    {
+      double xy[2];
+      shifted.Polygons->GetVertex(p, v, xy);
+      shifted.Polygons->SetVertex(p, v, 1e6 + 1e-3 * xy[0], -1e-9 * xy[1]);
+    }
+  }
+  shifted.Render();
+  const DepthErrors e = CompareDepths(shifted.RenderedDistances(), expected, 2.0 / (dims - 1));
+  Report("1e6 + 1e-3 f1, -1e-9 f2 vs plain", e);
+  EXPECT_GT(e.ReferenceHits, 1500u);
+  EXPECT_LE(e.RmsVoxels, 1e-3);
+  EXPECT_LE(e.MissedFraction + e.FalseFraction, 0.002);
 }

@@ -358,6 +358,7 @@ void vtkFiberSurfaceVolumeMapper::UpdateTextures(vtkRenderer* ren)
     in.MacrocellPairTime = packed->GetMTime();
     in.MacrocellSizeBuilt = this->MacrocellSize;
     this->LastMacrocellMilliseconds = MillisecondsSince(start);
+    ++this->MacrocellBuildCount;
   }
 
   // Signed distance fields: rebuilt by the SDF object only when polygons or ranges changed.
@@ -394,6 +395,7 @@ void vtkFiberSurfaceVolumeMapper::UpdateTextures(vtkRenderer* ren)
     in.DistanceTexture->Create2DFromRaw(r, r, 4, VTK_FLOAT, rgba.data());
     in.DistanceUploadTime = sdfTime;
     this->LastDistanceFieldMilliseconds = MillisecondsSince(start);
+    ++this->DistanceFieldBuildCount;
   }
 }
 

@@ -154,6 +154,11 @@ public:
   double GetLastDistanceFieldMilliseconds() const { return this->LastDistanceFieldMilliseconds; }
   double GetLastMacrocellMilliseconds() const { return this->LastMacrocellMilliseconds; }
 
+  /// How often the SDF texture and the macrocell grid have been built: a polygon edit must
+  /// cost one SDF build and nothing per voxel.
+  int GetDistanceFieldBuildCount() const { return this->DistanceFieldBuildCount; }
+  int GetMacrocellBuildCount() const { return this->MacrocellBuildCount; }
+
   /// Did the last render find its input acceptable? (false after a reported input error)
   bool GetLastInputValid() const { return this->LastInputValid; }
 
@@ -184,6 +189,8 @@ protected:
   int MacrocellSize = 2;
   double LastDistanceFieldMilliseconds = 0.0;
   double LastMacrocellMilliseconds = 0.0;
+  int DistanceFieldBuildCount = 0;
+  int MacrocellBuildCount = 0;
   bool LastInputValid = false;
 
 private:

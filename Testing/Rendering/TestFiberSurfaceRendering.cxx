@@ -13,6 +13,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
+#include "vtkShaderProperty.h"
 #include "vtkSphereSource.h"
 
 #include <gtest/gtest.h>
@@ -136,6 +137,45 @@ TEST(FiberSurfaceRendering, SceneLightsShadeTheSurface)
   // itself is not symmetric, so compare the two renders rather than the halves).
   EXPECT_GT(right1, 1.5 * right2);
   EXPECT_GT(left2, 1.5 * left1);
+}
+
+TEST(FiberSurfaceRendering, EditsCostOnlyWhatTheyChange)
+{
+  FiberScene scene(vtkFiberTestVolume::MOLECULAR_ORBITAL, 32, 96, 96);
+  scene.Render();
+  const int sdf = scene.Mapper->GetDistanceFieldBuildCount();
+  const int macrocells = scene.Mapper->GetMacrocellBuildCount();
+  const vtkMTimeType mapperTime = scene.Mapper->GetMTime();
+  const vtkMTimeType shaderTime = scene.Volume->GetShaderProperty()->GetShaderMTime();
+  EXPECT_EQ(sdf, 1);
+  EXPECT_EQ(macrocells, 1);
+
+  // A camera move: nothing to rebuild.
+  scene.Renderer->GetActiveCamera()->Azimuth(10.0);
+  scene.Render();
+  EXPECT_EQ(scene.Mapper->GetDistanceFieldBuildCount(), sdf);
+  EXPECT_EQ(scene.Mapper->GetMacrocellBuildCount(), macrocells);
+
+  // A polygon edit, a colour change and uniform-only parameters: one SDF rebuild, no
+  // macrocells, and neither the mapper nor the shader property modified (either would make
+  // the base class rebuild the shader).
+  double v[2];
+  scene.Polygons->GetVertex(0, 1, v);
+  scene.Polygons->SetVertex(0, 1, v[0] + 0.05, v[1]);
+  scene.Polygons->SetColor(1, 0.2, 0.9, 0.2, 1.0);
+  scene.Mapper->SetSegmentSize(0.5);
+  scene.Mapper->SetGuaranteedHits(true);
+  scene.Mapper->SetExactDistance(false);
+  scene.Render();
+  EXPECT_EQ(scene.Mapper->GetDistanceFieldBuildCount(), sdf + 1);
+  EXPECT_EQ(scene.Mapper->GetMacrocellBuildCount(), macrocells);
+  EXPECT_EQ(scene.Mapper->GetMTime(), mapperTime);
+  EXPECT_EQ(scene.Volume->GetShaderProperty()->GetShaderMTime(), shaderTime);
+
+  // New data: the macrocells are rebuilt.
+  scene.Source->SetDimensions(24, 24, 24);
+  scene.Render();
+  EXPECT_EQ(scene.Mapper->GetMacrocellBuildCount(), macrocells + 1);
 }
 
 TEST(FiberSurfaceRendering, SkippingNeverChangesTheSurface)

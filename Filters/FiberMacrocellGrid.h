@@ -9,8 +9,10 @@
  * interpolate inside a macrocell lies in its [min, max] box and skipping never drops a hit.
  * Axes of one point (1-voxel-thick volumes) get one macrocell that covers that point.
  *
- * Non-finite values are ignored (comparisons with NaN are false); a macrocell with no finite
- * value gets min = +inf, max = -inf (an empty box that no polygon can cross).
+ * NaN values are ignored (comparisons with NaN are false); a macrocell with only NaN gets
+ * min = +inf, max = -inf (an empty box that no polygon can cross). Infinite values do enter
+ * the boxes: callers map them first (the mapper packs every non-finite value as -1, "no
+ * data"; vtkFiberMacrocellGrid turns them into NaN).
  */
 #ifndef FiberMacrocellGrid_h
 #define FiberMacrocellGrid_h

@@ -11,7 +11,11 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
+#include "vtkSMPTools.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <cmath>
+#include <limits>
 
 #include <vector>
 
@@ -93,15 +97,20 @@ int vtkFiberMacrocellGrid::RequestData(
   const auto layout = fibersurfaces::MacrocellLayout::Make(dims, this->MacrocellSize);
 
   // The filter reports data units, so pack (f1, f2) as doubles rather than normalised floats.
+  // Infinities become NaN, which the reduction ignores: a macrocell's box holds its finite
+  // values only, as the renderer's does.
   const vtkIdType n = input->GetNumberOfPoints();
   std::vector<double> pair(2 * static_cast<std::size_t>(n));
   for (int c = 0; c < 2; ++c)
   {
     const auto values = vtk::DataArrayValueRange<1>(fields[c]);
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      pair[2 * i + c] = values[i];
-    }
+    vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        const double v = values[i];
+        pair[2 * i + c] = std::isfinite(v) ? v : std::numeric_limits<double>::quiet_NaN();
+      }
+    });
   }
   vtkNew<vtkDoubleArray> ranges;
   ranges->SetName("MacrocellRange");

@@ -9,7 +9,8 @@
  * direction; the last cell of an axis may cover fewer than n voxels of the input), with a
  * 4-component double cell array "MacrocellRange" = (min1, max1, min2, max2) in data units.
  * Each range includes the forward-neighbour points (see FiberMacrocellGrid.h), so it bounds
- * every trilinear sample inside the macrocell. The mapper calls the same core routine on
+ * every trilinear sample inside the macrocell. NaN and +-inf values are left out of the
+ * boxes; a macrocell without a finite value gets (+inf, -inf). The mapper calls the same core routine on
  * its normalised float pair; this filter is for inspection in ParaView and for tests.
  */
 #ifndef vtkFiberMacrocellGrid_h

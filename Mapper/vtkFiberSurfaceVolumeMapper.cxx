@@ -188,6 +188,11 @@ void vtkFiberSurfaceVolumeMapper::SetInterpolation(int interpolation)
   this->Interpolation = interpolation == CUBIC_BSPLINE ? CUBIC_BSPLINE : LINEAR;
 }
 
+void vtkFiberSurfaceVolumeMapper::SetManualTrilinear(bool manual)
+{
+  this->ManualTrilinear = manual;
+}
+
 void vtkFiberSurfaceVolumeMapper::SetExactDistance(bool exact)
 {
   this->ExactDistance = exact;
@@ -483,6 +488,7 @@ void vtkFiberSurfaceVolumeMapper::UpdateUniforms(vtkRenderer* ren, vtkVolume* vo
     static_cast<float>(in.Layout.Cells[1]), static_cast<float>(in.Layout.Cells[2]) };
   uniforms->SetUniform3f("fiber_dims", dims);
   uniforms->SetUniformi("fiber_interpolation", this->Interpolation);
+  uniforms->SetUniformi("fiber_manualTrilinear", this->ManualTrilinear ? 1 : 0);
   uniforms->SetUniform3f("fiber_macrocellCount", cells);
   uniforms->SetUniformf("fiber_macrocellSize", static_cast<float>(in.Layout.CellSize));
   uniforms->SetUniformf("fiber_segment", static_cast<float>(this->SegmentSize));
@@ -640,6 +646,7 @@ void vtkFiberSurfaceVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SkipEmptySpace: " << this->SkipEmptySpace << "\n";
   os << indent << "GuaranteedHits: " << this->GuaranteedHits << "\n";
   os << indent << "ExactDistance: " << this->ExactDistance << "\n";
+  os << indent << "ManualTrilinear: " << this->ManualTrilinear << "\n";
   os << indent << "Interpolation: " << (this->Interpolation == CUBIC_BSPLINE ? "Cubic B-Spline" : "Linear") << "\n";
   os << indent << "MinimumStep: " << this->MinimumStep << "\n";
   os << indent << "MacrocellSize: " << this->MacrocellSize << "\n";

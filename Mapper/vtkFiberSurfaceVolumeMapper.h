@@ -127,6 +127,15 @@ public:
   ///@}
 
   ///@{
+  /// Trilinear interpolation computed in float from 8 texel fetches instead of the texture
+  /// unit's filtering (default off). Many GPUs filter with 8-bit weights, i.e. positions
+  /// quantised to 1/256 voxel; this mode measures and removes that error (also inside the
+  /// B-spline, whose 8 lookups are trilinear). A uniform.
+  void SetManualTrilinear(bool manual);
+  bool GetManualTrilinear() const { return this->ManualTrilinear; }
+  ///@}
+
+  ///@{
   /// Exact distances (default on): each sample's signed distance is computed from the
   /// polygon vertices in the shader (O(vertices) per sample, sharp corners). Off: the
   /// bilinear SDF texture lookup of the reference paper (O(1) per sample; corners are rounded
@@ -185,6 +194,7 @@ protected:
   bool GuaranteedHits = false;
   bool ExactDistance = true;
   int Interpolation = LINEAR;
+  bool ManualTrilinear = false;
   double MinimumStep = 1e-3;
   int MacrocellSize = 2;
   double LastDistanceFieldMilliseconds = 0.0;

@@ -16,8 +16,35 @@ float g_fiberFirstHit = -1.0;
 float g_fiberOpaqueHit = -1.0;
 float g_fiberDepth = 1.0;
 
+/// Trilinear interpolation in float from the 8 surrounding texels. Hardware filtering on many
+/// GPUs uses 8-bit fixed-point weights (positions quantised to 1/256 voxel); this is the
+/// exact alternative, at 8 fetches instead of 1. Clamped at the border like clamp-to-edge.
+vec2 fiberTrilinearManual(vec3 q)
+{
+  vec3 last = fiber_dims - vec3(1.0);
+  vec3 c = clamp(q, vec3(0.0), last);
+  vec3 base = min(floor(c), max(last - vec3(1.0), vec3(0.0)));
+  vec3 f = c - base;
+  ivec3 b = ivec3(base);
+  vec2 v000 = texelFetch(in_volume[0], b, 0).rg;
+  vec2 v100 = texelFetch(in_volume[0], b + ivec3(1, 0, 0), 0).rg;
+  vec2 v010 = texelFetch(in_volume[0], b + ivec3(0, 1, 0), 0).rg;
+  vec2 v110 = texelFetch(in_volume[0], b + ivec3(1, 1, 0), 0).rg;
+  vec2 v001 = texelFetch(in_volume[0], b + ivec3(0, 0, 1), 0).rg;
+  vec2 v101 = texelFetch(in_volume[0], b + ivec3(1, 0, 1), 0).rg;
+  vec2 v011 = texelFetch(in_volume[0], b + ivec3(0, 1, 1), 0).rg;
+  vec2 v111 = texelFetch(in_volume[0], b + ivec3(1, 1, 1), 0).rg;
+  vec2 y0 = mix(mix(v000, v100, f.x), mix(v010, v110, f.x), f.y);
+  vec2 y1 = mix(mix(v001, v101, f.x), mix(v011, v111, f.x), f.y);
+  return mix(y0, y1, f.z);
+}
+
 vec2 fiberTrilinear(vec3 q)
 {
+  if (fiber_manualTrilinear == 1)
+  {
+    return fiberTrilinearManual(q);
+  }
   return texture(in_volume[0], (q + vec3(0.5)) / fiber_dims).rg;
 }
 

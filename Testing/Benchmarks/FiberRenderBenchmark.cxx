@@ -51,11 +51,12 @@ Timing TimeFrames(FiberScene& scene, int frames)
   return { ms[ms.size() / 2], ms.front(), ms.back() };
 }
 
-std::vector<double> Reference(FiberScene& scene, double stepVoxels)
+std::vector<double> Reference(FiberScene& scene, double stepVoxels,
+  fibersurfaces::ImageSampler::Interpolation interpolation = fibersurfaces::ImageSampler::Interpolation::Linear)
 {
   vtkImageData* image = scene.Source->GetOutput();
-  const fibersurfaces::ImageSampler field(
-    image, image->GetPointData()->GetArray("f1"), image->GetPointData()->GetArray("f2"));
+  const fibersurfaces::ImageSampler field(image, image->GetPointData()->GetArray("f1"),
+    image->GetPointData()->GetArray("f2"), interpolation);
   fibersurfaces::ReferenceTracer tracer;
   tracer.Camera = scene.TracerCamera();
   int* size = scene.Window->GetSize();
@@ -169,6 +170,46 @@ int main(int argc, char* argv[])
       std::printf("| %d^3 | %.1fM | %.1f | %.1f | %.1f | %.2f | %.1f |\n", dims,
         dims * static_cast<double>(dims) * dims / 1e6, t.Median, t.Min, t.Max,
         scene.Mapper->GetLastDistanceFieldMilliseconds(), frame);
+    }
+    std::printf("\n");
+  }
+  // 4. Reconstruction filter and distance evaluation, each against the tracer with the same
+  //    filter (exact distances).
+  {
+    const int dims = quick ? 24 : 64;
+    const double referenceStep = quick ? 0.05 : 0.02;
+    std::printf("## Molecular Orbital %d^3, 3 polygons, segment 0.25: filter and distance evaluation\n\n", dims);
+    std::printf("| filter | distances | ms median | ms min | ms max | rms_depth_err_vox | p99_depth_err_vox | missed_px_frac | false_px_frac |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|\n");
+    FiberScene scene(vtkFiberTestVolume::MOLECULAR_ORBITAL, dims, image, image);
+    MakeOpaque(scene);
+    scene.Render();
+    const std::vector<double> linear = Reference(scene, referenceStep);
+    const std::vector<double> bspline =
+      Reference(scene, referenceStep, fibersurfaces::ImageSampler::Interpolation::CubicBSpline);
+    struct Row
+    {
+      const char* Filter;
+      const char* Distances;
+      int Interpolation;
+      bool Manual;
+      bool Exact;
+    };
+    const Row rows[] = { { "trilinear (texture unit)", "exact near boundary", 0, false, true },
+      { "trilinear (8 fetches, float)", "exact near boundary", 0, true, true },
+      { "trilinear (texture unit)", "SDF texture 256^2", 0, false, false },
+      { "cubic B-spline (8 trilinear)", "exact near boundary", 1, false, true } };
+    for (const Row& row : rows)
+    {
+      scene.Mapper->SetInterpolation(row.Interpolation);
+      scene.Mapper->SetManualTrilinear(row.Manual);
+      scene.Mapper->SetExactDistance(row.Exact);
+      const Timing t = TimeFrames(scene, frames);
+      const DepthErrors e = CompareDepths(
+        scene.RenderedDistances(), row.Interpolation == 1 ? bspline : linear, 2.0 / (dims - 1));
+      std::printf("| %s | %s | %.1f | %.1f | %.1f | %.2e | %.2e | %.5f | %.5f |\n", row.Filter,
+        row.Distances, t.Median, t.Min, t.Max, e.RmsVoxels, e.P99Voxels, e.MissedFraction,
+        e.FalseFraction);
     }
     std::printf("\n");
   }

@@ -189,6 +189,35 @@ TEST(MacrocellGrid, FilterOutputInDataUnits)
   EXPECT_EQ(r[3], 0.0);
 }
 
+TEST(MacrocellGrid, FilterLeavesNonFiniteValuesOut)
+{
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(3, 2, 2); // one macrocell of size 2
+  vtkNew<vtkDoubleArray> a, b;
+  a->SetName("a");
+  b->SetName("b");
+  const double inf = std::numeric_limits<double>::infinity();
+  const double values[12] = { 1, 2, inf, 4, -inf, 6, NAN, 8, 9, 10, 11, 0.5 };
+  for (double v : values)
+  {
+    a->InsertNextValue(v);
+    b->InsertNextValue(inf);
+  }
+  image->GetPointData()->AddArray(a);
+  image->GetPointData()->AddArray(b);
+  vtkNew<vtkFiberMacrocellGrid> grid;
+  grid->SetInputData(image);
+  grid->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "a");
+  grid->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "b");
+  grid->Update();
+  double r[4];
+  grid->GetOutput()->GetCellData()->GetArray("MacrocellRange")->GetTuple(0, r);
+  EXPECT_EQ(r[0], 0.5);
+  EXPECT_EQ(r[1], 11.0);
+  EXPECT_EQ(r[2], inf); // no finite value of b: an empty box
+  EXPECT_EQ(r[3], -inf);
+}
+
 TEST(MacrocellGrid, FilterRefusesBadArrays)
 {
   vtkNew<vtkImageData> image;

@@ -112,19 +112,26 @@ void MakeOpaque(FiberScene& scene)
 
 TEST(FiberSurfaceAccuracy, MolecularOrbitalAgainstReferenceTracer)
 {
-  // Three polygons on smooth sampled data. All opaque here: with a translucent one in front
+  // Three polygons on smooth sampled data, with the texture unit's trilinear filtering and
+  // with trilinear in float from 8 fetches. All opaque here: with a translucent one in front
   // the mapper's depth is the first opaque hit behind it, the tracer's the first of any.
   const int dims = 48;
   FiberScene scene(vtkFiberTestVolume::MOLECULAR_ORBITAL, dims, 160, 160);
   MakeOpaque(scene);
   scene.Mapper->SetSegmentSize(0.25);
   scene.Render();
-  const DepthErrors e =
-    CompareDepths(scene.RenderedDistances(), TracerReference(scene, 0.02), 2.0 / (dims - 1));
-  Report("Molecular Orbital 48^3 @160^2 vs tracer", e);
-  EXPECT_GT(e.ReferenceHits, 3000u);
-  EXPECT_LE(e.RmsVoxels, 0.02);
-  EXPECT_LE(e.MissedFraction + e.FalseFraction, 0.005);
+  const std::vector<double> reference = TracerReference(scene, 0.02);
+  for (bool manual : { false, true })
+  {
+    scene.Mapper->SetManualTrilinear(manual);
+    scene.Render();
+    const DepthErrors e = CompareDepths(scene.RenderedDistances(), reference, 2.0 / (dims - 1));
+    Report(manual ? "Molecular Orbital 48^3 @160^2 vs tracer, manual trilinear"
+                  : "Molecular Orbital 48^3 @160^2 vs tracer, hardware trilinear", e);
+    EXPECT_GT(e.ReferenceHits, 3000u);
+    EXPECT_LE(e.RmsVoxels, 0.02);
+    EXPECT_LE(e.MissedFraction + e.FalseFraction, 0.005);
+  }
 }
 
 TEST(FiberSurfaceAccuracy, CubicBSplineAgainstReferenceTracer)

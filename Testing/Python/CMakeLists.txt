@@ -8,3 +8,14 @@ set_tests_properties(Python.PluginLoads PROPERTIES
   PASS_REGULAR_EXPRESSION "TestPluginLoads: ok"
   TIMEOUT 120
   LABELS "python")
+
+# The "Fiber Surface" representation: baseline image, defaults, bad input, state round trip.
+add_test(NAME Python.FiberSurfaceRepresentation
+  COMMAND ParaView::pvpython --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestFiberSurfaceRepresentation.py" "${_fibersurfaces_plugin}"
+    "${PROJECT_SOURCE_DIR}/Testing/Baselines/FiberRepresentationRevolution.png"
+    "${CMAKE_CURRENT_BINARY_DIR}/FiberSurfaceRepresentation")
+set_tests_properties(Python.FiberSurfaceRepresentation PROPERTIES
+  PASS_REGULAR_EXPRESSION "TestFiberSurfaceRepresentation: ok"
+  TIMEOUT 180
+  LABELS "python")

@@ -1,0 +1,120 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="representations">
+    <!-- The "Fiber Surface" representation of image data (DESIGN.md section 3). It is a
+         UniformGridVolumeRepresentation (all its volume properties stay available) whose
+         mapper draws fiber surfaces of two point arrays. -->
+    <RepresentationProxy name="FiberSurfaceRepresentation"
+                         class="vtkFiberSurfaceRepresentation"
+                         processes="client|renderserver|dataserver"
+                         si_class="vtkSIProxy"
+                         base_proxygroup="representations"
+                         base_proxyname="UniformGridVolumeRepresentation">
+      <Documentation short_help="Fiber surfaces of two point arrays of image data.">
+        Renders, for each control polygon in the range of (FiberArray1, FiberArray2), the
+        surface of points whose pair of values lies on the polygon's boundary, by GPU ray
+        casting. All values are in data units of the two fields.
+      </Documentation>
+
+      <StringVectorProperty name="FiberArray1" label="Fiber Array 1" command="SetFiberArray1"
+        number_of_elements="5" element_types="0 0 0 0 2"
+        default_values_delimiter=";" default_values="0;0;0;0;f1">
+        <ArrayListDomain name="array_list" attribute_type="Scalars">
+          <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>First field: a single-component point array.</Documentation>
+      </StringVectorProperty>
+
+      <StringVectorProperty name="FiberArray2" label="Fiber Array 2" command="SetFiberArray2"
+        number_of_elements="5" element_types="0 0 0 0 2"
+        default_values_delimiter=";" default_values="1;0;0;0;f2">
+        <ArrayListDomain name="array_list" attribute_type="Scalars">
+          <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>Second field: a single-component point array. If it names the same
+          array as FiberArray1, the next single-component point array is used.</Documentation>
+      </StringVectorProperty>
+
+      <DoubleVectorProperty name="FiberPolygons" label="Fiber Polygons"
+        command="AddFiberPolygonVertex" clean_command="ClearFiberPolygons"
+        repeat_command="1" number_of_elements_per_command="3"
+        number_of_elements="0">
+        <Documentation>Control polygons as flat (polygon index, value1, value2) triplets,
+          vertices in order, polygon indices non-decreasing. Empty: one box over the middle
+          of both ranges.</Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="FiberPolygonColors" label="Fiber Polygon Colors"
+        command="AddFiberPolygonColor" clean_command="ClearFiberPolygonColors"
+        repeat_command="1" number_of_elements_per_command="4"
+        number_of_elements="0">
+        <Documentation>RGBA per polygon (alpha below 1: translucent). Polygons without a
+          colour get a default one.</Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="FiberPolygonClosed" label="Fiber Polygon Closed"
+        command="AddFiberPolygonClosed" clean_command="ClearFiberPolygonClosed"
+        repeat_command="1" number_of_elements_per_command="1"
+        number_of_elements="0">
+        <Documentation>1 (closed polygon) or 0 (open polyline) per polygon; missing
+          entries are closed.</Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="FiberSegmentSize" label="Fiber Segment Size"
+        command="SetFiberSegmentSize" number_of_elements="1" default_values="0.25">
+        <DoubleRangeDomain name="range" min="0.001" max="64"/>
+        <Documentation>March segment in voxels.</Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="FiberMacrocellSize" label="Fiber Macrocell Size"
+        command="SetFiberMacrocellSize" number_of_elements="1" default_values="2">
+        <IntRangeDomain name="range" min="1" max="64"/>
+        <Documentation>Voxels per macrocell edge (empty-space skipping).</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="FiberInterpolation" label="Fiber Interpolation"
+        command="SetFiberInterpolation" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Linear"/>
+          <Entry value="1" text="Cubic B-Spline"/>
+        </EnumerationDomain>
+        <Documentation>Reconstruction filter of the two fields.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="FiberGuaranteedHits" label="Fiber Guaranteed Hits"
+        command="SetFiberGuaranteedHits" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Step by range-space sphere tracing instead of fixed segments, so that
+          no crossing thicker than the minimum step is missed.</Documentation>
+      </IntVectorProperty>
+    </RepresentationProxy>
+
+    <Extension name="UniformGridRepresentation">
+      <RepresentationType subproxy="FiberSurfaceRepresentation" text="Fiber Surface"/>
+      <SubProxy>
+        <Proxy name="FiberSurfaceRepresentation" proxygroup="representations"
+               proxyname="FiberSurfaceRepresentation"/>
+        <ShareProperties subproxy="SurfaceRepresentation">
+          <Exception name="Input"/>
+          <Exception name="Visibility"/>
+        </ShareProperties>
+        <ExposedProperties>
+          <PropertyGroup label="Fiber Surfaces">
+            <Property name="FiberArray1"/>
+            <Property name="FiberArray2"/>
+            <Property name="FiberPolygons"/>
+            <Property name="FiberPolygonColors"/>
+            <Property name="FiberPolygonClosed"/>
+            <Property name="FiberSegmentSize"/>
+            <Property name="FiberMacrocellSize"/>
+            <Property name="FiberInterpolation"/>
+            <Property name="FiberGuaranteedHits" panel_visibility="advanced"/>
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                       property="Representation" value="Fiber Surface"/>
+            </Hints>
+          </PropertyGroup>
+        </ExposedProperties>
+      </SubProxy>
+    </Extension>
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,462 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkFiberSurfaceRepresentation.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkDataArray.h"
+#include "vtkDataObject.h"
+#include "vtkFiberPolygonSet.h"
+#include "vtkFiberSurfaceVolumeMapper.h"
+#include "vtkImageData.h"
+#include "vtkObjectFactory.h"
+#include "vtkInformation.h"
+#include "vtkMatrix4x4.h"
+#include "vtkRenderer.h"
+#include "vtkVolume.h"
+#include "vtkPVLODVolume.h"
+#include "vtkPVRenderView.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkPointData.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
+#include <sstream>
+
+namespace
+{
+/// Colours of polygons that FiberPolygonColors does not cover (the first is the one the
+/// Revolution preset uses).
+const double DefaultColors[4][4] = { { 0.25, 0.55, 0.90, 1.0 }, { 0.90, 0.45, 0.20, 1.0 },
+  { 0.35, 0.75, 0.35, 1.0 }, { 0.80, 0.30, 0.70, 1.0 } };
+
+/// Single-component point array `name` of `image`, or null with `why` set.
+vtkDataArray* FindFieldArray(vtkImageData* image, const std::string& name, std::string& why)
+{
+  vtkAbstractArray* abstract = image->GetPointData()->GetAbstractArray(name.c_str());
+  if (!abstract)
+  {
+    why = "the input has no point array named '" + name + "'";
+    return nullptr;
+  }
+  vtkDataArray* array = vtkDataArray::SafeDownCast(abstract);
+  if (!array)
+  {
+    why = "point array '" + name + "' is not numeric";
+    return nullptr;
+  }
+  if (array->GetNumberOfComponents() != 1)
+  {
+    why = "point array '" + name + "' has " + std::to_string(array->GetNumberOfComponents()) +
+      " components; fiber surfaces need single-component fields";
+    return nullptr;
+  }
+  return array;
+}
+
+/// The first single-component numeric point array whose name is not `exclude`.
+std::string FirstFieldArray(vtkImageData* image, const std::string& exclude)
+{
+  vtkPointData* pd = image->GetPointData();
+  for (int i = 0; i < pd->GetNumberOfArrays(); ++i)
+  {
+    vtkDataArray* array = pd->GetArray(i);
+    if (array && array->GetName() && array->GetNumberOfComponents() == 1 &&
+      exclude != array->GetName())
+    {
+      return array->GetName();
+    }
+  }
+  return std::string();
+}
+}
+
+vtkStandardNewMacro(vtkFiberSurfaceRepresentation);
+
+vtkFiberSurfaceRepresentation::vtkFiberSurfaceRepresentation()
+{
+  vtkNew<vtkFiberSurfaceVolumeMapper> mapper;
+  mapper->SetPolygons(this->Polygons);
+  this->VolumeMapper = mapper;
+  // The fiber mapper shades with the volume property's ambient/diffuse/specular and ignores
+  // the transfer functions; keep the property in a fixed, simple mode so that nothing flips it
+  // (each flip would rebuild the shader). UseTransfer2D stays off: the base class's 2D branch
+  // is never run, since UpdateMapperParameters is replaced.
+  this->Property->SetIndependentComponents(true);
+  this->Property->SetTransferFunctionMode(vtkVolumeProperty::TF_1D);
+  this->Property->SetInterpolationTypeToLinear();
+  this->FiberVolume->SetMapper(mapper);
+  this->FiberVolume->SetProperty(this->Property);
+  this->FiberVolume->SetUserMatrix(this->FiberMatrix);
+  this->FiberVolume->SetVisibility(false);
+  this->FiberVolume->SetPickable(false);
+}
+
+bool vtkFiberSurfaceRepresentation::AddToView(vtkView* view)
+{
+  vtkPVRenderView* rview = vtkPVRenderView::SafeDownCast(view);
+  if (!rview || !this->Superclass::AddToView(view))
+  {
+    return false;
+  }
+  rview->GetRenderer()->AddVolume(this->FiberVolume);
+  return true;
+}
+
+bool vtkFiberSurfaceRepresentation::RemoveFromView(vtkView* view)
+{
+  if (vtkPVRenderView* rview = vtkPVRenderView::SafeDownCast(view))
+  {
+    rview->GetRenderer()->RemoveVolume(this->FiberVolume);
+  }
+  return this->Superclass::RemoveFromView(view);
+}
+
+void vtkFiberSurfaceRepresentation::SetVisibility(bool visible)
+{
+  this->Superclass::SetVisibility(visible);
+  this->Actor->SetVisibility(false); // only its outline LOD would be drawn
+  this->FiberVolume->SetVisibility(visible && this->InputValid);
+}
+
+vtkFiberSurfaceRepresentation::~vtkFiberSurfaceRepresentation() = default;
+
+vtkFiberSurfaceVolumeMapper* vtkFiberSurfaceRepresentation::GetFiberMapper()
+{
+  return vtkFiberSurfaceVolumeMapper::SafeDownCast(this->VolumeMapper);
+}
+
+vtkFiberPolygonSet* vtkFiberSurfaceRepresentation::GetFiberPolygonSet()
+{
+  return this->Polygons;
+}
+
+void vtkFiberSurfaceRepresentation::SetFiberArray1(
+  int, int, int, int fieldAssociation, const char* name)
+{
+  this->SetFiberArray(0, fieldAssociation, name);
+}
+
+void vtkFiberSurfaceRepresentation::SetFiberArray2(
+  int, int, int, int fieldAssociation, const char* name)
+{
+  this->SetFiberArray(1, fieldAssociation, name);
+}
+
+void vtkFiberSurfaceRepresentation::SetFiberArray(int which, int fieldAssociation, const char* name)
+{
+  const std::string text = name ? name : "";
+  this->ArrayNames[which] = text;
+  this->ArrayAssociations[which] = fieldAssociation;
+  const std::string error = this->AssociationError(which);
+  if (!error.empty())
+  {
+    this->ReportError(error); // now, and not again at the next render
+  }
+  // Not Modified(): re-executing the representation would re-connect the mapper's input.
+  // The new name is picked up at the next render.
+}
+
+std::string vtkFiberSurfaceRepresentation::AssociationError(int which) const
+{
+  if (this->ArrayNames[which].empty() ||
+    this->ArrayAssociations[which] == vtkDataObject::FIELD_ASSOCIATION_POINTS)
+  {
+    return std::string();
+  }
+  return "FiberArray" + std::to_string(which + 1) + ": '" + this->ArrayNames[which] +
+    "' is not a point array (field association " + std::to_string(this->ArrayAssociations[which]) +
+    "); fiber surfaces need point data (apply Cell Data to Point Data first).";
+}
+
+void vtkFiberSurfaceRepresentation::ClearFiberPolygons()
+{
+  this->Triplets.clear();
+}
+
+void vtkFiberSurfaceRepresentation::AddFiberPolygonVertex(double index, double value1, double value2)
+{
+  this->Triplets.insert(this->Triplets.end(), { index, value1, value2 });
+}
+
+void vtkFiberSurfaceRepresentation::ClearFiberPolygonColors()
+{
+  this->Colors.clear();
+}
+
+void vtkFiberSurfaceRepresentation::AddFiberPolygonColor(double r, double g, double b, double a)
+{
+  this->Colors.insert(this->Colors.end(), { r, g, b, a });
+}
+
+void vtkFiberSurfaceRepresentation::ClearFiberPolygonClosed()
+{
+  this->Closed.clear();
+}
+
+void vtkFiberSurfaceRepresentation::AddFiberPolygonClosed(int closed)
+{
+  this->Closed.push_back(closed != 0 ? 1 : 0);
+}
+
+void vtkFiberSurfaceRepresentation::SetFiberSegmentSize(double voxels)
+{
+  this->GetFiberMapper()->SetSegmentSize(voxels); // a uniform: no Modified
+}
+
+void vtkFiberSurfaceRepresentation::SetFiberMacrocellSize(int voxels)
+{
+  this->GetFiberMapper()->SetMacrocellSize(voxels);
+}
+
+void vtkFiberSurfaceRepresentation::SetFiberInterpolation(int interpolation)
+{
+  if (interpolation != vtkFiberSurfaceVolumeMapper::LINEAR &&
+    interpolation != vtkFiberSurfaceVolumeMapper::CUBIC_BSPLINE)
+  {
+    vtkErrorMacro(<< "FiberInterpolation must be 0 (Linear) or 1 (Cubic B-Spline), not "
+                  << interpolation << ".");
+    return;
+  }
+  this->GetFiberMapper()->SetInterpolation(interpolation);
+}
+
+void vtkFiberSurfaceRepresentation::SetFiberGuaranteedHits(int guaranteed)
+{
+  this->GetFiberMapper()->SetGuaranteedHits(guaranteed != 0);
+}
+
+int vtkFiberSurfaceRepresentation::ProcessViewRequest(
+  vtkInformationRequestKey* request_type, vtkInformation* inInfo, vtkInformation* outInfo)
+{
+  if (request_type != vtkPVView::REQUEST_RENDER())
+  {
+    return this->Superclass::ProcessViewRequest(request_type, inInfo, outInfo);
+  }
+  // The render pass of vtkImageVolumeRepresentation, without its unconditional reconnection.
+  if (!this->vtkVolumeRepresentation::ProcessViewRequest(request_type, inInfo, outInfo))
+  {
+    return 0;
+  }
+  vtkAlgorithmOutput* volumeProducer = vtkPVRenderView::GetPieceProducer(inInfo, this, 0);
+  if (this->VolumeMapper->GetNumberOfInputConnections(0) != 1 ||
+    this->VolumeMapper->GetInputConnection(0, 0) != volumeProducer)
+  {
+    this->VolumeMapper->SetInputConnection(volumeProducer);
+  }
+  this->UpdateMapperParameters();
+  this->OutlineMapper->SetInputConnection(vtkPVRenderView::GetPieceProducer(inInfo, this, 1));
+  return 1;
+}
+
+bool vtkFiberSurfaceRepresentation::ResolveArrays(vtkImageData* image, std::string& error)
+{
+  std::string names[2] = { this->ArrayNames[0], this->ArrayNames[1] };
+  for (int c = 0; c < 2; ++c)
+  {
+    error = this->AssociationError(c);
+    if (!error.empty())
+    {
+      return false;
+    }
+  }
+  if (names[0].empty())
+  {
+    names[0] = FirstFieldArray(image, names[1]);
+  }
+  if (names[1].empty() || names[1] == names[0])
+  {
+    // Empty, or the same array twice (ParaView's array domain gives both properties the
+    // same default when the data has no f1/f2): use the next usable array if there is one.
+    const std::string other = FirstFieldArray(image, names[0]);
+    if (!other.empty() || names[1].empty())
+    {
+      names[1] = other;
+    }
+  }
+  for (int c = 0; c < 2; ++c)
+  {
+    if (names[c].empty())
+    {
+      error = "FiberArray" + std::to_string(c + 1) +
+        ": the input has no (further) single-component point array to use.";
+      return false;
+    }
+    std::string why;
+    if (!FindFieldArray(image, names[c], why))
+    {
+      error = "FiberArray" + std::to_string(c + 1) + ": " + why + ".";
+      return false;
+    }
+  }
+  this->ResolvedArrays[0] = names[0];
+  this->ResolvedArrays[1] = names[1];
+  return true;
+}
+
+bool vtkFiberSurfaceRepresentation::UpdatePolygons(
+  const double range1[2], const double range2[2], std::string& error)
+{
+  const bool useDefault = this->Triplets.empty();
+  const bool rangesChanged = range1[0] != this->BuiltRanges[0] ||
+    range1[1] != this->BuiltRanges[1] || range2[0] != this->BuiltRanges[2] ||
+    range2[1] != this->BuiltRanges[3];
+  if (this->Built && this->Triplets == this->BuiltTriplets && this->Colors == this->BuiltColors &&
+    this->Closed == this->BuiltClosed && !(useDefault && rangesChanged))
+  {
+    error = this->BuiltError;
+    return error.empty();
+  }
+
+  std::vector<double> triplets = this->Triplets;
+  if (useDefault)
+  {
+    // A box over the middle 40% of both ranges.
+    const double w1 = range1[1] - range1[0];
+    const double w2 = range2[1] - range2[0];
+    const double lo1 = range1[0] + 0.3 * w1, hi1 = range1[0] + 0.7 * w1;
+    const double lo2 = range2[0] + 0.3 * w2, hi2 = range2[0] + 0.7 * w2;
+    triplets = { 0, lo1, lo2, 0, hi1, lo2, 0, hi1, hi2, 0, lo1, hi2 };
+  }
+
+  this->Built = true;
+  this->BuiltTriplets = this->Triplets;
+  this->BuiltColors = this->Colors;
+  this->BuiltClosed = this->Closed;
+  std::copy(range1, range1 + 2, this->BuiltRanges);
+  std::copy(range2, range2 + 2, this->BuiltRanges + 2);
+
+  this->Polygons->RemoveAllPolygons();
+  this->BuiltError = this->BuildPolygons(triplets);
+  error = this->BuiltError;
+  return error.empty();
+}
+
+std::string vtkFiberSurfaceRepresentation::BuildPolygons(const std::vector<double>& triplets)
+{
+  std::string error;
+  if (triplets.size() % 3 != 0)
+  {
+    error = "FiberPolygons: expected (polygon index, value1, value2) triplets, got " +
+      std::to_string(triplets.size()) + " numbers.";
+    return error;
+  }
+  for (std::size_t i = 0; i < triplets.size(); i += 3)
+  {
+    const double index = triplets[i];
+    if (!(index >= 0.0) || index != static_cast<double>(static_cast<long long>(index)) ||
+      index > 1e6 || (i > 0 && index < triplets[i - 3]))
+    {
+      std::ostringstream text;
+      text << "FiberPolygons: polygon index " << index << " of vertex " << i / 3
+           << " must be a non-negative whole number, not smaller than the one before.";
+      error = text.str();
+      return error;
+    }
+  }
+  if (!this->Polygons->SetFromTriplets(triplets.data(), static_cast<int>(triplets.size())))
+  {
+    error = "FiberPolygons: the polygon list was refused (see the message above).";
+    return error;
+  }
+  const int count = this->Polygons->GetNumberOfPolygons();
+  if (!this->Colors.empty() && this->Colors.size() / 4 != static_cast<std::size_t>(count))
+  {
+    vtkWarningMacro(<< "FiberPolygonColors holds " << this->Colors.size() / 4 << " colours for "
+                    << count << " polygons; the others use default colours.");
+  }
+  for (int p = 0; p < count; ++p)
+  {
+    const std::size_t c = 4 * static_cast<std::size_t>(p);
+    const double* rgba = c + 4 <= this->Colors.size() ? this->Colors.data() + c : DefaultColors[p % 4];
+    this->Polygons->SetColor(p, rgba[0], rgba[1], rgba[2], rgba[3]);
+    const bool closed = static_cast<std::size_t>(p) < this->Closed.size() ? this->Closed[p] != 0 : true;
+    this->Polygons->SetClosed(p, closed);
+  }
+  return std::string();
+}
+
+void vtkFiberSurfaceRepresentation::ReportError(const std::string& error)
+{
+  if (error != this->LastError)
+  {
+    this->LastError = error;
+    if (!error.empty())
+    {
+      vtkErrorMacro(<< error);
+    }
+  }
+}
+
+void vtkFiberSurfaceRepresentation::UpdateMapperParameters()
+{
+  vtkFiberSurfaceVolumeMapper* mapper = this->GetFiberMapper();
+  this->Actor->SetVisibility(false);
+
+  // Deliberately no SelectScalarArray/SetScalarMode (the mapper selects its packed
+  // "FiberFieldPair" itself) and no transfer-function changes on the property.
+  bool visible = false;
+  std::string error;
+  vtkAlgorithm* producer = mapper->GetInputAlgorithm();
+  if (producer)
+  {
+    producer->Update();
+  }
+  vtkImageData* image = vtkImageData::SafeDownCast(mapper->GetInputDataObject(0, 0));
+  if (!image)
+  {
+    // No data on this process (or not image data): nothing to draw, nothing to report here.
+    this->ResolvedArrays[0].clear();
+    this->ResolvedArrays[1].clear();
+  }
+  else if (this->ResolveArrays(image, error))
+  {
+    mapper->SetFiberArray1(this->ResolvedArrays[0].c_str()); // no Modified when unchanged
+    mapper->SetFiberArray2(this->ResolvedArrays[1].c_str());
+    double range1[2], range2[2];
+    image->GetPointData()->GetArray(this->ResolvedArrays[0].c_str())->GetFiniteRange(range1, 0);
+    image->GetPointData()->GetArray(this->ResolvedArrays[1].c_str())->GetFiniteRange(range2, 0);
+    visible = this->UpdatePolygons(range1, range2, error);
+  }
+  this->ReportError(error);
+  this->InputValid = visible;
+  this->FiberVolume->SetVisibility(visible && this->GetVisibility());
+  // Position/Orientation/Scale/Origin/UserTransform are applied to the base class's actor.
+  vtkMatrix4x4* actorMatrix = this->Actor->GetMatrix();
+  bool same = true;
+  for (int i = 0; i < 4 && same; ++i)
+  {
+    for (int j = 0; j < 4 && same; ++j)
+    {
+      same = actorMatrix->GetElement(i, j) == this->FiberMatrix->GetElement(i, j);
+    }
+  }
+  if (!same)
+  {
+    this->FiberMatrix->DeepCopy(actorMatrix);
+  }
+
+  if (mapper->GetCropping())
+  {
+    double planes[6];
+    for (int i = 0; i < 6; ++i)
+    {
+      planes[i] = this->CroppingOrigin[i / 2] + this->DataBounds[i] * this->CroppingScale[i / 2];
+    }
+    mapper->SetCroppingRegionPlanes(planes);
+  }
+}
+
+void vtkFiberSurfaceRepresentation::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FiberArray1: " << this->ArrayNames[0] << " (using "
+     << this->ResolvedArrays[0] << ")\n";
+  os << indent << "FiberArray2: " << this->ArrayNames[1] << " (using "
+     << this->ResolvedArrays[1] << ")\n";
+  os << indent << "Staged vertices: " << this->Triplets.size() / 3
+     << ", colours: " << this->Colors.size() / 4 << ", closed flags: " << this->Closed.size()
+     << "\n";
+  os << indent << "Polygons:\n";
+  this->Polygons->PrintSelf(os, indent.GetNextIndent());
+  os << indent << "Mapper:\n";
+  this->VolumeMapper->PrintSelf(os, indent.GetNextIndent());
+}

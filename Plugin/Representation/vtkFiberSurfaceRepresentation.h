@@ -1,0 +1,164 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class vtkFiberSurfaceRepresentation
+ * @brief ParaView representation "Fiber Surface": fiber surfaces of image data.
+ *
+ * A vtkImageVolumeRepresentation whose volume mapper is a vtkFiberSurfaceVolumeMapper. It owns
+ * the vtkFiberPolygonSet the mapper draws and fills it from the server-manager properties
+ * (DESIGN.md section 3), all in data units of the two fields:
+ * - FiberArray1 / FiberArray2: SetFiberArray1/2 with the usual array-selection signature. Only
+ *   point arrays with one component are usable. An empty name picks the first single-component
+ *   point array (FiberArray1) or the first one other than FiberArray1 (FiberArray2); when both
+ *   name the same array (what ParaView's array domain gives for data without `f1`/`f2`),
+ *   FiberArray2 is replaced by the first other single-component point array.
+ * - FiberPolygons: ClearFiberPolygons + AddFiberPolygonVertex(index, value1, value2) triplets.
+ *   With no vertices at all, one default polygon (a box over the middle 40% of both ranges) is
+ *   drawn, so that a surface appears.
+ * - FiberPolygonColors: ClearFiberPolygonColors + AddFiberPolygonColor(r, g, b, a) per polygon;
+ *   missing colours are taken from a small palette.
+ * - FiberPolygonClosed: ClearFiberPolygonClosed + AddFiberPolygonClosed(flag) per polygon
+ *   (missing: closed).
+ * - FiberSegmentSize, FiberMacrocellSize, FiberInterpolation, FiberGuaranteedHits: forwarded.
+ *
+ * The setters only stage values: the polygon set is rebuilt (and only when it really changed)
+ * when the view renders. Neither a polygon edit nor one of the forwarded uniforms modifies the
+ * mapper, so they never rebuild the shader; the mapper's scalar array selection (its packed
+ * "FiberFieldPair") is left to the mapper, unlike vtkImageVolumeRepresentation which selects
+ * the colouring array every frame.
+ *
+ * Input problems (unknown or cell arrays, multi-component arrays, bad polygon lists) are reported
+ * with vtkErrorMacro, once per change, and the surface is hidden until they are fixed.
+ */
+#ifndef vtkFiberSurfaceRepresentation_h
+#define vtkFiberSurfaceRepresentation_h
+
+#include "FiberSurfacesRepresentationModule.h" // for export macro
+#include "vtkImageVolumeRepresentation.h"
+#include "vtkNew.h" // for vtkNew
+
+#include <string> // for std::string
+#include <vector> // for std::vector
+
+class vtkFiberPolygonSet;
+class vtkFiberSurfaceVolumeMapper;
+class vtkImageData;
+class vtkMatrix4x4;
+class vtkVolume;
+
+class FIBERSURFACESREPRESENTATION_EXPORT vtkFiberSurfaceRepresentation
+  : public vtkImageVolumeRepresentation
+{
+public:
+  static vtkFiberSurfaceRepresentation* New();
+  vtkTypeMacro(vtkFiberSurfaceRepresentation, vtkImageVolumeRepresentation);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// As the base class, except that the render pass connects the mapper's input only when it
+  /// changed: vtkGPUVolumeRayCastMapper::SetInputConnection always calls Modified(), and a
+  /// modified mapper rebuilds its shader at every frame.
+  int ProcessViewRequest(vtkInformationRequestKey* request_type, vtkInformation* inInfo,
+    vtkInformation* outInfo) override;
+
+  /// Shows/hides the fiber surface with the representation.
+  void SetVisibility(bool visible) override;
+
+  ///@{
+  /// The two fields (ParaView's SetInputArrayToProcess-style signature: index, port,
+  /// connection, field association, name). Only point arrays are meaningful.
+  void SetFiberArray1(int idx, int port, int connection, int fieldAssociation, const char* name);
+  void SetFiberArray2(int idx, int port, int connection, int fieldAssociation, const char* name);
+  ///@}
+
+  ///@{
+  /// Control polygons as (polygon index, value1, value2) vertices, in data units.
+  void ClearFiberPolygons();
+  void AddFiberPolygonVertex(double index, double value1, double value2);
+  ///@}
+
+  ///@{
+  /// One RGBA colour per polygon (alpha < 1: translucent).
+  void ClearFiberPolygonColors();
+  void AddFiberPolygonColor(double r, double g, double b, double a);
+  ///@}
+
+  ///@{
+  /// One closed (1) / open (0) flag per polygon.
+  void ClearFiberPolygonClosed();
+  void AddFiberPolygonClosed(int closed);
+  ///@}
+
+  /// March segment in voxels.
+  void SetFiberSegmentSize(double voxels);
+  /// Voxels per macrocell edge.
+  void SetFiberMacrocellSize(int voxels);
+  /// 0: linear, 1: cubic B-spline.
+  void SetFiberInterpolation(int interpolation);
+  /// Range-space sphere tracing instead of fixed segments.
+  void SetFiberGuaranteedHits(int guaranteed);
+
+  /// The mapper and the polygon set this representation drives (for tests and inspection).
+  vtkFiberSurfaceVolumeMapper* GetFiberMapper();
+  vtkFiberPolygonSet* GetFiberPolygonSet();
+
+  /// The arrays used at the last render (after the defaults were applied); empty if none.
+  const char* GetResolvedFiberArray1() const { return this->ResolvedArrays[0].c_str(); }
+  const char* GetResolvedFiberArray2() const { return this->ResolvedArrays[1].c_str(); }
+
+protected:
+  vtkFiberSurfaceRepresentation();
+  ~vtkFiberSurfaceRepresentation() override;
+
+  /// The surface is drawn by a plain vtkVolume added next to the base class's vtkPVLODVolume,
+  /// which stays hidden: rendered through vtkPVLODVolume (its internal vtkLODProp3D volume)
+  /// the fiber mapper discards every fragment, even in a plain VTK renderer. The cause is not
+  /// found yet. The plain volume copies the actor's matrix (Position, Orientation, Scale,
+  /// Origin) at each render; it is not registered for hardware selection.
+  bool AddToView(vtkView* view) override;
+  bool RemoveFromView(vtkView* view) override;
+
+  /// Replaces the base class's version: no scalar array selection, no transfer-function mode
+  /// changes; resolves the arrays, applies staged polygons, hides the surface on bad input.
+  void UpdateMapperParameters() override;
+
+private:
+  vtkFiberSurfaceRepresentation(const vtkFiberSurfaceRepresentation&) = delete;
+  void operator=(const vtkFiberSurfaceRepresentation&) = delete;
+
+  void SetFiberArray(int which, int fieldAssociation, const char* name);
+  /// The error for a FiberArray that is not a point array, or empty.
+  std::string AssociationError(int which) const;
+  /// Picks the two arrays for `image`; false (with `error` set) when there are none usable.
+  bool ResolveArrays(vtkImageData* image, std::string& error);
+  /// Rebuilds the polygon set from the staged lists when they (or, for the default polygon,
+  /// the ranges) changed. False (with `error` set) when the staged list is malformed.
+  bool UpdatePolygons(const double range1[2], const double range2[2], std::string& error);
+  /// Fills the polygon set from `triplets` and the staged colours/flags; the error, or empty.
+  std::string BuildPolygons(const std::vector<double>& triplets);
+  void ReportError(const std::string& error);
+
+  vtkNew<vtkFiberPolygonSet> Polygons;
+  vtkNew<vtkVolume> FiberVolume;
+  vtkNew<vtkMatrix4x4> FiberMatrix;
+  bool InputValid = false;
+
+  std::string ArrayNames[2];
+  int ArrayAssociations[2] = { 0, 0 };
+  std::string ResolvedArrays[2];
+
+  // Staged property values.
+  std::vector<double> Triplets;
+  std::vector<double> Colors;
+  std::vector<int> Closed;
+
+  // What the polygon set was last built from.
+  bool Built = false;
+  std::vector<double> BuiltTriplets;
+  std::vector<double> BuiltColors;
+  std::vector<int> BuiltClosed;
+  double BuiltRanges[4] = { 0, 0, 0, 0 };
+  std::string BuiltError;
+
+  std::string LastError;
+};
+
+#endif

@@ -1,0 +1,189 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""The 'Fiber Surface' representation in pvpython (builtin session): the Revolution vase
+against a baseline image, defaults, bad input, no shader-relevant mapper change on polygon
+edits, only image data offers it, and a state-file round trip.
+Run as: pvpython TestFiberSurfaceRepresentation.py PLUGIN.so BASELINE.png OUTPUT_DIR
+(add --write-baseline to replace the baseline with this run's image)."""
+import os
+import sys
+
+from paraview.simple import *
+from vtkmodules.util.misc import calldata_type
+from vtkmodules.util.vtkConstants import VTK_STRING
+from vtkmodules.vtkImagingCore import vtkImageDifference
+from vtkmodules.vtkIOImage import vtkPNGReader
+from vtkmodules.util import numpy_support
+
+plugin, baseline, outdir = sys.argv[1:4]
+write_baseline = '--write-baseline' in sys.argv
+os.makedirs(outdir, exist_ok=True)
+LoadPlugin(plugin, remote=False, ns=globals())
+
+# The Revolution vase of Data/Revolution.fsp, as (polygon index, value1, value2) triplets.
+VASE = [0, 0.25, -0.7, 0, 0.6, -0.7, 0, 0.8, 0.1, 0, 0.35, 0.7]
+BLUE = [0.25, 0.55, 0.90, 1.0]
+# The same image with threshold THRESHOLD passes; a vertex moved by 0.1 must fail it.
+THRESHOLD = 0.5
+
+
+def image_error(png, reference):
+    """vtkImageDifference's thresholded error of two PNGs (0 for identical images)."""
+    readers = []
+    for path in (png, reference):
+        reader = vtkPNGReader()
+        reader.SetFileName(path)
+        reader.Update()
+        readers.append(reader)
+    difference = vtkImageDifference()
+    difference.SetInputConnection(readers[0].GetOutputPort())
+    difference.SetImageConnection(readers[1].GetOutputPort())
+    difference.Update()
+    return difference.GetThresholdedError()
+
+
+def non_background_pixels(png):
+    reader = vtkPNGReader()
+    reader.SetFileName(png)
+    reader.Update()
+    pixels = numpy_support.vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())
+    return int((pixels != pixels[0]).any(axis=1).sum())
+
+
+def fiber_mapper(view):
+    volumes = view.GetRenderer().GetVolumes()
+    for i in range(volumes.GetNumberOfItems()):
+        mapper = volumes.GetItemAsObject(i).GetMapper()
+        if mapper is not None and mapper.GetClassName() == 'vtkFiberSurfaceVolumeMapper':
+            return mapper
+    raise AssertionError('no vtkFiberSurfaceVolumeMapper in the view')
+
+
+def shoot(view, name):
+    path = os.path.join(outdir, name)
+    SaveScreenshot(path, view, ImageResolution=[300, 300])
+    return path
+
+
+volume = FiberTestVolume(Preset='Revolution', Dimensions=[48, 48, 48])
+view = CreateRenderView()
+view.ViewSize = [300, 300]
+view.OrientationAxesVisibility = 0
+view.UseColorPaletteForBackground = 0
+view.Background = [0.1, 0.1, 0.15]
+
+display = Show(volume, view)
+assert 'Fiber Surface' in display.Representation.Available, display.Representation.Available
+display.Representation = 'Fiber Surface'
+Render(view)  # paraview.simple resets the camera at a view's first Render: set it afterwards
+view.CameraPosition = [3.2, -4.0, 2.6]
+view.CameraFocalPoint = [0.0, 0.0, 0.0]
+view.CameraViewUp = [0.0, 0.0, 1.0]
+view.CameraViewAngle = 30.0
+view.CameraParallelProjection = 0
+
+# Defaults: f1/f2 and, with no polygon, a box over the middle of both ranges, so something shows.
+assert display.FiberArray1 == ['POINTS', 'f1'], display.FiberArray1
+assert display.FiberArray2 == ['POINTS', 'f2'], display.FiberArray2
+assert len(display.FiberPolygons) == 0
+assert display.FiberInterpolation == 'Linear'
+default_pixels = non_background_pixels(shoot(view, 'FiberRepresentationDefault.png'))
+assert default_pixels > 1000, default_pixels
+
+display.Ambient = 0.25
+display.Diffuse = 0.75
+display.Specular = 0.25
+display.SpecularPower = 24.0
+display.FiberArray1 = ['POINTS', 'f1']
+display.FiberArray2 = ['POINTS', 'f2']
+display.FiberPolygons = VASE
+display.FiberPolygonColors = BLUE
+display.FiberPolygonClosed = [1]
+display.FiberSegmentSize = 0.2
+display.FiberMacrocellSize = 2
+image = shoot(view, 'FiberRepresentationRevolution.png')
+if write_baseline:
+    import shutil
+    shutil.copyfile(image, baseline)
+error = image_error(image, baseline)
+print('TestFiberSurfaceRepresentation: baseline error %g (threshold %g)' % (error, THRESHOLD))
+assert error <= THRESHOLD, error
+
+# Rendering again, and editing polygons, colours and uniforms, never modifies the mapper (a
+# modified mapper rebuilds its shader).
+mapper = fiber_mapper(view)
+Render(view)
+mtime = mapper.GetMTime()
+Render(view)
+assert mapper.GetMTime() == mtime, (mapper.GetMTime(), mtime)
+moved = list(VASE)
+moved[10] += 0.1  # the last vertex's value1: 0.35 -> 0.45
+display.FiberPolygons = moved
+display.FiberPolygonColors = [0.9, 0.45, 0.2, 1.0]
+display.FiberSegmentSize = 0.3
+Render(view)
+assert mapper.GetMTime() == mtime, (mapper.GetMTime(), mtime)
+display.FiberPolygonColors = BLUE
+display.FiberSegmentSize = 0.2
+moved_image = shoot(view, 'FiberRepresentationMoved.png')
+moved_error = image_error(moved_image, baseline)
+print('TestFiberSurfaceRepresentation: vertex moved by 0.1: error %g' % moved_error)
+assert moved_error > THRESHOLD, moved_error
+display.FiberPolygons = VASE
+
+# Bad input: a clear error, nothing drawn, no crash; fixing it brings the surface back.
+messages = []
+
+
+@calldata_type(VTK_STRING)
+def on_error(caller, event, text):
+    messages.append(text)
+
+
+representation = display.GetClientSideObject().GetActiveRepresentation()
+assert representation.GetClassName() == 'vtkFiberSurfaceRepresentation'
+observer = representation.AddObserver('ErrorEvent', on_error)
+for bad, expected in ((['POINTS', 'no_such_array'], "no point array named 'no_such_array'"),
+                      (['CELLS', 'f1'], 'is not a point array')):
+    display.FiberArray1 = bad
+    pixels = non_background_pixels(shoot(view, 'FiberRepresentationBad.png'))
+    assert pixels == 0, (bad, pixels)
+    assert any(expected in m for m in messages), (bad, messages)
+    messages.clear()
+display.FiberArray1 = ['POINTS', 'f1']
+display.FiberPolygons = [0, 0.2, 0.1, 1, 0.3, 0.2, 0, 0.4, 0.3]  # index goes down
+assert non_background_pixels(shoot(view, 'FiberRepresentationBad.png')) == 0
+assert any('FiberPolygons' in m for m in messages), messages
+representation.RemoveObserver(observer)
+display.FiberPolygons = VASE
+assert image_error(shoot(view, 'FiberRepresentationBack.png'), baseline) <= THRESHOLD
+
+# Only image data offers the representation.
+sphere = Sphere()
+sphere_display = Show(sphere, view)
+assert 'Fiber Surface' not in sphere_display.Representation.Available, \
+    sphere_display.Representation.Available
+assert 'Surface' in sphere_display.Representation.Available
+Hide(sphere, view)
+Delete(sphere)
+
+# State round trip.
+state = os.path.join(outdir, 'FiberRepresentationState.pvsm')
+SaveState(state)
+ResetSession()
+LoadState(state)
+view = GetActiveViewOrCreate('RenderView')
+volume = FindSource('FiberTestVolume1')
+assert volume is not None, GetSources()
+display = GetDisplayProperties(volume, view)
+assert display.Representation == 'Fiber Surface', display.Representation
+assert list(display.FiberPolygons) == VASE, list(display.FiberPolygons)
+assert abs(display.FiberSegmentSize - 0.2) < 1e-12, display.FiberSegmentSize
+assert list(display.FiberPolygonColors) == BLUE, list(display.FiberPolygonColors)
+view.ViewSize = [300, 300]
+reloaded_error = image_error(shoot(view, 'FiberRepresentationReloaded.png'), baseline)
+print('TestFiberSurfaceRepresentation: after LoadState: error %g' % reloaded_error)
+assert reloaded_error <= THRESHOLD, reloaded_error
+
+for v in GetViews():
+    Delete(v)
+print('TestFiberSurfaceRepresentation: ok')

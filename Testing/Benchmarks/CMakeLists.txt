@@ -36,7 +36,7 @@ vtk_module_autoinit(TARGETS FiberRenderBenchmark
   MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 add_test(NAME Benchmarks.RenderQuick COMMAND FiberRenderBenchmark --quick)
 set_tests_properties(Benchmarks.RenderQuick PROPERTIES
-  PASS_REGULAR_EXPRESSION "\\| mode \\| segment.*\\| macrocell \\(voxels\\).*\\| volume \\| voxels.*\\| filter \\| distances.*FiberRenderBenchmark: done"
+  PASS_REGULAR_EXPRESSION "\\| mode \\| segment.*\\| data \\| mode \\| macrocell \\(voxels\\).*\\| volume \\| voxels.*\\| filter \\| distances.*FiberRenderBenchmark: done"
   TIMEOUT 300
   RUN_SERIAL TRUE
   LABELS "benchmark;rendering")

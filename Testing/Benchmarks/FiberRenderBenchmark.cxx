@@ -89,7 +89,8 @@ int main(int argc, char* argv[])
   const char* backend = std::getenv("VTK_SMP_BACKEND_IN_USE");
   vtkSMPTools::SetBackend(backend && *backend ? backend : "STDThread");
   const int image = quick ? 96 : 256;
-  const int frames = quick ? 1 : 5;
+  const int frames = quick ? 1 : 3;
+  std::setvbuf(stdout, nullptr, _IOLBF, 0); // rows appear as they are measured
   std::printf("# FiberRenderBenchmark%s: %dx%d images, median/min/max of %d frames, SMP %s x %d\n\n",
     quick ? " (quick)" : "", image, image, frames, vtkSMPTools::GetBackend(),
     vtkSMPTools::GetEstimatedNumberOfThreads());
@@ -127,26 +128,38 @@ int main(int argc, char* argv[])
     std::printf("\n");
   }
 
-  // 2. Macrocell size (and skipping off) against frame time.
+  // 2. Macrocell size (and skipping off) against frame time, smooth and entropic data, both
+  //    marching modes.
   {
-    const int dims = quick ? 32 : 128;
-    std::printf("## Molecular Orbital %d^3, 3 polygons, segment 0.25: macrocell size\n\n", dims);
-    std::printf("| macrocell (voxels) | skipping | ms median | ms min | ms max | macrocell build ms |\n");
-    std::printf("|---|---|---|---|---|---|\n");
-    FiberScene scene(vtkFiberTestVolume::MOLECULAR_ORBITAL, dims, image, image);
-    MakeOpaque(scene);
-    for (int n : { 1, 2, 4, 8 })
+    const int dims = quick ? 32 : 96;
+    std::printf("## %d^3 volumes, segment 0.25: macrocell size against frame time\n\n", dims);
+    std::printf("| data | mode | macrocell (voxels) | skipping | ms median | ms min | ms max | macrocell build ms |\n");
+    std::printf("|---|---|---|---|---|---|---|---|\n");
+    for (int preset : { static_cast<int>(vtkFiberTestVolume::MOLECULAR_ORBITAL),
+           static_cast<int>(vtkFiberTestVolume::TURBULENCE) })
     {
-      scene.Mapper->SetMacrocellSize(n);
-      scene.Mapper->SetSkipEmptySpace(true);
-      const Timing t = TimeFrames(scene, frames);
-      std::printf("| %d | on | %.1f | %.1f | %.1f | %.1f |\n", n, t.Median, t.Min, t.Max,
-        scene.Mapper->GetLastMacrocellMilliseconds());
+      FiberScene scene(preset, dims, image, image);
+      MakeOpaque(scene);
+      for (bool guaranteed : { false, true })
+      {
+        scene.Mapper->SetGuaranteedHits(guaranteed);
+        for (int n : { 1, 2, 4, 8 })
+        {
+          scene.Mapper->SetMacrocellSize(n);
+          scene.Mapper->SetSkipEmptySpace(true);
+          const Timing t = TimeFrames(scene, frames);
+          std::printf("| %s | %s | %d | on | %.1f | %.1f | %.1f | %.1f |\n", scene.Source->GetPresetName(),
+            guaranteed ? "guaranteed" : "fixed", n, t.Median, t.Min, t.Max,
+            scene.Mapper->GetLastMacrocellMilliseconds());
+        }
+        scene.Mapper->SetMacrocellSize(4);
+        scene.Mapper->SetSkipEmptySpace(false);
+        const Timing t = TimeFrames(scene, frames);
+        std::printf("| %s | %s | 4 | off | %.1f | %.1f | %.1f | - |\n", scene.Source->GetPresetName(),
+          guaranteed ? "guaranteed" : "fixed", t.Median, t.Min, t.Max);
+      }
     }
-    scene.Mapper->SetMacrocellSize(2);
-    scene.Mapper->SetSkipEmptySpace(false);
-    const Timing t = TimeFrames(scene, frames);
-    std::printf("| 2 | off | %.1f | %.1f | %.1f | - |\n\n", t.Median, t.Min, t.Max);
+    std::printf("\n");
   }
 
   // 3. Volume size against frame time and edit latency (a polygon edit: SDF rebuild + upload).

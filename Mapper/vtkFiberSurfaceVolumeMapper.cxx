@@ -39,6 +39,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <string>
 #include <vector>
 
 namespace
@@ -80,6 +81,7 @@ struct vtkFiberSurfaceVolumeMapper::vtkInternals
   int MacrocellSizeBuilt = 0;
   vtkMTimeType DistanceUploadTime = 0;
   vtkWeakPointer<vtkShaderProperty> InstalledOn;
+  int InstalledFilter = -1;
   int Dims[3] = { 1, 1, 1 };
   vtkMTimeType WarnedPolygonsTime = 0;
 
@@ -311,20 +313,34 @@ void vtkFiberSurfaceVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 void vtkFiberSurfaceVolumeMapper::InstallShaderReplacements(vtkVolume* vol)
 {
   vtkShaderProperty* shaderProperty = vol->GetShaderProperty();
-  if (this->Internals->InstalledOn == shaderProperty)
+  // The reconstruction filter is compiled in (see FiberSurfaceFunctions.glsl), so it is part
+  // of what is installed; everything else is a uniform.
+  const int filter = 2 * (this->Interpolation == CUBIC_BSPLINE ? 1 : 0) + (this->ManualTrilinear ? 1 : 0);
+  if (this->Internals->InstalledOn == shaderProperty && this->Internals->InstalledFilter == filter)
   {
     return; // re-adding would change the shader MTime and force a rebuild
   }
-  // Pre-replacements (replaceFirst = true) run before the mapper's own substitutions, so a
-  // replacement that keeps its tag still gets the mapper's code after ours.
+  if (this->Internals->InstalledOn == shaderProperty)
+  {
+    shaderProperty->ClearFragmentShaderReplacement("//VTK::CustomUniforms::Dec", true);
+  }
+  else
+  {
+    // Pre-replacements (replaceFirst = true) run before the mapper's own substitutions, so a
+    // replacement that keeps its tag still gets the mapper's code after ours.
+    shaderProperty->AddFragmentShaderReplacement(
+      "//VTK::Shading::Dec", true, FiberSurfaceFunctions, false);
+    shaderProperty->AddFragmentShaderReplacement(
+      "//VTK::Shading::Init", true, FiberSurfaceRayCast, false);
+    shaderProperty->AddFragmentShaderReplacement("//VTK::Base::Exit", true, FiberSurfaceExit, false);
+  }
+  const std::string declarations = std::string("#define FIBER_BSPLINE ") +
+    (this->Interpolation == CUBIC_BSPLINE ? "1" : "0") + "\n#define FIBER_MANUAL_TRILINEAR " +
+    (this->ManualTrilinear ? "1" : "0") + "\n" + FiberSurfaceDeclarations;
   shaderProperty->AddFragmentShaderReplacement(
-    "//VTK::CustomUniforms::Dec", true, FiberSurfaceDeclarations, false);
-  shaderProperty->AddFragmentShaderReplacement(
-    "//VTK::Shading::Dec", true, FiberSurfaceFunctions, false);
-  shaderProperty->AddFragmentShaderReplacement(
-    "//VTK::Shading::Init", true, FiberSurfaceRayCast, false);
-  shaderProperty->AddFragmentShaderReplacement("//VTK::Base::Exit", true, FiberSurfaceExit, false);
+    "//VTK::CustomUniforms::Dec", true, declarations, false);
   this->Internals->InstalledOn = shaderProperty;
+  this->Internals->InstalledFilter = filter;
 }
 
 void vtkFiberSurfaceVolumeMapper::UpdateTextures(vtkRenderer* ren)
@@ -487,8 +503,6 @@ void vtkFiberSurfaceVolumeMapper::UpdateUniforms(vtkRenderer* ren, vtkVolume* vo
   const float cells[3] = { static_cast<float>(in.Layout.Cells[0]),
     static_cast<float>(in.Layout.Cells[1]), static_cast<float>(in.Layout.Cells[2]) };
   uniforms->SetUniform3f("fiber_dims", dims);
-  uniforms->SetUniformi("fiber_interpolation", this->Interpolation);
-  uniforms->SetUniformi("fiber_manualTrilinear", this->ManualTrilinear ? 1 : 0);
   uniforms->SetUniform3f("fiber_macrocellCount", cells);
   uniforms->SetUniformf("fiber_macrocellSize", static_cast<float>(in.Layout.CellSize));
   uniforms->SetUniformf("fiber_segment", static_cast<float>(this->SegmentSize));

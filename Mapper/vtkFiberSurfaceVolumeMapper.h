@@ -27,7 +27,9 @@
  * - SegmentSize, RefinementIterations, SkipEmptySpace are uniforms: they do not modify the
  *   mapper (no shader rebuild) and take effect at the next render;
  * - a new field array, range or MacrocellSize repacks the fields / rebuilds the macrocells;
- * - the number of polygons is a uniform too (up to MaximumNumberOfPolygons).
+ * - the number of polygons is a uniform too (up to MaximumNumberOfPolygons);
+ * - only the reconstruction filter (Interpolation, ManualTrilinear) is compiled into the
+ *   shader, since a software rasteriser pays for both sides of a branch on the hot path.
  *
  * Input errors (no image data, missing or multi-component arrays, cell data, too many
  * polygons or open-polyline vertices) are reported with vtkErrorMacro and nothing is drawn.
@@ -119,7 +121,8 @@ public:
 
   ///@{
   /// Reconstruction filter of the fields (default LINEAR). The B-spline's macrocells include one
-  /// more voxel on each side (its support). Switching rebuilds the macrocells, not the shader.
+  /// more voxel on each side (its support). The filter is compiled into the shader: switching
+  /// rebuilds the shader and the macrocells.
   void SetInterpolation(int interpolation);
   int GetInterpolation() const { return this->Interpolation; }
   void SetInterpolationToLinear() { this->SetInterpolation(LINEAR); }
@@ -130,7 +133,7 @@ public:
   /// Trilinear interpolation computed in float from 8 texel fetches instead of the texture
   /// unit's filtering (default off). Many GPUs filter with 8-bit weights, i.e. positions
   /// quantised to 1/256 voxel; this mode measures and removes that error (also inside the
-  /// B-spline, whose 8 lookups are trilinear). A uniform.
+  /// B-spline, whose 8 lookups are trilinear). Compiled in, like the filter.
   void SetManualTrilinear(bool manual);
   bool GetManualTrilinear() const { return this->ManualTrilinear; }
   ///@}

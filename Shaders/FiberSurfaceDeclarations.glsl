@@ -7,8 +7,6 @@ uniform sampler3D fiber_macrocellSpeed; // R32F, bound on |du/ds| per macrocell 
 uniform int fiber_guaranteed;         // 1: range-space sphere tracing, no missed crossings
 uniform float fiber_minimumStep;      // voxels, the floor of a guaranteed step
 uniform vec3 fiber_dims;              // point dimensions of the volume
-uniform int fiber_interpolation;      // 0: trilinear, 1: tricubic B-spline
-uniform int fiber_manualTrilinear;    // 1: trilinear in float from 8 texel fetches
 uniform vec3 fiber_macrocellCount;    // macrocells per axis
 uniform float fiber_macrocellSize;    // voxels per macrocell edge
 uniform float fiber_segment;          // march segment in voxels

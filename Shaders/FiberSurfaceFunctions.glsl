@@ -39,13 +39,16 @@ vec2 fiberTrilinearManual(vec3 q)
   return mix(y0, y1, f.z);
 }
 
+// The reconstruction filter is chosen at compile time (FIBER_MANUAL_TRILINEAR and
+// FIBER_BSPLINE are defined by the mapper): a software rasteriser such as llvmpipe executes
+// both sides of a branch, and the field lookup is the hot path.
 vec2 fiberTrilinear(vec3 q)
 {
-  if (fiber_manualTrilinear == 1)
-  {
-    return fiberTrilinearManual(q);
-  }
+#if FIBER_MANUAL_TRILINEAR
+  return fiberTrilinearManual(q);
+#else
   return texture(in_volume[0], (q + vec3(0.5)) / fiber_dims).rg;
+#endif
 }
 
 /// Uniform cubic B-spline (approximating, C2) from 8 trilinear fetches instead of 64 texel
@@ -80,7 +83,11 @@ vec2 fiberBSpline(vec3 q)
 /// Normalised (f1, f2) at index-space point q, with the chosen reconstruction filter.
 vec2 fiberField(vec3 q)
 {
-  return fiber_interpolation == 1 ? fiberBSpline(q) : fiberTrilinear(q);
+#if FIBER_BSPLINE
+  return fiberBSpline(q);
+#else
+  return fiberTrilinear(q);
+#endif
 }
 
 /// NaN/inf samples were packed below 0 ("no data"); interpolation towards them too.

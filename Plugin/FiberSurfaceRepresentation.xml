@@ -66,7 +66,7 @@
       </DoubleVectorProperty>
 
       <IntVectorProperty name="FiberMacrocellSize" label="Fiber Macrocell Size"
-        command="SetFiberMacrocellSize" number_of_elements="1" default_values="2">
+        command="SetFiberMacrocellSize" number_of_elements="1" default_values="8">
         <IntRangeDomain name="range" min="1" max="64"/>
         <Documentation>Voxels per macrocell edge (empty-space skipping).</Documentation>
       </IntVectorProperty>

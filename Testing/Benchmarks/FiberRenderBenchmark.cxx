@@ -21,6 +21,7 @@
 using fibertest::CompareDepths;
 using fibertest::DepthErrors;
 using fibertest::FiberScene;
+using fibertest::MakeOpaque;
 
 namespace
 {
@@ -50,36 +51,6 @@ Timing TimeFrames(FiberScene& scene, int frames)
   std::sort(ms.begin(), ms.end());
   return { ms[ms.size() / 2], ms.front(), ms.back() };
 }
-
-std::vector<double> Reference(FiberScene& scene, double stepVoxels,
-  fibersurfaces::ImageSampler::Interpolation interpolation = fibersurfaces::ImageSampler::Interpolation::Linear)
-{
-  vtkImageData* image = scene.Source->GetOutput();
-  const fibersurfaces::ImageSampler field(image, image->GetPointData()->GetArray("f1"),
-    image->GetPointData()->GetArray("f2"), interpolation);
-  fibersurfaces::ReferenceTracer tracer;
-  tracer.Camera = scene.TracerCamera();
-  int* size = scene.Window->GetSize();
-  tracer.Width = size[0];
-  tracer.Height = size[1];
-  tracer.StepVoxels = stepVoxels;
-  double r1[2], r2[2];
-  image->GetPointData()->GetArray("f1")->GetRange(r1);
-  image->GetPointData()->GetArray("f2")->GetRange(r2);
-  tracer.RangeMap = fibersurfaces::FiberRangeMap::FromDataRange(r1, r2);
-  tracer.SetPolygons(scene.Polygons);
-  return tracer.Trace(field, field.GetGrid()).Distance;
-}
-
-void MakeOpaque(FiberScene& scene)
-{
-  for (int p = 0; p < scene.Polygons->GetNumberOfPolygons(); ++p)
-  {
-    double rgba[4];
-    scene.Polygons->GetColor(p, rgba);
-    scene.Polygons->SetColor(p, rgba[0], rgba[1], rgba[2], 1.0);
-  }
-}
 }
 
 int main(int argc, char* argv[])
@@ -105,7 +76,7 @@ int main(int argc, char* argv[])
     std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
     FiberScene scene(vtkFiberTestVolume::MARSCHNER_LOBB, dims, image, image);
     scene.Render();
-    const std::vector<double> reference = Reference(scene, referenceStep);
+    const std::vector<double> reference = fibertest::TracerReference(scene, referenceStep);
     const std::vector<double> segments = quick ? std::vector<double>{ 1.0, 0.25 }
                                                : std::vector<double>{ 2.0, 1.0, 0.5, 0.25, 0.1, 0.05 };
     for (bool guaranteed : { false, true })
@@ -197,9 +168,9 @@ int main(int argc, char* argv[])
     FiberScene scene(vtkFiberTestVolume::MOLECULAR_ORBITAL, dims, image, image);
     MakeOpaque(scene);
     scene.Render();
-    const std::vector<double> linear = Reference(scene, referenceStep);
+    const std::vector<double> linear = fibertest::TracerReference(scene, referenceStep);
     const std::vector<double> bspline =
-      Reference(scene, referenceStep, fibersurfaces::ImageSampler::Interpolation::CubicBSpline);
+      fibertest::TracerReference(scene, referenceStep, fibersurfaces::ImageSampler::Interpolation::CubicBSpline);
     struct Row
     {
       const char* Filter;

@@ -174,6 +174,42 @@ struct DepthErrors
 };
 constexpr double WrongSurfaceVoxels = 1.0;
 
+/// Makes every polygon opaque: the mapper's depth is its first OPAQUE hit, the tracer's the
+/// first hit of any polygon, so depth comparisons need opaque polygons.
+inline void MakeOpaque(FiberScene& scene)
+{
+  for (int p = 0; p < scene.Polygons->GetNumberOfPolygons(); ++p)
+  {
+    double rgba[4];
+    scene.Polygons->GetColor(p, rgba);
+    scene.Polygons->SetColor(p, rgba[0], rgba[1], rgba[2], 1.0);
+  }
+}
+
+/// The CPU reference tracer on the very volume the mapper renders (the scene's source, or
+/// `input`), in double precision with the same reconstruction filter, per pixel of the
+/// scene's window and camera.
+inline std::vector<double> TracerReference(FiberScene& scene, double stepVoxels,
+  fibersurfaces::ImageSampler::Interpolation interpolation = fibersurfaces::ImageSampler::Interpolation::Linear,
+  vtkImageData* input = nullptr)
+{
+  vtkImageData* image = input ? input : scene.Source->GetOutput();
+  const fibersurfaces::ImageSampler field(image, image->GetPointData()->GetArray("f1"),
+    image->GetPointData()->GetArray("f2"), interpolation);
+  fibersurfaces::ReferenceTracer tracer;
+  tracer.Camera = scene.TracerCamera();
+  int* size = scene.Window->GetSize();
+  tracer.Width = size[0];
+  tracer.Height = size[1];
+  tracer.StepVoxels = stepVoxels;
+  double r1[2], r2[2];
+  image->GetPointData()->GetArray("f1")->GetRange(r1);
+  image->GetPointData()->GetArray("f2")->GetRange(r2);
+  tracer.RangeMap = fibersurfaces::FiberRangeMap::FromDataRange(r1, r2);
+  tracer.SetPolygons(scene.Polygons);
+  return tracer.Trace(field, field.GetGrid()).Distance;
+}
+
 inline void Report(const std::string& what, const DepthErrors& e)
 {
   std::cout << what << ": rms_depth_err_vox " << e.RmsVoxels << " p99_depth_err_vox " << e.P99Voxels

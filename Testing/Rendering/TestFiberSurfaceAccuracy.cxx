@@ -14,6 +14,8 @@
 using fibertest::CompareDepths;
 using fibertest::DepthErrors;
 using fibertest::FiberScene;
+using fibertest::MakeOpaque;
+using fibertest::TracerReference;
 using fibertest::Report;
 
 namespace
@@ -43,28 +45,6 @@ std::vector<double> RevolutionReference(FiberScene& scene, int dims)
   return reference;
 }
 
-/// The CPU reference tracer on the very volume the mapper renders (double precision, the
-/// same reconstruction filter).
-std::vector<double> TracerReference(FiberScene& scene, double stepVoxels,
-  fibersurfaces::ImageSampler::Interpolation interpolation = fibersurfaces::ImageSampler::Interpolation::Linear,
-  vtkImageData* input = nullptr)
-{
-  vtkImageData* image = input ? input : scene.Source->GetOutput();
-  const fibersurfaces::ImageSampler field(image, image->GetPointData()->GetArray("f1"),
-    image->GetPointData()->GetArray("f2"), interpolation);
-  fibersurfaces::ReferenceTracer tracer;
-  tracer.Camera = scene.TracerCamera();
-  int* size = scene.Window->GetSize();
-  tracer.Width = size[0];
-  tracer.Height = size[1];
-  tracer.StepVoxels = stepVoxels;
-  double r1[2], r2[2];
-  image->GetPointData()->GetArray("f1")->GetRange(r1);
-  image->GetPointData()->GetArray("f2")->GetRange(r2);
-  tracer.RangeMap = fibersurfaces::FiberRangeMap::FromDataRange(r1, r2);
-  tracer.SetPolygons(scene.Polygons);
-  return tracer.Trace(field, field.GetGrid()).Distance;
-}
 }
 
 TEST(FiberSurfaceAccuracy, RevolutionFixedSegmentsAgainstClosedForm)
@@ -95,19 +75,6 @@ TEST(FiberSurfaceAccuracy, RevolutionGuaranteedAgainstClosedForm)
   EXPECT_LE(e.RmsVoxels, 0.02);
   EXPECT_LE(e.MissedFraction, 0.0005);
   EXPECT_LE(e.FalseFraction, 0.0005);
-}
-
-namespace
-{
-void MakeOpaque(FiberScene& scene)
-{
-  for (int p = 0; p < scene.Polygons->GetNumberOfPolygons(); ++p)
-  {
-    double rgba[4];
-    scene.Polygons->GetColor(p, rgba);
-    scene.Polygons->SetColor(p, rgba[0], rgba[1], rgba[2], 1.0);
-  }
-}
 }
 
 TEST(FiberSurfaceAccuracy, MolecularOrbitalAgainstReferenceTracer)

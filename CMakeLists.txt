@@ -10,6 +10,7 @@ endif ()
 
 option(FIBERSURFACES_BUILD_TESTING "Build the FiberSurfaces tests" ON)
 option(FIBERSURFACES_BUILD_BENCHMARKS "Build the FiberSurfaces benchmark programs" ON)
+option(FIBERSURFACES_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 set(FIBERSURFACES_SANITIZE "" CACHE STRING
   "Sanitizers for the non-GL code and tests, e.g. 'address,undefined' (empty: none)")
 
@@ -64,3 +65,7 @@ if (FIBERSURFACES_BUILD_TESTING)
 endif ()
 
 add_subdirectory(Mapper/Examples)
+
+if (FIBERSURFACES_BUILD_FUZZERS)
+  add_subdirectory(Testing/Fuzz)
+endif ()

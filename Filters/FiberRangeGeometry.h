@@ -26,6 +26,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 namespace fibersurfaces
@@ -37,11 +38,16 @@ struct FiberRangeMap
 {
   double Min[2] = { 0.0, 0.0 };
   double Max[2] = { 1.0, 1.0 }; // the data maximum itself (not Min + Width, which may round)
-  double Width[2] = { 1.0, 1.0 };
+  double Width[2] = { 1.0, 1.0 }; // Max - Min: +inf for ranges wider than the largest double
+  /// Half of the width, always finite: Normalise works on halved values, which gives the same
+  /// correctly rounded result as (v - Min) / Width (halving is exact) and cannot overflow for
+  /// ranges such as [-1e308, 1e308].
+  double HalfWidth[2] = { 0.5, 0.5 };
 
-  /// Builds a map from finite data ranges. A zero-width (constant) range is widened
-  /// symmetrically by max(|v|, 1) * 1e-6 so that the constant maps to 0.5 and polygons
-  /// still map consistently; a non-finite range becomes [0, 1].
+  /// Builds a map from finite data ranges. A zero-width (constant) range, or one narrower
+  /// than the smallest normal double, is widened symmetrically by max(|v|, 1) * 1e-6 so that
+  /// the constant maps to 0.5 and polygons still map consistently; a non-finite range
+  /// becomes [0, 1].
   static FiberRangeMap FromDataRange(const double range1[2], const double range2[2])
   {
     FiberRangeMap map;
@@ -55,17 +61,18 @@ struct FiberRangeMap
         lo = 0.0;
         hi = 1.0;
       }
-      double width = hi - lo;
-      if (!(width > 0.0) || !std::isfinite(width))
+      // Constant, or so narrow (subnormal) that halving it would lose it: widen.
+      if (!(hi > lo) || !(0.5 * hi - 0.5 * lo >= std::numeric_limits<double>::min()))
       {
         const double pad = std::max(std::abs(lo), 1.0) * 1e-6;
-        hi = lo + pad;
-        lo -= pad;
-        width = hi - lo;
+        const double largest = std::numeric_limits<double>::max();
+        hi = std::min(lo + pad, largest); // at the ends of the double range the widening
+        lo = std::max(lo - pad, -largest); // becomes one-sided rather than overflow
       }
       map.Min[c] = lo;
       map.Max[c] = hi;
-      map.Width[c] = width;
+      map.Width[c] = hi - lo;
+      map.HalfWidth[c] = 0.5 * hi - 0.5 * lo;
     }
     return map;
   }
@@ -74,12 +81,21 @@ struct FiberRangeMap
 
   double Normalise(int component, double value) const
   {
-    return (value - this->Min[component]) / this->Width[component];
+    return (0.5 * value - 0.5 * this->Min[component]) / this->HalfWidth[component];
   }
   Point2 Normalise(const Point2& v) const { return { this->Normalise(0, v[0]), this->Normalise(1, v[1]) }; }
+  /// Normalised coordinates beyond this many range widths are refused: double arithmetic on
+  /// them (crossings, distances) would lose more than 1e-7 of the range, and beyond ~1e308
+  /// they are not even finite.
+  static constexpr double MaximumNormalisedMagnitude = 1e9;
+  bool IsRepresentable(const Point2& u) const
+  {
+    return std::abs(u[0]) <= MaximumNormalisedMagnitude && std::abs(u[1]) <= MaximumNormalisedMagnitude;
+  }
+
   double Denormalise(int component, double u) const
   {
-    return this->Min[component] + u * this->Width[component];
+    return 2.0 * (0.5 * this->Min[component] + u * this->HalfWidth[component]);
   }
 };
 

@@ -272,6 +272,14 @@ void ReferenceTracer::SetPolygons(vtkFiberPolygonSet* polygons)
       {
         polygon.Vertices.push_back(this->RangeMap.Normalise(v));
       }
+      for (const Point2& u : polygon.Vertices)
+      {
+        if (!this->RangeMap.IsRepresentable(u))
+        {
+          polygon.Vertices.clear(); // as the SDF builder: too far out to be exact
+          break;
+        }
+      }
     }
     this->Polygons.push_back(polygon);
   }

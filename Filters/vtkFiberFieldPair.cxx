@@ -59,7 +59,7 @@ struct PackWorker
   float* Out = nullptr;
   int Component = 0;
   double Min = 0.0;
-  double Width = 1.0;
+  double HalfWidth = 0.5; // see FiberRangeMap::HalfWidth: no overflow for huge ranges
   float NonFiniteValue = -1.0f;
 
   template <typename ArrayT>
@@ -71,7 +71,7 @@ struct PackWorker
       {
         const double v = static_cast<double>(values[i]);
         this->Out[2 * i + this->Component] = std::isfinite(v)
-          ? static_cast<float>((v - this->Min) / this->Width)
+          ? static_cast<float>((0.5 * v - 0.5 * this->Min) / this->HalfWidth)
           : this->NonFiniteValue;
       }
     });
@@ -207,7 +207,7 @@ bool vtkFiberFieldPair::Update()
     worker.Out = output->GetPointer(0);
     worker.Component = c;
     worker.Min = map.Min[c];
-    worker.Width = map.Width[c];
+    worker.HalfWidth = map.HalfWidth[c];
     worker.NonFiniteValue = this->NonFiniteValue;
     if (!vtkArrayDispatch::Dispatch::Execute(fields[c], worker))
     {

@@ -100,6 +100,15 @@ int vtkFiberJointHistogram::RequestData(
     }
   }
   const auto map = fibersurfaces::FiberRangeMap::FromDataRange(ranges[0], ranges[1]);
+  for (int c = 0; c < 2; ++c)
+  {
+    if (!std::isfinite(map.Width[c] / std::max(1, this->NumberOfBins[c])))
+    {
+      vtkErrorMacro(<< "The range of array " << c + 1 << " [" << map.Min[c] << ", " << map.Max[c]
+                    << "] is too wide to bin (its width exceeds the largest double).");
+      return 0;
+    }
+  }
 
   // Rows with a NaN/inf in either field are masked: vtkExtractHistogram2D would otherwise
   // turn them into an invalid bin index.

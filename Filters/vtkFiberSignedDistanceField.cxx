@@ -237,7 +237,18 @@ int vtkFiberSignedDistanceField::Update()
   {
     std::vector<float>& plane = this->Planes[p];
     std::string reason;
-    if (!this->Polygons->IsValid(p, &reason))
+    bool valid = this->Polygons->IsValid(p, &reason);
+    for (const Point2& v : valid ? this->Polygons->GetCleanVertices(p) : std::vector<Point2>())
+    {
+      if (!map.IsRepresentable(map.Normalise(v)))
+      {
+        valid = false;
+        reason = "a vertex lies more than 1e9 range widths outside the data range (" +
+          std::to_string(v[0]) + ", " + std::to_string(v[1]) + ")";
+        break;
+      }
+    }
+    if (!valid)
     {
       plane.assign(texels, static_cast<float>(this->MaximumDistance));
       vtkWarningMacro(<< "Control polygon " << p << " is ignored: " << reason << ".");

@@ -10,8 +10,9 @@
  * exact up to MaximumDistance and clamped beyond it: the field stays 1-Lipschitz, which is all
  * empty-space skipping needs, and far-away vertices (1e30) cannot spoil float precision.
  *
- * Invalid polygons (vtkFiberPolygonSet::IsValid) get a plane of +MaximumDistance (no surface)
- * and a warning naming the polygon and the reason.
+ * Invalid polygons (vtkFiberPolygonSet::IsValid, or a vertex more than 1e9 range widths
+ * outside the data range, where double arithmetic stops being exact enough) get a plane of
+ * +MaximumDistance (no surface) and a warning naming the polygon and the reason.
  *
  * Cost is O(R^2 * segments) with rows spread over vtkSMPTools threads and a branch-free inner
  * loop the compiler vectorises; the inside test is a per-row scanline of edge crossings.

@@ -117,6 +117,21 @@ TEST(FieldPair, NonFiniteValuesAreCountedExcludedAndMarked)
   EXPECT_TRUE(messages->WarningContains("no finite values"));
 }
 
+TEST(FieldPair, HugeRangesDoNotOverflow)
+{
+  // [-1e308, 1e308] is wider than the largest double: (v - min) / width would be inf / inf.
+  // (Found by the FuzzFieldPair libFuzzer target.)
+  vtkNew<vtkFiberFieldPair> pair;
+  pair->SetField1(Make<vtkDoubleArray>({ -1e308, 0.0, 1e308, 5e307 }));
+  pair->SetField2(Make<vtkDoubleArray>({ 0.0, 1.0, 2.0, 3.0 }));
+  ASSERT_TRUE(pair->Update());
+  vtkFloatArray* out = pair->GetOutput();
+  EXPECT_EQ(out->GetTypedComponent(0, 0), 0.0f);
+  EXPECT_FLOAT_EQ(out->GetTypedComponent(1, 0), 0.5f);
+  EXPECT_EQ(out->GetTypedComponent(2, 0), 1.0f);
+  EXPECT_FLOAT_EQ(out->GetTypedComponent(3, 0), 0.75f);
+}
+
 TEST(FieldPair, CustomGlobalRanges)
 {
   vtkNew<vtkFiberFieldPair> pair;

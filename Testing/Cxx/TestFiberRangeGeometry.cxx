@@ -124,6 +124,22 @@ TEST(RangeGeometry, RangeMapWidensConstantFields)
   const auto tinyMap = fs::FiberRangeMap::FromDataRange(tiny, tiny);
   EXPECT_NEAR(tinyMap.Width[0], 1e-9, 1e-15);
   EXPECT_EQ(tinyMap.Max[0], 1.0 + 1e-9);
+  // A subnormal width would vanish when halved (found by FuzzFieldPair): widened as constant.
+  const double subnormal[2] = { 0.0, 4.9e-324 };
+  const auto subnormalMap = fs::FiberRangeMap::FromDataRange(subnormal, subnormal);
+  EXPECT_NEAR(subnormalMap.Normalise(0, 0.0), 0.5, 1e-9);
+  EXPECT_TRUE(std::isfinite(subnormalMap.Normalise(0, 4.9e-324)));
+  // Ranges wider than the largest double stay finite (halved arithmetic).
+  const double huge[2] = { -1e308, 1e308 };
+  const auto hugeMap = fs::FiberRangeMap::FromDataRange(huge, huge);
+  EXPECT_EQ(hugeMap.Normalise(0, 1e308), 1.0);
+  EXPECT_EQ(hugeMap.Denormalise(0, 0.0), -1e308);
+  // A constant at the end of the double range: widened without overflowing (FuzzFieldPair).
+  const double lowest[2] = { -1.7976931348623157e308, -1.7976931348623157e308 };
+  const auto lowestMap = fs::FiberRangeMap::FromDataRange(lowest, lowest);
+  EXPECT_TRUE(std::isfinite(lowestMap.Min[0]));
+  const double u = lowestMap.Normalise(0, lowest[0]);
+  EXPECT_TRUE(u >= 0.0 && u <= 1.0) << u;
   // Non-finite ranges fall back to [0, 1].
   const double bad[2] = { NAN, 1.0 };
   const auto badMap = fs::FiberRangeMap::FromDataRange(bad, bad);

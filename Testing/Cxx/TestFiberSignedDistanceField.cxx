@@ -115,13 +115,18 @@ TEST(SignedDistanceField, VertexExactlyOnATexelCentre)
 TEST(SignedDistanceField, PolygonPartlyAndFarOutsideTheRange)
 {
   Fixture f(64);
-  // Half of the square hangs out of [0, 10] on the left; one vertex is astronomically far.
+  // Half of the square hangs out of [0, 10] on the left; one vertex is 1e8 range widths out.
   const int half = f.Add({ -5, -0.5, 5, -0.5, 5, 0.5, -5, 0.5 });
-  const int far = f.Add({ 2, -0.5, 1e30, 0.0, 2, 0.5 });
+  const int far = f.Add({ 2, -0.5, 1e9, 0.0, 2, 0.5 });
   const int containing = f.Add({ -1e6, -1e6, 1e6, -1e6, 1e6, 1e6, -1e6, 1e6 });
+  // Beyond 1e9 range widths double arithmetic is no longer exact enough (and 1e300 / 1e-9
+  // is not even finite): refused with a warning rather than drawn wrong.
+  const int tooFar = f.Add({ 2, -0.5, 1e30, 0.0, 2, 0.5 });
   ASSERT_EQ(f.Field->Update(), 3);
   EXPECT_LT(f.MaxErrorAgainstExact(half), 2e-6);
   EXPECT_LT(f.MaxErrorAgainstExact(far), 2e-6);
+  EXPECT_FALSE(f.Field->GetPolygonValid(tooFar));
+  EXPECT_TRUE(f.Messages->WarningContains("polygon 3 is ignored: a vertex lies more than 1e9 range widths"));
   // The whole range is deep inside the huge square: clamped at -MaximumDistance everywhere.
   for (int t = 0; t < 64 * 64; ++t)
   {

@@ -441,7 +441,7 @@ void vtkFiberSurfaceVolumeMapper::UpdateUniforms(vtkRenderer* ren, vtkVolume* vo
   int totalVertices = 0;
   for (int p = 0; p < in.PolygonCount; ++p)
   {
-    if (polygons->IsValid(p))
+    if (in.Distance->GetPolygonValid(p))
     {
       totalVertices += static_cast<int>(polygons->GetCleanVertices(p).size());
     }
@@ -473,7 +473,7 @@ void vtkFiberSurfaceVolumeMapper::UpdateUniforms(vtkRenderer* ren, vtkVolume* vo
       in.Colors[p][c] = static_cast<float>(std::min(1.0, std::max(0.0, rgba[c])));
     }
     in.Closed[p] = polygons->GetClosed(p) ? 1.0f : 0.0f;
-    if (!polygons->IsValid(p))
+    if (!in.Distance->GetPolygonValid(p))
     {
       continue; // reported by the SDF builder
     }

@@ -22,6 +22,29 @@ gtest_discover_tests(FiberFiltersTests
   DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 300)
 
+# A program that renders through Rendering/FiberRenderHelpers.h: the rendering tests and the
+# renderer benchmark share this set-up (include paths, baseline/temporary folders, the
+# OpenGL object factories).
+function (fibersurfaces_add_rendering_program name)
+  add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE
+    "${PROJECT_SOURCE_DIR}/Testing/Rendering"
+    "${PROJECT_SOURCE_DIR}/Testing/Cxx")
+  target_compile_definitions(${name} PRIVATE
+    "FIBERSURFACES_BASELINE_DIR=\"${PROJECT_SOURCE_DIR}/Testing/Baselines\""
+    "FIBERSURFACES_TEMPORARY_DIR=\"${CMAKE_BINARY_DIR}/Testing/Temporary\"")
+  target_link_libraries(${name} PRIVATE
+    FiberSurfaces::Filters
+    FiberSurfaces::Mapper
+    VTK::FiltersSources
+    VTK::IOImage
+    VTK::RenderingOpenGL2
+    VTK::RenderingVolumeOpenGL2
+    VTK::TestingRendering)
+  vtk_module_autoinit(TARGETS ${name}
+    MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+endfunction ()
+
 add_subdirectory(Rendering)
 
 if (FIBERSURFACES_BUILD_BENCHMARKS)

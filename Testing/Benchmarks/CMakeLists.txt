@@ -17,23 +17,7 @@ set_tests_properties(Benchmarks.FiltersQuick PROPERTIES
 
 # Renderer benchmark: frame time against error (DESIGN.md section 5), macrocell size,
 # volume size and polygon-edit latency. Needs a display, like the rendering tests.
-add_executable(FiberRenderBenchmark FiberRenderBenchmark.cxx)
-target_include_directories(FiberRenderBenchmark PRIVATE
-  "${PROJECT_SOURCE_DIR}/Testing/Rendering"
-  "${PROJECT_SOURCE_DIR}/Testing/Cxx")
-target_compile_definitions(FiberRenderBenchmark PRIVATE
-  "FIBERSURFACES_BASELINE_DIR=\"${PROJECT_SOURCE_DIR}/Testing/Baselines\""
-  "FIBERSURFACES_TEMPORARY_DIR=\"${CMAKE_BINARY_DIR}/Testing/Temporary\"")
-target_link_libraries(FiberRenderBenchmark PRIVATE
-  FiberSurfaces::Filters
-  FiberSurfaces::Mapper
-  VTK::FiltersSources
-  VTK::IOImage
-  VTK::RenderingOpenGL2
-  VTK::RenderingVolumeOpenGL2
-  VTK::TestingRendering)
-vtk_module_autoinit(TARGETS FiberRenderBenchmark
-  MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+fibersurfaces_add_rendering_program(FiberRenderBenchmark FiberRenderBenchmark.cxx)
 add_test(NAME Benchmarks.RenderQuick COMMAND FiberRenderBenchmark --quick)
 set_tests_properties(Benchmarks.RenderQuick PROPERTIES
   PASS_REGULAR_EXPRESSION "\\| mode \\| segment.*\\| data \\| mode \\| macrocell \\(voxels\\).*\\| volume \\| voxels.*\\| filter \\| distances.*FiberRenderBenchmark: done"

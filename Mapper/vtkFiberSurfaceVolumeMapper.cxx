@@ -83,6 +83,10 @@ struct vtkFiberSurfaceVolumeMapper::vtkInternals
   vtkWeakPointer<vtkShaderProperty> InstalledOn;
   int InstalledFilter = -1;
   int Dims[3] = { 1, 1, 1 };
+  int RefusedDims[3] = { 0, 0, 0 }; // input size last refused for the 3D texture limit
+  std::string Renderer;                // GL_RENDERER, read once
+  double LoopWarningSegment = 0.0;     // segment and size of the last loop-limit check
+  int LoopWarningDims[3] = { 0, 0, 0 };
   vtkMTimeType WarnedPolygonsTime = 0;
 
   // Uniform values prepared on the CPU.
@@ -420,6 +424,52 @@ void vtkFiberSurfaceVolumeMapper::UpdateTextures(vtkRenderer* ren)
   }
 }
 
+const char* vtkFiberSurfaceVolumeMapper::GetOpenGLRenderer() const
+{
+  return this->Internals->Renderer.c_str();
+}
+
+void vtkFiberSurfaceVolumeMapper::WarnAboutLoopLimits()
+{
+  vtkInternals& in = *this->Internals;
+  if (in.Renderer.empty())
+  {
+    const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    in.Renderer = renderer ? renderer : "unknown";
+  }
+  // Mesa's llvmpipe (software OpenGL) ends every shader loop once one counter, shared by all
+  // loops of the shader, reaches 65535 iterations for a group of pixels; each fixed-step sample
+  // costs several iterations (the march, the per-polygon and per-vertex loops). Measured on the
+  // Prism test volume, rays lose surfaces beyond about 2000 samples, so say so rather than
+  // silently drop them. GPUs have no such limit.
+  if (this->GuaranteedHits || in.Renderer.find("llvmpipe") == std::string::npos)
+  {
+    return;
+  }
+  const double diagonal = std::sqrt(double(in.Dims[0] - 1) * (in.Dims[0] - 1) +
+    double(in.Dims[1] - 1) * (in.Dims[1] - 1) + double(in.Dims[2] - 1) * (in.Dims[2] - 1));
+  const double samples = diagonal / this->SegmentSize;
+  const bool changed = this->SegmentSize != in.LoopWarningSegment ||
+    !std::equal(in.Dims, in.Dims + 3, in.LoopWarningDims);
+  if (samples > LlvmpipeSampleBudget && changed)
+  {
+    vtkWarningMacro(<< "SegmentSize " << this->SegmentSize << " voxels gives up to "
+                    << static_cast<long long>(samples) << " samples along the "
+                    << static_cast<long long>(diagonal)
+                    << "-voxel diagonal; llvmpipe (software OpenGL) stops shader loops after "
+                       "about "
+                    << LlvmpipeSampleBudget
+                    << " samples per ray, so surfaces far along a ray may be missed. Use a "
+                       "segment of at least "
+                    << diagonal / LlvmpipeSampleBudget << " voxels, or a GPU.");
+  }
+  if (changed)
+  {
+    in.LoopWarningSegment = this->SegmentSize;
+    std::copy(in.Dims, in.Dims + 3, in.LoopWarningDims);
+  }
+}
+
 void vtkFiberSurfaceVolumeMapper::UpdateUniforms(vtkRenderer* ren, vtkVolume* vol)
 {
   vtkInternals& in = *this->Internals;
@@ -580,6 +630,24 @@ void vtkFiberSurfaceVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     vtkErrorMacro(<< "Fiber surfaces need an OpenGL render window.");
     return;
   }
+  // The base class uploads the field pair as one 3D texture and, unlike its partitioned
+  // mode, does not split it: refuse (once per input size) instead of letting the upload fail.
+  const int* dims = this->Internals->Dims;
+  const int maximum = vtkTextureObject::GetMaximumTextureSize3D(window);
+  if (maximum > 0 && (dims[0] > maximum || dims[1] > maximum || dims[2] > maximum))
+  {
+    if (!std::equal(dims, dims + 3, this->Internals->RefusedDims))
+    {
+      std::copy(dims, dims + 3, this->Internals->RefusedDims);
+      vtkErrorMacro(<< "The volume has " << dims[0] << " x " << dims[1] << " x " << dims[2]
+                    << " points, beyond this OpenGL implementation's 3D texture limit of "
+                    << maximum << " per axis (GL_MAX_3D_TEXTURE_SIZE); resample or crop it "
+                    << "(e.g. Resample To Image, Extract Subset) to draw its fiber surfaces.");
+    }
+    this->LastInputValid = false;
+    return;
+  }
+  this->WarnAboutLoopLimits();
   this->InstallShaderReplacements(vol);
   this->UpdateTextures(ren);
   this->Internals->DistanceTexture->Activate();

@@ -60,6 +60,10 @@ public:
   /// polylines need them; closed polygons use them for exact distances.
   static constexpr int MaximumNumberOfExactVertices = 256;
 
+  /// Fixed-step samples per ray that llvmpipe (Mesa's software OpenGL, which ends shader loops
+  /// after 65535 iterations) renders reliably, measured; beyond it the mapper warns.
+  static constexpr int LlvmpipeSampleBudget = 2000;
+
   ///@{
   /// Names of the two single-component point arrays (default "f1" and "f2").
   vtkSetStringMacro(FiberArray1);
@@ -173,6 +177,9 @@ public:
   int GetDistanceFieldBuildCount() const { return this->DistanceFieldBuildCount; }
   int GetMacrocellBuildCount() const { return this->MacrocellBuildCount; }
 
+  /// GL_RENDERER of the context this mapper last drew into (empty before the first render).
+  const char* GetOpenGLRenderer() const;
+
   /// Did the last render find its input acceptable? (false after a reported input error)
   bool GetLastInputValid() const { return this->LastInputValid; }
 
@@ -190,6 +197,9 @@ protected:
   void InstallShaderReplacements(vtkVolume* vol);
   void UpdateTextures(vtkRenderer* ren);
   void UpdateUniforms(vtkRenderer* ren, vtkVolume* vol);
+  /// Warns (once per segment size and volume size) when fixed segments need more samples per
+  /// ray than llvmpipe's shader loop limit allows.
+  void WarnAboutLoopLimits();
 
   char* FiberArray1 = nullptr;
   char* FiberArray2 = nullptr;

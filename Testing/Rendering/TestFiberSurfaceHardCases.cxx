@@ -1,0 +1,348 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Numerical hard cases and awkward inputs for the GPU fiber surfaces (issue: robustness),
+// each against an exact answer (the Prism closed form) or the CPU reference tracer on the
+// same volume: huge polygons, slivers thinner than a distance-field texel, rays through
+// polygon vertices and along the surface, plateaus lying exactly on a polygon edge, the
+// extremes of the segment size, the smallest volumes, and the GL texture limit.
+#include "FiberClosedForms.h"
+#include "FiberRenderHelpers.h"
+#include "FiberTestHelpers.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkTextureObject.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+using fibertest::CompareDepths;
+using fibertest::DepthErrors;
+using fibertest::FiberScene;
+using fibertest::MakeOpaque;
+using fibertest::Report;
+using fibertest::TracerReference;
+
+namespace
+{
+/// Per pixel, the closed-form hit of a Prism scene's polygon `p` (f1 = x, f2 = y exactly, so
+/// the fiber surface is the polygon extruded along z, whatever the grid resolution).
+std::vector<double> PrismReference(FiberScene& scene, int p = 0)
+{
+  const int grid[3] = { 2, 2, 2 }; // only the box [-1, 1]^3 matters
+  const auto tracerGrid = fibersurfaces::TracerGrid::ForTestVolume(grid);
+  const auto camera = scene.TracerCamera();
+  int* size = scene.Window->GetSize();
+  const std::vector<fibersurfaces::Point2> polygon(scene.Polygons->GetCleanVertices(p));
+  const bool closed = scene.Polygons->GetClosed(p);
+  std::vector<double> reference(static_cast<std::size_t>(size[0]) * size[1], fibertest::Inf);
+  for (int j = 0; j < size[1]; ++j)
+  {
+    for (int i = 0; i < size[0]; ++i)
+    {
+      fibersurfaces::Vec3 o, d;
+      camera.Ray(i + 0.5, j + 0.5, size[0], size[1], o, d);
+      double t0, t1;
+      if (fibersurfaces::ReferenceTracer::ClipToGrid(tracerGrid, o, d, &t0, &t1))
+      {
+        reference[j * size[0] + i] = fibertest::PrismHit(polygon, closed, o, d, t0, t1).T;
+      }
+    }
+  }
+  return reference;
+}
+
+void SetSinglePolygon(FiberScene& scene, const std::vector<double>& xy, bool closed = true)
+{
+  scene.Polygons->RemoveAllPolygons();
+  scene.Polygons->AddPolygon(xy.data(), static_cast<int>(xy.size() / 2), closed);
+  scene.Polygons->SetColor(0, 0.3, 0.6, 0.9, 1.0);
+}
+
+/// An image on the test volumes' box [-1, 1]^3 with point arrays f1 = g1(x, y, z) and
+/// f2 = g2(x, y, z), in double.
+template <typename F1, typename F2>
+vtkSmartPointer<vtkImageData> SampledBox(int dims, F1 g1, F2 g2)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(dims, dims, dims);
+  const double h = 2.0 / (dims - 1);
+  image->SetOrigin(-1, -1, -1);
+  image->SetSpacing(h, h, h);
+  vtkNew<vtkDoubleArray> a1, a2;
+  a1->SetName("f1");
+  a2->SetName("f2");
+  for (int k = 0; k < dims; ++k)
+  {
+    for (int j = 0; j < dims; ++j)
+    {
+      for (int i = 0; i < dims; ++i)
+      {
+        const double x = -1 + i * h, y = -1 + j * h, z = -1 + k * h;
+        a1->InsertNextValue(g1(x, y, z));
+        a2->InsertNextValue(g2(x, y, z));
+      }
+    }
+  }
+  image->GetPointData()->AddArray(a1);
+  image->GetPointData()->AddArray(a2);
+  return image;
+}
+}
+
+TEST(FiberSurfaceHardCases, TenThousandVertexPolygonUsesTheDistanceTexture)
+{
+  // A circle of 10 000 vertices: far beyond the 256 vertices the shader holds for exact
+  // distances, so the mapper says so and falls back to the 256^2 distance texture. The
+  // surface must still be the cylinder, to the texture's accuracy.
+  const int dims = 48;
+  FiberScene scene(vtkFiberTestVolume::PRISM, dims, 160, 160);
+  vtkNew<fibertest::MessageCollector> messages;
+  messages->Attach(scene.Mapper);
+  std::vector<double> circle;
+  for (int v = 0; v < 10000; ++v)
+  {
+    const double a = 2.0 * M_PI * v / 10000.0;
+    circle.push_back(0.1 + 0.6 * std::cos(a));
+    circle.push_back(-0.05 + 0.6 * std::sin(a));
+  }
+  SetSinglePolygon(scene, circle);
+  scene.Render();
+  EXPECT_TRUE(messages->WarningContains("10000 vertices, more than the 256 the shader holds"));
+  std::cout << "SDF build for 10000 vertices: " << scene.Mapper->GetLastDistanceFieldMilliseconds()
+            << " ms" << std::endl;
+  const DepthErrors e = CompareDepths(scene.RenderedDistances(), PrismReference(scene), 2.0 / (dims - 1));
+  Report("10000-vertex circle vs closed form", e);
+  EXPECT_GT(e.ReferenceHits, 6000u);
+  EXPECT_LE(e.RmsVoxels, 0.05);
+  EXPECT_LE(e.MissedFraction + e.FalseFraction, 0.005);
+}
+
+TEST(FiberSurfaceHardCases, SliverThinnerThanATexelIsFoundByGuaranteedHits)
+{
+  // A rectangle 1e-3 wide in f1 (1/2000 of the range, 1/8 of a distance-field texel, 1/40 of a
+  // voxel): both walls lie inside one march segment, so fixed segments see no sign change and
+  // miss most of it. Range-space sphere tracing must find it: its steps shrink with the exact
+  // distance to the polygon.
+  const int dims = 48;
+  FiberScene scene(vtkFiberTestVolume::PRISM, dims, 160, 160);
+  SetSinglePolygon(scene, { 0.2, -0.6, 0.201, -0.6, 0.201, 0.6, 0.2, 0.6 });
+  scene.Mapper->SetSegmentSize(0.25);
+  const std::vector<double> reference = PrismReference(scene);
+  scene.Render();
+  const DepthErrors fixed = CompareDepths(scene.RenderedDistances(), reference, 2.0 / (dims - 1));
+  Report("sliver, fixed segments 0.25", fixed);
+  scene.Mapper->SetGuaranteedHits(true);
+  scene.Render();
+  const DepthErrors guaranteed = CompareDepths(scene.RenderedDistances(), reference, 2.0 / (dims - 1));
+  Report("sliver, guaranteed", guaranteed);
+  EXPECT_GT(guaranteed.ReferenceHits, 2000u);
+  EXPECT_GT(fixed.MissedFraction, 0.2); // the failure mode this case exists for
+  EXPECT_LE(guaranteed.MissedFraction + guaranteed.FalseFraction, 0.01);
+  EXPECT_LE(guaranteed.RmsVoxels, 0.05);
+}
+
+TEST(FiberSurfaceHardCases, RaysThroughVerticesAndAlongTheWalls)
+{
+  // Square prism seen from (3, 3, 0.3) towards the origin through an odd-sized image: the
+  // middle column's rays lie in the plane x = y and meet the prism exactly on the edge
+  // through the vertex (0.5, 0.5). Then from above along z with a narrow perspective: every
+  // ray meets the walls at a grazing angle. Both against the closed form.
+  const int dims = 48;
+  const double voxel = 2.0 / (dims - 1);
+  FiberScene scene(vtkFiberTestVolume::PRISM, dims, 161, 161);
+  SetSinglePolygon(scene, { -0.5, -0.5, 0.5, -0.5, 0.5, 0.5, -0.5, 0.5 });
+  vtkCamera* camera = scene.Renderer->GetActiveCamera();
+  camera->SetPosition(3.0, 3.0, 0.3);
+  camera->SetFocalPoint(0.0, 0.0, 0.0);
+  camera->SetViewUp(0.0, 0.0, 1.0);
+  scene.Render();
+  std::vector<double> reference = PrismReference(scene);
+  std::vector<double> rendered = scene.RenderedDistances();
+  const DepthErrors vertex = CompareDepths(rendered, reference, voxel);
+  Report("square prism, rays through the vertex edge", vertex);
+  EXPECT_LE(vertex.RmsVoxels, 0.02);
+  EXPECT_LE(vertex.MissedFraction + vertex.FalseFraction, 0.005);
+  int columnHits = 0;
+  for (int j = 0; j < 161; ++j)
+  {
+    const std::size_t i = static_cast<std::size_t>(j) * 161 + 80;
+    if (std::isfinite(reference[i]))
+    {
+      ++columnHits;
+      ASSERT_TRUE(std::isfinite(rendered[i])) << "row " << j;
+      EXPECT_NEAR(rendered[i], reference[i], 0.1 * voxel) << "row " << j;
+    }
+  }
+  EXPECT_GT(columnHits, 40);
+
+  camera->SetPosition(0.02, 0.03, 6.0);
+  camera->SetFocalPoint(0.02, 0.03, 0.0);
+  camera->SetViewUp(0.0, 1.0, 0.0);
+  camera->SetViewAngle(20.0);
+  scene.Render();
+  reference = PrismReference(scene);
+  const DepthErrors grazing = CompareDepths(scene.RenderedDistances(), reference, voxel);
+  Report("square prism seen along its walls (grazing)", grazing);
+  EXPECT_GT(grazing.ReferenceHits, 1000u);
+  // Along a grazing ray a depth error is the lateral error divided by the grazing angle's
+  // sine (here 0.03 to 0.2): allow proportionally more, but the walls must all be there.
+  EXPECT_LE(grazing.RmsVoxels, 0.2);
+  EXPECT_LE(grazing.MissedFraction + grazing.FalseFraction, 0.01);
+}
+
+TEST(FiberSurfaceHardCases, PlateauExactlyOnAPolygonEdge)
+{
+  // f1 = min(x, 0.2): a plateau filling x >= 0.2 whose value is exactly the f1 of the
+  // polygon's right edge, so every sample there has d = 0. The sign rule must make it one
+  // side consistently: no speckle of false hits inside the plateau, nothing double counted,
+  // and the same surface as the double-precision tracer with the same rule.
+  const int dims = 40;
+  FiberScene scene(vtkFiberTestVolume::PRISM, dims, 160, 160);
+  auto image = SampledBox(
+    dims, [](double x, double, double) { return std::min(x, 0.2); },
+    [](double, double y, double) { return y; });
+  scene.Mapper->SetInputData(image);
+  SetSinglePolygon(scene, { -0.5, -0.5, 0.2, -0.5, 0.2, 0.5, -0.5, 0.5 });
+  for (bool guaranteed : { false, true })
+  {
+    // On the plateau |d| = 0, so sphere tracing crawls at MinimumStep: keep it at 0.05 voxel
+    // here (1e-3 by default), or llvmpipe's loop limit ends the rays (see SegmentSizeExtremes).
+    scene.Mapper->SetGuaranteedHits(guaranteed);
+    scene.Mapper->SetMinimumStep(0.05);
+    scene.Render();
+    const DepthErrors e = CompareDepths(scene.RenderedDistances(),
+      TracerReference(scene, 0.02, fibersurfaces::ImageSampler::Interpolation::Linear, image),
+      2.0 / (dims - 1));
+    Report(guaranteed ? "plateau on an edge, guaranteed" : "plateau on an edge, fixed", e);
+    EXPECT_GT(e.ReferenceHits, 2000u);
+    EXPECT_LE(e.RmsVoxels, 0.05);
+    EXPECT_LE(e.MissedFraction + e.FalseFraction, 0.01);
+  }
+}
+
+TEST(FiberSurfaceHardCases, SegmentSizeExtremes)
+{
+  // A tiny segment must be as exact as the default. On llvmpipe, whose shader loops stop
+  // after 65535 iterations, 0.003 voxel (18 000 samples per ray here) loses surfaces far
+  // along the ray: the mapper must say so, and 0.03 voxel (1 800 samples) must be exact.
+  // 16 voxels (half the volume per step) may miss surfaces but must neither crash nor
+  // invent them, and the hits it finds are refined onto the surface.
+  const int dims = 32;
+  FiberScene scene(vtkFiberTestVolume::PRISM, dims, 96, 96);
+  vtkNew<fibertest::MessageCollector> messages;
+  messages->Attach(scene.Mapper);
+  SetSinglePolygon(scene, { -0.5, -0.4, 0.6, -0.3, 0.1, 0.7 });
+  const std::vector<double> reference = PrismReference(scene);
+  scene.Mapper->SetSegmentSize(0.003);
+  scene.Render();
+  const std::string renderer = scene.Mapper->GetOpenGLRenderer();
+  const bool llvmpipe = renderer.find("llvmpipe") != std::string::npos;
+  DepthErrors fine = CompareDepths(scene.RenderedDistances(), reference, 2.0 / (dims - 1));
+  Report("segment 0.003 voxel on " + renderer, fine);
+  if (llvmpipe)
+  {
+    EXPECT_TRUE(messages->WarningContains("llvmpipe (software OpenGL) stops shader loops"));
+    scene.Mapper->SetSegmentSize(0.03);
+    scene.Render();
+    fine = CompareDepths(scene.RenderedDistances(), reference, 2.0 / (dims - 1));
+    Report("segment 0.03 voxel", fine);
+  }
+  else
+  {
+    EXPECT_FALSE(messages->WarningContains("stops shader loops"));
+  }
+  EXPECT_LE(fine.RmsVoxels, 0.02);
+  EXPECT_LE(fine.MissedFraction + fine.FalseFraction, 0.005);
+
+  scene.Mapper->SetSegmentSize(16.0);
+  scene.Render();
+  const DepthErrors coarse = CompareDepths(scene.RenderedDistances(), reference, 2.0 / (dims - 1));
+  Report("segment 16 voxels", coarse);
+  EXPECT_LE(coarse.FalseFraction, 0.005);
+  EXPECT_LE(coarse.RmsVoxels, 0.05);
+  EXPECT_GT(coarse.ReferenceHits - coarse.MissedFraction * coarse.ReferenceHits, 0.1 * coarse.ReferenceHits);
+}
+
+TEST(FiberSurfaceHardCases, MarschnerLobbGuaranteedFindsWhatFixedSegmentsMiss)
+{
+  // High-frequency ripples at a segment of 1 voxel: fixed segments step over thin crossings;
+  // the guaranteed mode must find them (against the tracer at 1/50 voxel).
+  const int dims = 40;
+  FiberScene scene(vtkFiberTestVolume::MARSCHNER_LOBB, dims, 128, 128);
+  MakeOpaque(scene);
+  scene.Mapper->SetSegmentSize(1.0);
+  scene.Render();
+  const std::vector<double> reference = TracerReference(scene, 0.02);
+  const DepthErrors fixed = CompareDepths(scene.RenderedDistances(), reference, 2.0 / (dims - 1));
+  Report("Marschner-Lobb 40^3, fixed segments 1 voxel", fixed);
+  scene.Mapper->SetGuaranteedHits(true);
+  scene.Render();
+  const DepthErrors guaranteed = CompareDepths(scene.RenderedDistances(), reference, 2.0 / (dims - 1));
+  Report("Marschner-Lobb 40^3, guaranteed", guaranteed);
+  EXPECT_GT(guaranteed.ReferenceHits, 2500u);
+  EXPECT_GT(fixed.MissedFraction, 0.1);
+  EXPECT_LE(guaranteed.MissedFraction, 0.01);
+  EXPECT_LE(guaranteed.FalseFraction, 0.005);
+}
+
+TEST(FiberSurfaceHardCases, SmallestVolumes)
+{
+  // 2 x 2 x 2 points (one cell) still draws the exact prism (f1 = x, f2 = y are trilinear);
+  // 1 x 1 x 1 and 1 x N x M are refused with a message, and the scene recovers afterwards.
+  FiberScene scene(vtkFiberTestVolume::PRISM, 2, 96, 96);
+  vtkNew<fibertest::MessageCollector> messages;
+  messages->Attach(scene.Mapper);
+  SetSinglePolygon(scene, { -0.5, -0.4, 0.6, -0.3, 0.1, 0.7 });
+  // One voxel spans the whole box: a segment of 1/500 voxel samples as densely as 0.1 voxel
+  // of a 48^3 volume (the default 0.25 voxel would step over the prism's corners).
+  scene.Mapper->SetSegmentSize(0.002);
+  scene.Render();
+  const std::vector<double> reference = PrismReference(scene);
+  DepthErrors e = CompareDepths(scene.RenderedDistances(), reference, 2.0 / 47);
+  Report("2x2x2 volume vs closed form (in 1/47 of the box)", e);
+  EXPECT_GT(e.ReferenceHits, 2000u);
+  EXPECT_LE(e.RmsVoxels, 0.02);
+  EXPECT_LE(e.MissedFraction + e.FalseFraction, 0.005);
+
+  for (const auto& dims : { std::array<int, 3>{ 1, 1, 1 }, std::array<int, 3>{ 1, 5, 7 } })
+  {
+    scene.Source->SetDimensions(dims.data());
+    scene.Render();
+    EXPECT_FALSE(scene.Mapper->GetLastInputValid());
+    EXPECT_TRUE(messages->ErrorContains("at least 2 points along each axis"));
+    const std::vector<double> nothing = scene.RenderedDistances();
+    EXPECT_EQ(std::count_if(nothing.begin(), nothing.end(), [](double t) { return std::isfinite(t); }), 0);
+  }
+  scene.Source->SetDimensions(2, 2, 2);
+  scene.Render();
+  EXPECT_TRUE(scene.Mapper->GetLastInputValid());
+  e = CompareDepths(scene.RenderedDistances(), reference, 2.0 / 47);
+  EXPECT_LE(e.MissedFraction + e.FalseFraction, 0.005);
+}
+
+TEST(FiberSurfaceHardCases, VolumeBeyondTheTextureLimitIsRefused)
+{
+  // One axis one point longer than GL_MAX_3D_TEXTURE_SIZE (2048 on llvmpipe): a clear error
+  // naming the limit, nothing drawn, and the next valid input renders again.
+  FiberScene scene(vtkFiberTestVolume::PRISM, 16, 64, 64);
+  vtkNew<fibertest::MessageCollector> messages;
+  messages->Attach(scene.Mapper);
+  scene.Render();
+  ASSERT_TRUE(scene.Mapper->GetLastInputValid());
+  const int maximum =
+    vtkTextureObject::GetMaximumTextureSize3D(vtkOpenGLRenderWindow::SafeDownCast(scene.Window));
+  ASSERT_GT(maximum, 0);
+  scene.Source->SetDimensions(maximum + 1, 2, 2);
+  scene.Render();
+  EXPECT_FALSE(scene.Mapper->GetLastInputValid());
+  EXPECT_TRUE(messages->ErrorContains("3D texture limit of " + std::to_string(maximum)));
+  const std::vector<double> nothing = scene.RenderedDistances();
+  EXPECT_EQ(std::count_if(nothing.begin(), nothing.end(), [](double t) { return std::isfinite(t); }), 0);
+  scene.Source->SetDimensions(16, 16, 16);
+  scene.Render();
+  EXPECT_TRUE(scene.Mapper->GetLastInputValid());
+}
+

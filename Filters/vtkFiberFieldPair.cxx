@@ -60,7 +60,7 @@ struct PackWorker
   int Component = 0;
   double Min = 0.0;
   double HalfWidth = 0.5; // see FiberRangeMap::HalfWidth: no overflow for huge ranges
-  float NonFiniteValue = -1.0f;
+  float NonFiniteValue = std::numeric_limits<float>::quiet_NaN();
 
   template <typename ArrayT>
   void operator()(ArrayT* array)

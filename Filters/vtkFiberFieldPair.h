@@ -14,8 +14,11 @@
  * each side, so its values pack to 0.5 and a warning says so.
  *
  * Non-finite values (NaN, +-inf) are excluded from the ranges, counted, reported in a
- * warning, and packed as NonFiniteValue (default -1: outside [0, 1], so the mapper and the
- * reference tracer can recognise them as "no data"). Inputs must be single-component arrays
+ * warning, and packed as NonFiniteValue (default NaN, "no data"). NaN rather than a value
+ * outside [0, 1] because interpolation spreads it: every sample whose filter touches a
+ * no-data point is NaN, so the mapper treats it as no data, as the reference tracer does,
+ * instead of seeing values interpolated towards a marker (which drew false surfaces along the
+ * border of no-data regions). Macrocell ranges and speed bounds ignore NaN. Inputs must be single-component arrays
  * with the same number of tuples; anything else is an error and Update() returns false.
  */
 #ifndef vtkFiberFieldPair_h
@@ -23,6 +26,8 @@
 
 #include "FiberSurfacesFiltersModule.h" // for export macro
 #include "vtkObject.h"
+
+#include <limits> // for std::numeric_limits
 #include "vtkSmartPointer.h" // for vtkSmartPointer
 
 class vtkDataArray;
@@ -90,7 +95,7 @@ private:
   double Range2[2] = { 0.0, 1.0 };
   double UsedRange1[2] = { 0.0, 1.0 };
   double UsedRange2[2] = { 0.0, 1.0 };
-  float NonFiniteValue = -1.0f;
+  float NonFiniteValue = std::numeric_limits<float>::quiet_NaN();
   vtkIdType NumberOfNonFinite1 = 0;
   vtkIdType NumberOfNonFinite2 = 0;
   vtkMTimeType PackTime = 0;

@@ -11,6 +11,7 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <sstream>
 #include <chrono>
 #include <cmath>
 
@@ -243,8 +244,10 @@ int vtkFiberSignedDistanceField::Update()
       if (!map.IsRepresentable(map.Normalise(v)))
       {
         valid = false;
-        reason = "a vertex lies more than 1e9 range widths outside the data range (" +
-          std::to_string(v[0]) + ", " + std::to_string(v[1]) + ")";
+        std::ostringstream text;
+        text << "a vertex lies more than 1e9 range widths outside the data range (" << v[0]
+             << ", " << v[1] << ")";
+        reason = text.str();
         break;
       }
     }
@@ -253,6 +256,15 @@ int vtkFiberSignedDistanceField::Update()
       plane.assign(texels, static_cast<float>(this->MaximumDistance));
       vtkWarningMacro(<< "Control polygon " << p << " is ignored: " << reason << ".");
       continue;
+    }
+    // Valid, but most likely a vertex dragged across an edge: say how its inside is decided.
+    // (The pairwise test is quadratic; huge polygons skip it rather than slow every edit.)
+    if (this->Polygons->GetClosed(p) && this->Polygons->GetCleanVertices(p).size() <= 2000 &&
+      this->Polygons->IsSelfIntersecting(p))
+    {
+      vtkWarningMacro(<< "Control polygon " << p
+                      << " intersects itself: its inside follows the even-odd rule (where "
+                         "lobes overlap they cancel).");
     }
     // Every texel of a valid polygon's plane is written by BuildRows.
     plane.resize(texels);

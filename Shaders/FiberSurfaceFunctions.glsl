@@ -90,10 +90,11 @@ vec2 fiberField(vec3 q)
 #endif
 }
 
-/// NaN/inf samples were packed below 0 ("no data"); interpolation towards them too.
+/// NaN/inf values were packed as NaN ("no data"), and filtering spreads NaN to every sample
+/// whose stencil touches one; a comparison with NaN is false.
 bool fiberValid(vec2 u)
 {
-  return u.x > -0.25 && u.y > -0.25;
+  return u.x >= -1e30 && u.y >= -1e30;
 }
 
 float fiberCross(vec2 a, vec2 b)

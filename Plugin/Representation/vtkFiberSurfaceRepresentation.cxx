@@ -34,7 +34,20 @@ vtkDataArray* FindFieldArray(vtkImageData* image, const std::string& name, std::
   vtkAbstractArray* abstract = image->GetPointData()->GetAbstractArray(name.c_str());
   if (!abstract)
   {
-    why = "the input has no point array named '" + name + "'";
+    vtkPointData* pd = image->GetPointData();
+    if (pd->GetNumberOfArrays() == 0)
+    {
+      why = "the input has no point arrays at all; fiber surfaces need two single-component "
+            "point arrays";
+      return nullptr;
+    }
+    why = "the input has no point array named '" + name + "' (it has";
+    for (int i = 0; i < pd->GetNumberOfArrays(); ++i)
+    {
+      const char* other = pd->GetArrayName(i);
+      why += std::string(i ? ", '" : " '") + (other ? other : "") + "'";
+    }
+    why += ")";
     return nullptr;
   }
   vtkDataArray* array = vtkDataArray::SafeDownCast(abstract);
@@ -286,6 +299,23 @@ bool vtkFiberSurfaceRepresentation::ResolveArrays(vtkImageData* image, std::stri
       error = "FiberArray" + std::to_string(c + 1) + ": " + why + ".";
       return false;
     }
+  }
+  if (names[0] == names[1])
+  {
+    // Allowed (the range is the diagonal, so the surfaces are isosurfaces where a polygon
+    // crosses it) but rarely meant: usually the data has only one field.
+    if (this->SameArrayWarned != names[0])
+    {
+      vtkWarningMacro(<< "FiberArray1 and FiberArray2 both use '" << names[0]
+                      << "' (the input has no other single-component point array): fiber "
+                         "surfaces of one field against itself are only its isosurfaces. "
+                         "Add a second field, e.g. with the Calculator or Gradient filter.");
+    }
+    this->SameArrayWarned = names[0];
+  }
+  else
+  {
+    this->SameArrayWarned.clear();
   }
   this->ResolvedArrays[0] = names[0];
   this->ResolvedArrays[1] = names[1];

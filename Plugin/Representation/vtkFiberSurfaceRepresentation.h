@@ -159,6 +159,7 @@ private:
   std::string BuiltError;
 
   std::string LastError;
+  std::string SameArrayWarned; // the array both fields resolved to, once warned about
 };
 
 #endif

@@ -105,9 +105,9 @@ TEST(FieldPair, NonFiniteValuesAreCountedExcludedAndMarked)
   EXPECT_EQ(pair->GetUsedRange1()[0], 1.0);
   EXPECT_EQ(pair->GetUsedRange1()[1], 3.0);
   vtkFloatArray* out = pair->GetOutput();
-  EXPECT_EQ(out->GetTypedComponent(1, 0), -1.0f);
-  EXPECT_EQ(out->GetTypedComponent(3, 0), -1.0f);
-  EXPECT_EQ(out->GetTypedComponent(4, 0), -1.0f);
+  EXPECT_TRUE(std::isnan(out->GetTypedComponent(1, 0)));
+  EXPECT_TRUE(std::isnan(out->GetTypedComponent(3, 0)));
+  EXPECT_TRUE(std::isnan(out->GetTypedComponent(4, 0)));
   EXPECT_FLOAT_EQ(out->GetTypedComponent(2, 0), 1.0f);
   EXPECT_TRUE(messages->WarningContains("3 NaN or infinite values"));
 

@@ -165,6 +165,18 @@ TEST(SignedDistanceField, InvalidPolygonsGiveNoSurfaceAndAWarning)
   }
   EXPECT_TRUE(f.Messages->WarningContains("polygon 1 is ignored: a closed polygon has zero area"));
   EXPECT_TRUE(f.Messages->WarningContains("polygon 2 is ignored: a vertex is NaN"));
+  EXPECT_FALSE(f.Messages->WarningContains("intersects itself"));
+}
+
+TEST(SignedDistanceField, SelfIntersectingPolygonIsDrawnWithAWarning)
+{
+  // A bow tie is valid (even-odd inside) but most likely a mistake: built, and said so.
+  Fixture f(32);
+  const int bowTie = f.Add({ 1, -0.8, 9, 0.8, 9, -0.8, 1, 0.8 });
+  EXPECT_EQ(f.Field->Update(), 1);
+  EXPECT_TRUE(f.Field->GetPolygonValid(bowTie));
+  EXPECT_TRUE(f.Messages->WarningContains("polygon 0 intersects itself"));
+  EXPECT_LT(f.MaxErrorAgainstExact(bowTie), 2e-6);
 }
 
 TEST(SignedDistanceField, RebuildsOnlyWhenSomethingChanged)

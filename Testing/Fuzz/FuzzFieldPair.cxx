@@ -90,7 +90,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   {
     const float u = out->GetValue(i);
     // Rounding of (v - min) / width can give 1 + ulp; nothing else is allowed.
-    if (!(u == -1.0f || (u >= 0.0f && u <= 1.0f + 1e-6f)))
+    if (!(std::isnan(u) || (u >= 0.0f && u <= 1.0f + 1e-6f)))
     {
       std::fprintf(stderr, "packed value %g at %lld (field %lld), ranges [%g, %g] [%g, %g]\n", u,
         static_cast<long long>(i / 2), static_cast<long long>(i % 2 + 1), pair->GetUsedRange1()[0],

@@ -19,3 +19,13 @@ set_tests_properties(Python.FiberSurfaceRepresentation PROPERTIES
   PASS_REGULAR_EXPRESSION "TestFiberSurfaceRepresentation: ok"
   TIMEOUT 180
   LABELS "python")
+
+# Bad and awkward input to the representation: messages and what is drawn, case by case.
+add_test(NAME Python.FiberSurfaceBadInput
+  COMMAND ParaView::pvpython --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestFiberSurfaceBadInput.py" "${_fibersurfaces_plugin}"
+    "${CMAKE_CURRENT_BINARY_DIR}/FiberSurfaceBadInput")
+set_tests_properties(Python.FiberSurfaceBadInput PROPERTIES
+  PASS_REGULAR_EXPRESSION "TestFiberSurfaceBadInput: ok"
+  TIMEOUT 300
+  LABELS "python")

@@ -1,0 +1,323 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""Bad and awkward input to the 'Fiber Surface' representation in pvpython (builtin session):
+each case asserts the message ParaView shows (errors and warnings reach vtkOutputWindow) and
+what is drawn (nothing, or the same surface as a clean equivalent input), never a crash.
+Run as: pvpython TestFiberSurfaceBadInput.py PLUGIN.so OUTPUT_DIR"""
+import math
+import os
+import sys
+
+from paraview.simple import *
+from vtkmodules.util import numpy_support
+from vtkmodules.util.misc import calldata_type
+from vtkmodules.util.vtkConstants import VTK_STRING
+from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkCommand
+from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPolyData, vtkUnstructuredGrid
+from vtkmodules.vtkImagingCore import vtkImageDifference
+from vtkmodules.vtkIOImage import vtkPNGReader
+import numpy
+
+plugin, outdir = sys.argv[1:3]
+os.makedirs(outdir, exist_ok=True)
+LoadPlugin(plugin, remote=False, ns=globals())
+
+# The Revolution vase of Data/Revolution.fsp (value1 = radius, value2 = z).
+VASE = [(0.25, -0.7), (0.6, -0.7), (0.8, 0.1), (0.35, 0.7)]
+SIZE = 32
+THRESHOLD = 0.5  # as TestFiberSurfaceRepresentation: a vertex moved by 0.1 gives ~5
+
+# Everything vtkOutputWindow shows (what the GUI's output window and pvpython print).
+messages = []
+
+
+# vtkOutputWindow passes the text as call data; observe it through a Python callable that
+# declares the call-data type.
+@calldata_type(VTK_STRING)
+def collect(caller, event, text):
+    messages.append(text)
+
+
+window = vtkOutputWindow.GetInstance()
+window.AddObserver(vtkCommand.ErrorEvent, collect)
+window.AddObserver(vtkCommand.WarningEvent, collect)
+
+
+def said(fragment):
+    return any(fragment in m for m in messages)
+
+
+def triplets(polygons):
+    flat = []
+    for index, polygon in enumerate(polygons):
+        for a, b in polygon:
+            flat += [index, a, b]
+    return flat
+
+
+def pixels_of(png):
+    reader = vtkPNGReader()
+    reader.SetFileName(png)
+    reader.Update()
+    return numpy_support.vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())
+
+
+def surface_pixels(png):
+    p = pixels_of(png)
+    return int((p != p[0]).any(axis=1).sum())
+
+
+def image_error(a, b):
+    readers = []
+    for path in (a, b):
+        reader = vtkPNGReader()
+        reader.SetFileName(path)
+        reader.Update()
+        readers.append(reader)
+    difference = vtkImageDifference()
+    difference.SetInputConnection(readers[0].GetOutputPort())
+    difference.SetImageConnection(readers[1].GetOutputPort())
+    difference.Update()
+    return difference.GetThresholdedError()
+
+
+view = CreateRenderView()
+view.ViewSize = [200, 200]
+view.OrientationAxesVisibility = 0
+view.UseColorPaletteForBackground = 0
+view.Background = [0.1, 0.1, 0.15]
+shots = [0]
+
+
+def shoot(name):
+    shots[0] += 1
+    path = os.path.join(outdir, '%02d-%s.png' % (shots[0], name))
+    Render(view)
+    SaveScreenshot(path, view, ImageResolution=[200, 200])
+    return path
+
+
+def place_camera():
+    view.CameraPosition = [3.2, -4.0, 2.6]
+    view.CameraFocalPoint = [0.0, 0.0, 0.0]
+    view.CameraViewUp = [0.0, 0.0, 1.0]
+    view.CameraViewAngle = 30.0
+
+
+def producer_of(data):
+    """A pipeline source holding `data` (builtin session: the client's object is the server's)."""
+    source = TrivialProducer()
+    source.GetClientSideObject().SetOutput(data)
+    source.UpdatePipeline()
+    return source
+
+
+def revolution_image(transform=None, types=('float32', 'float32')):
+    """The Revolution fields (radius, z) on SIZE^3 over [-1, 1]^3, optionally transformed."""
+    image = vtkImageData()
+    image.SetDimensions(SIZE, SIZE, SIZE)
+    h = 2.0 / (SIZE - 1)
+    image.SetOrigin(-1, -1, -1)
+    image.SetSpacing(h, h, h)
+    z, y, x = numpy.meshgrid(*(numpy.linspace(-1, 1, SIZE),) * 3, indexing='ij')
+    f1 = numpy.sqrt(x * x + y * y).ravel()
+    f2 = z.ravel().copy()
+    if transform:
+        f1, f2 = transform(f1, f2)
+    for name, values, kind in (('f1', f1, types[0]), ('f2', f2, types[1])):
+        array = numpy_support.numpy_to_vtk(numpy.ascontiguousarray(values.astype(kind)), deep=1)
+        array.SetName(name)
+        image.GetPointData().AddArray(array)
+    return image
+
+
+def show_fiber(source, polygons=None, arrays=('f1', 'f2')):
+    display = Show(source, view)
+    display.Representation = 'Fiber Surface'
+    if arrays:
+        display.FiberArray1 = ['POINTS', arrays[0]]
+        display.FiberArray2 = ['POINTS', arrays[1]]
+    if polygons is not None:
+        display.FiberPolygons = triplets(polygons)
+    return display
+
+
+def case(title):
+    messages.clear()
+    print('TestFiberSurfaceBadInput: ' + title)
+
+
+# Reference: the clean vase.
+clean = producer_of(revolution_image())
+display = show_fiber(clean, [VASE])
+Render(view)
+place_camera()
+reference = shoot('reference')
+assert surface_pixels(reference) > 2000, surface_pixels(reference)
+assert not any('rror' in m for m in messages), messages
+
+# -- polygons ------------------------------------------------------------------------------
+case('clockwise and counter-clockwise vertex order: the same surface')
+display.FiberPolygons = triplets([list(reversed(VASE))])
+assert image_error(shoot('clockwise'), reference) <= THRESHOLD
+
+case('repeated vertices are dropped: the same surface')
+display.FiberPolygons = triplets([[VASE[0], VASE[0], VASE[1], VASE[2], VASE[2], VASE[3]]])
+assert image_error(shoot('repeated'), reference) <= THRESHOLD
+
+for count in (1, 2):
+    case('a closed polygon with %d vertices: refused, nothing drawn' % count)
+    display.FiberPolygons = triplets([VASE[:count]])
+    assert surface_pixels(shoot('%d-vertices' % count)) == 0
+    assert said('polygon 0 is ignored'), messages
+
+case('zero area (all vertices on one line): refused, nothing drawn')
+display.FiberPolygons = triplets([[(0.2, -0.5), (0.4, 0.0), (0.6, 0.5)]])
+assert surface_pixels(shoot('zero-area')) == 0
+assert said('zero area'), messages
+
+case('self-intersecting bow tie: drawn with the even-odd rule, with a warning')
+display.FiberPolygons = triplets([[(0.2, -0.6), (0.7, 0.6), (0.7, -0.6), (0.2, 0.6)]])
+assert surface_pixels(shoot('bow-tie')) > 1000
+assert said('intersects itself'), messages
+
+case('vertices far outside the data range: no surface, no crash')
+display.FiberPolygons = triplets([[(50, 50), (60, 50), (60, 60)]])
+assert surface_pixels(shoot('far-outside')) == 0
+case('vertices beyond what can be normalised (1e300): refused with a message')
+display.FiberPolygons = triplets([[(0.2, -0.5), (1e300, -0.5), (0.5, 0.5)]])
+assert surface_pixels(shoot('huge')) == 0
+assert said('polygon 0 is ignored'), messages
+
+case('10 000 vertices: drawn from the distance texture, with a warning')
+circle = [(0.5 + 0.3 * math.cos(2 * math.pi * k / 10000), 0.3 * math.sin(2 * math.pi * k / 10000))
+          for k in range(10000)]
+display.FiberPolygons = triplets([circle])
+assert surface_pixels(shoot('10000-vertices')) > 1000
+assert said('10000 vertices, more than the 256 the shader holds'), messages
+
+case('six polygons, more than the four drawn: a warning naming the ones left out')
+rings = [[(0.1 + 0.12 * p, -0.8), (0.16 + 0.12 * p, -0.8), (0.16 + 0.12 * p, 0.8), (0.1 + 0.12 * p, 0.8)]
+         for p in range(6)]
+display.FiberPolygons = triplets(rings)
+assert surface_pixels(shoot('six-polygons')) > 1000
+assert said('polygons 4 to 5 are not drawn'), messages
+
+case('polygon indices that go down: refused')
+display.FiberPolygons = [1, 0.2, 0.1, 0, 0.3, 0.2, 0, 0.4, 0.3]
+assert surface_pixels(shoot('bad-indices')) == 0
+assert said('FiberPolygons: polygon index'), messages
+
+case('a list that is not triplets cannot be set (the property takes 3 numbers per vertex)')
+try:
+    display.FiberPolygons = [0, 0.2]
+except Exception:
+    pass
+display.FiberPolygons = triplets([VASE])
+assert image_error(shoot('back'), reference) <= THRESHOLD
+Hide(clean, view)
+
+# -- arrays and values -------------------------------------------------------------------------
+def fresh(title, image, polygons=(VASE,), arrays=('f1', 'f2')):
+    case(title)
+    source = producer_of(image)
+    shown = show_fiber(source, list(polygons), arrays)
+    return source, shown, shoot(title.split(':')[0].replace(' ', '-'))
+
+
+for types in (('float64', 'float64'), ('int32', 'int32'), ('uint8', 'uint8')):
+    scale = {'float64': 1.0, 'int32': 1000.0, 'uint8': 100.0}[types[0]]
+    offset = {'float64': 0.0, 'int32': 0.0, 'uint8': 127.0}[types[0]]  # z: 27 .. 227
+    image = revolution_image(lambda a, b: (a * scale, b * scale + offset), types)
+    polygon = [(a * scale, b * scale + offset) for a, b in VASE]
+    source, shown, png = fresh('%s arrays: the same surface as float' % types[0], image, [polygon])
+    error = image_error(png, reference)
+    print('  image error against float: %g' % error)
+    # uint8 rounds the fields to 1/100 of a unit (1/6 voxel): allow that much change.
+    assert error <= (THRESHOLD if types[0] != 'uint8' else 10 * THRESHOLD), error
+    assert not any('rror' in m for m in messages), messages
+    Hide(source, view)
+    Delete(source)
+
+
+def with_nan(a, b):
+    a = a.copy()
+    a[: a.size // 4] = numpy.nan  # the bottom quarter of the volume: no data
+    a[a.size // 4] = numpy.inf
+    a[a.size // 4 + 1] = -numpy.inf
+    return a, b
+
+
+source, shown, png = fresh('NaN and infinite values: no data there, surface elsewhere',
+                           revolution_image(with_nan))
+assert 1000 < surface_pixels(png) < surface_pixels(reference), surface_pixels(png)
+assert said('NaN or infinite values'), messages
+Hide(source, view)
+
+source, shown, png = fresh('one constant field: widened range, a warning, no crash',
+                           revolution_image(lambda a, b: (numpy.full_like(a, 0.5), b)))
+assert said('constant'), messages
+Hide(source, view)
+
+source, shown, png = fresh('both fields constant: a warning, nothing drawn',
+                           revolution_image(lambda a, b: (numpy.full_like(a, 0.5), numpy.full_like(b, 2.0))))
+assert said('constant'), messages
+assert surface_pixels(png) == 0
+Hide(source, view)
+
+image = revolution_image()
+vectors = numpy_support.numpy_to_vtk(numpy.zeros((SIZE ** 3, 3), dtype='float32'), deep=1)
+vectors.SetName('velocity')
+image.GetPointData().AddArray(vectors)
+source, shown, png = fresh('a 3-component array: refused', image, arrays=('velocity', 'f2'))
+assert said("'velocity' has 3 components"), messages
+assert surface_pixels(png) == 0
+Hide(source, view)
+
+source, shown, png = fresh('an array that does not exist: refused', revolution_image(),
+                           arrays=('nope', 'f2'))
+assert said("no point array named 'nope'"), messages
+assert surface_pixels(png) == 0
+Hide(source, view)
+
+one = vtkImageData()
+one.SetDimensions(8, 8, 8)
+only = numpy_support.numpy_to_vtk(numpy.arange(512, dtype='float32'), deep=1)
+only.SetName('only')
+one.GetPointData().AddArray(only)
+source, shown, png = fresh('one point array: both fields use it, with a warning', one, arrays=None)
+assert said("FiberArray1 and FiberArray2 both use 'only'"), messages
+Hide(source, view)
+
+none = vtkImageData()
+none.SetDimensions(8, 8, 8)
+source, shown, png = fresh('no point arrays: refused', none, arrays=None)
+assert said('the input has no point arrays at all'), messages
+assert surface_pixels(png) == 0
+Hide(source, view)
+
+cells = vtkImageData()
+cells.SetDimensions(8, 8, 8)
+for name in ('c1', 'c2'):
+    array = numpy_support.numpy_to_vtk(numpy.arange(343, dtype='float32'), deep=1)
+    array.SetName(name)
+    cells.GetCellData().AddArray(array)
+case('cell data only: refused, pointing at Cell Data to Point Data')
+source = producer_of(cells)
+shown = Show(source, view)
+shown.Representation = 'Fiber Surface'
+shown.FiberArray1 = ['CELLS', 'c1']
+shown.FiberArray2 = ['CELLS', 'c2']
+assert surface_pixels(shoot('cells')) == 0
+assert said('Cell Data to Point Data'), messages
+Hide(source, view)
+
+for kind, data in (('polydata', vtkPolyData()), ('unstructured grid', vtkUnstructuredGrid())):
+    case('%s is not offered the representation' % kind)
+    source = producer_of(data)
+    shown = Show(source, view)
+    assert 'Fiber Surface' not in shown.Representation.Available, shown.Representation.Available
+    Hide(source, view)
+
+for v in GetViews():
+    Delete(v)
+print('TestFiberSurfaceBadInput: ok')

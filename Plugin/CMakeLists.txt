@@ -4,10 +4,12 @@ paraview_add_plugin(FiberSurfaces
     FiberSurfaces::Filters
     FiberSurfaces::Mapper
     FiberSurfaces::Representation
+    FiberSurfaces::Editor
   MODULE_FILES
     "${PROJECT_SOURCE_DIR}/Filters/vtk.module"
     "${PROJECT_SOURCE_DIR}/Mapper/vtk.module"
     "${CMAKE_CURRENT_SOURCE_DIR}/Representation/vtk.module"
+    "${CMAKE_CURRENT_SOURCE_DIR}/Editor/vtk.module"
   SERVER_MANAGER_XML
     FiberSurfaces.xml
     FiberSurfaceRepresentation.xml)

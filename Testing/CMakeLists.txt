@@ -22,11 +22,13 @@ gtest_discover_tests(FiberFiltersTests
   DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 300)
 
-# A program that renders through Rendering/FiberRenderHelpers.h: the rendering tests and the
-# renderer benchmark share this set-up (include paths, baseline/temporary folders, the
-# OpenGL object factories).
+# A program that renders through Rendering/FiberRenderHelpers.h: the rendering tests, the
+# editor tests and the renderer benchmark share this set-up (include paths, baseline/temporary
+# folders, the OpenGL object factories). MODULES names further VTK modules to link and to
+# initialise (one vtk_module_autoinit for all: a second call redefines its macros).
 function (fibersurfaces_add_rendering_program name)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 1 _fibersurfaces_program "" "" "MODULES")
+  add_executable(${name} ${_fibersurfaces_program_UNPARSED_ARGUMENTS})
   target_include_directories(${name} PRIVATE
     "${PROJECT_SOURCE_DIR}/Testing/Rendering"
     "${PROJECT_SOURCE_DIR}/Testing/Cxx")
@@ -40,12 +42,14 @@ function (fibersurfaces_add_rendering_program name)
     VTK::IOImage
     VTK::RenderingOpenGL2
     VTK::RenderingVolumeOpenGL2
-    VTK::TestingRendering)
+    VTK::TestingRendering
+    ${_fibersurfaces_program_MODULES})
   vtk_module_autoinit(TARGETS ${name}
-    MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+    MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 ${_fibersurfaces_program_MODULES})
 endfunction ()
 
 add_subdirectory(Rendering)
+add_subdirectory(Editor)
 
 if (FIBERSURFACES_BUILD_BENCHMARKS)
   add_subdirectory(Benchmarks)

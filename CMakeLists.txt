@@ -65,6 +65,8 @@ if (FIBERSURFACES_BUILD_TESTING)
 endif ()
 
 add_subdirectory(Mapper/Examples)
+# After Mapper/Examples, whose find_package(VTK ...) brings the interaction modules.
+add_subdirectory(Plugin/Editor/Examples)
 
 if (FIBERSURFACES_BUILD_FUZZERS)
   add_subdirectory(Testing/Fuzz)

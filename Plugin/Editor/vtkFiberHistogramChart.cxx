@@ -355,7 +355,10 @@ void vtkFiberHistogramChart::ApplyAxisScale(int c, double range[2])
   axis->SetLogScale(false);
   axis->SetUnscaledRange(range[0], range[1]);
   axis->SetLogScale(this->LogActive[c]);
-  axis->RecalculateTickSpacing();
+  if (this->Scene)
+  {
+    axis->RecalculateTickSpacing(); // needs the scene; otherwise the first paint does it
+  }
 }
 
 void vtkFiberHistogramChart::ResetView()
@@ -446,7 +449,10 @@ bool vtkFiberHistogramChart::ZoomAbout(double x, double y, double factor)
   for (int c = 0; c < 2; ++c)
   {
     axes[c]->SetRange(next[c][0], next[c][1]);
-    axes[c]->RecalculateTickSpacing();
+    if (this->Scene)
+    {
+      axes[c]->RecalculateTickSpacing();
+    }
   }
   this->RecalculatePlotTransforms();
   if (this->Scene)

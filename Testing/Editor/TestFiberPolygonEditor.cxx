@@ -34,6 +34,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -209,6 +210,20 @@ struct EditorScene
     writer->SetInputConnection(grab->GetOutputPort());
     writer->SetFileName(path.c_str());
     writer->Write();
+  }
+  /// The window's RGB at pixel (x, y), 0..255.
+  std::array<double, 3> PixelAt(int x, int y)
+  {
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(this->View->GetRenderWindow());
+    grab->ReadFrontBufferOff();
+    grab->Update();
+    std::array<double, 3> rgb;
+    for (int c = 0; c < 3; ++c)
+    {
+      rgb[c] = grab->GetOutput()->GetScalarComponentAsDouble(x, y, 0, c);
+    }
+    return rgb;
   }
   double LastImageError = -1.0;
 };
@@ -672,6 +687,38 @@ TEST(FiberPolygonEditor, EditsReachTheMapperThroughTheEvent)
     changed += std::abs(before[i] - after[i]) > 16;
   }
   EXPECT_GT(changed, before.size() / 50) << "the render did not follow the edit";
+}
+
+TEST(FiberPolygonEditor, ClosedPolygonsAreTintedOpenOnesAreNot)
+{
+  // Inside a closed polygon the histogram shows through the polygon colour at FillOpacity
+  // (times 1.4 when selected) times the colour's alpha; an open polyline has no fill.
+  EditorScene scene;
+  scene.Editor->SetSelection(-1, -1);
+  int x, y;
+  scene.Pixel(0.5, 0.42, x, y); // inside the triangle, away from its edges
+  scene.Render();
+  const auto tinted = scene.PixelAt(x, y);
+  scene.Editor->SetVisible(false);
+  scene.Render();
+  const auto histogram = scene.PixelAt(x, y);
+  scene.Editor->SetVisible(true);
+  auto expectBlend = [&](const std::array<double, 3>& got, double a) {
+    for (int c = 0; c < 3; ++c)
+    {
+      EXPECT_NEAR(got[c], (1.0 - a) * histogram[c] + a * 255.0 * Orange[c], 2.5) << "channel " << c << ", alpha " << a;
+    }
+  };
+  expectBlend(tinted, 0.25);
+  scene.Editor->SetSelection(1, -1);
+  scene.Render();
+  expectBlend(scene.PixelAt(x, y), 0.35);
+  scene.Editor->SetPolygonColor(1, Orange[0], Orange[1], Orange[2], 0.5);
+  scene.Render();
+  expectBlend(scene.PixelAt(x, y), 0.35 * 0.5);
+  scene.Editor->SetPolygonClosed(1, false);
+  scene.Render();
+  expectBlend(scene.PixelAt(x, y), 0.0);
 }
 
 namespace

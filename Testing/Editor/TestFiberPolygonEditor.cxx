@@ -23,6 +23,7 @@
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
+#include "vtkPlotHistogram2D.h"
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -36,6 +37,7 @@
 
 #include <array>
 #include <cmath>
+#include <sstream>
 #include <string>
 
 namespace
@@ -509,6 +511,37 @@ TEST(FiberPolygonEditor, PropertiesRoundTripAndUnchangedInputFiresNothing)
   messages->Delete();
 }
 
+TEST(FiberPolygonEditor, ApiEditsFireOneEventEachAndKeepTheSelectionConsistent)
+{
+  EditorScene scene;
+  EventCounter events;
+  events.Attach(scene.Editor);
+  const double third[] = { -0.9, 0.5, -0.5, 0.5, -0.7, 0.9 };
+  EXPECT_EQ(scene.Editor->AddPolygon(third, 3, true, nullptr), 2);
+  scene.Editor->SetSelection(2, 1);
+  scene.Editor->SetPolygonColor(2, 0.1, 0.8, 0.1, 0.6);
+  scene.Editor->SetPolygonColor(2, 0.1, 0.8, 0.1, 0.6); // unchanged: no event
+  scene.Editor->TogglePolygonClosed(2);
+  scene.Editor->ScalePolygon(2, 0.5);
+  EXPECT_EQ(events.Modified, 4);
+  // Removing a polygon before the selected one keeps the same polygon selected.
+  scene.Editor->RemovePolygon(0);
+  EXPECT_EQ(events.Modified, 5);
+  EXPECT_EQ(scene.Editor->GetSelectedPolygon(), 1);
+  EXPECT_EQ(scene.Editor->GetSelectedVertex(), 1);
+  scene.Editor->RemovePolygon(1);
+  EXPECT_EQ(scene.Editor->GetSelectedPolygon(), -1);
+  EXPECT_EQ(scene.Editor->GetPolygons()->GetNumberOfPolygons(), 1);
+  EXPECT_GE(events.Selection, 3);
+  scene.Render();
+
+  // PrintSelf of both classes (and of the shared polygon set) runs and names the state.
+  std::ostringstream text;
+  scene.Chart->PrintSelf(text, vtkIndent());
+  EXPECT_NE(text.str().find("CountScale: log10(1 + count)"), std::string::npos);
+  EXPECT_NE(text.str().find("SelectedPolygon: -1"), std::string::npos);
+}
+
 TEST(FiberPolygonEditor, BadInputWarnsAndNothingCrashes)
 {
   fibertest::MessageCollector* messages = fibertest::MessageCollector::New();
@@ -619,6 +652,30 @@ TEST(FiberPolygonEditor, LogAxisPlacesDecadesEvenlyAndResamplesTheHistogram)
   scene.Vertex(0, 0, v);
   EXPECT_NEAR(std::log10(v[0]), 1.0 + 25 * duPerPixel, 1e-9);
   (void)startScene;
+
+  // The drawn image is uniform in log10(f1), from log10(min f1) = 0 to log10(max f1) = 3,
+  // and each column shows the count of the linear bin (of the filter's 64) that holds the
+  // column's value: the low decade's few bins are wide, the high decade's many are narrow.
+  auto* plot = vtkPlotHistogram2D::SafeDownCast(scene.Chart->GetPlot(0));
+  ASSERT_NE(plot, nullptr);
+  vtkImageData* drawn = plot->GetInputImageData();
+  ASSERT_NE(drawn, nullptr);
+  int dims[3];
+  drawn->GetDimensions(dims);
+  EXPECT_EQ(dims[0], 256); // max(2 x 64 bins, 256) columns
+  EXPECT_EQ(dims[1], 8);   // f2 stays linear: its 8 bins
+  EXPECT_NEAR(drawn->GetOrigin()[0], 0.0, 1e-12);
+  EXPECT_NEAR(drawn->GetOrigin()[0] + dims[0] * drawn->GetSpacing()[0], 3.0, 1e-12);
+  vtkDataArray* counts = histogram->GetOutput()->GetPointData()->GetArray("Count");
+  const double width = (1000.0 - 1.0) / 64;
+  for (int i = 0; i < dims[0]; ++i)
+  {
+    const double value = std::pow(10.0, drawn->GetOrigin()[0] + (i + 0.5) * drawn->GetSpacing()[0]);
+    const int bin = std::min(63, static_cast<int>((value - 1.0) / width));
+    const double expected = std::log10(1.0 + counts->GetTuple1(3 * 64 + bin)); // row j = 3
+    ASSERT_NEAR(drawn->GetPointData()->GetScalars()->GetTuple1(3 * dims[0] + i), expected, 1e-12) << "column " << i;
+  }
+  scene.SavePNG(std::string(FIBERSURFACES_TEMPORARY_DIR) + "/EditorLogAxis-rendered.png");
   // A range that includes 0 cannot be logarithmic: a warning, the axis stays linear.
   fibertest::MessageCollector* messages = fibertest::MessageCollector::New();
   messages->Attach(scene.Chart);

@@ -836,7 +836,9 @@ bool vtkFiberPolygonEditorItem::Paint(vtkContext2D* painter)
     {
       std::vector<ScenePoint> outline(path.Points.begin(), path.Points.end() - 1);
       painter->GetPen()->SetLineType(vtkPen::NO_PEN);
-      painter->GetBrush()->SetColorF(rgba[0], rgba[1], rgba[2], rgba[3] * this->FillOpacity * (selected ? 1.4 : 1.0));
+      // The selected polygon's fill is a little stronger.
+      const double alpha = std::min(1.0, rgba[3] * this->FillOpacity * (selected ? 1.4 : 1.0));
+      painter->GetBrush()->SetColorF(rgba[0], rgba[1], rgba[2], alpha);
       FillEvenOdd(painter, outline);
     }
 

@@ -130,7 +130,8 @@ public:
   ///@}
 
   ///@{
-  /// Outline widths (pixels), and the fill's opacity relative to the polygon colour's alpha.
+  /// Outline widths (pixels), and the fill's opacity relative to the polygon colour's alpha
+  /// (default 0.25; 1.4 times that for the selected polygon, at most 1).
   vtkSetClampMacro(LineWidth, float, 0.5f, 20.f);
   vtkGetMacro(LineWidth, float);
   vtkSetClampMacro(SelectedLineWidth, float, 0.5f, 20.f);

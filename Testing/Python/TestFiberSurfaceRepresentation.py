@@ -95,9 +95,21 @@ display.Specular = 0.25
 display.SpecularPower = 24.0
 display.FiberArray1 = ['POINTS', 'f1']
 display.FiberArray2 = ['POINTS', 'f2']
-display.FiberPolygons = VASE
-display.FiberPolygonColors = BLUE
-display.FiberPolygonClosed = [1]
+# The shipped helper module writes the same three properties from nested lists.
+import fibersurfaces
+fibersurfaces.set_polygons(display, [[(VASE[i + 1], VASE[i + 2]) for i in range(0, len(VASE), 3)]],
+                           colors=[BLUE[:3]], closed=[True])
+assert list(display.FiberPolygons) == VASE, list(display.FiberPolygons)
+assert list(display.FiberPolygonColors) == BLUE, list(display.FiberPolygonColors)
+assert list(display.FiberPolygonClosed) == [1], list(display.FiberPolygonClosed)
+assert fibersurfaces.get_polygons(display) == [[(VASE[i + 1], VASE[i + 2]) for i in range(0, 12, 3)]]
+for bad in ([[(0.1, 0.2)]], [[(0.1, 0.2, 0.3), (0.2, 0.3)]]):
+    try:
+        fibersurfaces.set_polygons(display, bad)
+        raise AssertionError('accepted %r' % (bad,))
+    except ValueError as error:
+        print('TestFiberSurfaceRepresentation: refused as expected: %s' % error)
+assert list(display.FiberPolygons) == VASE  # a refused call changes nothing
 display.FiberSegmentSize = 0.2
 display.FiberMacrocellSize = 2
 image = shoot(view, 'FiberRepresentationRevolution.png')

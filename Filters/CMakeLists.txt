@@ -8,11 +8,13 @@ set(classes
 
 # Plain C++ cores (no VTK object model) that the VTK classes wrap and the tests drive directly.
 set(sources
+  FiberDefaultPolygon.cxx
   FiberMacrocellGrid.cxx
   FiberMacrocellSpeed.cxx
   FiberReferenceTracer.cxx
   FiberTestFunctions.cxx)
 set(headers
+  FiberDefaultPolygon.h
   FiberMacrocellGrid.h
   FiberRangeGeometry.h
   FiberReferenceTracer.h

@@ -39,8 +39,8 @@
         repeat_command="1" number_of_elements_per_command="3"
         number_of_elements="0">
         <Documentation>Control polygons as flat (polygon index, value1, value2) triplets,
-          vertices in order, polygon indices non-decreasing. Empty: one box over the middle
-          of both ranges.</Documentation>
+          vertices in order, polygon indices non-decreasing. Empty: one box around the densest
+          region of the two fields' joint histogram.</Documentation>
       </DoubleVectorProperty>
 
       <DoubleVectorProperty name="FiberPolygonColors" label="Fiber Polygon Colors"

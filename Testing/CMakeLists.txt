@@ -3,6 +3,7 @@ include(GoogleTest)
 
 # Unit tests of the range-space math: no OpenGL, no render window.
 add_executable(FiberFiltersTests
+  Cxx/TestFiberDefaultPolygon.cxx
   Cxx/TestFiberFieldPair.cxx
   Cxx/TestFiberJointHistogram.cxx
   Cxx/TestFiberMacrocellGrid.cxx

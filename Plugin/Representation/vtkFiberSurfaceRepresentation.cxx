@@ -4,6 +4,8 @@
 #include "vtkAlgorithm.h"
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
+#include "FiberDefaultPolygon.h"
+#include "vtkFiberJointHistogram.h"
 #include "vtkFiberPolygonSet.h"
 #include "vtkFiberSurfaceVolumeMapper.h"
 #include "vtkImageData.h"
@@ -23,6 +25,9 @@
 
 namespace
 {
+/// Bins per axis of the histogram the default polygon is placed on.
+constexpr int DefaultPolygonBins = 32;
+
 /// Colours of polygons that FiberPolygonColors does not cover (the first is the one the
 /// Revolution preset uses).
 const double DefaultColors[4][4] = { { 0.25, 0.55, 0.90, 1.0 }, { 0.90, 0.45, 0.20, 1.0 },
@@ -323,10 +328,12 @@ bool vtkFiberSurfaceRepresentation::ResolveArrays(vtkImageData* image, std::stri
 }
 
 bool vtkFiberSurfaceRepresentation::UpdatePolygons(
-  const double range1[2], const double range2[2], std::string& error)
+  vtkImageData* image, const double range1[2], const double range2[2], std::string& error)
 {
   const bool useDefault = this->Triplets.empty();
-  const bool rangesChanged = range1[0] != this->BuiltRanges[0] ||
+  const bool rangesChanged = image->GetMTime() != this->BuiltImageTime ||
+    this->ResolvedArrays[0] != this->BuiltArrays[0] ||
+    this->ResolvedArrays[1] != this->BuiltArrays[1] || range1[0] != this->BuiltRanges[0] ||
     range1[1] != this->BuiltRanges[1] || range2[0] != this->BuiltRanges[2] ||
     range2[1] != this->BuiltRanges[3];
   if (this->Built && this->Triplets == this->BuiltTriplets && this->Colors == this->BuiltColors &&
@@ -339,18 +346,43 @@ bool vtkFiberSurfaceRepresentation::UpdatePolygons(
   std::vector<double> triplets = this->Triplets;
   if (useDefault)
   {
-    // A box over the middle 40% of both ranges.
-    const double w1 = range1[1] - range1[0];
-    const double w2 = range2[1] - range2[0];
-    const double lo1 = range1[0] + 0.3 * w1, hi1 = range1[0] + 0.7 * w1;
-    const double lo2 = range2[0] + 0.3 * w2, hi2 = range2[0] + 0.7 * w2;
-    triplets = { 0, lo1, lo2, 0, hi1, lo2, 0, hi1, hi2, 0, lo1, hi2 };
+    // A box around the densest region of a coarse joint histogram (3 bins of 32 on each side
+    // of the densest bin), so that a surface shows at once.
+    vtkNew<vtkFiberJointHistogram> histogram;
+    histogram->SetInputData(image);
+    histogram->SetInputArrayToProcess(
+      0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, this->ResolvedArrays[0].c_str());
+    histogram->SetInputArrayToProcess(
+      1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, this->ResolvedArrays[1].c_str());
+    histogram->SetNumberOfBins(DefaultPolygonBins, DefaultPolygonBins);
+    histogram->SetUseCustomRanges(true);
+    histogram->SetRange1(range1[0], range1[1]);
+    histogram->SetRange2(range2[0], range2[1]);
+    histogram->Update();
+    vtkDataArray* counts = histogram->GetOutput()->GetPointData()->GetArray("Count");
+    std::vector<double> values(DefaultPolygonBins * DefaultPolygonBins, 0.0);
+    for (vtkIdType i = 0; counts && i < counts->GetNumberOfTuples() &&
+         i < static_cast<vtkIdType>(values.size());
+         ++i)
+    {
+      values[i] = counts->GetTuple1(i);
+    }
+    const auto box = fibersurfaces::DensestRegionBox(
+      values.data(), DefaultPolygonBins, DefaultPolygonBins, range1, range2, 3);
+    triplets.clear();
+    for (const auto& v : box)
+    {
+      triplets.insert(triplets.end(), { 0.0, v[0], v[1] });
+    }
   }
 
   this->Built = true;
   this->BuiltTriplets = this->Triplets;
   this->BuiltColors = this->Colors;
   this->BuiltClosed = this->Closed;
+  this->BuiltImageTime = image->GetMTime();
+  this->BuiltArrays[0] = this->ResolvedArrays[0];
+  this->BuiltArrays[1] = this->ResolvedArrays[1];
   std::copy(range1, range1 + 2, this->BuiltRanges);
   std::copy(range2, range2 + 2, this->BuiltRanges + 2);
 
@@ -444,7 +476,7 @@ void vtkFiberSurfaceRepresentation::UpdateMapperParameters()
     double range1[2], range2[2];
     image->GetPointData()->GetArray(this->ResolvedArrays[0].c_str())->GetFiniteRange(range1, 0);
     image->GetPointData()->GetArray(this->ResolvedArrays[1].c_str())->GetFiniteRange(range2, 0);
-    visible = this->UpdatePolygons(range1, range2, error);
+    visible = this->UpdatePolygons(image, range1, range2, error);
   }
   this->ReportError(error);
   this->InputValid = visible;

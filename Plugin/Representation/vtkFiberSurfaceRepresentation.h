@@ -12,8 +12,8 @@
  *   name the same array (what ParaView's array domain gives for data without `f1`/`f2`),
  *   FiberArray2 is replaced by the first other single-component point array.
  * - FiberPolygons: ClearFiberPolygons + AddFiberPolygonVertex(index, value1, value2) triplets.
- *   With no vertices at all, one default polygon (a box over the middle 40% of both ranges) is
- *   drawn, so that a surface appears.
+ *   With no vertices at all, one default polygon is drawn, so that a surface appears: a box
+ *   around the densest region of a 32 x 32 joint histogram (fibersurfaces::DensestRegionBox).
  * - FiberPolygonColors: ClearFiberPolygonColors + AddFiberPolygonColor(r, g, b, a) per polygon;
  *   missing colours are taken from a small palette.
  * - FiberPolygonClosed: ClearFiberPolygonClosed + AddFiberPolygonClosed(flag) per polygon
@@ -131,7 +131,8 @@ private:
   bool ResolveArrays(vtkImageData* image, std::string& error);
   /// Rebuilds the polygon set from the staged lists when they (or, for the default polygon,
   /// the ranges) changed. False (with `error` set) when the staged list is malformed.
-  bool UpdatePolygons(const double range1[2], const double range2[2], std::string& error);
+  bool UpdatePolygons(
+    vtkImageData* image, const double range1[2], const double range2[2], std::string& error);
   /// Fills the polygon set from `triplets` and the staged colours/flags; the error, or empty.
   std::string BuildPolygons(const std::vector<double>& triplets);
   void ReportError(const std::string& error);
@@ -156,6 +157,8 @@ private:
   std::vector<double> BuiltColors;
   std::vector<int> BuiltClosed;
   double BuiltRanges[4] = { 0, 0, 0, 0 };
+  vtkMTimeType BuiltImageTime = 0;
+  std::string BuiltArrays[2];
   std::string BuiltError;
 
   std::string LastError;

@@ -261,10 +261,16 @@ void fiberComposite(int poly, int segment, float t)
     vec2 edge = fiber_vertices[start + segment + 1] - fiber_vertices[start + segment];
     dd = vec2(-edge.y, edge.x);
   }
-  // Chain rule: n = dd/du1 grad u1 + dd/du2 grad u2, gradients by central differences.
-  vec2 gx = fiberField(q + vec3(1.0, 0.0, 0.0)) - fiberField(q - vec3(1.0, 0.0, 0.0));
-  vec2 gy = fiberField(q + vec3(0.0, 1.0, 0.0)) - fiberField(q - vec3(0.0, 1.0, 0.0));
-  vec2 gz = fiberField(q + vec3(0.0, 0.0, 1.0)) - fiberField(q - vec3(0.0, 0.0, 1.0));
+  // Chain rule: n = dd/du1 grad u1 + dd/du2 grad u2, gradients by central differences over
+  // 2 voxels. Within a voxel of the grid's border (of the volume, or of an MPI rank's piece)
+  // the stencil is cut at the border and rescaled: a clamped texture fetch there would halve
+  // that axis' derivative, which showed as a dark seam between pieces.
+  vec3 lo = max(q - vec3(1.0), vec3(0.0));
+  vec3 hi = min(q + vec3(1.0), fiber_dims - vec3(1.0));
+  vec3 scale = 2.0 / max(hi - lo, vec3(1e-6));
+  vec2 gx = (fiberField(vec3(hi.x, q.yz)) - fiberField(vec3(lo.x, q.yz))) * scale.x;
+  vec2 gy = (fiberField(vec3(q.x, hi.y, q.z)) - fiberField(vec3(q.x, lo.y, q.z))) * scale.y;
+  vec2 gz = (fiberField(vec3(q.xy, hi.z)) - fiberField(vec3(q.xy, lo.z))) * scale.z;
   vec3 normalIndex = dd.x * vec3(gx.x, gy.x, gz.x) + dd.y * vec3(gx.y, gy.y, gz.y);
   // Gradients transform with the transpose of d(index)/d(dataset).
   vec3 normal = transpose(mat3(ip_inverseTextureDataAdjusted)) * (normalIndex * fiber_dims);

@@ -5,13 +5,14 @@
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "FiberDefaultPolygon.h"
-#include "vtkFiberJointHistogram.h"
 #include "vtkFiberPolygonSet.h"
 #include "vtkFiberSurfaceVolumeMapper.h"
 #include "vtkImageData.h"
 #include "vtkObjectFactory.h"
 #include "vtkInformation.h"
 #include "vtkMatrix4x4.h"
+#include "vtkMultiProcessController.h"
+#include "vtkCommunicator.h"
 #include "vtkRenderer.h"
 #include "vtkVolume.h"
 #include "vtkPVLODVolume.h"
@@ -21,6 +22,7 @@
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace
@@ -327,13 +329,14 @@ bool vtkFiberSurfaceRepresentation::ResolveArrays(vtkImageData* image, std::stri
   return true;
 }
 
-bool vtkFiberSurfaceRepresentation::UpdatePolygons(
-  vtkImageData* image, const double range1[2], const double range2[2], std::string& error)
+bool vtkFiberSurfaceRepresentation::UpdatePolygons(vtkImageData* image, const double range1[2],
+  const double range2[2], const int wholeMaximum[3], bool dataChanged, std::string& error)
 {
+  // Every input to this decision is the same on all ranks (the ranges and the data-changed
+  // flag are reduced over the controller, the properties are set everywhere), so the
+  // histogram reduction below is reached by every rank or by none.
   const bool useDefault = this->Triplets.empty();
-  const bool rangesChanged = image->GetMTime() != this->BuiltImageTime ||
-    this->ResolvedArrays[0] != this->BuiltArrays[0] ||
-    this->ResolvedArrays[1] != this->BuiltArrays[1] || range1[0] != this->BuiltRanges[0] ||
+  const bool rangesChanged = dataChanged || range1[0] != this->BuiltRanges[0] ||
     range1[1] != this->BuiltRanges[1] || range2[0] != this->BuiltRanges[2] ||
     range2[1] != this->BuiltRanges[3];
   if (this->Built && this->Triplets == this->BuiltTriplets && this->Colors == this->BuiltColors &&
@@ -346,29 +349,55 @@ bool vtkFiberSurfaceRepresentation::UpdatePolygons(
   std::vector<double> triplets = this->Triplets;
   if (useDefault)
   {
-    // A box around the densest region of a coarse joint histogram (3 bins of 32 on each side
-    // of the densest bin), so that a surface shows at once.
-    vtkNew<vtkFiberJointHistogram> histogram;
-    histogram->SetInputData(image);
-    histogram->SetInputArrayToProcess(
-      0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, this->ResolvedArrays[0].c_str());
-    histogram->SetInputArrayToProcess(
-      1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, this->ResolvedArrays[1].c_str());
-    histogram->SetNumberOfBins(DefaultPolygonBins, DefaultPolygonBins);
-    histogram->SetUseCustomRanges(true);
-    histogram->SetRange1(range1[0], range1[1]);
-    histogram->SetRange2(range2[0], range2[1]);
-    histogram->Update();
-    vtkDataArray* counts = histogram->GetOutput()->GetPointData()->GetArray("Count");
-    std::vector<double> values(DefaultPolygonBins * DefaultPolygonBins, 0.0);
-    for (vtkIdType i = 0; counts && i < counts->GetNumberOfTuples() &&
-         i < static_cast<vtkIdType>(values.size());
-         ++i)
+    // A box around the densest region of a coarse joint histogram of the whole dataset (all
+    // ranks), so that a surface shows at once.
+    // Each rank bins only the points it owns: pieces share their border planes, and a
+    // plane counted twice can tip the densest bin of a nearly flat histogram.
+    std::vector<double> counts(DefaultPolygonBins * DefaultPolygonBins, 0.0);
+    if (image)
     {
-      values[i] = counts->GetTuple1(i);
+      vtkDataArray* a1 = image->GetPointData()->GetArray(this->ResolvedArrays[0].c_str());
+      vtkDataArray* a2 = image->GetPointData()->GetArray(this->ResolvedArrays[1].c_str());
+      int extent[6];
+      image->GetExtent(extent);
+      int owned[6];
+      for (int a = 0; a < 3; ++a)
+      {
+        owned[2 * a] = extent[2 * a];
+        owned[2 * a + 1] = extent[2 * a + 1] < wholeMaximum[a] ? extent[2 * a + 1] - 1 : extent[2 * a + 1];
+      }
+      const double w1 = range1[1] - range1[0], w2 = range2[1] - range2[0];
+      for (int k = owned[4]; k <= owned[5]; ++k)
+      {
+        for (int j = owned[2]; j <= owned[3]; ++j)
+        {
+          for (int i = owned[0]; i <= owned[1]; ++i)
+          {
+            int ijk[3] = { i, j, k };
+            const vtkIdType id = image->ComputePointId(ijk);
+            const double v1 = a1->GetTuple1(id), v2 = a2->GetTuple1(id);
+            if (!std::isfinite(v1) || !std::isfinite(v2))
+            {
+              continue;
+            }
+            const int b1 = w1 > 0 ? static_cast<int>((v1 - range1[0]) / w1 * DefaultPolygonBins) : 0;
+            const int b2 = w2 > 0 ? static_cast<int>((v2 - range2[0]) / w2 * DefaultPolygonBins) : 0;
+            counts[std::min(std::max(b1, 0), DefaultPolygonBins - 1) +
+              DefaultPolygonBins * std::min(std::max(b2, 0), DefaultPolygonBins - 1)] += 1.0;
+          }
+        }
+      }
+    }
+    vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+    if (controller && controller->GetNumberOfProcesses() > 1)
+    {
+      std::vector<double> total(counts.size(), 0.0);
+      controller->AllReduce(counts.data(), total.data(), static_cast<vtkIdType>(counts.size()),
+        vtkCommunicator::SUM_OP);
+      counts.swap(total);
     }
     const auto box = fibersurfaces::DensestRegionBox(
-      values.data(), DefaultPolygonBins, DefaultPolygonBins, range1, range2, 3);
+      counts.data(), DefaultPolygonBins, DefaultPolygonBins, range1, range2, 3);
     triplets.clear();
     for (const auto& v : box)
     {
@@ -380,9 +409,6 @@ bool vtkFiberSurfaceRepresentation::UpdatePolygons(
   this->BuiltTriplets = this->Triplets;
   this->BuiltColors = this->Colors;
   this->BuiltClosed = this->Closed;
-  this->BuiltImageTime = image->GetMTime();
-  this->BuiltArrays[0] = this->ResolvedArrays[0];
-  this->BuiltArrays[1] = this->ResolvedArrays[1];
   std::copy(range1, range1 + 2, this->BuiltRanges);
   std::copy(range2, range2 + 2, this->BuiltRanges + 2);
 
@@ -463,20 +489,86 @@ void vtkFiberSurfaceRepresentation::UpdateMapperParameters()
     producer->Update();
   }
   vtkImageData* image = vtkImageData::SafeDownCast(mapper->GetInputDataObject(0, 0));
+  if (image && image->GetNumberOfPoints() == 0)
+  {
+    image = nullptr; // an empty piece (a rank without data, or the client)
+  }
   if (!image)
   {
     // No data on this process (or not image data): nothing to draw, nothing to report here.
     this->ResolvedArrays[0].clear();
     this->ResolvedArrays[1].clear();
   }
-  else if (this->ResolveArrays(image, error))
+  const bool resolved = image && this->ResolveArrays(image, error);
+  // This rank's finite ranges (empty without data), then the whole dataset's over all ranks:
+  // every rank must normalise alike and place the same default polygon, or pieces would
+  // disagree at their borders. Collective: every rank gets here at each render, data or not.
+  // [-min1, max1, -min2, max2, data changed, largest point index along x, y, z]
+  double ranges[8] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, 0.0,
+    -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  if (resolved)
+  {
+    for (int c = 0; c < 2; ++c)
+    {
+      double range[2];
+      image->GetPointData()->GetArray(this->ResolvedArrays[c].c_str())->GetFiniteRange(range, 0);
+      if (range[0] <= range[1])
+      {
+        ranges[2 * c] = -range[0]; // minima as negated maxima: one MAX reduction for all
+        ranges[2 * c + 1] = range[1];
+      }
+    }
+    ranges[4] = image->GetMTime() != this->BuiltImageTime ? 1.0 : 0.0;
+    int extent[6];
+    image->GetExtent(extent);
+    for (int a = 0; a < 3; ++a)
+    {
+      ranges[5 + a] = extent[2 * a + 1];
+    }
+    this->BuiltImageTime = image->GetMTime();
+  }
+  for (int c = 0; c < 2; ++c)
+  {
+    if (ranges[2 * c] == VTK_DOUBLE_MAX)
+    {
+      ranges[2 * c] = -VTK_DOUBLE_MAX; // nothing here: neutral for MAX
+      ranges[2 * c + 1] = -VTK_DOUBLE_MAX;
+    }
+  }
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  const bool parallel = controller && controller->GetNumberOfProcesses() > 1;
+  if (parallel)
+  {
+    double global[8];
+    controller->AllReduce(ranges, global, 8, vtkCommunicator::MAX_OP);
+    std::copy(global, global + 8, ranges);
+  }
+  const double range1[2] = { -ranges[0], ranges[1] };
+  const double range2[2] = { -ranges[2], ranges[3] };
+  const bool anyData = range1[0] <= range1[1] && range2[0] <= range2[1];
+  const int wholeMaximum[3] = { static_cast<int>(ranges[5]), static_cast<int>(ranges[6]),
+    static_cast<int>(ranges[7]) };
+  if (resolved)
   {
     mapper->SetFiberArray1(this->ResolvedArrays[0].c_str()); // no Modified when unchanged
     mapper->SetFiberArray2(this->ResolvedArrays[1].c_str());
-    double range1[2], range2[2];
-    image->GetPointData()->GetArray(this->ResolvedArrays[0].c_str())->GetFiniteRange(range1, 0);
-    image->GetPointData()->GetArray(this->ResolvedArrays[1].c_str())->GetFiniteRange(range2, 0);
-    visible = this->UpdatePolygons(image, range1, range2, error);
+    if (parallel && anyData)
+    {
+      mapper->SetUseCustomRanges(true);
+      mapper->SetRange1(range1[0], range1[1]);
+      mapper->SetRange2(range2[0], range2[1]);
+    }
+  }
+  if (anyData)
+  {
+    std::string polygonError;
+    const bool polygonsValid =
+      this->UpdatePolygons(resolved ? image : nullptr, range1, range2, wholeMaximum, ranges[4] > 0.0, polygonError);
+    visible = resolved && polygonsValid;
+    if (resolved && !polygonsValid)
+    {
+      error = polygonError;
+    }
   }
   this->ReportError(error);
   this->InputValid = visible;

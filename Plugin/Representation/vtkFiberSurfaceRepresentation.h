@@ -131,8 +131,11 @@ private:
   bool ResolveArrays(vtkImageData* image, std::string& error);
   /// Rebuilds the polygon set from the staged lists when they (or, for the default polygon,
   /// the ranges) changed. False (with `error` set) when the staged list is malformed.
-  bool UpdatePolygons(
-    vtkImageData* image, const double range1[2], const double range2[2], std::string& error);
+  /// `image` is this rank's piece (null without data); the ranges are the whole dataset's,
+  /// `wholeMaximum` its largest point index per axis, and `dataChanged` whether any rank's data
+  /// changed, so that the decisions agree on all ranks.
+  bool UpdatePolygons(vtkImageData* image, const double range1[2], const double range2[2],
+    const int wholeMaximum[3], bool dataChanged, std::string& error);
   /// Fills the polygon set from `triplets` and the staged colours/flags; the error, or empty.
   std::string BuildPolygons(const std::vector<double>& triplets);
   void ReportError(const std::string& error);
@@ -158,7 +161,6 @@ private:
   std::vector<int> BuiltClosed;
   double BuiltRanges[4] = { 0, 0, 0, 0 };
   vtkMTimeType BuiltImageTime = 0;
-  std::string BuiltArrays[2];
   std::string BuiltError;
 
   std::string LastError;

@@ -29,3 +29,31 @@ set_tests_properties(Python.FiberSurfaceBadInput PROPERTIES
   PASS_REGULAR_EXPRESSION "TestFiberSurfaceBadInput: ok"
   TIMEOUT 300
   LABELS "python")
+
+# pvbatch on 2 MPI ranks against one process (the serial images are the fixture): no seams at
+# the piece borders, the default polygon from the whole dataset's histogram.
+find_program(FIBERSURFACES_MPIEXEC NAMES mpiexec mpirun)
+set(_fibersurfaces_parallel_dir "${CMAKE_CURRENT_BINARY_DIR}/FiberSurfaceParallel")
+add_test(NAME Python.FiberSurfaceParallelSerialReference
+  COMMAND ParaView::pvbatch --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestFiberSurfaceParallel.py" "${_fibersurfaces_plugin}"
+    "${_fibersurfaces_parallel_dir}" reference)
+set_tests_properties(Python.FiberSurfaceParallelSerialReference PROPERTIES
+  PASS_REGULAR_EXPRESSION "TestFiberSurfaceParallel: ok"
+  FIXTURES_SETUP FiberSurfaceParallelSerial
+  TIMEOUT 180
+  LABELS "python;mpi")
+if (FIBERSURFACES_MPIEXEC)
+  # --allow-run-as-root and --oversubscribe are Open MPI's: CI runs as root on 2 cores.
+  add_test(NAME Python.FiberSurfaceParallelTwoRanks
+    COMMAND "${FIBERSURFACES_MPIEXEC}" --allow-run-as-root --oversubscribe -np 2
+      $<TARGET_FILE:ParaView::pvbatch> --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/TestFiberSurfaceParallel.py" "${_fibersurfaces_plugin}"
+      "${_fibersurfaces_parallel_dir}" compare
+      "${PROJECT_SOURCE_DIR}/Testing/Baselines/FiberRepresentationRevolution.png")
+  set_tests_properties(Python.FiberSurfaceParallelTwoRanks PROPERTIES
+    PASS_REGULAR_EXPRESSION "TestFiberSurfaceParallel: ok"
+    FIXTURES_REQUIRED FiberSurfaceParallelSerial
+    TIMEOUT 180
+    LABELS "python;mpi")
+endif ()

@@ -1,0 +1,131 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""The 'Fiber Surface' representation under pvbatch, serial and on 2 MPI ranks.
+
+  pvbatch TestFiberSurfaceParallel.py PLUGIN.so OUTDIR reference
+      renders the scenes in one process into OUTDIR/serial-*.png
+  mpirun -np 2 pvbatch TestFiberSurfaceParallel.py PLUGIN.so OUTDIR compare BASELINE.png
+      renders them again with the Fiber Test Volume split across the ranks and compares each
+      with the serial image (and the Revolution scene with the builtin-mode baseline).
+
+The scenes: the Revolution vase as explicit polygons, and the default polygon (placed on the
+joint histogram of the whole dataset, which needs counts and ranges from every rank). No
+seams at the piece borders: the images must match within the usual tolerance."""
+import os
+import sys
+
+from paraview.simple import *
+from paraview import servermanager
+from vtkmodules.vtkImagingCore import vtkImageDifference
+from vtkmodules.vtkIOImage import vtkPNGReader
+from vtkmodules.util import numpy_support
+import numpy
+
+plugin, outdir, mode = sys.argv[1:4]
+baseline = sys.argv[4] if len(sys.argv) > 4 else None
+os.makedirs(outdir, exist_ok=True)
+LoadPlugin(plugin, remote=False, ns=globals())
+ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
+THRESHOLD = 0.5  # as TestFiberSurfaceRepresentation: a vertex moved by 0.1 gives ~5
+# vtkImageDifference forgives a one-pixel seam, so seams are counted directly: pixels that
+# differ by more than 8 levels away from the serial image's edges (silhouettes and creases,
+# where sub-pixel differences in where each rank starts its segments flip whole pixels).
+# Measured: 0-1 such pixels with correct gradients at piece borders, 172 with the clamped
+# gradient that drew a dark line between the pieces.
+SEAM_PIXELS = 20
+VASE = [0, 0.25, -0.7, 0, 0.6, -0.7, 0, 0.8, 0.1, 0, 0.35, 0.7]
+
+
+def pixels(path):
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    image = reader.GetOutput()
+    nx, ny, _ = image.GetDimensions()
+    values = numpy_support.vtk_to_numpy(image.GetPointData().GetScalars())
+    return values.reshape(ny, nx, -1)[:, :, :3].astype(int)
+
+
+def seam_pixels(path, reference):
+    a, b = pixels(path), pixels(reference)
+    edge = numpy.zeros(b.shape[:2], bool)
+    for dy in (-1, 0, 1):
+        for dx in (-1, 0, 1):
+            edge |= numpy.abs(b - numpy.roll(numpy.roll(b, dy, 0), dx, 1)).max(axis=2) > 24
+    near_edge = edge.copy()
+    for dy in (-1, 0, 1):
+        for dx in (-1, 0, 1):
+            near_edge |= numpy.roll(numpy.roll(edge, dy, 0), dx, 1)
+    return int((~near_edge & (numpy.abs(a - b).max(axis=2) > 8)).sum())
+
+
+def image_error(a, b):
+    readers = []
+    for path in (a, b):
+        reader = vtkPNGReader()
+        reader.SetFileName(path)
+        reader.Update()
+        readers.append(reader)
+    difference = vtkImageDifference()
+    difference.SetInputConnection(readers[0].GetOutputPort())
+    difference.SetImageConnection(readers[1].GetOutputPort())
+    difference.Update()
+    return difference.GetThresholdedError()
+
+
+volume = FiberTestVolume(Preset='Revolution', Dimensions=[48, 48, 48])
+view = CreateRenderView()
+view.ViewSize = [300, 300]
+view.OrientationAxesVisibility = 0
+view.UseColorPaletteForBackground = 0
+view.Background = [0.1, 0.1, 0.15]
+display = Show(volume, view)
+display.Representation = 'Fiber Surface'
+display.Ambient = 0.25
+display.Diffuse = 0.75
+display.Specular = 0.25
+display.SpecularPower = 24.0
+display.FiberSegmentSize = 0.2
+display.FiberMacrocellSize = 2
+Render(view)
+view.CameraPosition = [3.2, -4.0, 2.6]
+view.CameraFocalPoint = [0.0, 0.0, 0.0]
+view.CameraViewUp = [0.0, 0.0, 1.0]
+view.CameraViewAngle = 30.0
+
+# This rank's piece: with 2 ranks, rank 0 must hold only part of the volume.
+volumes = view.GetRenderer().GetVolumes()
+local_points = None
+for i in range(volumes.GetNumberOfItems()):
+    mapper = volumes.GetItemAsObject(i).GetMapper()
+    if mapper is not None and mapper.GetClassName() == 'vtkFiberSurfaceVolumeMapper':
+        local_points = mapper.GetDataSetInput().GetNumberOfPoints()
+print('TestFiberSurfaceParallel: %d rank(s), rank 0 holds %s of %d points'
+      % (ranks, local_points, 48 ** 3))
+
+failures = []
+for name, polygons in (('vase', VASE), ('default', [])):
+    display.FiberPolygons = polygons
+    display.FiberPolygonColors = [0.25, 0.55, 0.9, 1.0]
+    path = os.path.join(outdir, '%s-%s.png' % ('serial' if mode == 'reference' else 'ranks%d' % ranks, name))
+    SaveScreenshot(path, view, ImageResolution=[300, 300])
+    if mode == 'compare':
+        serial = os.path.join(outdir, 'serial-%s.png' % name)
+        error = image_error(path, serial)
+        seams = seam_pixels(path, serial)
+        print('TestFiberSurfaceParallel: %s on %d ranks vs serial: error %g, %d pixels off by more '
+              'than 8 away from edges' % (name, ranks, error, seams))
+        if error > THRESHOLD or seams > SEAM_PIXELS:
+            failures.append(name)
+        if name == 'vase' and baseline:
+            error = image_error(path, baseline)
+            print('TestFiberSurfaceParallel: vase on %d ranks vs builtin baseline: error %g' % (ranks, error))
+            if error > THRESHOLD:
+                failures.append('vase vs baseline')
+
+if mode == 'compare':
+    if ranks < 2 or not local_points or local_points >= 48 ** 3:
+        failures.append('the volume was not split across ranks')
+for v in GetViews():
+    Delete(v)
+# Never sys.exit() under pvbatch on one rank only: report and let the script end.
+print('TestFiberSurfaceParallel: %s' % ('ok' if not failures else 'FAILED ' + ', '.join(failures)))

@@ -57,3 +57,15 @@ if (FIBERSURFACES_MPIEXEC)
     TIMEOUT 180
     LABELS "python;mpi")
 endif ()
+
+# Client-server: the test starts pvserver on a free localhost port and connects to it.
+add_test(NAME Python.FiberSurfaceClientServer
+  COMMAND ParaView::pvpython
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestFiberSurfaceClientServer.py" $<TARGET_FILE:ParaView::pvserver>
+    "${_fibersurfaces_plugin}"
+    "${PROJECT_SOURCE_DIR}/Testing/Baselines/FiberRepresentationRevolution.png"
+    "${CMAKE_CURRENT_BINARY_DIR}/FiberSurfaceClientServer")
+set_tests_properties(Python.FiberSurfaceClientServer PROPERTIES
+  PASS_REGULAR_EXPRESSION "TestFiberSurfaceClientServer: ok"
+  TIMEOUT 240
+  LABELS "python;client-server")

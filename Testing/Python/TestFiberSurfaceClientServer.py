@@ -1,0 +1,127 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""The 'Fiber Surface' representation in client-server mode: this script starts a pvserver on
+a free localhost port, connects pvpython to it, loads the plugin on both sides, renders the
+Revolution vase and compares it with the builtin-mode baseline. The server renders (remote
+rendering), so the client must never hold the volume: its copy of the representation's mapper
+input stays empty.
+Run as: pvpython TestFiberSurfaceClientServer.py PVSERVER PLUGIN.so BASELINE.png OUTPUT_DIR"""
+import os
+import socket
+import subprocess
+import sys
+import time
+
+from paraview.simple import *
+from vtkmodules.vtkImagingCore import vtkImageDifference
+from vtkmodules.vtkIOImage import vtkPNGReader
+
+pvserver, plugin, baseline, outdir = sys.argv[1:5]
+os.makedirs(outdir, exist_ok=True)
+THRESHOLD = 0.5  # as TestFiberSurfaceRepresentation
+VASE = [0, 0.25, -0.7, 0, 0.6, -0.7, 0, 0.8, 0.1, 0, 0.35, 0.7]
+
+
+def free_port():
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
+        s.bind(('localhost', 0))
+        return s.getsockname()[1]
+
+
+def image_error(a, b):
+    readers = []
+    for path in (a, b):
+        reader = vtkPNGReader()
+        reader.SetFileName(path)
+        reader.Update()
+        readers.append(reader)
+    difference = vtkImageDifference()
+    difference.SetInputConnection(readers[0].GetOutputPort())
+    difference.SetImageConnection(readers[1].GetOutputPort())
+    difference.Update()
+    return difference.GetThresholdedError()
+
+
+port = free_port()
+log_path = os.path.join(outdir, 'pvserver.log')
+log = open(log_path, 'w')
+server = subprocess.Popen([pvserver, '--force-offscreen-rendering', '--server-port=%d' % port],
+                          stdout=log, stderr=subprocess.STDOUT)
+try:
+    # Wait for the server to listen (it prints "Accepting connection(s)").
+    deadline = time.time() + 60
+    while time.time() < deadline and server.poll() is None:
+        with open(log_path) as text:
+            if 'Accepting connection' in text.read():
+                break
+        time.sleep(0.2)
+    Connect('localhost', port)
+    LoadPlugin(plugin, remote=True, ns=globals())
+    LoadPlugin(plugin, remote=False, ns=globals())
+
+    volume = FiberTestVolume(Preset='Revolution', Dimensions=[48, 48, 48])
+    view = CreateRenderView()
+    view.ViewSize = [300, 300]
+    view.OrientationAxesVisibility = 0
+    view.UseColorPaletteForBackground = 0
+    view.Background = [0.1, 0.1, 0.15]
+    view.RemoteRenderThreshold = 0  # render on the server whatever the data size
+    display = Show(volume, view)
+    display.Representation = 'Fiber Surface'
+    display.Ambient = 0.25
+    display.Diffuse = 0.75
+    display.Specular = 0.25
+    display.SpecularPower = 24.0
+    display.FiberPolygons = VASE
+    display.FiberPolygonColors = [0.25, 0.55, 0.9, 1.0]
+    display.FiberSegmentSize = 0.2
+    display.FiberMacrocellSize = 2
+    Render(view)
+    view.CameraPosition = [3.2, -4.0, 2.6]
+    view.CameraFocalPoint = [0.0, 0.0, 0.0]
+    view.CameraViewUp = [0.0, 0.0, 1.0]
+    view.CameraViewAngle = 30.0
+    image = os.path.join(outdir, 'FiberClientServer.png')
+    SaveScreenshot(image, view, ImageResolution=[300, 300])
+    error = image_error(image, baseline)
+    print('TestFiberSurfaceClientServer: server on port %d, baseline error %g (threshold %g)'
+          % (port, error, THRESHOLD))
+    assert error <= THRESHOLD, error
+
+    # The client's side of the representation: its fiber mapper got no volume.
+    held = 0
+    volumes = view.GetRenderer().GetVolumes()
+    for i in range(volumes.GetNumberOfItems()):
+        mapper = volumes.GetItemAsObject(i).GetMapper()
+        if mapper is not None and mapper.GetClassName() == 'vtkFiberSurfaceVolumeMapper':
+            data = mapper.GetDataSetInput()
+            held += data.GetNumberOfPoints() if data is not None else 0
+    print('TestFiberSurfaceClientServer: the client holds %d of %d points' % (held, 48 ** 3))
+    assert held == 0, held
+
+    # An edit from the client reaches the server.
+    moved = list(VASE)
+    moved[10] += 0.1
+    display.FiberPolygons = moved
+    moved_image = os.path.join(outdir, 'FiberClientServerMoved.png')
+    SaveScreenshot(moved_image, view, ImageResolution=[300, 300])
+    moved_error = image_error(moved_image, baseline)
+    print('TestFiberSurfaceClientServer: vertex moved by 0.1: error %g' % moved_error)
+    assert moved_error > THRESHOLD, moved_error
+
+    for v in GetViews():
+        Delete(v)
+    print('TestFiberSurfaceClientServer: ok')
+except BaseException:
+    import traceback
+    traceback.print_exc()  # the test fails: "ok" was not printed
+finally:
+    server.terminate()
+    try:
+        server.wait(timeout=30)
+    except subprocess.TimeoutExpired:
+        server.kill()
+    log.close()
+    # The session outlives Disconnect() while paraview.simple holds proxies, and pvpython's
+    # shutdown would then write to the stopped server ("Broken pipe"): leave without it.
+    sys.stdout.flush()
+    os._exit(0)

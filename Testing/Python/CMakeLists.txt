@@ -69,3 +69,13 @@ set_tests_properties(Python.FiberSurfaceClientServer PROPERTIES
   PASS_REGULAR_EXPRESSION "TestFiberSurfaceClientServer: ok"
   TIMEOUT 240
   LABELS "python;client-server")
+
+# Python Trace of the fiber properties replays to the same image.
+add_test(NAME Python.FiberSurfaceTrace
+  COMMAND ParaView::pvpython --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestFiberSurfaceTrace.py" "${_fibersurfaces_plugin}"
+    "${CMAKE_CURRENT_BINARY_DIR}/FiberSurfaceTrace")
+set_tests_properties(Python.FiberSurfaceTrace PROPERTIES
+  PASS_REGULAR_EXPRESSION "TestFiberSurfaceTrace: ok"
+  TIMEOUT 180
+  LABELS "python")

@@ -79,3 +79,14 @@ set_tests_properties(Python.FiberSurfaceTrace PROPERTIES
   PASS_REGULAR_EXPRESSION "TestFiberSurfaceTrace: ok"
   TIMEOUT 180
   LABELS "python")
+
+# Loading through PV_PLUGIN_PATH (no LoadPlugin call).
+add_test(NAME Python.PluginFromPVPluginPath
+  COMMAND ParaView::pvpython --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginFromPath.py")
+get_filename_component(_fibersurfaces_plugin_dir "${_fibersurfaces_plugin}" DIRECTORY)
+set_tests_properties(Python.PluginFromPVPluginPath PROPERTIES
+  ENVIRONMENT "PV_PLUGIN_PATH=${_fibersurfaces_plugin_dir}"
+  PASS_REGULAR_EXPRESSION "TestPluginFromPath: ok"
+  TIMEOUT 120
+  LABELS "python")

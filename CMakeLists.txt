@@ -10,6 +10,8 @@ endif ()
 
 option(FIBERSURFACES_BUILD_TESTING "Build the FiberSurfaces tests" ON)
 option(FIBERSURFACES_BUILD_BENCHMARKS "Build the FiberSurfaces benchmark programs" ON)
+option(FIBERSURFACES_BUILD_PANEL
+  "Build the Qt polygon editor panel into the plugin (needs ParaView's Qt GUI)" ON)
 option(FIBERSURFACES_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 set(FIBERSURFACES_SANITIZE "" CACHE STRING
   "Sanitizers for the non-GL code and tests, e.g. 'address,undefined' (empty: none)")
@@ -28,7 +30,33 @@ find_package(ParaView 5.11 REQUIRED
     RemotingViews
     VTKExtensionsMisc
     VTKExtensionsFiltersRendering
+  # The polygon editor panel (Plugin/Panel) needs ParaView's Qt components.
+  OPTIONAL_COMPONENTS
+    pqComponents
+    pqCore
+    pqWidgets
 )
+# The panel's VTK modules, found here so that their imported dependencies (Qt5::OpenGL...)
+# are visible to every directory.
+set(FIBERSURFACES_WITH_PANEL OFF)
+if (FIBERSURFACES_BUILD_PANEL AND PARAVIEW_USE_QT AND TARGET ParaView::pqComponents)
+  set(FIBERSURFACES_WITH_PANEL ON)
+  find_package(VTK REQUIRED
+    PATHS "${ParaView_DIR}/vtk"
+    COMPONENTS GUISupportQt ViewsContext2D RenderingContextOpenGL2 RenderingOpenGL2)
+  # ParaView's Qt targets list the whole I/O stack as link-dependent libraries (for
+  # rpath-link), down to VTK's xdmf/hdf5/netcdf wrappers, whose link interfaces name
+  # hdf5::hdf5(_hl), NetCDF::NetCDF, LibXml2::LibXml2 and Boost::boost. Nothing here compiles or
+  # links against those (the shared libraries that need them find them at run time), so
+  # empty stand-ins satisfy CMake without requiring their development packages.
+  foreach (_fibersurfaces_io_target IN ITEMS hdf5::hdf5 hdf5::hdf5_hl NetCDF::NetCDF LibXml2::LibXml2 Boost::boost)
+    if (NOT TARGET ${_fibersurfaces_io_target})
+      add_library(${_fibersurfaces_io_target} INTERFACE IMPORTED)
+    endif ()
+  endforeach ()
+elseif (FIBERSURFACES_BUILD_PANEL)
+  message(STATUS "FiberSurfaces: ParaView has no Qt GUI components; building without the editor panel.")
+endif ()
 
 if (FIBERSURFACES_SANITIZE)
   add_compile_options(-fsanitize=${FIBERSURFACES_SANITIZE} -fno-omit-frame-pointer)

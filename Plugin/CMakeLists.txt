@@ -1,3 +1,22 @@
+# The Qt polygon editor panel (issue #5): a property-group widget for the Fiber Surface
+# representation's polygon properties. Only when ParaView has its Qt GUI; without it the
+# plugin is the same minus the panel (the properties get ParaView's default widgets).
+set(_fibersurfaces_panel_sources)
+set(_fibersurfaces_panel_interfaces)
+if (FIBERSURFACES_WITH_PANEL)
+  paraview_plugin_add_property_widget(
+    KIND        GROUP_WIDGET
+    TYPE        "fiber_polygon_editor"
+    CLASS_NAME  pqFiberPolygonEditorWidget
+    INTERFACES  _fibersurfaces_panel_interfaces
+    SOURCES     _fibersurfaces_panel_sources)
+  list(APPEND _fibersurfaces_panel_sources
+    Panel/pqFiberJointHistogramFetcher.cxx
+    Panel/pqFiberJointHistogramFetcher.h
+    Panel/pqFiberPolygonEditorWidget.cxx
+    Panel/pqFiberPolygonEditorWidget.h)
+endif ()
+
 paraview_add_plugin(FiberSurfaces
   VERSION "${PROJECT_VERSION}"
   MODULES
@@ -16,4 +35,23 @@ paraview_add_plugin(FiberSurfaces
     fibersurfaces.py
   SERVER_MANAGER_XML
     FiberSurfaces.xml
-    FiberSurfaceRepresentation.xml)
+    FiberSurfaceRepresentation.xml
+  UI_INTERFACES
+    ${_fibersurfaces_panel_interfaces}
+  SOURCES
+    ${_fibersurfaces_panel_sources})
+
+if (FIBERSURFACES_WITH_PANEL)
+  target_include_directories(FiberSurfaces PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Panel")
+  target_link_libraries(FiberSurfaces
+    PRIVATE
+      FiberSurfaces::Editor
+      FiberSurfaces::Filters
+      ParaView::pqComponents
+      ParaView::pqCore
+      ParaView::RemotingServerManager
+      VTK::GUISupportQt
+      VTK::RenderingContextOpenGL2
+      VTK::RenderingOpenGL2
+      VTK::ViewsContext2D)
+endif ()

@@ -101,13 +101,22 @@
           <PropertyGroup label="Fiber Surfaces">
             <Property name="FiberArray1"/>
             <Property name="FiberArray2"/>
-            <Property name="FiberPolygons"/>
-            <Property name="FiberPolygonColors"/>
-            <Property name="FiberPolygonClosed"/>
             <Property name="FiberSegmentSize"/>
             <Property name="FiberMacrocellSize"/>
             <Property name="FiberInterpolation"/>
             <Property name="FiberGuaranteedHits" panel_visibility="advanced"/>
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                       property="Representation" value="Fiber Surface"/>
+            </Hints>
+          </PropertyGroup>
+          <!-- The polygon editor (pqFiberPolygonEditorWidget, in the GUI plugin build): a group
+               panel_widget replaces the default widgets of every property in its group, so the
+               three polygon properties have a group of their own. -->
+          <PropertyGroup label="Fiber Polygons" panel_widget="fiber_polygon_editor">
+            <Property name="FiberPolygons" function="FiberPolygons"/>
+            <Property name="FiberPolygonColors" function="FiberPolygonColors"/>
+            <Property name="FiberPolygonClosed" function="FiberPolygonClosed"/>
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                        property="Representation" value="Fiber Surface"/>

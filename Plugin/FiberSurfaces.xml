@@ -56,6 +56,16 @@
       <IntVectorProperty name="LogScale" command="SetLogScale" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
       </IntVectorProperty>
+      <!-- A custom (e.g. global) range, so that the histograms of several ranks share their
+           bins and can be summed (the polygon editor panel passes the data information's). -->
+      <IntVectorProperty name="UseCustomRanges" command="SetUseCustomRanges" number_of_elements="1"
+        default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Range1" command="SetRange1" number_of_elements="2"
+        default_values="0 1" panel_visibility="advanced"/>
+      <DoubleVectorProperty name="Range2" command="SetRange2" number_of_elements="2"
+        default_values="0 1" panel_visibility="advanced"/>
     </SourceProxy>
 
     <SourceProxy name="FiberMacrocellGrid" class="vtkFiberMacrocellGrid" label="Fiber Macrocell Grid">

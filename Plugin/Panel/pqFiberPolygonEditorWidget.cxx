@@ -1,0 +1,519 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "pqFiberPolygonEditorWidget.h"
+
+#include "pqFiberJointHistogramFetcher.h"
+
+#include "pqApplicationCore.h"
+#include "pqDataRepresentation.h"
+#include "pqPipelineSource.h"
+#include "pqServerManagerModel.h"
+
+#include "QVTKRenderWidget.h"
+#include "vtkAxis.h"
+#include "vtkCommand.h"
+#include "vtkContextScene.h"
+#include "vtkContextView.h"
+#include "vtkDataArray.h"
+#include "vtkEventQtSlotConnect.h"
+#include "vtkFiberHistogramChart.h"
+#include "vtkFiberPolygonEditorItem.h"
+#include "vtkFiberPolygonSet.h"
+#include "vtkFieldData.h"
+#include "vtkGenericOpenGLRenderWindow.h"
+#include "vtkImageData.h"
+#include "vtkRenderer.h"
+#include "vtkSMDoubleVectorProperty.h"
+#include "vtkSMIntVectorProperty.h"
+#include "vtkSMPropertyGroup.h"
+#include "vtkSMPropertyHelper.h"
+#include "vtkSMProxy.h"
+#include "vtkSMSourceProxy.h"
+#include "vtkSmartPointer.h"
+
+#include <QCheckBox>
+#include <QColorDialog>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPointer>
+#include <QPushButton>
+#include <QTimer>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+namespace
+{
+/// The representation's palette for polygons without a colour (vtkFiberSurfaceRepresentation).
+const double DefaultColors[4][4] = { { 0.25, 0.55, 0.90, 1.0 }, { 0.90, 0.45, 0.20, 1.0 },
+  { 0.35, 0.75, 0.35, 1.0 }, { 0.80, 0.30, 0.70, 1.0 } };
+/// The mapper draws at most this many polygons.
+const int MaximumPolygons = 4;
+const int HistogramBins = 256;
+
+std::vector<double> DoubleElements(vtkSMProperty* property)
+{
+  auto dvp = vtkSMDoubleVectorProperty::SafeDownCast(property);
+  std::vector<double> values;
+  if (dvp && dvp->GetNumberOfElements() > 0)
+  {
+    values.assign(dvp->GetElements(), dvp->GetElements() + dvp->GetNumberOfElements());
+  }
+  return values;
+}
+
+std::vector<int> IntElements(vtkSMProperty* property)
+{
+  auto ivp = vtkSMIntVectorProperty::SafeDownCast(property);
+  std::vector<int> values;
+  if (ivp && ivp->GetNumberOfElements() > 0)
+  {
+    values.assign(ivp->GetElements(), ivp->GetElements() + ivp->GetNumberOfElements());
+  }
+  return values;
+}
+
+/// Sets `property` only when the value differs (no ModifiedEvent, no re-render otherwise).
+bool SetDoubleElements(vtkSMProperty* property, const std::vector<double>& values)
+{
+  auto dvp = vtkSMDoubleVectorProperty::SafeDownCast(property);
+  if (!dvp || DoubleElements(dvp) == values)
+  {
+    return false;
+  }
+  if (values.empty())
+  {
+    dvp->SetNumberOfElements(0);
+  }
+  else
+  {
+    dvp->SetElements(values.data(), static_cast<unsigned int>(values.size()));
+  }
+  return true;
+}
+
+bool SetIntElements(vtkSMProperty* property, const std::vector<int>& values)
+{
+  auto ivp = vtkSMIntVectorProperty::SafeDownCast(property);
+  if (!ivp || IntElements(ivp) == values)
+  {
+    return false;
+  }
+  if (values.empty())
+  {
+    ivp->SetNumberOfElements(0);
+  }
+  else
+  {
+    ivp->SetElements(values.data(), static_cast<unsigned int>(values.size()));
+  }
+  return true;
+}
+}
+
+class pqFiberPolygonEditorWidget::pqInternals
+{
+public:
+  QPointer<QVTKRenderWidget> View;
+  vtkNew<vtkGenericOpenGLRenderWindow> Window;
+  vtkNew<vtkContextView> ContextView;
+  vtkNew<vtkFiberHistogramChart> Chart;
+  vtkNew<vtkEventQtSlotConnect> Connections;
+  vtkSmartPointer<vtkImageData> Histogram;
+  pqFiberJointHistogramFetcher Fetcher;
+  std::string ArrayNames[2];
+
+  QPointer<QLabel> Status;
+  QPointer<QPushButton> Add;
+  QPointer<QPushButton> Remove;
+  QPointer<QPushButton> Color;
+  QPointer<QCheckBox> Closed;
+  QPointer<QPushButton> Reset;
+  QPointer<QPushButton> Refresh;
+
+  QTimer HistogramTimer;
+  QTimer PropertiesTimer;
+  QTimer RenderTimer;
+  QPointer<pqPipelineSource> InputSource;
+
+  vtkSMProperty* Triplets = nullptr;
+  vtkSMProperty* Colors = nullptr;
+  vtkSMProperty* ClosedFlags = nullptr;
+
+  /// True while the chart is being set from the properties (its events are not echoed back)
+  /// or the properties from the chart (their events are not echoed into the chart).
+  bool SettingChart = false;
+  bool SettingProperties = false;
+  /// The chart shows the representation's default box (FiberPolygons is empty).
+  bool ShowingDefault = false;
+};
+
+pqFiberPolygonEditorWidget::pqFiberPolygonEditorWidget(
+  vtkSMProxy* smproxy, vtkSMPropertyGroup* smgroup, QWidget* parentObject)
+  : Superclass(smproxy, parentObject)
+  , Internals(new pqInternals())
+{
+  auto& internals = *this->Internals;
+  this->setShowLabel(false);
+  this->setChangeAvailableAsChangeFinished(true);
+
+  // The group names its properties by function; the proxy's names are the same in the XML.
+  internals.Triplets = smgroup ? smgroup->GetProperty("FiberPolygons") : nullptr;
+  internals.Colors = smgroup ? smgroup->GetProperty("FiberPolygonColors") : nullptr;
+  internals.ClosedFlags = smgroup ? smgroup->GetProperty("FiberPolygonClosed") : nullptr;
+  if (!internals.Triplets)
+  {
+    internals.Triplets = smproxy->GetProperty("FiberPolygons");
+  }
+  if (!internals.Colors)
+  {
+    internals.Colors = smproxy->GetProperty("FiberPolygonColors");
+  }
+  if (!internals.ClosedFlags)
+  {
+    internals.ClosedFlags = smproxy->GetProperty("FiberPolygonClosed");
+  }
+
+  // The chart in a QVTKRenderWidget, as ParaView's 2D transfer function editor does.
+  internals.View = new QVTKRenderWidget(this);
+  internals.View->setObjectName("FiberHistogramView");
+  internals.View->setEnableHiDPI(true);
+  internals.View->setRenderWindow(internals.Window);
+  internals.View->setMinimumHeight(320);
+  internals.View->setFocusPolicy(Qt::StrongFocus);
+  internals.ContextView->SetRenderWindow(internals.Window);
+  internals.ContextView->SetInteractor(internals.View->interactor());
+  internals.ContextView->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
+  internals.Chart->SetFieldNames("FiberArray1", "FiberArray2");
+  // Tighter than the stand-alone chart's margins: the panel is narrow.
+  internals.Chart->SetPlotMargins(62.f, 48.f, 112.f, 30.f);
+  internals.ContextView->GetScene()->AddItem(internals.Chart);
+
+  auto layout = new QVBoxLayout(this);
+  layout->setMargin(0);
+  layout->addWidget(internals.View, 1);
+
+  auto buttons = new QHBoxLayout();
+  auto makeButton = [this, buttons](const char* name, const QString& text, const QString& tip) {
+    auto button = new QPushButton(text, this);
+    button->setObjectName(name);
+    button->setToolTip(tip);
+    buttons->addWidget(button);
+    return button;
+  };
+  internals.Add = makeButton("AddPolygon", tr("Add"), tr("Add a triangle in the middle of the view"));
+  internals.Remove =
+    makeButton("RemovePolygon", tr("Remove"), tr("Remove the selected polygon (or the last one)"));
+  internals.Color =
+    makeButton("PolygonColor", tr("Color..."), tr("Colour and opacity of the selected polygon"));
+  internals.Closed = new QCheckBox(tr("Closed"), this);
+  internals.Closed->setObjectName("PolygonClosed");
+  internals.Closed->setToolTip(tr("Closed polygon (checked) or open polyline"));
+  buttons->addWidget(internals.Closed);
+  buttons->addStretch(1);
+  internals.Reset = makeButton("ResetView", tr("Fit"), tr("Fit the axes to the histogram and the polygons (r)"));
+  internals.Refresh =
+    makeButton("RefreshHistogram", tr("Refresh"), tr("Recompute the joint histogram on the server"));
+  layout->addLayout(buttons);
+
+  internals.Status = new QLabel(this);
+  internals.Status->setObjectName("Status");
+  internals.Status->setWordWrap(true);
+  internals.Status->setText(tr("Drag vertices or polygons; double-click an edge to add a vertex, "
+                               "right-click a vertex to remove it, Ctrl+wheel to scale."));
+  layout->addWidget(internals.Status);
+
+  QObject::connect(internals.Add, &QPushButton::clicked, this, &pqFiberPolygonEditorWidget::addPolygon);
+  QObject::connect(
+    internals.Remove, &QPushButton::clicked, this, &pqFiberPolygonEditorWidget::removePolygon);
+  QObject::connect(
+    internals.Color, &QPushButton::clicked, this, &pqFiberPolygonEditorWidget::choosePolygonColor);
+  QObject::connect(
+    internals.Closed, &QCheckBox::clicked, this, &pqFiberPolygonEditorWidget::setPolygonClosed);
+  QObject::connect(internals.Reset, &QPushButton::clicked, this, &pqFiberPolygonEditorWidget::resetView);
+  QObject::connect(
+    internals.Refresh, &QPushButton::clicked, this, &pqFiberPolygonEditorWidget::updateHistogram);
+
+  // Coalescing timers: several property changes in a row (Python sets the three one by
+  // one) give one chart update; several data updates give one histogram.
+  for (QTimer* timer : { &internals.HistogramTimer, &internals.PropertiesTimer, &internals.RenderTimer })
+  {
+    timer->setSingleShot(true);
+    timer->setInterval(0);
+  }
+  QObject::connect(&internals.HistogramTimer, &QTimer::timeout, this,
+    &pqFiberPolygonEditorWidget::updateHistogram);
+  QObject::connect(&internals.PropertiesTimer, &QTimer::timeout, this,
+    &pqFiberPolygonEditorWidget::updateChartFromProperties);
+  QObject::connect(
+    &internals.RenderTimer, &QTimer::timeout, this, &pqFiberPolygonEditorWidget::renderChart);
+
+  // Chart -> properties.
+  vtkFiberPolygonEditorItem* editor = internals.Chart->GetPolygonEditor();
+  internals.Connections->Connect(
+    editor, vtkFiberPolygonEditorItem::PolygonsModifiedEvent, this, SLOT(onPolygonsModified()));
+  internals.Connections->Connect(
+    editor, vtkCommand::SelectionChangedEvent, this, SLOT(onSelectionChanged()));
+
+  // Properties -> chart.
+  for (vtkSMProperty* property : { internals.Triplets, internals.Colors, internals.ClosedFlags })
+  {
+    if (property)
+    {
+      internals.Connections->Connect(
+        property, vtkCommand::ModifiedEvent, this, SLOT(schedulePropertiesToChart()));
+    }
+  }
+  // The histogram follows the arrays and the input's data.
+  for (const char* name : { "FiberArray1", "FiberArray2" })
+  {
+    if (vtkSMProperty* property = smproxy->GetProperty(name))
+    {
+      internals.Connections->Connect(
+        property, vtkCommand::ModifiedEvent, this, SLOT(scheduleHistogramUpdate()));
+    }
+  }
+  if (smproxy->GetProperty("Input"))
+  {
+    auto input = vtkSMPropertyHelper(smproxy, "Input").GetAsProxy();
+    pqServerManagerModel* model = pqApplicationCore::instance()->getServerManagerModel();
+    internals.InputSource = model ? model->findItem<pqPipelineSource*>(input) : nullptr;
+    if (internals.InputSource)
+    {
+      QObject::connect(internals.InputSource, SIGNAL(dataUpdated(pqPipelineSource*)), this,
+        SLOT(scheduleHistogramUpdate()));
+    }
+  }
+
+  this->updateChartFromProperties();
+  this->updateButtons();
+  this->scheduleHistogramUpdate();
+}
+
+pqFiberPolygonEditorWidget::~pqFiberPolygonEditorWidget()
+{
+  this->Internals->Connections->Disconnect();
+}
+
+vtkFiberHistogramChart* pqFiberPolygonEditorWidget::chart() const
+{
+  return this->Internals->Chart;
+}
+
+vtkImageData* pqFiberPolygonEditorWidget::histogram() const
+{
+  return this->Internals->Histogram;
+}
+
+void pqFiberPolygonEditorWidget::scheduleHistogramUpdate()
+{
+  this->Internals->HistogramTimer.start();
+}
+
+void pqFiberPolygonEditorWidget::schedulePropertiesToChart()
+{
+  if (!this->Internals->SettingProperties)
+  {
+    this->Internals->PropertiesTimer.start();
+  }
+}
+
+void pqFiberPolygonEditorWidget::renderChart()
+{
+  if (this->isVisible())
+  {
+    this->Internals->Window->Render();
+  }
+}
+
+void pqFiberPolygonEditorWidget::updateHistogram()
+{
+  auto& internals = *this->Internals;
+  std::string names[2], error;
+  vtkSmartPointer<vtkImageData> histogram =
+    internals.Fetcher.Fetch(this->proxy(), HistogramBins, names, error);
+  internals.Histogram = histogram;
+  internals.Chart->SetHistogram(histogram);
+  if (histogram)
+  {
+    internals.ArrayNames[0] = names[0];
+    internals.ArrayNames[1] = names[1];
+    internals.Chart->SetFieldNames(names[0], names[1]);
+    internals.Status->setText(tr("Joint histogram of %1 and %2 (log10(1 + count)). Drag vertices "
+                                 "or polygons; double-click an edge to add a vertex, right-click "
+                                 "a vertex to remove it, Ctrl+wheel to scale.")
+                                .arg(QString::fromStdString(names[0]))
+                                .arg(QString::fromStdString(names[1])));
+  }
+  else
+  {
+    internals.Status->setText(tr("No histogram: %1").arg(QString::fromStdString(error)));
+  }
+  // The default box depends on the ranges.
+  this->updateChartFromProperties();
+  internals.Chart->ResetView();
+  internals.RenderTimer.start();
+}
+
+void pqFiberPolygonEditorWidget::updateChartFromProperties()
+{
+  auto& internals = *this->Internals;
+  std::vector<double> triplets = DoubleElements(internals.Triplets);
+  std::vector<double> colors = DoubleElements(internals.Colors);
+  std::vector<int> closed = IntElements(internals.ClosedFlags);
+  internals.ShowingDefault = triplets.empty();
+  if (internals.ShowingDefault)
+  {
+    // What the representation draws for an empty list: a box over the middle 40% of both
+    // ranges (vtkFiberSurfaceRepresentation::UpdatePolygons).
+    vtkDataArray* r1 = internals.Histogram
+      ? internals.Histogram->GetFieldData()->GetArray("FiberRange1") : nullptr;
+    vtkDataArray* r2 = internals.Histogram
+      ? internals.Histogram->GetFieldData()->GetArray("FiberRange2") : nullptr;
+    if (r1 && r2)
+    {
+      const double w1 = r1->GetComponent(1, 0) - r1->GetComponent(0, 0);
+      const double w2 = r2->GetComponent(1, 0) - r2->GetComponent(0, 0);
+      const double lo1 = r1->GetComponent(0, 0) + 0.3 * w1, hi1 = r1->GetComponent(0, 0) + 0.7 * w1;
+      const double lo2 = r2->GetComponent(0, 0) + 0.3 * w2, hi2 = r2->GetComponent(0, 0) + 0.7 * w2;
+      triplets = { 0, lo1, lo2, 0, hi1, lo2, 0, hi1, hi2, 0, lo1, hi2 };
+    }
+  }
+  internals.SettingChart = true;
+  internals.Chart->GetPolygonEditor()->SetFromFiberPolygonProperties(triplets, colors, closed);
+  internals.SettingChart = false;
+  this->updateButtons();
+  internals.RenderTimer.start();
+}
+
+void pqFiberPolygonEditorWidget::onPolygonsModified()
+{
+  if (!this->Internals->SettingChart)
+  {
+    this->pushPropertiesFromChart();
+  }
+  this->updateButtons();
+}
+
+void pqFiberPolygonEditorWidget::onSelectionChanged()
+{
+  this->updateButtons();
+}
+
+void pqFiberPolygonEditorWidget::pushPropertiesFromChart()
+{
+  auto& internals = *this->Internals;
+  std::vector<double> triplets, colors;
+  std::vector<int> closed;
+  internals.Chart->GetPolygonEditor()->GetFiberPolygonProperties(triplets, colors, closed);
+  internals.SettingProperties = true;
+  bool changed = SetDoubleElements(internals.Triplets, triplets);
+  changed = SetDoubleElements(internals.Colors, colors) || changed;
+  changed = SetIntElements(internals.ClosedFlags, closed) || changed;
+  internals.SettingProperties = false;
+  internals.ShowingDefault = triplets.empty();
+  if (!changed)
+  {
+    return;
+  }
+  // Representation properties take effect at once: push them and render the view the
+  // representation is in (changeFinished also makes the properties panel render).
+  this->proxy()->UpdateVTKObjects();
+  pqServerManagerModel* model = pqApplicationCore::instance()->getServerManagerModel();
+  if (auto representation = model ? model->findItem<pqDataRepresentation*>(this->proxy()) : nullptr)
+  {
+    representation->renderViewEventually();
+  }
+  Q_EMIT this->changeAvailable();
+}
+
+void pqFiberPolygonEditorWidget::updateButtons()
+{
+  auto& internals = *this->Internals;
+  vtkFiberPolygonEditorItem* editor = internals.Chart->GetPolygonEditor();
+  const int count = editor->GetPolygons()->GetNumberOfPolygons();
+  const int selected = editor->GetSelectedPolygon();
+  internals.Add->setEnabled(count < MaximumPolygons);
+  internals.Remove->setEnabled(count > 0);
+  internals.Color->setEnabled(selected >= 0 || count == 1);
+  const int target = selected >= 0 ? selected : (count == 1 ? 0 : -1);
+  internals.Closed->setEnabled(target >= 0);
+  internals.Closed->setChecked(target >= 0 ? editor->GetPolygonClosed(target) : true);
+}
+
+void pqFiberPolygonEditorWidget::addPolygon()
+{
+  auto& internals = *this->Internals;
+  vtkFiberPolygonEditorItem* editor = internals.Chart->GetPolygonEditor();
+  const int count = editor->GetPolygons()->GetNumberOfPolygons();
+  if (count >= MaximumPolygons)
+  {
+    return;
+  }
+  double r1[2], r2[2];
+  internals.Chart->GetAxis(vtkAxis::BOTTOM)->GetUnscaledRange(r1);
+  internals.Chart->GetAxis(vtkAxis::LEFT)->GetUnscaledRange(r2);
+  const double c1 = 0.5 * (r1[0] + r1[1]), c2 = 0.5 * (r2[0] + r2[1]);
+  const double h1 = 0.15 * (r1[1] - r1[0]), h2 = 0.15 * (r2[1] - r2[0]);
+  const double triangle[6] = { c1 - h1, c2 - h2, c1 + h1, c2 - h2, c1, c2 + h2 };
+  const int added = editor->AddPolygon(triangle, 3, true, DefaultColors[count % 4]);
+  if (added >= 0)
+  {
+    editor->SetSelection(added, -1);
+  }
+  internals.RenderTimer.start();
+}
+
+void pqFiberPolygonEditorWidget::removePolygon()
+{
+  vtkFiberPolygonEditorItem* editor = this->Internals->Chart->GetPolygonEditor();
+  const int count = editor->GetPolygons()->GetNumberOfPolygons();
+  const int selected = editor->GetSelectedPolygon();
+  if (count > 0)
+  {
+    editor->RemovePolygon(selected >= 0 ? selected : count - 1);
+  }
+  this->Internals->RenderTimer.start();
+}
+
+void pqFiberPolygonEditorWidget::choosePolygonColor()
+{
+  vtkFiberPolygonEditorItem* editor = this->Internals->Chart->GetPolygonEditor();
+  const int count = editor->GetPolygons()->GetNumberOfPolygons();
+  const int selected = editor->GetSelectedPolygon();
+  const int target = selected >= 0 ? selected : (count == 1 ? 0 : -1);
+  if (target < 0)
+  {
+    return;
+  }
+  double rgba[4];
+  editor->GetPolygons()->GetColor(target, rgba);
+  const QColor initial = QColor::fromRgbF(rgba[0], rgba[1], rgba[2], rgba[3]);
+  const QColor color = QColorDialog::getColor(initial, this, tr("Fiber Polygon Colour"),
+    QColorDialog::ShowAlphaChannel | QColorDialog::DontUseNativeDialog);
+  if (color.isValid())
+  {
+    editor->SetPolygonColor(target, color.redF(), color.greenF(), color.blueF(), color.alphaF());
+    this->Internals->RenderTimer.start();
+  }
+}
+
+void pqFiberPolygonEditorWidget::setPolygonClosed(bool closed)
+{
+  vtkFiberPolygonEditorItem* editor = this->Internals->Chart->GetPolygonEditor();
+  const int count = editor->GetPolygons()->GetNumberOfPolygons();
+  const int selected = editor->GetSelectedPolygon();
+  const int target = selected >= 0 ? selected : (count == 1 ? 0 : -1);
+  if (target >= 0)
+  {
+    editor->SetPolygonClosed(target, closed);
+    this->Internals->RenderTimer.start();
+  }
+}
+
+void pqFiberPolygonEditorWidget::resetView()
+{
+  this->Internals->Chart->ResetView();
+  this->Internals->RenderTimer.start();
+}

@@ -39,13 +39,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <string>
 #include <vector>
 
 namespace
 {
-const char* const PackedArrayName = "FiberFieldPair";
-
 /// Re-emits an internal helper's error or warning as the mapper's own, so that observers of
 /// the mapper (ParaView's output window, tests) see every input problem.
 void ForwardMessage(vtkObject*, unsigned long event, void* clientData, void* callData)
@@ -281,19 +280,27 @@ bool vtkFiberSurfaceVolumeMapper::PrepareInput()
   std::copy(dims, dims + 3, this->Internals->Dims);
 
   // Hand the packed pair to the base class as its scalars, on its private shallow copy of
-  // the input so that the user's dataset is left alone.
+  // the input so that the user's dataset is left alone. The pair takes FiberArray1's name
+  // and replaces that array in the copy only: the selected scalar array must also exist on
+  // the input itself, because ParaView's vtkPVLODVolume (CanRender) looks it up there and
+  // draws nothing when it is missing.
+  vtkFloatArray* packed = pair->GetOutput();
+  if (!packed->GetName() || std::string(packed->GetName()) != names[0])
+  {
+    packed->SetName(names[0]);
+  }
   this->CloneInputs();
   vtkDataSet* clone = this->GetTransformedInput(0);
   if (!clone)
   {
     return false;
   }
-  if (clone->GetPointData()->GetAbstractArray(PackedArrayName) != pair->GetOutput())
+  if (clone->GetPointData()->GetAbstractArray(names[0]) != packed)
   {
-    clone->GetPointData()->AddArray(pair->GetOutput());
+    clone->GetPointData()->AddArray(packed); // replaces the copy's FiberArray1
   }
   this->SetScalarMode(VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
-  this->SelectScalarArray(PackedArrayName);
+  this->SelectScalarArray(names[0]);
   this->LastInputValid = true;
   return true;
 }
@@ -422,6 +429,29 @@ void vtkFiberSurfaceVolumeMapper::UpdateTextures(vtkRenderer* ren)
     this->LastDistanceFieldMilliseconds = MillisecondsSince(start);
     ++this->DistanceFieldBuildCount;
   }
+}
+
+void vtkFiberSurfaceVolumeMapper::SetFiberArray1(const char* name)
+{
+  const std::string current = this->FiberArray1 ? this->FiberArray1 : "";
+  if (name && current == name)
+  {
+    return;
+  }
+  if (!name && !this->FiberArray1)
+  {
+    return;
+  }
+  delete[] this->FiberArray1;
+  this->FiberArray1 = nullptr;
+  if (name)
+  {
+    this->FiberArray1 = new char[std::strlen(name) + 1];
+    std::strcpy(this->FiberArray1, name);
+    this->SetScalarMode(VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
+    this->SelectScalarArray(name);
+  }
+  this->Modified();
 }
 
 const char* vtkFiberSurfaceVolumeMapper::GetOpenGLRenderer() const

@@ -66,7 +66,9 @@ public:
 
   ///@{
   /// Names of the two single-component point arrays (default "f1" and "f2").
-  vtkSetStringMacro(FiberArray1);
+  /// Also selects it as the base class's scalar array (point field data): ParaView's
+  /// vtkPVLODVolume renders a volume mapper only when that array exists on its input.
+  void SetFiberArray1(const char* name);
   vtkGetStringMacro(FiberArray1);
   vtkSetStringMacro(FiberArray2);
   vtkGetStringMacro(FiberArray2);

@@ -10,11 +10,9 @@
 #include "vtkImageData.h"
 #include "vtkObjectFactory.h"
 #include "vtkInformation.h"
-#include "vtkMatrix4x4.h"
 #include "vtkMultiProcessController.h"
 #include "vtkCommunicator.h"
 #include "vtkRenderer.h"
-#include "vtkVolume.h"
 #include "vtkPVLODVolume.h"
 #include "vtkPVRenderView.h"
 #include "vtkPolyDataMapper.h"
@@ -103,38 +101,15 @@ vtkFiberSurfaceRepresentation::vtkFiberSurfaceRepresentation()
   this->Property->SetIndependentComponents(true);
   this->Property->SetTransferFunctionMode(vtkVolumeProperty::TF_1D);
   this->Property->SetInterpolationTypeToLinear();
-  this->FiberVolume->SetMapper(mapper);
-  this->FiberVolume->SetProperty(this->Property);
-  this->FiberVolume->SetUserMatrix(this->FiberMatrix);
-  this->FiberVolume->SetVisibility(false);
-  this->FiberVolume->SetPickable(false);
-}
-
-bool vtkFiberSurfaceRepresentation::AddToView(vtkView* view)
-{
-  vtkPVRenderView* rview = vtkPVRenderView::SafeDownCast(view);
-  if (!rview || !this->Superclass::AddToView(view))
-  {
-    return false;
-  }
-  rview->GetRenderer()->AddVolume(this->FiberVolume);
-  return true;
-}
-
-bool vtkFiberSurfaceRepresentation::RemoveFromView(vtkView* view)
-{
-  if (vtkPVRenderView* rview = vtkPVRenderView::SafeDownCast(view))
-  {
-    rview->GetRenderer()->RemoveVolume(this->FiberVolume);
-  }
-  return this->Superclass::RemoveFromView(view);
+  // The base class's vtkPVLODVolume draws the fiber mapper (its LOD, the outline, shows
+  // during interaction when ParaView asks for LODs), so picking and selection work as usual.
+  this->Actor->SetMapper(mapper);
 }
 
 void vtkFiberSurfaceRepresentation::SetVisibility(bool visible)
 {
   this->Superclass::SetVisibility(visible);
-  this->Actor->SetVisibility(false); // only its outline LOD would be drawn
-  this->FiberVolume->SetVisibility(visible && this->InputValid);
+  this->Actor->SetVisibility(visible && this->InputValid);
 }
 
 vtkFiberSurfaceRepresentation::~vtkFiberSurfaceRepresentation() = default;
@@ -477,7 +452,6 @@ void vtkFiberSurfaceRepresentation::ReportError(const std::string& error)
 void vtkFiberSurfaceRepresentation::UpdateMapperParameters()
 {
   vtkFiberSurfaceVolumeMapper* mapper = this->GetFiberMapper();
-  this->Actor->SetVisibility(false);
 
   // Deliberately no SelectScalarArray/SetScalarMode (the mapper selects its packed
   // "FiberFieldPair" itself) and no transfer-function changes on the property.
@@ -572,21 +546,7 @@ void vtkFiberSurfaceRepresentation::UpdateMapperParameters()
   }
   this->ReportError(error);
   this->InputValid = visible;
-  this->FiberVolume->SetVisibility(visible && this->GetVisibility());
-  // Position/Orientation/Scale/Origin/UserTransform are applied to the base class's actor.
-  vtkMatrix4x4* actorMatrix = this->Actor->GetMatrix();
-  bool same = true;
-  for (int i = 0; i < 4 && same; ++i)
-  {
-    for (int j = 0; j < 4 && same; ++j)
-    {
-      same = actorMatrix->GetElement(i, j) == this->FiberMatrix->GetElement(i, j);
-    }
-  }
-  if (!same)
-  {
-    this->FiberMatrix->DeepCopy(actorMatrix);
-  }
+  this->Actor->SetVisibility(visible && this->GetVisibility());
 
   if (mapper->GetCropping())
   {

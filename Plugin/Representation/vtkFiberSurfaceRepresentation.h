@@ -42,8 +42,6 @@
 class vtkFiberPolygonSet;
 class vtkFiberSurfaceVolumeMapper;
 class vtkImageData;
-class vtkMatrix4x4;
-class vtkVolume;
 
 class FIBERSURFACESREPRESENTATION_EXPORT vtkFiberSurfaceRepresentation
   : public vtkImageVolumeRepresentation
@@ -108,14 +106,6 @@ protected:
   vtkFiberSurfaceRepresentation();
   ~vtkFiberSurfaceRepresentation() override;
 
-  /// The surface is drawn by a plain vtkVolume added next to the base class's vtkPVLODVolume,
-  /// which stays hidden: rendered through vtkPVLODVolume (its internal vtkLODProp3D volume)
-  /// the fiber mapper discards every fragment, even in a plain VTK renderer. The cause is not
-  /// found yet. The plain volume copies the actor's matrix (Position, Orientation, Scale,
-  /// Origin) at each render; it is not registered for hardware selection.
-  bool AddToView(vtkView* view) override;
-  bool RemoveFromView(vtkView* view) override;
-
   /// Replaces the base class's version: no scalar array selection, no transfer-function mode
   /// changes; resolves the arrays, applies staged polygons, hides the surface on bad input.
   void UpdateMapperParameters() override;
@@ -141,8 +131,6 @@ private:
   void ReportError(const std::string& error);
 
   vtkNew<vtkFiberPolygonSet> Polygons;
-  vtkNew<vtkVolume> FiberVolume;
-  vtkNew<vtkMatrix4x4> FiberMatrix;
   bool InputValid = false;
 
   std::string ArrayNames[2];

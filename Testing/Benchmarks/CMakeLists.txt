@@ -15,12 +15,25 @@ set_tests_properties(Benchmarks.FiltersQuick PROPERTIES
   TIMEOUT 120
   LABELS "benchmark")
 
-# Renderer benchmark: frame time against error (DESIGN.md section 5), macrocell size,
-# volume size and polygon-edit latency. Needs a display, like the rendering tests.
+# Renderer benchmark: this mapper against VTK's stock ray caster with a 2D transfer function,
+# frame time against error (DESIGN.md section 5), edit latency and volume scaling; markdown
+# tables on stdout, JSON lines with --json. Needs a display, like the rendering tests. The
+# real data sets are read from ../shared/data next to the project (never committed); their
+# rows are skipped with a message when the files are absent.
 fibersurfaces_add_rendering_program(FiberRenderBenchmark FiberRenderBenchmark.cxx)
-add_test(NAME Benchmarks.RenderQuick COMMAND FiberRenderBenchmark --quick)
+target_link_libraries(FiberRenderBenchmark PRIVATE VTK::IOXML)
+target_compile_definitions(FiberRenderBenchmark PRIVATE
+  "FIBERSURFACES_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\""
+  "FIBERSURFACES_SHARED_DATA_DIR=\"${PROJECT_SOURCE_DIR}/../shared/data\"")
+
+# Smoke test: runs the quick mode with --json and checks that the program ends normally,
+# prints its tables, and writes well-formed records (required keys and types, both methods
+# and the edit rows present).
+add_test(NAME Benchmarks.RenderQuick
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/check_benchmark_json.py"
+    --run "$<TARGET_FILE:FiberRenderBenchmark>"
+    --json "${CMAKE_CURRENT_BINARY_DIR}/FiberRenderBenchmarkQuick.jsonl")
 set_tests_properties(Benchmarks.RenderQuick PROPERTIES
-  PASS_REGULAR_EXPRESSION "\\| mode \\| segment.*\\| data \\| mode \\| macrocell \\(voxels\\).*\\| volume \\| voxels.*\\| filter \\| distances.*FiberRenderBenchmark: done"
   TIMEOUT 300
   RUN_SERIAL TRUE
   LABELS "benchmark;rendering")

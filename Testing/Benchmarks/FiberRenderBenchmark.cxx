@@ -1,20 +1,36 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Renderer benchmark: frame time against error for vtkFiberSurfaceVolumeMapper, as markdown
-// tables (BENCHMARKS.md). Errors are DESIGN.md section 5 measures against the CPU reference
-// tracer on the very volume rendered (trilinear, double precision). Needs a display (run
-// under xvfb-run -a -s "-screen 0 1280x1024x24 -noreset"). Asserts nothing about time.
+// Renderer benchmark: frame time against error, side by side for
+//  - this mapper (vtkFiberSurfaceVolumeMapper): segment size, macrocell size, refinement,
+//    guaranteed hits, trilinear vs cubic B-spline;
+//  - VTK's stock ray caster (vtkOpenGLGPUVolumeRayCastMapper) with a 2D transfer function
+//    that is opaque in a band of width w around each polygon boundary (Wu et al. 2016, Fig. 7);
+//  - polygon-edit latency and frame time against volume size.
+// Errors are DESIGN.md section 5 measures against the CPU reference tracer run on the very
+// volume rendered (double precision, same reconstruction filter). Markdown tables go to
+// stdout; with --json FILE one JSON object per measurement goes to FILE (BENCHMARKS.md lists
+// the keys). Needs a display (xvfb-run -a -s "-screen 0 1280x1024x24 -noreset"). Asserts
+// nothing about time.
 //
-//   FiberRenderBenchmark [--quick]
+//   FiberRenderBenchmark [--quick] [--json FILE] [--image N] [--section NAME]...
+//     sections: fiber, stock, edit (edit latency and volume scaling); default all
 #include "FiberRenderHelpers.h"
 
+#include "vtkFloatArray.h"
+#include "vtkOpenGLGPUVolumeRayCastMapper.h"
 #include "vtkSMPTools.h"
+#include "vtkShaderProperty.h"
+#include "vtkXMLImageDataReader.h"
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <iostream>
+#include <limits>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -25,178 +41,980 @@ using fibertest::MakeOpaque;
 
 namespace
 {
+constexpr double NaN = std::numeric_limits<double>::quiet_NaN();
+using Clock = std::chrono::steady_clock;
+
+double MillisecondsSince(Clock::time_point start)
+{
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+struct Options
+{
+  bool Quick = false;
+  int Image = 256;
+  std::string JsonPath;
+  std::vector<std::string> Sections;
+  bool Wants(const char* section) const
+  {
+    return this->Sections.empty() ||
+      std::find(this->Sections.begin(), this->Sections.end(), section) != this->Sections.end();
+  }
+};
+
+//------------------------------------------------------------------------------------------
+// One measurement, written as one JSON line (null where a field does not apply).
+struct Record
+{
+  std::string Section; // fiber | stock | edit
+  std::string Method;  // fiber_mapper | stock_2dtf
+  std::string Dataset;
+  int Dims[3] = { 0, 0, 0 };
+  int Image = 0;
+  int Polygons = 0;
+  double Segment = NaN;        // voxels (fiber mapper)
+  int Macrocell = -1;          // voxels per macrocell edge (fiber mapper)
+  int Refine = -1;             // bool: secant/bisection refinement on (fiber mapper)
+  int Guaranteed = -1;         // bool (fiber mapper)
+  std::string Interp = "linear";
+  double Band = NaN;           // 2D TF band width, normalised range units (stock)
+  double SampleDistance = NaN; // voxels (stock)
+  int Frames = 0;
+  double MsMedian = NaN, MsMin = NaN, MsMax = NaN;
+  bool HasErrors = false;
+  DepthErrors Errors;
+  double ReferenceStep = NaN;
+  double EditMs = NaN;      // CPU work an edit triggers (SDF rebuild + upload)
+  double EditFrameMs = NaN; // polygon change -> end of the next frame
+  int EditMacrocellBuilds = -1;
+  double MacrocellBuildMs = NaN;
+};
+
+void Put(std::ostream& os, const char* key, double value)
+{
+  os << ",\"" << key << "\":";
+  if (std::isfinite(value))
+  {
+    os << value;
+  }
+  else
+  {
+    os << "null";
+  }
+}
+
+void PutInt(std::ostream& os, const char* key, int value, bool present)
+{
+  os << ",\"" << key << "\":";
+  if (present)
+  {
+    os << value;
+  }
+  else
+  {
+    os << "null";
+  }
+}
+
+void PutBool(std::ostream& os, const char* key, int value)
+{
+  os << ",\"" << key << "\":" << (value < 0 ? "null" : (value ? "true" : "false"));
+}
+
+std::string JsonString(const std::string& s)
+{
+  std::string out = "\"";
+  for (char c : s)
+  {
+    if (c == '"' || c == '\\')
+    {
+      out += '\\';
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+
+class JsonSink
+{
+public:
+  void Open(const std::string& path)
+  {
+    if (!path.empty())
+    {
+      this->File.open(path, std::ios::out | std::ios::trunc);
+      if (!this->File)
+      {
+        std::cerr << "FiberRenderBenchmark: cannot write " << path << std::endl;
+        std::exit(1);
+      }
+      this->File.precision(6);
+    }
+  }
+  void Write(const Record& r)
+  {
+    if (!this->File.is_open())
+    {
+      return;
+    }
+    std::ostringstream os;
+    os.precision(6);
+    os << "{\"section\":" << JsonString(r.Section) << ",\"method\":" << JsonString(r.Method)
+       << ",\"dataset\":" << JsonString(r.Dataset) << ",\"dims\":[" << r.Dims[0] << ","
+       << r.Dims[1] << "," << r.Dims[2] << "]";
+    PutInt(os, "image", r.Image, true);
+    PutInt(os, "polygons", r.Polygons, true);
+    Put(os, "segment", r.Segment);
+    PutInt(os, "macrocell", r.Macrocell, r.Macrocell > 0);
+    PutBool(os, "refine", r.Refine);
+    PutBool(os, "guaranteed", r.Guaranteed);
+    os << ",\"interp\":" << JsonString(r.Interp);
+    Put(os, "band", r.Band);
+    Put(os, "sample_distance", r.SampleDistance);
+    PutInt(os, "frames", r.Frames, true);
+    Put(os, "ms_median", r.MsMedian);
+    Put(os, "ms_min", r.MsMin);
+    Put(os, "ms_max", r.MsMax);
+    Put(os, "rms_depth_err_vox", r.HasErrors ? r.Errors.RmsVoxels : NaN);
+    Put(os, "p99_depth_err_vox", r.HasErrors ? r.Errors.P99Voxels : NaN);
+    Put(os, "missed_px_frac", r.HasErrors ? r.Errors.MissedFraction : NaN);
+    Put(os, "false_px_frac", r.HasErrors ? r.Errors.FalseFraction : NaN);
+    Put(os, "wrong_surface_px_frac", r.HasErrors ? r.Errors.WrongSurfaceFraction : NaN);
+    PutInt(os, "reference_hits", static_cast<int>(r.Errors.ReferenceHits), r.HasErrors);
+    Put(os, "reference_step_vox", r.ReferenceStep);
+    Put(os, "edit_ms", r.EditMs);
+    Put(os, "edit_frame_ms", r.EditFrameMs);
+    PutInt(os, "edit_macrocell_builds", r.EditMacrocellBuilds, r.EditMacrocellBuilds >= 0);
+    Put(os, "macrocell_build_ms", r.MacrocellBuildMs);
+    os << "}\n";
+    this->File << os.str();
+    this->File.flush();
+  }
+
+private:
+  std::ofstream File;
+};
+
+//------------------------------------------------------------------------------------------
 struct Timing
 {
   double Median = 0, Min = 0, Max = 0;
+  int Frames = 0;
 };
 
-/// Renders `frames` times (after one warm-up frame that builds shaders and textures),
-/// nudging the camera so every frame really draws.
-Timing TimeFrames(FiberScene& scene, int frames)
+/// Renders one warm-up frame (shader and texture builds), then `frames` timed frames,
+/// nudging the camera so every frame really draws. A frame slower than `slowMs` is timed
+/// only once (the sweeps would otherwise take hours on a software renderer).
+Timing TimeFrames(FiberScene& scene, int frames, double slowMs)
 {
+  const auto warm = Clock::now();
   scene.Render();
+  if (MillisecondsSince(warm) > slowMs)
+  {
+    frames = 1;
+  }
   std::vector<double> ms;
   vtkCamera* camera = scene.Renderer->GetActiveCamera();
   for (int f = 0; f < frames; ++f)
   {
     camera->Azimuth(f % 2 ? -0.5 : 0.5);
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = Clock::now();
     scene.Render();
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    ms.push_back(MillisecondsSince(start));
   }
   if (frames % 2)
   {
     camera->Azimuth(-0.5);
   }
   std::sort(ms.begin(), ms.end());
-  return { ms[ms.size() / 2], ms.front(), ms.back() };
+  return { ms[ms.size() / 2], ms.front(), ms.back(), frames };
 }
+
+//------------------------------------------------------------------------------------------
+// Data sets: every vtkFiberTestVolume preset, and the real pairs of ../shared/data.
+struct Dataset
+{
+  std::string Name;
+  int Preset = -1;                      // a vtkFiberTestVolume preset, or -1: real data
+  vtkSmartPointer<vtkImageData> Volume; // real data (two float point arrays)
+  std::string Array1 = "f1", Array2 = "f2";
+  std::string PolygonText; // real data: the Data/*.fsp preset
+};
+
+std::string ReadText(const std::string& path)
+{
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return in ? text.str() : std::string();
+}
+
+bool FileExists(const std::string& path)
+{
+  return std::ifstream(path).good();
+}
+
+vtkSmartPointer<vtkDataArray> ReadField(const std::string& path, const char* array, int dims[3], double spacing[3])
+{
+  vtkNew<vtkXMLImageDataReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkImageData* image = reader->GetOutput();
+  vtkDataArray* values = image ? image->GetPointData()->GetArray(array) : nullptr;
+  if (!values)
+  {
+    return nullptr;
+  }
+  image->GetDimensions(dims);
+  image->GetSpacing(spacing);
+  return values;
+}
+
+/// Pairs two single-field files into one float volume with point arrays name_suffixA/B,
+/// scaled (uniformly, so the aspect of a non-unit spacing stays) and centred into [-1, 1]^3,
+/// the box every scene's camera frames. Null with a message when a file is missing.
+bool LoadPair(Dataset& d, const std::string& directory, const std::string& fileA, const std::string& fileB,
+  const char* array, const std::string& suffixA, const std::string& suffixB, const std::string& polygonFile)
+{
+  const std::string pathA = directory + "/" + fileA, pathB = directory + "/" + fileB;
+  int dimsA[3], dimsB[3];
+  double spacing[3], spacingB[3];
+  vtkSmartPointer<vtkDataArray> a = FileExists(pathA) ? ReadField(pathA, array, dimsA, spacing) : nullptr;
+  vtkSmartPointer<vtkDataArray> b = FileExists(pathB) ? ReadField(pathB, array, dimsB, spacingB) : nullptr;
+  if (!a || !b)
+  {
+    std::printf("> skipping %s: %s or %s (array %s) not found; the real data sets are not part of "
+                "the repository (see BENCHMARKS.md)\n\n",
+      d.Name.c_str(), pathA.c_str(), pathB.c_str(), array);
+    return false;
+  }
+  if (!std::equal(dimsA, dimsA + 3, dimsB))
+  {
+    std::printf("> skipping %s: %s and %s have different grids\n\n", d.Name.c_str(), pathA.c_str(), pathB.c_str());
+    return false;
+  }
+  d.PolygonText = ReadText(polygonFile);
+  if (d.PolygonText.empty())
+  {
+    std::printf("> skipping %s: polygon preset %s not found\n\n", d.Name.c_str(), polygonFile.c_str());
+    return false;
+  }
+  double extent = 0.0;
+  for (int c = 0; c < 3; ++c)
+  {
+    extent = std::max(extent, (dimsA[c] - 1) * spacing[c]);
+  }
+  const double scale = 2.0 / extent;
+  d.Volume = vtkSmartPointer<vtkImageData>::New();
+  d.Volume->SetDimensions(dimsA);
+  d.Volume->SetSpacing(spacing[0] * scale, spacing[1] * scale, spacing[2] * scale);
+  d.Volume->SetOrigin(-0.5 * (dimsA[0] - 1) * spacing[0] * scale, -0.5 * (dimsA[1] - 1) * spacing[1] * scale,
+    -0.5 * (dimsA[2] - 1) * spacing[2] * scale);
+  d.Array1 = std::string(array) + suffixA;
+  d.Array2 = std::string(array) + suffixB;
+  for (const auto& pair : { std::make_pair(a, d.Array1), std::make_pair(b, d.Array2) })
+  {
+    // float32 for every method: it is what the GPU textures hold, and the reference tracer
+    // reads the same float values in double precision.
+    vtkNew<vtkFloatArray> values;
+    values->SetName(pair.second.c_str());
+    values->SetNumberOfTuples(pair.first->GetNumberOfTuples());
+    for (vtkIdType i = 0; i < pair.first->GetNumberOfTuples(); ++i)
+    {
+      values->SetValue(i, static_cast<float>(pair.first->GetTuple1(i)));
+    }
+    d.Volume->GetPointData()->AddArray(values);
+  }
+  return true;
+}
+
+/// The scene of a data set: a FiberScene whose mapper renders the data set's volume with
+/// its polygons, all opaque (depth comparisons need opaque polygons).
+struct BenchScene
+{
+  FiberScene Scene;
+  vtkImageData* Volume = nullptr;
+  const Dataset& Data;
+  BenchScene(const Dataset& d, int dims, int image)
+    : Scene(d.Preset >= 0 ? d.Preset : static_cast<int>(vtkFiberTestVolume::PRISM), d.Preset >= 0 ? dims : 2, image, image)
+    , Data(d)
+  {
+    if (d.Preset >= 0)
+    {
+      this->Scene.Source->Update();
+      this->Volume = this->Scene.Source->GetOutput();
+    }
+    else
+    {
+      this->Volume = d.Volume;
+      this->Scene.Mapper->SetInputData(d.Volume);
+      this->Scene.Mapper->SetFiberArray1(d.Array1.c_str());
+      this->Scene.Mapper->SetFiberArray2(d.Array2.c_str());
+      std::string error;
+      if (!this->Scene.Polygons->ReadFromString(d.PolygonText, &error))
+      {
+        std::cerr << "FiberRenderBenchmark: bad polygon preset for " << d.Name << ": " << error << std::endl;
+        std::exit(1);
+      }
+    }
+    MakeOpaque(this->Scene);
+  }
+  double Voxel() const
+  {
+    const double* s = this->Volume->GetSpacing();
+    return std::min({ std::abs(s[0]), std::abs(s[1]), std::abs(s[2]) });
+  }
+  void FillRecord(Record& r) const
+  {
+    r.Dataset = this->Data.Name;
+    this->Volume->GetDimensions(r.Dims);
+    r.Image = this->Scene.Window->GetSize()[0];
+    r.Polygons = this->Scene.Polygons->GetNumberOfPolygons();
+  }
+
+  /// The CPU reference tracer on this volume with this filter (as fibertest::TracerReference,
+  /// for any array names).
+  std::vector<double> Reference(double stepVoxels, fibersurfaces::ImageSampler::Interpolation interpolation)
+  {
+    vtkDataArray* a1 = this->Volume->GetPointData()->GetArray(this->Data.Array1.c_str());
+    vtkDataArray* a2 = this->Volume->GetPointData()->GetArray(this->Data.Array2.c_str());
+    const fibersurfaces::ImageSampler field(this->Volume, a1, a2, interpolation);
+    fibersurfaces::ReferenceTracer tracer;
+    tracer.Camera = this->Scene.TracerCamera();
+    int* size = this->Scene.Window->GetSize();
+    tracer.Width = size[0];
+    tracer.Height = size[1];
+    tracer.StepVoxels = stepVoxels;
+    double r1[2], r2[2];
+    a1->GetRange(r1);
+    a2->GetRange(r2);
+    tracer.RangeMap = fibersurfaces::FiberRangeMap::FromDataRange(r1, r2);
+    tracer.SetPolygons(this->Scene.Polygons);
+    return tracer.Trace(field, field.GetGrid()).Distance;
+  }
+
+  /// Distances along each pixel's ray from a window-depth image (1: nothing), as
+  /// FiberScene::RenderedDistances does for the depth buffer.
+  std::vector<double> DistancesFromDepth(vtkDataArray* z)
+  {
+    int* size = this->Scene.Window->GetSize();
+    const fibersurfaces::TracerCamera camera = this->Scene.TracerCamera();
+    std::vector<double> distances(static_cast<std::size_t>(size[0]) * size[1], std::numeric_limits<double>::infinity());
+    vtkRenderer* renderer = this->Scene.Renderer;
+    for (int j = 0; j < size[1]; ++j)
+    {
+      for (int i = 0; i < size[0]; ++i)
+      {
+        const double depth = z->GetComponent(j * size[0] + i, 0);
+        if (!(depth < 1.0))
+        {
+          continue;
+        }
+        renderer->SetDisplayPoint(i + 0.5, j + 0.5, depth);
+        renderer->DisplayToWorld();
+        double world[4];
+        renderer->GetWorldPoint(world);
+        fibersurfaces::Vec3 origin, direction;
+        camera.Ray(i + 0.5, j + 0.5, size[0], size[1], origin, direction);
+        double t = 0.0;
+        for (int c = 0; c < 3; ++c)
+        {
+          t += (world[c] / world[3] - origin[c]) * direction[c];
+        }
+        distances[j * size[0] + i] = t;
+      }
+    }
+    return distances;
+  }
+};
+
+//------------------------------------------------------------------------------------------
+// VTK's stock GPU ray caster with a 2D transfer function over (f1, f2).
+//
+// The transfer function is an N x N RGBA float image over the two arrays' ranges (the stock
+// mapper normalises each array over its finite range, as the fiber mapper does). Texel
+// (i, j) is the range point u = ((i + 0.5) / N, (j + 0.5) / N); it is opaque, in its
+// polygon's colour, where |d(u)| < w / 2 for some polygon's exact (unsigned) boundary
+// distance d in normalised range space, and transparent elsewhere.
+//
+// The hit of a ray is the first sample at which the accumulated opacity reaches 0.5. The
+// stock mapper does not write the depth buffer; in RenderToImage mode it writes a depth
+// image, but VTK 9.2 records the first sample with any opacity (> 0) and converts it to
+// depth without the texture's cell-to-point matrix (about half a voxel off near the volume's
+// faces). For the error measurement only, two shader replacements on this volume fix both:
+// the RenderToImage::Impl tag records the position where the composited alpha first reaches
+// 0.5, and RenderToImage::Exit maps it with inverse(in_cellToPoint). Frames are timed in the
+// normal mode, without these replacements and without RenderToImage.
+struct StockVolume
+{
+  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> Mapper;
+  vtkNew<vtkVolumeProperty> Property;
+  vtkNew<vtkVolume> Volume;
+  vtkNew<vtkImageData> Transfer;
+  static constexpr int TransferResolution = 1024;
+
+  explicit StockVolume(BenchScene& b)
+  {
+    this->Mapper->SetInputData(b.Volume);
+    this->Mapper->SetScalarModeToUsePointFieldData();
+    this->Mapper->SelectScalarArray(b.Data.Array1.c_str());
+    this->Mapper->SetTransfer2DYAxisArray(b.Data.Array2.c_str());
+    this->Mapper->AutoAdjustSampleDistancesOff();
+    this->Mapper->SetImageSampleDistance(1.0);
+    this->Mapper->SetBlendModeToComposite();
+    this->Property->SetTransferFunctionModeTo2D();
+    this->Property->SetInterpolationTypeToLinear(); // the default is nearest
+    this->Property->ShadeOff();
+    this->Transfer->SetDimensions(TransferResolution, TransferResolution, 1);
+    this->Transfer->AllocateScalars(VTK_FLOAT, 4);
+    this->Property->SetTransferFunction2D(this->Transfer);
+    this->Volume->SetMapper(this->Mapper);
+    this->Volume->SetProperty(this->Property);
+    this->Volume->VisibilityOff();
+    b.Scene.Renderer->AddVolume(this->Volume);
+  }
+
+  void SetBand(BenchScene& b, double width)
+  {
+    vtkDataArray* a1 = b.Volume->GetPointData()->GetArray(b.Data.Array1.c_str());
+    vtkDataArray* a2 = b.Volume->GetPointData()->GetArray(b.Data.Array2.c_str());
+    double r1[2], r2[2];
+    a1->GetFiniteRange(r1);
+    a2->GetFiniteRange(r2);
+    const auto map = fibersurfaces::FiberRangeMap::FromDataRange(r1, r2);
+    struct Boundary
+    {
+      std::vector<fibersurfaces::Point2> Vertices;
+      bool Closed;
+      double Rgba[4];
+    };
+    std::vector<Boundary> boundaries;
+    vtkFiberPolygonSet* polygons = b.Scene.Polygons;
+    for (int p = 0; p < polygons->GetNumberOfPolygons(); ++p)
+    {
+      if (!polygons->IsValid(p))
+      {
+        continue;
+      }
+      Boundary boundary;
+      for (const auto& v : polygons->GetCleanVertices(p))
+      {
+        boundary.Vertices.push_back(map.Normalise(v));
+      }
+      boundary.Closed = polygons->GetClosed(p);
+      polygons->GetColor(p, boundary.Rgba);
+      boundaries.push_back(boundary);
+    }
+    const int n = TransferResolution;
+    auto* rgba = static_cast<float*>(this->Transfer->GetScalarPointer());
+    vtkSMPTools::For(0, n, [&](vtkIdType jBegin, vtkIdType jEnd) {
+      for (vtkIdType j = jBegin; j < jEnd; ++j)
+      {
+        for (int i = 0; i < n; ++i)
+        {
+          const fibersurfaces::Point2 u{ (i + 0.5) / n, (j + 0.5) / n };
+          float* texel = rgba + 4 * (j * n + i);
+          std::fill(texel, texel + 4, 0.0f);
+          for (const Boundary& boundary : boundaries)
+          {
+            if (fibersurfaces::BoundaryDistance(boundary.Vertices, boundary.Closed, u) < 0.5 * width)
+            {
+              for (int c = 0; c < 3; ++c)
+              {
+                texel[c] = static_cast<float>(boundary.Rgba[c]);
+              }
+              texel[3] = 1.0f;
+              break;
+            }
+          }
+        }
+      }
+    });
+    this->Transfer->Modified();
+  }
+
+  std::vector<double> Distances(BenchScene& b)
+  {
+    vtkShaderProperty* shader = this->Volume->GetShaderProperty();
+    shader->AddFragmentShaderReplacement("//VTK::RenderToImage::Impl", true,
+      "if (!g_skip && l_updateDepth && g_fragColor.a >= 0.5)\n"
+      "  {\n"
+      "  l_opaqueFragPos = g_dataPos;\n"
+      "  l_updateDepth = false;\n"
+      "  }\n",
+      false);
+    shader->AddFragmentShaderReplacement("//VTK::RenderToImage::Exit", true,
+      "if (l_opaqueFragPos == vec3(-1.0))\n"
+      "  {\n"
+      "  gl_FragData[1] = vec4(1.0);\n"
+      "  }\n"
+      "else\n"
+      "  {\n"
+      "  vec4 depthValue = in_projectionMatrix * in_modelViewMatrix * in_volumeMatrix[0] *\n"
+      "    in_textureDatasetMatrix[0] * inverse(in_cellToPoint[0]) * vec4(l_opaqueFragPos, 1.0);\n"
+      "  depthValue /= depthValue.w;\n"
+      "  gl_FragData[1] = vec4(vec3(0.5 * (gl_DepthRange.far - gl_DepthRange.near) * depthValue.z +\n"
+      "    0.5 * (gl_DepthRange.far + gl_DepthRange.near)), 1.0);\n"
+      "  }\n",
+      false);
+    this->Mapper->SetDepthImageScalarTypeToFloat();
+    this->Mapper->RenderToImageOn();
+    b.Scene.Render();
+    vtkNew<vtkImageData> depth;
+    this->Mapper->GetDepthImage(depth);
+    this->Mapper->RenderToImageOff();
+    shader->ClearAllFragmentShaderReplacements();
+    int dims[3];
+    depth->GetDimensions(dims);
+    int* size = b.Scene.Window->GetSize();
+    vtkDataArray* z = depth->GetPointData()->GetScalars();
+    if (!z || dims[0] != size[0] || dims[1] != size[1])
+    {
+      std::cerr << "FiberRenderBenchmark: stock mapper depth image is " << dims[0] << "x" << dims[1]
+                << ", window " << size[0] << "x" << size[1] << std::endl;
+      std::exit(1);
+    }
+    return b.DistancesFromDepth(z);
+  }
+};
+
+//------------------------------------------------------------------------------------------
+void PrintErrorHeader(const char* settings, const char* dashes)
+{
+  std::printf("| data | %s | ms median | ms min | ms max | rms_depth_err_vox | p99_depth_err_vox | "
+              "missed_px_frac | of which wrong surface | false_px_frac |\n",
+    settings);
+  std::printf("|---|%s---|---|---|---|---|---|---|---|\n", dashes);
+}
+
+void PrintErrorRow(const Record& r, const std::string& settings)
+{
+  std::printf("| %s | %s | %.1f | %.1f | %.1f | %.2e | %.2e | %.5f | %.5f | %.5f |\n", r.Dataset.c_str(),
+    settings.c_str(), r.MsMedian, r.MsMin, r.MsMax, r.Errors.RmsVoxels, r.Errors.P99Voxels,
+    r.Errors.MissedFraction, r.Errors.WrongSurfaceFraction, r.Errors.FalseFraction);
+}
+
+std::string Format(const char* format, double a, double b = 0.0, double c = 0.0)
+{
+  char text[256];
+  std::snprintf(text, sizeof(text), format, a, b, c);
+  return text;
+}
+
+struct Suite
+{
+  Options Opt;
+  JsonSink Json;
+  int Frames = 3;
+  double SlowMs = 4000.0;
+  std::vector<Record> Records;
+
+  void Emit(const Record& r)
+  {
+    this->Json.Write(r);
+    this->Records.push_back(r);
+  }
+
+  // Fixed-segment sweeps, guaranteed mode, refinement off, macrocell sizes, and the B-spline
+  // against its own reference, on one data set.
+  void FiberRows(BenchScene& b, const std::vector<double>& segments, bool macrocells, bool bspline, double step)
+  {
+    vtkFiberSurfaceVolumeMapper* mapper = b.Scene.Mapper;
+    const int defaultRefinement = mapper->GetRefinementIterations();
+    const int defaultMacrocell = mapper->GetMacrocellSize();
+    const double voxel = b.Voxel();
+    const std::vector<double> linear = b.Reference(step, fibersurfaces::ImageSampler::Interpolation::Linear);
+    auto measure = [&](const std::vector<double>& reference, const char* interp, double segment,
+                     bool guaranteed, bool refine, int macrocell) {
+      mapper->SetInterpolation(std::strcmp(interp, "bspline") == 0 ? vtkFiberSurfaceVolumeMapper::CUBIC_BSPLINE
+                                                                   : vtkFiberSurfaceVolumeMapper::LINEAR);
+      mapper->SetSegmentSize(segment);
+      mapper->SetGuaranteedHits(guaranteed);
+      mapper->SetRefinementIterations(refine ? defaultRefinement : 0);
+      mapper->SetMacrocellSize(macrocell);
+      Record r;
+      r.Section = "fiber";
+      r.Method = "fiber_mapper";
+      b.FillRecord(r);
+      r.Segment = segment;
+      r.Macrocell = macrocell;
+      r.Refine = refine;
+      r.Guaranteed = guaranteed;
+      r.Interp = interp;
+      r.ReferenceStep = step;
+      const Timing t = TimeFrames(b.Scene, this->Frames, this->SlowMs);
+      r.Frames = t.Frames;
+      r.MsMedian = t.Median;
+      r.MsMin = t.Min;
+      r.MsMax = t.Max;
+      r.Errors = CompareDepths(b.Scene.RenderedDistances(), reference, voxel);
+      r.HasErrors = true;
+      r.MacrocellBuildMs = mapper->GetLastMacrocellMilliseconds();
+      this->Emit(r);
+      PrintErrorRow(r,
+        std::string(guaranteed ? "guaranteed" : "fixed") + " | " + interp + " | " + Format("%g", segment) + " | " +
+          (refine ? "on" : "off") + " | " + std::to_string(macrocell));
+    };
+    for (double segment : segments)
+    {
+      measure(linear, "linear", segment, false, true, defaultMacrocell);
+    }
+    measure(linear, "linear", 0.25, true, true, defaultMacrocell);
+    for (double segment : { segments.front(), segments[segments.size() / 2] })
+    {
+      measure(linear, "linear", segment, false, false, defaultMacrocell);
+    }
+    if (macrocells)
+    {
+      for (bool guaranteed : { false, true })
+      {
+        for (int n : { 1, 2, 4, 8 })
+        {
+          if (n != defaultMacrocell || guaranteed)
+          {
+            measure(linear, "linear", guaranteed ? 0.25 : 0.1, guaranteed, true, n);
+          }
+        }
+      }
+    }
+    if (bspline)
+    {
+      const std::vector<double> reference = b.Reference(step, fibersurfaces::ImageSampler::Interpolation::CubicBSpline);
+      for (double segment : segments)
+      {
+        if (segment >= 0.02)
+        {
+          measure(reference, "bspline", segment, false, true, defaultMacrocell);
+        }
+      }
+      measure(reference, "bspline", 0.25, true, true, defaultMacrocell);
+    }
+    // Leave the mapper at its defaults.
+    mapper->SetInterpolation(vtkFiberSurfaceVolumeMapper::LINEAR);
+    mapper->SetSegmentSize(0.25);
+    mapper->SetGuaranteedHits(false);
+    mapper->SetRefinementIterations(defaultRefinement);
+    mapper->SetMacrocellSize(defaultMacrocell);
+  }
+
+  void StockRows(BenchScene& b, const std::vector<double>& bands, const std::vector<double>& samples, double step)
+  {
+    StockVolume stock(b);
+    const double voxel = b.Voxel();
+    const std::vector<double> reference = b.Reference(step, fibersurfaces::ImageSampler::Interpolation::Linear);
+    b.Scene.Volume->VisibilityOff();
+    stock.Volume->VisibilityOn();
+    for (double band : bands)
+    {
+      stock.SetBand(b, band);
+      for (double sample : samples)
+      {
+        stock.Mapper->SetSampleDistance(sample * voxel);
+        Record r;
+        r.Section = "stock";
+        r.Method = "stock_2dtf";
+        b.FillRecord(r);
+        r.Band = band;
+        r.SampleDistance = sample;
+        r.ReferenceStep = step;
+        const Timing t = TimeFrames(b.Scene, this->Frames, this->SlowMs);
+        r.Frames = t.Frames;
+        r.MsMedian = t.Median;
+        r.MsMin = t.Min;
+        r.MsMax = t.Max;
+        r.Errors = CompareDepths(stock.Distances(b), reference, voxel);
+        r.HasErrors = true;
+        this->Emit(r);
+        PrintErrorRow(r, Format("%g | %g", band, sample));
+      }
+    }
+    stock.Volume->VisibilityOff();
+    b.Scene.Volume->VisibilityOn();
+    b.Scene.Renderer->RemoveVolume(stock.Volume);
+  }
+
+  // Edit latency and frame time against volume size (Molecular Orbital, fixed image).
+  void EditRows(const std::vector<int>& sizes)
+  {
+    std::printf("## Molecular Orbital, segment 0.25, %dx%d: polygon-edit latency and frame time against volume size\n\n",
+      this->Opt.Image, this->Opt.Image);
+    std::printf("Edit: one vertex moves (vtkFiberPolygonSet::SetVertex), then one frame renders. \"edit CPU ms\" is the "
+                "work the edit triggers (SDF rebuild + upload, vtkFiberSurfaceVolumeMapper::GetLastDistanceFieldMilliseconds), "
+                "the quantity of Wu et al.'s Table 1; \"edit to frame end\" is the wall time from the change to the end of "
+                "the next frame; \"macrocell rebuilds\" counts macrocell grid builds during the edits (0: no per-voxel work).\n\n");
+    std::printf("| volume | voxels | ms median | ms min | ms max | first load: macrocell build ms | edit CPU ms (median) | edit to frame end ms (median) | macrocell rebuilds |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|\n");
+    Dataset orbital{ "Molecular Orbital", vtkFiberTestVolume::MOLECULAR_ORBITAL };
+    for (int dims : sizes)
+    {
+      BenchScene b(orbital, dims, this->Opt.Image);
+      Record r;
+      r.Section = "edit";
+      r.Method = "fiber_mapper";
+      b.FillRecord(r);
+      vtkFiberSurfaceVolumeMapper* mapper = b.Scene.Mapper;
+      r.Segment = mapper->GetSegmentSize();
+      r.Macrocell = mapper->GetMacrocellSize();
+      r.Refine = true;
+      r.Guaranteed = false;
+      const Timing t = TimeFrames(b.Scene, this->Frames, this->SlowMs);
+      r.Frames = t.Frames;
+      r.MsMedian = t.Median;
+      r.MsMin = t.Min;
+      r.MsMax = t.Max;
+      r.MacrocellBuildMs = mapper->GetLastMacrocellMilliseconds();
+      const int macrocellBuilds = mapper->GetMacrocellBuildCount();
+      const int edits = t.Frames >= 3 ? 3 : 1;
+      std::vector<double> cpu, frame;
+      for (int e = 0; e < edits; ++e)
+      {
+        double v[2];
+        b.Scene.Polygons->GetVertex(0, 0, v);
+        const auto start = Clock::now();
+        b.Scene.Polygons->SetVertex(0, 0, v[0] + (e % 2 ? -0.01 : 0.01), v[1]);
+        b.Scene.Render();
+        frame.push_back(MillisecondsSince(start));
+        cpu.push_back(mapper->GetLastDistanceFieldMilliseconds());
+      }
+      std::sort(cpu.begin(), cpu.end());
+      std::sort(frame.begin(), frame.end());
+      r.EditMs = cpu[cpu.size() / 2];
+      r.EditFrameMs = frame[frame.size() / 2];
+      r.EditMacrocellBuilds = mapper->GetMacrocellBuildCount() - macrocellBuilds;
+      this->Emit(r);
+      std::printf("| %d^3 | %.1fM | %.1f | %.1f | %.1f | %.1f | %.2f | %.1f | %d |\n", dims,
+        dims * static_cast<double>(dims) * dims / 1e6, r.MsMedian, r.MsMin, r.MsMax, r.MacrocellBuildMs, r.EditMs,
+        r.EditFrameMs, r.EditMacrocellBuilds);
+    }
+    std::printf("\n");
+  }
+
+  // The goals of issue #6, reported (not asserted).
+  void PrintGoals()
+  {
+    std::printf("## Goals (reported, not asserted)\n\n");
+    std::printf("Equal error: per data set, the fastest setting of each method with missed_px_frac + false_px_frac <= 0.5 %%.\n\n");
+    std::printf("| data | fiber mapper: fastest ms | its setting | stock 2D TF: fastest ms | its setting | speed-up (goal >= 4) |\n");
+    std::printf("|---|---|---|---|---|---|\n");
+    std::vector<std::string> datasets;
+    for (const Record& r : this->Records)
+    {
+      if (r.Section == "stock" && std::find(datasets.begin(), datasets.end(), r.Dataset) == datasets.end())
+      {
+        datasets.push_back(r.Dataset);
+      }
+    }
+    for (const std::string& name : datasets)
+    {
+      const Record* best[2] = { nullptr, nullptr };
+      for (const Record& r : this->Records)
+      {
+        const int m = r.Section == "fiber" ? 0 : (r.Section == "stock" ? 1 : -1);
+        if (m < 0 || r.Dataset != name || (m == 0 && r.Interp != "linear") ||
+          r.Errors.MissedFraction + r.Errors.FalseFraction > 0.005)
+        {
+          continue;
+        }
+        if (!best[m] || r.MsMedian < best[m]->MsMedian)
+        {
+          best[m] = &r;
+        }
+      }
+      auto setting = [](const Record* r) -> std::string {
+        if (!r)
+        {
+          return "none reaches 0.5 %";
+        }
+        if (r->Section == "stock")
+        {
+          return Format("band %g, sample %g vox", r->Band, r->SampleDistance);
+        }
+        return std::string(r->Guaranteed ? "guaranteed" : "fixed") + Format(", segment %g, macrocell %g", r->Segment, r->Macrocell) +
+          (r->Refine ? "" : ", no refinement");
+      };
+      std::string ratio = "-";
+      if (best[0] && best[1])
+      {
+        ratio = Format("%.2f", best[1]->MsMedian / best[0]->MsMedian);
+      }
+      else if (best[0])
+      {
+        ratio = "stock never reaches it";
+      }
+      std::printf("| %s | %s | %s | %s | %s | %s |\n", name.c_str(), best[0] ? Format("%.1f", best[0]->MsMedian).c_str() : "-",
+        setting(best[0]).c_str(), best[1] ? Format("%.1f", best[1]->MsMedian).c_str() : "-", setting(best[1]).c_str(),
+        ratio.c_str());
+    }
+    std::printf("\n| edit goal | volume | edit CPU ms | <= 5 ms |\n|---|---|---|---|\n");
+    const Record* previous = nullptr;
+    std::vector<std::string> scaling;
+    for (const Record& r : this->Records)
+    {
+      if (r.Section != "edit")
+      {
+        continue;
+      }
+      std::printf("| edit | %d^3 | %.2f | %s |\n", r.Dims[0], r.EditMs, r.EditMs <= 5.0 ? "met" : "missed");
+      if (previous)
+      {
+        const double ratio = r.MsMedian / previous->MsMedian;
+        scaling.push_back(Format("| %g^3 -> %g^3 | %.2f | ", previous->Dims[0], r.Dims[0], ratio) +
+          (ratio <= 1.5 ? "met |" : "missed |"));
+      }
+      previous = &r;
+    }
+    std::printf("\n| scaling goal | frame time ratio at 8x voxels | <= 1.5x |\n|---|---|---|\n");
+    for (const std::string& row : scaling)
+    {
+      std::printf("%s\n", row.c_str());
+    }
+    std::printf("\n");
+  }
+};
 }
 
 int main(int argc, char* argv[])
 {
-  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  Suite suite;
+  Options& opt = suite.Opt;
+  bool imageGiven = false;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    if (arg == "--quick")
+    {
+      opt.Quick = true;
+    }
+    else if (arg == "--json" && i + 1 < argc)
+    {
+      opt.JsonPath = argv[++i];
+    }
+    else if (arg == "--image" && i + 1 < argc)
+    {
+      opt.Image = std::max(16, std::atoi(argv[++i]));
+      imageGiven = true;
+    }
+    else if (arg == "--section" && i + 1 < argc)
+    {
+      opt.Sections.push_back(argv[++i]);
+    }
+    else
+    {
+      std::cerr << "usage: FiberRenderBenchmark [--quick] [--json FILE] [--image N] [--section fiber|stock|edit]...\n";
+      return arg == "--help" ? 0 : 1;
+    }
+  }
+  if (opt.Quick && !imageGiven)
+  {
+    opt.Image = 64;
+  }
   // Debian's VTK defaults to the Sequential backend; use threads unless told otherwise.
   const char* backend = std::getenv("VTK_SMP_BACKEND_IN_USE");
   vtkSMPTools::SetBackend(backend && *backend ? backend : "STDThread");
-  const int image = quick ? 96 : 256;
-  const int frames = quick ? 1 : 3;
+  suite.Json.Open(opt.JsonPath);
+  suite.Frames = opt.Quick ? 1 : 3;
+  suite.SlowMs = opt.Quick ? 1000.0 : 4000.0;
   std::setvbuf(stdout, nullptr, _IOLBF, 0); // rows appear as they are measured
-  std::printf("# FiberRenderBenchmark%s: %dx%d images, median/min/max of %d frames, SMP %s x %d\n\n",
-    quick ? " (quick)" : "", image, image, frames, vtkSMPTools::GetBackend(),
+  std::printf("# FiberRenderBenchmark%s: %dx%d images, median/min/max of %d frames (1 when a frame takes > %g s), "
+              "SMP %s x %d\n\n",
+    opt.Quick ? " (quick)" : "", opt.Image, opt.Image, suite.Frames, suite.SlowMs / 1000.0, vtkSMPTools::GetBackend(),
     vtkSMPTools::GetEstimatedNumberOfThreads());
+  std::printf("load average at start (/proc/loadavg): %s\n", ReadText("/proc/loadavg").c_str());
 
-  // 1. Speed against error over segment sizes, fixed and guaranteed, on the hard case.
+  // The data sets.
+  const char* shared = std::getenv("FIBERSURFACES_SHARED_DATA");
+  const std::string sharedDir = shared && *shared ? shared : FIBERSURFACES_SHARED_DATA_DIR;
+  const std::string presetDir = FIBERSURFACES_DATA_DIR;
+  std::vector<Dataset> datasets;
+  for (int p = vtkFiberTestVolume::PRISM; p <= vtkFiberTestVolume::TURBULENCE; ++p)
   {
-    const int dims = quick ? 24 : 64;
-    const double referenceStep = quick ? 0.05 : 0.01;
-    std::printf("## Marschner-Lobb %d^3: segment size against error (reference: CPU tracer, step %g voxel)\n\n",
-      dims, referenceStep);
-    std::printf("| mode | segment (voxel) | ms median | ms min | ms max | rms_depth_err_vox | p99_depth_err_vox | missed_px_frac | of which wrong surface | false_px_frac |\n");
-    std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
-    FiberScene scene(vtkFiberTestVolume::MARSCHNER_LOBB, dims, image, image);
-    scene.Render();
-    const std::vector<double> reference = fibertest::TracerReference(scene, referenceStep);
-    const std::vector<double> segments = quick ? std::vector<double>{ 1.0, 0.25 }
-                                               : std::vector<double>{ 2.0, 1.0, 0.5, 0.25, 0.1, 0.05 };
-    for (bool guaranteed : { false, true })
+    vtkNew<vtkFiberTestVolume> source;
+    source->SetPreset(p);
+    datasets.push_back(Dataset{ source->GetPresetName(), p });
+  }
+  {
+    Dataset isabel{ "Isabel speed t30/t31" };
+    if (LoadPair(isabel, sharedDir, "isabel_30.vti", "isabel_31.vti", "velocityMag", "_t30", "_t31",
+          presetDir + "/IsabelSpeedChange.fsp"))
     {
-      for (double segment : segments)
+      datasets.push_back(isabel);
+    }
+    Dataset fingers{ "Viscous fingers t40/t60" };
+    if (LoadPair(fingers, sharedDir, "viscous_fingers_t40.vti", "viscous_fingers_t60.vti", "ImageFile", "_t40",
+          "_t60", presetDir + "/ViscousFingersChange.fsp"))
+    {
+      datasets.push_back(fingers);
+    }
+  }
+  auto isHard = [](const Dataset& d) {
+    return d.Preset == vtkFiberTestVolume::MARSCHNER_LOBB || d.Preset == vtkFiberTestVolume::MOLECULAR_ORBITAL;
+  };
+  const int presetDims = opt.Quick ? 24 : 64;
+  const double step = opt.Quick ? 0.05 : 0.01;
+
+  // 1. This mapper.
+  if (opt.Wants("fiber"))
+  {
+    std::printf("## Fiber surface mapper: speed against error (reference: CPU tracer, step %g voxel; test presets %d^3)\n\n",
+      step, presetDims);
+    PrintErrorHeader("mode | filter | segment (voxel) | refinement | macrocell", "---|---|---|---|---|");
+    for (const Dataset& d : datasets)
+    {
+      if (opt.Quick && !isHard(d) && d.Preset >= 0)
       {
-        scene.Mapper->SetGuaranteedHits(guaranteed);
-        scene.Mapper->SetSegmentSize(segment);
-        const Timing t = TimeFrames(scene, frames);
-        const DepthErrors e = CompareDepths(scene.RenderedDistances(), reference, 2.0 / (dims - 1));
-        std::printf("| %s | %g | %.1f | %.1f | %.1f | %.2e | %.2e | %.5f | %.5f | %.5f |\n",
-          guaranteed ? "guaranteed" : "fixed", segment, t.Median, t.Min, t.Max, e.RmsVoxels,
-          e.P99Voxels, e.MissedFraction, e.WrongSurfaceFraction, e.FalseFraction);
-        if (guaranteed)
-        {
-          break; // the segment size only applies to no-data stretches in guaranteed mode
-        }
+        continue; // quick: two presets and the real data
       }
-    }
-    std::printf("\n");
-  }
-
-  // 2. Macrocell size (and skipping off) against frame time, smooth and entropic data, both
-  //    marching modes.
-  {
-    const int dims = quick ? 32 : 96;
-    std::printf("## %d^3 volumes, segment 0.25: macrocell size against frame time\n\n", dims);
-    std::printf("| data | mode | macrocell (voxels) | skipping | ms median | ms min | ms max | macrocell build ms |\n");
-    std::printf("|---|---|---|---|---|---|---|---|\n");
-    for (int preset : { static_cast<int>(vtkFiberTestVolume::MOLECULAR_ORBITAL),
-           static_cast<int>(vtkFiberTestVolume::TURBULENCE) })
-    {
-      FiberScene scene(preset, dims, image, image);
-      MakeOpaque(scene);
-      for (bool guaranteed : { false, true })
+      BenchScene b(d, presetDims, opt.Image);
+      std::vector<double> segments;
+      if (opt.Quick)
       {
-        scene.Mapper->SetGuaranteedHits(guaranteed);
-        for (int n : { 1, 2, 4, 8 })
-        {
-          scene.Mapper->SetMacrocellSize(n);
-          scene.Mapper->SetSkipEmptySpace(true);
-          const Timing t = TimeFrames(scene, frames);
-          std::printf("| %s | %s | %d | on | %.1f | %.1f | %.1f | %.1f |\n", scene.Source->GetPresetName(),
-            guaranteed ? "guaranteed" : "fixed", n, t.Median, t.Min, t.Max,
-            scene.Mapper->GetLastMacrocellMilliseconds());
-        }
-        scene.Mapper->SetMacrocellSize(4);
-        scene.Mapper->SetSkipEmptySpace(false);
-        const Timing t = TimeFrames(scene, frames);
-        std::printf("| %s | %s | 4 | off | %.1f | %.1f | %.1f | - |\n", scene.Source->GetPresetName(),
-          guaranteed ? "guaranteed" : "fixed", t.Median, t.Min, t.Max);
+        segments = { 0.4, 0.1 };
       }
+      else if (isHard(d))
+      {
+        segments = { 0.4, 0.2, 0.1, 0.05, 0.025, 0.012, 0.006, 0.003 };
+      }
+      else
+      {
+        segments = { 0.4, 0.1, 0.025, 0.006 };
+      }
+      const bool macrocells = !opt.Quick ? (isHard(d) || d.Preset == vtkFiberTestVolume::TURBULENCE || d.Preset < 0)
+                                         : d.Preset == vtkFiberTestVolume::MOLECULAR_ORBITAL;
+      const bool bspline = opt.Quick ? d.Preset == vtkFiberTestVolume::MOLECULAR_ORBITAL : d.Preset >= 0;
+      suite.FiberRows(b, segments, macrocells, bspline, step);
     }
     std::printf("\n");
   }
 
-  // 3. Volume size against frame time and edit latency (a polygon edit: SDF rebuild + upload).
+  // 2. The stock ray caster with a 2D transfer function.
+  if (opt.Wants("stock"))
   {
-    std::printf("## Molecular Orbital, segment 0.25: volume size, frame time and polygon-edit latency\n\n");
-    std::printf("| volume | voxels | ms median | ms min | ms max | edit: SDF build+upload ms | edit: next frame ms |\n");
-    std::printf("|---|---|---|---|---|---|---|\n");
-    const std::vector<int> sizes = quick ? std::vector<int>{ 16, 32 } : std::vector<int>{ 64, 128, 256 };
-    for (int dims : sizes)
+    std::printf("## Stock vtkOpenGLGPUVolumeRayCastMapper, 2D transfer function: band of width w (normalised range units) "
+                "opaque around each polygon boundary; hit = accumulated opacity >= 0.5 (reference as above)\n\n");
+    PrintErrorHeader("band w | sample distance (voxel)", "---|---|");
+    for (const Dataset& d : datasets)
     {
-      FiberScene scene(vtkFiberTestVolume::MOLECULAR_ORBITAL, dims, image, image);
-      MakeOpaque(scene);
-      const Timing t = TimeFrames(scene, frames);
-      // The edit: move one vertex, render once.
-      double v[2];
-      scene.Polygons->GetVertex(0, 0, v);
-      scene.Polygons->SetVertex(0, 0, v[0] + 0.01, v[1]);
-      const auto start = std::chrono::steady_clock::now();
-      scene.Render();
-      const double frame = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-      std::printf("| %d^3 | %.1fM | %.1f | %.1f | %.1f | %.2f | %.1f |\n", dims,
-        dims * static_cast<double>(dims) * dims / 1e6, t.Median, t.Min, t.Max,
-        scene.Mapper->GetLastDistanceFieldMilliseconds(), frame);
+      if (opt.Quick ? !(d.Preset == vtkFiberTestVolume::MOLECULAR_ORBITAL || d.Preset < 0)
+                    : !(isHard(d) || d.Preset == vtkFiberTestVolume::REVOLUTION || d.Preset < 0))
+      {
+        continue;
+      }
+      BenchScene b(d, presetDims, opt.Image);
+      const std::vector<double> bands =
+        opt.Quick ? std::vector<double>{ 0.01 } : std::vector<double>{ 0.04, 0.02, 0.01, 0.005, 0.0025 };
+      const std::vector<double> samples =
+        opt.Quick ? std::vector<double>{ 0.5, 0.1 } : std::vector<double>{ 1.0, 0.5, 0.25, 0.1, 0.05 };
+      suite.StockRows(b, bands, samples, step);
     }
     std::printf("\n");
   }
-  // 4. Reconstruction filter and distance evaluation, each against the tracer with the same
-  //    filter (exact distances).
+
+  // 3./4. Edit latency and scaling.
+  if (opt.Wants("edit"))
   {
-    const int dims = quick ? 24 : 64;
-    const double referenceStep = quick ? 0.05 : 0.02;
-    std::printf("## Molecular Orbital %d^3, 3 polygons, segment 0.25: filter and distance evaluation\n\n", dims);
-    std::printf("| filter | distances | ms median | ms min | ms max | rms_depth_err_vox | p99_depth_err_vox | missed_px_frac | false_px_frac |\n");
-    std::printf("|---|---|---|---|---|---|---|---|---|\n");
-    FiberScene scene(vtkFiberTestVolume::MOLECULAR_ORBITAL, dims, image, image);
-    MakeOpaque(scene);
-    scene.Render();
-    const std::vector<double> linear = fibertest::TracerReference(scene, referenceStep);
-    const std::vector<double> bspline =
-      fibertest::TracerReference(scene, referenceStep, fibersurfaces::ImageSampler::Interpolation::CubicBSpline);
-    struct Row
-    {
-      const char* Filter;
-      const char* Distances;
-      int Interpolation;
-      bool Manual;
-      bool Exact;
-    };
-    const Row rows[] = { { "trilinear (texture unit)", "exact near boundary", 0, false, true },
-      { "trilinear (8 fetches, float)", "exact near boundary", 0, true, true },
-      { "trilinear (texture unit)", "SDF texture 256^2", 0, false, false },
-      { "cubic B-spline (8 trilinear)", "exact near boundary", 1, false, true } };
-    for (const Row& row : rows)
-    {
-      scene.Mapper->SetInterpolation(row.Interpolation);
-      scene.Mapper->SetManualTrilinear(row.Manual);
-      scene.Mapper->SetExactDistance(row.Exact);
-      const Timing t = TimeFrames(scene, frames);
-      const DepthErrors e = CompareDepths(
-        scene.RenderedDistances(), row.Interpolation == 1 ? bspline : linear, 2.0 / (dims - 1));
-      std::printf("| %s | %s | %.1f | %.1f | %.1f | %.2e | %.2e | %.5f | %.5f |\n", row.Filter,
-        row.Distances, t.Median, t.Min, t.Max, e.RmsVoxels, e.P99Voxels, e.MissedFraction,
-        e.FalseFraction);
-    }
-    std::printf("\n");
+    suite.EditRows(opt.Quick ? std::vector<int>{ 16, 32 } : std::vector<int>{ 64, 128, 256, 512 });
   }
+  suite.PrintGoals();
   std::printf("FiberRenderBenchmark: done\n");
   return 0;
 }

@@ -13,6 +13,7 @@
 //
 //   FiberRenderBenchmark [--quick] [--json FILE] [--image N] [--section NAME]...
 //     sections: fiber, stock, edit (edit latency and volume scaling); default all
+//     --dataset NAME (e.g. "Marschner-Lobb", "Isabel speed t30/t31"): only those data sets
 #include "FiberRenderHelpers.h"
 
 #include "vtkFloatArray.h"
@@ -52,9 +53,15 @@ double MillisecondsSince(Clock::time_point start)
 struct Options
 {
   bool Quick = false;
-  int Image = 256;
+  int Image = 192;
   std::string JsonPath;
   std::vector<std::string> Sections;
+  std::vector<std::string> Datasets;
+  bool WantsDataset(const std::string& name) const
+  {
+    return this->Datasets.empty() ||
+      std::find(this->Datasets.begin(), this->Datasets.end(), name) != this->Datasets.end();
+  }
   bool Wants(const char* section) const
   {
     return this->Sections.empty() ||
@@ -203,10 +210,16 @@ struct Timing
 };
 
 /// Renders one warm-up frame (shader and texture builds), then `frames` timed frames,
-/// nudging the camera so every frame really draws. A frame slower than `slowMs` is timed
-/// only once (the sweeps would otherwise take hours on a software renderer).
+/// nudging the camera so every frame really draws. The camera alternates between two
+/// positions 0.5 degree apart and the last timed frame is at the starting one, so the depth
+/// buffer holds the frame of the current camera afterwards (read it without re-rendering,
+/// see CurrentDepthBuffer). When the warm-up frame takes longer than `slowMs`, one frame is
+/// timed (the sweeps would otherwise take hours on a software renderer).
 Timing TimeFrames(FiberScene& scene, int frames, double slowMs)
 {
+  vtkCamera* camera = scene.Renderer->GetActiveCamera();
+  camera->Azimuth(0.5);
+  bool away = true; // the camera is 0.5 degree from its starting position
   const auto warm = Clock::now();
   scene.Render();
   if (MillisecondsSince(warm) > slowMs)
@@ -214,20 +227,33 @@ Timing TimeFrames(FiberScene& scene, int frames, double slowMs)
     frames = 1;
   }
   std::vector<double> ms;
-  vtkCamera* camera = scene.Renderer->GetActiveCamera();
   for (int f = 0; f < frames; ++f)
   {
-    camera->Azimuth(f % 2 ? -0.5 : 0.5);
+    // The last frame (f = frames - 1) renders at the starting position.
+    const bool wantAway = (frames - 1 - f) % 2 == 1;
+    if (wantAway != away)
+    {
+      camera->Azimuth(wantAway ? 0.5 : -0.5);
+      away = wantAway;
+    }
     const auto start = Clock::now();
     scene.Render();
     ms.push_back(MillisecondsSince(start));
   }
-  if (frames % 2)
-  {
-    camera->Azimuth(-0.5);
-  }
   std::sort(ms.begin(), ms.end());
   return { ms[ms.size() / 2], ms.front(), ms.back(), frames };
+}
+
+/// The window's depth buffer as it is (no re-render, unlike vtkWindowToImageFilter's default).
+vtkSmartPointer<vtkDataArray> CurrentDepthBuffer(FiberScene& scene)
+{
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(scene.Window);
+  grab->SetInputBufferTypeToZBuffer();
+  grab->ReadFrontBufferOff();
+  grab->ShouldRerenderOff();
+  grab->Update();
+  return grab->GetOutput()->GetPointData()->GetScalars();
 }
 
 //------------------------------------------------------------------------------------------
@@ -647,7 +673,7 @@ struct Suite
       r.MsMedian = t.Median;
       r.MsMin = t.Min;
       r.MsMax = t.Max;
-      r.Errors = CompareDepths(b.Scene.RenderedDistances(), reference, voxel);
+      r.Errors = CompareDepths(b.DistancesFromDepth(CurrentDepthBuffer(b.Scene)), reference, voxel);
       r.HasErrors = true;
       r.MacrocellBuildMs = mapper->GetLastMacrocellMilliseconds();
       this->Emit(r);
@@ -898,9 +924,13 @@ int main(int argc, char* argv[])
     {
       opt.Sections.push_back(argv[++i]);
     }
+    else if (arg == "--dataset" && i + 1 < argc)
+    {
+      opt.Datasets.push_back(argv[++i]);
+    }
     else
     {
-      std::cerr << "usage: FiberRenderBenchmark [--quick] [--json FILE] [--image N] [--section fiber|stock|edit]...\n";
+      std::cerr << "usage: FiberRenderBenchmark [--quick] [--json FILE] [--image N] [--section fiber|stock|edit]... [--dataset NAME]...\n";
       return arg == "--help" ? 0 : 1;
     }
   }
@@ -960,6 +990,10 @@ int main(int argc, char* argv[])
     PrintErrorHeader("mode | filter | segment (voxel) | refinement | macrocell", "---|---|---|---|---|");
     for (const Dataset& d : datasets)
     {
+      if (!opt.WantsDataset(d.Name))
+      {
+        continue;
+      }
       if (opt.Quick && !isHard(d) && d.Preset >= 0)
       {
         continue; // quick: two presets and the real data
@@ -976,7 +1010,7 @@ int main(int argc, char* argv[])
       }
       else
       {
-        segments = { 0.4, 0.1, 0.025, 0.006 };
+        segments = { 0.4, 0.1, 0.025, 0.012 };
       }
       const bool macrocells = !opt.Quick ? (isHard(d) || d.Preset == vtkFiberTestVolume::TURBULENCE || d.Preset < 0)
                                          : d.Preset == vtkFiberTestVolume::MOLECULAR_ORBITAL;
@@ -994,6 +1028,10 @@ int main(int argc, char* argv[])
     PrintErrorHeader("band w | sample distance (voxel)", "---|---|");
     for (const Dataset& d : datasets)
     {
+      if (!opt.WantsDataset(d.Name))
+      {
+        continue;
+      }
       if (opt.Quick ? !(d.Preset == vtkFiberTestVolume::MOLECULAR_ORBITAL || d.Preset < 0)
                     : !(isHard(d) || d.Preset == vtkFiberTestVolume::REVOLUTION || d.Preset < 0))
       {

@@ -13,6 +13,7 @@
 //
 //   FiberRenderBenchmark [--quick] [--json FILE] [--image N] [--section NAME]...
 //     sections: fiber, stock, edit (edit latency and volume scaling); default all
+//     --segments S1,S2,...: the fiber section's segment sizes (voxels)
 //     --dataset NAME (e.g. "Marschner-Lobb", "Isabel speed t30/t31"): only those data sets
 #include "FiberRenderHelpers.h"
 
@@ -57,6 +58,7 @@ struct Options
   std::string JsonPath;
   std::vector<std::string> Sections;
   std::vector<std::string> Datasets;
+  std::vector<double> Segments; // overrides the fiber section's segment sizes
   bool WantsDataset(const std::string& name) const
   {
     return this->Datasets.empty() ||
@@ -924,13 +926,22 @@ int main(int argc, char* argv[])
     {
       opt.Sections.push_back(argv[++i]);
     }
+    else if (arg == "--segments" && i + 1 < argc)
+    {
+      std::stringstream list(argv[++i]);
+      std::string item;
+      while (std::getline(list, item, ','))
+      {
+        opt.Segments.push_back(std::atof(item.c_str()));
+      }
+    }
     else if (arg == "--dataset" && i + 1 < argc)
     {
       opt.Datasets.push_back(argv[++i]);
     }
     else
     {
-      std::cerr << "usage: FiberRenderBenchmark [--quick] [--json FILE] [--image N] [--section fiber|stock|edit]... [--dataset NAME]...\n";
+      std::cerr << "usage: FiberRenderBenchmark [--quick] [--json FILE] [--image N] [--section fiber|stock|edit]... [--dataset NAME]... [--segments S1,S2,...]\n";
       return arg == "--help" ? 0 : 1;
     }
   }
@@ -994,7 +1005,7 @@ int main(int argc, char* argv[])
       {
         continue;
       }
-      if (opt.Quick && !isHard(d) && d.Preset >= 0)
+      if (opt.Quick && !isHard(d) && d.Preset >= 0 && opt.Datasets.empty())
       {
         continue; // quick: two presets and the real data
       }
@@ -1011,6 +1022,10 @@ int main(int argc, char* argv[])
       else
       {
         segments = { 0.4, 0.1, 0.025, 0.012 };
+      }
+      if (!opt.Segments.empty())
+      {
+        segments = opt.Segments;
       }
       const bool macrocells = !opt.Quick ? (isHard(d) || d.Preset == vtkFiberTestVolume::TURBULENCE || d.Preset < 0)
                                          : d.Preset == vtkFiberTestVolume::MOLECULAR_ORBITAL;

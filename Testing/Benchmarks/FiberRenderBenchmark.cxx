@@ -821,9 +821,13 @@ struct Suite
   void PrintGoals()
   {
     std::printf("## Goals (reported, not asserted)\n\n");
-    std::printf("Equal error: per data set, the fastest setting of each method with missed_px_frac + false_px_frac <= 0.5 %%.\n\n");
-    std::printf("| data | fiber mapper: fastest ms | its setting | stock 2D TF: fastest ms | its setting | speed-up (goal >= 4) |\n");
-    std::printf("|---|---|---|---|---|---|\n");
+    std::printf("Equal error: per data set, the fastest setting of each method with missed_px_frac + false_px_frac <= 0.5 %%. "
+                "\"lenient\" counts the stock mapper's wrong-surface pixels (hit more than 1 voxel from the reference, "
+                "i.e. the band's early hit) as hits with a large depth error instead of misses. The last column is the "
+                "stock mapper's smallest missed + false fraction over all its settings.\n\n");
+    std::printf("| data | fiber mapper: fastest ms | its setting | stock 2D TF: fastest ms | its setting | speed-up (goal >= 4) "
+                "| stock, lenient: fastest ms | its setting | stock: least missed + false (ms) |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|\n");
     std::vector<std::string> datasets;
     for (const Record& r : this->Records)
     {
@@ -832,34 +836,50 @@ struct Suite
         datasets.push_back(r.Dataset);
       }
     }
+    auto setting = [](const Record* r) -> std::string {
+      if (!r)
+      {
+        return "none reaches 0.5 %";
+      }
+      if (r->Section == "stock")
+      {
+        return Format("band %g, sample %g vox", r->Band, r->SampleDistance);
+      }
+      return std::string(r->Guaranteed ? "guaranteed" : "fixed") +
+        Format(", segment %g, macrocell %g", r->Segment, r->Macrocell) + (r->Refine ? "" : ", no refinement");
+    };
+    auto ms = [](const Record* r) { return r ? Format("%.1f", r->MsMedian) : std::string("-"); };
     for (const std::string& name : datasets)
     {
-      const Record* best[2] = { nullptr, nullptr };
+      // 0: fiber mapper (trilinear), 1: stock, 2: stock lenient
+      const Record* best[3] = { nullptr, nullptr, nullptr };
+      const Record* leastError = nullptr;
+      auto error = [](const Record& r, bool lenient) {
+        return r.Errors.MissedFraction - (lenient ? r.Errors.WrongSurfaceFraction : 0.0) + r.Errors.FalseFraction;
+      };
       for (const Record& r : this->Records)
       {
-        const int m = r.Section == "fiber" ? 0 : (r.Section == "stock" ? 1 : -1);
-        if (m < 0 || r.Dataset != name || (m == 0 && r.Interp != "linear") ||
-          r.Errors.MissedFraction + r.Errors.FalseFraction > 0.005)
+        if (r.Dataset != name || !(r.Section == "stock" || (r.Section == "fiber" && r.Interp == "linear")))
         {
           continue;
         }
-        if (!best[m] || r.MsMedian < best[m]->MsMedian)
+        const bool stock = r.Section == "stock";
+        if (stock && (!leastError || error(r, false) < error(*leastError, false)))
         {
-          best[m] = &r;
+          leastError = &r;
+        }
+        for (int m : { 0, 1, 2 })
+        {
+          if ((m == 0) == stock || error(r, m == 2) > 0.005)
+          {
+            continue;
+          }
+          if (!best[m] || r.MsMedian < best[m]->MsMedian)
+          {
+            best[m] = &r;
+          }
         }
       }
-      auto setting = [](const Record* r) -> std::string {
-        if (!r)
-        {
-          return "none reaches 0.5 %";
-        }
-        if (r->Section == "stock")
-        {
-          return Format("band %g, sample %g vox", r->Band, r->SampleDistance);
-        }
-        return std::string(r->Guaranteed ? "guaranteed" : "fixed") + Format(", segment %g, macrocell %g", r->Segment, r->Macrocell) +
-          (r->Refine ? "" : ", no refinement");
-      };
       std::string ratio = "-";
       if (best[0] && best[1])
       {
@@ -869,9 +889,11 @@ struct Suite
       {
         ratio = "stock never reaches it";
       }
-      std::printf("| %s | %s | %s | %s | %s | %s |\n", name.c_str(), best[0] ? Format("%.1f", best[0]->MsMedian).c_str() : "-",
-        setting(best[0]).c_str(), best[1] ? Format("%.1f", best[1]->MsMedian).c_str() : "-", setting(best[1]).c_str(),
-        ratio.c_str());
+      const std::string least =
+        leastError ? Format("%.2f %% (%.1f ms)", 100.0 * error(*leastError, false), leastError->MsMedian) : "-";
+      std::printf("| %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", name.c_str(), ms(best[0]).c_str(),
+        setting(best[0]).c_str(), ms(best[1]).c_str(), setting(best[1]).c_str(), ratio.c_str(), ms(best[2]).c_str(),
+        setting(best[2]).c_str(), least.c_str());
     }
     std::printf("\n| edit goal | volume | edit CPU ms | <= 5 ms |\n|---|---|---|---|\n");
     const Record* previous = nullptr;

@@ -99,6 +99,9 @@ struct Record
   double MacrocellBuildMs = NaN;
 };
 
+/// GL_RENDERER of the first scene (e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"), for the records.
+std::string GLRenderer;
+
 void Put(std::ostream& os, const char* key, double value)
 {
   os << ",\"" << key << "\":";
@@ -195,6 +198,7 @@ public:
     Put(os, "edit_frame_ms", r.EditFrameMs);
     PutInt(os, "edit_macrocell_builds", r.EditMacrocellBuilds, r.EditMacrocellBuilds >= 0);
     Put(os, "macrocell_build_ms", r.MacrocellBuildMs);
+    os << ",\"gl_renderer\":" << JsonString(GLRenderer);
     os << "}\n";
     this->File << os.str();
     this->File.flush();
@@ -224,6 +228,17 @@ Timing TimeFrames(FiberScene& scene, int frames, double slowMs)
   bool away = true; // the camera is 0.5 degree from its starting position
   const auto warm = Clock::now();
   scene.Render();
+  if (GLRenderer.empty())
+  {
+    // vtkOpenGLRenderWindow::ReportCapabilities has a line "OpenGL renderer string: ...".
+    const char* report = scene.Window->ReportCapabilities();
+    const std::string text = report ? report : "";
+    const std::string key = "OpenGL renderer string: ";
+    const std::size_t at = text.find(key);
+    GLRenderer = at == std::string::npos ? "unknown"
+                                         : text.substr(at + key.size(), text.find('\n', at) - at - key.size());
+    GLRenderer.erase(0, GLRenderer.find_first_not_of(' '));
+  }
   if (MillisecondsSince(warm) > slowMs)
   {
     frames = 1;
@@ -1090,6 +1105,7 @@ int main(int argc, char* argv[])
     suite.EditRows(opt.Quick ? std::vector<int>{ 16, 32 } : std::vector<int>{ 64, 128, 256, 512 });
   }
   suite.PrintGoals();
+  std::printf("OpenGL renderer: %s\n\n", GLRenderer.c_str());
   std::printf("FiberRenderBenchmark: done\n");
   return 0;
 }

@@ -50,6 +50,11 @@ def load(path):
     return records
 
 
+def renderer_of(records):
+    names = sorted({r.get("gl_renderer") for r in records if r.get("gl_renderer")})
+    return ", ".join(names) if names else "unknown OpenGL renderer"
+
+
 def voxels(r):
     return r["dims"][0] * r["dims"][1] * r["dims"][2]
 
@@ -112,7 +117,7 @@ def frontier(records, key, ylabel, path, title):
         axes[index // cols][index % cols].axis("off")
     fig.legend([handles[s] for s in STYLES if s in handles], [STYLES[s][0] for s in STYLES if s in handles],
                loc="lower center", ncol=3, fontsize=7, frameon=False)
-    fig.suptitle(title, fontsize=10)
+    fig.suptitle("%s\n(%s; timings of a shared 2-core machine)" % (title, renderer_of(records)), fontsize=10)
     fig.tight_layout(rect=(0, 0.07, 1, 0.96))
     fig.savefig(path, dpi=72)
     plt.close(fig)
@@ -149,8 +154,14 @@ def missed_vs_segment(records, path):
     ax.axhline(0.005, color="grey", lw=0.8, ls="--")
     ax.set_xlabel("segment size, voxels (fixed segments, refinement on)")
     ax.set_ylabel("missed pixel fraction (zero drawn at %g)" % FLOOR)
-    ax.set_title("Fiber mapper: missed pixels against segment size\n(stars at the right: guaranteed mode)",
-                 fontsize=10)
+    ax.set_title("Fiber mapper: missed pixels against segment size\n(stars at the right: guaranteed mode; %s)"
+                 % renderer_of(records), fontsize=9)
+    if "llvmpipe" in renderer_of(records):
+        ax.text(0.02, 0.03, "llvmpipe ends a shader invocation after 65535 loop iterations (all loops\n"
+                "together): rays that need more samples stop early, so misses rise again\n"
+                "at small segments. A limit of the software renderer, not of the method.",
+                transform=ax.transAxes, fontsize=6.5, va="bottom",
+                bbox=dict(facecolor="white", edgecolor="grey", alpha=0.85))
     ax.grid(True, which="major", alpha=0.3)
     ax.legend(fontsize=7)
     fig.tight_layout()
@@ -175,7 +186,7 @@ def edit_latency(records, path):
     ax.set_yscale("log")
     ax.set_xlabel("voxels")
     ax.set_ylabel("ms")
-    ax.set_title("Polygon-edit latency against volume size", fontsize=10)
+    ax.set_title("Polygon-edit latency against volume size\n(this mapper: %s)" % renderer_of(records), fontsize=9)
     ax.grid(True, which="major", alpha=0.3)
     ax.legend(fontsize=7)
     fig.tight_layout()
@@ -200,8 +211,8 @@ def frame_vs_voxels(records, path):
     ax.set_yscale("log")
     ax.set_xlabel("voxels")
     ax.set_ylabel("frame time, ms")
-    ax.set_title("Frame time against volume size (%s, %dx%d image)" % (edits[0]["dataset"], edits[0]["image"],
-                                                                      edits[0]["image"]), fontsize=10)
+    ax.set_title("Frame time against volume size (%s, %dx%d image)\n%s" % (
+        edits[0]["dataset"], edits[0]["image"], edits[0]["image"], renderer_of(records)), fontsize=9)
     ax.grid(True, which="major", alpha=0.3)
     ax.legend(fontsize=7)
     fig.tight_layout()

@@ -132,7 +132,8 @@ def rms(r):
 
 
 def missed_vs_segment(records, path):
-    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    llvmpipe = "llvmpipe" in renderer_of(records)
+    fig, ax = plt.subplots(figsize=(6.4, 4.8 if llvmpipe else 4.2))
     for name in datasets_of(records, ("fiber",)):
         points = [r for r in records if r["section"] == "fiber" and r["dataset"] == name and r["interp"] == "linear"
                   and not r["guaranteed"] and r["refine"]]
@@ -156,15 +157,13 @@ def missed_vs_segment(records, path):
     ax.set_ylabel("missed pixel fraction (zero drawn at %g)" % FLOOR)
     ax.set_title("Fiber mapper: missed pixels against segment size\n(stars at the right: guaranteed mode; %s)"
                  % renderer_of(records), fontsize=9)
-    if "llvmpipe" in renderer_of(records):
-        ax.text(0.02, 0.03, "llvmpipe ends a shader invocation after 65535 loop iterations (all loops\n"
-                "together): rays that need more samples stop early, so misses rise again\n"
-                "at small segments. A limit of the software renderer, not of the method.",
-                transform=ax.transAxes, fontsize=6.5, va="bottom",
-                bbox=dict(facecolor="white", edgecolor="grey", alpha=0.85))
+    if llvmpipe:
+        fig.text(0.02, 0.01, "llvmpipe ends a shader invocation after 65535 loop iterations (all loops together): rays\n"
+                 "that need more samples stop early, so misses rise again at small segments. A limit of the\n"
+                 "software renderer, not of the method.", fontsize=7, va="bottom")
     ax.grid(True, which="major", alpha=0.3)
     ax.legend(fontsize=7)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.1 if llvmpipe else 0, 1, 1))
     fig.savefig(path, dpi=80)
     plt.close(fig)
 

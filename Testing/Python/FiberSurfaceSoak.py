@@ -7,6 +7,7 @@ stop growing once warm.
   pvpython --force-offscreen-rendering Testing/Python/FiberSurfaceSoak.py PLUGIN.so [FRAMES]
 
 (under xvfb-run -a -s "-screen 0 1280x1024x24 -noreset"). Prints a table and 'soak: ok'."""
+import os
 import random
 import sys
 import time
@@ -14,6 +15,9 @@ import time
 from paraview.simple import *
 from vtkmodules.util import numpy_support
 from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
+from fibertesting import fiber_mapper
 
 plugin = sys.argv[1]
 frames = int(sys.argv[2]) if len(sys.argv) > 2 else 1000
@@ -43,16 +47,7 @@ display.FiberPolygonColors = [0.25, 0.55, 0.9, 1.0, 0.9, 0.45, 0.2, 0.5]
 Render(view)
 
 
-def fiber_mapper():
-    volumes = view.GetRenderer().GetVolumes()
-    for i in range(volumes.GetNumberOfItems()):
-        mapper = volumes.GetItemAsObject(i).GetMapper()
-        if mapper is not None and mapper.GetClassName() == 'vtkFiberSurfaceVolumeMapper':
-            return mapper
-    raise AssertionError('no vtkFiberSurfaceVolumeMapper in the view')
-
-
-mapper = fiber_mapper()
+mapper = fiber_mapper(view)
 
 grab = vtkWindowToImageFilter()
 grab.SetInput(view.GetRenderWindow())

@@ -13,9 +13,10 @@ from vtkmodules.util.misc import calldata_type
 from vtkmodules.util.vtkConstants import VTK_STRING
 from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkCommand
 from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPolyData, vtkUnstructuredGrid
-from vtkmodules.vtkImagingCore import vtkImageDifference
-from vtkmodules.vtkIOImage import vtkPNGReader
 import numpy
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
+from fibertesting import THRESHOLD, image_error, surface_pixels
 
 plugin, outdir = sys.argv[1:3]
 os.makedirs(outdir, exist_ok=True)
@@ -24,7 +25,6 @@ LoadPlugin(plugin, remote=False, ns=globals())
 # The Revolution vase of Data/Revolution.fsp (value1 = radius, value2 = z).
 VASE = [(0.25, -0.7), (0.6, -0.7), (0.8, 0.1), (0.35, 0.7)]
 SIZE = 32
-THRESHOLD = 0.5  # as TestFiberSurfaceRepresentation: a vertex moved by 0.1 gives ~5
 
 # Everything vtkOutputWindow shows (what the GUI's output window and pvpython print).
 messages = []
@@ -52,32 +52,6 @@ def triplets(polygons):
         for a, b in polygon:
             flat += [index, a, b]
     return flat
-
-
-def pixels_of(png):
-    reader = vtkPNGReader()
-    reader.SetFileName(png)
-    reader.Update()
-    return numpy_support.vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())
-
-
-def surface_pixels(png):
-    p = pixels_of(png)
-    return int((p != p[0]).any(axis=1).sum())
-
-
-def image_error(a, b):
-    readers = []
-    for path in (a, b):
-        reader = vtkPNGReader()
-        reader.SetFileName(path)
-        reader.Update()
-        readers.append(reader)
-    difference = vtkImageDifference()
-    difference.SetInputConnection(readers[0].GetOutputPort())
-    difference.SetImageConnection(readers[1].GetOutputPort())
-    difference.Update()
-    return difference.GetThresholdedError()
 
 
 view = CreateRenderView()

@@ -12,33 +12,17 @@ import sys
 import time
 
 from paraview.simple import *
-from vtkmodules.vtkImagingCore import vtkImageDifference
-from vtkmodules.vtkIOImage import vtkPNGReader
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
+from fibertesting import VASE, THRESHOLD, fiber_mapper, image_error, place_camera, style_view
 
 pvserver, plugin, baseline, outdir = sys.argv[1:5]
 os.makedirs(outdir, exist_ok=True)
-THRESHOLD = 0.5  # as TestFiberSurfaceRepresentation
-VASE = [0, 0.25, -0.7, 0, 0.6, -0.7, 0, 0.8, 0.1, 0, 0.35, 0.7]
 
 
 def free_port():
     with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
         s.bind(('localhost', 0))
         return s.getsockname()[1]
-
-
-def image_error(a, b):
-    readers = []
-    for path in (a, b):
-        reader = vtkPNGReader()
-        reader.SetFileName(path)
-        reader.Update()
-        readers.append(reader)
-    difference = vtkImageDifference()
-    difference.SetInputConnection(readers[0].GetOutputPort())
-    difference.SetImageConnection(readers[1].GetOutputPort())
-    difference.Update()
-    return difference.GetThresholdedError()
 
 
 port = free_port()
@@ -60,10 +44,7 @@ try:
 
     volume = FiberTestVolume(Preset='Revolution', Dimensions=[48, 48, 48])
     view = CreateRenderView()
-    view.ViewSize = [300, 300]
-    view.OrientationAxesVisibility = 0
-    view.UseColorPaletteForBackground = 0
-    view.Background = [0.1, 0.1, 0.15]
+    style_view(view)
     view.RemoteRenderThreshold = 0  # render on the server whatever the data size
     display = Show(volume, view)
     display.Representation = 'Fiber Surface'
@@ -76,10 +57,7 @@ try:
     display.FiberSegmentSize = 0.2
     display.FiberMacrocellSize = 2
     Render(view)
-    view.CameraPosition = [3.2, -4.0, 2.6]
-    view.CameraFocalPoint = [0.0, 0.0, 0.0]
-    view.CameraViewUp = [0.0, 0.0, 1.0]
-    view.CameraViewAngle = 30.0
+    place_camera(view)
     image = os.path.join(outdir, 'FiberClientServer.png')
     SaveScreenshot(image, view, ImageResolution=[300, 300])
     error = image_error(image, baseline)
@@ -88,13 +66,8 @@ try:
     assert error <= THRESHOLD, error
 
     # The client's side of the representation: its fiber mapper got no volume.
-    held = 0
-    volumes = view.GetRenderer().GetVolumes()
-    for i in range(volumes.GetNumberOfItems()):
-        mapper = volumes.GetItemAsObject(i).GetMapper()
-        if mapper is not None and mapper.GetClassName() == 'vtkFiberSurfaceVolumeMapper':
-            data = mapper.GetDataSetInput()
-            held += data.GetNumberOfPoints() if data is not None else 0
+    data = fiber_mapper(view).GetDataSetInput()
+    held = data.GetNumberOfPoints() if data is not None else 0
     print('TestFiberSurfaceClientServer: the client holds %d of %d points' % (held, 48 ** 3))
     assert held == 0, held
 

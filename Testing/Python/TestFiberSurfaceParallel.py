@@ -15,34 +15,22 @@ import sys
 
 from paraview.simple import *
 from paraview import servermanager
-from vtkmodules.vtkImagingCore import vtkImageDifference
-from vtkmodules.vtkIOImage import vtkPNGReader
-from vtkmodules.util import numpy_support
 import numpy
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
+from fibertesting import VASE, THRESHOLD, fiber_mapper, image_error, pixels, place_camera, style_view
 
 plugin, outdir, mode = sys.argv[1:4]
 baseline = sys.argv[4] if len(sys.argv) > 4 else None
 os.makedirs(outdir, exist_ok=True)
 LoadPlugin(plugin, remote=False, ns=globals())
 ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
-THRESHOLD = 0.5  # as TestFiberSurfaceRepresentation: a vertex moved by 0.1 gives ~5
 # vtkImageDifference forgives a one-pixel seam, so seams are counted directly: pixels that
 # differ by more than 8 levels away from the serial image's edges (silhouettes and creases,
 # where sub-pixel differences in where each rank starts its segments flip whole pixels).
 # Measured: 0-1 such pixels with correct gradients at piece borders, 172 with the clamped
 # gradient that drew a dark line between the pieces.
 SEAM_PIXELS = 20
-VASE = [0, 0.25, -0.7, 0, 0.6, -0.7, 0, 0.8, 0.1, 0, 0.35, 0.7]
-
-
-def pixels(path):
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    image = reader.GetOutput()
-    nx, ny, _ = image.GetDimensions()
-    values = numpy_support.vtk_to_numpy(image.GetPointData().GetScalars())
-    return values.reshape(ny, nx, -1)[:, :, :3].astype(int)
 
 
 def seam_pixels(path, reference):
@@ -58,26 +46,9 @@ def seam_pixels(path, reference):
     return int((~near_edge & (numpy.abs(a - b).max(axis=2) > 8)).sum())
 
 
-def image_error(a, b):
-    readers = []
-    for path in (a, b):
-        reader = vtkPNGReader()
-        reader.SetFileName(path)
-        reader.Update()
-        readers.append(reader)
-    difference = vtkImageDifference()
-    difference.SetInputConnection(readers[0].GetOutputPort())
-    difference.SetImageConnection(readers[1].GetOutputPort())
-    difference.Update()
-    return difference.GetThresholdedError()
-
-
 volume = FiberTestVolume(Preset='Revolution', Dimensions=[48, 48, 48])
 view = CreateRenderView()
-view.ViewSize = [300, 300]
-view.OrientationAxesVisibility = 0
-view.UseColorPaletteForBackground = 0
-view.Background = [0.1, 0.1, 0.15]
+style_view(view)
 display = Show(volume, view)
 display.Representation = 'Fiber Surface'
 display.Ambient = 0.25
@@ -87,18 +58,10 @@ display.SpecularPower = 24.0
 display.FiberSegmentSize = 0.2
 display.FiberMacrocellSize = 2
 Render(view)
-view.CameraPosition = [3.2, -4.0, 2.6]
-view.CameraFocalPoint = [0.0, 0.0, 0.0]
-view.CameraViewUp = [0.0, 0.0, 1.0]
-view.CameraViewAngle = 30.0
+place_camera(view)
 
 # This rank's piece: with 2 ranks, rank 0 must hold only part of the volume.
-volumes = view.GetRenderer().GetVolumes()
-local_points = None
-for i in range(volumes.GetNumberOfItems()):
-    mapper = volumes.GetItemAsObject(i).GetMapper()
-    if mapper is not None and mapper.GetClassName() == 'vtkFiberSurfaceVolumeMapper':
-        local_points = mapper.GetDataSetInput().GetNumberOfPoints()
+local_points = fiber_mapper(view).GetDataSetInput().GetNumberOfPoints()
 print('TestFiberSurfaceParallel: %d rank(s), rank 0 holds %s of %d points'
       % (ranks, local_points, 48 ** 3))
 

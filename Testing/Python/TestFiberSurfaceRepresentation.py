@@ -10,52 +10,16 @@ import sys
 from paraview.simple import *
 from vtkmodules.util.misc import calldata_type
 from vtkmodules.util.vtkConstants import VTK_STRING
-from vtkmodules.vtkImagingCore import vtkImageDifference
-from vtkmodules.vtkIOImage import vtkPNGReader
-from vtkmodules.util import numpy_support
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
+from fibertesting import VASE, THRESHOLD, image_error, surface_pixels as non_background_pixels, fiber_mapper
 
 plugin, baseline, outdir = sys.argv[1:4]
 write_baseline = '--write-baseline' in sys.argv
 os.makedirs(outdir, exist_ok=True)
 LoadPlugin(plugin, remote=False, ns=globals())
 
-# The Revolution vase of Data/Revolution.fsp, as (polygon index, value1, value2) triplets.
-VASE = [0, 0.25, -0.7, 0, 0.6, -0.7, 0, 0.8, 0.1, 0, 0.35, 0.7]
 BLUE = [0.25, 0.55, 0.90, 1.0]
-# The same image with threshold THRESHOLD passes; a vertex moved by 0.1 must fail it.
-THRESHOLD = 0.5
-
-
-def image_error(png, reference):
-    """vtkImageDifference's thresholded error of two PNGs (0 for identical images)."""
-    readers = []
-    for path in (png, reference):
-        reader = vtkPNGReader()
-        reader.SetFileName(path)
-        reader.Update()
-        readers.append(reader)
-    difference = vtkImageDifference()
-    difference.SetInputConnection(readers[0].GetOutputPort())
-    difference.SetImageConnection(readers[1].GetOutputPort())
-    difference.Update()
-    return difference.GetThresholdedError()
-
-
-def non_background_pixels(png):
-    reader = vtkPNGReader()
-    reader.SetFileName(png)
-    reader.Update()
-    pixels = numpy_support.vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())
-    return int((pixels != pixels[0]).any(axis=1).sum())
-
-
-def fiber_mapper(view):
-    volumes = view.GetRenderer().GetVolumes()
-    for i in range(volumes.GetNumberOfItems()):
-        mapper = volumes.GetItemAsObject(i).GetMapper()
-        if mapper is not None and mapper.GetClassName() == 'vtkFiberSurfaceVolumeMapper':
-            return mapper
-    raise AssertionError('no vtkFiberSurfaceVolumeMapper in the view')
 
 
 def shoot(view, name):

@@ -8,37 +8,19 @@ import sys
 
 from paraview.simple import *
 from paraview import smtrace
-from vtkmodules.vtkImagingCore import vtkImageDifference
-from vtkmodules.vtkIOImage import vtkPNGReader
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
+from fibertesting import THRESHOLD, image_error, place_camera
 
 plugin, outdir = sys.argv[1:3]
 os.makedirs(outdir, exist_ok=True)
 LoadPlugin(plugin, remote=False, ns=globals())
-THRESHOLD = 0.5
-
-
-def image_error(a, b):
-    readers = []
-    for path in (a, b):
-        reader = vtkPNGReader()
-        reader.SetFileName(path)
-        reader.Update()
-        readers.append(reader)
-    difference = vtkImageDifference()
-    difference.SetInputConnection(readers[0].GetOutputPort())
-    difference.SetImageConnection(readers[1].GetOutputPort())
-    difference.Update()
-    return difference.GetThresholdedError()
 
 
 def shoot(name):
     view = GetActiveView()
     view.ViewSize = [240, 240]
     view.OrientationAxesVisibility = 0
-    view.CameraPosition = [3.2, -4.0, 2.6]
-    view.CameraFocalPoint = [0.0, 0.0, 0.0]
-    view.CameraViewUp = [0.0, 0.0, 1.0]
-    view.CameraViewAngle = 30.0
+    place_camera(view)
     path = os.path.join(outdir, name)
     SaveScreenshot(path, view, ImageResolution=[240, 240])
     return path

@@ -32,11 +32,12 @@
 
 #include <QCheckBox>
 #include <QColorDialog>
-#include <QHBoxLayout>
+#include <QEvent>
+#include <QGridLayout>
 #include <QLabel>
 #include <QPointer>
-#include <QPushButton>
 #include <QTimer>
+#include <QToolButton>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -51,6 +52,9 @@ const double DefaultColors[4][4] = { { 0.25, 0.55, 0.90, 1.0 }, { 0.90, 0.45, 0.
 /// The mapper draws at most this many polygons.
 const int MaximumPolygons = 4;
 const int HistogramBins = 256;
+/// The chart's size in the panel: at least this wide (it grows with the dock), this high.
+const int ChartMinimumWidth = 250;
+const int ChartHeight = 280;
 
 std::vector<double> DoubleElements(vtkSMProperty* property)
 {
@@ -125,12 +129,12 @@ public:
   std::string ArrayNames[2];
 
   QPointer<QLabel> Status;
-  QPointer<QPushButton> Add;
-  QPointer<QPushButton> Remove;
-  QPointer<QPushButton> Color;
+  QPointer<QToolButton> Add;
+  QPointer<QToolButton> Remove;
+  QPointer<QToolButton> Color;
   QPointer<QCheckBox> Closed;
-  QPointer<QPushButton> Reset;
-  QPointer<QPushButton> Refresh;
+  QPointer<QToolButton> Reset;
+  QPointer<QToolButton> Refresh;
 
   QTimer HistogramTimer;
   QTimer PropertiesTimer;
@@ -180,26 +184,40 @@ pqFiberPolygonEditorWidget::pqFiberPolygonEditorWidget(
   internals.View->setObjectName("FiberHistogramView");
   internals.View->setEnableHiDPI(true);
   internals.View->setRenderWindow(internals.Window);
-  internals.View->setMinimumHeight(320);
+  // ParaView's properties dock is about 280 pixels wide by default: the chart grows with the
+  // dock from a small minimum width, at a fixed height (the panel is one of many in the dock).
+  internals.View->setMinimumWidth(ChartMinimumWidth);
+  internals.View->setFixedHeight(ChartHeight);
+  internals.View->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
   internals.View->setFocusPolicy(Qt::StrongFocus);
+  // The chart lays itself out from the scene size of its last render. Render on every resize,
+  // or a widget resized while scrolled out of sight (the dock lays out its contents more than
+  // once) would map mouse events with the plot rectangle of an older size.
+  internals.View->installEventFilter(this);
   internals.ContextView->SetRenderWindow(internals.Window);
   internals.ContextView->SetInteractor(internals.View->interactor());
   internals.ContextView->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
   internals.Chart->SetFieldNames("FiberArray1", "FiberArray2");
-  // Tighter than the stand-alone chart's margins: the panel is narrow.
-  internals.Chart->SetPlotMargins(62.f, 48.f, 112.f, 30.f);
+  // Much tighter than the stand-alone chart's margins: the panel is narrow. Left: the f2
+  // labels and title; right: the colour legend and its labels; top: the legend's title.
+  internals.Chart->SetPlotMargins(50.f, 46.f, 66.f, 28.f);
   internals.ContextView->GetScene()->AddItem(internals.Chart);
 
   auto layout = new QVBoxLayout(this);
   layout->setMargin(0);
   layout->addWidget(internals.View, 1);
 
-  auto buttons = new QHBoxLayout();
-  auto makeButton = [this, buttons](const char* name, const QString& text, const QString& tip) {
-    auto button = new QPushButton(text, this);
+  // Two rows of three tool buttons (text only, as wide as their text, sharing the row):
+  // one row of push buttons made the panel about 500 pixels wide.
+  auto buttons = new QGridLayout();
+  buttons->setSpacing(4);
+  auto makeButton = [this](const char* name, const QString& text, const QString& tip) {
+    auto button = new QToolButton(this);
     button->setObjectName(name);
+    button->setText(text);
     button->setToolTip(tip);
-    buttons->addWidget(button);
+    button->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    button->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
     return button;
   };
   internals.Add = makeButton("AddPolygon", tr("Add"), tr("Add a triangle in the middle of the view"));
@@ -210,11 +228,19 @@ pqFiberPolygonEditorWidget::pqFiberPolygonEditorWidget(
   internals.Closed = new QCheckBox(tr("Closed"), this);
   internals.Closed->setObjectName("PolygonClosed");
   internals.Closed->setToolTip(tr("Closed polygon (checked) or open polyline"));
-  buttons->addWidget(internals.Closed);
-  buttons->addStretch(1);
   internals.Reset = makeButton("ResetView", tr("Fit"), tr("Fit the axes to the histogram and the polygons (r)"));
   internals.Refresh =
     makeButton("RefreshHistogram", tr("Refresh"), tr("Recompute the joint histogram on the server"));
+  buttons->addWidget(internals.Add, 0, 0);
+  buttons->addWidget(internals.Remove, 0, 1);
+  buttons->addWidget(internals.Color, 0, 2);
+  buttons->addWidget(internals.Closed, 1, 0);
+  buttons->addWidget(internals.Reset, 1, 1);
+  buttons->addWidget(internals.Refresh, 1, 2);
+  for (int column = 0; column < 3; ++column)
+  {
+    buttons->setColumnStretch(column, 1);
+  }
   layout->addLayout(buttons);
 
   internals.Status = new QLabel(this);
@@ -224,16 +250,16 @@ pqFiberPolygonEditorWidget::pqFiberPolygonEditorWidget(
                                "right-click a vertex to remove it, Ctrl+wheel to scale."));
   layout->addWidget(internals.Status);
 
-  QObject::connect(internals.Add, &QPushButton::clicked, this, &pqFiberPolygonEditorWidget::addPolygon);
+  QObject::connect(internals.Add, &QToolButton::clicked, this, &pqFiberPolygonEditorWidget::addPolygon);
   QObject::connect(
-    internals.Remove, &QPushButton::clicked, this, &pqFiberPolygonEditorWidget::removePolygon);
+    internals.Remove, &QToolButton::clicked, this, &pqFiberPolygonEditorWidget::removePolygon);
   QObject::connect(
-    internals.Color, &QPushButton::clicked, this, &pqFiberPolygonEditorWidget::choosePolygonColor);
+    internals.Color, &QToolButton::clicked, this, &pqFiberPolygonEditorWidget::choosePolygonColor);
   QObject::connect(
     internals.Closed, &QCheckBox::clicked, this, &pqFiberPolygonEditorWidget::setPolygonClosed);
-  QObject::connect(internals.Reset, &QPushButton::clicked, this, &pqFiberPolygonEditorWidget::resetView);
+  QObject::connect(internals.Reset, &QToolButton::clicked, this, &pqFiberPolygonEditorWidget::resetView);
   QObject::connect(
-    internals.Refresh, &QPushButton::clicked, this, &pqFiberPolygonEditorWidget::updateHistogram);
+    internals.Refresh, &QToolButton::clicked, this, &pqFiberPolygonEditorWidget::updateHistogram);
 
   // Coalescing timers: several property changes in a row (Python sets the three one by
   // one) give one chart update; several data updates give one histogram.
@@ -304,6 +330,15 @@ vtkFiberHistogramChart* pqFiberPolygonEditorWidget::chart() const
 vtkImageData* pqFiberPolygonEditorWidget::histogram() const
 {
   return this->Internals->Histogram;
+}
+
+bool pqFiberPolygonEditorWidget::eventFilter(QObject* watched, QEvent* event)
+{
+  if (watched == this->Internals->View && event->type() == QEvent::Resize)
+  {
+    this->Internals->RenderTimer.start();
+  }
+  return this->Superclass::eventFilter(watched, event);
 }
 
 void pqFiberPolygonEditorWidget::scheduleHistogramUpdate()

@@ -66,6 +66,10 @@ public Q_SLOTS:
   /// Fits the chart's axes to the histogram and the polygons.
   void resetView();
 
+protected:
+  /// Renders the chart when its widget is resized (see the constructor).
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
 private Q_SLOTS:
   void scheduleHistogramUpdate();
   void schedulePropertiesToChart();

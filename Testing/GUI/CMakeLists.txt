@@ -12,8 +12,8 @@ set(_fibersurfaces_gui_output "${CMAKE_BINARY_DIR}/Testing/Temporary/GUI")
 file(MAKE_DIRECTORY "${_fibersurfaces_gui_output}")
 
 # --dr: no user settings (the layout, hence the chart's size, is the default one).
-# --test-threshold: vtkImageDifference's thresholded error; the drag changes the chart by ~100
-# and the render view by ~1300, a rerun by 0.
+# --test-threshold: vtkImageDifference's thresholded error. Played without the drag, the chart
+# scores 97 against its baseline and the render view 2164; a rerun scores 0.
 add_test(NAME GUI.FiberPolygonPanel
   COMMAND "${FIBERSURFACES_PARAVIEW_EXECUTABLE}" --dr
     "--plugin-search-paths=${CMAKE_BINARY_DIR}/lib/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/FiberSurfaces"

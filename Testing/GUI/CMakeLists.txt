@@ -13,7 +13,9 @@ file(MAKE_DIRECTORY "${_fibersurfaces_gui_output}")
 
 # --dr: no user settings (the layout, hence the chart's size, is the default one).
 # --test-threshold: vtkImageDifference's thresholded error. Played without the drag, the chart
-# scores 97 against its baseline and the render view 2164; a rerun scores 0.
+# scores 97 against its baseline and the render view 2164. After Add and the triangle's drag,
+# against the images before: chart 103, view 195; after unchecking Closed, against the closed
+# triangle: chart 35, view 11. A rerun scores 0.
 add_test(NAME GUI.FiberPolygonPanel
   COMMAND "${FIBERSURFACES_PARAVIEW_EXECUTABLE}" --dr
     "--plugin-search-paths=${CMAKE_BINARY_DIR}/lib/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/FiberSurfaces"

@@ -14,6 +14,7 @@ set(sources
   FiberReferenceTracer.cxx
   FiberTestFunctions.cxx)
 set(headers
+  FiberArrayChoice.h
   FiberDefaultPolygon.h
   FiberMacrocellGrid.h
   FiberRangeGeometry.h

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pqFiberJointHistogramFetcher.h"
 
+#include "FiberArrayChoice.h"
+
 #include "vtkAlgorithm.h"
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
@@ -17,22 +19,25 @@
 #include "vtkSMSourceProxy.h"
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 namespace
 {
-/// Name of the first single-component point array other than `exclude`, or empty.
-std::string FirstFieldArray(vtkPVDataSetAttributesInformation* pointInfo, const std::string& exclude)
+/// The single-component numeric point arrays, in the data's order.
+std::vector<std::string> FieldArrays(vtkPVDataSetAttributesInformation* pointInfo)
 {
+  std::vector<std::string> names;
   for (int i = 0; pointInfo && i < pointInfo->GetNumberOfArrays(); ++i)
   {
     vtkPVArrayInformation* array = pointInfo->GetArrayInformation(i);
     if (array && array->GetName() && array->GetNumberOfComponents() == 1 &&
-      exclude != array->GetName() && array->GetDataType() != VTK_STRING)
+      array->GetDataType() != VTK_STRING)
     {
-      return array->GetName();
+      names.emplace_back(array->GetName());
     }
   }
-  return std::string();
+  return names;
 }
 }
 
@@ -63,18 +68,7 @@ bool pqFiberJointHistogramFetcher::ResolveArrays(vtkPVDataInformation* info,
       return false;
     }
   }
-  if (names[0].empty())
-  {
-    names[0] = FirstFieldArray(pointInfo, names[1]);
-  }
-  if (names[1].empty() || names[1] == names[0])
-  {
-    const std::string other = FirstFieldArray(pointInfo, names[0]);
-    if (!other.empty() || names[1].empty())
-    {
-      names[1] = other;
-    }
-  }
+  fibersurfaces::ChooseFiberArrays(FieldArrays(pointInfo), names); // as the representation
   for (int c = 0; c < 2; ++c)
   {
     if (names[c].empty())

@@ -4,6 +4,7 @@
 #include "vtkAlgorithm.h"
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
+#include "FiberArrayChoice.h"
 #include "FiberDefaultPolygon.h"
 #include "vtkFiberPolygonSet.h"
 #include "vtkFiberSurfaceVolumeMapper.h"
@@ -70,20 +71,20 @@ vtkDataArray* FindFieldArray(vtkImageData* image, const std::string& name, std::
   return array;
 }
 
-/// The first single-component numeric point array whose name is not `exclude`.
-std::string FirstFieldArray(vtkImageData* image, const std::string& exclude)
+/// The single-component numeric point arrays of `image`, in order.
+std::vector<std::string> FieldArrays(vtkImageData* image)
 {
+  std::vector<std::string> names;
   vtkPointData* pd = image->GetPointData();
   for (int i = 0; i < pd->GetNumberOfArrays(); ++i)
   {
     vtkDataArray* array = pd->GetArray(i);
-    if (array && array->GetName() && array->GetNumberOfComponents() == 1 &&
-      exclude != array->GetName())
+    if (array && array->GetName() && array->GetNumberOfComponents() == 1)
     {
-      return array->GetName();
+      names.emplace_back(array->GetName());
     }
   }
-  return std::string();
+  return names;
 }
 }
 
@@ -253,20 +254,7 @@ bool vtkFiberSurfaceRepresentation::ResolveArrays(vtkImageData* image, std::stri
       return false;
     }
   }
-  if (names[0].empty())
-  {
-    names[0] = FirstFieldArray(image, names[1]);
-  }
-  if (names[1].empty() || names[1] == names[0])
-  {
-    // Empty, or the same array twice (ParaView's array domain gives both properties the
-    // same default when the data has no f1/f2): use the next usable array if there is one.
-    const std::string other = FirstFieldArray(image, names[0]);
-    if (!other.empty() || names[1].empty())
-    {
-      names[1] = other;
-    }
-  }
+  fibersurfaces::ChooseFiberArrays(FieldArrays(image), names);
   for (int c = 0; c < 2; ++c)
   {
     if (names[c].empty())

@@ -210,6 +210,34 @@ inline std::vector<double> TracerReference(FiberScene& scene, double stepVoxels,
   return tracer.Trace(field, field.GetGrid()).Distance;
 }
 
+/// Per pixel of the scene's window and camera, hit(origin, direction, t0, t1): a closed-form
+/// first hit along the pixel's ray within [t0, t1], the ray's stretch inside the test
+/// volumes' box [-1, 1]^3 (+inf where the ray misses the box).
+template <typename HitFunction>
+std::vector<double> ClosedFormReference(FiberScene& scene, HitFunction hit)
+{
+  const int grid[3] = { 2, 2, 2 }; // only the box matters, not the resolution
+  const auto tracerGrid = fibersurfaces::TracerGrid::ForTestVolume(grid);
+  const auto camera = scene.TracerCamera();
+  int* size = scene.Window->GetSize();
+  std::vector<double> reference(
+    static_cast<std::size_t>(size[0]) * size[1], std::numeric_limits<double>::infinity());
+  for (int j = 0; j < size[1]; ++j)
+  {
+    for (int i = 0; i < size[0]; ++i)
+    {
+      fibersurfaces::Vec3 o, d;
+      camera.Ray(i + 0.5, j + 0.5, size[0], size[1], o, d);
+      double t0, t1;
+      if (fibersurfaces::ReferenceTracer::ClipToGrid(tracerGrid, o, d, &t0, &t1))
+      {
+        reference[j * size[0] + i] = hit(o, d, t0, t1);
+      }
+    }
+  }
+  return reference;
+}
+
 inline void Report(const std::string& what, const DepthErrors& e)
 {
   std::cout << what << ": rms_depth_err_vox " << e.RmsVoxels << " p99_depth_err_vox " << e.P99Voxels

@@ -21,28 +21,13 @@ using fibertest::Report;
 namespace
 {
 /// Per pixel, the closed-form hit of the Revolution preset's first polygon.
-std::vector<double> RevolutionReference(FiberScene& scene, int dims)
+std::vector<double> RevolutionReference(FiberScene& scene)
 {
-  const int grid[3] = { dims, dims, dims };
-  const auto tracerGrid = fibersurfaces::TracerGrid::ForTestVolume(grid);
-  const auto camera = scene.TracerCamera();
-  int* size = scene.Window->GetSize();
   const std::vector<fibersurfaces::Point2> polygon(scene.Polygons->GetCleanVertices(0));
-  std::vector<double> reference(static_cast<std::size_t>(size[0]) * size[1], fibertest::Inf);
-  for (int j = 0; j < size[1]; ++j)
-  {
-    for (int i = 0; i < size[0]; ++i)
-    {
-      fibersurfaces::Vec3 o, d;
-      camera.Ray(i + 0.5, j + 0.5, size[0], size[1], o, d);
-      double t0, t1;
-      if (fibersurfaces::ReferenceTracer::ClipToGrid(tracerGrid, o, d, &t0, &t1))
-      {
-        reference[j * size[0] + i] = fibertest::RevolutionHit(polygon, o, d, t0, t1);
-      }
-    }
-  }
-  return reference;
+  return fibertest::ClosedFormReference(scene,
+    [&](const fibersurfaces::Vec3& o, const fibersurfaces::Vec3& d, double t0, double t1) {
+      return fibertest::RevolutionHit(polygon, o, d, t0, t1);
+    });
 }
 
 }
@@ -55,7 +40,7 @@ TEST(FiberSurfaceAccuracy, RevolutionFixedSegmentsAgainstClosedForm)
   scene.Mapper->SetSegmentSize(0.25);
   scene.Render();
   const DepthErrors e =
-    CompareDepths(scene.RenderedDistances(), RevolutionReference(scene, dims), 2.0 / (dims - 1));
+    CompareDepths(scene.RenderedDistances(), RevolutionReference(scene), 2.0 / (dims - 1));
   Report("Revolution 128^3 @512^2, segment 0.25, fixed", e);
   EXPECT_GT(e.ReferenceHits, 50000u);
   EXPECT_LE(e.RmsVoxels, 0.02);
@@ -70,7 +55,7 @@ TEST(FiberSurfaceAccuracy, RevolutionGuaranteedAgainstClosedForm)
   scene.Mapper->SetGuaranteedHits(true);
   scene.Render();
   const DepthErrors e =
-    CompareDepths(scene.RenderedDistances(), RevolutionReference(scene, dims), 2.0 / (dims - 1));
+    CompareDepths(scene.RenderedDistances(), RevolutionReference(scene), 2.0 / (dims - 1));
   Report("Revolution 128^3 @512^2, guaranteed", e);
   EXPECT_LE(e.RmsVoxels, 0.02);
   EXPECT_LE(e.MissedFraction, 0.0005);

@@ -31,27 +31,12 @@ namespace
 /// the fiber surface is the polygon extruded along z, whatever the grid resolution).
 std::vector<double> PrismReference(FiberScene& scene, int p = 0)
 {
-  const int grid[3] = { 2, 2, 2 }; // only the box [-1, 1]^3 matters
-  const auto tracerGrid = fibersurfaces::TracerGrid::ForTestVolume(grid);
-  const auto camera = scene.TracerCamera();
-  int* size = scene.Window->GetSize();
   const std::vector<fibersurfaces::Point2> polygon(scene.Polygons->GetCleanVertices(p));
   const bool closed = scene.Polygons->GetClosed(p);
-  std::vector<double> reference(static_cast<std::size_t>(size[0]) * size[1], fibertest::Inf);
-  for (int j = 0; j < size[1]; ++j)
-  {
-    for (int i = 0; i < size[0]; ++i)
-    {
-      fibersurfaces::Vec3 o, d;
-      camera.Ray(i + 0.5, j + 0.5, size[0], size[1], o, d);
-      double t0, t1;
-      if (fibersurfaces::ReferenceTracer::ClipToGrid(tracerGrid, o, d, &t0, &t1))
-      {
-        reference[j * size[0] + i] = fibertest::PrismHit(polygon, closed, o, d, t0, t1).T;
-      }
-    }
-  }
-  return reference;
+  return fibertest::ClosedFormReference(scene,
+    [&](const fibersurfaces::Vec3& o, const fibersurfaces::Vec3& d, double t0, double t1) {
+      return fibertest::PrismHit(polygon, closed, o, d, t0, t1).T;
+    });
 }
 
 void SetSinglePolygon(FiberScene& scene, const std::vector<double>& xy, bool closed = true)

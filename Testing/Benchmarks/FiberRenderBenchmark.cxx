@@ -73,6 +73,12 @@ struct Options
 
 //------------------------------------------------------------------------------------------
 // One measurement, written as one JSON line (null where a field does not apply).
+struct Timing
+{
+  double Median = 0, Min = 0, Max = 0;
+  int Frames = 0;
+};
+
 struct Record
 {
   std::string Section; // fiber | stock | edit
@@ -97,6 +103,14 @@ struct Record
   double EditFrameMs = NaN; // polygon change -> end of the next frame
   int EditMacrocellBuilds = -1;
   double MacrocellBuildMs = NaN;
+
+  void SetTiming(const Timing& t)
+  {
+    this->Frames = t.Frames;
+    this->MsMedian = t.Median;
+    this->MsMin = t.Min;
+    this->MsMax = t.Max;
+  }
 };
 
 /// GL_RENDERER of the first scene (e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"), for the records.
@@ -206,13 +220,6 @@ public:
 
 private:
   std::ofstream File;
-};
-
-//------------------------------------------------------------------------------------------
-struct Timing
-{
-  double Median = 0, Min = 0, Max = 0;
-  int Frames = 0;
 };
 
 /// Renders one warm-up frame (shader and texture builds), then `frames` timed frames,
@@ -435,40 +442,6 @@ struct BenchScene
     tracer.SetPolygons(this->Scene.Polygons);
     return tracer.Trace(field, field.GetGrid()).Distance;
   }
-
-  /// Distances along each pixel's ray from a window-depth image (1: nothing), as
-  /// FiberScene::RenderedDistances does for the depth buffer.
-  std::vector<double> DistancesFromDepth(vtkDataArray* z)
-  {
-    int* size = this->Scene.Window->GetSize();
-    const fibersurfaces::TracerCamera camera = this->Scene.TracerCamera();
-    std::vector<double> distances(static_cast<std::size_t>(size[0]) * size[1], std::numeric_limits<double>::infinity());
-    vtkRenderer* renderer = this->Scene.Renderer;
-    for (int j = 0; j < size[1]; ++j)
-    {
-      for (int i = 0; i < size[0]; ++i)
-      {
-        const double depth = z->GetComponent(j * size[0] + i, 0);
-        if (!(depth < 1.0))
-        {
-          continue;
-        }
-        renderer->SetDisplayPoint(i + 0.5, j + 0.5, depth);
-        renderer->DisplayToWorld();
-        double world[4];
-        renderer->GetWorldPoint(world);
-        fibersurfaces::Vec3 origin, direction;
-        camera.Ray(i + 0.5, j + 0.5, size[0], size[1], origin, direction);
-        double t = 0.0;
-        for (int c = 0; c < 3; ++c)
-        {
-          t += (world[c] / world[3] - origin[c]) * direction[c];
-        }
-        distances[j * size[0] + i] = t;
-      }
-    }
-    return distances;
-  }
 };
 
 //------------------------------------------------------------------------------------------
@@ -617,7 +590,7 @@ struct StockVolume
                 << ", window " << size[0] << "x" << size[1] << std::endl;
       std::exit(1);
     }
-    return b.DistancesFromDepth(z);
+    return b.Scene.DistancesFromDepth(z);
   }
 };
 
@@ -686,11 +659,8 @@ struct Suite
       r.Interp = interp;
       r.ReferenceStep = step;
       const Timing t = TimeFrames(b.Scene, this->Frames, this->SlowMs);
-      r.Frames = t.Frames;
-      r.MsMedian = t.Median;
-      r.MsMin = t.Min;
-      r.MsMax = t.Max;
-      r.Errors = CompareDepths(b.DistancesFromDepth(CurrentDepthBuffer(b.Scene)), reference, voxel);
+      r.SetTiming(t);
+      r.Errors = CompareDepths(b.Scene.DistancesFromDepth(CurrentDepthBuffer(b.Scene)), reference, voxel);
       r.HasErrors = true;
       r.MacrocellBuildMs = mapper->GetLastMacrocellMilliseconds();
       this->Emit(r);
@@ -761,10 +731,7 @@ struct Suite
         r.SampleDistance = sample;
         r.ReferenceStep = step;
         const Timing t = TimeFrames(b.Scene, this->Frames, this->SlowMs);
-        r.Frames = t.Frames;
-        r.MsMedian = t.Median;
-        r.MsMin = t.Min;
-        r.MsMax = t.Max;
+        r.SetTiming(t);
         r.Errors = CompareDepths(stock.Distances(b), reference, voxel);
         r.HasErrors = true;
         this->Emit(r);
@@ -801,10 +768,7 @@ struct Suite
       r.Refine = true;
       r.Guaranteed = false;
       const Timing t = TimeFrames(b.Scene, this->Frames, this->SlowMs);
-      r.Frames = t.Frames;
-      r.MsMedian = t.Median;
-      r.MsMin = t.Min;
-      r.MsMax = t.Max;
+      r.SetTiming(t);
       r.MacrocellBuildMs = mapper->GetLastMacrocellMilliseconds();
       const int macrocellBuilds = mapper->GetMacrocellBuildCount();
       const int edits = t.Frames >= 3 ? 3 : 1;

@@ -97,7 +97,13 @@ struct FiberScene
     grab->SetInputBufferTypeToZBuffer();
     grab->ReadFrontBufferOff();
     grab->Update();
-    vtkDataArray* z = grab->GetOutput()->GetPointData()->GetScalars();
+    return this->DistancesFromDepth(grab->GetOutput()->GetPointData()->GetScalars());
+  }
+
+  /// Per pixel, the distance along the pixel's ray to the point of window depth z (one value
+  /// per pixel, rows from the bottom; 1 or NaN: nothing there, +inf).
+  std::vector<double> DistancesFromDepth(vtkDataArray* z)
+  {
     int* size = this->Window->GetSize();
     const fibersurfaces::TracerCamera camera = this->TracerCamera();
     std::vector<double> distances(static_cast<std::size_t>(size[0]) * size[1],
@@ -106,8 +112,8 @@ struct FiberScene
     {
       for (int i = 0; i < size[0]; ++i)
       {
-        const double depth = z->GetTuple1(j * size[0] + i);
-        if (depth >= 1.0)
+        const double depth = z->GetComponent(j * size[0] + i, 0);
+        if (!(depth < 1.0))
         {
           continue;
         }

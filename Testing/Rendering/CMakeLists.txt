@@ -3,6 +3,7 @@
 # CPU reference tracer.
 fibersurfaces_add_rendering_program(FiberRenderingTests
   TestFiberSurfaceAccuracy.cxx
+  TestFiberSurfaceDepthCoverage.cxx
   TestFiberSurfaceHardCases.cxx
   TestFiberSurfaceRendering.cxx)
 target_link_libraries(FiberRenderingTests PRIVATE GTest::gtest_main)

@@ -4,7 +4,10 @@ set(classes
 # GLSL lives in Shaders/*.glsl and is embedded as C strings at build time.
 set(sources)
 set(private_headers)
-foreach (shader IN ITEMS FiberSurfaceDeclarations FiberSurfaceFunctions FiberSurfaceRayCast FiberSurfaceExit)
+# One file per job: uniforms and limits, sampling (filters), range-space distance, traversal
+# (the sample loop), hits (refinement and shading), the ray cast body, the depth output.
+foreach (shader IN ITEMS FiberSurfaceDeclarations FiberSurfaceSampling FiberSurfaceDistance
+    FiberSurfaceTraversal FiberSurfaceShading FiberSurfaceRayCast FiberSurfaceExit)
   vtk_encode_string(
     INPUT         "${PROJECT_SOURCE_DIR}/Shaders/${shader}.glsl"
     NAME          "${shader}"

@@ -67,6 +67,11 @@ double MillisecondsSince(std::chrono::steady_clock::time_point start)
 }
 }
 
+// The shader keeps one polygon per component of a vec4 (distances, closed flags) and per
+// channel of the RGBA SDF texture.
+static_assert(vtkFiberSurfaceVolumeMapper::MaximumNumberOfPolygons == 4,
+  "fiber distances are packed one polygon per RGBA channel");
+
 struct vtkFiberSurfaceVolumeMapper::vtkInternals
 {
   vtkSmartPointer<vtkFiberPolygonSet> Polygons = vtkSmartPointer<vtkFiberPolygonSet>::New();
@@ -80,7 +85,7 @@ struct vtkFiberSurfaceVolumeMapper::vtkInternals
   int MacrocellSizeBuilt = 0;
   vtkMTimeType DistanceUploadTime = 0;
   vtkWeakPointer<vtkShaderProperty> InstalledOn;
-  int InstalledFilter = -1;
+  int InstalledVariant = -1; // the compiled-in choices of the installed shader
   int Dims[3] = { 1, 1, 1 };
   int RefusedDims[3] = { 0, 0, 0 }; // input size last refused for the 3D texture limit
   std::string Renderer;                // GL_RENDERER, read once
@@ -324,10 +329,19 @@ void vtkFiberSurfaceVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 void vtkFiberSurfaceVolumeMapper::InstallShaderReplacements(vtkVolume* vol)
 {
   vtkShaderProperty* shaderProperty = vol->GetShaderProperty();
-  // The reconstruction filter is compiled in (see FiberSurfaceFunctions.glsl), so it is part
-  // of what is installed; everything else is a uniform.
-  const int filter = 2 * (this->Interpolation == CUBIC_BSPLINE ? 1 : 0) + (this->ManualTrilinear ? 1 : 0);
-  if (this->Internals->InstalledOn == shaderProperty && this->Internals->InstalledFilter == filter)
+  // The reconstruction filter and whether open polylines are drawn are compiled in (see
+  // Shaders/FiberSurfaceSampling.glsl and FiberSurfaceDistance.glsl: a software rasteriser
+  // pays for code in the sample loop whether it runs or not), so they are part of what is
+  // installed; everything else is a uniform.
+  vtkFiberPolygonSet* polygons = this->Internals->Polygons;
+  bool openPolylines = false;
+  for (int p = 0; p < std::min(polygons->GetNumberOfPolygons(), MaximumNumberOfPolygons); ++p)
+  {
+    openPolylines = openPolylines || !polygons->GetClosed(p);
+  }
+  const bool bspline = this->Interpolation == CUBIC_BSPLINE;
+  const int variant = (bspline ? 4 : 0) + (this->ManualTrilinear ? 2 : 0) + (openPolylines ? 1 : 0);
+  if (this->Internals->InstalledOn == shaderProperty && this->Internals->InstalledVariant == variant)
   {
     return; // re-adding would change the shader MTime and force a rebuild
   }
@@ -339,19 +353,25 @@ void vtkFiberSurfaceVolumeMapper::InstallShaderReplacements(vtkVolume* vol)
   {
     // Pre-replacements (replaceFirst = true) run before the mapper's own substitutions, so a
     // replacement that keeps its tag still gets the mapper's code after ours.
-    shaderProperty->AddFragmentShaderReplacement(
-      "//VTK::Shading::Dec", true, FiberSurfaceFunctions, false);
+    // The replacement keeps its tag first, so the mapper's own declarations come before ours.
+    const std::string functions = std::string("//VTK::Shading::Dec\n") + FiberSurfaceSampling +
+      FiberSurfaceDistance + FiberSurfaceTraversal + FiberSurfaceShading;
+    shaderProperty->AddFragmentShaderReplacement("//VTK::Shading::Dec", true, functions, false);
     shaderProperty->AddFragmentShaderReplacement(
       "//VTK::Shading::Init", true, FiberSurfaceRayCast, false);
     shaderProperty->AddFragmentShaderReplacement("//VTK::Base::Exit", true, FiberSurfaceExit, false);
   }
-  const std::string declarations = std::string("#define FIBER_BSPLINE ") +
-    (this->Interpolation == CUBIC_BSPLINE ? "1" : "0") + "\n#define FIBER_MANUAL_TRILINEAR " +
-    (this->ManualTrilinear ? "1" : "0") + "\n" + FiberSurfaceDeclarations;
+  // The shader's array sizes come from the constants the uniforms are filled from.
+  const std::string declarations = "#define FIBER_MAX_POLYGONS " +
+    std::to_string(MaximumNumberOfPolygons) + "\n#define FIBER_MAX_VERTICES " +
+    std::to_string(MaximumNumberOfExactVertices) + "\n#define FIBER_MAX_LIGHTS " +
+    std::to_string(MaximumNumberOfLights) + "\n#define FIBER_BSPLINE " + (bspline ? "1" : "0") +
+    "\n#define FIBER_MANUAL_TRILINEAR " + (this->ManualTrilinear ? "1" : "0") +
+    "\n#define FIBER_OPEN_POLYLINES " + (openPolylines ? "1" : "0") + "\n" + FiberSurfaceDeclarations;
   shaderProperty->AddFragmentShaderReplacement(
     "//VTK::CustomUniforms::Dec", true, declarations, false);
   this->Internals->InstalledOn = shaderProperty;
-  this->Internals->InstalledFilter = filter;
+  this->Internals->InstalledVariant = variant;
 }
 
 void vtkFiberSurfaceVolumeMapper::UpdateTextures(vtkRenderer* ren)
@@ -467,34 +487,36 @@ void vtkFiberSurfaceVolumeMapper::WarnAboutLoopLimits()
     const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
     in.Renderer = renderer ? renderer : "unknown";
   }
-  // Mesa's llvmpipe (software OpenGL) ends every shader loop once one counter, shared by all
-  // loops of the shader, reaches 65535 iterations for a group of pixels; each fixed-step sample
-  // costs several iterations (the march, the per-polygon and per-vertex loops). Measured on the
-  // Prism test volume, rays lose surfaces beyond about 2000 samples, so say so rather than
-  // silently drop them. GPUs have no such limit.
+  // Mesa's llvmpipe (software OpenGL) ends a shader invocation once one counter, shared by
+  // all its loops, reaches LlvmpipeLoopIterations for a group of pixels; each fixed-step
+  // sample costs a few iterations (see LlvmpipeSampleBudget). Rays would silently lose the
+  // surfaces far along them, so say so. GPUs have no such limit.
   if (this->GuaranteedHits || in.Renderer.find("llvmpipe") == std::string::npos)
   {
     return;
   }
+  const int polygons = std::min(in.Polygons->GetNumberOfPolygons(), MaximumNumberOfPolygons);
+  const int budget = LlvmpipeSampleBudget(polygons);
   const double diagonal = std::sqrt(double(in.Dims[0] - 1) * (in.Dims[0] - 1) +
     double(in.Dims[1] - 1) * (in.Dims[1] - 1) + double(in.Dims[2] - 1) * (in.Dims[2] - 1));
   const double samples = diagonal / this->SegmentSize;
   const bool changed = this->SegmentSize != in.LoopWarningSegment ||
-    !std::equal(in.Dims, in.Dims + 3, in.LoopWarningDims);
-  if (samples > LlvmpipeSampleBudget && changed)
+    !std::equal(in.Dims, in.Dims + 3, in.LoopWarningDims) || polygons != in.LoopWarningPolygons;
+  if (samples > budget && changed)
   {
     vtkWarningMacro(<< "SegmentSize " << this->SegmentSize << " voxels gives up to "
                     << static_cast<long long>(samples) << " samples along the "
                     << static_cast<long long>(diagonal)
                     << "-voxel diagonal; llvmpipe (software OpenGL) stops shader loops after "
                        "about "
-                    << LlvmpipeSampleBudget
-                    << " samples per ray, so surfaces far along a ray may be missed. Use a "
-                       "segment of at least "
-                    << diagonal / LlvmpipeSampleBudget << " voxels, or a GPU.");
+                    << budget << " samples per ray with " << polygons
+                    << " polygon(s), so surfaces far along a ray may be missed. Use a segment "
+                       "of at least "
+                    << diagonal / budget << " voxels, or a GPU.");
   }
   if (changed)
   {
+    in.LoopWarningPolygons = polygons;
     in.LoopWarningSegment = this->SegmentSize;
     std::copy(in.Dims, in.Dims + 3, in.LoopWarningDims);
   }
@@ -593,11 +615,11 @@ void vtkFiberSurfaceVolumeMapper::UpdateUniforms(vtkRenderer* ren, vtkVolume* vo
   uniforms->SetUniformf("fiber_minimumStep", static_cast<float>(this->MinimumStep));
   uniforms->SetUniformi("fiber_polygonCount", in.PolygonCount);
   uniforms->SetUniform4f("fiber_closed", in.Closed);
-  uniforms->SetUniform4fv("fiber_colors", 4, in.Colors);
+  uniforms->SetUniform4fv("fiber_colors", MaximumNumberOfPolygons, in.Colors);
   uniforms->SetUniform2fv("fiber_vertices", MaximumNumberOfExactVertices,
     reinterpret_cast<const float(*)[2]>(in.Vertices.data()));
-  uniforms->SetUniform1iv("fiber_vertexStart", 4, in.VertexStart);
-  uniforms->SetUniform1iv("fiber_vertexCount", 4, in.VertexCount);
+  uniforms->SetUniform1iv("fiber_vertexStart", MaximumNumberOfPolygons, in.VertexStart);
+  uniforms->SetUniform1iv("fiber_vertexCount", MaximumNumberOfPolygons, in.VertexCount);
   uniforms->SetUniformf("fiber_sdfResolution", static_cast<float>(in.Distance->GetResolution()));
   vtkVolumeProperty* property = vol->GetProperty();
   const float material[4] = { static_cast<float>(property->GetAmbient()),
@@ -607,8 +629,8 @@ void vtkFiberSurfaceVolumeMapper::UpdateUniforms(vtkRenderer* ren, vtkVolume* vo
 
   // The renderer's lights, as directions towards the light in dataset space (positional
   // lights are taken as directional, from their focal point).
-  float lightDirection[4][3] = {};
-  float lightColor[4][3] = {};
+  float lightDirection[MaximumNumberOfLights][3] = {};
+  float lightColor[MaximumNumberOfLights][3] = {};
   int lightCount = 0;
   vtkNew<vtkMatrix4x4> worldToDataset;
   vtkMatrix4x4::Invert(vol->GetMatrix(), worldToDataset);
@@ -617,7 +639,7 @@ void vtkFiberSurfaceVolumeMapper::UpdateUniforms(vtkRenderer* ren, vtkVolume* vo
   lights->InitTraversal(it);
   while (vtkLight* light = lights->GetNextLight(it))
   {
-    if (!light->GetSwitch() || lightCount >= 4)
+    if (!light->GetSwitch() || lightCount >= MaximumNumberOfLights)
     {
       continue;
     }
@@ -641,8 +663,8 @@ void vtkFiberSurfaceVolumeMapper::UpdateUniforms(vtkRenderer* ren, vtkVolume* vo
     ++lightCount;
   }
   uniforms->SetUniformi("fiber_lightCount", lightCount);
-  uniforms->SetUniform3fv("fiber_lightDirection", 4, lightDirection);
-  uniforms->SetUniform3fv("fiber_lightColor", 4, lightColor);
+  uniforms->SetUniform3fv("fiber_lightDirection", MaximumNumberOfLights, lightDirection);
+  uniforms->SetUniform3fv("fiber_lightColor", MaximumNumberOfLights, lightColor);
   uniforms->SetUniformi("fiber_sdf", in.DistanceTexture->GetTextureUnit());
   uniforms->SetUniformi("fiber_macrocells", in.MacrocellTexture->GetTextureUnit());
   uniforms->SetUniformi("fiber_macrocellSpeed", in.SpeedTexture->GetTextureUnit());

@@ -28,8 +28,14 @@
  *   mapper (no shader rebuild) and take effect at the next render;
  * - a new field array, range or MacrocellSize repacks the fields / rebuilds the macrocells;
  * - the number of polygons is a uniform too (up to MaximumNumberOfPolygons);
- * - only the reconstruction filter (Interpolation, ManualTrilinear) is compiled into the
- *   shader, since a software rasteriser pays for both sides of a branch on the hot path.
+ * - only the reconstruction filter (Interpolation, ManualTrilinear) and whether any drawn
+ *   polygon is an open polyline are compiled into the shader, since a software rasteriser
+ *   pays for every statement in the sample loop, taken or not: opening the first polyline,
+ *   or closing the last, rebuilds the shader once.
+ *
+ * The shader's sample loop only walks the macrocells, samples and notes the first bracket
+ * that a boundary crosses; the crossing is located, sorted and shaded once, after the loop,
+ * which then continues behind translucent hits (Shaders/FiberSurfaceTraversal.glsl).
  *
  * Input errors (no image data, missing or multi-component arrays, cell data, too many
  * polygons or open-polyline vertices) are reported with vtkErrorMacro and nothing is drawn.
@@ -59,10 +65,20 @@ public:
   /// Vertices of all polygons together that the shader can hold (a uniform array): open
   /// polylines need them; closed polygons use them for exact distances.
   static constexpr int MaximumNumberOfExactVertices = 256;
+  /// The renderer's lights the shading uses (switched-on lights beyond these are ignored).
+  static constexpr int MaximumNumberOfLights = 4;
 
-  /// Fixed-step samples per ray that llvmpipe (Mesa's software OpenGL, which ends shader loops
-  /// after 65535 iterations) renders reliably, measured; beyond it the mapper warns.
-  static constexpr int LlvmpipeSampleBudget = 2000;
+  /// llvmpipe (Mesa's software OpenGL) ends a shader invocation's loops after this many
+  /// iterations of all its loops together. A fixed-step sample costs about
+  /// 1 + 2 * (polygons drawn) of them (the sample loop, and per polygon the distance loop and
+  /// at least one pass of its segment loop), so the mapper warns when a ray may need more
+  /// samples than LlvmpipeSampleBudget(polygons). Measured on the Prism test volume with one
+  /// triangle: 18 000 samples per ray render exactly, 27 000 lose 0.7 % of the pixels.
+  static constexpr int LlvmpipeLoopIterations = 65535;
+  static constexpr int LlvmpipeSampleBudget(int polygons)
+  {
+    return LlvmpipeLoopIterations / (1 + 2 * (polygons > 1 ? polygons : 1));
+  }
 
   ///@{
   /// Names of the two single-component point arrays (default "f1" and "f2").

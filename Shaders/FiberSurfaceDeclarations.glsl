@@ -1,6 +1,27 @@
-// Fiber surfaces: uniforms, in place of the custom-uniforms declarations of the volume ray caster's
-// fragment shader; vtkFiberSurfaceVolumeMapper sets their values through the volume's
-// fragment custom uniforms (which would otherwise declare samplers as int).
+// Fiber surfaces: uniforms, in place of the custom-uniforms declarations of the volume ray
+// caster's fragment shader; vtkFiberSurfaceVolumeMapper sets their values through the
+// volume's fragment custom uniforms (which would otherwise declare samplers as int).
+//
+// The mapper prepends, from its own C++ constants so that the two cannot drift:
+//   FIBER_MAX_POLYGONS      vtkFiberSurfaceVolumeMapper::MaximumNumberOfPolygons (4: the SDF
+//                           texture has one RGBA channel per polygon, distances are a vec4)
+//   FIBER_MAX_VERTICES      vtkFiberSurfaceVolumeMapper::MaximumNumberOfExactVertices
+//   FIBER_MAX_LIGHTS        vtkFiberSurfaceVolumeMapper::MaximumNumberOfLights
+//   FIBER_BSPLINE, FIBER_MANUAL_TRILINEAR   the reconstruction filter (compiled in)
+//   FIBER_OPEN_POLYLINES    1 when some drawn polygon is an open polyline (its chord test
+//                           is compiled in only then)
+#if FIBER_MAX_POLYGONS != 4
+#error "fiber distances are packed one polygon per vec4 component"
+#endif
+
+// Loop caps. Each iteration of the sample loop takes at most one sample and steps at most
+// one macrocell, so a ray needs about (samples + macrocells) iterations; GPUs never reach
+// this cap (llvmpipe ends every shader invocation far earlier, after 65535 loop iterations
+// of all loops together, see vtkFiberSurfaceVolumeMapper::LlvmpipeSampleBudget).
+#define FIBER_MAX_MARCH_ITERATIONS 1000000
+// Brackets with a crossing that one ray composites (translucent surfaces keep it going).
+#define FIBER_MAX_CROSSINGS 100000
+
 uniform sampler2D fiber_sdf;          // RGBA32F, one signed distance field per polygon
 uniform sampler3D fiber_macrocells;   // RGBA32F, (min1, max1, min2, max2) per macrocell
 uniform sampler3D fiber_macrocellSpeed; // R32F, bound on |du/ds| per macrocell (range/voxel)
@@ -14,13 +35,13 @@ uniform int fiber_refineSteps;        // secant/bisection iterations per bracket
 uniform int fiber_skipEmpty;          // 1: skip macrocells no boundary can cross
 uniform int fiber_polygonCount;
 uniform vec4 fiber_closed;            // per polygon: 1 closed, 0 open polyline
-uniform vec4 fiber_colors[4];         // per polygon RGBA (A < 1: translucent)
+uniform vec4 fiber_colors[FIBER_MAX_POLYGONS]; // per polygon RGBA (A < 1: translucent)
 uniform int fiber_exact;              // 1: exact distances from the vertices, 0: SDF texture
-uniform vec2 fiber_vertices[256];     // polygon vertices, normalised range space
-uniform int fiber_vertexStart[4];
-uniform int fiber_vertexCount[4];
+uniform vec2 fiber_vertices[FIBER_MAX_VERTICES]; // polygon vertices, normalised range space
+uniform int fiber_vertexStart[FIBER_MAX_POLYGONS];
+uniform int fiber_vertexCount[FIBER_MAX_POLYGONS];
 uniform float fiber_sdfResolution;
 uniform vec4 fiber_material;          // ambient, diffuse, specular, specular power
 uniform int fiber_lightCount;         // the renderer's lights that are on (0: a headlight)
-uniform vec3 fiber_lightDirection[4]; // towards each light, dataset space
-uniform vec3 fiber_lightColor[4];     // diffuse colour times intensity
+uniform vec3 fiber_lightDirection[FIBER_MAX_LIGHTS]; // towards each light, dataset space
+uniform vec3 fiber_lightColor[FIBER_MAX_LIGHTS];     // diffuse colour times intensity

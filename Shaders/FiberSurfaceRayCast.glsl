@@ -7,6 +7,7 @@
     vec3 dirIndex = normalize(g_dirStep) * fiber_dims;
     g_fiberDir = normalize(dirIndex);
     g_fiberRayDirDs = computeRayDirection();
+    fiberPolygonMasks();
 
     // Where the ray leaves the grid [0, dims - 1] and where opaque geometry stops it.
     vec3 safeDir = vec3(abs(g_fiberDir.x) > 1e-12 ? g_fiberDir.x : 1e-12,
@@ -22,10 +23,20 @@
     float tEnd = min(tExit, tTerm);
 
     g_fragColor = vec4(0.0);
-    g_fiberT0 = tStart;
     if (tEnd > tStart && fiber_polygonCount > 0)
     {
-      fiberTraverse(tStart, tEnd);
+      // The sample loop stops at each bracket a boundary crosses; its crossings are located,
+      // shaded and composited here, once, and the loop goes on behind translucent ones.
+      fiberBeginRay(tStart, tEnd);
+      for (int crossing = 0; crossing < FIBER_MAX_CROSSINGS && fiberFindCrossing(); ++crossing)
+      {
+        fiberResolveBracket();
+        fiberAcceptSample();
+        if (g_fiberDone)
+        {
+          break;
+        }
+      }
     }
     if (g_fiberFirstHit < 0.0)
     {

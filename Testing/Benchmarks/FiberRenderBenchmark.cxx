@@ -12,7 +12,10 @@
 // nothing about time.
 //
 //   FiberRenderBenchmark [--quick] [--json FILE] [--image N] [--section NAME]...
-//     sections: fiber, stock, edit (edit latency and volume scaling); default all
+//     sections: fiber, stock, edit (edit latency and volume scaling), frame (frame time of
+//     the default settings; not in the default set); default fiber, stock, edit
+//     --frames N: timed frames per measurement (default 3, quick 1)
+//     --dims N: the test presets' size in the frame section (default: 64, Revolution 128)
 //     --segments S1,S2,...: the fiber section's segment sizes (voxels)
 //     --dataset NAME (e.g. "Marschner-Lobb", "Isabel speed t30/t31"): only those data sets
 #include "FiberRenderHelpers.h"
@@ -25,6 +28,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -59,6 +63,8 @@ struct Options
   std::vector<std::string> Sections;
   std::vector<std::string> Datasets;
   std::vector<double> Segments; // overrides the fiber section's segment sizes
+  int Frames = -1;              // timed frames per measurement (-1: 3, quick 1)
+  int FrameDims = -1;           // the frame section's preset size (-1: per preset)
   bool WantsDataset(const std::string& name) const
   {
     return this->Datasets.empty() ||
@@ -66,7 +72,11 @@ struct Options
   }
   bool Wants(const char* section) const
   {
-    return this->Sections.empty() ||
+    if (this->Sections.empty())
+    {
+      return std::strcmp(section, "frame") != 0; // opt-in: it is for before/after runs
+    }
+    return
       std::find(this->Sections.begin(), this->Sections.end(), section) != this->Sections.end();
   }
 };
@@ -77,7 +87,17 @@ struct Timing
 {
   double Median = 0, Min = 0, Max = 0;
   int Frames = 0;
+  double CpuMedian = 0; // process CPU time per frame, all threads (llvmpipe's included)
 };
+
+/// CPU time of this process so far, all threads, in milliseconds: the work a frame costs,
+/// less sensitive than wall time to other processes on a shared machine.
+double ProcessCpuMilliseconds()
+{
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return 1e3 * t.tv_sec + 1e-6 * t.tv_nsec;
+}
 
 struct Record
 {
@@ -250,7 +270,7 @@ Timing TimeFrames(FiberScene& scene, int frames, double slowMs)
   {
     frames = 1;
   }
-  std::vector<double> ms;
+  std::vector<double> ms, cpu;
   for (int f = 0; f < frames; ++f)
   {
     // The last frame (f = frames - 1) renders at the starting position.
@@ -261,11 +281,14 @@ Timing TimeFrames(FiberScene& scene, int frames, double slowMs)
       away = wantAway;
     }
     const auto start = Clock::now();
+    const double cpuStart = ProcessCpuMilliseconds();
     scene.Render();
     ms.push_back(MillisecondsSince(start));
+    cpu.push_back(ProcessCpuMilliseconds() - cpuStart);
   }
   std::sort(ms.begin(), ms.end());
-  return { ms[ms.size() / 2], ms.front(), ms.back(), frames };
+  std::sort(cpu.begin(), cpu.end());
+  return { ms[ms.size() / 2], ms.front(), ms.back(), frames, cpu[cpu.size() / 2] };
 }
 
 /// The window's depth buffer as it is (no re-render, unlike vtkWindowToImageFilter's default).
@@ -385,7 +408,7 @@ struct BenchScene
   FiberScene Scene;
   vtkImageData* Volume = nullptr;
   const Dataset& Data;
-  BenchScene(const Dataset& d, int dims, int image)
+  BenchScene(const Dataset& d, int dims, int image, bool opaque = true)
     : Scene(d.Preset >= 0 ? d.Preset : static_cast<int>(vtkFiberTestVolume::PRISM), d.Preset >= 0 ? dims : 2, image, image)
     , Data(d)
   {
@@ -407,7 +430,10 @@ struct BenchScene
         std::exit(1);
       }
     }
-    MakeOpaque(this->Scene);
+    if (opaque)
+    {
+      MakeOpaque(this->Scene);
+    }
   }
   double Voxel() const
   {
@@ -743,6 +769,47 @@ struct Suite
     b.Scene.Renderer->RemoveVolume(stock.Volume);
   }
 
+  // Frame time of the default settings, fixed segments and guaranteed hits, per data set
+  // (by default Molecular Orbital 64^3 with its 3 polygons, one translucent, Revolution 128^3
+  // and the real pairs).
+  void FrameRows(const std::vector<Dataset>& datasets, int dims)
+  {
+    std::printf("## Frame time, default settings (segment 0.25, macrocell 8), %dx%d, the presets' own polygons\n\n",
+      this->Opt.Image, this->Opt.Image);
+    std::printf("| data | volume | polygons | mode | ms median | ms min | ms max | frames | CPU ms median (all threads) |\n"
+                "|---|---|---|---|---|---|---|---|---|\n");
+    for (const Dataset& d : datasets)
+    {
+      const bool standard = d.Preset == vtkFiberTestVolume::MOLECULAR_ORBITAL ||
+        d.Preset == vtkFiberTestVolume::REVOLUTION || d.Preset < 0;
+      if (this->Opt.Datasets.empty() ? !standard : !this->Opt.WantsDataset(d.Name))
+      {
+        continue;
+      }
+      const int size = dims > 0 ? dims : (d.Preset == vtkFiberTestVolume::REVOLUTION ? 128 : 64);
+      BenchScene b(d, size, this->Opt.Image, /*opaque=*/false);
+      for (bool guaranteed : { false, true })
+      {
+        b.Scene.Mapper->SetGuaranteedHits(guaranteed);
+        Record r;
+        r.Section = "frame";
+        r.Method = "fiber_mapper";
+        b.FillRecord(r);
+        r.Segment = b.Scene.Mapper->GetSegmentSize();
+        r.Macrocell = b.Scene.Mapper->GetMacrocellSize();
+        r.Refine = true;
+        r.Guaranteed = guaranteed;
+        const Timing t = TimeFrames(b.Scene, this->Frames, 1e9);
+        r.SetTiming(t);
+        this->Emit(r);
+        std::printf("| %s | %dx%dx%d | %d | %s | %.1f | %.1f | %.1f | %d | %.1f |\n", r.Dataset.c_str(), r.Dims[0],
+          r.Dims[1], r.Dims[2], r.Polygons, guaranteed ? "guaranteed" : "fixed", r.MsMedian, r.MsMin, r.MsMax, r.Frames,
+          t.CpuMedian);
+      }
+    }
+    std::printf("\n");
+  }
+
   // Edit latency and frame time against volume size (Molecular Orbital, fixed image).
   void EditRows(const std::vector<int>& sizes)
   {
@@ -940,9 +1007,18 @@ int main(int argc, char* argv[])
     {
       opt.Datasets.push_back(argv[++i]);
     }
+    else if (arg == "--frames" && i + 1 < argc)
+    {
+      opt.Frames = std::max(1, std::atoi(argv[++i]));
+    }
+    else if (arg == "--dims" && i + 1 < argc)
+    {
+      opt.FrameDims = std::max(2, std::atoi(argv[++i]));
+    }
     else
     {
-      std::cerr << "usage: FiberRenderBenchmark [--quick] [--json FILE] [--image N] [--section fiber|stock|edit]... [--dataset NAME]... [--segments S1,S2,...]\n";
+      std::cerr << "usage: FiberRenderBenchmark [--quick] [--json FILE] [--image N] [--section fiber|stock|edit|frame]... "
+                   "[--dataset NAME]... [--segments S1,S2,...] [--frames N] [--dims N]\n";
       return arg == "--help" ? 0 : 1;
     }
   }
@@ -954,7 +1030,7 @@ int main(int argc, char* argv[])
   const char* backend = std::getenv("VTK_SMP_BACKEND_IN_USE");
   vtkSMPTools::SetBackend(backend && *backend ? backend : "STDThread");
   suite.Json.Open(opt.JsonPath);
-  suite.Frames = opt.Quick ? 1 : 3;
+  suite.Frames = opt.Frames > 0 ? opt.Frames : (opt.Quick ? 1 : 3);
   suite.SlowMs = opt.Quick ? 1000.0 : 4000.0;
   std::setvbuf(stdout, nullptr, _IOLBF, 0); // rows appear as they are measured
   std::printf("# FiberRenderBenchmark%s: %dx%d images, median/min/max of %d frames (1 when a frame takes > %g s), "
@@ -1061,6 +1137,14 @@ int main(int argc, char* argv[])
       suite.StockRows(b, bands, samples, step);
     }
     std::printf("\n");
+  }
+
+  // 0. Frame time of the default settings (fixed segments and guaranteed hits), with the
+  // presets' own polygons and colours: the before/after measure of shader changes
+  // (Testing/Benchmarks/compare_frame_times.sh runs it against two builds of the mapper).
+  if (opt.Wants("frame"))
+  {
+    suite.FrameRows(datasets, opt.FrameDims);
   }
 
   // 3./4. Edit latency and scaling.

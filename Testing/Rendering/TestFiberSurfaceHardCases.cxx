@@ -210,11 +210,12 @@ TEST(FiberSurfaceHardCases, PlateauExactlyOnAPolygonEdge)
 
 TEST(FiberSurfaceHardCases, SegmentSizeExtremes)
 {
-  // A tiny segment must be as exact as the default. On llvmpipe, whose shader loops stop
-  // after 65535 iterations, 0.003 voxel (18 000 samples per ray here) loses surfaces far
-  // along the ray: the mapper must say so, and 0.03 voxel (1 800 samples) must be exact.
-  // 16 voxels (half the volume per step) may miss surfaces but must neither crash nor
-  // invent them, and the hits it finds are refined onto the surface.
+  // A tiny segment must be as exact as the default: 0.003 voxel is 18 000 samples per ray
+  // here. On llvmpipe, whose shader loops stop after 65535 iterations, 0.001 voxel (54 000
+  // samples) loses surfaces far along the ray: the mapper must say so. (Before the sample
+  // loop was flattened, 0.003 voxel already lost 36 % of the pixels.) 16 voxels (half the
+  // volume per step) may miss surfaces but must neither crash nor invent them, and the hits
+  // it finds are refined onto the surface.
   const int dims = 32;
   FiberScene scene(vtkFiberTestVolume::PRISM, dims, 96, 96);
   vtkNew<fibertest::MessageCollector> messages;
@@ -224,23 +225,17 @@ TEST(FiberSurfaceHardCases, SegmentSizeExtremes)
   scene.Mapper->SetSegmentSize(0.003);
   scene.Render();
   const std::string renderer = scene.Mapper->GetOpenGLRenderer();
-  const bool llvmpipe = renderer.find("llvmpipe") != std::string::npos;
-  DepthErrors fine = CompareDepths(scene.RenderedDistances(), reference, 2.0 / (dims - 1));
+  const DepthErrors fine = CompareDepths(scene.RenderedDistances(), reference, 2.0 / (dims - 1));
   Report("segment 0.003 voxel on " + renderer, fine);
-  if (llvmpipe)
-  {
-    EXPECT_TRUE(messages->WarningContains("llvmpipe (software OpenGL) stops shader loops"));
-    scene.Mapper->SetSegmentSize(0.03);
-    scene.Render();
-    fine = CompareDepths(scene.RenderedDistances(), reference, 2.0 / (dims - 1));
-    Report("segment 0.03 voxel", fine);
-  }
-  else
-  {
-    EXPECT_FALSE(messages->WarningContains("stops shader loops"));
-  }
   EXPECT_LE(fine.RmsVoxels, 0.02);
   EXPECT_LE(fine.MissedFraction + fine.FalseFraction, 0.005);
+  EXPECT_FALSE(messages->WarningContains("stops shader loops"));
+
+  scene.Mapper->SetSegmentSize(0.001);
+  scene.Render();
+  Report("segment 0.001 voxel", CompareDepths(scene.RenderedDistances(), reference, 2.0 / (dims - 1)));
+  const bool llvmpipe = renderer.find("llvmpipe") != std::string::npos;
+  EXPECT_EQ(messages->WarningContains("llvmpipe (software OpenGL) stops shader loops"), llvmpipe);
 
   scene.Mapper->SetSegmentSize(16.0);
   scene.Render();

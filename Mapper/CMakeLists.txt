@@ -1,4 +1,5 @@
 set(classes
+  vtkFiberFrameCompositor
   vtkFiberSurfaceVolumeMapper)
 
 # GLSL lives in Shaders/*.glsl and is embedded as C strings at build time.
@@ -7,7 +8,8 @@ set(private_headers)
 # One file per job: uniforms and limits, sampling (filters), range-space distance, traversal
 # (the sample loop), hits (refinement and shading), the ray cast body, the depth output.
 foreach (shader IN ITEMS FiberSurfaceDeclarations FiberSurfaceSampling FiberSurfaceDistance
-    FiberSurfaceTraversal FiberSurfaceShading FiberSurfaceRayCast FiberSurfaceExit)
+    FiberSurfaceTraversal FiberSurfaceShading FiberSurfaceRayCast FiberSurfaceExit
+    FiberSurfaceFrameComposite)
   vtk_encode_string(
     INPUT         "${PROJECT_SOURCE_DIR}/Shaders/${shader}.glsl"
     NAME          "${shader}"

@@ -4,15 +4,20 @@
 #include "FiberMacrocellGrid.h"
 #include "FiberRangeGeometry.h"
 #include "vtkFiberFieldPair.h"
+#include "vtkFiberFrameCompositor.h"
 #include "vtkFiberPolygonSet.h"
 #include "vtkFiberSignedDistanceField.h"
 
 #include "FiberSurfaceDeclarations.h"
+#include "FiberSurfaceDistance.h"
 #include "FiberSurfaceExit.h"
-#include "FiberSurfaceFunctions.h"
 #include "FiberSurfaceRayCast.h"
+#include "FiberSurfaceSampling.h"
+#include "FiberSurfaceShading.h"
+#include "FiberSurfaceTraversal.h"
 
 #include "vtkCallbackCommand.h"
+#include "vtkCamera.h"
 #include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
@@ -24,6 +29,7 @@
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLActor.h"
+#include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkPointData.h"
@@ -61,6 +67,48 @@ void ForwardMessage(vtkObject*, unsigned long event, void* clientData, void* cal
   }
 }
 
+/// vtkTextureObject's depth format that matches the depth buffer of the bound read
+/// framebuffer (DepthStencil for a packed depth-stencil buffer), or -1 when there is none.
+constexpr int DepthStencil = 1000;
+int ReadFramebufferDepthFormat()
+{
+  GLint framebuffer = 0;
+  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &framebuffer);
+  const GLenum attachment = framebuffer ? GL_DEPTH_ATTACHMENT : GL_DEPTH;
+  GLint objectType = GL_NONE, bits = 0, type = GL_NONE, stencil = 0;
+  glGetFramebufferAttachmentParameteriv(
+    GL_READ_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &objectType);
+  if (framebuffer && objectType == GL_NONE)
+  {
+    return -1;
+  }
+  glGetFramebufferAttachmentParameteriv(
+    GL_READ_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &bits);
+  glGetFramebufferAttachmentParameteriv(
+    GL_READ_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE, &type);
+  glGetFramebufferAttachmentParameteriv(
+    GL_READ_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE, &stencil);
+  if (bits == 24 && stencil == 8)
+  {
+    return DepthStencil;
+  }
+  if (type == GL_FLOAT)
+  {
+    return bits == 32 ? vtkTextureObject::Float32 : -1;
+  }
+  switch (bits)
+  {
+    case 16:
+      return vtkTextureObject::Fixed16;
+    case 24:
+      return vtkTextureObject::Fixed24;
+    case 32:
+      return vtkTextureObject::Fixed32;
+    default:
+      return -1;
+  }
+}
+
 double MillisecondsSince(std::chrono::steady_clock::time_point start)
 {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -91,15 +139,26 @@ struct vtkFiberSurfaceVolumeMapper::vtkInternals
   std::string Renderer;                // GL_RENDERER, read once
   double LoopWarningSegment = 0.0;     // segment and size of the last loop-limit check
   int LoopWarningDims[3] = { 0, 0, 0 };
+  int LoopWarningPolygons = 0;
   vtkMTimeType WarnedPolygonsTime = 0;
+
+  // Interactive frames: the reduced-resolution framebuffer and the compositor that draws it.
+  vtkSmartPointer<vtkOpenGLFramebufferObject> SubsampleFramebuffer;
+  vtkSmartPointer<vtkTextureObject> SubsampleColor;
+  vtkSmartPointer<vtkTextureObject> SubsampleDepth;
+  int SubsampleDepthFormat = -1;
+  vtkNew<vtkFiberFrameCompositor> Compositor;
+  // Seconds the last frame at each subsampling factor took (0: not measured yet), for the
+  // adaptive factor.
+  double FrameSeconds[MaximumAdaptiveSubsamplingFactor + 1] = {};
 
   // Uniform values prepared on the CPU.
   int PolygonCount = 0;
-  float Closed[4] = { 1, 1, 1, 1 };
-  float Colors[4][4] = {};
+  float Closed[MaximumNumberOfPolygons] = {};
+  float Colors[MaximumNumberOfPolygons][4] = {};
   std::vector<float> Vertices = std::vector<float>(2 * MaximumNumberOfExactVertices, 0.0f);
-  int VertexStart[4] = { 0, 0, 0, 0 };
-  int VertexCount[4] = { 0, 0, 0, 0 };
+  int VertexStart[MaximumNumberOfPolygons] = {};
+  int VertexCount[MaximumNumberOfPolygons] = {};
   bool Exact = true;
 };
 
@@ -206,6 +265,11 @@ void vtkFiberSurfaceVolumeMapper::SetManualTrilinear(bool manual)
 void vtkFiberSurfaceVolumeMapper::SetExactDistance(bool exact)
 {
   this->ExactDistance = exact;
+}
+
+void vtkFiberSurfaceVolumeMapper::SetInteractiveSubsamplingFactor(int factor)
+{
+  this->InteractiveSubsamplingFactor = std::min(8, std::max(0, factor));
 }
 
 void vtkFiberSurfaceVolumeMapper::SetMacrocellSize(int voxels)
@@ -734,7 +798,17 @@ void vtkFiberSurfaceVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     state->vtkglEnable(GL_CULL_FACE);
     state->vtkglCullFace(GL_BACK);
-    this->Superclass::GPURender(ren, vol);
+    const int factor = this->SubsamplingFactorFor(ren, vol);
+    const auto start = std::chrono::steady_clock::now();
+    this->LastSubsamplingFactor = factor > 1 && this->RenderSubsampled(ren, vol, factor) ? factor : 1;
+    if (this->LastSubsamplingFactor == 1)
+    {
+      this->Superclass::GPURender(ren, vol); // ends with glFinish: the time is the frame's
+    }
+    if (this->LastSubsamplingFactor <= MaximumAdaptiveSubsamplingFactor)
+    {
+      this->Internals->FrameSeconds[this->LastSubsamplingFactor] = 1e-3 * MillisecondsSince(start);
+    }
   }
   if (hadOverride)
   {
@@ -749,8 +823,191 @@ void vtkFiberSurfaceVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   this->Internals->DistanceTexture->Deactivate();
 }
 
+int vtkFiberSurfaceVolumeMapper::SubsamplingFactorFor(vtkRenderer* ren, vtkVolume* vol)
+{
+  const double allocated = vol->GetAllocatedRenderTime();
+  if (!this->InteractiveSubsampling || this->InteractiveSubsamplingFactor == 1 || !(allocated < 1.0) ||
+    ren->GetSelector())
+  {
+    return 1;
+  }
+  // Off screen, the renderer's viewport must be one piece of one image: no tiled rendering
+  // (large screenshots, tile displays), no stereo or off-axis projection.
+  vtkRenderWindow* window = ren->GetRenderWindow();
+  double tile[4];
+  window->GetTileViewport(tile);
+  int tileScale[2];
+  window->GetTileScale(tileScale);
+  vtkCamera* camera = ren->GetActiveCamera();
+  if (tileScale[0] != 1 || tileScale[1] != 1 || tile[0] != 0.0 || tile[1] != 0.0 || tile[2] != 1.0 ||
+    tile[3] != 1.0 || window->GetStereoRender() || camera->GetUseOffAxisProjection())
+  {
+    return 1;
+  }
+  // The scene's depth is downsampled with a scaling blit, which a multisampled framebuffer
+  // does not allow.
+  GLint samples = 0;
+  glGetIntegerv(GL_SAMPLE_BUFFERS, &samples);
+  if (samples > 0)
+  {
+    return 1;
+  }
+  if (this->InteractiveSubsamplingFactor > 0)
+  {
+    return this->InteractiveSubsamplingFactor;
+  }
+  // Adaptive: the smallest factor whose frame fits the allocated time. A factor not measured
+  // yet is estimated from the nearest measured one, frame time being about proportional to
+  // the number of rays.
+  const double* seconds = this->Internals->FrameSeconds;
+  for (int factor = 1; factor <= MaximumAdaptiveSubsamplingFactor; ++factor)
+  {
+    double estimate = seconds[factor];
+    for (int d = 1; estimate <= 0.0 && d < MaximumAdaptiveSubsamplingFactor; ++d)
+    {
+      for (int known : { factor - d, factor + d })
+      {
+        if (estimate <= 0.0 && known >= 1 && known <= MaximumAdaptiveSubsamplingFactor && seconds[known] > 0.0)
+        {
+          estimate = seconds[known] * known * known / (factor * factor);
+        }
+      }
+    }
+    if (estimate <= 0.0)
+    {
+      return 2; // nothing measured yet: the first frame is an interactive one
+    }
+    if (estimate <= allocated)
+    {
+      return factor;
+    }
+  }
+  return MaximumAdaptiveSubsamplingFactor;
+}
+
+bool vtkFiberSurfaceVolumeMapper::RenderSubsampled(vtkRenderer* ren, vtkVolume* vol, int factor)
+{
+  vtkInternals& in = *this->Internals;
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  vtkOpenGLState* state = window->GetState();
+  int full[2], origin[2];
+  ren->GetTiledSizeAndOrigin(full, full + 1, origin, origin + 1);
+  const int size[2] = { (full[0] + factor - 1) / factor, (full[1] + factor - 1) / factor };
+  if (full[0] < 2 || full[1] < 2)
+  {
+    return false;
+  }
+
+  // The framebuffer: premultiplied colour and a depth buffer of the scene's depth format (a
+  // depth blit needs equal formats), so that the scene's depth can be blitted into it.
+  const int depthFormat = ReadFramebufferDepthFormat();
+  if (in.SubsampleFramebuffer && depthFormat != in.SubsampleDepthFormat)
+  {
+    in.SubsampleFramebuffer->ReleaseGraphicsResources(window);
+    in.SubsampleFramebuffer = nullptr;
+  }
+  if (depthFormat < 0)
+  {
+    return false;
+  }
+  if (!in.SubsampleFramebuffer)
+  {
+    in.SubsampleColor = vtkSmartPointer<vtkTextureObject>::New();
+    in.SubsampleColor->SetContext(window);
+    in.SubsampleColor->Allocate2D(size[0], size[1], 4, VTK_UNSIGNED_CHAR);
+    in.SubsampleDepth = vtkSmartPointer<vtkTextureObject>::New();
+    in.SubsampleDepth->SetContext(window);
+    if (depthFormat == DepthStencil)
+    {
+      in.SubsampleDepth->AllocateDepthStencil(size[0], size[1]);
+    }
+    else
+    {
+      in.SubsampleDepth->AllocateDepth(size[0], size[1], depthFormat);
+    }
+    in.SubsampleDepthFormat = depthFormat;
+    in.SubsampleFramebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+    in.SubsampleFramebuffer->SetContext(window);
+    state->PushFramebufferBindings();
+    in.SubsampleFramebuffer->Bind();
+    in.SubsampleFramebuffer->AddColorAttachment(0, in.SubsampleColor);
+    in.SubsampleFramebuffer->AddDepthAttachment(in.SubsampleDepth);
+    const bool complete = in.SubsampleFramebuffer->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
+    state->PopFramebufferBindings();
+    if (!complete)
+    {
+      in.SubsampleFramebuffer = nullptr;
+      return false;
+    }
+  }
+  int last[2];
+  in.SubsampleFramebuffer->GetLastSize(last);
+  if (last[0] != size[0] || last[1] != size[1])
+  {
+    in.SubsampleFramebuffer->Resize(size[0], size[1]);
+  }
+
+  // Render into it: the scene's depth (nearest, downsampled) first, for the ray caster's
+  // termination and for the depth test, then the rays of every factor-th pixel. The
+  // renderer's viewport is narrowed for the ray caster, which takes its ray set-up from it.
+  {
+    state->PushFramebufferBindings();
+    in.SubsampleFramebuffer->Bind(GL_DRAW_FRAMEBUFFER);
+    state->vtkglBlitFramebuffer(origin[0], origin[1], origin[0] + full[0], origin[1] + full[1], 0, 0,
+      size[0], size[1], GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    in.SubsampleFramebuffer->Bind(GL_FRAMEBUFFER);
+    in.SubsampleFramebuffer->ActivateDrawBuffer(0);
+    vtkOpenGLState::ScopedglViewport viewportSaver(state);
+    vtkOpenGLState::ScopedglScissor scissorSaver(state);
+    vtkOpenGLState::ScopedglClearColor clearSaver(state);
+    state->vtkglViewport(0, 0, size[0], size[1]);
+    state->vtkglScissor(0, 0, size[0], size[1]);
+    state->vtkglClearColor(0.0, 0.0, 0.0, 0.0);
+    state->vtkglClear(GL_COLOR_BUFFER_BIT);
+    double viewport[4];
+    ren->GetViewport(viewport);
+    const int* windowSize = window->GetSize();
+    ren->SetViewport(0.0, 0.0, static_cast<double>(size[0]) / windowSize[0],
+      static_cast<double>(size[1]) / windowSize[1]);
+    this->Superclass::GPURender(ren, vol);
+    ren->SetViewport(viewport);
+    state->PopFramebufferBindings();
+  }
+
+  // Draw it into the viewport. The reduced image's aspect ratio differs slightly from the
+  // viewport's (sizes are rounded up), so the camera stretched it: map each pixel's ray back.
+  vtkCamera* camera = ren->GetActiveCamera();
+  const double aspect = static_cast<double>(full[0]) / full[1];
+  const double reducedAspect = static_cast<double>(size[0]) / size[1];
+  const double* centre = camera->GetWindowCenter();
+  float scale[2] = { 1.0f, 1.0f };
+  float offset[2] = { 0.0f, 0.0f };
+  const int axis = camera->GetUseHorizontalViewAngle() ? 1 : 0;
+  const double s = axis == 0 ? aspect / reducedAspect : reducedAspect / aspect;
+  scale[axis] = static_cast<float>(s);
+  offset[axis] = static_cast<float>(0.5 * (1.0 - s) * (1.0 + centre[axis]));
+  const int target[4] = { origin[0], origin[1], full[0], full[1] };
+  in.Compositor->UseTextures(in.SubsampleColor, in.SubsampleDepth);
+  in.Compositor->Draw(window, target, scale, offset);
+  return true;
+}
+
 void vtkFiberSurfaceVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
+  this->Internals->Compositor->ReleaseGraphicsResources(window);
+  for (auto* texture : { &this->Internals->SubsampleColor, &this->Internals->SubsampleDepth })
+  {
+    if (*texture)
+    {
+      (*texture)->ReleaseGraphicsResources(window);
+      *texture = nullptr;
+    }
+  }
+  if (this->Internals->SubsampleFramebuffer)
+  {
+    this->Internals->SubsampleFramebuffer->ReleaseGraphicsResources(window);
+    this->Internals->SubsampleFramebuffer = nullptr;
+  }
   if (this->Internals->DistanceTexture)
   {
     this->Internals->DistanceTexture->ReleaseGraphicsResources(window);
@@ -784,6 +1041,10 @@ void vtkFiberSurfaceVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Interpolation: " << (this->Interpolation == CUBIC_BSPLINE ? "Cubic B-Spline" : "Linear") << "\n";
   os << indent << "MinimumStep: " << this->MinimumStep << "\n";
   os << indent << "MacrocellSize: " << this->MacrocellSize << "\n";
+  os << indent << "InteractiveSubsampling: " << this->InteractiveSubsampling << " (factor "
+     << (this->InteractiveSubsamplingFactor ? std::to_string(this->InteractiveSubsamplingFactor) : "adaptive")
+     << ")\n";
+  os << indent << "LastSubsamplingFactor: " << this->LastSubsamplingFactor << "\n";
   os << indent << "DistanceFieldResolution: " << this->Internals->Distance->GetResolution() << "\n";
   os << indent << "LastDistanceFieldMilliseconds: " << this->LastDistanceFieldMilliseconds << "\n";
   os << indent << "LastMacrocellMilliseconds: " << this->LastMacrocellMilliseconds << "\n";

@@ -185,6 +185,27 @@ public:
   int GetDistanceFieldResolution();
   ///@}
 
+  ///@{
+  /// Interactive subsampling (default on): while the user interacts, frames are ray cast at
+  /// 1/factor of the viewport's resolution in each direction and drawn into the scene with
+  /// their depth, so that the surfaces keep occluding and being occluded by geometry; still
+  /// frames are full resolution. A frame is interactive when the volume's allocated render
+  /// time is below 1 s, VTK's convention (the render window's desired update rate:
+  /// vtkRenderWindowInteractor and ParaView's interactive renders set it high).
+  ///
+  /// InteractiveSubsamplingFactor 0 (the default) picks the factor per frame: the smallest of
+  /// 1 to MaximumAdaptiveSubsamplingFactor whose frame time, as last measured (or estimated
+  /// from another factor's, as the pixel count), fits the allocated render time. A fast GPU
+  /// thus stays at full resolution. 1 to 8 fix the factor. Neither is a shader change.
+  void SetInteractiveSubsampling(bool subsample) { this->InteractiveSubsampling = subsample; }
+  bool GetInteractiveSubsampling() const { return this->InteractiveSubsampling; }
+  void SetInteractiveSubsamplingFactor(int factor);
+  int GetInteractiveSubsamplingFactor() const { return this->InteractiveSubsamplingFactor; }
+  static constexpr int MaximumAdaptiveSubsamplingFactor = 4;
+  /// The subsampling factor of the last frame drawn (1: full resolution).
+  int GetLastSubsamplingFactor() const { return this->LastSubsamplingFactor; }
+  ///@}
+
   /// Milliseconds the last SDF rebuild + upload took (the cost of a polygon edit), and the
   /// last macrocell build (the cost of a data change).
   double GetLastDistanceFieldMilliseconds() const { return this->LastDistanceFieldMilliseconds; }
@@ -218,6 +239,14 @@ protected:
   /// Warns (once per segment size and volume size) when fixed segments need more samples per
   /// ray than llvmpipe's shader loop limit allows.
   void WarnAboutLoopLimits();
+  /// The subsampling factor for this frame: 1 for still frames, and during interaction the
+  /// chosen or adaptive factor where the frame can be drawn off screen (no tiles, picking or
+  /// multisampled framebuffer).
+  int SubsamplingFactorFor(vtkRenderer* ren, vtkVolume* vol);
+  /// Ray casts the frame at 1/factor resolution into an off-screen framebuffer that holds the
+  /// scene's depth, downsampled, and draws it into the viewport with its depth. False (and
+  /// nothing drawn) when the framebuffer cannot be made.
+  bool RenderSubsampled(vtkRenderer* ren, vtkVolume* vol, int factor);
 
   char* FiberArray1 = nullptr;
   char* FiberArray2 = nullptr;
@@ -235,6 +264,9 @@ protected:
   int DistanceFieldBuildCount = 0;
   int MacrocellBuildCount = 0;
   bool LastInputValid = false;
+  bool InteractiveSubsampling = true;
+  int InteractiveSubsamplingFactor = 0;
+  int LastSubsamplingFactor = 1;
 
 private:
   vtkFiberSurfaceVolumeMapper(const vtkFiberSurfaceVolumeMapper&) = delete;

@@ -86,6 +86,15 @@
         <Documentation>Step by range-space sphere tracing instead of fixed segments, so that
           no crossing thicker than the minimum step is missed.</Documentation>
       </IntVectorProperty>
+
+      <IntVectorProperty name="FiberInteractiveSubsampling" label="Fiber Interactive Subsampling"
+        command="SetFiberInteractiveSubsampling" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>While the view is being interacted with, ray cast at a reduced image
+          resolution (chosen so that a frame fits the interactive update rate) and write the
+          depth of every pixel, so that the surfaces keep occluding geometry; still renders are
+          full resolution.</Documentation>
+      </IntVectorProperty>
     </RepresentationProxy>
 
     <Extension name="UniformGridRepresentation">
@@ -105,6 +114,7 @@
             <Property name="FiberMacrocellSize"/>
             <Property name="FiberInterpolation"/>
             <Property name="FiberGuaranteedHits" panel_visibility="advanced"/>
+            <Property name="FiberInteractiveSubsampling" panel_visibility="advanced"/>
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                        property="Representation" value="Fiber Surface"/>

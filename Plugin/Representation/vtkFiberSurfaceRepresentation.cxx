@@ -198,6 +198,11 @@ void vtkFiberSurfaceRepresentation::SetFiberSegmentSize(double voxels)
   this->GetFiberMapper()->SetSegmentSize(voxels); // a uniform: no Modified
 }
 
+void vtkFiberSurfaceRepresentation::SetFiberInteractiveSubsampling(int subsample)
+{
+  this->GetFiberMapper()->SetInteractiveSubsampling(subsample != 0); // no shader change
+}
+
 void vtkFiberSurfaceRepresentation::SetFiberMacrocellSize(int voxels)
 {
   this->GetFiberMapper()->SetMacrocellSize(voxels);

@@ -18,7 +18,8 @@
  *   missing colours are taken from a small palette.
  * - FiberPolygonClosed: ClearFiberPolygonClosed + AddFiberPolygonClosed(flag) per polygon
  *   (missing: closed).
- * - FiberSegmentSize, FiberMacrocellSize, FiberInterpolation, FiberGuaranteedHits: forwarded.
+ * - FiberSegmentSize, FiberMacrocellSize, FiberInterpolation, FiberGuaranteedHits,
+ *   FiberInteractiveSubsampling: forwarded.
  *
  * The setters only stage values: the polygon set is rebuilt (and only when it really changed)
  * when the view renders. Neither a polygon edit nor one of the forwarded uniforms modifies the
@@ -93,6 +94,8 @@ public:
   void SetFiberInterpolation(int interpolation);
   /// Range-space sphere tracing instead of fixed segments.
   void SetFiberGuaranteedHits(int guaranteed);
+  /// Reduced resolution (with depth) during interactive renders; full resolution on still ones.
+  void SetFiberInteractiveSubsampling(int subsample);
 
   /// The mapper and the polygon set this representation drives (for tests and inspection).
   vtkFiberSurfaceVolumeMapper* GetFiberMapper();

@@ -16,6 +16,8 @@
 //     the default settings; not in the default set); default fiber, stock, edit
 //     --frames N: timed frames per measurement (default 3, quick 1)
 //     --dims N: the test presets' size in the frame section (default: 64, Revolution 128)
+//     --still-only: the frame section without interactive frames (the only ones that use
+//       mapper API newer than the shader restructure, see compare_frame_times.sh)
 //     --segments S1,S2,...: the fiber section's segment sizes (voxels)
 //     --dataset NAME (e.g. "Marschner-Lobb", "Isabel speed t30/t31"): only those data sets
 #include "FiberRenderHelpers.h"
@@ -65,6 +67,7 @@ struct Options
   std::vector<double> Segments; // overrides the fiber section's segment sizes
   int Frames = -1;              // timed frames per measurement (-1: 3, quick 1)
   int FrameDims = -1;           // the frame section's preset size (-1: per preset)
+  bool StillOnly = false;       // frame section: no interactive frames (for older mappers)
   bool WantsDataset(const std::string& name) const
   {
     return this->Datasets.empty() ||
@@ -111,6 +114,7 @@ struct Record
   int Macrocell = -1;          // voxels per macrocell edge (fiber mapper)
   int Refine = -1;             // bool: secant/bisection refinement on (fiber mapper)
   int Guaranteed = -1;         // bool (fiber mapper)
+  int Interactive = -1;        // bool: rendered as an interactive frame (frame section)
   std::string Interp = "linear";
   double Band = NaN;           // 2D TF band width, normalised range units (stock)
   double SampleDistance = NaN; // voxels (stock)
@@ -214,6 +218,7 @@ public:
     PutInt(os, "macrocell", r.Macrocell, r.Macrocell > 0);
     PutBool(os, "refine", r.Refine);
     PutBool(os, "guaranteed", r.Guaranteed);
+    PutBool(os, "interactive", r.Interactive);
     os << ",\"interp\":" << JsonString(r.Interp);
     Put(os, "band", r.Band);
     Put(os, "sample_distance", r.SampleDistance);
@@ -776,8 +781,8 @@ struct Suite
   {
     std::printf("## Frame time, default settings (segment 0.25, macrocell 8), %dx%d, the presets' own polygons\n\n",
       this->Opt.Image, this->Opt.Image);
-    std::printf("| data | volume | polygons | mode | ms median | ms min | ms max | frames | CPU ms median (all threads) |\n"
-                "|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("| data | volume | polygons | mode | ms median | ms min | ms max | frames | CPU ms median (all threads) "
+                "| subsampling factors |\n|---|---|---|---|---|---|---|---|---|---|\n");
     for (const Dataset& d : datasets)
     {
       const bool standard = d.Preset == vtkFiberTestVolume::MOLECULAR_ORBITAL ||
@@ -799,12 +804,69 @@ struct Suite
         r.Macrocell = b.Scene.Mapper->GetMacrocellSize();
         r.Refine = true;
         r.Guaranteed = guaranteed;
+        r.Interactive = false;
         const Timing t = TimeFrames(b.Scene, this->Frames, 1e9);
         r.SetTiming(t);
         this->Emit(r);
-        std::printf("| %s | %dx%dx%d | %d | %s | %.1f | %.1f | %.1f | %d | %.1f |\n", r.Dataset.c_str(), r.Dims[0],
-          r.Dims[1], r.Dims[2], r.Polygons, guaranteed ? "guaranteed" : "fixed", r.MsMedian, r.MsMin, r.MsMax, r.Frames,
-          t.CpuMedian);
+        std::printf("| %s | %dx%dx%d | %d | %s | %.1f | %.1f | %.1f | %d | %.1f | |\n", r.Dataset.c_str(),
+          r.Dims[0], r.Dims[1], r.Dims[2], r.Polygons, guaranteed ? "guaranteed" : "fixed", r.MsMedian, r.MsMin,
+          r.MsMax, r.Frames, t.CpuMedian);
+      }
+      if (this->Opt.StillOnly)
+      {
+        continue;
+      }
+      // Still and interactive frames interleaved (S I S I ...): an interactive frame is one
+      // at vtkRenderWindowInteractor's desired update rate while dragging (15/s).
+      b.Scene.Mapper->SetGuaranteedHits(false);
+      std::vector<double> ms[2], cpu[2];
+      std::vector<int> factors;
+      vtkCamera* camera = b.Scene.Renderer->GetActiveCamera();
+      for (int f = -2; f < 2 * this->Frames; ++f) // the first two: warm-up
+      {
+        const bool interactive = (f + 2) % 2 == 1;
+        b.Scene.Window->SetDesiredUpdateRate(interactive ? 15.0 : 0.0001);
+        camera->Azimuth(f % 4 < 2 ? 0.5 : -0.5);
+        const auto start = Clock::now();
+        const double cpuStart = ProcessCpuMilliseconds();
+        b.Scene.Render();
+        if (f >= 0)
+        {
+          ms[interactive].push_back(MillisecondsSince(start));
+          cpu[interactive].push_back(ProcessCpuMilliseconds() - cpuStart);
+          if (interactive)
+          {
+            factors.push_back(b.Scene.Mapper->GetLastSubsamplingFactor());
+          }
+        }
+      }
+      b.Scene.Window->SetDesiredUpdateRate(0.0001);
+      for (int interactive : { 0, 1 })
+      {
+        std::sort(ms[interactive].begin(), ms[interactive].end());
+        std::sort(cpu[interactive].begin(), cpu[interactive].end());
+        Record r;
+        r.Section = "frame";
+        r.Method = "fiber_mapper";
+        b.FillRecord(r);
+        r.Segment = b.Scene.Mapper->GetSegmentSize();
+        r.Macrocell = b.Scene.Mapper->GetMacrocellSize();
+        r.Refine = true;
+        r.Guaranteed = false;
+        r.Interactive = interactive;
+        r.SetTiming({ ms[interactive][ms[interactive].size() / 2], ms[interactive].front(), ms[interactive].back(),
+          static_cast<int>(ms[interactive].size()), cpu[interactive][cpu[interactive].size() / 2] });
+        this->Emit(r);
+        std::string factorList;
+        for (int factor : factors)
+        {
+          factorList += (factorList.empty() ? "" : ",") + std::to_string(factor);
+        }
+        std::printf("| %s | %dx%dx%d | %d | %s | %.1f | %.1f | %.1f | %d | %.1f | %s |\n", r.Dataset.c_str(),
+          r.Dims[0], r.Dims[1], r.Dims[2], r.Polygons,
+          interactive ? "fixed, interactive (interleaved)" : "fixed, still (interleaved)", r.MsMedian, r.MsMin,
+          r.MsMax, r.Frames, r.Frames ? cpu[interactive][cpu[interactive].size() / 2] : 0.0,
+          interactive ? factorList.c_str() : "1");
       }
     }
     std::printf("\n");
@@ -1011,6 +1073,10 @@ int main(int argc, char* argv[])
     {
       opt.Frames = std::max(1, std::atoi(argv[++i]));
     }
+    else if (arg == "--still-only")
+    {
+      opt.StillOnly = true;
+    }
     else if (arg == "--dims" && i + 1 < argc)
     {
       opt.FrameDims = std::max(2, std::atoi(argv[++i]));
@@ -1018,7 +1084,7 @@ int main(int argc, char* argv[])
     else
     {
       std::cerr << "usage: FiberRenderBenchmark [--quick] [--json FILE] [--image N] [--section fiber|stock|edit|frame]... "
-                   "[--dataset NAME]... [--segments S1,S2,...] [--frames N] [--dims N]\n";
+                   "[--dataset NAME]... [--segments S1,S2,...] [--frames N] [--dims N] [--still-only]\n";
       return arg == "--help" ? 0 : 1;
     }
   }

@@ -11,7 +11,8 @@
 # build/lib/paraview-5.11/plugins/FiberSurfaces); copy a build's bin/ and lib/ aside before a
 # change to keep its "before". The benchmark program is this build's; it runs against either
 # library through LD_LIBRARY_PATH (its RUNPATH yields to it), so it must only use mapper API
-# that both libraries have. Records go to build/benchmarks/compare-{a,b}.jsonl.
+# that both libraries have (it runs with --still-only: interactive frames need the newer
+# API). Records go to build/benchmarks/compare-{a,b}.jsonl.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
 [ $# -ge 2 ] || { echo "usage: $0 A_LIBDIR B_LIBDIR [--rounds R] [--frames F] [-- benchmark options]" >&2; exit 2; }
@@ -34,7 +35,7 @@ for r in $(seq "$rounds"); do
     dir=$a; [ $side = b ] && dir=$b
     echo "== round $r, $side ($dir)"
     LD_LIBRARY_PATH="$dir" VTK_SMP_BACKEND_IN_USE=STDThread xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" \
-      "$root/build/bin/FiberRenderBenchmark" --section frame --image 400 --frames "$frames" \
+      "$root/build/bin/FiberRenderBenchmark" --section frame --still-only --image 400 --frames "$frames" \
       --json "$out/compare-$side-round.jsonl" "${extra[@]}" | grep '^|' | grep -v -- '---' || true
     cat "$out/compare-$side-round.jsonl" >> "$out/compare-$side.jsonl"
   done
@@ -46,7 +47,10 @@ def load(path):
     runs = {}
     for line in open(path):
         r = json.loads(line)
-        key = (r["dataset"], "x".join(map(str, r["dims"])), "guaranteed" if r["guaranteed"] else "fixed")
+        mode = "guaranteed" if r["guaranteed"] else "fixed"
+        if r.get("interactive"):
+            mode += ", interactive"
+        key = (r["dataset"], "x".join(map(str, r["dims"])), mode)
         runs.setdefault(key, []).append(r["ms_median"])
         renderer = r["gl_renderer"]
     return runs, renderer

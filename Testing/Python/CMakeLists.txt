@@ -20,6 +20,16 @@ set_tests_properties(Python.FiberSurfaceRepresentation PROPERTIES
   TIMEOUT 180
   LABELS "python")
 
+# Colour and depth describe the same pixels in a ParaView view, still and interactive renders,
+# and the orientation-axes renderer's cleared block (the reported colour without depth).
+add_test(NAME Python.FiberSurfaceDepthCoverage
+  COMMAND ParaView::pvpython --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestFiberSurfaceDepthCoverage.py" "${_fibersurfaces_plugin}")
+set_tests_properties(Python.FiberSurfaceDepthCoverage PROPERTIES
+  PASS_REGULAR_EXPRESSION "TestFiberSurfaceDepthCoverage: ok"
+  TIMEOUT 300
+  LABELS "python")
+
 # Bad and awkward input to the representation: messages and what is drawn, case by case.
 add_test(NAME Python.FiberSurfaceBadInput
   COMMAND ParaView::pvpython --force-offscreen-rendering

@@ -5,6 +5,7 @@ fibersurfaces_add_rendering_program(FiberRenderingTests
   TestFiberSurfaceAccuracy.cxx
   TestFiberSurfaceDepthCoverage.cxx
   TestFiberSurfaceHardCases.cxx
+  TestFiberSurfaceInteractive.cxx
   TestFiberSurfaceRendering.cxx)
 target_link_libraries(FiberRenderingTests PRIVATE GTest::gtest_main)
 gtest_discover_tests(FiberRenderingTests

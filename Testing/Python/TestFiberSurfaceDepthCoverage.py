@@ -1,0 +1,147 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""Colour and depth of the 'Fiber Surface' representation describe the same pixels in a
+ParaView render view: every pixel with the surfaces' colour has a depth below 1 and the
+reverse, for the presets and several cameras, in still renders and in interactive renders
+(which the mapper ray casts at reduced resolution, writing the depth of every pixel).
+
+The depth is read when the scene's renderer ends. ParaView's orientation-axes renderer
+(layer 1, viewport [0, 0, 0.25, 0.25], Erase on) clears the depth of the lower-left block
+afterwards, hidden axes or not: a depth buffer read after the whole render shows colour
+without depth there for any representation, ParaView's own Surface included (checked
+below), which was the reported "block of pixels with colour but depth 1".
+Run as: pvpython TestFiberSurfaceDepthCoverage.py PLUGIN.so"""
+import sys
+
+import numpy as np
+from paraview.simple import *
+from vtkmodules.util import numpy_support
+from vtkmodules.vtkCommonCore import vtkFloatArray
+from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
+
+LoadPlugin(sys.argv[1], remote=False, ns=globals())
+SIZE = 256
+BACKGROUND = np.array([0.1, 0.1, 0.15]) * 255.0
+CAMERAS = [(2.6, -1.8, 1.4), (1.3, 0.4, 2.9), (-2.2, 2.4, -1.1)]
+
+
+def make_view():
+    view = CreateRenderView()
+    view.ViewSize = [SIZE, SIZE]
+    view.OrientationAxesVisibility = 0
+    view.UseColorPaletteForBackground = 0
+    view.Background = list(BACKGROUND / 255.0)
+    view.LODThreshold = 1e9  # never the outline LOD: interactive renders draw the surface
+    return view
+
+
+class SceneDepth:
+    """The depth buffer as the scene renderer leaves it (before the annotation layers)."""
+
+    def __init__(self, view):
+        self.window = view.GetRenderWindow()
+        self.depth = None
+        view.GetRenderer().AddObserver('EndEvent', self.grab)
+
+    def grab(self, caller, event):
+        values = vtkFloatArray()
+        self.window.GetZbufferData(0, 0, SIZE - 1, SIZE - 1, values)
+        self.depth = numpy_support.vtk_to_numpy(values).reshape(SIZE, SIZE).copy()
+
+
+def colour(view):
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(view.GetRenderWindow())
+    grab.ReadFrontBufferOff()
+    grab.ShouldRerenderOff()
+    grab.SetInputBufferTypeToRGB()
+    grab.Update()
+    rgb = numpy_support.vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars())
+    return (np.abs(rgb.reshape(SIZE, SIZE, 3).astype(float) - BACKGROUND) > 1.5).any(axis=2)
+
+
+def final_depth(view):
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(view.GetRenderWindow())
+    grab.ReadFrontBufferOff()
+    grab.ShouldRerenderOff()
+    grab.SetInputBufferTypeToZBuffer()
+    grab.Update()
+    return numpy_support.vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars()).reshape(SIZE, SIZE)
+
+
+def subsampling_factor(mapper):
+    # The plugin's classes are not Python-wrapped; PrintSelf (str) reports the last factor.
+    for line in str(mapper).splitlines():
+        if 'LastSubsamplingFactor:' in line:
+            return int(line.split(':')[1])
+    raise AssertionError('no LastSubsamplingFactor in the mapper\'s PrintSelf')
+
+
+def place(view, position):
+    view.CameraPosition = list(position)
+    view.CameraFocalPoint = [0.0, 0.0, 0.0]
+    view.CameraViewUp = [0.0, 0.0, 1.0]
+    view.CameraViewAngle = 30.0
+
+
+failures = []
+for preset in ['Revolution', 'Molecular Orbital', 'Prism']:
+    volume = FiberTestVolume(Preset=preset, Dimensions=[128, 128, 128])
+    view = make_view()
+    display = Show(volume, view)
+    display.Representation = 'Fiber Surface'
+    scene = SceneDepth(view)
+    Render(view)
+    mapper = None
+    volumes = view.GetRenderer().GetVolumes()
+    for i in range(volumes.GetNumberOfItems()):
+        m = volumes.GetItemAsObject(i).GetMapper()
+        if m is not None and m.GetClassName() == 'vtkFiberSurfaceVolumeMapper':
+            mapper = m
+    assert mapper is not None
+    for position in CAMERAS:
+        place(view, position)
+        for interactive in (False, True):
+            if interactive:
+                view.SMProxy.InteractiveRender()
+            else:
+                Render(view)
+            coloured = colour(view)
+            deep = scene.depth < 1.0
+            without_depth = int((coloured & ~deep).sum())
+            without_colour = int((deep & ~coloured).sum())
+            factor = subsampling_factor(mapper)
+            print(f'{preset} {position} {"interactive" if interactive else "still"} (factor {factor}): '
+                  f'{int(coloured.sum())} coloured, {without_depth} without depth, {without_colour} depth '
+                  f'without colour', flush=True)
+            if coloured.sum() < 1000 or without_depth or without_colour:
+                failures.append((preset, position, interactive))
+            if interactive and factor < 2:
+                failures.append((preset, position, 'interactive render at full resolution'))
+    Delete(display)
+    Delete(view)
+    Delete(volume)
+
+# The cause of the reported block: the final depth buffer of a stock Surface representation
+# has colour without depth in the lower-left quarter block, and only there.
+sphere = Sphere(Radius=1.0, ThetaResolution=64, PhiResolution=64)
+view = make_view()
+Show(sphere, view)
+scene = SceneDepth(view)
+Render(view)
+place(view, (1.3, 0.4, 2.9))
+Render(view)
+coloured = colour(view)
+after = coloured & ~(final_depth(view) < 1.0)
+during = coloured & ~(scene.depth < 1.0)
+block = SIZE // 4
+print(f'stock Surface: {int(after[:block, :block].sum())} pixels with colour but no final depth in the '
+      f'lower-left block, {int(after.sum() - after[:block, :block].sum())} elsewhere; '
+      f'{int(during.sum())} at the scene renderer\'s end', flush=True)
+if after[:block, :block].sum() < 1000:
+    failures.append('the stock Surface representation no longer shows the cleared block')
+Delete(view)
+Delete(sphere)
+
+assert not failures, failures
+print('TestFiberSurfaceDepthCoverage: ok')

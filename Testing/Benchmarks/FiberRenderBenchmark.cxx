@@ -1003,6 +1003,50 @@ struct Suite
         setting(best[0]).c_str(), ms(best[1]).c_str(), setting(best[1]).c_str(), ratio.c_str(), ms(best[2]).c_str(),
         setting(best[2]).c_str(), least.c_str());
     }
+    // Issues 11 and 14: at the least error the stock caster reaches on a data set, how much
+    // faster is each fiber method's fastest setting that reaches it too?
+    std::printf("\nAt the stock mapper's least error: per data set, the stock mapper's setting with the least missed + "
+                "false (wrong-surface pixels count as missed), and the fastest setting of each fiber method (trilinear) "
+                "with no more error. Goal: speed-up >= 4.\n\n");
+    std::printf("| data | stock: least missed + false | stock ms | method | fastest ms at that error | its setting | "
+                "speed-up |\n|---|---|---|---|---|---|---|\n");
+    for (const std::string& name : datasets)
+    {
+      auto error = [](const Record& r) { return r.Errors.MissedFraction + r.Errors.FalseFraction; };
+      const Record* stock = nullptr;
+      std::vector<std::string> methods;
+      for (const Record& r : this->Records)
+      {
+        if (r.Dataset != name)
+        {
+          continue;
+        }
+        if (r.Section == "stock" && (!stock || error(r) < error(*stock)))
+        {
+          stock = &r;
+        }
+        if (r.Section == "fiber" && std::find(methods.begin(), methods.end(), r.Method) == methods.end())
+        {
+          methods.push_back(r.Method);
+        }
+      }
+      for (const std::string& method : methods)
+      {
+        const Record* best = nullptr;
+        for (const Record& r : this->Records)
+        {
+          if (stock && r.Dataset == name && r.Section == "fiber" && r.Method == method && r.Interp == "linear" &&
+            error(r) <= error(*stock) && (!best || r.MsMedian < best->MsMedian))
+          {
+            best = &r;
+          }
+        }
+        std::printf("| %s | %s | %s | %s | %s | %s | %s |\n", name.c_str(),
+          stock ? Format("%.2f %%", 100.0 * error(*stock)).c_str() : "-", ms(stock).c_str(), method.c_str(),
+          ms(best).c_str(), best ? setting(best).c_str() : "none reaches it",
+          best && stock ? Format("%.1f", stock->MsMedian / best->MsMedian).c_str() : "-");
+      }
+    }
     std::printf("\n| edit goal | volume | edit CPU ms | <= 5 ms |\n|---|---|---|---|\n");
     const Record* previous = nullptr;
     std::vector<std::string> scaling;

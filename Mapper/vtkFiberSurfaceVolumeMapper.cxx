@@ -34,6 +34,7 @@
 #include "vtkOpenGLState.h"
 #include "vtkPointData.h"
 #include "vtkRenderer.h"
+#include "vtkScalarsToColors.h"
 #include "vtkShaderProperty.h"
 #include "vtkTextureObject.h"
 #include "vtkUniforms.h"
@@ -148,6 +149,24 @@ struct vtkFiberSurfaceVolumeMapper::vtkInternals
   vtkSmartPointer<vtkTextureObject> SubsampleDepth;
   int SubsampleDepthFormat = -1;
   vtkNew<vtkFiberFrameCompositor> Compositor;
+  // Colour by a point array: its scalars per point, the 3D texture of them and the table.
+  std::string ColorArray;
+  vtkSmartPointer<vtkScalarsToColors> ColorTable;
+  std::vector<float> ColorValues;
+  bool ColorByActive = false;    // this render colours by an array
+  vtkMTimeType ColorValuesTime = 0; // MTime of the array the values came from
+  std::string ColorValuesName;
+  int ColorValuesMode = -1;      // the table's vector mode and component they were made with
+  std::string WarnedColorArray;  // the missing array last warned about
+  bool ColorFieldUploaded = false;
+  vtkMTimeType ColorTableUploadTime = 0;
+  vtkSmartPointer<vtkTextureObject> ColorFieldTexture;
+  vtkSmartPointer<vtkTextureObject> ColorTableTexture;
+  static constexpr int ColorTableSize = 1024;
+  float ColorRange[2] = { 0.0f, 1.0f }; // log10 of the range for a log-scale table
+  bool ColorLog = false;
+  float ColorNan[4] = { 0.5f, 0.5f, 0.5f, 1.0f };
+
   // Seconds the last frame at each subsampling factor took (0: not measured yet), for the
   // adaptive factor.
   double FrameSeconds[MaximumAdaptiveSubsamplingFactor + 1] = {};
@@ -267,6 +286,154 @@ void vtkFiberSurfaceVolumeMapper::SetExactDistance(bool exact)
   this->ExactDistance = exact;
 }
 
+void vtkFiberSurfaceVolumeMapper::SetColorArray(const char* name)
+{
+  this->Internals->ColorArray = name ? name : ""; // the variant key rebuilds the shader
+}
+
+const char* vtkFiberSurfaceVolumeMapper::GetColorArray() const
+{
+  return this->Internals->ColorArray.c_str();
+}
+
+void vtkFiberSurfaceVolumeMapper::SetColorLookupTable(vtkScalarsToColors* table)
+{
+  this->Internals->ColorTable = table;
+}
+
+vtkScalarsToColors* vtkFiberSurfaceVolumeMapper::GetColorLookupTable()
+{
+  return this->Internals->ColorTable;
+}
+
+bool vtkFiberSurfaceVolumeMapper::GetLastColorByArray() const
+{
+  return this->Internals->ColorByActive;
+}
+
+void vtkFiberSurfaceVolumeMapper::PrepareColorField()
+{
+  vtkInternals& in = *this->Internals;
+  in.ColorByActive = false;
+  if (in.ColorArray.empty() || !in.ColorTable)
+  {
+    in.WarnedColorArray.clear();
+    return;
+  }
+  vtkImageData* image = vtkImageData::SafeDownCast(this->GetInputDataObject(0, 0));
+  vtkDataArray* array = image ? image->GetPointData()->GetArray(in.ColorArray.c_str()) : nullptr;
+  if (!array)
+  {
+    if (in.WarnedColorArray != in.ColorArray)
+    {
+      in.WarnedColorArray = in.ColorArray;
+      vtkWarningMacro(<< "Colour by '" << in.ColorArray << "': the input has no point array of that "
+                      << "name; the surfaces keep their polygons' colours.");
+    }
+    return;
+  }
+  in.WarnedColorArray.clear();
+  const int components = array->GetNumberOfComponents();
+  const bool magnitude = components > 1 && in.ColorTable->GetVectorMode() == vtkScalarsToColors::MAGNITUDE;
+  const int component = magnitude ? -1 : std::min(std::max(0, in.ColorTable->GetVectorComponent()), components - 1);
+  if (array->GetMTime() != in.ColorValuesTime || in.ColorValuesName != in.ColorArray ||
+    component != in.ColorValuesMode || in.ColorValues.size() != static_cast<std::size_t>(array->GetNumberOfTuples()))
+  {
+    const vtkIdType n = array->GetNumberOfTuples();
+    in.ColorValues.resize(static_cast<std::size_t>(n));
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      double value = 0.0;
+      if (component >= 0)
+      {
+        value = array->GetComponent(i, component);
+      }
+      else
+      {
+        for (int c = 0; c < components; ++c)
+        {
+          const double x = array->GetComponent(i, c);
+          value += x * x;
+        }
+        value = std::sqrt(value);
+      }
+      in.ColorValues[static_cast<std::size_t>(i)] = static_cast<float>(value);
+    }
+    in.ColorValuesTime = array->GetMTime();
+    in.ColorValuesName = in.ColorArray;
+    in.ColorValuesMode = component;
+    in.ColorFieldUploaded = false;
+  }
+  in.ColorByActive = true;
+}
+
+bool vtkFiberSurfaceVolumeMapper::UpdateColorTextures(vtkRenderer* ren)
+{
+  vtkInternals& in = *this->Internals;
+  if (!in.ColorByActive)
+  {
+    return false;
+  }
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  if (!in.ColorFieldTexture || !in.ColorFieldUploaded)
+  {
+    if (!in.ColorFieldTexture)
+    {
+      in.ColorFieldTexture = vtkSmartPointer<vtkTextureObject>::New();
+    }
+    in.ColorFieldTexture->SetContext(window);
+    in.ColorFieldTexture->SetMinificationFilter(vtkTextureObject::Linear);
+    in.ColorFieldTexture->SetMagnificationFilter(vtkTextureObject::Linear);
+    in.ColorFieldTexture->SetWrapS(vtkTextureObject::ClampToEdge);
+    in.ColorFieldTexture->SetWrapT(vtkTextureObject::ClampToEdge);
+    in.ColorFieldTexture->SetWrapR(vtkTextureObject::ClampToEdge);
+    in.ColorFieldTexture->Create3DFromRaw(
+      in.Dims[0], in.Dims[1], in.Dims[2], 1, VTK_FLOAT, in.ColorValues.data());
+    in.ColorFieldUploaded = true;
+  }
+  // The table, sampled over its range (in log10 for a log-scale table).
+  vtkScalarsToColors* table = in.ColorTable;
+  if (!in.ColorTableTexture || table->GetMTime() != in.ColorTableUploadTime)
+  {
+    const double* range = table->GetRange();
+    in.ColorLog = table->UsingLogScale() != 0 && range[0] > 0.0 && range[1] > 0.0;
+    const double lo = in.ColorLog ? std::log10(range[0]) : range[0];
+    const double hi = in.ColorLog ? std::log10(range[1]) : range[1];
+    in.ColorRange[0] = static_cast<float>(lo);
+    in.ColorRange[1] = static_cast<float>(hi > lo ? hi : lo + 1e-30);
+    std::vector<float> rgba(4 * vtkInternals::ColorTableSize);
+    for (int i = 0; i < vtkInternals::ColorTableSize; ++i)
+    {
+      const double x = lo + (hi - lo) * i / (vtkInternals::ColorTableSize - 1);
+      double rgb[3];
+      table->GetColor(in.ColorLog ? std::pow(10.0, x) : x, rgb);
+      for (int c = 0; c < 3; ++c)
+      {
+        rgba[4 * i + c] = static_cast<float>(rgb[c]);
+      }
+      rgba[4 * i + 3] = 1.0f;
+    }
+    double nan[3] = { 0.5, 0.5, 0.5 };
+    table->GetColor(std::nan(""), nan);
+    for (int c = 0; c < 3; ++c)
+    {
+      in.ColorNan[c] = static_cast<float>(nan[c]);
+    }
+    if (!in.ColorTableTexture)
+    {
+      in.ColorTableTexture = vtkSmartPointer<vtkTextureObject>::New();
+    }
+    in.ColorTableTexture->SetContext(window);
+    in.ColorTableTexture->SetMinificationFilter(vtkTextureObject::Linear);
+    in.ColorTableTexture->SetMagnificationFilter(vtkTextureObject::Linear);
+    in.ColorTableTexture->SetWrapS(vtkTextureObject::ClampToEdge);
+    in.ColorTableTexture->SetWrapT(vtkTextureObject::ClampToEdge);
+    in.ColorTableTexture->Create2DFromRaw(vtkInternals::ColorTableSize, 1, 4, VTK_FLOAT, rgba.data());
+    in.ColorTableUploadTime = table->GetMTime();
+  }
+  return true;
+}
+
 void vtkFiberSurfaceVolumeMapper::SetInteractiveSubsamplingFactor(int factor)
 {
   this->InteractiveSubsamplingFactor = std::min(8, std::max(0, factor));
@@ -380,6 +547,7 @@ void vtkFiberSurfaceVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     return;
   }
+  this->PrepareColorField();
   // The surface is the preimage of the polygon boundary under the trilinear interpolant;
   // nearest-neighbour sampling (vtkVolumeProperty's default) would terrace it into voxels.
   if (vol && vol->GetProperty() &&
@@ -404,7 +572,9 @@ void vtkFiberSurfaceVolumeMapper::InstallShaderReplacements(vtkVolume* vol)
     openPolylines = openPolylines || !polygons->GetClosed(p);
   }
   const bool bspline = this->Interpolation == CUBIC_BSPLINE;
-  const int variant = (bspline ? 4 : 0) + (this->ManualTrilinear ? 2 : 0) + (openPolylines ? 1 : 0);
+  const bool colorBy = this->Internals->ColorByActive;
+  const int variant =
+    (colorBy ? 8 : 0) + (bspline ? 4 : 0) + (this->ManualTrilinear ? 2 : 0) + (openPolylines ? 1 : 0);
   if (this->Internals->InstalledOn == shaderProperty && this->Internals->InstalledVariant == variant)
   {
     return; // re-adding would change the shader MTime and force a rebuild
@@ -431,7 +601,8 @@ void vtkFiberSurfaceVolumeMapper::InstallShaderReplacements(vtkVolume* vol)
     std::to_string(MaximumNumberOfExactVertices) + "\n#define FIBER_MAX_LIGHTS " +
     std::to_string(MaximumNumberOfLights) + "\n#define FIBER_BSPLINE " + (bspline ? "1" : "0") +
     "\n#define FIBER_MANUAL_TRILINEAR " + (this->ManualTrilinear ? "1" : "0") +
-    "\n#define FIBER_OPEN_POLYLINES " + (openPolylines ? "1" : "0") + "\n" + FiberSurfaceDeclarations;
+    "\n#define FIBER_OPEN_POLYLINES " + (openPolylines ? "1" : "0") +
+    "\n#define FIBER_COLOR_BY " + (colorBy ? "1" : "0") + "\n" + FiberSurfaceDeclarations;
   shaderProperty->AddFragmentShaderReplacement(
     "//VTK::CustomUniforms::Dec", true, declarations, false);
   this->Internals->InstalledOn = shaderProperty;
@@ -732,6 +903,14 @@ void vtkFiberSurfaceVolumeMapper::UpdateUniforms(vtkRenderer* ren, vtkVolume* vo
   uniforms->SetUniformi("fiber_sdf", in.DistanceTexture->GetTextureUnit());
   uniforms->SetUniformi("fiber_macrocells", in.MacrocellTexture->GetTextureUnit());
   uniforms->SetUniformi("fiber_macrocellSpeed", in.SpeedTexture->GetTextureUnit());
+  if (in.ColorByActive && in.ColorFieldTexture && in.ColorTableTexture)
+  {
+    uniforms->SetUniformi("fiber_colorField", in.ColorFieldTexture->GetTextureUnit());
+    uniforms->SetUniformi("fiber_colorTable", in.ColorTableTexture->GetTextureUnit());
+    uniforms->SetUniform2f("fiber_colorRange", in.ColorRange);
+    uniforms->SetUniformi("fiber_colorLog", in.ColorLog ? 1 : 0);
+    uniforms->SetUniform4f("fiber_colorNan", in.ColorNan);
+  }
 }
 
 void vtkFiberSurfaceVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
@@ -769,6 +948,12 @@ void vtkFiberSurfaceVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   this->Internals->DistanceTexture->Activate();
   this->Internals->MacrocellTexture->Activate();
   this->Internals->SpeedTexture->Activate();
+  const bool colorBy = this->UpdateColorTextures(ren);
+  if (colorBy)
+  {
+    this->Internals->ColorFieldTexture->Activate();
+    this->Internals->ColorTableTexture->Activate();
+  }
   this->UpdateUniforms(ren, vol);
 
   // Fiber surfaces write depth: ask the base class to leave the GL state to us, and set the
@@ -817,6 +1002,11 @@ void vtkFiberSurfaceVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   else
   {
     keys->Remove(vtkOpenGLActor::GLDepthMaskOverride());
+  }
+  if (colorBy)
+  {
+    this->Internals->ColorTableTexture->Deactivate();
+    this->Internals->ColorFieldTexture->Deactivate();
   }
   this->Internals->SpeedTexture->Deactivate();
   this->Internals->MacrocellTexture->Deactivate();
@@ -995,7 +1185,8 @@ bool vtkFiberSurfaceVolumeMapper::RenderSubsampled(vtkRenderer* ren, vtkVolume* 
 void vtkFiberSurfaceVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Internals->Compositor->ReleaseGraphicsResources(window);
-  for (auto* texture : { &this->Internals->SubsampleColor, &this->Internals->SubsampleDepth })
+  for (auto* texture : { &this->Internals->SubsampleColor, &this->Internals->SubsampleDepth,
+         &this->Internals->ColorFieldTexture, &this->Internals->ColorTableTexture })
   {
     if (*texture)
     {
@@ -1023,6 +1214,7 @@ void vtkFiberSurfaceVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
   }
   this->Internals->MacrocellPairTime = 0;
   this->Internals->DistanceUploadTime = 0;
+  this->Internals->ColorFieldUploaded = false;
   this->Superclass::ReleaseGraphicsResources(window);
 }
 
@@ -1045,6 +1237,8 @@ void vtkFiberSurfaceVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
      << (this->InteractiveSubsamplingFactor ? std::to_string(this->InteractiveSubsamplingFactor) : "adaptive")
      << ")\n";
   os << indent << "LastSubsamplingFactor: " << this->LastSubsamplingFactor << "\n";
+  os << indent << "ColorArray: " << (this->Internals->ColorArray.empty() ? "(none)" : this->Internals->ColorArray)
+     << (this->Internals->ColorByActive ? " (colouring)" : "") << "\n";
   os << indent << "DistanceFieldResolution: " << this->Internals->Distance->GetResolution() << "\n";
   os << indent << "LastDistanceFieldMilliseconds: " << this->LastDistanceFieldMilliseconds << "\n";
   os << indent << "LastMacrocellMilliseconds: " << this->LastMacrocellMilliseconds << "\n";

@@ -51,6 +51,7 @@ class vtkFiberFieldPair;
 class vtkFiberPolygonSet;
 class vtkFiberSignedDistanceField;
 class vtkImageData;
+class vtkScalarsToColors;
 class vtkTextureObject;
 
 class FIBERSURFACESMAPPER_EXPORT vtkFiberSurfaceVolumeMapper : public vtkOpenGLGPUVolumeRayCastMapper
@@ -186,6 +187,22 @@ public:
   ///@}
 
   ///@{
+  /// Colour by a point array (ParaView's Color By): each surface takes the colour of this
+  /// array's value at the hit, through ColorLookupTable (its range, log scale and NaN
+  /// colour; a vector array by the table's vector mode: its magnitude or one component),
+  /// instead of its polygon's colour; the polygon's opacity stays. Null or empty (the
+  /// default), or no table: the polygons' colours. The array is interpolated trilinearly.
+  /// Starting or stopping colouring by an array rebuilds the shader once; changing the
+  /// array's values or the table only uploads a texture.
+  void SetColorArray(const char* name);
+  const char* GetColorArray() const;
+  void SetColorLookupTable(vtkScalarsToColors* table);
+  vtkScalarsToColors* GetColorLookupTable();
+  /// Did the last render colour by an array? (false when none is set, or it was not found)
+  bool GetLastColorByArray() const;
+  ///@}
+
+  ///@{
   /// Interactive subsampling (default on): while the user interacts, frames are ray cast at
   /// 1/factor of the viewport's resolution in each direction and drawn into the scene with
   /// their depth, so that the surfaces keep occluding and being occluded by geometry; still
@@ -233,6 +250,12 @@ protected:
   /// Checks the input and arrays, packs the field pair and hands it to the base class as its
   /// scalars. False (after an error message) when there is nothing valid to draw.
   bool PrepareInput();
+  /// The scalar values of ColorArray per point (float), when colouring by an array; warns
+  /// (once per name) when the array is missing.
+  void PrepareColorField();
+  /// Uploads the colour field and the lookup table when they changed; true when colouring
+  /// by an array.
+  bool UpdateColorTextures(vtkRenderer* ren);
   void InstallShaderReplacements(vtkVolume* vol);
   void UpdateTextures(vtkRenderer* ren);
   void UpdateUniforms(vtkRenderer* ren, vtkVolume* vol);

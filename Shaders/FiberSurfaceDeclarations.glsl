@@ -10,6 +10,7 @@
 //   FIBER_BSPLINE, FIBER_MANUAL_TRILINEAR   the reconstruction filter (compiled in)
 //   FIBER_OPEN_POLYLINES    1 when some drawn polygon is an open polyline (its chord test
 //                           is compiled in only then)
+//   FIBER_COLOR_BY          1 when the surfaces are coloured by a point array
 #if FIBER_MAX_POLYGONS != 4
 #error "fiber distances are packed one polygon per vec4 component"
 #endif
@@ -45,3 +46,11 @@ uniform vec4 fiber_material;          // ambient, diffuse, specular, specular po
 uniform int fiber_lightCount;         // the renderer's lights that are on (0: a headlight)
 uniform vec3 fiber_lightDirection[FIBER_MAX_LIGHTS]; // towards each light, dataset space
 uniform vec3 fiber_lightColor[FIBER_MAX_LIGHTS];     // diffuse colour times intensity
+
+#if FIBER_COLOR_BY
+uniform sampler3D fiber_colorField;   // R32F, the colouring array's scalar per point
+uniform sampler2D fiber_colorTable;   // RGBA32F, the lookup table sampled over its range
+uniform vec2 fiber_colorRange;        // the table's range (log10 of it for a log scale)
+uniform int fiber_colorLog;           // 1: log-scale table
+uniform vec4 fiber_colorNan;          // the table's colour for NaN
+#endif

@@ -55,6 +55,26 @@ float fiberWindowDepth(vec3 q)
   return (ndcZ * gl_DepthRange.diff + gl_DepthRange.near + gl_DepthRange.far) * 0.5;
 }
 
+#if FIBER_COLOR_BY
+/// The colouring array's colour at index-space point q, through the lookup table.
+vec3 fiberColorByArray(vec3 q)
+{
+  float value = texture(fiber_colorField, (q + vec3(0.5)) / fiber_dims).r;
+  if (fiber_colorLog == 1)
+  {
+    // Zero and negative values lie below any log-scale range.
+    value = value > 0.0 ? log(value) / log(10.0) : fiber_colorRange.x - 1.0;
+  }
+  if (!(value == value))
+  {
+    return fiber_colorNan.rgb;
+  }
+  float size = float(textureSize(fiber_colorTable, 0).x);
+  float x = clamp((value - fiber_colorRange.x) / (fiber_colorRange.y - fiber_colorRange.x), 0.0, 1.0);
+  return texture(fiber_colorTable, vec2((x * (size - 1.0) + 0.5) / size, 0.5)).rgb;
+}
+#endif
+
 /// Shades the hit of polygon `poly` at t and composites it front to back.
 void fiberComposite(int poly, int segment, float t)
 {
@@ -89,7 +109,11 @@ void fiberComposite(int poly, int segment, float t)
   }
   // Blinn-Phong with the renderer's lights (directional, as VTK's default headlight is);
   // with none switched on, a headlight at the camera.
+#if FIBER_COLOR_BY
+  vec3 base = fiberColorByArray(q);
+#else
   vec3 base = fiber_colors[poly].rgb;
+#endif
   vec3 color = base * fiber_material.x;
   int lights = fiber_lightCount;
   for (int i = 0; i < max(lights, 1); ++i)

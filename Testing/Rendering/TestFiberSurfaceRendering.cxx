@@ -8,6 +8,7 @@
 #include "vtkActor.h"
 #include "vtkCellData.h"
 #include "vtkLight.h"
+#include "vtkLookupTable.h"
 #include "vtkMath.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkDoubleArray.h"
@@ -328,4 +329,68 @@ TEST(FiberSurfaceRendering, BadInputIsReportedAndNothingIsDrawn)
   scene.Polygons->AddPolygon(line, 3, true);
   scene.Render();
   EXPECT_TRUE(messages->WarningContains("polygon 0 is ignored: a closed polygon has zero area"));
+}
+
+TEST(FiberSurfaceRendering, ColorByAPointArrayThroughTheLookupTable)
+{
+  // Colour by f2 (= z on the Revolution vase) with a blue-to-red table over [-1, 1]: the
+  // lighting scales red and blue alike and the specular term adds to both, so a pixel is
+  // redder than blue exactly where the hit's z is above 0. The hit's z comes from the depth.
+  FiberScene scene(vtkFiberTestVolume::REVOLUTION, 48, 240, 240);
+  vtkNew<vtkLookupTable> table;
+  table->SetHueRange(0.667, 0.0); // blue to red
+  table->SetSaturationRange(1.0, 1.0);
+  table->SetValueRange(1.0, 1.0);
+  table->SetTableRange(-1.0, 1.0);
+  table->Build();
+  scene.Mapper->SetColorArray("f2");
+  scene.Mapper->SetColorLookupTable(table);
+  scene.Render();
+  EXPECT_TRUE(scene.Mapper->GetLastColorByArray());
+  scene.SavePNG(std::string(FIBERSURFACES_TEMPORARY_DIR) + "/FiberColorByF2.png");
+  const std::vector<double> distances = scene.RenderedDistances();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(scene.Window);
+  grab->ReadFrontBufferOff();
+  grab->ShouldRerenderOff();
+  grab->Update();
+  vtkDataArray* rgb = grab->GetOutput()->GetPointData()->GetScalars();
+  const fibersurfaces::TracerCamera camera = scene.TracerCamera();
+  std::size_t checked = 0, agreeing = 0;
+  for (int j = 0; j < 240; ++j)
+  {
+    for (int i = 0; i < 240; ++i)
+    {
+      const std::size_t p = static_cast<std::size_t>(j) * 240 + i;
+      if (!std::isfinite(distances[p]))
+      {
+        continue;
+      }
+      fibersurfaces::Vec3 o, d;
+      camera.Ray(i + 0.5, j + 0.5, 240, 240, o, d);
+      const double z = o[2] + distances[p] * d[2];
+      if (std::abs(z) < 0.1)
+      {
+        continue;
+      }
+      const double redMinusBlue = rgb->GetComponent(p, 0) - rgb->GetComponent(p, 2);
+      ++checked;
+      agreeing += (redMinusBlue > 0.0) == (z > 0.0);
+    }
+  }
+  std::printf("colour by f2: %zu pixels checked, %zu with the table's side of the range\n", checked, agreeing);
+  EXPECT_GT(checked, 5000u);
+  EXPECT_GE(agreeing, 0.995 * checked);
+
+  // A missing array: a warning, and the polygons' colours.
+  vtkNew<fibertest::MessageCollector> messages;
+  messages->Attach(scene.Mapper);
+  scene.Mapper->SetColorArray("nothing");
+  scene.Render();
+  EXPECT_TRUE(messages->WarningContains("no point array"));
+  EXPECT_FALSE(scene.Mapper->GetLastColorByArray());
+  // Back to solid colour: the baseline of RevolutionImage (same scene at 300^2).
+  scene.Mapper->SetColorArray(nullptr);
+  scene.Window->SetSize(300, 300);
+  ExpectBaseline(scene, "FiberRevolution");
 }

@@ -15,6 +15,7 @@ set(sources
   FiberTestFunctions.cxx)
 set(headers
   FiberArrayChoice.h
+  FiberCommandLine.h
   FiberDefaultPolygon.h
   FiberMacrocellGrid.h
   FiberRangeGeometry.h

@@ -1,6 +1,6 @@
 # The main job program: FiberSurfacesRender (build/bin). It renders a test volume's fiber
 # surfaces with the GPU mapper into a PNG (default), or with --histogram the joint
-# histogram with the control polygons.
+# histogram with the control polygons, drawn by the editor's vtkFiberHistogramChart.
 
 set(_fibersurfaces_render_vtk_modules
   CommonCore
@@ -33,6 +33,7 @@ endforeach ()
 
 add_executable(FiberSurfacesRender FiberSurfacesRender.cxx)
 target_link_libraries(FiberSurfacesRender PRIVATE
+  FiberSurfaces::Editor
   FiberSurfaces::Filters
   FiberSurfaces::Mapper
   ${_fibersurfaces_render_vtk_targets})
@@ -56,10 +57,12 @@ if (FIBERSURFACES_BUILD_TESTING)
   # forgives 2-pixel shifts) and exits non-zero above the threshold. Run under a display
   # (xvfb-run -a ctest ...).
   #
-  # Threshold 10 (vtkTesting's "ImageError"), measured with Xvfb + llvmpipe at 400x400:
-  # reruns 0; legend font size +-1 pt 1.8-3.5; line width 1..6 px 0; one polygon vertex moved
-  # by 0.05 data units 1.3-10; moved by 0.1 data units (any vertex, either axis) 25-77;
-  # histogram drawn half a bin off (the bin-centre/corner mix-up) 740.
+  # The chart is the polygon editor's vtkFiberHistogramChart (filled polygons, square vertex
+  # markers). Threshold 10 (vtkTesting's "ImageError"), measured with Xvfb + llvmpipe at
+  # 400x400: reruns 0; one polygon vertex moved by 0.05 data units 1.8-19, by 0.1 (four
+  # vertices, either axis) 22-36; the program's former hand-built chart (outline only, round
+  # markers, fonts 1 pt larger) 4.8. Earlier, with that chart: legend font size +-1 pt
+  # 1.8-3.5; histogram drawn half a bin off (the bin-centre/corner mix-up) 740.
   set(_fibersurfaces_histogram_image_threshold 10)
   add_test(NAME Main.HistogramImage
     COMMAND FiberSurfacesRender

@@ -5,13 +5,10 @@
  * Generates an analytic bivariate test volume (vtkFiberTestVolume), and renders an image of it
  * offscreen into a PNG. Modes:
  *
- *   --histogram (default, the only mode for now)
- *       the joint histogram of (f1, f2) (vtkFiberJointHistogram, log10(1 + count)) with the
- *       preset's default fiber surface control polygons drawn on top in data units.
- *
- * A later "surface" mode (GPU ray casting with vtkFiberSurfaceVolumeMapper) goes beside
- * RenderHistogram(): add an enumerator to Mode, an option in ParseArguments() and a
- * RenderSurface(const Options&) called from main().
+ *   (default) the preset's fiber surfaces, ray cast by vtkFiberSurfaceVolumeMapper;
+ *   --histogram the joint histogram of (f1, f2) (vtkFiberJointHistogram) with the preset's
+ *       control polygons drawn over it in data units, by the polygon editor's chart
+ *       (vtkFiberHistogramChart), without interaction.
  *
  * With --compare BASELINE the written PNG is compared against BASELINE with vtkTesting (the
  * image comparison of VTK's regression tests); the exit status is non-zero when the difference
@@ -19,39 +16,27 @@
  */
 
 #include "FiberTestFunctions.h"
+#include "vtkFiberHistogramChart.h"
 #include "vtkFiberJointHistogram.h"
 #include "vtkFiberPolygonSet.h"
 #include "vtkFiberSurfaceVolumeMapper.h"
 #include "vtkFiberTestVolume.h"
 
-#include "vtkAxis.h"
 #include "vtkCamera.h"
-#include "vtkChartHistogram2D.h"
-#include "vtkColorLegend.h"
-#include "vtkColorTransferFunction.h"
-#include "vtkContext2D.h"
-#include "vtkContextItem.h"
 #include "vtkContextScene.h"
 #include "vtkContextView.h"
 #include "vtkDataArray.h"
-#include "vtkDoubleArray.h"
-#include "vtkFieldData.h"
 #include "vtkGenericRenderWindowInteractor.h"
 #include "vtkImageData.h"
-#include "vtkInformation.h"
 #include "vtkNew.h"
-#include "vtkObjectFactory.h"
 #include "vtkPNGWriter.h"
-#include "vtkPlotLine.h"
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
-#include "vtkTable.h"
 #include "vtkTesting.h"
 #include "vtkTextProperty.h"
-#include "vtkVector.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtkWindowToImageFilter.h"
@@ -73,37 +58,6 @@
 
 namespace
 {
-/// A line of text at a fixed scene position (pixels from the lower left corner).
-class FiberTextItem : public vtkContextItem
-{
-public:
-  static FiberTextItem* New();
-  vtkTypeMacro(FiberTextItem, vtkContextItem);
-
-  std::string Text;
-  vtkVector2f Position{ 0.f, 0.f };
-  vtkNew<vtkTextProperty> TextProperties;
-
-  bool Paint(vtkContext2D* painter) override
-  {
-    if (this->Text.empty())
-    {
-      return true;
-    }
-    painter->ApplyTextProp(this->TextProperties);
-    painter->DrawString(this->Position.GetX(), this->Position.GetY(), this->Text);
-    return true;
-  }
-
-protected:
-  FiberTextItem() = default;
-  ~FiberTextItem() override = default;
-
-private:
-  FiberTextItem(const FiberTextItem&) = delete;
-  void operator=(const FiberTextItem&) = delete;
-};
-vtkStandardNewMacro(FiberTextItem);
 
 enum class Mode
 {
@@ -434,33 +388,6 @@ private:
 #endif
 };
 
-/// Colour map of log10(1 + count): white for empty bins through blue-grey to near black, so
-/// that the control polygons (saturated colours) stand out.
-vtkSmartPointer<vtkColorTransferFunction> MakeTransferFunction(double maximum)
-{
-  auto tf = vtkSmartPointer<vtkColorTransferFunction>::New();
-  // The top is rounded up to a tenth so that the legend's end label stays short.
-  const double top = maximum > 0.0 ? std::ceil(maximum * 10.0 - 1e-9) / 10.0 : 1.0;
-  tf->SetColorSpaceToLab();
-  tf->AddRGBPoint(0.0, 1.0, 1.0, 1.0);
-  tf->AddRGBPoint(0.15 * top, 0.80, 0.82, 0.86);
-  tf->AddRGBPoint(0.55 * top, 0.42, 0.45, 0.52);
-  tf->AddRGBPoint(top, 0.06, 0.06, 0.09);
-  tf->Build();
-  return tf;
-}
-
-void StyleAxis(vtkAxis* axis, const char* title, const double range[2])
-{
-  axis->SetTitle(title);
-  axis->SetBehavior(vtkAxis::FIXED);
-  axis->SetRange(range[0], range[1]);
-  axis->SetGridVisible(false);
-  axis->GetTitleProperties()->SetFontSize(16);
-  axis->GetTitleProperties()->SetBold(true);
-  axis->GetLabelProperties()->SetFontSize(13);
-}
-
 /// Writes the window's pixels to `path`; false (with a message) when that fails.
 bool WritePNG(vtkRenderWindow* window, const std::string& path)
 {
@@ -492,9 +419,11 @@ int CompareWithBaseline(const std::string& image, const std::string& baseline, d
   }
   std::string tempDir = vtksys::SystemTools::GetFilenamePath(
     vtksys::SystemTools::CollapseFullPath(image));
+  // vtkTesting reads a relative baseline path under its data root (/VTKData): pass it whole.
+  const std::string baselinePath = vtksys::SystemTools::CollapseFullPath(baseline);
   vtkNew<vtkTesting> testing;
   testing->AddArgument("-V");
-  testing->AddArgument(baseline.c_str());
+  testing->AddArgument(baselinePath.c_str());
   testing->AddArgument("-T");
   testing->AddArgument(tempDir.c_str());
   const int result = testing->RegressionTest(image, threshold);
@@ -512,6 +441,7 @@ int CompareWithBaseline(const std::string& image, const std::string& baseline, d
   return 1;
 }
 
+/// The joint histogram with the preset's polygons over it, drawn by the polygon editor's chart.
 int RenderHistogram(const Options& options)
 {
   const auto start = std::chrono::steady_clock::now();
@@ -523,70 +453,16 @@ int RenderHistogram(const Options& options)
   vtkNew<vtkFiberJointHistogram> histogram;
   histogram->SetInputConnection(volume->GetOutputPort());
   histogram->SetNumberOfBins(options.Bins, options.Bins);
-  histogram->SetLogScale(true);
   histogram->Update();
   vtkImageData* bins = histogram->GetOutput();
-  vtkDataArray* logCount = bins ? bins->GetPointData()->GetArray("LogCount") : nullptr;
-  if (!logCount || logCount->GetNumberOfTuples() == 0)
+  if (!bins || !bins->GetPointData()->GetArray("Count"))
   {
     std::cerr << "Error: the joint histogram could not be computed.\n";
     return 1;
   }
 
-  // Binned ranges in data units.
-  double ranges[2][2];
-  for (int c = 0; c < 2; ++c)
-  {
-    vtkDataArray* range = bins->GetFieldData()->GetArray(c == 0 ? "FiberRange1" : "FiberRange2");
-    if (!range || range->GetNumberOfTuples() < 2)
-    {
-      std::cerr << "Error: the joint histogram has no FiberRange" << c + 1 << ".\n";
-      return 1;
-    }
-    ranges[c][0] = range->GetTuple1(0);
-    ranges[c][1] = range->GetTuple1(1);
-  }
-  double maxLog = logCount->GetRange()[1];
-
-  // vtkPlotHistogram2D draws point (i, j) of its image as the cell whose LOWER-LEFT corner
-  // is the point (GetBounds() adds one spacing at the top/right). The joint histogram puts
-  // its points at the bin centres, so hand the chart a shallow copy moved by half a bin: the
-  // drawn cells then cover exactly the bins [min + i w, min + (i + 1) w].
-  vtkNew<vtkImageData> drawn;
-  drawn->ShallowCopy(bins);
-  drawn->GetPointData()->SetActiveScalars("LogCount");
-  {
-    double origin[3], spacing[3];
-    bins->GetOrigin(origin);
-    bins->GetSpacing(spacing);
-    drawn->SetOrigin(origin[0] - 0.5 * spacing[0], origin[1] - 0.5 * spacing[1], origin[2]);
-  }
-
   vtkNew<vtkFiberPolygonSet> polygons;
   volume->GetDefaultPolygons(polygons);
-
-  // View: the binned range, widened to show every polygon vertex, plus a small margin.
-  double view[2][2] = { { ranges[0][0], ranges[0][1] }, { ranges[1][0], ranges[1][1] } };
-  for (int p = 0; p < polygons->GetNumberOfPolygons(); ++p)
-  {
-    for (const auto& v : polygons->GetVertices(p))
-    {
-      for (int c = 0; c < 2; ++c)
-      {
-        if (std::isfinite(v[c]))
-        {
-          view[c][0] = std::min(view[c][0], v[c]);
-          view[c][1] = std::max(view[c][1], v[c]);
-        }
-      }
-    }
-  }
-  for (int c = 0; c < 2; ++c)
-  {
-    const double margin = 0.03 * (view[c][1] - view[c][0]);
-    view[c][0] -= margin;
-    view[c][1] += margin;
-  }
 
   DisplayConnection display; // before the view: outlives its window
   vtkNew<vtkContextView> contextView;
@@ -606,98 +482,18 @@ int RenderHistogram(const Options& options)
   window->SetWindowName("FiberSurfacesRender");
   contextView->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
 
-  vtkNew<vtkChartHistogram2D> chart;
-  contextView->GetScene()->AddItem(chart);
-  chart->SetInputData(drawn);
-  auto transfer = MakeTransferFunction(maxLog);
-  chart->SetTransferFunction(transfer);
-  chart->SetRenderEmpty(true);
-  chart->SetAutoAxes(false);
-  // Fixed plot rectangle (the automatic layout ignores SetBorders), leaving room for the
-  // axis labels and titles, the chart title, and on the right for the colour legend, which
-  // vtkChartHistogram2D places just outside the plot area.
-  const float left = 75.f, bottom = 60.f, right = 130.f, top = 45.f;
-  chart->SetLayoutStrategy(vtkChart::AXES_TO_RECT);
-  chart->SetSize(vtkRectf(left, bottom, std::max(10.f, options.Width - left - right),
-    std::max(10.f, options.Height - bottom - top)));
-
+  // The editor's chart, shown and never interacted with: it fits the view to the binned
+  // ranges and every polygon.
+  vtkNew<vtkFiberHistogramChart> chart;
+  chart->SetPolygons(polygons);
+  chart->SetFieldNames("f1", "f2");
+  chart->SetHistogram(bins);
   std::ostringstream title;
   title << fibersurfaces::TestPresetName(options.Preset) << " (" << options.Dimensions
         << "^3 samples, " << options.Bins << "x" << options.Bins << " bins)";
   chart->SetTitle(title.str());
   chart->GetTitleProperties()->SetFontSize(options.Width < 600 ? 14 : 18);
-
-  const char* names[2] = { "f1", "f2" };
-  for (int c = 0; c < 2; ++c)
-  {
-    const char* arrayName = histogram->GetInputArrayInformation(c)->Get(
-      vtkDataObject::FIELD_NAME());
-    if (arrayName && *arrayName)
-    {
-      names[c] = arrayName;
-    }
-  }
-  StyleAxis(chart->GetAxis(vtkAxis::BOTTOM), names[0], view[0]);
-  StyleAxis(chart->GetAxis(vtkAxis::LEFT), names[1], view[1]);
-
-  // Colour legend: vtkColorLegend draws its own (vertical) title over its tick labels, so
-  // the title is a separate text item above the legend's top end instead.
-  chart->SetShowLegend(true);
-  if (auto* legend = vtkColorLegend::SafeDownCast(chart->GetLegend()))
-  {
-    legend->GetLabelProperties()->SetFontSize(12);
-  }
-  vtkNew<FiberTextItem> legendTitle;
-  legendTitle->Text = "log10(1 + count)";
-  legendTitle->Position = vtkVector2f(options.Width - 6.f, options.Height - top + 16.f);
-  legendTitle->TextProperties->SetFontSize(13);
-  legendTitle->TextProperties->SetColor(0.0, 0.0, 0.0);
-  legendTitle->TextProperties->SetJustificationToRight();
-  legendTitle->TextProperties->SetVerticalJustificationToBottom();
-  contextView->GetScene()->AddItem(legendTitle);
-
-  // Control polygons: one line plot each, closed ones closed by repeating the first vertex.
-  for (int p = 0; p < polygons->GetNumberOfPolygons(); ++p)
-  {
-    const auto vertices = polygons->GetCleanVertices(p);
-    if (vertices.empty())
-    {
-      continue;
-    }
-    const bool closed = polygons->GetClosed(p);
-    vtkNew<vtkTable> table;
-    vtkNew<vtkDoubleArray> xs, ys;
-    xs->SetName(names[0]);
-    ys->SetName(names[1]);
-    for (const auto& v : vertices)
-    {
-      xs->InsertNextValue(v[0]);
-      ys->InsertNextValue(v[1]);
-    }
-    if (closed && vertices.size() > 2)
-    {
-      xs->InsertNextValue(vertices.front()[0]);
-      ys->InsertNextValue(vertices.front()[1]);
-    }
-    table->AddColumn(xs);
-    table->AddColumn(ys);
-
-    double rgba[4];
-    polygons->GetColor(p, rgba);
-    auto* line = vtkPlotLine::SafeDownCast(chart->AddPlot(vtkChart::LINE));
-    if (!line)
-    {
-      std::cerr << "Error: could not add a line plot to the chart.\n";
-      return 1;
-    }
-    line->SetInputData(table, 0, 1);
-    line->SetColorF(rgba[0], rgba[1], rgba[2], rgba[3]);
-    line->SetWidth(3.0);
-    line->SetMarkerStyle(vtkPlotPoints::CIRCLE);
-    line->SetMarkerSize(8.0);
-    line->SetLabel("polygon " + std::to_string(p));
-  }
-
+  contextView->GetScene()->AddItem(chart);
   contextView->Render();
   if (!WritePNG(window, options.Output))
   {

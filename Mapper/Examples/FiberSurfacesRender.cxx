@@ -1,20 +1,26 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * FiberSurfacesRender: the main job program.
+ * FiberSurfacesRender: the main program.
  *
- * Generates an analytic bivariate test volume (vtkFiberTestVolume), and renders an image of it
- * offscreen into a PNG. Modes:
- *
- *   (default) the preset's fiber surfaces, ray cast by vtkFiberSurfaceVolumeMapper;
- *   --histogram the joint histogram of (f1, f2) (vtkFiberJointHistogram) with the preset's
- *       control polygons drawn over it in data units, by the polygon editor's chart
- *       (vtkFiberHistogramChart), without interaction.
+ * Renders the fiber surfaces of two scalar fields offscreen into a PNG, ray cast by
+ * vtkFiberSurfaceVolumeMapper, or with --histogram their joint histogram with the control
+ * polygons drawn over it (vtkFiberHistogramChart, the polygon editor's chart, without
+ * interaction). The fields come from
+ *   - the user's files: --input A [--input B] (FiberInputVolume.h: VTK's image readers, two
+ *     files paired on one grid, the arrays chosen as the Fiber Surface representation does),
+ *   - or an analytic test volume (--preset, vtkFiberTestVolume; the default).
+ * The polygons come from --polygons FILE.fsp (vtkFiberPolygonSet's text form, as Data/*.fsp)
+ * or --polygon "x,y;x,y;..." (repeatable), else the preset's own, else for files the
+ * representation's default box, which is printed so that it can be edited and passed back.
  *
  * With --compare BASELINE the written PNG is compared against BASELINE with vtkTesting (the
- * image comparison of VTK's regression tests); the exit status is non-zero when the difference
- * exceeds --threshold. This is what the ctest "Main.HistogramImage" runs.
+ * image comparison of VTK's regression tests); the exit status is 1 when the difference
+ * exceeds --threshold, or more pixels than --changed-pixels changed. Exit status 2: a bad
+ * command line or bad input (with a message).
  */
 
+#include "FiberCommandLine.h"
+#include "FiberInputVolume.h"
 #include "FiberTestFunctions.h"
 #include "vtkFiberHistogramChart.h"
 #include "vtkFiberJointHistogram.h"
@@ -29,6 +35,7 @@
 #include "vtkGenericRenderWindowInteractor.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
+#include "vtkPNGReader.h"
 #include "vtkPNGWriter.h"
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
@@ -43,10 +50,11 @@
 #include "vtksys/SystemTools.hxx"
 
 #include <algorithm>
-#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
+#include <limits>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -58,16 +66,19 @@
 
 namespace
 {
-
 enum class Mode
 {
-  Surface,  // the fiber surfaces, ray cast on the GPU by vtkFiberSurfaceVolumeMapper
+  Surface,  // the fiber surfaces, ray cast by vtkFiberSurfaceVolumeMapper
   Histogram // the joint histogram with the control polygons drawn over it
 };
 
 struct Options
 {
   Mode RenderMode = Mode::Surface;
+  std::vector<std::string> Inputs;
+  std::string Arrays[2]; // empty: chosen as the representation does
+  std::string PolygonFile;
+  std::vector<std::vector<fibersurfaces::Point2>> Polygons; // --polygon, in order
   double SegmentSize = 0.25; // voxels
   bool Guaranteed = false;
   fibersurfaces::TestPreset Preset = fibersurfaces::TestPreset::MolecularOrbital;
@@ -78,239 +89,157 @@ struct Options
   std::string Output = "fibersurface.png";
   std::string Baseline; // --compare: empty means no comparison
   double Threshold = 10.0; // vtkTesting's ImageError; see Mapper/Examples/CMakeLists.txt
+  double MaxChangedPercent = 100.0; // --changed-pixels: share of pixels allowed to change
 };
 
-constexpr int MinDimensions = 2, MaxDimensions = 1024;
-constexpr int MinBins = 1, MaxBins = 4096;
 constexpr int MinSize = 64, MaxSize = 8192;
+/// A pixel counts as changed (--changed-pixels) when a channel differs by more than this.
+constexpr int ChangedPixelLevels = 8;
 
-void PrintUsage(std::ostream& os, const char* program)
+std::string PresetList()
 {
-  os << "Usage: " << program
-     << " [--histogram] [--preset NAME] [--dims N] [--bins N] [--size WxH] [--output PATH]\n"
-        "       [--segment S] [--guaranteed] [--compare BASELINE.png [--threshold T]]\n"
-        "\n"
-        "  By default renders the preset's fiber surfaces (its default control polygons) with\n"
-        "  the GPU mapper, and prints the render times.\n"
-        "  --histogram       render the joint histogram of (f1, f2) with the control polygons\n"
-        "                    instead\n"
-        "  --segment S       march segment in voxels for the surfaces (default 0.25)\n"
-        "  --guaranteed      guaranteed-hit marching (range-space sphere tracing)\n"
-        "  --preset NAME     test volume preset (default \"Molecular Orbital\"); one of:\n"
-        "                   ";
+  std::string list;
   for (int i = 0; i < fibersurfaces::NumberOfTestPresets; ++i)
   {
-    os << (i ? ", " : " ") << '"'
-       << fibersurfaces::TestPresetName(static_cast<fibersurfaces::TestPreset>(i)) << '"';
+    list += std::string(i ? ", " : "") + '"' +
+      fibersurfaces::TestPresetName(static_cast<fibersurfaces::TestPreset>(i)) + '"';
   }
-  os << "\n"
-        "                    (case, spaces and dashes are ignored)\n"
-        "  --dims N          grid points per axis, "
-     << MinDimensions << ".." << MaxDimensions
-     << " (default 64)\n"
-        "  --bins N          histogram bins per axis, "
-     << MinBins << ".." << MaxBins
-     << " (default 256)\n"
-        "  --size WxH        image size in pixels, each "
-     << MinSize << ".." << MaxSize
-     << " (default 800x700)\n"
-        "  --output PATH     PNG to write (default fibersurface.png)\n"
-        "  --compare PATH    compare the written PNG with this baseline (vtkTesting);\n"
-        "                    exit status 1 when the difference exceeds the threshold\n"
-        "  --threshold T     allowed vtkTesting image difference (its ImageError; default 10,\n"
-        "                    which a polygon vertex moved by 0.1 data units exceeds)\n"
-        "  --help            this text\n";
+  return list;
 }
 
-bool ParseInt(const std::string& text, int lo, int hi, int* value)
+/// True to go on; else the program exits with *exitCode (0 after --help, 2 after a message).
+bool ParseArguments(int argc, char* argv[], Options* options, int* exitCode)
 {
-  if (text.empty() || std::isspace(static_cast<unsigned char>(text[0])))
+  bool histogram = false;
+  std::string presetName;
+  fibersurfaces::CommandLine cli("FiberSurfacesRender",
+    "Renders the fiber surfaces of two scalar fields, ray cast by vtkFiberSurfaceVolumeMapper, "
+    "into a PNG and prints the frame times; with --histogram, their joint histogram with the "
+    "control polygons instead. The fields come from one or two image files (--input), or from "
+    "an analytic test volume (--preset, the default). Polygons are in data units of the two "
+    "fields.");
+  cli.Section("Input files");
+  cli.Strings("--input", "FILE",
+    std::string("an image volume: ") + fiberinput::SupportedFormats() +
+      ". Give two files for field 1 from the first and field 2 from the second, e.g. two time "
+      "steps on one grid",
+    &options->Inputs);
+  cli.Option("--arrays", "NAME1,NAME2",
+    "the two point arrays (with two inputs, NAME1 from the first and NAME2 from the second). "
+    "Default: f1 and f2, else the first single-component point arrays",
+    [options](const std::string& text) {
+      const auto names = fibersurfaces::CommandLine::Split(text, ',');
+      if (names.size() != 2 || names[0].empty() || names[1].empty())
+      {
+        return "expected two array names NAME1,NAME2, got '" + text + "'";
+      }
+      options->Arrays[0] = names[0];
+      options->Arrays[1] = names[1];
+      return std::string();
+    });
+  cli.Section("Test volume (without --input)");
+  cli.Option("--preset", "NAME",
+    "analytic test volume, with its own polygons (default \"Molecular Orbital\"; case, spaces and "
+    "dashes are ignored): " + PresetList(),
+    [&presetName](const std::string& text) {
+      presetName = text;
+      return std::string();
+    });
+  cli.Int("--dims", "N", "grid points per axis of the test volume", &options->Dimensions, 2, 1024);
+  cli.Section("Control polygons");
+  cli.String("--polygons", "FILE.fsp",
+    "polygons in vtkFiberPolygonSet's text form, as the presets in Data/*.fsp. Default: the "
+    "preset's polygons, or for files a box around the densest region of the joint histogram, "
+    "which is printed",
+    &options->PolygonFile);
+  cli.Option(
+    "--polygon", "\"x,y;x,y;...\"",
+    "one closed polygon, vertices in data units (field 1, field 2); may be repeated",
+    [options](const std::string& text) {
+      std::vector<fibersurfaces::Point2> vertices;
+      std::string error;
+      if (!fiberinput::ParsePolygon(text, &vertices, &error))
+      {
+        return error;
+      }
+      options->Polygons.push_back(vertices);
+      return std::string();
+    },
+    true);
+  cli.Section("Rendering");
+  cli.Flag("--histogram", "draw the joint histogram with the polygons instead of the surfaces",
+    &histogram);
+  cli.Int("--bins", "N", "histogram bins per axis", &options->Bins, 1, 4096);
+  cli.Double("--segment", "S", "march segment in voxels", &options->SegmentSize, 1e-3, 64.0);
+  cli.Flag("--guaranteed", "guaranteed-hit marching (range-space sphere tracing)",
+    &options->Guaranteed);
+  cli.Option("--size", "WxH",
+    "image size in pixels, each " + std::to_string(MinSize) + ".." + std::to_string(MaxSize) +
+      " (default 800x700)",
+    [options](const std::string& text) {
+      const auto wh = fibersurfaces::CommandLine::Split(text, text.find('x') != std::string::npos ? 'x' : 'X');
+      if (wh.size() != 2 ||
+        !fibersurfaces::CommandLine::ParseInt(wh[0], MinSize, MaxSize, &options->Width).empty() ||
+        !fibersurfaces::CommandLine::ParseInt(wh[1], MinSize, MaxSize, &options->Height).empty())
+      {
+        return "expected WxH with each in " + std::to_string(MinSize) + ".." +
+          std::to_string(MaxSize) + ", got '" + text + "'";
+      }
+      return std::string();
+    });
+  cli.String("-o,--output", "FILE.png", "the PNG to write", &options->Output);
+  cli.Section("Testing");
+  cli.String("--compare", "BASELINE.png",
+    "compare the written PNG with this baseline (vtkTesting); exit status 1 when the "
+    "difference exceeds the threshold",
+    &options->Baseline);
+  cli.Double("--threshold", "T",
+    "allowed vtkTesting image difference (its ImageError; 10 fails when a polygon vertex moves "
+    "by 0.1 of the range)",
+    &options->Threshold, 0.0, std::numeric_limits<double>::max());
+  cli.Double("--changed-pixels", "P",
+    "also fail when more than P % of the pixels differ from the baseline by more than " +
+      std::to_string(ChangedPixelLevels) +
+      " levels in a channel, without vtkTesting's allowance for shifted and blurred pixels, "
+      "which forgives a smoothly shaded surface that moves by a few pixels",
+    &options->MaxChangedPercent, 0.0, 100.0);
+
+  if (!cli.ParseOrReport(argc, argv, exitCode))
   {
     return false;
   }
-  errno = 0;
-  char* end = nullptr;
-  const long v = std::strtol(text.c_str(), &end, 10);
-  if (errno != 0 || !end || *end != '\0' || v < lo || v > hi)
-  {
+  auto refuse = [&](const std::string& message) {
+    std::cerr << "Error: " << message << ".\nRun FiberSurfacesRender --help for the options.\n";
+    *exitCode = 2;
     return false;
+  };
+  options->RenderMode = histogram ? Mode::Histogram : Mode::Surface;
+  if (!presetName.empty() && !fibersurfaces::TestPresetFromName(presetName, &options->Preset))
+  {
+    return refuse("unknown preset '" + presetName + "'; known presets: " + PresetList());
   }
-  *value = static_cast<int>(v);
+  if (options->Inputs.size() > 2)
+  {
+    return refuse("--input is given " + std::to_string(options->Inputs.size()) +
+      " times; give one file (both fields) or two (one field each)");
+  }
+  if (!options->Inputs.empty() && (cli.Given("--preset") || cli.Given("--dims")))
+  {
+    return refuse("--preset and --dims make a test volume; they do not go with --input");
+  }
+  if (options->Inputs.empty() && cli.Given("--arrays"))
+  {
+    return refuse("--arrays names arrays of the --input files (the test volume has f1 and f2)");
+  }
+  if (cli.Given("--polygons") && cli.Given("--polygon"))
+  {
+    return refuse("give the polygons either as --polygons FILE or as --polygon, not both");
+  }
+  if ((cli.Given("--threshold") || cli.Given("--changed-pixels")) && !cli.Given("--compare"))
+  {
+    return refuse("--threshold and --changed-pixels go with --compare BASELINE.png");
+  }
   return true;
-}
-
-bool ParseDouble(const std::string& text, double* value)
-{
-  if (text.empty() || std::isspace(static_cast<unsigned char>(text[0])))
-  {
-    return false;
-  }
-  errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (errno != 0 || !end || *end != '\0' || !std::isfinite(v) || v < 0.0)
-  {
-    return false;
-  }
-  *value = v;
-  return true;
-}
-
-bool ParseSize(const std::string& text, int* width, int* height)
-{
-  const auto x = text.find_first_of("xX");
-  if (x == std::string::npos)
-  {
-    return false;
-  }
-  return ParseInt(text.substr(0, x), MinSize, MaxSize, width) &&
-    ParseInt(text.substr(x + 1), MinSize, MaxSize, height);
-}
-
-/// Returns 0 on success, -1 for --help (exit 0), else 1 with a message on stderr.
-int ParseArguments(int argc, char* argv[], Options* options)
-{
-  for (int i = 1; i < argc; ++i)
-  {
-    const std::string arg = argv[i];
-    auto value = [&](std::string* out) {
-      if (i + 1 >= argc)
-      {
-        std::cerr << "Error: option " << arg << " needs a value.\n";
-        return false;
-      }
-      *out = argv[++i];
-      return true;
-    };
-    std::string v;
-    if (arg == "--help" || arg == "-h")
-    {
-      return -1;
-    }
-    else if (arg == "--histogram")
-    {
-      options->RenderMode = Mode::Histogram;
-    }
-    else if (arg == "--guaranteed")
-    {
-      options->Guaranteed = true;
-    }
-    else if (arg == "--segment")
-    {
-      if (!value(&v))
-      {
-        return 1;
-      }
-      if (!ParseDouble(v, &options->SegmentSize) || !(options->SegmentSize >= 1e-3) ||
-        !(options->SegmentSize <= 64.0))
-      {
-        std::cerr << "Error: --segment needs a number of voxels in [0.001, 64], not '" << v << "'.\n";
-        return 1;
-      }
-    }
-    else if (arg == "--preset")
-    {
-      if (!value(&v))
-      {
-        return 1;
-      }
-      if (!fibersurfaces::TestPresetFromName(v, &options->Preset))
-      {
-        std::cerr << "Error: unknown preset '" << v << "'. Known presets:";
-        for (int p = 0; p < fibersurfaces::NumberOfTestPresets; ++p)
-        {
-          std::cerr << (p ? ", " : " ") << '"'
-                    << fibersurfaces::TestPresetName(static_cast<fibersurfaces::TestPreset>(p))
-                    << '"';
-        }
-        std::cerr << ".\n";
-        return 1;
-      }
-    }
-    else if (arg == "--dims")
-    {
-      if (!value(&v))
-      {
-        return 1;
-      }
-      if (!ParseInt(v, MinDimensions, MaxDimensions, &options->Dimensions))
-      {
-        std::cerr << "Error: --dims wants an integer in " << MinDimensions << ".."
-                  << MaxDimensions << ", got '" << v << "'.\n";
-        return 1;
-      }
-    }
-    else if (arg == "--bins")
-    {
-      if (!value(&v))
-      {
-        return 1;
-      }
-      if (!ParseInt(v, MinBins, MaxBins, &options->Bins))
-      {
-        std::cerr << "Error: --bins wants an integer in " << MinBins << ".." << MaxBins
-                  << ", got '" << v << "'.\n";
-        return 1;
-      }
-    }
-    else if (arg == "--size")
-    {
-      if (!value(&v))
-      {
-        return 1;
-      }
-      if (!ParseSize(v, &options->Width, &options->Height))
-      {
-        std::cerr << "Error: --size wants WxH with each in " << MinSize << ".." << MaxSize
-                  << ", got '" << v << "'.\n";
-        return 1;
-      }
-    }
-    else if (arg == "--output" || arg == "-o")
-    {
-      if (!value(&v))
-      {
-        return 1;
-      }
-      if (v.empty())
-      {
-        std::cerr << "Error: --output wants a file name.\n";
-        return 1;
-      }
-      options->Output = v;
-    }
-    else if (arg == "--compare")
-    {
-      if (!value(&v))
-      {
-        return 1;
-      }
-      if (v.empty())
-      {
-        std::cerr << "Error: --compare wants a baseline PNG.\n";
-        return 1;
-      }
-      options->Baseline = v;
-    }
-    else if (arg == "--threshold")
-    {
-      if (!value(&v))
-      {
-        return 1;
-      }
-      if (!ParseDouble(v, &options->Threshold))
-      {
-        std::cerr << "Error: --threshold wants a non-negative number, got '" << v << "'.\n";
-        return 1;
-      }
-    }
-    else
-    {
-      std::cerr << "Error: unknown argument '" << arg << "'.\n";
-      return 1;
-    }
-  }
-  return 0;
 }
 
 /// Checks what can be checked before any work: the output folder and the baseline exist.
@@ -337,6 +266,177 @@ bool ValidateOptions(const Options& options)
   return true;
 }
 
+/// What both modes draw: two point arrays on an image, and the control polygons.
+struct Scene
+{
+  vtkSmartPointer<vtkImageData> Image;
+  std::string ArrayNames[2] = { "f1", "f2" }; // in Image
+  std::string Labels[2] = { "f1", "f2" };     // for the axes
+  std::string Name;                           // "Prism" or "isabel_30.vti + isabel_31.vti"
+  std::string Size;                           // "32^3" or "125 x 125 x 25"
+  vtkNew<vtkFiberPolygonSet> Polygons;
+};
+
+std::string ImageSize(vtkImageData* image)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  return std::to_string(dims[0]) + " x " + std::to_string(dims[1]) + " x " + std::to_string(dims[2]);
+}
+
+/// The --polygons file, or the --polygon texts, into `polygons`; false with a message.
+bool ReadGivenPolygons(const Options& options, vtkFiberPolygonSet* polygons)
+{
+  if (!options.PolygonFile.empty())
+  {
+    std::ifstream in(options.PolygonFile);
+    std::stringstream text;
+    text << in.rdbuf();
+    if (!in)
+    {
+      std::cerr << "Error: cannot read the polygon file '" << options.PolygonFile << "'.\n";
+      return false;
+    }
+    std::string error;
+    if (!polygons->ReadFromString(text.str(), &error))
+    {
+      std::cerr << "Error: '" << options.PolygonFile << "': " << error << "\n";
+      return false;
+    }
+    if (polygons->GetNumberOfPolygons() == 0)
+    {
+      std::cerr << "Error: '" << options.PolygonFile << "' holds no polygon.\n";
+      return false;
+    }
+    int drawable = 0;
+    for (int p = 0; p < polygons->GetNumberOfPolygons(); ++p)
+    {
+      std::string why;
+      if (polygons->IsValid(p, &why))
+      {
+        ++drawable;
+      }
+      else
+      {
+        std::cerr << "Warning: polygon " << p + 1 << " of '" << options.PolygonFile
+                  << "' is not drawn: " << why << "\n";
+      }
+    }
+    if (drawable == 0)
+    {
+      std::cerr << "Error: no polygon of '" << options.PolygonFile << "' can be drawn.\n";
+      return false;
+    }
+    return true;
+  }
+  for (std::size_t p = 0; p < options.Polygons.size(); ++p)
+  {
+    double rgba[4];
+    fiberinput::DefaultColor(static_cast<int>(p), rgba);
+    std::vector<double> xy;
+    for (const auto& v : options.Polygons[p])
+    {
+      xy.insert(xy.end(), { v[0], v[1] });
+    }
+    const int index =
+      polygons->AddPolygon(xy.data(), static_cast<int>(options.Polygons[p].size()), true, rgba);
+    std::string why;
+    if (!polygons->IsValid(index, &why))
+    {
+      std::cerr << "Error: --polygon \"" << fiberinput::FormatPolygon(options.Polygons[p])
+                << "\" cannot be drawn: " << why << "\n";
+      return false;
+    }
+  }
+  return true;
+}
+
+/// Reads the input files (or makes the test volume) and sets up the polygons.
+bool LoadScene(const Options& options, Scene* scene)
+{
+  const bool givenPolygons = !options.PolygonFile.empty() || !options.Polygons.empty();
+  if (givenPolygons && !ReadGivenPolygons(options, scene->Polygons))
+  {
+    return false;
+  }
+  if (options.Inputs.empty())
+  {
+    vtkNew<vtkFiberTestVolume> volume;
+    volume->SetPreset(static_cast<int>(options.Preset));
+    volume->SetDimensions(options.Dimensions, options.Dimensions, options.Dimensions);
+    volume->Update();
+    scene->Image = volume->GetOutput();
+    scene->Name = fibersurfaces::TestPresetName(options.Preset);
+    scene->Size = std::to_string(options.Dimensions) + "^3";
+    if (!givenPolygons)
+    {
+      volume->GetDefaultPolygons(scene->Polygons);
+    }
+    return true;
+  }
+
+  std::vector<vtkSmartPointer<vtkImageData>> images;
+  for (const std::string& path : options.Inputs)
+  {
+    std::string error;
+    auto image = fiberinput::ReadImage(path, &error);
+    if (!image)
+    {
+      std::cerr << "Error: " << error << ".\n";
+      return false;
+    }
+    images.push_back(image);
+  }
+  fiberinput::FieldPair pair;
+  std::string error, warning;
+  if (!fiberinput::MakeFieldPair(images, options.Inputs, options.Arrays, &pair, &error, &warning))
+  {
+    std::cerr << "Error: " << error << ".\n";
+    return false;
+  }
+  if (!warning.empty())
+  {
+    std::cerr << "Warning: " << warning << "\n";
+  }
+  scene->Image = pair.Image;
+  scene->Size = ImageSize(pair.Image);
+  for (int c = 0; c < 2; ++c)
+  {
+    scene->ArrayNames[c] = pair.ArrayNames[c];
+    scene->Labels[c] = pair.Labels[c];
+  }
+  for (std::size_t f = 0; f < options.Inputs.size(); ++f)
+  {
+    scene->Name += (f ? " + " : "") + vtksys::SystemTools::GetFilenameName(options.Inputs[f]);
+  }
+  const double* spacing = pair.Image->GetSpacing();
+  std::cout << "Input " << scene->Name << ": " << scene->Size << " points, spacing " << spacing[0]
+            << " " << spacing[1] << " " << spacing[2] << "\n";
+  for (int c = 0; c < 2; ++c)
+  {
+    double range[2];
+    pair.Image->GetPointData()->GetArray(pair.ArrayNames[c].c_str())->GetFiniteRange(range, 0);
+    std::cout << "  field " << c + 1 << ": '" << pair.Labels[c] << "' from "
+              << options.Inputs[options.Inputs.size() == 2 ? c : 0] << ", range [" << range[0]
+              << ", " << range[1] << "]\n";
+  }
+  if (!givenPolygons)
+  {
+    const auto box = fiberinput::DefaultPolygon(pair);
+    double rgba[4];
+    fiberinput::DefaultColor(0, rgba);
+    std::vector<double> xy;
+    for (const auto& v : box)
+    {
+      xy.insert(xy.end(), { v[0], v[1] });
+    }
+    scene->Polygons->AddPolygon(xy.data(), static_cast<int>(box.size()), true, rgba);
+    std::cout << "No polygon given; drawing the default box around the densest region of the "
+                 "joint histogram (data units):\n  --polygon \""
+              << fiberinput::FormatPolygon(box) << "\"\n";
+  }
+  return true;
+}
 /**
  * The X connection of the render window. VTK aborts (or crashes) when it cannot open a
  * display, so the program opens it itself, reports a failure cleanly, and hands the
@@ -408,8 +508,54 @@ bool WritePNG(vtkRenderWindow* window, const std::string& path)
   return true;
 }
 
-/// Compares `image` with `baseline` with vtkTesting; 0 when within `threshold`.
-int CompareWithBaseline(const std::string& image, const std::string& baseline, double threshold)
+/// Pixels of two PNGs that differ by more than ChangedPixelLevels in a channel, in percent;
+/// negative (with a message) when they cannot be compared.
+double ChangedPixelPercent(const std::string& image, const std::string& baseline)
+{
+  vtkNew<vtkPNGReader> readers[2];
+  vtkImageData* images[2];
+  for (int i = 0; i < 2; ++i)
+  {
+    readers[i]->SetFileName((i == 0 ? image : baseline).c_str());
+    readers[i]->Update();
+    images[i] = readers[i]->GetOutput();
+  }
+  int dims[2][3];
+  images[0]->GetDimensions(dims[0]);
+  images[1]->GetDimensions(dims[1]);
+  vtkDataArray* pixels[2] = { images[0]->GetPointData()->GetScalars(),
+    images[1]->GetPointData()->GetScalars() };
+  if (!pixels[0] || !pixels[1] || !std::equal(dims[0], dims[0] + 3, dims[1]) ||
+    pixels[0]->GetNumberOfTuples() == 0)
+  {
+    std::cerr << "Error: '" << image << "' and '" << baseline
+              << "' are not PNG images of the same size.\n";
+    return -1.0;
+  }
+  const int channels = std::min(3, std::min(pixels[0]->GetNumberOfComponents(),
+    pixels[1]->GetNumberOfComponents()));
+  vtkIdType changed = 0;
+  for (vtkIdType p = 0; p < pixels[0]->GetNumberOfTuples(); ++p)
+  {
+    for (int c = 0; c < channels; ++c)
+    {
+      if (std::abs(pixels[0]->GetComponent(p, c) - pixels[1]->GetComponent(p, c)) > ChangedPixelLevels)
+      {
+        ++changed;
+        break;
+      }
+    }
+  }
+  return 100.0 * static_cast<double>(changed) / static_cast<double>(pixels[0]->GetNumberOfTuples());
+}
+
+/**
+ * Compares `image` with `baseline`: vtkTesting's image error (which allows pixels shifted by
+ * up to two and averaged colours) at most `threshold`, and at most `maxChangedPercent` % of the
+ * pixels changed (ChangedPixelPercent). 0 when both hold, else 1 (with a message).
+ */
+int CompareWithBaseline(
+  const std::string& image, const std::string& baseline, double threshold, double maxChangedPercent)
 {
   if (!vtksys::SystemTools::FileExists(baseline, true))
   {
@@ -417,61 +563,81 @@ int CompareWithBaseline(const std::string& image, const std::string& baseline, d
     std::cerr << "Error: baseline '" << baseline << "' does not exist.\n";
     return 1;
   }
-  std::string tempDir = vtksys::SystemTools::GetFilenamePath(
-    vtksys::SystemTools::CollapseFullPath(image));
   // vtkTesting reads a relative baseline path under its data root (/VTKData): pass it whole.
   const std::string baselinePath = vtksys::SystemTools::CollapseFullPath(baseline);
+  // On failure vtkTesting writes the test image into its temporary folder under the
+  // BASELINE's file name, which would overwrite a baseline that sits there: then use a
+  // folder of its own beside the output.
+  const std::string imagePath = vtksys::SystemTools::CollapseFullPath(image);
+  std::string tempDir = vtksys::SystemTools::GetFilenamePath(imagePath);
+  bool ownFolder = false;
+  if (vtksys::SystemTools::ComparePath(tempDir, vtksys::SystemTools::GetFilenamePath(baselinePath)))
+  {
+    ownFolder = true;
+    tempDir = vtksys::SystemTools::GetFilenamePath(imagePath) + "/" +
+      vtksys::SystemTools::GetFilenameWithoutLastExtension(imagePath) + "-comparison";
+    if (!vtksys::SystemTools::MakeDirectory(tempDir))
+    {
+      std::cerr << "Error: cannot make the folder '" << tempDir << "' for the comparison.\n";
+      return 1;
+    }
+  }
   vtkNew<vtkTesting> testing;
   testing->AddArgument("-V");
   testing->AddArgument(baselinePath.c_str());
   testing->AddArgument("-T");
   testing->AddArgument(tempDir.c_str());
+  const double changed = ChangedPixelPercent(imagePath, baselinePath);
   const int result = testing->RegressionTest(image, threshold);
   const double difference = testing->GetImageDifference();
   std::cout << std::endl; // vtkTesting's <DartMeasurement> output ends without one
-  if (result == vtkTesting::PASSED)
+  std::ostringstream measured;
+  measured << "difference " << difference << (result == vtkTesting::PASSED ? " <= " : " > ")
+           << "threshold " << threshold << ", changed pixels " << changed << " %"
+           << (changed <= maxChangedPercent ? " <= " : " > ") << maxChangedPercent << " %";
+  if (result == vtkTesting::PASSED && changed >= 0.0 && changed <= maxChangedPercent)
   {
-    std::cout << "Image comparison passed: difference " << difference << " <= threshold "
-              << threshold << " (baseline " << baseline << ").\n";
+    if (ownFolder)
+    {
+      vtksys::SystemTools::RemoveADirectory(tempDir); // vtkTesting wrote nothing there
+    }
+    std::cout << "Image comparison passed: " << measured.str() << " (baseline " << baseline
+              << ").\n";
     return 0;
   }
-  std::cerr << "Image comparison FAILED: difference " << difference << " > threshold "
-            << threshold << " (baseline " << baseline << "; difference images in " << tempDir
-            << ").\n";
+  std::cerr << "Image comparison FAILED: " << measured.str() << " (baseline " << baseline
+            << "; difference images in " << tempDir << ").\n";
   return 1;
 }
 
-/// The joint histogram with the preset's polygons over it, drawn by the polygon editor's chart.
-int RenderHistogram(const Options& options)
+/// The joint histogram with the polygons over it, drawn by the polygon editor's chart.
+int RenderHistogram(const Options& options, Scene& scene)
 {
   const auto start = std::chrono::steady_clock::now();
-
-  vtkNew<vtkFiberTestVolume> volume;
-  volume->SetPreset(static_cast<int>(options.Preset));
-  volume->SetDimensions(options.Dimensions, options.Dimensions, options.Dimensions);
-
   vtkNew<vtkFiberJointHistogram> histogram;
-  histogram->SetInputConnection(volume->GetOutputPort());
+  histogram->SetInputData(scene.Image);
+  for (int c = 0; c < 2; ++c)
+  {
+    histogram->SetInputArrayToProcess(
+      c, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, scene.ArrayNames[c].c_str());
+  }
   histogram->SetNumberOfBins(options.Bins, options.Bins);
   histogram->Update();
   vtkImageData* bins = histogram->GetOutput();
   if (!bins || !bins->GetPointData()->GetArray("Count"))
   {
-    std::cerr << "Error: the joint histogram could not be computed.\n";
+    std::cerr << "Error: the joint histogram could not be computed (see the messages above).\n";
     return 1;
   }
 
-  vtkNew<vtkFiberPolygonSet> polygons;
-  volume->GetDefaultPolygons(polygons);
-
   DisplayConnection display; // before the view: outlives its window
-  vtkNew<vtkContextView> contextView;
+  vtkNew<vtkContextView> view;
   // No X event handling is wanted, and vtkXRenderWindowInteractor::Initialize (run by the
   // first Render) crashes in XSync when its X connection failed, which happened
   // intermittently here under concurrent xvfb-run -a. A generic interactor makes no X calls.
   vtkNew<vtkGenericRenderWindowInteractor> interactor;
-  contextView->SetInteractor(interactor);
-  vtkRenderWindow* window = contextView->GetRenderWindow();
+  view->SetInteractor(interactor);
+  vtkRenderWindow* window = view->GetRenderWindow();
   if (!display.Attach(window))
   {
     return 1;
@@ -480,21 +646,22 @@ int RenderHistogram(const Options& options)
   window->SetMultiSamples(0);
   window->SetSize(options.Width, options.Height);
   window->SetWindowName("FiberSurfacesRender");
-  contextView->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
+  view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
 
   // The editor's chart, shown and never interacted with: it fits the view to the binned
   // ranges and every polygon.
   vtkNew<vtkFiberHistogramChart> chart;
-  chart->SetPolygons(polygons);
-  chart->SetFieldNames("f1", "f2");
+  chart->SetPolygons(scene.Polygons);
+  chart->SetFieldNames(scene.Labels[0], scene.Labels[1]);
   chart->SetHistogram(bins);
+  // Files: the axes name the arrays and files, and the size was printed; keep the title short.
   std::ostringstream title;
-  title << fibersurfaces::TestPresetName(options.Preset) << " (" << options.Dimensions
-        << "^3 samples, " << options.Bins << "x" << options.Bins << " bins)";
+  title << scene.Name << " (" << (options.Inputs.empty() ? scene.Size + " samples, " : "")
+        << options.Bins << "x" << options.Bins << " bins)";
   chart->SetTitle(title.str());
   chart->GetTitleProperties()->SetFontSize(options.Width < 600 ? 14 : 18);
-  contextView->GetScene()->AddItem(chart);
-  contextView->Render();
+  view->GetScene()->AddItem(chart);
+  view->Render();
   if (!WritePNG(window, options.Output))
   {
     return 1;
@@ -502,32 +669,27 @@ int RenderHistogram(const Options& options)
 
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::cout << "Wrote " << options.Output << " (" << options.Width << "x" << options.Height
-            << ", preset " << fibersurfaces::TestPresetName(options.Preset) << ", "
-            << options.Dimensions << "^3, " << options.Bins << " bins, "
-            << polygons->GetNumberOfPolygons() << " polygons, max count "
+  std::cout << "Wrote " << options.Output << " (" << options.Width << "x" << options.Height << ", "
+            << scene.Name << ", " << scene.Size << ", " << options.Bins << " bins, "
+            << scene.Polygons->GetNumberOfPolygons() << " polygons, max count "
             << histogram->GetMaximumCount() << ") in " << seconds << " s\n";
-
   if (!options.Baseline.empty())
   {
-    return CompareWithBaseline(options.Output, options.Baseline, options.Threshold);
+    return CompareWithBaseline(
+      options.Output, options.Baseline, options.Threshold, options.MaxChangedPercent);
   }
   return 0;
 }
-/// The main job: the preset's fiber surfaces, ray cast by vtkFiberSurfaceVolumeMapper.
-int RenderSurface(const Options& options)
+
+/// The fiber surfaces, ray cast by vtkFiberSurfaceVolumeMapper.
+int RenderSurface(const Options& options, Scene& scene)
 {
   const auto start = std::chrono::steady_clock::now();
-  vtkNew<vtkFiberTestVolume> volume;
-  volume->SetPreset(static_cast<int>(options.Preset));
-  volume->SetDimensions(options.Dimensions, options.Dimensions, options.Dimensions);
-  volume->Update();
-  vtkNew<vtkFiberPolygonSet> polygons;
-  volume->GetDefaultPolygons(polygons);
-
   vtkNew<vtkFiberSurfaceVolumeMapper> mapper;
-  mapper->SetInputConnection(volume->GetOutputPort());
-  mapper->SetPolygons(polygons);
+  mapper->SetInputData(scene.Image);
+  mapper->SetFiberArray1(scene.ArrayNames[0].c_str());
+  mapper->SetFiberArray2(scene.ArrayNames[1].c_str());
+  mapper->SetPolygons(scene.Polygons);
   mapper->SetSegmentSize(options.SegmentSize);
   mapper->SetGuaranteedHits(options.Guaranteed);
   vtkNew<vtkVolumeProperty> property;
@@ -556,6 +718,7 @@ int RenderSurface(const Options& options)
   renderer->GradientBackgroundOn();
   renderer->AddVolume(actor);
   window->AddRenderer(renderer);
+  // From the front, right and above; ResetCamera frames the volume's bounds wherever it is.
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->SetPosition(3.2, -4.0, 2.6);
   camera->SetFocalPoint(0.0, 0.0, 0.0);
@@ -587,18 +750,19 @@ int RenderSurface(const Options& options)
   }
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::cout << "Wrote " << options.Output << " (" << options.Width << "x" << options.Height
-            << ", preset " << fibersurfaces::TestPresetName(options.Preset) << ", "
-            << options.Dimensions << "^3, " << polygons->GetNumberOfPolygons()
-            << " polygons, segment " << options.SegmentSize << " voxel"
+  std::cout << "Wrote " << options.Output << " (" << options.Width << "x" << options.Height << ", "
+            << scene.Name << ", " << scene.Size << ", " << scene.Polygons->GetNumberOfPolygons()
+            << (scene.Polygons->GetNumberOfPolygons() == 1 ? " polygon" : " polygons")
+            << ", segment " << options.SegmentSize << " voxel"
             << (options.Guaranteed ? ", guaranteed hits" : "") << ")\n"
             << "  first frame " << first << " ms (shader compile, texture upload), next frame "
-            << second << " ms; SDF build " << mapper->GetLastDistanceFieldMilliseconds()
-            << " ms, macrocells " << mapper->GetLastMacrocellMilliseconds() << " ms; total "
-            << seconds << " s\n";
+            << second << " ms on " << mapper->GetOpenGLRenderer() << "; SDF build "
+            << mapper->GetLastDistanceFieldMilliseconds() << " ms, macrocells "
+            << mapper->GetLastMacrocellMilliseconds() << " ms; total " << seconds << " s\n";
   if (!options.Baseline.empty())
   {
-    return CompareWithBaseline(options.Output, options.Baseline, options.Threshold);
+    return CompareWithBaseline(
+      options.Output, options.Baseline, options.Threshold, options.MaxChangedPercent);
   }
   return 0;
 }
@@ -611,27 +775,26 @@ int main(int argc, char* argv[])
   const char* backend = std::getenv("VTK_SMP_BACKEND_IN_USE");
   vtkSMPTools::SetBackend(backend && *backend ? backend : "STDThread");
   Options options;
-  const int parsed = ParseArguments(argc, argv, &options);
-  if (parsed < 0)
+  int exitCode = 0;
+  if (!ParseArguments(argc, argv, &options, &exitCode))
   {
-    PrintUsage(std::cout, argv[0]);
-    return 0;
-  }
-  if (parsed > 0)
-  {
-    std::cerr << "Run " << argv[0] << " --help for the options.\n";
-    return 2;
+    return exitCode;
   }
   if (!ValidateOptions(options))
+  {
+    return 2;
+  }
+  Scene scene;
+  if (!LoadScene(options, &scene))
   {
     return 2;
   }
   switch (options.RenderMode)
   {
     case Mode::Histogram:
-      return RenderHistogram(options);
+      return RenderHistogram(options, scene);
     case Mode::Surface:
-      return RenderSurface(options);
+      return RenderSurface(options, scene);
   }
   return 1;
 }

@@ -18,6 +18,8 @@
  * then writes PREFIX-chart.png and PREFIX-surface.png and exits non-zero unless the edit
  * reached the mapper (one more distance-field build). Run it under an X server (xvfb-run).
  */
+#include "FiberCommandLine.h"
+#include "FiberTestFunctions.h"
 #include "vtkFiberHistogramChart.h"
 #include "vtkFiberJointHistogram.h"
 #include "vtkFiberPolygonEditorItem.h"
@@ -139,44 +141,39 @@ int main(int argc, char* argv[])
 {
   std::string preset = "Molecular Orbital", smoke;
   int dims = 64, bins = 256;
-  for (int i = 1; i < argc; ++i)
+  fibersurfaces::CommandLine cli("FiberPolygonEditorDemo",
+    "Opens the joint histogram of a Fiber Test Volume with its control polygons (drag, "
+    "double-click, right-click, Ctrl+wheel; 'a' adds a triangle, 'x' removes the selected "
+    "polygon, 'l' toggles the count scale, 'p' prints the polygons for pvpython) beside the "
+    "fiber surfaces, which follow every edit.");
+  std::string presets;
+  for (int i = 0; i < fibersurfaces::NumberOfTestPresets; ++i)
   {
-    const std::string arg = argv[i];
-    if (arg == "--preset" && i + 1 < argc)
-    {
-      preset = argv[++i];
-    }
-    else if (arg == "--dims" && i + 1 < argc)
-    {
-      dims = std::atoi(argv[++i]);
-    }
-    else if (arg == "--bins" && i + 1 < argc)
-    {
-      bins = std::atoi(argv[++i]);
-    }
-    else if (arg == "--smoke" && i + 1 < argc)
-    {
-      smoke = argv[++i];
-    }
-    else
-    {
-      std::cerr << "Usage: " << argv[0]
-                << " [--preset NAME] [--dims N] [--bins N] [--smoke OUTPUT_PREFIX]\n";
-      return arg == "--help" ? 0 : 1;
-    }
+    presets += std::string(i ? ", " : "") + '"' +
+      fibersurfaces::TestPresetName(static_cast<fibersurfaces::TestPreset>(i)) + '"';
   }
-  if (dims < 2 || dims > 512 || bins < 1 || bins > 4096)
+  cli.String("--preset", "NAME", "test volume preset: " + presets, &preset);
+  cli.Int("--dims", "N", "grid points per axis", &dims, 2, 512);
+  cli.Int("--bins", "N", "histogram bins per axis", &bins, 1, 4096);
+  cli.String("--smoke", "PREFIX",
+    "offscreen: drag a vertex through the interactor, write PREFIX-chart.png and "
+    "PREFIX-surface.png, and exit non-zero unless the edit reached the mapper",
+    &smoke);
+  int exitCode = 0;
+  if (!cli.ParseOrReport(argc, argv, &exitCode))
   {
-    std::cerr << "Error: --dims must be in [2, 512] and --bins in [1, 4096].\n";
-    return 1;
+    return exitCode;
+  }
+
+  fibersurfaces::TestPreset known;
+  if (!fibersurfaces::TestPresetFromName(preset, &known))
+  {
+    std::cerr << "Error: unknown preset '" << preset << "'; known presets: " << presets << ".\n";
+    return 2;
   }
 
   Demo demo;
-  if (!demo.Volume->SetPresetByName(preset.c_str()))
-  {
-    std::cerr << "Error: unknown preset '" << preset << "'.\n";
-    return 1;
-  }
+  demo.Volume->SetPresetByName(preset.c_str());
   demo.Volume->SetDimensions(dims, dims, dims);
   demo.Volume->GetDefaultPolygons(demo.Polygons);
   demo.Histogram->SetInputConnection(demo.Volume->GetOutputPort());

@@ -12,13 +12,9 @@
  * printed next to their rows for the reader.
  *
  * Usage: FiberFiltersBenchmark [--quick] [--table sdf|macrocell] [--backend NAME] [--threads N]
- *   --quick    small sizes and few repetitions (the ctest smoke test)
- *   --table    print only one of the two tables
- *   --backend  vtkSMPTools backend (Sequential, STDThread, ...). Default: the one named by
- *              VTK_SMP_BACKEND_IN_USE when set, otherwise STDThread (the library's compiled-in
- *              default may be Sequential, which would measure one thread).
- *   --threads  vtkSMPTools::Initialize(N) (default 0: all cores)
+ * (--help describes them).
  */
+#include "FiberCommandLine.h"
 #include "FiberMacrocellGrid.h"
 #include "vtkFiberPolygonSet.h"
 #include "vtkFiberSignedDistanceField.h"
@@ -350,12 +346,6 @@ bool RunMacrocellTable(bool quick)
   std::printf("\n");
   return true;
 }
-
-void Usage(const char* argv0)
-{
-  std::fprintf(
-    stderr, "Usage: %s [--quick] [--table sdf|macrocell] [--backend NAME] [--threads N]\n", argv0);
-}
 }
 
 int main(int argc, char* argv[])
@@ -364,30 +354,22 @@ int main(int argc, char* argv[])
   std::string table;
   std::string backend;
   int threads = 0;
-  for (int a = 1; a < argc; ++a)
+  fibersurfaces::CommandLine cli("FiberFiltersBenchmark",
+    "Wall-clock tables of the two CPU builders the renderer waits on: the signed distance "
+    "field after a one-vertex polygon edit, and the macrocell ranges. Markdown on stdout; "
+    "nothing is asserted on time.");
+  cli.Flag("--quick", "small sizes and few repetitions (the ctest smoke test)", &quick);
+  cli.Choice("--table", "NAME", "print only one of the two tables", &table, { "sdf", "macrocell" });
+  cli.String("--backend", "NAME",
+    "vtkSMPTools backend (Sequential, STDThread, ...); default: VTK_SMP_BACKEND_IN_USE when "
+    "set, else STDThread (the library's compiled-in default may be Sequential, which would "
+    "measure one thread)",
+    &backend);
+  cli.Int("--threads", "N", "vtkSMPTools::Initialize(N); 0: all cores", &threads, 0, 4096);
+  int exitCode = 0;
+  if (!cli.ParseOrReport(argc, argv, &exitCode))
   {
-    if (!std::strcmp(argv[a], "--quick"))
-    {
-      quick = true;
-    }
-    else if (!std::strcmp(argv[a], "--table") && a + 1 < argc &&
-      (!std::strcmp(argv[a + 1], "sdf") || !std::strcmp(argv[a + 1], "macrocell")))
-    {
-      table = argv[++a];
-    }
-    else if (!std::strcmp(argv[a], "--backend") && a + 1 < argc)
-    {
-      backend = argv[++a];
-    }
-    else if (!std::strcmp(argv[a], "--threads") && a + 1 < argc)
-    {
-      threads = std::atoi(argv[++a]);
-    }
-    else
-    {
-      Usage(argv[0]);
-      return 2;
-    }
+    return exitCode;
   }
   if (backend.empty())
   {

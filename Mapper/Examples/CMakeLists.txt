@@ -193,6 +193,12 @@ if (FIBERSURFACES_BUILD_TESTING)
     -- --input "${_main_files}/pairA.vti" --input "${_main_files}/pairB.vti"
        --polygons "${_main_data}/MolecularOrbital.fsp"
        --size 240x240 --output "${_main_out}/InputTwoFileDefaultArrays.png" ${_main_same_image})
+  # A file with one field: it is used for both, with a warning (as the representation does).
+  _fibersurfaces_main_test(InputOneField MainTestFiles
+    "--expect-text=Warning: both fields are 'MetaImage' ('${_main_files}/f1.mha' has no other"
+    "--expect-text=field 2: 'MetaImage' from"
+    -- --input "${_main_files}/f1.mha" --histogram --bins 32 --size 300x300
+       --output "${_main_out}/InputOneField.png")
   # The tolerance catches a real change: a vertex of the orange polygon moved by 0.05.
   _fibersurfaces_main_test(InputMovedVertexFails MainTestFiles
     --move-vertex "${_main_data}/MolecularOrbital.fsp" "${_main_out}/MolecularOrbitalMoved.fsp"

@@ -435,6 +435,12 @@ bool MakeFieldPair(const std::vector<vtkSmartPointer<vtkImageData>>& images,
     if (requested[0].empty() || requested[1].empty())
     {
       fibersurfaces::ChooseFiberArrays(candidates, names);
+      // One field only: the representation then draws it against itself (ParaView's array
+      // domain hands both properties that name); do the same, with the warning below.
+      if (names[1].empty())
+      {
+        names[1] = names[0];
+      }
     }
   }
   for (int c = 0; c < 2; ++c)

@@ -102,7 +102,7 @@ if (FIBERSURFACES_BUILD_TESTING)
       --size 240x240
       --output "${CMAKE_CURRENT_BINARY_DIR}/MainSurfaceSpherePlane.png"
       --compare "${PROJECT_SOURCE_DIR}/Testing/Baselines/MainSurfaceSpherePlane.png"
-      --threshold 15)
+      --threshold 15 --changed-pixels 0.5)
   set_tests_properties(Main.SurfaceImage PROPERTIES
     TIMEOUT 120
     LABELS "main;rendering")

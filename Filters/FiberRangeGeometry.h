@@ -18,6 +18,8 @@
  * - **Distance.** Exact Euclidean distance to the closest segment. The signed distance is
  *   negative inside. It is 1-Lipschitz, which the macrocell skip and the guaranteed-hit
  *   marching rely on.
+ * - **Precision.** The per-segment primitives (distance, crossing, side, chord) are templates
+ *   on the scalar type: the fast CPU ray caster evaluates them in float, as the GLSL does.
  */
 #ifndef FiberRangeGeometry_h
 #define FiberRangeGeometry_h
@@ -99,33 +101,53 @@ struct FiberRangeMap
   }
 };
 
-/// Squared distance from p to the segment [a, b] (a degenerate segment is a point).
+/// A point of the range plane in the precision of the caller: double for the polygon model,
+/// the SDF builder and the reference tracer, float for the fast CPU ray caster (which must
+/// compute what the GLSL computes). The primitives below are templates on it, so that every
+/// path evaluates the same formulas; the Point2 overloads keep braced arguments working.
+template <typename T>
+using RangePoint = std::array<T, 2>;
+
+/// Squared distance from p to the segment [a, b] (a degenerate segment is a point), as
+/// w - t e with w = p - a, e = b - a and t clamped to [0, 1] (the shader's formula).
+template <typename T>
+inline T SegmentDistanceSquared(const RangePoint<T>& p, const RangePoint<T>& a, const RangePoint<T>& b)
+{
+  const T ex = b[0] - a[0];
+  const T ey = b[1] - a[1];
+  const T wx = p[0] - a[0];
+  const T wy = p[1] - a[1];
+  const T len2 = ex * ex + ey * ey;
+  T t = T(0);
+  if (len2 > T(0))
+  {
+    t = (wx * ex + wy * ey) / len2;
+    t = std::min(T(1), std::max(T(0), t));
+  }
+  const T rx = wx - t * ex;
+  const T ry = wy - t * ey;
+  return rx * rx + ry * ry;
+}
 inline double SegmentDistanceSquared(const Point2& p, const Point2& a, const Point2& b)
 {
-  const double dx = b[0] - a[0];
-  const double dy = b[1] - a[1];
-  const double len2 = dx * dx + dy * dy;
-  double t = 0.0;
-  if (len2 > 0.0)
-  {
-    t = ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2;
-    t = std::min(1.0, std::max(0.0, t));
-  }
-  const double ex = p[0] - (a[0] + t * dx);
-  const double ey = p[1] - (a[1] + t * dy);
-  return ex * ex + ey * ey;
+  return SegmentDistanceSquared<double>(p, a, b);
 }
 
 /// Does the horizontal ray from p towards +x cross the segment [a, b]? Half-open in y so that
 /// a vertex on the ray is counted once, and horizontal edges never count.
-inline bool RayCrossesSegment(const Point2& p, const Point2& a, const Point2& b)
+template <typename T>
+inline bool RayCrossesSegment(const RangePoint<T>& p, const RangePoint<T>& a, const RangePoint<T>& b)
 {
   if ((a[1] <= p[1]) == (b[1] <= p[1]))
   {
     return false;
   }
-  const double x = a[0] + (p[1] - a[1]) * (b[0] - a[0]) / (b[1] - a[1]);
+  const T x = a[0] + (p[1] - a[1]) * (b[0] - a[0]) / (b[1] - a[1]);
   return x > p[0];
+}
+inline bool RayCrossesSegment(const Point2& p, const Point2& a, const Point2& b)
+{
+  return RayCrossesSegment<double>(p, a, b);
 }
 
 /// Number of vertices' segments: a closed polygon of n vertices has n, an open one n - 1.
@@ -195,9 +217,44 @@ inline double TwiceSignedArea(const std::vector<Point2>& verts)
 }
 
 /// Orientation of the triangle (a, b, c): > 0 counter-clockwise, < 0 clockwise, 0 collinear.
-inline double Orient(const Point2& a, const Point2& b, const Point2& c)
+/// For an open polyline's segment [a, b] this is the signed side of c.
+template <typename T>
+inline T Orient(const RangePoint<T>& a, const RangePoint<T>& b, const RangePoint<T>& c)
 {
   return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+}
+inline double Orient(const Point2& a, const Point2& b, const Point2& c)
+{
+  return Orient<double>(a, b, c);
+}
+
+/// The transversal case of a chord/segment intersection: the chord [p, q] and the segment
+/// [a, b] are not parallel and cross (or touch) at chord parameter *s in [0, 1]. Parallel
+/// pairs return false here; ChordCrossesSegment adds their collinear overlaps, while the
+/// GPU's chord test (and the fast CPU caster that mirrors it) leaves them to the next bracket.
+template <typename T>
+inline bool ChordCrossesSegmentTransversally(const RangePoint<T>& p, const RangePoint<T>& q,
+  const RangePoint<T>& a, const RangePoint<T>& b, T* s)
+{
+  const T rx = q[0] - p[0];
+  const T ry = q[1] - p[1];
+  const T ex = b[0] - a[0];
+  const T ey = b[1] - a[1];
+  const T denom = rx * ey - ry * ex;
+  if (denom == T(0))
+  {
+    return false;
+  }
+  const T wx = a[0] - p[0];
+  const T wy = a[1] - p[1];
+  const T t = (wx * ey - wy * ex) / denom; // along the chord
+  const T u = (wx * ry - wy * rx) / denom; // along the segment
+  if (!(t >= T(0) && t <= T(1) && u >= T(0) && u <= T(1)))
+  {
+    return false;
+  }
+  *s = t;
+  return true;
 }
 
 /**
@@ -210,47 +267,37 @@ inline bool ChordCrossesSegment(const Point2& p, const Point2& q, const Point2& 
 {
   const double rx = q[0] - p[0];
   const double ry = q[1] - p[1];
-  const double ex = b[0] - a[0];
-  const double ey = b[1] - a[1];
-  const double denom = rx * ey - ry * ex;
+  if (rx * (b[1] - a[1]) - ry * (b[0] - a[0]) != 0.0)
+  {
+    return ChordCrossesSegmentTransversally<double>(p, q, a, b, s);
+  }
+  // Parallel: only a collinear overlap can touch.
   const double wx = a[0] - p[0];
   const double wy = a[1] - p[1];
-  if (denom == 0.0)
-  {
-    // Parallel: only a collinear overlap can touch.
-    if (wx * ry - wy * rx != 0.0)
-    {
-      return false;
-    }
-    const double rr = rx * rx + ry * ry;
-    if (rr == 0.0)
-    {
-      // The chord is a point: touching if it lies on the segment.
-      if (SegmentDistanceSquared(p, a, b) == 0.0)
-      {
-        *s = 0.0;
-        return true;
-      }
-      return false;
-    }
-    const double t0 = (wx * rx + wy * ry) / rr;
-    const double t1 = ((b[0] - p[0]) * rx + (b[1] - p[1]) * ry) / rr;
-    const double lo = std::max(0.0, std::min(t0, t1));
-    const double hi = std::min(1.0, std::max(t0, t1));
-    if (lo > hi)
-    {
-      return false;
-    }
-    *s = lo;
-    return true;
-  }
-  const double t = (wx * ey - wy * ex) / denom; // along the chord
-  const double u = (wx * ry - wy * rx) / denom; // along the segment
-  if (t < 0.0 || t > 1.0 || u < 0.0 || u > 1.0)
+  if (wx * ry - wy * rx != 0.0)
   {
     return false;
   }
-  *s = t;
+  const double rr = rx * rx + ry * ry;
+  if (rr == 0.0)
+  {
+    // The chord is a point: touching if it lies on the segment.
+    if (SegmentDistanceSquared(p, a, b) == 0.0)
+    {
+      *s = 0.0;
+      return true;
+    }
+    return false;
+  }
+  const double t0 = (wx * rx + wy * ry) / rr;
+  const double t1 = ((b[0] - p[0]) * rx + (b[1] - p[1]) * ry) / rr;
+  const double lo = std::max(0.0, std::min(t0, t1));
+  const double hi = std::min(1.0, std::max(t0, t1));
+  if (lo > hi)
+  {
+    return false;
+  }
+  *s = lo;
   return true;
 }
 

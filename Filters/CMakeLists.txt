@@ -18,6 +18,7 @@ set(headers
   FiberDefaultPolygon.h
   FiberMacrocellGrid.h
   FiberRangeGeometry.h
+  FiberRayMarch.h
   FiberReferenceTracer.h
   FiberTestFunctions.h)
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "FiberReferenceTracer.h"
 
+#include "FiberRayMarch.h"
 #include "vtkFiberPolygonSet.h"
 
 #include "vtkDataArray.h"
@@ -335,124 +336,133 @@ double ReferenceTracer::Side(int polygon, const Point2& u, std::size_t segment) 
   return length > 0.0 ? Orient(a, b, u) / length : 0.0;
 }
 
-bool ReferenceTracer::TraceRay(const FieldSampler& field, const Vec3& origin, const Vec3& direction,
-  double tMin, double tMax, double step, double* tHit, int* polygonHit) const
+namespace
 {
-  const std::size_t polygonCount = this->Polygons.size();
-  std::vector<char> inside(polygonCount, 0);
-  auto rangePoint = [&](double t, Point2& u) {
+/// The reference tracer's range model for the shared march (FiberRayMarch.h), in double
+/// along a world-space ray: the field from a FieldSampler, closed polygons by the exact
+/// even-odd predicate (boundary value -1 inside, +1 outside: bisection needs only the
+/// side), open polylines by FiberRangeGeometry's chord test, collinear overlaps included.
+class ExactRange
+{
+public:
+  using Real = double;
+  static constexpr int MaximumNumberOfPolygons = ReferenceTracer::MaximumNumberOfPolygons;
+
+  ExactRange(const ReferenceTracer& tracer, const FieldSampler& field, const Vec3& origin, const Vec3& direction)
+    : Tracer(tracer)
+    , Field(field)
+    , Origin(origin)
+    , Direction(direction)
+  {
+  }
+
+  int NumberOfPolygons() const
+  {
+    return std::min(static_cast<int>(this->Tracer.Polygons.size()), MaximumNumberOfPolygons);
+  }
+  bool Closed(int p) const { return this->Tracer.Polygons[p].Closed; }
+
+  bool RangePoint(double t, double u[2]) const
+  {
     double f[2];
-    if (!field.Evaluate(Along(origin, direction, t), f))
+    if (!this->Field.Evaluate(Along(this->Origin, this->Direction, t), f))
     {
       return false;
     }
-    u = { this->RangeMap.Normalise(0, f[0]), this->RangeMap.Normalise(1, f[1]) };
+    u[0] = this->Tracer.RangeMap.Normalise(0, f[0]);
+    u[1] = this->Tracer.RangeMap.Normalise(1, f[1]);
     return true;
-  };
-
-  bool havePrevious = false;
-  Point2 previous = { 0.0, 0.0 };
-  double tPrevious = tMin;
-  const std::size_t steps = static_cast<std::size_t>(std::ceil((tMax - tMin) / step));
-  for (std::size_t s = 0; s <= steps; ++s)
-  {
-    const double t = std::min(tMax, tMin + s * step);
-    Point2 u;
-    if (!rangePoint(t, u))
-    {
-      havePrevious = false;
-      continue;
-    }
-    double best = std::numeric_limits<double>::infinity();
-    int bestPolygon = -1;
-    for (std::size_t p = 0; p < polygonCount; ++p)
-    {
-      const TracerPolygon& polygon = this->Polygons[p];
-      if (polygon.Vertices.empty())
-      {
-        continue;
-      }
-      if (polygon.Closed)
-      {
-        const char now = IsInside(polygon.Vertices, u) ? 1 : 0;
-        if (havePrevious && now != inside[p])
-        {
-          // Bisection on the exact inside predicate: it flips exactly on the boundary.
-          double lo = tPrevious, hi = t;
-          for (int it = 0; it < this->BisectionIterations; ++it)
-          {
-            const double mid = 0.5 * (lo + hi);
-            Point2 um;
-            const bool ok = rangePoint(mid, um);
-            if (ok && (IsInside(polygon.Vertices, um) ? 1 : 0) == now)
-            {
-              hi = mid;
-            }
-            else
-            {
-              lo = mid;
-            }
-          }
-          if (hi < best)
-          {
-            best = hi;
-            bestPolygon = static_cast<int>(p);
-          }
-        }
-        inside[p] = now;
-      }
-      else if (havePrevious)
-      {
-        std::size_t segment = 0;
-        const double chord = FirstChordCrossing(polygon.Vertices, false, previous, u, &segment);
-        if (chord < 0.0)
-        {
-          continue;
-        }
-        double lo = tPrevious, hi = t;
-        const double sideLo = this->Side(static_cast<int>(p), previous, segment);
-        const double sideHi = this->Side(static_cast<int>(p), u, segment);
-        double hit = tPrevious + chord * (t - tPrevious);
-        if ((sideLo < 0.0) != (sideHi < 0.0))
-        {
-          for (int it = 0; it < this->BisectionIterations; ++it)
-          {
-            const double mid = 0.5 * (lo + hi);
-            Point2 um;
-            if (rangePoint(mid, um) &&
-              (this->Side(static_cast<int>(p), um, segment) < 0.0) == (sideHi < 0.0))
-            {
-              hi = mid;
-            }
-            else
-            {
-              lo = mid;
-            }
-          }
-          hit = hi;
-        }
-        if (hit < best)
-        {
-          best = hit;
-          bestPolygon = static_cast<int>(p);
-        }
-      }
-    }
-    if (bestPolygon >= 0)
-    {
-      *tHit = best;
-      *polygonHit = bestPolygon;
-      return true;
-    }
-    havePrevious = true;
-    previous = u;
-    tPrevious = t;
-    if (t >= tMax)
-    {
-      break;
-    }
   }
-  return false;
+
+  double InsideValue(int p, const double u[2]) const
+  {
+    return IsInside(this->Tracer.Polygons[p].Vertices, { u[0], u[1] }) ? -1.0 : 1.0;
+  }
+
+  bool Sample(double t, double u[2], double d[]) const
+  {
+    if (!this->RangePoint(t, u))
+    {
+      return false;
+    }
+    for (int p = 0; p < this->NumberOfPolygons(); ++p)
+    {
+      d[p] = this->Closed(p) ? this->InsideValue(p, u) : 0.0;
+    }
+    return true;
+  }
+
+  double Chord(int p, const double u0[2], const double u1[2], int* segment) const
+  {
+    std::size_t s = 0;
+    const double chord =
+      FirstChordCrossing(this->Tracer.Polygons[p].Vertices, false, { u0[0], u0[1] }, { u1[0], u1[1] }, &s);
+    *segment = static_cast<int>(s);
+    return chord;
+  }
+
+  double Side(int p, int segment, const double u[2]) const
+  {
+    const std::vector<Point2>& v = this->Tracer.Polygons[p].Vertices;
+    const Point2& a = v[segment];
+    const Point2& b = v[segment + 1];
+    const double length = std::hypot(b[0] - a[0], b[1] - a[1]);
+    return length > 0.0 ? Orient(a, b, { u[0], u[1] }) / length : 0.0;
+  }
+
+  double BoundaryValue(int p, int segment, double t) const
+  {
+    double u[2];
+    if (!this->RangePoint(t, u))
+    {
+      return std::numeric_limits<double>::quiet_NaN();
+    }
+    return this->Closed(p) ? this->InsideValue(p, u) : this->Side(p, segment, u);
+  }
+
+private:
+  const ReferenceTracer& Tracer;
+  const FieldSampler& Field;
+  Vec3 Origin;
+  Vec3 Direction;
+};
+
+/// The oracle's compositor: the first crossing along the ray ends it, whatever its opacity.
+struct FirstHit
+{
+  double T = std::numeric_limits<double>::infinity();
+  int Polygon = -1;
+  bool Composite(const MarchHit<double>& hit)
+  {
+    this->T = hit.T;
+    this->Polygon = hit.Polygon;
+    return true;
+  }
+};
+}
+
+bool ReferenceTracer::TraceRay(const FieldSampler& field, const Vec3& origin, const Vec3& direction,
+  double tMin, double tMax, double step, double* tHit, int* polygonHit) const
+{
+  // Fine fixed steps from tMin over the whole ray, pure bisection on the exact predicates:
+  // the same march as the fast caster's, with the oracle's policy.
+  const ExactRange range(*this, field, origin, direction);
+  FirstHit first;
+  MarchPolicy<double> policy;
+  policy.Segment = step;
+  policy.Guaranteed = false;
+  policy.RefinementIterations = this->BisectionIterations;
+  policy.Secant = false;
+  RayMarch<ExactRange, FirstHit> march(range, first, policy, tMin);
+  march.March(tMin, tMax, 0.0);
+  march.Finish(tMax);
+  if (first.Polygon < 0)
+  {
+    return false;
+  }
+  *tHit = first.T;
+  *polygonHit = first.Polygon;
+  return true;
 }
 
 Vec3 ReferenceTracer::Normal(const FieldSampler& field, int polygon, const Vec3& point, double h) const

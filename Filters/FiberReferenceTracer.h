@@ -137,6 +137,9 @@ struct FIBERSURFACESFILTERS_EXPORT TraceResult
 class FIBERSURFACESFILTERS_EXPORT ReferenceTracer
 {
 public:
+  /// Polygons beyond this many are not traced (the mapper draws 4).
+  static constexpr int MaximumNumberOfPolygons = 64;
+
   TracerCamera Camera;
   int Width = 64;
   int Height = 64;
@@ -148,12 +151,15 @@ public:
 
   /// Takes the valid polygons of a set, normalised with RangeMap (set RangeMap first).
   /// Invalid polygons keep their index but get no vertices (they are never hit).
+  /// Only the first MaximumNumberOfPolygons are traced.
   void SetPolygons(vtkFiberPolygonSet* polygons);
 
   /// Traces every pixel. The ray is clipped to the grid's box [0, dims - 1].
   TraceResult Trace(const FieldSampler& field, const TracerGrid& grid) const;
 
-  /// First crossing along one ray, in [tMin, tMax] (world units); false when none.
+  /// First crossing along one ray, in [tMin, tMax] (world units); false when none. The march
+  /// is fibersurfaces::RayMarch (FiberRayMarch.h), the fast CPU caster's, with fixed steps of
+  /// `step` from tMin and BisectionIterations bisections per bracket on the exact predicates.
   bool TraceRay(const FieldSampler& field, const Vec3& origin, const Vec3& direction, double tMin,
     double tMax, double step, double* t, int* polygon) const;
 

@@ -1,0 +1,292 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file FiberRayMarch.h
+ * @brief The march along one ray that brackets and refines fiber-surface crossings, shared by
+ * the fast CPU ray caster (float) and the CPU reference tracer (double). No VTK, no OpenGL.
+ *
+ * A ray is a parameter t; a *range model* says what the bivariate field and the polygons are
+ * at t; the march decides where to sample, finds the brackets in which a polygon boundary is
+ * crossed, refines each crossing, sorts the crossings of one bracket along the ray and hands
+ * them, front to back, to a *compositor* that says when the ray is done. This is the loop of
+ * Shaders/FiberSurfaceFunctions.glsl (fiberSample, fiberBracket, fiberRefine, fiberMarch):
+ *
+ * - a bracket is the stretch between the previous sample and the current one; both must hold
+ *   data (a sample without data ends the bracket chain, so no crossing is reported across a
+ *   no-data gap);
+ * - a closed polygon is crossed where the sign of its boundary value (negative inside)
+ *   changes; an open polyline where the range-space chord of the bracket meets one of its
+ *   segments, refined on the side function of the crossed segment when that changes sign;
+ * - fixed steps sample the global grid t0 + k * segment, so that skipping empty space on or
+ *   off samples the same points; guaranteed steps are |d| / (sqrt(2) G), never below the
+ *   minimum step, with G the speed bound of the stretch (range units per unit of t);
+ * - refinement runs on real samples: secant steps kept inside the bracket alternating with
+ *   bisection, then a final secant (Secant); or plain bisection returning the first point past
+ *   the crossing (the reference tracer's oracle).
+ *
+ * The caller drives the stretches: March() for a stretch where crossings may happen,
+ * Interrupt() where one starts that none can reach (it closes the open bracket and forgets
+ * it), Finish() at the end of the ray. The fast caster drives them from the macrocell DDA, the
+ * reference tracer with one stretch over the whole ray.
+ *
+ * Range model (Real is float or double):
+ * @code
+ *   using Real = ...;
+ *   static constexpr int MaximumNumberOfPolygons = ...;
+ *   int NumberOfPolygons() const;
+ *   bool Closed(int polygon) const;
+ *   // u(t) and the boundary value of every closed polygon (any value for open ones); false,
+ *   // with u and d left unspecified, where there is no data.
+ *   bool Sample(Real t, Real u[2], Real d[]) const;
+ *   // First chord parameter in [0, 1] where [u0, u1] meets open polyline p, or < 0; and the
+ *   // crossed segment.
+ *   Real Chord(int polygon, const Real u0[2], const Real u1[2], int* segment) const;
+ *   // Signed side of u relative to segment `segment` of open polyline p.
+ *   Real Side(int polygon, int segment, const Real u[2]) const;
+ *   // The function whose sign change marks p's boundary, at t: d for closed polygons, Side for
+ *   // open ones; NaN where there is no data.
+ *   Real BoundaryValue(int polygon, int segment, Real t) const;
+ * @endcode
+ * Compositor: `bool Composite(const MarchHit<Real>& hit)`, called front to back, returns true
+ * when the ray is done (an opaque hit, or saturated opacity).
+ */
+#ifndef FiberRayMarch_h
+#define FiberRayMarch_h
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace fibersurfaces
+{
+/// One refined crossing: where along the ray, which polygon, and (open polylines) which segment.
+template <typename Real>
+struct MarchHit
+{
+  Real T;
+  int Polygon;
+  int Segment;
+};
+
+/// Where to sample and how to refine.
+template <typename Real>
+struct MarchPolicy
+{
+  Real Segment = Real(0.25);    // fixed step, and the first guaranteed step without a sample
+  bool Guaranteed = false;      // range-space sphere tracing instead of fixed steps
+  Real MinimumStep = Real(1e-3); // the floor of a guaranteed step
+  int RefinementIterations = 6;
+  bool Secant = true; // secant/bisection + final secant; false: bisection, first point past
+};
+
+template <typename Model, typename Compositor>
+class RayMarch
+{
+public:
+  using Real = typename Model::Real;
+  static constexpr int Capacity = Model::MaximumNumberOfPolygons;
+
+  /// `gridOrigin` is t0 of the fixed-step grid t0 + k * segment (the ray's entry).
+  RayMarch(const Model& model, Compositor& compositor, const MarchPolicy<Real>& policy, Real gridOrigin)
+    : Range(model)
+    , Sink(compositor)
+    , Policy(policy)
+    , GridOrigin(gridOrigin)
+    , Polygons(std::min(model.NumberOfPolygons(), Capacity))
+  {
+  }
+
+  bool Done() const { return this->Finished; }
+  bool HasPreviousSample() const { return this->HavePrevious; }
+  /// Samples taken by the march (refinement and shading evaluations not included).
+  std::uint64_t NumberOfSamples() const { return this->Samples; }
+
+  /// Samples the stretch [a, b] in which crossings may happen; `speed` bounds |du/dt| there
+  /// (guaranteed steps only; 0: no variation, one step to b).
+  void March(Real a, Real b, Real speed)
+  {
+    if (!this->HavePrevious)
+    {
+      this->Sample(a);
+    }
+    if (this->Policy.Guaranteed)
+    {
+      // The bilinear SDF lookup is at most sqrt(2)-Lipschitz, so no step of
+      // |d| / (sqrt(2) speed) can jump over a sign change.
+      Real t = a;
+      for (int i = 0; i < 1000000 && !this->Finished && t < b; ++i)
+      {
+        Real step = this->Policy.Segment;
+        if (this->HavePrevious)
+        {
+          Real nearest = std::abs(this->PreviousD[0]);
+          for (int p = 1; p < this->Polygons; ++p)
+          {
+            nearest = std::min(nearest, std::abs(this->PreviousD[p]));
+          }
+          step = speed > Real(0)
+            ? std::max(nearest / (Real(1.41421356) * speed), this->Policy.MinimumStep)
+            : (b - t);
+        }
+        t = std::min(t + step, b);
+        this->Sample(t);
+      }
+      return;
+    }
+    Real k = std::floor((a - this->GridOrigin) / this->Policy.Segment) + Real(1);
+    for (int i = 0; i < 100000000 && !this->Finished; ++i)
+    {
+      const Real t = this->GridOrigin + k * this->Policy.Segment;
+      if (t > b)
+      {
+        break;
+      }
+      this->Sample(t);
+      k += Real(1);
+    }
+  }
+
+  /// A stretch that no crossing can reach starts at t: close the open bracket there, then
+  /// forget it (the next live stretch starts a new chain).
+  void Interrupt(Real t)
+  {
+    if (this->HavePrevious)
+    {
+      if (this->PreviousT < t)
+      {
+        this->Sample(t);
+      }
+      this->HavePrevious = false;
+    }
+  }
+
+  /// Closes the last bracket at the end of the ray.
+  void Finish(Real tEnd)
+  {
+    if (!this->Finished && this->HavePrevious && this->PreviousT < tEnd)
+    {
+      this->Sample(tEnd);
+    }
+  }
+
+  /// One march sample at t: tests the bracket from the previous sample, makes t the previous.
+  void Sample(Real t)
+  {
+    ++this->Samples;
+    Real u[2];
+    Real d[Capacity];
+    const bool valid = this->Range.Sample(t, u, d);
+    if (this->HavePrevious && valid)
+    {
+      this->Bracket(t, u, d);
+    }
+    this->HavePrevious = valid;
+    this->PreviousT = t;
+    if (valid)
+    {
+      this->PreviousU[0] = u[0];
+      this->PreviousU[1] = u[1];
+      std::copy(d, d + this->Polygons, this->PreviousD);
+    }
+    else
+    {
+      // What the GLSL keeps for a no-data sample; only a guaranteed step could read it, and
+      // it takes the plain segment when there is no previous sample.
+      std::fill(this->PreviousD, this->PreviousD + this->Polygons, Real(2));
+    }
+  }
+
+private:
+  static Real Mix(Real a, Real b, Real w) { return a * (Real(1) - w) + b * w; }
+
+  void Bracket(Real t1, const Real u1[2], const Real* d1)
+  {
+    MarchHit<Real> hits[Capacity];
+    int count = 0;
+    for (int p = 0; p < this->Polygons; ++p)
+    {
+      if (this->Range.Closed(p))
+      {
+        const Real d0 = this->PreviousD[p];
+        if ((d0 < Real(0)) != (d1[p] < Real(0)))
+        {
+          hits[count++] = { this->Refine(p, 0, this->PreviousT, d0, t1, d1[p]), p, 0 };
+        }
+        continue;
+      }
+      int segment = 0;
+      const Real s = this->Range.Chord(p, this->PreviousU, u1, &segment);
+      if (s >= Real(0))
+      {
+        const Real v0 = this->Range.Side(p, segment, this->PreviousU);
+        const Real v1 = this->Range.Side(p, segment, u1);
+        const Real t = ((v0 < Real(0)) != (v1 < Real(0)))
+          ? this->Refine(p, segment, this->PreviousT, v0, t1, v1)
+          : Mix(this->PreviousT, t1, s);
+        hits[count++] = { t, p, segment };
+      }
+    }
+    // Insertion sort along the ray (a handful of hits at most).
+    for (int i = 1; i < count; ++i)
+    {
+      for (int j = i; j > 0 && hits[j].T < hits[j - 1].T; --j)
+      {
+        std::swap(hits[j], hits[j - 1]);
+      }
+    }
+    for (int i = 0; i < count && !this->Finished; ++i)
+    {
+      this->Finished = this->Sink.Composite(hits[i]);
+    }
+  }
+
+  /// A sign change of the boundary function in [ta, tb] (va and vb on opposite sides),
+  /// refined on real samples. A sample without data counts as a's side: the crossing is then
+  /// looked for between it and b.
+  Real Refine(int polygon, int segment, Real ta, Real va, Real tb, Real vb) const
+  {
+    for (int i = 0; i < this->Policy.RefinementIterations; ++i)
+    {
+      const Real w = (this->Policy.Secant && i % 2 == 0)
+        ? std::min(Real(0.95), std::max(Real(0.05), va / (va - vb)))
+        : Real(0.5);
+      const Real tm = Mix(ta, tb, w);
+      const Real vm = this->Range.BoundaryValue(polygon, segment, tm);
+      if (!(vm == vm)) // no data
+      {
+        ta = tm;
+      }
+      else if ((vm < Real(0)) == (va < Real(0)))
+      {
+        ta = tm;
+        va = vm;
+      }
+      else
+      {
+        tb = tm;
+        vb = vm;
+      }
+    }
+    if (!this->Policy.Secant)
+    {
+      return tb;
+    }
+    const Real denom = va - vb;
+    return denom != Real(0) ? Mix(ta, tb, std::min(Real(1), std::max(Real(0), va / denom)))
+                            : Real(0.5) * (ta + tb);
+  }
+
+  const Model& Range;
+  Compositor& Sink;
+  MarchPolicy<Real> Policy;
+  Real GridOrigin;
+  int Polygons;
+  bool HavePrevious = false;
+  bool Finished = false;
+  Real PreviousT = Real(0);
+  Real PreviousU[2] = { Real(0), Real(0) };
+  Real PreviousD[Capacity] = {};
+  std::uint64_t Samples = 0;
+};
+} // namespace fibersurfaces
+
+#endif

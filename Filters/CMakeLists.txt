@@ -11,6 +11,7 @@ set(sources
   FiberDefaultPolygon.cxx
   FiberMacrocellGrid.cxx
   FiberMacrocellSpeed.cxx
+  FiberRayCaster.cxx
   FiberReferenceTracer.cxx
   FiberTestFunctions.cxx)
 set(headers
@@ -18,6 +19,7 @@ set(headers
   FiberDefaultPolygon.h
   FiberMacrocellGrid.h
   FiberRangeGeometry.h
+  FiberRayCaster.h
   FiberRayMarch.h
   FiberReferenceTracer.h
   FiberTestFunctions.h)

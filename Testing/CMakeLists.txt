@@ -10,6 +10,7 @@ add_executable(FiberFiltersTests
   Cxx/TestFiberMacrocellGrid.cxx
   Cxx/TestFiberPolygonSet.cxx
   Cxx/TestFiberRangeGeometry.cxx
+  Cxx/TestFiberRayCaster.cxx
   Cxx/TestFiberReferenceTracer.cxx
   Cxx/TestFiberSignedDistanceField.cxx
   Cxx/TestFiberTestVolume.cxx)

@@ -1,0 +1,1054 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "FiberRayCaster.h"
+
+#include "FiberRayMarch.h"
+#include "FiberReferenceTracer.h"
+#include "vtkFiberPolygonSet.h"
+#include "vtkFiberSignedDistanceField.h"
+
+#include "vtkMatrix4x4.h"
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace fibersurfaces
+{
+namespace
+{
+constexpr int MaxPolygons = FiberRayCaster::MaximumNumberOfPolygons;
+constexpr int TileSize = 16; // traced pixels per tile edge: rays of a tile share cache lines
+
+float Sign(float x)
+{
+  return x > 0.0f ? 1.0f : (x < 0.0f ? -1.0f : 0.0f);
+}
+
+/// GLSL's mix().
+float Mix(float a, float b, float w)
+{
+  return a * (1.0f - w) + b * w;
+}
+
+/// Everything one frame reads, prepared once per Render() in the layout the loops want.
+struct Frame
+{
+  // The field: interleaved (u1, u2) per point.
+  const float* Pair = nullptr;
+  int Dims[3] = { 0, 0, 0 };
+  float Last[3] = { 0, 0, 0 };      // dims - 1
+  float BaseLimit[3] = { 0, 0, 0 }; // max(dims - 2, 0): the last cell's base point
+  std::size_t Stride[3] = { 2, 0, 0 };
+
+  // Macrocells.
+  float CellSize = 1.0f;
+  int Cells[3] = { 1, 1, 1 };
+  const std::uint8_t* LiveMask = nullptr;
+  const float* Speeds = nullptr;
+
+  // Polygons (normalised range space) and their signed distance planes (RGBA per texel).
+  int PolygonCount = 0;
+  bool Closed[MaxPolygons] = {};
+  int Start[MaxPolygons] = {};
+  int Count[MaxPolygons] = {};
+  float Color[MaxPolygons][4] = {};
+  const RangePoint<float>* Vertices = nullptr;
+  const float* Sdf = nullptr;
+  int Resolution = 2;
+  float Texel = 0.5f;
+
+  // Settings.
+  bool Exact = true;
+  bool SkipEmpty = true;
+  MarchPolicy<float> Policy;
+
+  // Shading.
+  float Material[4] = { 0.25f, 0.75f, 0.25f, 24.0f };
+  int LightCount = 0;
+  float LightDirection[4][3] = {};
+  float LightColor[4][3] = {};
+  double IndexToDataset[9] = {};
+  float NormalToDataset[9] = {}; // transpose of dataset -> index: gradients transform with it
+
+  // Camera.
+  double ClipToIndex[16] = {};
+  double IndexToClip[16] = {};
+
+  /// Bilinear lookup of the 4 planes at u, clamped to the texel centres (GL_LINEAR,
+  /// GL_CLAMP_TO_EDGE, texel (i, j) at ((i + 0.5) / R, (j + 0.5) / R)). NaN reads the corner.
+  void Lookup(const float u[2], float d[MaxPolygons]) const
+  {
+    const int r = this->Resolution;
+    auto coordinate = [r](float v, int* i0, float* w) {
+      float x = v * static_cast<float>(r) - 0.5f;
+      x = x > 0.0f ? x : 0.0f; // also maps NaN to 0
+      x = x < static_cast<float>(r - 1) ? x : static_cast<float>(r - 1);
+      *i0 = std::min(r - 2, static_cast<int>(x));
+      *w = x - static_cast<float>(*i0);
+    };
+    int i, j;
+    float wx, wy;
+    coordinate(u[0], &i, &wx);
+    coordinate(u[1], &j, &wy);
+    const float* row0 = this->Sdf + 4 * (static_cast<std::size_t>(j) * r + i);
+    const float* row1 = row0 + 4 * static_cast<std::size_t>(r);
+    for (int c = 0; c < MaxPolygons; ++c)
+    {
+      d[c] = Mix(Mix(row0[c], row0[4 + c], wx), Mix(row1[c], row1[4 + c], wx), wy);
+    }
+  }
+
+  /// Exact signed distance of u to polygon p (the shader's fiberExactDistance).
+  float ExactDistance(int p, const float u[2]) const
+  {
+    const RangePoint<float> point = { u[0], u[1] };
+    const RangePoint<float>* v = this->Vertices + this->Start[p];
+    const int count = this->Count[p];
+    const bool closed = this->Closed[p];
+    const int segments = closed ? count : count - 1;
+    float best = 1e30f;
+    bool inside = false;
+    for (int s = 0; s < segments; ++s)
+    {
+      const RangePoint<float>& a = v[s];
+      const RangePoint<float>& b = v[s + 1 == count ? 0 : s + 1];
+      best = std::min(best, SegmentDistanceSquared<float>(point, a, b));
+      if (closed && RayCrossesSegment<float>(point, a, b))
+      {
+        inside = !inside;
+      }
+    }
+    const float d = count > 0 ? std::sqrt(best) : 2.0f;
+    return inside ? -d : d;
+  }
+
+  /// Distance of a lookup's polygon p: the exact one within two texels of the boundary, else
+  /// the lookup less 1.5 texels (within sqrt(2) texels of the exact one, so a safe bound).
+  float Refined(int p, float lookup, const float u[2]) const
+  {
+    return std::abs(lookup) < 2.0f * this->Texel
+      ? this->ExactDistance(p, u)
+      : Sign(lookup) * (std::abs(lookup) - 1.5f * this->Texel);
+  }
+
+  /// Distances of u to every polygon (the shader's fiberDistance).
+  void Distances(const float u[2], float d[MaxPolygons]) const
+  {
+    this->Lookup(u, d);
+    if (this->Exact)
+    {
+      for (int p = 0; p < this->PolygonCount; ++p)
+      {
+        d[p] = this->Refined(p, d[p], u);
+      }
+    }
+  }
+
+  float Distance(int p, const float u[2]) const
+  {
+    float d[MaxPolygons];
+    this->Lookup(u, d);
+    return this->Exact ? this->Refined(p, d[p], u) : d[p];
+  }
+
+  /// Signed side of u relative to segment s of open polyline p (the shader's fiberSide).
+  float Side(int p, int s, const float u[2]) const
+  {
+    const RangePoint<float>* v = this->Vertices + this->Start[p];
+    return Orient<float>(v[s], v[s + 1], { u[0], u[1] });
+  }
+
+  /// First crossing of the chord [u0, u1] with open polyline p (the shader's fiberChord):
+  /// parallel segments are left to the next bracket.
+  float Chord(int p, const float u0[2], const float u1[2], int* segment) const
+  {
+    float best = -1.0f;
+    *segment = 0;
+    const RangePoint<float>* v = this->Vertices + this->Start[p];
+    const RangePoint<float> a = { u0[0], u0[1] };
+    const RangePoint<float> b = { u1[0], u1[1] };
+    for (int s = 0; s + 1 < this->Count[p]; ++s)
+    {
+      float t;
+      if (ChordCrossesSegmentTransversally<float>(a, b, v[s], v[s + 1], &t) && (best < 0.0f || t < best))
+      {
+        best = t;
+        *segment = s;
+      }
+    }
+    return best;
+  }
+
+  /// Trilinear interpolation clamped at the border (the shader's fiberTrilinearManual).
+  void Trilinear(const float q[3], float u[2]) const
+  {
+    int b[3];
+    float f[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      const float c = std::min(std::max(q[a], 0.0f), this->Last[a]);
+      const float base = std::min(std::floor(c), this->BaseLimit[a]);
+      f[a] = c - base;
+      b[a] = static_cast<int>(base);
+    }
+    const std::size_t sx = this->Stride[0], sy = this->Stride[1], sz = this->Stride[2];
+    const float* p = this->Pair + b[0] * sx + b[1] * sy + b[2] * sz;
+    for (int c = 0; c < 2; ++c)
+    {
+      const float* v = p + c;
+      const float y0 = Mix(Mix(v[0], v[sx], f[0]), Mix(v[sy], v[sy + sx], f[0]), f[1]);
+      const float y1 =
+        Mix(Mix(v[sz], v[sz + sx], f[0]), Mix(v[sz + sy], v[sz + sy + sx], f[0]), f[1]);
+      u[c] = Mix(y0, y1, f[2]);
+    }
+  }
+
+  /// Uniform cubic B-spline with clamped indices: the tensor form of the shader's 8 trilinear
+  /// fetches (fiberBSpline), which clamp-to-edge makes the same function.
+  void BSpline(const float q[3], float u[2]) const
+  {
+    float w[3][4];
+    std::size_t offset[3][4];
+    for (int a = 0; a < 3; ++a)
+    {
+      const float i = std::floor(q[a]);
+      const float t = q[a] - i;
+      const float t2 = t * t;
+      const float t3 = t2 * t;
+      w[a][0] = (1.0f - 3.0f * t + 3.0f * t2 - t3) / 6.0f;
+      w[a][1] = (4.0f - 6.0f * t2 + 3.0f * t3) / 6.0f;
+      w[a][2] = (1.0f + 3.0f * t + 3.0f * t2 - 3.0f * t3) / 6.0f;
+      w[a][3] = t3 / 6.0f;
+      const int base = static_cast<int>(i) - 1;
+      for (int k = 0; k < 4; ++k)
+      {
+        offset[a][k] = static_cast<std::size_t>(std::min(this->Dims[a] - 1, std::max(0, base + k))) * this->Stride[a];
+      }
+    }
+    float sum0 = 0.0f, sum1 = 0.0f;
+    for (int k = 0; k < 4; ++k)
+    {
+      for (int j = 0; j < 4; ++j)
+      {
+        const float* row = this->Pair + offset[2][k] + offset[1][j];
+        float r0 = 0.0f, r1 = 0.0f;
+        for (int i = 0; i < 4; ++i)
+        {
+          r0 += w[0][i] * row[offset[0][i]];
+          r1 += w[0][i] * row[offset[0][i] + 1];
+        }
+        const float wyz = w[1][j] * w[2][k];
+        sum0 += wyz * r0;
+        sum1 += wyz * r1;
+      }
+    }
+    u[0] = sum0;
+    u[1] = sum1;
+  }
+};
+
+bool Valid(const float u[2])
+{
+  return u[0] >= -1e30f && u[1] >= -1e30f; // false for NaN and -inf, as fiberValid
+}
+
+/// The range model of the fast path (see FiberRayMarch.h): the field and polygons of a Frame
+/// along one index-space ray.
+template <bool UseBSpline>
+struct FastRange
+{
+  using Real = float;
+  static constexpr int MaximumNumberOfPolygons = MaxPolygons;
+
+  const Frame& F;
+  float Q0[3];
+  float Dir[3];
+
+  void Field(const float q[3], float u[2]) const
+  {
+    if (UseBSpline)
+    {
+      this->F.BSpline(q, u);
+    }
+    else
+    {
+      this->F.Trilinear(q, u);
+    }
+  }
+  void At(float t, float q[3]) const
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      q[a] = this->Q0[a] + t * this->Dir[a];
+    }
+  }
+  int NumberOfPolygons() const { return this->F.PolygonCount; }
+  bool Closed(int p) const { return this->F.Closed[p]; }
+  bool Sample(float t, float u[2], float d[]) const
+  {
+    float q[3];
+    this->At(t, q);
+    this->Field(q, u);
+    if (!Valid(u))
+    {
+      return false;
+    }
+    this->F.Distances(u, d);
+    return true;
+  }
+  float Chord(int p, const float u0[2], const float u1[2], int* segment) const
+  {
+    return this->F.Chord(p, u0, u1, segment);
+  }
+  float Side(int p, int segment, const float u[2]) const { return this->F.Side(p, segment, u); }
+  float BoundaryValue(int p, int segment, float t) const
+  {
+    float q[3], u[2];
+    this->At(t, q);
+    this->Field(q, u);
+    if (!Valid(u))
+    {
+      return std::numeric_limits<float>::quiet_NaN();
+    }
+    return this->F.Closed[p] ? this->F.Distance(p, u) : this->F.Side(p, segment, u);
+  }
+};
+
+/// Shades each hit and composites it front to back (the shader's fiberComposite).
+template <bool UseBSpline>
+struct FastCompositor
+{
+  const FastRange<UseBSpline>& Range;
+  float View[3]; // towards the camera, dataset space
+  float Color[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
+  float FirstHit = -1.0f;
+  float OpaqueHit = -1.0f;
+
+  bool Composite(const MarchHit<float>& hit)
+  {
+    const Frame& f = this->Range.F;
+    const int p = hit.Polygon;
+    float q[3], u[2];
+    this->Range.At(hit.T, q);
+    this->Range.Field(q, u);
+    // dd/du: central differences of the distance for closed polygons, the crossed segment's
+    // normal for open polylines (their unsigned distance has no gradient on the curve).
+    float dd[2];
+    if (f.Closed[p])
+    {
+      const float e = f.Exact ? 1e-3f : f.Texel;
+      const float xp[2] = { u[0] + e, u[1] }, xm[2] = { u[0] - e, u[1] };
+      const float yp[2] = { u[0], u[1] + e }, ym[2] = { u[0], u[1] - e };
+      dd[0] = f.Distance(p, xp) - f.Distance(p, xm);
+      dd[1] = f.Distance(p, yp) - f.Distance(p, ym);
+    }
+    else
+    {
+      const RangePoint<float>* v = f.Vertices + f.Start[p];
+      const float ex = v[hit.Segment + 1][0] - v[hit.Segment][0];
+      const float ey = v[hit.Segment + 1][1] - v[hit.Segment][1];
+      dd[0] = -ey;
+      dd[1] = ex;
+    }
+    // Chain rule with field gradients by central differences over 2 voxels, cut at the grid's
+    // (the piece's) border and rescaled, so that no clamped fetch halves a derivative.
+    float gradient[3][2];
+    for (int a = 0; a < 3; ++a)
+    {
+      float lo[3] = { q[0], q[1], q[2] };
+      float hi[3] = { q[0], q[1], q[2] };
+      lo[a] = std::max(q[a] - 1.0f, 0.0f);
+      hi[a] = std::min(q[a] + 1.0f, f.Last[a]);
+      const float scale = 2.0f / std::max(hi[a] - lo[a], 1e-6f);
+      float uh[2], ul[2];
+      this->Range.Field(hi, uh);
+      this->Range.Field(lo, ul);
+      gradient[a][0] = (uh[0] - ul[0]) * scale;
+      gradient[a][1] = (uh[1] - ul[1]) * scale;
+    }
+    float normalIndex[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      normalIndex[a] = dd[0] * gradient[a][0] + dd[1] * gradient[a][1];
+    }
+    float normal[3];
+    for (int r = 0; r < 3; ++r)
+    {
+      normal[r] = f.NormalToDataset[3 * r] * normalIndex[0] + f.NormalToDataset[3 * r + 1] * normalIndex[1] +
+        f.NormalToDataset[3 * r + 2] * normalIndex[2];
+    }
+    const float* view = this->View;
+    const float length = std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
+    for (int c = 0; c < 3; ++c)
+    {
+      normal[c] = length > 0.0f ? normal[c] / length : view[c];
+    }
+    if (normal[0] * view[0] + normal[1] * view[1] + normal[2] * view[2] < 0.0f)
+    {
+      for (float& c : normal)
+      {
+        c = -c; // two-sided
+      }
+    }
+    // Blinn-Phong with the renderer's lights; a headlight when none is on.
+    const float* base = f.Color[p];
+    float color[3];
+    for (int c = 0; c < 3; ++c)
+    {
+      color[c] = base[c] * f.Material[0];
+    }
+    const int lights = f.LightCount;
+    for (int i = 0; i < std::max(lights, 1); ++i)
+    {
+      const float* light = lights > 0 ? f.LightDirection[i] : view;
+      static const float white[3] = { 1.0f, 1.0f, 1.0f };
+      const float* lightColor = lights > 0 ? f.LightColor[i] : white;
+      float halfway[3] = { light[0] + view[0], light[1] + view[1], light[2] + view[2] };
+      const float hl = std::sqrt(halfway[0] * halfway[0] + halfway[1] * halfway[1] + halfway[2] * halfway[2]);
+      for (float& c : halfway)
+      {
+        c = hl > 0.0f ? c / hl : 0.0f;
+      }
+      const float diffuse = std::max(normal[0] * light[0] + normal[1] * light[1] + normal[2] * light[2], 0.0f);
+      const float specular = f.Material[2] *
+        std::pow(std::max(normal[0] * halfway[0] + normal[1] * halfway[1] + normal[2] * halfway[2], 0.0f),
+          f.Material[3]);
+      for (int c = 0; c < 3; ++c)
+      {
+        color[c] += lightColor[c] * (base[c] * f.Material[1] * diffuse + specular);
+      }
+    }
+    const float alpha = base[3];
+    for (int c = 0; c < 3; ++c)
+    {
+      this->Color[c] += (1.0f - this->Color[3]) * alpha * color[c];
+    }
+    this->Color[3] += (1.0f - this->Color[3]) * alpha;
+    if (this->FirstHit < 0.0f)
+    {
+      this->FirstHit = hit.T;
+    }
+    if (alpha >= 0.999f || this->Color[3] >= 0.999f)
+    {
+      this->OpaqueHit = hit.T;
+      return true;
+    }
+    return false;
+  }
+};
+
+/// The 3D DDA over the macrocells between tStart and tEnd (the shader's fiberTraverse).
+template <typename March>
+void TraverseMacrocells(const Frame& f, March& march, const float q0[3], const float dir[3], float tStart, float tEnd)
+{
+  const float n = f.CellSize;
+  float inv[3], stepDir[3], cell[3], tNext[3], tDelta[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    const float safe = std::abs(dir[a]) > 1e-12f ? dir[a] : 1e-12f;
+    inv[a] = 1.0f / safe;
+    stepDir[a] = Sign(safe);
+    cell[a] = std::min(std::max(std::floor((q0[a] + tStart * dir[a]) / n), 0.0f),
+      static_cast<float>(f.Cells[a] - 1));
+    tNext[a] = ((cell[a] + std::max(stepDir[a], 0.0f)) * n - q0[a]) * inv[a];
+    tDelta[a] = n * std::abs(inv[a]);
+  }
+  float tIn = tStart;
+  for (int i = 0; i < 100000; ++i)
+  {
+    const float tOut = std::min(std::min(tNext[0], tNext[1]), std::min(tNext[2], tEnd));
+    const std::size_t m = static_cast<std::size_t>(cell[0]) +
+      static_cast<std::size_t>(f.Cells[0]) * (static_cast<std::size_t>(cell[1]) +
+        static_cast<std::size_t>(f.Cells[1]) * static_cast<std::size_t>(cell[2]));
+    if (!f.SkipEmpty || f.LiveMask[m] != 0)
+    {
+      march.March(tIn, tOut, f.Speeds[m]);
+    }
+    else
+    {
+      march.Interrupt(tIn);
+    }
+    if (march.Done() || tOut >= tEnd)
+    {
+      break;
+    }
+    const int axis = (tNext[0] <= tNext[1] && tNext[0] <= tNext[2]) ? 0 : (tNext[1] <= tNext[2] ? 1 : 2);
+    cell[axis] += stepDir[axis];
+    tNext[axis] += tDelta[axis];
+    tIn = tOut;
+    if (cell[axis] < 0.0f || cell[axis] >= static_cast<float>(f.Cells[axis]))
+    {
+      break;
+    }
+  }
+  march.Finish(tEnd);
+}
+
+void Transform(const double m[16], const double in[4], double out[4])
+{
+  for (int r = 0; r < 4; ++r)
+  {
+    out[r] = m[4 * r] * in[0] + m[4 * r + 1] * in[1] + m[4 * r + 2] * in[2] + m[4 * r + 3] * in[3];
+  }
+}
+
+/// The index-space point of normalised device point (x, y, z); false when not finite.
+bool Unproject(const double clipToIndex[16], double x, double y, double z, double q[3])
+{
+  const double ndc[4] = { x, y, z, 1.0 };
+  double h[4];
+  Transform(clipToIndex, ndc, h);
+  for (int a = 0; a < 3; ++a)
+  {
+    q[a] = h[a] / h[3];
+  }
+  return std::isfinite(q[0]) && std::isfinite(q[1]) && std::isfinite(q[2]);
+}
+
+struct PixelResult
+{
+  float Color[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
+  float Depth = 1.0f;
+  float Hit[3] = { std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::quiet_NaN(),
+    std::numeric_limits<float>::quiet_NaN() };
+};
+
+/// One pixel's ray, from the near plane to the far plane or the opaque geometry; returns
+/// the number of march samples.
+template <bool UseBSpline>
+std::uint64_t TracePixel(const Frame& f, double x, double y, float opaqueDepth, PixelResult& out)
+{
+  double nearPoint[3], farPoint[3], termPoint[3];
+  if (!Unproject(f.ClipToIndex, x, y, -1.0, nearPoint) || !Unproject(f.ClipToIndex, x, y, 1.0, farPoint) ||
+    !Unproject(f.ClipToIndex, x, y, 2.0 * opaqueDepth - 1.0, termPoint))
+  {
+    return 0;
+  }
+  double dir[3] = { farPoint[0] - nearPoint[0], farPoint[1] - nearPoint[1], farPoint[2] - nearPoint[2] };
+  const double length = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
+  if (!(length > 0.0))
+  {
+    return 0;
+  }
+  // Entry into [0, dims - 1] in double: the ray starts there, as the GPU's starts on the
+  // volume's bounding box (or at the near plane inside it), so that float positions along it
+  // keep their precision however far the camera is.
+  double lo = 0.0, hi = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 3; ++a)
+  {
+    dir[a] /= length;
+    if (dir[a] == 0.0)
+    {
+      if (nearPoint[a] < 0.0 || nearPoint[a] > f.Last[a])
+      {
+        return 0;
+      }
+      continue;
+    }
+    double ta = (0.0 - nearPoint[a]) / dir[a];
+    double tb = (f.Last[a] - nearPoint[a]) / dir[a];
+    if (ta > tb)
+    {
+      std::swap(ta, tb);
+    }
+    lo = std::max(lo, ta);
+    hi = std::min(hi, tb);
+  }
+  if (!(lo <= hi))
+  {
+    return 0;
+  }
+  double q0d[3];
+  double term = 0.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    q0d[a] = nearPoint[a] + lo * dir[a];
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    term += (termPoint[a] - q0d[a]) * dir[a];
+  }
+
+  FastRange<UseBSpline> range{ f, {}, {} };
+  for (int a = 0; a < 3; ++a)
+  {
+    range.Q0[a] = static_cast<float>(q0d[a]);
+    range.Dir[a] = static_cast<float>(dir[a]);
+  }
+  // Clip to the grid and the opaque geometry in float, as the shader does.
+  float tStart = 0.0f, tExit = std::numeric_limits<float>::infinity();
+  for (int a = 0; a < 3; ++a)
+  {
+    const float safe = std::abs(range.Dir[a]) > 1e-12f ? range.Dir[a] : 1e-12f;
+    const float ta = (0.0f - range.Q0[a]) / safe;
+    const float tb = (f.Last[a] - range.Q0[a]) / safe;
+    tStart = std::max(tStart, std::min(ta, tb));
+    tExit = std::min(tExit, std::max(ta, tb));
+  }
+  const float tEnd = std::min(tExit, static_cast<float>(term));
+  if (!(tEnd > tStart) || f.PolygonCount == 0)
+  {
+    return 0;
+  }
+
+  FastCompositor<UseBSpline> compositor{ range, {} };
+  double viewDs[3];
+  for (int r = 0; r < 3; ++r)
+  {
+    viewDs[r] = -(f.IndexToDataset[3 * r] * dir[0] + f.IndexToDataset[3 * r + 1] * dir[1] +
+      f.IndexToDataset[3 * r + 2] * dir[2]);
+  }
+  const double viewLength = std::sqrt(viewDs[0] * viewDs[0] + viewDs[1] * viewDs[1] + viewDs[2] * viewDs[2]);
+  for (int c = 0; c < 3; ++c)
+  {
+    compositor.View[c] = static_cast<float>(viewDs[c] / viewLength);
+  }
+  RayMarch<FastRange<UseBSpline>, FastCompositor<UseBSpline>> march(range, compositor, f.Policy, tStart);
+  TraverseMacrocells(f, march, range.Q0, range.Dir, tStart, tEnd);
+  if (compositor.FirstHit < 0.0f)
+  {
+    return march.NumberOfSamples();
+  }
+  // Depth: the first opaque hit, else the first translucent one.
+  const float tDepth = compositor.OpaqueHit >= 0.0f ? compositor.OpaqueHit : compositor.FirstHit;
+  float hit[3];
+  range.At(tDepth, hit);
+  const double point[4] = { hit[0], hit[1], hit[2], 1.0 };
+  double clip[4];
+  Transform(f.IndexToClip, point, clip);
+  out.Depth = static_cast<float>(0.5 * (clip[2] / clip[3]) + 0.5);
+  std::copy(compositor.Color, compositor.Color + 4, out.Color);
+  std::copy(hit, hit + 3, out.Hit);
+  return march.NumberOfSamples();
+}
+
+void Multiply4(const double a[16], const double b[16], double out[16])
+{
+  for (int r = 0; r < 4; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      double sum = 0.0;
+      for (int k = 0; k < 4; ++k)
+      {
+        sum += a[4 * r + k] * b[4 * k + c];
+      }
+      out[4 * r + c] = sum;
+    }
+  }
+}
+} // namespace
+
+struct FiberRayCaster::Internals
+{
+  const float* Pair = nullptr;
+  int Dims[3] = { 0, 0, 0 };
+  std::vector<float> Ranges;
+  std::vector<float> Speeds;
+  std::vector<std::uint8_t> LiveMask;
+  bool LiveDirty = true;
+  double LiveFraction = 0.0;
+
+  std::vector<Polygon> Polygons;
+  std::vector<RangePoint<float>> Vertices; // all drawn polygons' vertices, in order
+  int Start[MaxPolygons] = {};
+  int Count[MaxPolygons] = {};
+
+  int Resolution = 0;
+  std::vector<float> Sdf; // RGBA per texel, as the mapper's texture
+};
+
+FiberRayCaster::FiberRayCaster()
+  : Internal(new Internals)
+{
+}
+
+FiberRayCaster::~FiberRayCaster()
+{
+  delete this->Internal;
+}
+
+bool FiberRayCaster::SetVolume(const float* pair, const int dims[3])
+{
+  Internals& in = *this->Internal;
+  const bool ok = pair && dims[0] >= 2 && dims[1] >= 2 && dims[2] >= 2;
+  in.Pair = ok ? pair : nullptr;
+  for (int a = 0; a < 3; ++a)
+  {
+    in.Dims[a] = ok ? dims[a] : 0;
+  }
+  return ok;
+}
+
+void FiberRayCaster::SetMacrocells(const MacrocellLayout& layout, const float* ranges, const float* speeds)
+{
+  Internals& in = *this->Internal;
+  this->Layout = layout;
+  const std::size_t cells = layout.NumberOfMacrocells();
+  in.Ranges.assign(ranges, ranges + 4 * cells);
+  in.Speeds.assign(speeds, speeds + cells);
+  in.LiveDirty = true;
+}
+
+void FiberRayCaster::BuildMacrocells(int cellSize, int halo)
+{
+  Internals& in = *this->Internal;
+  if (!in.Pair)
+  {
+    return;
+  }
+  this->Layout = MacrocellLayout::Make(in.Dims, cellSize, halo);
+  in.Ranges.resize(4 * this->Layout.NumberOfMacrocells());
+  in.Speeds.resize(this->Layout.NumberOfMacrocells());
+  ComputeMacrocellRanges(in.Pair, this->Layout, in.Ranges.data());
+  ComputeMacrocellSpeedBounds(in.Pair, this->Layout, in.Speeds.data());
+  in.LiveDirty = true;
+}
+
+void FiberRayCaster::SetPolygons(const std::vector<Polygon>& polygons)
+{
+  Internals& in = *this->Internal;
+  in.Polygons.assign(polygons.begin(),
+    polygons.begin() + std::min<std::size_t>(polygons.size(), MaximumNumberOfPolygons));
+  in.Vertices.clear();
+  for (std::size_t p = 0; p < in.Polygons.size(); ++p)
+  {
+    in.Start[p] = static_cast<int>(in.Vertices.size());
+    in.Count[p] = static_cast<int>(in.Polygons[p].Vertices.size());
+    in.Vertices.insert(in.Vertices.end(), in.Polygons[p].Vertices.begin(), in.Polygons[p].Vertices.end());
+  }
+  in.LiveDirty = true;
+}
+
+void FiberRayCaster::SetDistanceField(int resolution, const std::vector<const float*>& planes, float fill)
+{
+  Internals& in = *this->Internal;
+  in.Resolution = resolution >= 2 ? resolution : 0;
+  const std::size_t texels = static_cast<std::size_t>(in.Resolution) * in.Resolution;
+  in.Sdf.assign(4 * texels, fill);
+  for (std::size_t p = 0; p < planes.size() && p < static_cast<std::size_t>(MaxPolygons); ++p)
+  {
+    if (!planes[p])
+    {
+      continue;
+    }
+    for (std::size_t t = 0; t < texels; ++t)
+    {
+      in.Sdf[4 * t + p] = planes[p][t];
+    }
+  }
+  in.LiveDirty = true;
+}
+
+bool FiberRayCaster::SetPolygons(vtkFiberPolygonSet* polygons, vtkFiberSignedDistanceField* distance,
+  const FiberRangeMap& map, int maximumExactVertices)
+{
+  std::vector<Polygon> drawn;
+  std::vector<const float*> planes;
+  const int count = polygons ? std::min(polygons->GetNumberOfPolygons(), MaxPolygons) : 0;
+  int totalVertices = 0;
+  for (int p = 0; p < count; ++p)
+  {
+    if (distance->GetPolygonValid(p))
+    {
+      totalVertices += static_cast<int>(polygons->GetCleanVertices(p).size());
+    }
+  }
+  int used = 0;
+  for (int p = 0; p < count; ++p)
+  {
+    Polygon polygon;
+    double rgba[4];
+    polygons->GetColor(p, rgba);
+    for (int c = 0; c < 4; ++c)
+    {
+      polygon.Color[c] = static_cast<float>(std::min(1.0, std::max(0.0, rgba[c])));
+    }
+    polygon.Closed = polygons->GetClosed(p);
+    const std::vector<Point2> vertices =
+      distance->GetPolygonValid(p) ? polygons->GetCleanVertices(p) : std::vector<Point2>();
+    if (used + static_cast<int>(vertices.size()) <= maximumExactVertices)
+    {
+      for (const Point2& v : vertices)
+      {
+        const Point2 u = map.Normalise(v);
+        polygon.Vertices.push_back({ static_cast<float>(u[0]), static_cast<float>(u[1]) });
+      }
+      used += static_cast<int>(vertices.size());
+    }
+    drawn.push_back(polygon);
+    planes.push_back(distance->GetPlane(p));
+  }
+  this->SetPolygons(drawn);
+  this->SetDistanceField(distance->GetResolution(), planes, static_cast<float>(distance->GetMaximumDistance()));
+  return totalVertices <= maximumExactVertices;
+}
+
+double FiberRayCaster::UpdateLiveCells()
+{
+  Internals& in = *this->Internal;
+  if (!in.LiveDirty)
+  {
+    return 0.0;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const std::size_t cells = this->Layout.NumberOfMacrocells();
+  in.LiveMask.assign(cells, 0);
+  const int polygons = static_cast<int>(in.Polygons.size());
+  if (in.Ranges.size() == 4 * cells && in.Resolution >= 2 && polygons > 0)
+  {
+    Frame f;
+    f.Sdf = in.Sdf.data();
+    f.Resolution = in.Resolution;
+    const float texel = 1.0f / static_cast<float>(in.Resolution);
+    const float* ranges = in.Ranges.data();
+    std::uint8_t* mask = in.LiveMask.data();
+    // The shader's fiberLive: a 1-Lipschitz distance cannot reach the boundary from the box
+    // centre when it exceeds the half diagonal; the margin of two texels covers the bilinear
+    // lookup's error (and so exact distances too). Empty boxes (only NaN) never are live.
+    vtkSMPTools::For(0, static_cast<vtkIdType>(cells), [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType m = begin; m < end; ++m)
+      {
+        const float* box = ranges + 4 * m;
+        const float lo[2] = { box[0], box[2] };
+        const float hi[2] = { box[1], box[3] };
+        if (!(lo[0] <= hi[0] && lo[1] <= hi[1]))
+        {
+          continue;
+        }
+        const float centre[2] = { 0.5f * (lo[0] + hi[0]), 0.5f * (lo[1] + hi[1]) };
+        const float clamped[2] = { std::min(std::max(centre[0], 0.0f), 1.0f),
+          std::min(std::max(centre[1], 0.0f), 1.0f) };
+        const float reach = 0.5f * std::hypot(hi[0] - lo[0], hi[1] - lo[1]) +
+          std::hypot(centre[0] - clamped[0], centre[1] - clamped[1]) + 2.0f * texel;
+        float d[MaxPolygons];
+        f.Lookup(clamped, d);
+        std::uint8_t bits = 0;
+        for (int p = 0; p < polygons; ++p)
+        {
+          if (std::abs(d[p]) <= reach)
+          {
+            bits |= static_cast<std::uint8_t>(1u << p);
+          }
+        }
+        mask[m] = bits;
+      }
+    });
+  }
+  std::size_t live = 0;
+  for (std::uint8_t bits : in.LiveMask)
+  {
+    live += bits != 0;
+  }
+  in.LiveFraction = cells > 0 ? static_cast<double>(live) / cells : 0.0;
+  in.LiveDirty = false;
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+double FiberRayCaster::GetLiveFraction() const
+{
+  return this->Internal->LiveFraction;
+}
+
+void FiberRayCaster::Render(const View& view, const Settings& settings, const Material& material, Image& image)
+{
+  const auto start = std::chrono::steady_clock::now();
+  Internals& in = *this->Internal;
+  const int width = std::max(0, view.Width);
+  const int height = std::max(0, view.Height);
+  const std::size_t pixels = static_cast<std::size_t>(width) * height;
+  image.Width = width;
+  image.Height = height;
+  image.Color.assign(4 * pixels, 0.0f);
+  image.Depth.assign(pixels, 1.0f);
+  image.HitPoint.assign(3 * pixels, std::numeric_limits<float>::quiet_NaN());
+  image.Samples = 0;
+  const std::size_t cells = this->Layout.NumberOfMacrocells();
+  const bool ready = in.Pair && in.Resolution >= 2 && !in.Polygons.empty() && pixels > 0 &&
+    in.Ranges.size() == 4 * cells && in.Speeds.size() == cells &&
+    std::equal(in.Dims, in.Dims + 3, this->Layout.PointDims);
+  if (!ready)
+  {
+    image.Milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return;
+  }
+  this->UpdateLiveCells();
+
+  Frame f;
+  f.Pair = in.Pair;
+  for (int a = 0; a < 3; ++a)
+  {
+    f.Dims[a] = in.Dims[a];
+    f.Last[a] = static_cast<float>(in.Dims[a] - 1);
+    f.BaseLimit[a] = static_cast<float>(std::max(in.Dims[a] - 2, 0));
+    f.Cells[a] = this->Layout.Cells[a];
+  }
+  f.Stride[0] = 2;
+  f.Stride[1] = 2 * static_cast<std::size_t>(in.Dims[0]);
+  f.Stride[2] = f.Stride[1] * static_cast<std::size_t>(in.Dims[1]);
+  f.CellSize = static_cast<float>(this->Layout.CellSize);
+  f.LiveMask = in.LiveMask.data();
+  f.Speeds = in.Speeds.data();
+  f.PolygonCount = static_cast<int>(in.Polygons.size());
+  for (int p = 0; p < f.PolygonCount; ++p)
+  {
+    f.Closed[p] = in.Polygons[p].Closed;
+    f.Start[p] = in.Start[p];
+    f.Count[p] = in.Count[p];
+    std::copy(in.Polygons[p].Color, in.Polygons[p].Color + 4, f.Color[p]);
+  }
+  f.Vertices = in.Vertices.data();
+  f.Sdf = in.Sdf.data();
+  f.Resolution = in.Resolution;
+  f.Texel = 1.0f / static_cast<float>(in.Resolution);
+  f.Exact = settings.ExactDistance;
+  f.SkipEmpty = settings.SkipEmptySpace;
+  f.Policy.Segment = static_cast<float>(std::min(64.0, std::max(1e-3, settings.SegmentSize)));
+  f.Policy.Guaranteed = settings.GuaranteedHits;
+  f.Policy.MinimumStep = static_cast<float>(std::min(1.0, std::max(1e-6, settings.MinimumStep)));
+  f.Policy.RefinementIterations = std::min(32, std::max(0, settings.RefinementIterations));
+  f.Policy.Secant = true;
+  f.Material[0] = material.Ambient;
+  f.Material[1] = material.Diffuse;
+  f.Material[2] = material.Specular;
+  f.Material[3] = std::max(1.0f, material.SpecularPower);
+  f.LightCount = std::min(std::max(material.NumberOfLights, 0), MaximumNumberOfLights);
+  for (int i = 0; i < f.LightCount; ++i)
+  {
+    std::copy(material.LightDirection[i], material.LightDirection[i] + 3, f.LightDirection[i]);
+    std::copy(material.LightColor[i], material.LightColor[i] + 3, f.LightColor[i]);
+  }
+  std::copy(view.IndexToDataset, view.IndexToDataset + 9, f.IndexToDataset);
+  {
+    // Gradients transform with the transpose of d(index)/d(dataset).
+    double m[16] = { view.IndexToDataset[0], view.IndexToDataset[1], view.IndexToDataset[2], 0,
+      view.IndexToDataset[3], view.IndexToDataset[4], view.IndexToDataset[5], 0, view.IndexToDataset[6],
+      view.IndexToDataset[7], view.IndexToDataset[8], 0, 0, 0, 0, 1 };
+    double inverse[16];
+    vtkMatrix4x4::Invert(m, inverse);
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        f.NormalToDataset[3 * r + c] = static_cast<float>(inverse[4 * c + r]);
+      }
+    }
+  }
+  std::copy(view.IndexToClip, view.IndexToClip + 16, f.IndexToClip);
+  vtkMatrix4x4::Invert(view.IndexToClip, f.ClipToIndex);
+
+  const int stride = std::min(64, std::max(1, settings.PixelStride));
+  const int tracedWidth = (width + stride - 1) / stride;
+  const int tracedHeight = (height + stride - 1) / stride;
+  const int tilesX = (tracedWidth + TileSize - 1) / TileSize;
+  const int tilesY = (tracedHeight + TileSize - 1) / TileSize;
+  const bool bspline = settings.Filter == Interpolation::CubicBSpline;
+  std::atomic<std::uint64_t> samples(0);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(tilesX) * tilesY, 1, [&](vtkIdType begin, vtkIdType end) {
+    std::uint64_t local = 0;
+    for (vtkIdType tile = begin; tile < end; ++tile)
+    {
+      const int tx = static_cast<int>(tile % tilesX);
+      const int ty = static_cast<int>(tile / tilesX);
+      for (int by = ty * TileSize; by < std::min(tracedHeight, (ty + 1) * TileSize); ++by)
+      {
+        for (int bx = tx * TileSize; bx < std::min(tracedWidth, (tx + 1) * TileSize); ++bx)
+        {
+          const int px = bx * stride;
+          const int py = by * stride;
+          const double x = 2.0 * (px + 0.5) / width - 1.0;
+          const double y = 2.0 * (py + 0.5) / height - 1.0;
+          const float opaque = view.OpaqueDepth
+            ? view.OpaqueDepth[static_cast<std::size_t>(py) * width + px]
+            : 1.0f;
+          PixelResult result;
+          local += bspline ? TracePixel<true>(f, x, y, opaque, result) : TracePixel<false>(f, x, y, opaque, result);
+          for (int yy = py; yy < std::min(height, py + stride); ++yy)
+          {
+            for (int xx = px; xx < std::min(width, px + stride); ++xx)
+            {
+              const std::size_t pixel = static_cast<std::size_t>(yy) * width + xx;
+              std::copy(result.Color, result.Color + 4, &image.Color[4 * pixel]);
+              image.Depth[pixel] = result.Depth;
+              std::copy(result.Hit, result.Hit + 3, &image.HitPoint[3 * pixel]);
+            }
+          }
+        }
+      }
+    }
+    samples += local;
+  });
+  image.Samples = samples.load();
+  image.Milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+FiberRayCaster::View FiberRayCaster::View::FromCamera(const TracerCamera& camera, const TracerGrid& grid,
+  int width, int height, double nearPlane, double farPlane)
+{
+  View view;
+  view.Width = width;
+  view.Height = height;
+  auto normalized = [](Vec3 v) {
+    const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    return n > 0.0 ? Vec3{ v[0] / n, v[1] / n, v[2] / n } : v;
+  };
+  const Vec3 forward = normalized({ camera.FocalPoint[0] - camera.Position[0],
+    camera.FocalPoint[1] - camera.Position[1], camera.FocalPoint[2] - camera.Position[2] });
+  const double upDot =
+    camera.ViewUp[0] * forward[0] + camera.ViewUp[1] * forward[1] + camera.ViewUp[2] * forward[2];
+  const Vec3 up = normalized({ camera.ViewUp[0] - upDot * forward[0], camera.ViewUp[1] - upDot * forward[1],
+    camera.ViewUp[2] - upDot * forward[2] });
+  const Vec3 right = { forward[1] * up[2] - forward[2] * up[1], forward[2] * up[0] - forward[0] * up[2],
+    forward[0] * up[1] - forward[1] * up[0] };
+  // World -> view (camera at the origin looking down -z), as vtkCamera's view transform.
+  const Vec3& e = camera.Position;
+  const double worldToView[16] = { right[0], right[1], right[2],
+    -(right[0] * e[0] + right[1] * e[1] + right[2] * e[2]), up[0], up[1], up[2],
+    -(up[0] * e[0] + up[1] * e[1] + up[2] * e[2]), -forward[0], -forward[1], -forward[2],
+    forward[0] * e[0] + forward[1] * e[1] + forward[2] * e[2], 0, 0, 0, 1 };
+  // Clipping planes around the grid's bounding sphere (a small near plane from inside it).
+  Vec3 centre, corner;
+  const Vec3 middle = { 0.5 * (grid.Dims[0] - 1), 0.5 * (grid.Dims[1] - 1), 0.5 * (grid.Dims[2] - 1) };
+  grid.IndexToWorld(middle, centre);
+  grid.IndexToWorld({ 0.0, 0.0, 0.0 }, corner);
+  const double radius = std::sqrt((corner[0] - centre[0]) * (corner[0] - centre[0]) +
+    (corner[1] - centre[1]) * (corner[1] - centre[1]) + (corner[2] - centre[2]) * (corner[2] - centre[2]));
+  const double distance =
+    (centre[0] - e[0]) * forward[0] + (centre[1] - e[1]) * forward[1] + (centre[2] - e[2]) * forward[2];
+  if (!(nearPlane < farPlane) || !(nearPlane > 0.0 || camera.Parallel))
+  {
+    farPlane = std::max(distance + 1.01 * radius, 1e-3);
+    nearPlane = std::max(distance - 1.01 * radius, 1e-4 * farPlane);
+  }
+  const double aspect = static_cast<double>(width) / std::max(1, height);
+  double projection[16] = {};
+  if (camera.Parallel)
+  {
+    projection[0] = 1.0 / (aspect * camera.ParallelScale);
+    projection[5] = 1.0 / camera.ParallelScale;
+    projection[10] = -2.0 / (farPlane - nearPlane);
+    projection[11] = -(farPlane + nearPlane) / (farPlane - nearPlane);
+    projection[15] = 1.0;
+  }
+  else
+  {
+    const double f = 1.0 / std::tan(camera.ViewAngle * 3.14159265358979323846 / 360.0);
+    projection[0] = f / aspect;
+    projection[5] = f;
+    projection[10] = -(farPlane + nearPlane) / (farPlane - nearPlane);
+    projection[11] = -2.0 * farPlane * nearPlane / (farPlane - nearPlane);
+    projection[14] = -1.0;
+  }
+  const double* m = grid.IndexToWorldMatrix;
+  const double indexToWorld[16] = { m[0], m[1], m[2], grid.Origin[0], m[3], m[4], m[5], grid.Origin[1], m[6],
+    m[7], m[8], grid.Origin[2], 0, 0, 0, 1 };
+  double indexToView[16];
+  Multiply4(worldToView, indexToWorld, indexToView);
+  Multiply4(projection, indexToView, view.IndexToClip);
+  std::copy(m, m + 9, view.IndexToDataset);
+  return view;
+}
+} // namespace fibersurfaces

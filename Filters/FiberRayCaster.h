@@ -1,0 +1,186 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file FiberRayCaster.h
+ * @brief Multi-threaded CPU ray caster of fiber surfaces: the same frame as the GLSL path of
+ * vtkFiberSurfaceVolumeMapper, in plain C++ (float, vtkSMPTools), without OpenGL.
+ *
+ * It computes what Shaders/FiberSurface*.glsl compute, from the inputs the mapper uploads as
+ * textures and uniforms:
+ * - the packed field pair of vtkFiberFieldPair (2 floats per point, normalised to [0, 1], NaN
+ *   for no data), used in place (not copied);
+ * - the macrocell ranges and speed bounds of FiberMacrocellGrid.h; from them and the signed
+ *   distance planes, one live flag per macrocell and polygon, set on each edit
+ *   (UpdateLiveCells) instead of being tested per ray as the shader does;
+ * - up to 4 polygons in normalised range space (vertices, closed flag, RGBA colour) and their
+ *   signed distance planes (vtkFiberSignedDistanceField);
+ * - the settings, the material and up to 4 directional lights in dataset space.
+ *
+ * Per pixel, the ray runs in voxel index space q (point (i, j, k) at q = (i, j, k)) along a
+ * unit index-space direction, from the near plane, clipped to [0, dims - 1] and to the point
+ * of the opaque-geometry depth. The march itself (brackets, refinement, front-to-back
+ * compositing of several polygons) is fibersurfaces::RayMarch (FiberRayMarch.h), shared with
+ * the reference tracer; this class adds the float range model (trilinear or cubic B-spline
+ * field, SDF and exact distances, the GLSL's chord test), the macrocell DDA, the shading and
+ * the threads. Colours are premultiplied and not clamped (the framebuffer clamps them); the
+ * depth is the window depth of the first opaque hit, else of the first translucent one.
+ *
+ * Known differences from the GPU: GPUs filter textures (the field with hardware trilinear, the
+ * SDF always) with low-precision weights, often 8 bits; this caster filters in float, as the
+ * mapper's ManualTrilinear path does for the field. The shader's float arithmetic may be
+ * contracted into fused multiply-adds. Both move hits by ~1e-5 voxel, not the set of pixels.
+ */
+#ifndef FiberRayCaster_h
+#define FiberRayCaster_h
+
+#include "FiberMacrocellGrid.h"
+#include "FiberRangeGeometry.h"
+#include "FiberSurfacesFiltersModule.h" // for export macro
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+class vtkFiberPolygonSet;
+class vtkFiberSignedDistanceField;
+
+namespace fibersurfaces
+{
+struct TracerCamera;
+struct TracerGrid;
+
+class FIBERSURFACESFILTERS_EXPORT FiberRayCaster
+{
+public:
+  static constexpr int MaximumNumberOfPolygons = 4;
+  static constexpr int MaximumNumberOfLights = 4;
+
+  enum class Interpolation
+  {
+    Linear,      ///< trilinear, clamped at the border (the shader's manual trilinear)
+    CubicBSpline ///< uniform cubic B-spline with clamped indices
+  };
+
+  /// What the mapper's properties say (the same names, ranges and defaults).
+  struct Settings
+  {
+    double SegmentSize = 0.25;    // voxels, [1e-3, 64]
+    int RefinementIterations = 6; // [0, 32]
+    bool GuaranteedHits = false;
+    double MinimumStep = 1e-3; // voxels, [1e-6, 1]
+    bool ExactDistance = true; // false: distances from the SDF planes only
+    bool SkipEmptySpace = true;
+    Interpolation Filter = Interpolation::Linear;
+    /// Interactive subsampling: trace every n-th pixel in each direction and replicate its
+    /// colour and depth to its n x n block (1: every pixel).
+    int PixelStride = 1;
+  };
+
+  /// The volume property's material and the renderer's lights.
+  struct Material
+  {
+    float Ambient = 0.25f;
+    float Diffuse = 0.75f;
+    float Specular = 0.25f;
+    float SpecularPower = 24.0f;
+    int NumberOfLights = 0;                         // 0: a headlight
+    float LightDirection[MaximumNumberOfLights][3] = {}; // unit, towards the light, dataset space
+    float LightColor[MaximumNumberOfLights][3] = {};     // diffuse colour times intensity
+  };
+
+  /// A control polygon in normalised range space. No vertices: never hit (an invalid polygon,
+  /// or one the mapper could not fit into its exact-distance budget).
+  struct Polygon
+  {
+    std::vector<RangePoint<float>> Vertices;
+    bool Closed = true;
+    float Color[4] = { 1.0f, 1.0f, 1.0f, 1.0f }; // A < 1: translucent
+  };
+
+  /**
+   * The camera and the viewport. IndexToClip maps a homogeneous index-space point to clip
+   * coordinates (projection * view * volume matrix * index-to-dataset), row-major; the pixel
+   * (i, j) of a Width x Height viewport (j up) is the ray through normalised device point
+   * (2 (i + 0.5) / Width - 1, 2 (j + 0.5) / Height - 1), from the near plane (z = -1) towards
+   * the far plane. Perspective and parallel projections are both just matrices here.
+   */
+  struct View
+  {
+    int Width = 0;
+    int Height = 0;
+    double IndexToClip[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
+    /// Linear part of index -> dataset (direction * spacing), row-major: the shading normal
+    /// and the lights live in dataset space.
+    double IndexToDataset[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
+    /// Window depth in [0, 1] of the opaque geometry per pixel (Width * Height, rows from the
+    /// bottom; NDC z = 2 depth - 1, as VTK's ray caster reads its depth texture): the rays
+    /// stop there. Null: nothing opaque (the far plane).
+    const float* OpaqueDepth = nullptr;
+
+    /// The view of a TracerCamera (vtkCamera's conventions) on a TracerGrid, with the volume
+    /// matrix the identity. Without a clipping range (near >= far), near and far planes
+    /// enclose the grid's bounding sphere (a small near plane when the camera is inside it).
+    static View FromCamera(const TracerCamera& camera, const TracerGrid& grid, int width, int height,
+      double nearPlane = 0.0, double farPlane = 0.0);
+  };
+
+  /// One frame. Per pixel, rows from the bottom.
+  struct Image
+  {
+    int Width = 0;
+    int Height = 0;
+    std::vector<float> Color;    // 4 per pixel, premultiplied RGBA
+    std::vector<float> Depth;    // window depth of the depth hit; 1 where nothing was hit
+    std::vector<float> HitPoint; // 3 per pixel: the depth hit in index space; NaN where none
+    std::uint64_t Samples = 0;   // march samples of the whole frame
+    double Milliseconds = 0.0;   // wall time of Render
+  };
+
+  FiberRayCaster();
+  ~FiberRayCaster();
+  FiberRayCaster(const FiberRayCaster&) = delete;
+  FiberRayCaster& operator=(const FiberRayCaster&) = delete;
+
+  /// The packed pair: 2 floats per point, x fastest, (dims[0] * dims[1] * dims[2]) points;
+  /// kept by pointer, so it must outlive the renders. False (nothing is drawn) when an axis
+  /// has fewer than 2 points or the pointer is null.
+  bool SetVolume(const float* pair, const int dims[3]);
+  /// Copies macrocell ranges (4 per macrocell) and speed bounds (1 per macrocell), as the
+  /// mapper computes them for its textures.
+  void SetMacrocells(const MacrocellLayout& layout, const float* ranges, const float* speeds);
+  /// Computes them from the volume: `halo` 0 for trilinear, 1 for the cubic B-spline.
+  void BuildMacrocells(int cellSize, int halo);
+  const MacrocellLayout& GetMacrocellLayout() const { return this->Layout; }
+
+  /// The polygons (the first MaximumNumberOfPolygons are drawn).
+  void SetPolygons(const std::vector<Polygon>& polygons);
+  /// The signed distance planes, one per polygon (Resolution^2 floats, as
+  /// vtkFiberSignedDistanceField::GetPlane), copied; missing planes read `fill`.
+  void SetDistanceField(int resolution, const std::vector<const float*>& planes, float fill = 2.0f);
+  /**
+   * Polygons and planes the way vtkFiberSurfaceVolumeMapper prepares its uniforms: the first
+   * 4 polygons, normalised with `map`; invalid ones without vertices; exact distances only if
+   * all valid polygons have at most `maximumExactVertices` vertices in all (returned), else
+   * the polygons that do not fit get no vertices. Call distance->Update() first.
+   */
+  bool SetPolygons(vtkFiberPolygonSet* polygons, vtkFiberSignedDistanceField* distance,
+    const FiberRangeMap& map, int maximumExactVertices = 256);
+
+  /// Recomputes the live flags per macrocell and polygon (the shader's fiberLive test on the
+  /// macrocell's range box). Render() calls it when polygons, planes or macrocells changed;
+  /// returns its wall time in milliseconds (0 when nothing changed).
+  double UpdateLiveCells();
+  /// Fraction of macrocells some drawn polygon may cross (after UpdateLiveCells).
+  double GetLiveFraction() const;
+
+  /// Renders one frame with vtkSMPTools threads over tiles of pixels.
+  void Render(const View& view, const Settings& settings, const Material& material, Image& image);
+
+  struct Internals;
+
+private:
+  Internals* Internal;
+  MacrocellLayout Layout;
+};
+} // namespace fibersurfaces
+
+#endif

@@ -1,0 +1,745 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The fast CPU ray caster (FiberRayCaster) without a window: against the Prism and Revolution
+// closed forms and against the double-precision reference tracer on the same sampled data
+// (trilinear and cubic B-spline), with open polylines, translucent polygons, no-data regions,
+// the hard cases of the GPU tests, and the invariants of its implementation (skipping on or
+// off, 1 or 2 threads, pixel strides, opaque-geometry termination). Each accuracy test prints
+// the DESIGN.md section 5 measures.
+#include "FiberCasterScene.h"
+#include "FiberClosedForms.h"
+#include "FiberDepthErrors.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkSMPTools.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <string>
+
+namespace fs = fibersurfaces;
+using fibertest::CasterScene;
+using fibertest::CompareDepths;
+using fibertest::DepthErrors;
+using fibertest::Report;
+using Caster = fs::FiberRayCaster;
+using Linear = fs::ImageSampler::Interpolation;
+
+namespace
+{
+/// Per pixel, the closed-form hit of a Prism scene's polygon p.
+std::vector<double> PrismReference(const CasterScene& scene, int p = 0)
+{
+  const std::vector<fs::Point2> polygon(scene.Polygons->GetCleanVertices(p));
+  const bool closed = scene.Polygons->GetClosed(p);
+  return scene.ClosedFormReference([&](const fs::Vec3& o, const fs::Vec3& d, double t0, double t1) {
+    return fibertest::PrismHit(polygon, closed, o, d, t0, t1).T;
+  });
+}
+
+std::vector<double> RevolutionReference(const CasterScene& scene)
+{
+  const std::vector<fs::Point2> polygon(scene.Polygons->GetCleanVertices(0));
+  return scene.ClosedFormReference([&](const fs::Vec3& o, const fs::Vec3& d, double t0, double t1) {
+    return fibertest::RevolutionHit(polygon, o, d, t0, t1);
+  });
+}
+
+/// An image on the test volumes' box [-1, 1]^3 with f1 = g1(x, y, z), f2 = g2(x, y, z).
+vtkSmartPointer<vtkImageData> SampledBox(
+  int dims, std::function<double(double, double, double)> g1, std::function<double(double, double, double)> g2)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(dims, dims, dims);
+  const double h = 2.0 / (dims - 1);
+  image->SetOrigin(-1, -1, -1);
+  image->SetSpacing(h, h, h);
+  vtkNew<vtkDoubleArray> a1, a2;
+  a1->SetName("f1");
+  a2->SetName("f2");
+  for (int k = 0; k < dims; ++k)
+  {
+    for (int j = 0; j < dims; ++j)
+    {
+      for (int i = 0; i < dims; ++i)
+      {
+        const double x = -1 + i * h, y = -1 + j * h, z = -1 + k * h;
+        a1->InsertNextValue(g1(x, y, z));
+        a2->InsertNextValue(g2(x, y, z));
+      }
+    }
+  }
+  image->GetPointData()->AddArray(a1);
+  image->GetPointData()->AddArray(a2);
+  return image;
+}
+
+std::size_t HitCount(const Caster::Image& image)
+{
+  return static_cast<std::size_t>(std::count_if(image.Depth.begin(), image.Depth.end(), [](float z) { return z < 1.0f; }));
+}
+
+
+/// Molecular Orbital on an oriented anisotropic grid (as the GPU accuracy test): origin
+/// (1, 2, 3), spacing (0.05, 0.04, 0.065), index axes rotated 30 degrees about z.
+vtkSmartPointer<vtkImageData> OrientedMolecularOrbital(const int dims[3])
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(dims[0], dims[1], dims[2]);
+  image->SetOrigin(1.0, 2.0, 3.0);
+  image->SetSpacing(0.05, 0.04, 0.065);
+  const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
+  image->SetDirectionMatrix(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0);
+  vtkNew<vtkDoubleArray> f1, f2;
+  f1->SetName("f1");
+  f2->SetName("f2");
+  for (int k = 0; k < dims[2]; ++k)
+    for (int j = 0; j < dims[1]; ++j)
+      for (int i = 0; i < dims[0]; ++i)
+      {
+        const double p[3] = { -1.0 + 2.0 * i / (dims[0] - 1), -1.0 + 2.0 * j / (dims[1] - 1),
+          -1.0 + 2.0 * k / (dims[2] - 1) };
+        double f[2];
+        fs::EvaluateTestPreset(fs::TestPreset::MolecularOrbital, p, f);
+        f1->InsertNextValue(f[0]);
+        f2->InsertNextValue(f[1]);
+      }
+  image->GetPointData()->AddArray(f1);
+  image->GetPointData()->AddArray(f2);
+  return image;
+}
+
+/// Pixels where exactly one of two frames has a hit, and the largest depth difference (in
+/// voxels along the ray) where both have one.
+struct FrameDifference
+{
+  std::size_t DifferentPixels = 0;
+  std::size_t BothHit = 0;
+  std::size_t BitIdentical = 0;
+  double MaximumVoxels = 0.0;
+};
+
+FrameDifference Difference(const CasterScene& scene, const Caster::Image& a, const Caster::Image& b)
+{
+  FrameDifference d;
+  const std::vector<double> da = scene.Distances(a), db = scene.Distances(b);
+  for (std::size_t i = 0; i < da.size(); ++i)
+  {
+    if (std::isfinite(da[i]) != std::isfinite(db[i]))
+    {
+      ++d.DifferentPixels;
+    }
+    else if (std::isfinite(da[i]))
+    {
+      ++d.BothHit;
+      d.BitIdentical += std::memcmp(&a.Color[4 * i], &b.Color[4 * i], 4 * sizeof(float)) == 0 && a.Depth[i] == b.Depth[i];
+      d.MaximumVoxels = std::max(d.MaximumVoxels, std::abs(da[i] - db[i]) / scene.Voxel());
+    }
+  }
+  return d;
+}
+}
+
+TEST(FiberRayCaster, PrismMatchesClosedForm)
+{
+  // f1 = x, f2 = y are exactly trilinear: what remains is the march's and float's error.
+  // Fixed segments miss corners the ray clips by less than a segment; guaranteed steps do not.
+  CasterScene scene(vtkFiberTestVolume::PRISM, 48, 160, 160);
+  scene.SetSinglePolygon({ -0.6, -0.5, 0.6, -0.5, 0.2, 0.0, 0.6, 0.5, -0.6, 0.5 });
+  const std::vector<double> reference = PrismReference(scene);
+  for (bool guaranteed : { false, true })
+  {
+    scene.Settings.GuaranteedHits = guaranteed;
+    const DepthErrors e = CompareDepths(scene.Distances(scene.Render()), reference, scene.Voxel());
+    Report(std::string("Prism 48^3 arrow vs closed form, ") + (guaranteed ? "guaranteed" : "fixed 0.25"), e);
+    EXPECT_GT(e.ReferenceHits, 8000u);
+    EXPECT_LE(e.RmsVoxels, 2e-4);
+    EXPECT_LE(e.P99Voxels, 5e-5);
+    EXPECT_LE(e.MissedFraction + e.FalseFraction, guaranteed ? 0.0005 : 0.005);
+  }
+}
+
+TEST(FiberRayCaster, OpenPolylineMatchesClosedForm)
+{
+  // The arrow as an open polyline: its fiber surface is the extruded polyline, found by the
+  // chord test and refined on the crossed segment's side function; perspective and parallel.
+  CasterScene scene(vtkFiberTestVolume::PRISM, 48, 160, 160);
+  scene.SetSinglePolygon({ -0.6, -0.5, 0.6, -0.5, 0.2, 0.0, 0.6, 0.5, -0.6, 0.5 }, /*closed=*/false);
+  for (bool parallel : { false, true })
+  {
+    scene.Camera.Parallel = parallel;
+    scene.Camera.ParallelScale = 1.3;
+    const std::vector<double> reference = PrismReference(scene);
+    const DepthErrors e = CompareDepths(scene.Distances(scene.Render()), reference, scene.Voxel());
+    Report(std::string("Prism 48^3 open arrow vs closed form, ") + (parallel ? "parallel" : "perspective"), e);
+    EXPECT_GT(e.ReferenceHits, 6000u);
+    EXPECT_LE(e.RmsVoxels, 2e-4);
+    EXPECT_LE(e.MissedFraction + e.FalseFraction, 0.005);
+  }
+}
+
+TEST(FiberRayCaster, RevolutionMatchesClosedForm)
+{
+  // Revolution 128^3, segment 0.25: the trilinear interpolant of sqrt(x^2 + y^2) is not the
+  // cone, so this also measures the data's own error (the GPU test's bounds).
+  CasterScene scene(vtkFiberTestVolume::REVOLUTION, 128, 256, 256);
+  const std::vector<double> reference = RevolutionReference(scene);
+  for (bool guaranteed : { false, true })
+  {
+    scene.Settings.GuaranteedHits = guaranteed;
+    const DepthErrors e = CompareDepths(scene.Distances(scene.Render()), reference, scene.Voxel());
+    Report(std::string("Revolution 128^3 @256^2 vs closed form, ") + (guaranteed ? "guaranteed" : "fixed 0.25"), e);
+    EXPECT_GT(e.ReferenceHits, 12000u);
+    EXPECT_LE(e.RmsVoxels, 0.02);
+    if (guaranteed)
+    {
+      EXPECT_LE(e.MissedFraction, 0.0005);
+      EXPECT_LE(e.FalseFraction, 0.0005);
+    }
+    else
+    {
+      EXPECT_LE(e.MissedFraction + e.FalseFraction, 0.005);
+    }
+  }
+}
+
+TEST(FiberRayCaster, MolecularOrbitalMatchesReferenceTracer)
+{
+  // Three polygons on smooth sampled data against the double-precision tracer on the same
+  // trilinear interpolant (1/50 voxel steps, bisection to double precision).
+  CasterScene scene(vtkFiberTestVolume::MOLECULAR_ORBITAL, 48, 160, 160);
+  scene.MakeOpaque();
+  const std::vector<double> reference = scene.TracerReference(0.02);
+  for (bool guaranteed : { false, true })
+  {
+    scene.Settings.GuaranteedHits = guaranteed;
+    const DepthErrors e = CompareDepths(scene.Distances(scene.Render()), reference, scene.Voxel());
+    Report(std::string("Molecular Orbital 48^3 @160^2 vs tracer, ") + (guaranteed ? "guaranteed" : "fixed 0.25"), e);
+    EXPECT_GT(e.ReferenceHits, 3000u);
+    EXPECT_LE(e.RmsVoxels, 0.02);
+    EXPECT_LE(e.P99Voxels, 1e-4);
+    EXPECT_LE(e.MissedFraction + e.FalseFraction, guaranteed ? 0.001 : 0.005);
+  }
+}
+
+TEST(FiberRayCaster, CubicBSplineMatchesReferenceTracer)
+{
+  // The B-spline caster against the tracer with the same B-spline, on coarse data where the
+  // two filters differ visibly.
+  CasterScene scene(vtkFiberTestVolume::MOLECULAR_ORBITAL, 24, 160, 160);
+  scene.Settings.Filter = Caster::Interpolation::CubicBSpline;
+  scene.MakeOpaque();
+  const std::vector<double> rendered = scene.Distances(scene.Render());
+  const DepthErrors e = CompareDepths(rendered, scene.TracerReference(0.02, Linear::CubicBSpline), scene.Voxel());
+  Report("Molecular Orbital 24^3 @160^2 B-spline vs B-spline tracer", e);
+  EXPECT_GT(e.ReferenceHits, 3000u);
+  EXPECT_LE(e.RmsVoxels, 0.02);
+  EXPECT_LE(e.P99Voxels, 1e-4);
+  EXPECT_LE(e.MissedFraction + e.FalseFraction, 0.005);
+  const DepthErrors linear = CompareDepths(rendered, scene.TracerReference(0.02), scene.Voxel());
+  Report("  the same frame vs the trilinear tracer", linear);
+  EXPECT_GT(linear.RmsVoxels, 0.05); // really another surface
+}
+
+TEST(FiberRayCaster, OrientedAnisotropicGridPerspectiveAndParallel)
+{
+  const int dims[3] = { 40, 44, 30 };
+  CasterScene scene(OrientedMolecularOrbital(dims), 160, 160);
+  vtkNew<vtkFiberTestVolume> preset;
+  preset->SetPresetToMolecularOrbital();
+  preset->GetDefaultPolygons(scene.Polygons);
+  scene.MakeOpaque();
+  double bounds[6], centre[3];
+  scene.Image->GetBounds(bounds);
+  for (int a = 0; a < 3; ++a)
+  {
+    centre[a] = 0.5 * (bounds[2 * a] + bounds[2 * a + 1]);
+  }
+  scene.Camera.FocalPoint = { centre[0], centre[1], centre[2] };
+  scene.Camera.Position = { centre[0] + 2.4, centre[1] - 3.0, centre[2] + 1.8 };
+  scene.Camera.ParallelScale = 1.1;
+  for (bool parallel : { false, true })
+  {
+    scene.Camera.Parallel = parallel;
+    const DepthErrors e = CompareDepths(scene.Distances(scene.Render()), scene.TracerReference(0.02), scene.Voxel());
+    Report(parallel ? "Oriented anisotropic grid, parallel" : "Oriented anisotropic grid, perspective", e);
+    EXPECT_GT(e.ReferenceHits, 2000u);
+    // The rms holds the odd pixel where a fixed segment stepped over a clip thinner than
+    // itself onto a crossing less than a voxel behind (the GPU tests' bound); p99 is float's.
+    EXPECT_LE(e.RmsVoxels, 0.02);
+    EXPECT_LE(e.P99Voxels, 1e-4);
+    EXPECT_LE(e.MissedFraction + e.FalseFraction, 0.005);
+  }
+}
+
+TEST(FiberRayCaster, CameraInsideTheVolume)
+{
+  // Between the lobes, with a wide view angle: rays start on the near plane.
+  CasterScene scene(vtkFiberTestVolume::MOLECULAR_ORBITAL, 48, 160, 160);
+  scene.MakeOpaque();
+  scene.Camera.Position = { 0.55, -0.75, 0.1 };
+  scene.Camera.ViewAngle = 70.0;
+  scene.ClippingRange[0] = 0.01;
+  scene.ClippingRange[1] = 5.0;
+  const DepthErrors e = CompareDepths(scene.Distances(scene.Render()), scene.TracerReference(0.02), scene.Voxel());
+  Report("Camera inside the volume", e);
+  EXPECT_GT(e.ReferenceHits, 3000u);
+  EXPECT_LE(e.RmsVoxels, 0.02);
+  EXPECT_LE(e.P99Voxels, 1e-4);
+  EXPECT_LE(e.MissedFraction + e.FalseFraction, 0.005);
+}
+
+TEST(FiberRayCaster, HeadlightShadingFollowsTheSurfaceNormal)
+{
+  // A square prism on an anisotropic grid (f1 = x, f2 = y in world units, whatever the
+  // spacing): with the headlight and no specular term, a hit's colour is
+  // base * (ambient + diffuse * |n . v|) with n the wall's normal in world space. This checks
+  // the chain rule, the border-cut gradients and the index -> dataset normal transform.
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(30, 50, 20);
+  image->SetOrigin(-1, -1, -1);
+  image->SetSpacing(2.0 / 29, 2.0 / 49, 2.0 / 19);
+  vtkNew<vtkDoubleArray> f1, f2;
+  f1->SetName("f1");
+  f2->SetName("f2");
+  for (vtkIdType id = 0; id < image->GetNumberOfPoints(); ++id)
+  {
+    double p[3];
+    image->GetPoint(id, p);
+    f1->InsertNextValue(p[0]);
+    f2->InsertNextValue(p[1]);
+  }
+  image->GetPointData()->AddArray(f1);
+  image->GetPointData()->AddArray(f2);
+  CasterScene scene(image, 120, 120);
+  scene.SetSinglePolygon({ -0.5, -0.4, 0.5, -0.4, 0.5, 0.6, -0.5, 0.6 });
+  scene.Material.Ambient = 0.2f;
+  scene.Material.Diffuse = 0.8f;
+  scene.Material.Specular = 0.0f;
+  const Caster::Image frame = scene.Render();
+  const std::vector<fs::Point2> polygon(scene.Polygons->GetCleanVertices(0));
+  int checked = 0;
+  double worst = 0.0;
+  for (int j = 0; j < scene.Height; ++j)
+  {
+    for (int i = 0; i < scene.Width; ++i)
+    {
+      const std::size_t pixel = static_cast<std::size_t>(j) * scene.Width + i;
+      fs::Vec3 o, d;
+      scene.Camera.Ray(i + 0.5, j + 0.5, scene.Width, scene.Height, o, d);
+      double t0, t1;
+      if (!fs::ReferenceTracer::ClipToGrid(scene.Grid, o, d, &t0, &t1) || !(frame.Depth[pixel] < 1.0f))
+      {
+        continue;
+      }
+      const fibertest::ClosedFormHit hit = fibertest::PrismHit(polygon, true, o, d, t0, t1);
+      const fs::Vec3 p = { o[0] + hit.T * d[0], o[1] + hit.T * d[1], o[2] + hit.T * d[2] };
+      // Away from the prism's edges and the grid's faces (where the stencil is cut).
+      const double margin = 0.15;
+      if (!std::isfinite(hit.T) || std::abs(p[2]) > 1.0 - margin ||
+        (std::abs(std::abs(p[0]) - 0.5) < margin && std::abs(std::abs(p[1] - 0.1) - 0.5) < margin))
+      {
+        continue;
+      }
+      const double cosine = std::abs(hit.Normal[0] * d[0] + hit.Normal[1] * d[1] + hit.Normal[2] * d[2]);
+      const double expected = 0.3 * (0.2 + 0.8 * cosine); // red channel of (0.3, 0.6, 0.9)
+      worst = std::max(worst, std::abs(frame.Color[4 * pixel] - expected));
+      ++checked;
+    }
+  }
+  std::cout << "headlight shading: " << checked << " pixels, worst red error " << worst << std::endl;
+  EXPECT_GT(checked, 2000);
+  EXPECT_LT(worst, 1e-4);
+}
+
+TEST(FiberRayCaster, TranslucentPolygonsCompositeFrontToBack)
+{
+  // Two nested squares 0.05 apart (1.2 voxels), drawn with segments of 4 voxels so that the
+  // walls of both mostly fall into one bracket: the inner one, listed first, opaque blue; the
+  // outer one translucent red. Unlit (ambient 1), a ray through both walls must show
+  // 0.4 red + 0.6 blue at the depth of the opaque wall, which needs the hits of a bracket
+  // sorted along the ray (unsorted, the opaque blue would end the ray first).
+  CasterScene scene(vtkFiberTestVolume::PRISM, 48, 160, 160);
+  scene.Polygons->RemoveAllPolygons();
+  const double inner[] = { -0.55, -0.55, 0.55, -0.55, 0.55, 0.55, -0.55, 0.55 };
+  const double outer[] = { -0.6, -0.6, 0.6, -0.6, 0.6, 0.6, -0.6, 0.6 };
+  const double blue[4] = { 0.0, 0.0, 1.0, 1.0 };
+  const double red[4] = { 1.0, 0.0, 0.0, 0.4 };
+  scene.Polygons->AddPolygon(inner, 4, true, blue);
+  scene.Polygons->AddPolygon(outer, 4, true, red);
+  scene.Prepare();
+  scene.Material.Ambient = 1.0f;
+  scene.Material.Diffuse = 0.0f;
+  scene.Material.Specular = 0.0f;
+  scene.Settings.SegmentSize = 4.0;
+  scene.Camera.Position = { 2.0, -5.0, 0.8 };
+  const std::vector<fs::Point2> innerPolygon(scene.Polygons->GetCleanVertices(0));
+  const std::vector<fs::Point2> outerPolygon(scene.Polygons->GetCleanVertices(1));
+  const double longChord = 5.0 * scene.Voxel(); // longer than a segment: seen by fixed steps
+  auto check = [&](const char* what, double expected[4], std::function<bool(const fs::Vec3&, const fs::Vec3&,
+                                                           double, double, double*)> select) {
+    const Caster::Image frame = scene.Render();
+    const std::vector<double> distances = scene.Distances(frame);
+    int selected = 0, right = 0;
+    for (int j = 0; j < scene.Height; ++j)
+    {
+      for (int i = 0; i < scene.Width; ++i)
+      {
+        const std::size_t pixel = static_cast<std::size_t>(j) * scene.Width + i;
+        fs::Vec3 o, d;
+        scene.Camera.Ray(i + 0.5, j + 0.5, scene.Width, scene.Height, o, d);
+        double t0, t1, depth;
+        if (!fs::ReferenceTracer::ClipToGrid(scene.Grid, o, d, &t0, &t1) || !select(o, d, t0, t1, &depth))
+        {
+          continue;
+        }
+        ++selected;
+        const float* c = &frame.Color[4 * pixel];
+        right += std::abs(c[0] - expected[0]) < 1e-5 && std::abs(c[1] - expected[1]) < 1e-5 &&
+          std::abs(c[2] - expected[2]) < 1e-5 && std::abs(c[3] - expected[3]) < 1e-5 &&
+          std::abs(distances[pixel] - depth) < 0.02 * scene.Voxel();
+      }
+    }
+    std::cout << what << ": " << right << " of " << selected << " pixels right" << std::endl;
+    EXPECT_GT(selected, 4000) << what;
+    EXPECT_GE(right, 0.998 * selected) << what;
+  };
+  double mixed[4] = { 0.4, 0.0, 0.6, 1.0 };
+  check("translucent red in front of opaque blue", mixed,
+    [&](const fs::Vec3& o, const fs::Vec3& d, double t0, double t1, double* depth) {
+      const double tOuter = fibertest::PrismHit(outerPolygon, true, o, d, t0, t1).T;
+      const double tInner = fibertest::PrismHit(innerPolygon, true, o, d, t0, t1).T;
+      const double tInnerExit = fibertest::PrismHit(innerPolygon, true, o, d, tInner + 1e-9, t1).T;
+      *depth = tInner;
+      return std::isfinite(tInner) && tOuter < tInner - 0.1 * scene.Voxel() && !(tInnerExit - tInner < longChord);
+    });
+
+  // One translucent square alone, fine segments: a ray through two of its walls shows both
+  // layers, 0.4 + 0.6 * 0.4 = 0.64 of red with alpha 0.64, at the depth of the first.
+  scene.Polygons->RemovePolygon(0);
+  scene.Prepare();
+  scene.Settings.SegmentSize = 0.25;
+  double twice[4] = { 0.64, 0.0, 0.0, 0.64 };
+  check("two layers of translucent red", twice,
+    [&](const fs::Vec3& o, const fs::Vec3& d, double t0, double t1, double* depth) {
+      const double tIn = fibertest::PrismHit(outerPolygon, true, o, d, t0, t1).T;
+      const double tOut = fibertest::PrismHit(outerPolygon, true, o, d, tIn + 1e-9, t1).T;
+      const double tAgain = fibertest::PrismHit(outerPolygon, true, o, d, tOut + 1e-9, t1).T;
+      *depth = tIn;
+      return std::isfinite(tOut) && tOut - tIn > longChord && !std::isfinite(tAgain);
+    });
+}
+
+TEST(FiberRayCaster, NoDataIsNeverCrossed)
+{
+  // f = (x, y) with f1 NaN for x > 0.1: a square whose right wall lies in the no-data half
+  // must show its other walls and nothing along the no-data border; a square entirely in
+  // the no-data half must not show at all. Against the tracer on the same data.
+  auto image = SampledBox(
+    40, [](double x, double, double) { return x > 0.1 ? std::nan("") : x; },
+    [](double, double y, double) { return y; });
+  CasterScene scene(image, 160, 160);
+  scene.SetSinglePolygon({ -0.5, -0.5, 0.5, -0.5, 0.5, 0.5, -0.5, 0.5 });
+  const Caster::Image frame = scene.Render();
+  const DepthErrors e = CompareDepths(scene.Distances(frame), scene.TracerReference(0.02), scene.Voxel());
+  Report("square across a no-data border vs tracer", e);
+  EXPECT_GT(e.ReferenceHits, 3000u);
+  EXPECT_LE(e.RmsVoxels, 2e-4);
+  // Misses: corner clips thinner than a segment, and crossings less than a step before the
+  // no-data border (the next sample has no data, so the bracket is dropped, as on the GPU).
+  EXPECT_LE(e.MissedFraction + e.FalseFraction, 0.01);
+  double largestX = -1.0;
+  for (std::size_t pixel = 0; pixel < frame.Depth.size(); ++pixel)
+  {
+    if (frame.Depth[pixel] < 1.0f)
+    {
+      fs::Vec3 world;
+      scene.Grid.IndexToWorld({ frame.HitPoint[3 * pixel], frame.HitPoint[3 * pixel + 1], frame.HitPoint[3 * pixel + 2] }, world);
+      largestX = std::max(largestX, world[0]);
+    }
+  }
+  std::cout << "largest x of a hit: " << largestX << std::endl;
+  EXPECT_LT(largestX, 0.1);
+
+  scene.SetSinglePolygon({ 0.3, -0.3, 0.7, -0.3, 0.7, 0.3, 0.3, 0.3 });
+  const Caster::Image none = scene.Render();
+  EXPECT_EQ(HitCount(none), 0u);
+}
+
+TEST(FiberRayCaster, GuaranteedHitsFindASliverThatFixedSegmentsMiss)
+{
+  // 1e-3 wide in f1 (1/8 texel, 1/40 voxel): both walls inside one fixed segment.
+  CasterScene scene(vtkFiberTestVolume::PRISM, 48, 160, 160);
+  scene.SetSinglePolygon({ 0.2, -0.6, 0.201, -0.6, 0.201, 0.6, 0.2, 0.6 });
+  const std::vector<double> reference = PrismReference(scene);
+  const DepthErrors fixed = CompareDepths(scene.Distances(scene.Render()), reference, scene.Voxel());
+  Report("sliver, fixed segments 0.25", fixed);
+  scene.Settings.GuaranteedHits = true;
+  const DepthErrors guaranteed = CompareDepths(scene.Distances(scene.Render()), reference, scene.Voxel());
+  Report("sliver, guaranteed", guaranteed);
+  EXPECT_GT(guaranteed.ReferenceHits, 2000u);
+  EXPECT_GT(fixed.MissedFraction, 0.2);
+  EXPECT_LE(guaranteed.MissedFraction + guaranteed.FalseFraction, 0.001);
+  EXPECT_LE(guaranteed.RmsVoxels, 1e-3);
+}
+
+TEST(FiberRayCaster, MarschnerLobbGuaranteedFindsWhatFixedSegmentsMiss)
+{
+  CasterScene scene(vtkFiberTestVolume::MARSCHNER_LOBB, 40, 128, 128);
+  scene.MakeOpaque();
+  scene.Settings.SegmentSize = 1.0;
+  const std::vector<double> reference = scene.TracerReference(0.02);
+  const DepthErrors fixed = CompareDepths(scene.Distances(scene.Render()), reference, scene.Voxel());
+  Report("Marschner-Lobb 40^3, fixed segments 1 voxel", fixed);
+  scene.Settings.GuaranteedHits = true;
+  const DepthErrors guaranteed = CompareDepths(scene.Distances(scene.Render()), reference, scene.Voxel());
+  Report("Marschner-Lobb 40^3, guaranteed", guaranteed);
+  EXPECT_GT(guaranteed.ReferenceHits, 2500u);
+  EXPECT_GT(fixed.MissedFraction, 0.1);
+  EXPECT_LE(guaranteed.MissedFraction, 0.01);
+  EXPECT_LE(guaranteed.FalseFraction, 0.005);
+}
+
+TEST(FiberRayCaster, PlateauExactlyOnAPolygonEdge)
+{
+  // f1 = min(x, 0.2): every sample of the plateau x >= 0.2 has d = 0 for the polygon's right
+  // edge; the sign rule must put it on one side consistently (no speckle), as the tracer.
+  auto image = SampledBox(
+    40, [](double x, double, double) { return std::min(x, 0.2); }, [](double, double y, double) { return y; });
+  CasterScene scene(image, 160, 160);
+  scene.SetSinglePolygon({ -0.5, -0.5, 0.2, -0.5, 0.2, 0.5, -0.5, 0.5 });
+  const std::vector<double> reference = scene.TracerReference(0.02);
+  scene.Settings.MinimumStep = 0.05;
+  for (bool guaranteed : { false, true })
+  {
+    scene.Settings.GuaranteedHits = guaranteed;
+    const DepthErrors e = CompareDepths(scene.Distances(scene.Render()), reference, scene.Voxel());
+    Report(guaranteed ? "plateau on an edge, guaranteed" : "plateau on an edge, fixed", e);
+    EXPECT_GT(e.ReferenceHits, 2000u);
+    EXPECT_LE(e.RmsVoxels, 0.01);
+    EXPECT_LE(e.MissedFraction + e.FalseFraction, 0.01);
+  }
+}
+
+TEST(FiberRayCaster, RaysThroughVerticesAndAlongTheWalls)
+{
+  // The square prism's vertex edge in the middle column of an odd-sized image, then a
+  // narrow view straight down the walls (grazing rays).
+  CasterScene scene(vtkFiberTestVolume::PRISM, 48, 161, 161);
+  scene.SetSinglePolygon({ -0.5, -0.5, 0.5, -0.5, 0.5, 0.5, -0.5, 0.5 });
+  scene.Camera.Position = { 3.0, 3.0, 0.3 };
+  std::vector<double> reference = PrismReference(scene);
+  std::vector<double> rendered = scene.Distances(scene.Render());
+  const DepthErrors vertex = CompareDepths(rendered, reference, scene.Voxel());
+  Report("square prism, rays through the vertex edge", vertex);
+  EXPECT_LE(vertex.RmsVoxels, 2e-4);
+  EXPECT_LE(vertex.MissedFraction + vertex.FalseFraction, 0.002);
+  int columnHits = 0;
+  for (int j = 0; j < 161; ++j)
+  {
+    const std::size_t i = static_cast<std::size_t>(j) * 161 + 80;
+    if (std::isfinite(reference[i]))
+    {
+      ++columnHits;
+      ASSERT_TRUE(std::isfinite(rendered[i])) << "row " << j;
+      EXPECT_NEAR(rendered[i], reference[i], 1e-3 * scene.Voxel()) << "row " << j;
+    }
+  }
+  EXPECT_GT(columnHits, 40);
+
+  scene.Camera.Position = { 0.02, 0.03, 6.0 };
+  scene.Camera.FocalPoint = { 0.02, 0.03, 0.0 };
+  scene.Camera.ViewUp = { 0.0, 1.0, 0.0 };
+  scene.Camera.ViewAngle = 20.0;
+  reference = PrismReference(scene);
+  const DepthErrors grazing = CompareDepths(scene.Distances(scene.Render()), reference, scene.Voxel());
+  Report("square prism seen along its walls (grazing)", grazing);
+  EXPECT_GT(grazing.ReferenceHits, 1000u);
+  EXPECT_LE(grazing.RmsVoxels, 0.01);
+  EXPECT_LE(grazing.MissedFraction + grazing.FalseFraction, 0.01);
+}
+
+TEST(FiberRayCaster, SegmentSizeExtremesAndTheSmallestVolume)
+{
+  // A tiny segment is exact (no loop limit on the CPU); 16 voxels may miss surfaces but must
+  // not invent any, and refines the ones it finds onto the surface. A 2^3 volume (one cell)
+  // still draws the exact prism.
+  CasterScene scene(vtkFiberTestVolume::PRISM, 32, 96, 96);
+  scene.SetSinglePolygon({ -0.5, -0.4, 0.6, -0.3, 0.1, 0.7 });
+  const std::vector<double> reference = PrismReference(scene);
+  scene.Settings.SegmentSize = 0.003;
+  const DepthErrors fine = CompareDepths(scene.Distances(scene.Render()), reference, scene.Voxel());
+  Report("segment 0.003 voxel", fine);
+  EXPECT_LE(fine.RmsVoxels, 2e-4);
+  EXPECT_LE(fine.MissedFraction + fine.FalseFraction, 0.002);
+  scene.Settings.SegmentSize = 16.0;
+  const DepthErrors coarse = CompareDepths(scene.Distances(scene.Render()), reference, scene.Voxel());
+  Report("segment 16 voxels", coarse);
+  EXPECT_LE(coarse.FalseFraction, 0.002);
+  EXPECT_LE(coarse.RmsVoxels, 0.05);
+  EXPECT_GT((1.0 - coarse.MissedFraction) * coarse.ReferenceHits, 0.1 * coarse.ReferenceHits);
+
+  CasterScene tiny(vtkFiberTestVolume::PRISM, 2, 96, 96);
+  tiny.SetSinglePolygon({ -0.5, -0.4, 0.6, -0.3, 0.1, 0.7 });
+  tiny.Settings.SegmentSize = 0.002;
+  const DepthErrors one = CompareDepths(tiny.Distances(tiny.Render()), PrismReference(tiny), 2.0 / 47);
+  Report("2x2x2 volume vs closed form (in 1/47 of the box)", one);
+  EXPECT_GT(one.ReferenceHits, 2000u);
+  EXPECT_LE(one.RmsVoxels, 2e-3);
+  EXPECT_LE(one.MissedFraction + one.FalseFraction, 0.005);
+}
+
+TEST(FiberRayCaster, TenThousandVertexPolygonUsesTheDistanceField)
+{
+  // Beyond the 256 exact vertices the mapper holds, distances come from the 256^2 planes
+  // alone: the cylinder to the texture's accuracy.
+  CasterScene scene(vtkFiberTestVolume::PRISM, 48, 160, 160);
+  std::vector<double> circle;
+  for (int v = 0; v < 10000; ++v)
+  {
+    const double a = 2.0 * M_PI * v / 10000.0;
+    circle.push_back(0.1 + 0.6 * std::cos(a));
+    circle.push_back(-0.05 + 0.6 * std::sin(a));
+  }
+  scene.SetSinglePolygon(circle);
+  EXPECT_FALSE(scene.ExactFits);
+  const DepthErrors e = CompareDepths(scene.Distances(scene.Render()), PrismReference(scene), scene.Voxel());
+  Report("10000-vertex circle vs closed form (distance field only)", e);
+  EXPECT_GT(e.ReferenceHits, 6000u);
+  EXPECT_LE(e.RmsVoxels, 0.05);
+  EXPECT_LE(e.MissedFraction + e.FalseFraction, 0.005);
+}
+
+TEST(FiberRayCaster, SkippingEmptySpaceDoesNotChangeTheFrame)
+{
+  // Fixed steps sample the same global grid with or without skipping; only the brackets at
+  // the borders of live stretches differ (they close at the border), so hits may move by a
+  // refinement tolerance, and a crossing pair inside one segment may be split differently.
+  CasterScene scene(vtkFiberTestVolume::MOLECULAR_ORBITAL, 64, 160, 160);
+  for (bool guaranteed : { false, true })
+  {
+    scene.Settings.GuaranteedHits = guaranteed;
+    scene.Settings.SkipEmptySpace = true;
+    const Caster::Image skipping = scene.Render();
+    scene.Settings.SkipEmptySpace = false;
+    const Caster::Image marching = scene.Render();
+    const FrameDifference d = Difference(scene, skipping, marching);
+    std::cout << (guaranteed ? "guaranteed" : "fixed") << ": skipping " << skipping.Samples << " samples, without "
+              << marching.Samples << "; " << d.DifferentPixels << " pixels differ in coverage, " << d.BitIdentical
+              << " of " << d.BothHit << " bit-identical, largest depth difference " << d.MaximumVoxels << " voxel"
+              << std::endl;
+    EXPECT_GT(d.BothHit, 3000u);
+    EXPECT_LE(d.DifferentPixels, d.BothHit / 1000);
+    EXPECT_LE(d.MaximumVoxels, 1e-3);
+    EXPECT_LT(skipping.Samples, marching.Samples * (guaranteed ? 9 : 5) / 10);
+  }
+}
+
+TEST(FiberRayCaster, OneAndTwoThreadsGiveIdenticalFrames)
+{
+  CasterScene scene(vtkFiberTestVolume::MOLECULAR_ORBITAL, 48, 150, 130);
+  Caster::Image frames[2];
+  for (int threads : { 1, 2 })
+  {
+    vtkSMPTools::LocalScope(vtkSMPTools::Config(threads, "STDThread", false),
+      [&]() { frames[threads - 1] = scene.Render(); });
+  }
+  EXPECT_GT(HitCount(frames[0]), 1500u);
+  EXPECT_EQ(frames[0].Samples, frames[1].Samples);
+  EXPECT_EQ(0, std::memcmp(frames[0].Color.data(), frames[1].Color.data(), frames[0].Color.size() * sizeof(float)));
+  EXPECT_EQ(0, std::memcmp(frames[0].Depth.data(), frames[1].Depth.data(), frames[0].Depth.size() * sizeof(float)));
+  // NaN != NaN: compare the hit points bit for bit as well.
+  EXPECT_EQ(0, std::memcmp(frames[0].HitPoint.data(), frames[1].HitPoint.data(), frames[0].HitPoint.size() * sizeof(float)));
+}
+
+TEST(FiberRayCaster, PixelStrideReplicatesEveryNthPixel)
+{
+  CasterScene scene(vtkFiberTestVolume::MOLECULAR_ORBITAL, 48, 100, 70);
+  const Caster::Image full = scene.Render();
+  scene.Settings.PixelStride = 3;
+  const Caster::Image coarse = scene.Render();
+  EXPECT_LT(9 * coarse.Samples, full.Samples * 11 / 10);
+  int mismatches = 0;
+  for (int j = 0; j < scene.Height; ++j)
+  {
+    for (int i = 0; i < scene.Width; ++i)
+    {
+      const std::size_t pixel = static_cast<std::size_t>(j) * scene.Width + i;
+      const std::size_t traced = static_cast<std::size_t>(j - j % 3) * scene.Width + (i - i % 3);
+      mismatches += std::memcmp(&coarse.Color[4 * pixel], &full.Color[4 * traced], 4 * sizeof(float)) != 0 ||
+        coarse.Depth[pixel] != full.Depth[traced];
+    }
+  }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_GT(HitCount(coarse), 500u);
+}
+
+TEST(FiberRayCaster, OpaqueGeometryDepthStopsTheRays)
+{
+  // An opaque plane at the median depth of the surface: hits in front of it stay (up to the
+  // refinement of a bracket that now closes at the plane), hits behind it vanish.
+  CasterScene scene(vtkFiberTestVolume::MOLECULAR_ORBITAL, 48, 120, 120);
+  scene.MakeOpaque();
+  const Caster::Image open = scene.Render();
+  std::vector<float> depths;
+  for (float z : open.Depth)
+  {
+    if (z < 1.0f)
+    {
+      depths.push_back(z);
+    }
+  }
+  ASSERT_GT(depths.size(), 1500u);
+  std::nth_element(depths.begin(), depths.begin() + depths.size() / 2, depths.end());
+  const float plane = depths[depths.size() / 2];
+  const std::vector<float> opaque(open.Depth.size(), plane);
+  scene.OpaqueDepth = opaque.data();
+  const Caster::Image blocked = scene.Render();
+  std::size_t kept = 0, behind = 0, wrong = 0;
+  for (std::size_t pixel = 0; pixel < open.Depth.size(); ++pixel)
+  {
+    if (open.Depth[pixel] < plane - 1e-4f)
+    {
+      ++kept;
+      wrong += !(std::abs(blocked.Depth[pixel] - open.Depth[pixel]) < 1e-6f);
+    }
+    else if (open.Depth[pixel] > plane + 1e-4f && open.Depth[pixel] < 1.0f)
+    {
+      ++behind;
+      wrong += blocked.Depth[pixel] < 1.0f && !(blocked.Depth[pixel] <= plane + 1e-6f);
+    }
+    wrong += blocked.Depth[pixel] < 1.0f && blocked.Depth[pixel] > plane + 1e-6f;
+  }
+  std::cout << kept << " hits in front of the plane, " << behind << " behind, " << wrong << " wrong" << std::endl;
+  EXPECT_GT(kept, 700u);
+  EXPECT_GT(behind, 700u);
+  EXPECT_EQ(wrong, 0u);
+  EXPECT_LT(blocked.Samples, open.Samples);
+}
+
+TEST(FiberRayCaster, NothingToDrawGivesAnEmptyFrame)
+{
+  CasterScene scene(vtkFiberTestVolume::MOLECULAR_ORBITAL, 32, 64, 64);
+  // A polygon that matches nothing: every macrocell is dead, not one sample is taken.
+  scene.SetSinglePolygon({ 5.0, 5.0, 6.0, 5.0, 6.0, 6.0 });
+  const Caster::Image nothing = scene.Render();
+  EXPECT_EQ(HitCount(nothing), 0u);
+  EXPECT_EQ(scene.Caster.GetLiveFraction(), 0.0);
+  EXPECT_EQ(nothing.Samples, 0u);
+  // Volumes thinner than 2 points along an axis, and a missing volume, are refused.
+  const int thin[3] = { 1, 5, 7 };
+  std::vector<float> pair(2 * 35, 0.5f);
+  EXPECT_FALSE(scene.Caster.SetVolume(pair.data(), thin));
+  const int dims[3] = { 4, 4, 4 };
+  EXPECT_FALSE(scene.Caster.SetVolume(nullptr, dims));
+  const Caster::Image refused = scene.Render();
+  EXPECT_EQ(refused.Depth.size(), 64u * 64u);
+  EXPECT_EQ(HitCount(refused), 0u);
+  // No polygons at all.
+  scene.Polygons->RemoveAllPolygons();
+  scene.Prepare();
+  EXPECT_EQ(HitCount(scene.Render()), 0u);
+}

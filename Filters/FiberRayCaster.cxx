@@ -15,6 +15,10 @@
 #include <cmath>
 #include <limits>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace fibersurfaces
 {
 namespace
@@ -40,7 +44,7 @@ struct Frame
   const float* Pair = nullptr;
   int Dims[3] = { 0, 0, 0 };
   float Last[3] = { 0, 0, 0 };      // dims - 1
-  float BaseLimit[3] = { 0, 0, 0 }; // max(dims - 2, 0): the last cell's base point
+  int BaseLimitIndex[3] = { 0, 0, 0 }; // max(dims - 2, 0): the last cell's base point
   std::size_t Stride[3] = { 2, 0, 0 };
 
   // Macrocells.
@@ -95,10 +99,19 @@ struct Frame
     coordinate(u[1], &j, &wy);
     const float* row0 = this->Sdf + 4 * (static_cast<std::size_t>(j) * r + i);
     const float* row1 = row0 + 4 * static_cast<std::size_t>(r);
+#if defined(__SSE2__)
+    auto mix = [](__m128 a, __m128 b, float w) {
+      return _mm_add_ps(_mm_mul_ps(a, _mm_set1_ps(1.0f - w)), _mm_mul_ps(b, _mm_set1_ps(w)));
+    };
+    const __m128 bottom = mix(_mm_loadu_ps(row0), _mm_loadu_ps(row0 + 4), wx);
+    const __m128 top = mix(_mm_loadu_ps(row1), _mm_loadu_ps(row1 + 4), wx);
+    _mm_storeu_ps(d, mix(bottom, top, wy));
+#else
     for (int c = 0; c < MaxPolygons; ++c)
     {
       d[c] = Mix(Mix(row0[c], row0[4 + c], wx), Mix(row1[c], row1[4 + c], wx), wy);
     }
+#endif
   }
 
   /// Exact signed distance of u to polygon p (the shader's fiberExactDistance).
@@ -182,20 +195,39 @@ struct Frame
     return best;
   }
 
-  /// Trilinear interpolation clamped at the border (the shader's fiberTrilinearManual).
+  /// Trilinear interpolation clamped at the border (the shader's fiberTrilinearManual), with
+  /// its order of linear interpolations (x, then y, then z), so that the SSE and the scalar
+  /// code give the same bits.
   void Trilinear(const float q[3], float u[2]) const
   {
-    int b[3];
+    std::size_t offset = 0;
     float f[3];
     for (int a = 0; a < 3; ++a)
     {
+      // Clamped to >= 0, so truncation is floor (and cheaper than std::floor without SSE4.1).
       const float c = std::min(std::max(q[a], 0.0f), this->Last[a]);
-      const float base = std::min(std::floor(c), this->BaseLimit[a]);
-      f[a] = c - base;
-      b[a] = static_cast<int>(base);
+      const int base = std::min(static_cast<int>(c), this->BaseLimitIndex[a]);
+      f[a] = c - static_cast<float>(base);
+      offset += static_cast<std::size_t>(base) * this->Stride[a];
     }
-    const std::size_t sx = this->Stride[0], sy = this->Stride[1], sz = this->Stride[2];
-    const float* p = this->Pair + b[0] * sx + b[1] * sy + b[2] * sz;
+    const float* p = this->Pair + offset;
+    const std::size_t sy = this->Stride[1], sz = this->Stride[2];
+#if defined(__SSE2__)
+    // Each 16-byte load holds the (u1, u2) pairs of two x-neighbours.
+    const __m128 r00 = _mm_loadu_ps(p);           // v000, v100
+    const __m128 r10 = _mm_loadu_ps(p + sy);      // v010, v110
+    const __m128 r01 = _mm_loadu_ps(p + sz);      // v001, v101
+    const __m128 r11 = _mm_loadu_ps(p + sy + sz); // v011, v111
+    auto mix = [](__m128 a, __m128 b, float w) {
+      return _mm_add_ps(_mm_mul_ps(a, _mm_set1_ps(1.0f - w)), _mm_mul_ps(b, _mm_set1_ps(w)));
+    };
+    const __m128 x0 = mix(_mm_movelh_ps(r00, r10), _mm_movehl_ps(r10, r00), f[0]); // x00, x10
+    const __m128 x1 = mix(_mm_movelh_ps(r01, r11), _mm_movehl_ps(r11, r01), f[0]); // x01, x11
+    const __m128 y = mix(_mm_movelh_ps(x0, x1), _mm_movehl_ps(x1, x0), f[1]);      // y0, y1
+    const __m128 z = mix(y, _mm_movehl_ps(y, y), f[2]);
+    _mm_storel_pi(reinterpret_cast<__m64*>(u), z);
+#else
+    const std::size_t sx = 2;
     for (int c = 0; c < 2; ++c)
     {
       const float* v = p + c;
@@ -204,6 +236,7 @@ struct Frame
         Mix(Mix(v[sz], v[sz + sx], f[0]), Mix(v[sz + sy], v[sz + sy + sx], f[0]), f[1]);
       u[c] = Mix(y0, y1, f[2]);
     }
+#endif
   }
 
   /// Uniform cubic B-spline with clamped indices: the tensor form of the shader's 8 trilinear
@@ -883,7 +916,7 @@ void FiberRayCaster::Render(const View& view, const Settings& settings, const Ma
   {
     f.Dims[a] = in.Dims[a];
     f.Last[a] = static_cast<float>(in.Dims[a] - 1);
-    f.BaseLimit[a] = static_cast<float>(std::max(in.Dims[a] - 2, 0));
+    f.BaseLimitIndex[a] = std::max(in.Dims[a] - 2, 0);
     f.Cells[a] = this->Layout.Cells[a];
   }
   f.Stride[0] = 2;

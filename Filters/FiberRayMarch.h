@@ -173,7 +173,7 @@ public:
   {
     ++this->Samples;
     Real u[2];
-    Real d[Capacity];
+    Real d[Capacity]; // the model writes every polygon's (the fast one all of them)
     const bool valid = this->Range.Sample(t, u, d);
     if (this->HavePrevious && valid)
     {
@@ -185,13 +185,15 @@ public:
     {
       this->PreviousU[0] = u[0];
       this->PreviousU[1] = u[1];
-      std::copy(d, d + this->Polygons, this->PreviousD);
-    }
-    else
-    {
-      // What the GLSL keeps for a no-data sample; only a guaranteed step could read it, and
-      // it takes the plain segment when there is no previous sample.
-      std::fill(this->PreviousD, this->PreviousD + this->Polygons, Real(2));
+      // A fixed-size copy when the capacity is small (no memcpy call per sample).
+      if (Capacity <= 8)
+      {
+        std::copy(d, d + Capacity, this->PreviousD);
+      }
+      else
+      {
+        std::copy(d, d + this->Polygons, this->PreviousD);
+      }
     }
   }
 

@@ -37,3 +37,14 @@ set_tests_properties(Benchmarks.RenderQuick PROPERTIES
   TIMEOUT 300
   RUN_SERIAL TRUE
   LABELS "benchmark;rendering")
+
+# CPU ray caster benchmark (FiberRayCaster): frame time, ns per sample and thread scaling,
+# interleaved with the GLSL mapper on the same scenes, and the agreement of the two frames.
+# Needs a display for its GLSL part (--no-gpu: CPU only).
+fibersurfaces_add_rendering_program(FiberCasterBenchmark FiberCasterBenchmark.cxx)
+add_test(NAME Benchmarks.CasterQuick COMMAND FiberCasterBenchmark --quick)
+set_tests_properties(Benchmarks.CasterQuick PROPERTIES
+  PASS_REGULAR_EXPRESSION "\\| scene \\| steps \\| GLSL ms \\|.*\\| scene \\| GLSL only px \\|.*FiberCasterBenchmark: done"
+  TIMEOUT 300
+  RUN_SERIAL TRUE
+  LABELS "benchmark;rendering")

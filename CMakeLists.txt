@@ -36,14 +36,34 @@ find_package(ParaView 5.11 REQUIRED
     pqCore
     pqWidgets
 )
-# The panel's VTK modules, found here so that their imported dependencies (Qt5::OpenGL...)
-# are visible to every directory.
+# VTK is found once, here, with every module the modules, programs and tests below use
+# (ParaView's named components bring only what they need themselves). GUISupportQt is the
+# Qt panel's and exists only when ParaView has its Qt GUI.
+find_package(VTK REQUIRED
+  PATHS "${ParaView_DIR}/vtk"
+  COMPONENTS
+    ChartsCore
+    CommonCore
+    CommonDataModel
+    CommonExecutionModel
+    FiltersSources
+    IOImage
+    ImagingCore
+    InteractionStyle
+    RenderingContext2D
+    RenderingContextOpenGL2
+    RenderingCore
+    RenderingFreeType
+    RenderingOpenGL2
+    RenderingUI
+    RenderingVolumeOpenGL2
+    TestingRendering
+    ViewsContext2D
+  OPTIONAL_COMPONENTS
+    GUISupportQt)
 set(FIBERSURFACES_WITH_PANEL OFF)
-if (FIBERSURFACES_BUILD_PANEL AND PARAVIEW_USE_QT AND TARGET ParaView::pqComponents)
+if (FIBERSURFACES_BUILD_PANEL AND PARAVIEW_USE_QT AND TARGET ParaView::pqComponents AND TARGET VTK::GUISupportQt)
   set(FIBERSURFACES_WITH_PANEL ON)
-  find_package(VTK REQUIRED
-    PATHS "${ParaView_DIR}/vtk"
-    COMPONENTS GUISupportQt ViewsContext2D RenderingContextOpenGL2 RenderingOpenGL2)
   # ParaView's Qt targets list the whole I/O stack as link-dependent libraries (for
   # rpath-link), down to VTK's xdmf/hdf5/netcdf wrappers, whose link interfaces name
   # hdf5::hdf5(_hl), NetCDF::NetCDF, LibXml2::LibXml2 and Boost::boost. Nothing here compiles or
@@ -93,8 +113,7 @@ if (FIBERSURFACES_BUILD_TESTING)
 endif ()
 
 add_subdirectory(Mapper/Examples)
-# After Mapper/Examples, whose find_package(VTK ...) brings the interaction modules.
-add_subdirectory(Plugin/Editor/Examples)
+add_subdirectory(Editor/Examples)
 
 if (FIBERSURFACES_BUILD_FUZZERS)
   add_subdirectory(Testing/Fuzz)

@@ -20,12 +20,7 @@ set(_fibersurfaces_render_vtk_modules
   RenderingVolumeOpenGL2
   ViewsContext2D)
 
-# The top-level find_package(ParaView) finds VTK with only what ParaView's named components
-# need; ask ParaView's VTK for the rendering/chart modules (and their external dependencies).
-find_package(VTK REQUIRED
-  PATHS "${ParaView_DIR}/vtk"
-  COMPONENTS ${_fibersurfaces_render_vtk_modules})
-
+# VTK (with these modules) is found once, in the top-level CMakeLists.txt.
 set(_fibersurfaces_render_vtk_targets)
 foreach (_module IN LISTS _fibersurfaces_render_vtk_modules)
   list(APPEND _fibersurfaces_render_vtk_targets "VTK::${_module}")

@@ -1,4 +1,4 @@
-# The control polygon editor (Plugin/Editor): synthetic mouse and key events through a
+# The control polygon editor (Editor/): synthetic mouse and key events through a
 # vtkContextView, a regression image of the chart, and edits reaching the mapper. OpenGL
 # (Xvfb + llvmpipe under ctest). The 2D context device and the FreeType text renderer are
 # object factory overrides, hence the modules to initialise.

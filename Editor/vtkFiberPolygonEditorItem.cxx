@@ -27,11 +27,6 @@ namespace
 {
 using ScenePoint = std::array<double, 2>;
 
-// The representation's default colours (Plugin/Representation), so that a polygon without a
-// colour looks the same in the editor and in the render view.
-const double DefaultColors[4][4] = { { 0.25, 0.55, 0.90, 1.0 }, { 0.90, 0.45, 0.20, 1.0 },
-  { 0.35, 0.75, 0.35, 1.0 }, { 0.80, 0.30, 0.70, 1.0 } };
-
 // Pieces per edge on a log axis: a straight edge in data units is a curve there.
 constexpr int LogAxisPiecesPerEdge = 24;
 
@@ -323,9 +318,9 @@ int vtkFiberPolygonEditorItem::AddPolygon(const double* xy, int count, bool clos
       return -1;
     }
   }
-  const int index = this->Polygons->GetNumberOfPolygons();
-  const double* color = rgba ? rgba : DefaultColors[index % 4];
-  const int added = this->Polygons->AddPolygon(xy, count, closed, color);
+  double color[4];
+  vtkFiberPolygonSet::GetDefaultColor(this->Polygons->GetNumberOfPolygons(), color);
+  const int added = this->Polygons->AddPolygon(xy, count, closed, rgba ? rgba : color);
   this->PolygonsChanged();
   return added;
 }
@@ -462,51 +457,23 @@ bool vtkFiberPolygonEditorItem::RemoveVertexChecked(int polygon, int vertex)
 bool vtkFiberPolygonEditorItem::SetFromFiberPolygonProperties(const std::vector<double>& triplets,
   const std::vector<double>& colors, const std::vector<int>& closed)
 {
-  if (triplets.size() % 3 != 0)
-  {
-    vtkWarningMacro(<< "FiberPolygons: expected (polygon index, value1, value2) triplets, got "
-                    << triplets.size() << " numbers; polygons unchanged.");
-    return false;
-  }
-  for (std::size_t i = 0; i < triplets.size(); i += 3)
-  {
-    const double index = triplets[i];
-    if (!(index >= 0.0) || index != std::floor(index) || index > 1e6 || (i > 0 && index < triplets[i - 3]))
-    {
-      vtkWarningMacro(<< "FiberPolygons: polygon index " << index << " of vertex " << i / 3
-                      << " must be a non-negative whole number, not smaller than the one before;"
-                         " polygons unchanged.");
-      return false;
-    }
-    if (!std::isfinite(triplets[i + 1]) || !std::isfinite(triplets[i + 2]))
-    {
-      vtkWarningMacro(<< "FiberPolygons: vertex " << i / 3 << " is not finite; polygons unchanged.");
-      return false;
-    }
-  }
-
+  // The one codec of the three properties (vtkFiberPolygonSet::SetFromProperties), so that
+  // the editor reads a list exactly as the representation draws it.
   vtkNew<vtkFiberPolygonSet> next;
-  if (!next->SetFromTriplets(triplets.data(), static_cast<int>(triplets.size())))
+  std::string error;
+  std::vector<std::string> notes;
+  if (!next->SetFromProperties(triplets, colors, closed, &error, &notes))
   {
+    vtkWarningMacro(<< error << " The polygons are unchanged.");
     return false;
+  }
+  for (const std::string& note : notes)
+  {
+    vtkWarningMacro(<< note);
   }
   const int count = next->GetNumberOfPolygons();
-  if (!colors.empty() && colors.size() != 4 * static_cast<std::size_t>(count))
-  {
-    vtkWarningMacro(<< "FiberPolygonColors holds " << colors.size() / 4.0 << " colours for " << count
-                    << " polygons; the others use default colours.");
-  }
-  if (!closed.empty() && closed.size() != static_cast<std::size_t>(count))
-  {
-    vtkWarningMacro(<< "FiberPolygonClosed holds " << closed.size() << " flags for " << count
-                    << " polygons; the others are closed.");
-  }
   for (int p = 0; p < count; ++p)
   {
-    const std::size_t c = 4 * static_cast<std::size_t>(p);
-    const double* rgba = c + 4 <= colors.size() ? colors.data() + c : DefaultColors[p % 4];
-    next->SetColor(p, rgba[0], rgba[1], rgba[2], rgba[3]);
-    next->SetClosed(p, static_cast<std::size_t>(p) < closed.size() ? closed[p] != 0 : true);
     std::string reason;
     if (next->GetNumberOfVertices(p) > 0 && !next->IsValid(p, &reason))
     {
@@ -515,17 +482,11 @@ bool vtkFiberPolygonEditorItem::SetFromFiberPolygonProperties(const std::vector<
   }
 
   // Unchanged input fires nothing, so that a widget syncing both ways does not loop.
-  std::vector<double> oldTriplets, oldColors;
-  std::vector<int> oldClosed;
-  this->GetFiberPolygonProperties(oldTriplets, oldColors, oldClosed);
-  std::vector<double> newColors(4 * static_cast<std::size_t>(count));
-  std::vector<int> newClosed(count);
-  for (int p = 0; p < count; ++p)
-  {
-    next->GetColor(p, newColors.data() + 4 * p);
-    newClosed[p] = next->GetClosed(p) ? 1 : 0;
-  }
-  if (oldTriplets == next->GetTriplets() && oldColors == newColors && oldClosed == newClosed)
+  std::vector<double> oldTriplets, oldColors, newTriplets, newColors;
+  std::vector<int> oldClosed, newClosed;
+  this->Polygons->GetProperties(oldTriplets, oldColors, oldClosed);
+  next->GetProperties(newTriplets, newColors, newClosed);
+  if (oldTriplets == newTriplets && oldColors == newColors && oldClosed == newClosed)
   {
     return true;
   }
@@ -547,15 +508,7 @@ bool vtkFiberPolygonEditorItem::SetFromFiberPolygonProperties(const std::vector<
 void vtkFiberPolygonEditorItem::GetFiberPolygonProperties(
   std::vector<double>& triplets, std::vector<double>& colors, std::vector<int>& closed)
 {
-  triplets = this->Polygons->GetTriplets();
-  const int count = this->Polygons->GetNumberOfPolygons();
-  colors.assign(4 * static_cast<std::size_t>(count), 0.0);
-  closed.assign(count, 0);
-  for (int p = 0; p < count; ++p)
-  {
-    this->Polygons->GetColor(p, colors.data() + 4 * p);
-    closed[p] = this->Polygons->GetClosed(p) ? 1 : 0;
-  }
+  this->Polygons->GetProperties(triplets, colors, closed);
 }
 
 bool vtkFiberPolygonEditorItem::SetFromFiberPolygonProperties(

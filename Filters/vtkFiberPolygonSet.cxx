@@ -3,6 +3,7 @@
 
 #include "vtkObjectFactory.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -42,10 +43,19 @@ bool vtkFiberPolygonSet::CheckIndex(int polygon, const char* caller) const
   return true;
 }
 
+void vtkFiberPolygonSet::GetDefaultColor(int polygon, double rgba[4])
+{
+  static const double palette[NumberOfDefaultColors][4] = { { 0.25, 0.55, 0.90, 1.0 },
+    { 0.90, 0.45, 0.20, 1.0 }, { 0.35, 0.75, 0.35, 1.0 }, { 0.80, 0.30, 0.70, 1.0 } };
+  const int entry = ((polygon % NumberOfDefaultColors) + NumberOfDefaultColors) % NumberOfDefaultColors;
+  std::copy(palette[entry], palette[entry] + 4, rgba);
+}
+
 int vtkFiberPolygonSet::AddPolygon(const double* xy, int count, bool closed)
 {
-  const double white[4] = { 1.0, 1.0, 1.0, 1.0 };
-  return this->AddPolygon(xy, count, closed, white);
+  double rgba[4];
+  vtkFiberPolygonSet::GetDefaultColor(this->GetNumberOfPolygons(), rgba);
+  return this->AddPolygon(xy, count, closed, rgba);
 }
 
 int vtkFiberPolygonSet::AddPolygon(const double* xy, int count, bool closed, const double rgba[4])
@@ -244,6 +254,47 @@ void vtkFiberPolygonSet::GetColor(int polygon, double rgba[4]) const
   }
 }
 
+std::string vtkFiberPolygonSet::CheckTriplets(const double* triplets, std::size_t count)
+{
+  std::ostringstream why;
+  if (count % 3 != 0)
+  {
+    why << "FiberPolygons holds " << count << " numbers, which are not (polygon index, value1, "
+        << "value2) triplets: the count must be a multiple of 3.";
+    return why.str();
+  }
+  if (count > 0 && !triplets)
+  {
+    return "FiberPolygons: no values were given.";
+  }
+  for (std::size_t i = 0; i < count; i += 3)
+  {
+    const double index = triplets[i];
+    const std::size_t vertex = i / 3;
+    if (!(index >= 0.0) || index != std::floor(index) || index > 1e6)
+    {
+      why << "FiberPolygons: vertex " << vertex << " has polygon index " << index
+          << "; an index is a whole number from 0 to 1e6.";
+      return why.str();
+    }
+    if (i > 0 && index < triplets[i - 3])
+    {
+      why << "FiberPolygons: vertex " << vertex << " has polygon index " << index
+          << ", smaller than the index " << triplets[i - 3]
+          << " before it: the indices must not go down (list each polygon's vertices together, "
+          << "polygons in order).";
+      return why.str();
+    }
+    if (!std::isfinite(triplets[i + 1]) || !std::isfinite(triplets[i + 2]))
+    {
+      why << "FiberPolygons: vertex " << vertex << " (polygon " << index << ") is ("
+          << triplets[i + 1] << ", " << triplets[i + 2] << "); values must be finite.";
+      return why.str();
+    }
+  }
+  return std::string();
+}
+
 bool vtkFiberPolygonSet::SetFromTriplets(const double* triplets, int count)
 {
   if (count < 0 || count % 3 != 0 || (count > 0 && !triplets))
@@ -281,6 +332,115 @@ bool vtkFiberPolygonSet::SetFromTriplets(const double* triplets, int count)
   this->Internals->Polygons = polygons;
   this->Modified();
   return true;
+}
+
+bool vtkFiberPolygonSet::SetFromProperties(const std::vector<double>& triplets,
+  const std::vector<double>& colors, const std::vector<int>& closed, std::string* error,
+  std::vector<std::string>* warnings)
+{
+  const std::string refused = CheckTriplets(triplets.data(), triplets.size());
+  if (error)
+  {
+    *error = refused;
+  }
+  if (!refused.empty())
+  {
+    return false;
+  }
+  auto warn = [warnings](const std::string& text) {
+    if (warnings)
+    {
+      warnings->push_back(text);
+    }
+  };
+  std::vector<vtkInternals::Polygon> polygons;
+  int previous = -1;
+  std::vector<int> missing;
+  for (std::size_t i = 0; i < triplets.size(); i += 3)
+  {
+    const int index = static_cast<int>(triplets[i]);
+    if (index != previous)
+    {
+      for (int gap = previous + 1; gap < index; ++gap)
+      {
+        missing.push_back(gap);
+      }
+      polygons.emplace_back();
+      previous = index;
+    }
+    polygons.back().Vertices.push_back({ triplets[i + 1], triplets[i + 2] });
+  }
+  if (!missing.empty())
+  {
+    std::ostringstream text;
+    text << "FiberPolygons has no vertex with polygon index " << missing.front();
+    if (missing.size() > 1)
+    {
+      text << " (nor " << missing.size() - 1 << " more)";
+    }
+    text << "; the polygons are numbered in order, so FiberPolygonColors and FiberPolygonClosed "
+         << "entries go to the polygons that have vertices.";
+    warn(text.str());
+  }
+  const std::size_t count = polygons.size();
+  if (colors.size() % 4 != 0)
+  {
+    warn("FiberPolygonColors holds " + std::to_string(colors.size()) +
+      " numbers, not RGBA (4 per polygon); the last " + std::to_string(colors.size() % 4) +
+      " are ignored.");
+  }
+  const std::size_t colorCount = colors.size() / 4;
+  if (!colors.empty() && colorCount != count)
+  {
+    warn("FiberPolygonColors holds " + std::to_string(colorCount) + " colour" +
+      (colorCount == 1 ? "" : "s") + " for " + std::to_string(count) + " polygon" +
+      (count == 1 ? "" : "s") +
+      (colorCount < count ? "; the others use default colours." : "; the extra ones are unused."));
+  }
+  if (!closed.empty() && closed.size() != count)
+  {
+    warn("FiberPolygonClosed holds " + std::to_string(closed.size()) + " flag" +
+      (closed.size() == 1 ? "" : "s") + " for " + std::to_string(count) + " polygon" +
+      (count == 1 ? "" : "s") +
+      (closed.size() < count ? "; the others are closed." : "; the extra ones are unused."));
+  }
+  for (std::size_t c = 0; c < 4 * std::min(colorCount, count); ++c)
+  {
+    if (!(colors[c] >= 0.0 && colors[c] <= 1.0))
+    {
+      warn("FiberPolygonColors: colour " + std::to_string(c / 4) + " has the component " +
+        std::to_string(colors[c]) + "; components lie in [0, 1] (it is clamped when drawn).");
+      break;
+    }
+  }
+  for (std::size_t p = 0; p < count; ++p)
+  {
+    if (p < colorCount)
+    {
+      std::copy(colors.begin() + 4 * p, colors.begin() + 4 * p + 4, polygons[p].Color);
+    }
+    else
+    {
+      vtkFiberPolygonSet::GetDefaultColor(static_cast<int>(p), polygons[p].Color);
+    }
+    polygons[p].Closed = p < closed.size() ? closed[p] != 0 : true;
+  }
+  this->Internals->Polygons = polygons;
+  this->Modified();
+  return true;
+}
+
+void vtkFiberPolygonSet::GetProperties(
+  std::vector<double>& triplets, std::vector<double>& colors, std::vector<int>& closed) const
+{
+  triplets = this->GetTriplets();
+  colors.clear();
+  closed.clear();
+  for (const auto& polygon : this->Internals->Polygons)
+  {
+    colors.insert(colors.end(), polygon.Color, polygon.Color + 4);
+    closed.push_back(polygon.Closed ? 1 : 0);
+  }
 }
 
 std::vector<double> vtkFiberPolygonSet::GetTriplets() const

@@ -14,7 +14,12 @@
  * defined by the even-odd rule (see FiberRangeGeometry.h).
  *
  * The flat forms SetFromTriplets/GetTriplets match the ParaView property `FiberPolygons`:
- * (polygon index, value1, value2) per vertex, vertices in order.
+ * (polygon index, value1, value2) per vertex, vertices in order. SetFromProperties and
+ * GetProperties are the one codec between the set and the representation's three properties
+ * (FiberPolygons, FiberPolygonColors, FiberPolygonClosed): the representation, the editor
+ * item, the panel and the pvpython helper (through the representation) all go through them,
+ * so they agree on what a list means, what is refused, and the colours of polygons that have
+ * none (GetDefaultColor).
  */
 #ifndef vtkFiberPolygonSet_h
 #define vtkFiberPolygonSet_h
@@ -36,7 +41,7 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /// Appends a polygon of `count` vertices given as interleaved (value1, value2) pairs.
-  /// Returns its index. Colour defaults to opaque white.
+  /// Returns its index. Colour defaults to GetDefaultColor(index).
   int AddPolygon(const double* xy, int count, bool closed = true);
   int AddPolygon(const double* xy, int count, bool closed, const double rgba[4]);
   void RemovePolygon(int polygon);
@@ -62,6 +67,32 @@ public:
   /// non-decreasing; gaps create no polygon. Closed flags/colours of existing indices are kept.
   /// Returns false (and changes nothing) when `count` is not a multiple of 3 or indices are bad.
   bool SetFromTriplets(const double* triplets, int count);
+
+  /// The colour of polygon `polygon` when none is given: a palette of NumberOfDefaultColors
+  /// opaque colours, repeated (the first is the blue of the Revolution preset).
+  static void GetDefaultColor(int polygon, double rgba[4]);
+  static constexpr int NumberOfDefaultColors = 4;
+#ifndef __VTK_WRAP__
+  /**
+   * Replaces everything from the representation's three properties: `triplets` (polygon
+   * index, value1, value2 per vertex), `colors` (RGBA per polygon), `closed` (1/0 per
+   * polygon). A malformed triplet list is refused: false, the set unchanged, and `error` (may
+   * be null) names the property and the fault (a length that is not a multiple of 3, an index
+   * that is not a whole number in [0, 1e6] or goes down, a value that is NaN or infinite).
+   * Colours and flags that do not cover every polygon (or a colour list whose length is not
+   * a multiple of 4) leave the others at GetDefaultColor and closed, with one sentence per
+   * mismatch in `warnings` (may be null); so do gaps in the polygon indices (which create no
+   * polygon). Whether each polygon can give a surface is IsValid's matter, not refused here.
+   */
+  bool SetFromProperties(const std::vector<double>& triplets, const std::vector<double>& colors,
+    const std::vector<int>& closed, std::string* error = nullptr,
+    std::vector<std::string>* warnings = nullptr);
+  /// The three properties of the set (one colour and one flag per polygon).
+  void GetProperties(
+    std::vector<double>& triplets, std::vector<double>& colors, std::vector<int>& closed) const;
+  /// What SetFromProperties would refuse in `triplets` (count numbers), or empty.
+  static std::string CheckTriplets(const double* triplets, std::size_t count);
+#endif
 
   /// Is the polygon usable for a surface? `reason` (may be null) receives why not.
   bool IsValid(int polygon, std::string* reason) const;

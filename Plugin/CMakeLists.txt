@@ -47,6 +47,7 @@ if (FIBERSURFACES_WITH_PANEL)
     PRIVATE
       FiberSurfaces::Editor
       FiberSurfaces::Filters
+      FiberSurfaces::Mapper
       ParaView::pqComponents
       ParaView::pqCore
       ParaView::RemotingServerManager

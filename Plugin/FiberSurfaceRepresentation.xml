@@ -43,6 +43,12 @@
           region of the two fields' joint histogram.</Documentation>
       </DoubleVectorProperty>
 
+      <StringVectorProperty name="FiberPolygonsProblems" command="GetFiberPolygonsProblems"
+        information_only="1" number_of_elements="1" panel_visibility="never">
+        <Documentation>What is wrong with FiberPolygons, FiberPolygonColors and
+          FiberPolygonClosed as set now (empty: nothing), one sentence per line.</Documentation>
+      </StringVectorProperty>
+
       <DoubleVectorProperty name="FiberPolygonColors" label="Fiber Polygon Colors"
         command="AddFiberPolygonColor" clean_command="ClearFiberPolygonColors"
         repeat_command="1" number_of_elements_per_command="4"
@@ -98,6 +104,7 @@
           <Exception name="Visibility"/>
         </ShareProperties>
         <ExposedProperties>
+          <Property name="FiberPolygonsProblems"/>
           <PropertyGroup label="Fiber Surfaces">
             <Property name="FiberArray1"/>
             <Property name="FiberArray2"/>

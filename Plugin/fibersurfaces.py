@@ -9,6 +9,9 @@ Shipped inside FiberSurfaces.so: after LoadPlugin(...), `import fibersurfaces`.
                                colors=[(0.25, 0.55, 0.9)], closed=[True])
 
 Polygons are lists of (value1, value2) vertices in data units of FiberArray1/FiberArray2.
+What a polygon list means, and what is refused, is decided by the representation's polygon
+codec (vtkFiberPolygonSet::SetFromProperties, the one the GUI panel uses too); this module
+only turns Python lists into the three flat properties and raises what the codec reports.
 """
 
 
@@ -21,41 +24,61 @@ def _as_vertex(vertex, polygon, index):
                          % (polygon, index, vertex)) from None
 
 
+def _as_rgba(color, polygon):
+    try:
+        rgba = [float(c) for c in color]
+    except (TypeError, ValueError):
+        raise ValueError('colour %d: expected (r, g, b[, a]), got %r' % (polygon, color)) from None
+    if len(rgba) == 3:
+        rgba.append(1.0)
+    if len(rgba) != 4:
+        raise ValueError('colour %d: expected (r, g, b[, a]), got %r' % (polygon, color))
+    return rgba
+
+
+def polygon_problems(display):
+    """What the representation's polygon codec says about the display's three polygon
+    properties as they are set now: a list of sentences (empty when every polygon is usable)."""
+    display.SMProxy.UpdatePropertyInformation()
+    text = display.GetProperty('FiberPolygonsProblems').GetData()
+    return [line for line in (text or '').split('\n') if line]
+
+
 def set_polygons(display, polygons, colors=None, closed=None):
     """Sets FiberPolygons (and FiberPolygonColors / FiberPolygonClosed when given).
 
     colors: one (r, g, b) or (r, g, b, a) per polygon, components in [0, 1] (a < 1: translucent).
-    closed: one bool per polygon (False: an open polyline)."""
+    closed: one bool per polygon (False: an open polyline).
+    Raises ValueError, leaving the display as it was, when the representation's codec refuses
+    the list or finds a polygon that cannot give a surface (too few vertices, zero area) or
+    lists that do not match."""
     flat = []
     polygons = list(polygons)
     for p, polygon in enumerate(polygons):
-        vertices = [_as_vertex(v, p, i) for i, v in enumerate(polygon)]
-        if len(vertices) < 2:
-            raise ValueError('polygon %d has %d vertices; a polyline needs 2 and a closed '
-                             'polygon 3' % (p, len(vertices)))
-        for a, b in vertices:
+        for i, (a, b) in enumerate(_as_vertex(v, p, i) for i, v in enumerate(polygon)):
             flat += [p, a, b]
+    rgba = None
     if colors is not None:
-        colors = list(colors)
-        if len(colors) != len(polygons):
-            raise ValueError('%d colours for %d polygons' % (len(colors), len(polygons)))
-        rgba = []
-        for p, color in enumerate(colors):
-            color = [float(c) for c in color]
-            if len(color) == 3:
-                color.append(1.0)
-            if len(color) != 4 or not all(0.0 <= c <= 1.0 for c in color):
-                raise ValueError('colour %d must be (r, g, b[, a]) in [0, 1], got %r' % (p, color))
-            rgba += color
+        rgba = [c for p, color in enumerate(colors) for c in _as_rgba(color, p)]
+    flags = None
     if closed is not None:
-        closed = [1 if c else 0 for c in closed]
-        if len(closed) != len(polygons):
-            raise ValueError('%d closed flags for %d polygons' % (len(closed), len(polygons)))
+        flags = [1 if c else 0 for c in closed]
+    before = (list(display.FiberPolygons), list(display.FiberPolygonColors),
+              list(display.FiberPolygonClosed))
     display.FiberPolygons = flat
-    if colors is not None:
+    if rgba is not None:
         display.FiberPolygonColors = rgba
-    if closed is not None:
-        display.FiberPolygonClosed = closed
+    if flags is not None:
+        display.FiberPolygonClosed = flags
+    given = ['FiberPolygons', 'polygon ']
+    if rgba is not None:
+        given.append('FiberPolygonColors')
+    if flags is not None:
+        given.append('FiberPolygonClosed')
+    problems = [line for line in polygon_problems(display) if line.startswith(tuple(given))]
+    if problems:
+        display.FiberPolygons, display.FiberPolygonColors, display.FiberPolygonClosed = before
+        raise ValueError(' '.join(problems))
 
 
 def get_polygons(display):

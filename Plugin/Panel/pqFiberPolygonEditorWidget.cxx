@@ -18,6 +18,7 @@
 #include "vtkFiberHistogramChart.h"
 #include "vtkFiberPolygonEditorItem.h"
 #include "vtkFiberPolygonSet.h"
+#include "vtkFiberSurfaceVolumeMapper.h"
 #include "vtkFieldData.h"
 #include "vtkGenericOpenGLRenderWindow.h"
 #include "vtkImageData.h"
@@ -46,11 +47,8 @@
 
 namespace
 {
-/// The representation's palette for polygons without a colour (vtkFiberSurfaceRepresentation).
-const double DefaultColors[4][4] = { { 0.25, 0.55, 0.90, 1.0 }, { 0.90, 0.45, 0.20, 1.0 },
-  { 0.35, 0.75, 0.35, 1.0 }, { 0.80, 0.30, 0.70, 1.0 } };
 /// The mapper draws at most this many polygons.
-const int MaximumPolygons = 4;
+constexpr int MaximumPolygons = vtkFiberSurfaceVolumeMapper::MaximumNumberOfPolygons;
 const int HistogramBins = 256;
 /// The chart's size in the panel: at least this wide (it grows with the dock), this high.
 const int ChartMinimumWidth = 250;
@@ -492,7 +490,9 @@ void pqFiberPolygonEditorWidget::addPolygon()
   const double c1 = 0.5 * (r1[0] + r1[1]), c2 = 0.5 * (r2[0] + r2[1]);
   const double h1 = 0.15 * (r1[1] - r1[0]), h2 = 0.15 * (r2[1] - r2[0]);
   const double triangle[6] = { c1 - h1, c2 - h2, c1 + h1, c2 - h2, c1, c2 + h2 };
-  const int added = editor->AddPolygon(triangle, 3, true, DefaultColors[count % 4]);
+  double rgba[4];
+  vtkFiberPolygonSet::GetDefaultColor(count, rgba);
+  const int added = editor->AddPolygon(triangle, 3, true, rgba);
   if (added >= 0)
   {
     editor->SetSelection(added, -1);

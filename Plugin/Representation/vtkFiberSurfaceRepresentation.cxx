@@ -29,11 +29,6 @@ namespace
 /// Bins per axis of the histogram the default polygon is placed on.
 constexpr int DefaultPolygonBins = 32;
 
-/// Colours of polygons that FiberPolygonColors does not cover (the first is the one the
-/// Revolution preset uses).
-const double DefaultColors[4][4] = { { 0.25, 0.55, 0.90, 1.0 }, { 0.90, 0.45, 0.20, 1.0 },
-  { 0.35, 0.75, 0.35, 1.0 }, { 0.80, 0.30, 0.70, 1.0 } };
-
 /// Single-component point array `name` of `image`, or null with `why` set.
 vtkDataArray* FindFieldArray(vtkImageData* image, const std::string& name, std::string& why)
 {
@@ -383,46 +378,44 @@ bool vtkFiberSurfaceRepresentation::UpdatePolygons(vtkImageData* image, const do
 
 std::string vtkFiberSurfaceRepresentation::BuildPolygons(const std::vector<double>& triplets)
 {
+  // The one codec of the three properties, shared with the editor and the panel.
   std::string error;
-  if (triplets.size() % 3 != 0)
+  std::vector<std::string> notes;
+  if (!this->Polygons->SetFromProperties(triplets, this->Colors, this->Closed, &error, &notes))
   {
-    error = "FiberPolygons: expected (polygon index, value1, value2) triplets, got " +
-      std::to_string(triplets.size()) + " numbers.";
     return error;
   }
-  for (std::size_t i = 0; i < triplets.size(); i += 3)
+  for (const std::string& note : notes)
   {
-    const double index = triplets[i];
-    if (!(index >= 0.0) || index != static_cast<double>(static_cast<long long>(index)) ||
-      index > 1e6 || (i > 0 && index < triplets[i - 3]))
-    {
-      std::ostringstream text;
-      text << "FiberPolygons: polygon index " << index << " of vertex " << i / 3
-           << " must be a non-negative whole number, not smaller than the one before.";
-      error = text.str();
-      return error;
-    }
-  }
-  if (!this->Polygons->SetFromTriplets(triplets.data(), static_cast<int>(triplets.size())))
-  {
-    error = "FiberPolygons: the polygon list was refused (see the message above).";
-    return error;
-  }
-  const int count = this->Polygons->GetNumberOfPolygons();
-  if (!this->Colors.empty() && this->Colors.size() / 4 != static_cast<std::size_t>(count))
-  {
-    vtkWarningMacro(<< "FiberPolygonColors holds " << this->Colors.size() / 4 << " colours for "
-                    << count << " polygons; the others use default colours.");
-  }
-  for (int p = 0; p < count; ++p)
-  {
-    const std::size_t c = 4 * static_cast<std::size_t>(p);
-    const double* rgba = c + 4 <= this->Colors.size() ? this->Colors.data() + c : DefaultColors[p % 4];
-    this->Polygons->SetColor(p, rgba[0], rgba[1], rgba[2], rgba[3]);
-    const bool closed = static_cast<std::size_t>(p) < this->Closed.size() ? this->Closed[p] != 0 : true;
-    this->Polygons->SetClosed(p, closed);
+    vtkWarningMacro(<< note);
   }
   return std::string();
+}
+
+const char* vtkFiberSurfaceRepresentation::GetFiberPolygonsProblems()
+{
+  vtkNew<vtkFiberPolygonSet> polygons;
+  std::string error;
+  std::vector<std::string> notes;
+  this->PolygonsProblems.clear();
+  if (!polygons->SetFromProperties(this->Triplets, this->Colors, this->Closed, &error, &notes))
+  {
+    this->PolygonsProblems = error;
+    return this->PolygonsProblems.c_str();
+  }
+  for (int p = 0; p < polygons->GetNumberOfPolygons(); ++p)
+  {
+    std::string reason;
+    if (!polygons->IsValid(p, &reason))
+    {
+      notes.push_back("polygon " + std::to_string(p) + ": " + reason + ".");
+    }
+  }
+  for (const std::string& note : notes)
+  {
+    this->PolygonsProblems += (this->PolygonsProblems.empty() ? "" : "\n") + note;
+  }
+  return this->PolygonsProblems.c_str();
 }
 
 void vtkFiberSurfaceRepresentation::ReportError(const std::string& error)

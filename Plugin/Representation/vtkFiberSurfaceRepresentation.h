@@ -98,6 +98,13 @@ public:
   vtkFiberSurfaceVolumeMapper* GetFiberMapper();
   vtkFiberPolygonSet* GetFiberPolygonSet();
 
+  /// What the polygon codec (vtkFiberPolygonSet::SetFromProperties) and IsValid say about the
+  /// three polygon properties as set now: empty when the list is accepted and every polygon
+  /// can give a surface, else one sentence per line, each starting with the property it is
+  /// about ("FiberPolygons", "FiberPolygonColors", "FiberPolygonClosed") or "polygon N". The
+  /// pvpython helper (fibersurfaces.set_polygons) reads it through an information property.
+  const char* GetFiberPolygonsProblems();
+
   /// The arrays used at the last render (after the defaults were applied); empty if none.
   const char* GetResolvedFiberArray1() const { return this->ResolvedArrays[0].c_str(); }
   const char* GetResolvedFiberArray2() const { return this->ResolvedArrays[1].c_str(); }
@@ -152,6 +159,7 @@ private:
   std::string BuiltError;
 
   std::string LastError;
+  std::string PolygonsProblems;
   std::string SameArrayWarned; // the array both fields resolved to, once warned about
 };
 

@@ -175,3 +175,105 @@ TEST(PolygonSet, TextRoundTripAndErrors)
   EXPECT_NE(error.find("line 2"), std::string::npos);
   EXPECT_EQ(set->GetNumberOfPolygons(), 2); // failed reads leave the set unchanged
 }
+
+// The one codec of the representation's three polygon properties: what the representation,
+// the editor item, the panel and the pvpython helper all read a list as.
+TEST(PolygonSet, PropertiesCodecRoundTripsAndFillsDefaults)
+{
+  vtkNew<vtkFiberPolygonSet> set;
+  const std::vector<double> triplets = { 0, 0, 0, 0, 1, 0, 0, 0, 1, 1, 2, 2, 1, 3, 3 };
+  const std::vector<double> colors = { 1, 0, 0, 0.5, 0, 1, 0, 1 };
+  const std::vector<int> closed = { 1, 0 };
+  std::string error;
+  std::vector<std::string> notes;
+  ASSERT_TRUE(set->SetFromProperties(triplets, colors, closed, &error, &notes)) << error;
+  EXPECT_TRUE(error.empty());
+  EXPECT_TRUE(notes.empty());
+  std::vector<double> t, c;
+  std::vector<int> k;
+  set->GetProperties(t, c, k);
+  EXPECT_EQ(t, triplets);
+  EXPECT_EQ(c, colors);
+  EXPECT_EQ(k, closed);
+
+  // No colours or flags: the palette and closed, without a note; then a shorter list.
+  ASSERT_TRUE(set->SetFromProperties(triplets, {}, {}, &error, &notes));
+  EXPECT_TRUE(notes.empty());
+  double rgba[4], expected[4];
+  for (int p = 0; p < 2; ++p)
+  {
+    set->GetColor(p, rgba);
+    vtkFiberPolygonSet::GetDefaultColor(p, expected);
+    EXPECT_EQ(std::vector<double>(rgba, rgba + 4), std::vector<double>(expected, expected + 4));
+    EXPECT_TRUE(set->GetClosed(p));
+  }
+  vtkFiberPolygonSet::GetDefaultColor(0, rgba);
+  EXPECT_EQ(rgba[0], 0.25); // the Revolution preset's blue
+  vtkFiberPolygonSet::GetDefaultColor(vtkFiberPolygonSet::NumberOfDefaultColors, expected);
+  EXPECT_EQ(std::vector<double>(rgba, rgba + 4), std::vector<double>(expected, expected + 4));
+  ASSERT_TRUE(set->SetFromProperties(triplets, { 1, 0, 0, 1 }, { 0 }, &error, &notes));
+  ASSERT_EQ(notes.size(), 2u);
+  EXPECT_NE(notes[0].find("FiberPolygonColors holds 1 colour for 2 polygons; the others use default colours"), std::string::npos) << notes[0];
+  EXPECT_NE(notes[1].find("FiberPolygonClosed holds 1 flag for 2 polygons; the others are closed"), std::string::npos) << notes[1];
+  EXPECT_FALSE(set->GetClosed(0));
+  EXPECT_TRUE(set->GetClosed(1));
+  set->GetColor(1, rgba);
+  vtkFiberPolygonSet::GetDefaultColor(1, expected);
+  EXPECT_EQ(rgba[0], expected[0]);
+
+  // A colour list that is not RGBA, a component outside [0, 1], a gap in the indices.
+  notes.clear();
+  ASSERT_TRUE(set->SetFromProperties(triplets, { 1, 0, 0, 1, 0, 2, 0, 1, 0 }, {}, &error, &notes));
+  ASSERT_EQ(notes.size(), 2u);
+  EXPECT_NE(notes[0].find("holds 9 numbers, not RGBA"), std::string::npos) << notes[0];
+  EXPECT_NE(notes[1].find("colour 1 has the component 2"), std::string::npos) << notes[1];
+  notes.clear();
+  ASSERT_TRUE(set->SetFromProperties({ 0, 0, 0, 0, 1, 0, 0, 0, 1, 2, 0, 0, 2, 1, 0, 2, 0, 1 }, {}, {}, &error, &notes));
+  EXPECT_EQ(set->GetNumberOfPolygons(), 2);
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find("no vertex with polygon index 1"), std::string::npos) << notes[0];
+
+  // A polygon added without a colour takes the palette's colour of its index.
+  vtkNew<vtkFiberPolygonSet> added;
+  const double xy[] = { 0, 0, 1, 0, 0, 1 };
+  added->AddPolygon(xy, 3);
+  added->AddPolygon(xy, 3);
+  added->GetColor(1, rgba);
+  vtkFiberPolygonSet::GetDefaultColor(1, expected);
+  EXPECT_EQ(std::vector<double>(rgba, rgba + 4), std::vector<double>(expected, expected + 4));
+}
+
+TEST(PolygonSet, PropertiesCodecRefusesEachMalformedListWithItsOwnMessage)
+{
+  vtkNew<vtkFiberPolygonSet> set;
+  ASSERT_TRUE(set->SetFromProperties({ 0, 0, 0, 0, 1, 0, 0, 0, 1 }, {}, {}));
+  const std::vector<double> before = set->GetTriplets();
+  struct Case
+  {
+    std::vector<double> Triplets;
+    const char* Expected;
+  };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const Case cases[] = {
+    { { 0, 0.2 }, "FiberPolygons holds 2 numbers, which are not (polygon index, value1, value2) triplets" },
+    { { 0, 0, 0, 0, 1 }, "holds 5 numbers" },
+    { { -1, 0, 0 }, "vertex 0 has polygon index -1; an index is a whole number from 0 to 1e6" },
+    { { 0.5, 0, 0 }, "polygon index 0.5; an index is a whole number" },
+    { { 2e6, 0, 0 }, "an index is a whole number from 0 to 1e6" },
+    { { 1, 0, 0, 0, 1, 1 }, "vertex 1 has polygon index 0, smaller than the index 1 before it" },
+    { { 0, 0, 0, 0, nan, 1 }, "vertex 1 (polygon 0) is (nan, 1); values must be finite" },
+  };
+  for (const Case& c : cases)
+  {
+    std::string error = "unset";
+    EXPECT_FALSE(set->SetFromProperties(c.Triplets, {}, {}, &error));
+    EXPECT_NE(error.find(c.Expected), std::string::npos) << error;
+    EXPECT_EQ(vtkFiberPolygonSet::CheckTriplets(c.Triplets.data(), c.Triplets.size()), error);
+    EXPECT_EQ(set->GetTriplets(), before); // refused: unchanged
+  }
+  // An empty list is a valid list of no polygons.
+  std::string error = "unset";
+  EXPECT_TRUE(set->SetFromProperties({}, {}, {}, &error));
+  EXPECT_TRUE(error.empty());
+  EXPECT_EQ(set->GetNumberOfPolygons(), 0);
+}

@@ -505,7 +505,7 @@ TEST(FiberPolygonEditor, PropertiesRoundTripAndUnchangedInputFiresNothing)
   EXPECT_FALSE(scene.Editor->SetFromFiberPolygonProperties({ 0, 1 }, {}, {}));
   EXPECT_FALSE(scene.Editor->SetFromFiberPolygonProperties({ 1, 0, 0, 0, 1, 1 }, {}, {}));
   EXPECT_TRUE(messages->WarningContains("triplets"));
-  EXPECT_TRUE(messages->WarningContains("not smaller"));
+  EXPECT_TRUE(messages->WarningContains("must not go down"));
   scene.Editor->GetFiberPolygonProperties(t, c, k);
   EXPECT_EQ(t, line); // unchanged
   messages->Delete();

@@ -179,7 +179,7 @@ assert said('polygons 4 to 5 are not drawn'), messages
 case('polygon indices that go down: refused')
 display.FiberPolygons = [1, 0.2, 0.1, 0, 0.3, 0.2, 0, 0.4, 0.3]
 assert surface_pixels(shoot('bad-indices')) == 0
-assert said('FiberPolygons: polygon index'), messages
+assert said('smaller than the index'), messages
 
 case('a list that is not triplets cannot be set (the property takes 3 numbers per vertex)')
 try:

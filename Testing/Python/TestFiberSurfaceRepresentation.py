@@ -73,7 +73,16 @@ for bad in ([[(0.1, 0.2)]], [[(0.1, 0.2, 0.3), (0.2, 0.3)]]):
         raise AssertionError('accepted %r' % (bad,))
     except ValueError as error:
         print('TestFiberSurfaceRepresentation: refused as expected: %s' % error)
+# The helper raises what the representation's polygon codec reports (the panel's codec too).
+try:
+    fibersurfaces.set_polygons(display, [[(VASE[i + 1], VASE[i + 2]) for i in range(0, len(VASE), 3)]],
+                               colors=[BLUE, BLUE])
+    raise AssertionError('two colours for one polygon accepted')
+except ValueError as error:
+    assert 'FiberPolygonColors holds 2 colours for 1 polygon' in str(error), error
+assert fibersurfaces.polygon_problems(display) == [], fibersurfaces.polygon_problems(display)
 assert list(display.FiberPolygons) == VASE  # a refused call changes nothing
+assert list(display.FiberPolygonColors) == BLUE, list(display.FiberPolygonColors)
 display.FiberSegmentSize = 0.2
 display.FiberMacrocellSize = 2
 image = shoot(view, 'FiberRepresentationRevolution.png')

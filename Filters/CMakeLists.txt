@@ -9,13 +9,14 @@ set(classes
 # Plain C++ cores (no VTK object model) that the VTK classes wrap and the tests drive directly.
 set(sources
   FiberDefaultPolygon.cxx
+  FiberFieldArrays.cxx
   FiberMacrocellGrid.cxx
   FiberMacrocellSpeed.cxx
   FiberReferenceTracer.cxx
   FiberTestFunctions.cxx)
 set(headers
-  FiberArrayChoice.h
   FiberDefaultPolygon.h
+  FiberFieldArrays.h
   FiberMacrocellGrid.h
   FiberRangeGeometry.h
   FiberReferenceTracer.h

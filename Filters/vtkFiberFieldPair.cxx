@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFiberFieldPair.h"
 
+#include "FiberFieldArrays.h"
 #include "FiberRangeGeometry.h"
 
 #include "vtkArrayDispatch.h"
@@ -8,7 +9,6 @@
 #include "vtkDataArrayRange.h"
 #include "vtkFloatArray.h"
 #include "vtkObjectFactory.h"
-#include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 
 #include <cmath>
@@ -16,44 +16,6 @@
 
 namespace
 {
-struct FiniteRangeWorker
-{
-  double Range[2] = { HUGE_VAL, -HUGE_VAL };
-  vtkIdType NonFinite = 0;
-
-  template <typename ArrayT>
-  void operator()(ArrayT* array)
-  {
-    const auto values = vtk::DataArrayValueRange<1>(array);
-    struct Partial
-    {
-      double Lo = HUGE_VAL, Hi = -HUGE_VAL;
-      vtkIdType Bad = 0;
-    };
-    vtkSMPThreadLocal<Partial> partials;
-    vtkSMPTools::For(0, values.size(), [&](vtkIdType begin, vtkIdType end) {
-      Partial& p = partials.Local();
-      for (vtkIdType i = begin; i < end; ++i)
-      {
-        const double v = static_cast<double>(values[i]);
-        if (!std::isfinite(v))
-        {
-          ++p.Bad;
-          continue;
-        }
-        p.Lo = std::min(p.Lo, v);
-        p.Hi = std::max(p.Hi, v);
-      }
-    });
-    for (const Partial& p : partials)
-    {
-      this->Range[0] = std::min(this->Range[0], p.Lo);
-      this->Range[1] = std::max(this->Range[1], p.Hi);
-      this->NonFinite += p.Bad;
-    }
-  }
-};
-
 struct PackWorker
 {
   float* Out = nullptr;
@@ -117,18 +79,6 @@ vtkFloatArray* vtkFiberFieldPair::GetOutput()
   return this->Output;
 }
 
-vtkIdType vtkFiberFieldPair::ComputeFiniteRange(vtkDataArray* array, double range[2])
-{
-  FiniteRangeWorker worker;
-  if (!vtkArrayDispatch::Dispatch::Execute(array, worker))
-  {
-    worker(array); // vtkDataArray fallback for unusual array types
-  }
-  range[0] = worker.Range[0];
-  range[1] = worker.Range[1];
-  return worker.NonFinite;
-}
-
 bool vtkFiberFieldPair::Update()
 {
   vtkDataArray* fields[2] = { this->Field1, this->Field2 };
@@ -167,7 +117,7 @@ bool vtkFiberFieldPair::Update()
   for (int c = 0; c < 2; ++c)
   {
     double range[2];
-    *nonFinite[c] = vtkFiberFieldPair::ComputeFiniteRange(fields[c], range);
+    *nonFinite[c] = fibersurfaces::ComputeFiniteRange(fields[c], range);
     if (*nonFinite[c] > 0)
     {
       vtkWarningMacro(<< "Field " << c + 1 << " has " << *nonFinite[c]

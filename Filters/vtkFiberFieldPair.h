@@ -8,7 +8,8 @@
  * rounded once to float. Subtracting the minimum first is what keeps data such as
  * 1e6 + 1e-3 * noise resolvable: float32 of the raw values would keep only ~0.06 of it.
  *
- * Ranges are the finite min/max of each array, or the ranges given with SetRange1/SetRange2
+ * Ranges are the finite min/max of each array (fibersurfaces::ComputeFiniteRange, the rule of
+ * FiberFieldArrays.h), or the ranges given with SetRange1/SetRange2
  * (UseCustomRanges; pass the GLOBAL range across MPI ranks so that blocks agree). The map is
  * FiberRangeMap::FromDataRange: a constant field (zero width) is widened by max(|v|,1)*1e-6 on
  * each side, so its values pack to 0.5 and a warning says so.
@@ -74,10 +75,6 @@ public:
   /// Number of non-finite values found in each field at the last Update().
   vtkGetMacro(NumberOfNonFinite1, vtkIdType);
   vtkGetMacro(NumberOfNonFinite2, vtkIdType);
-
-  /// Finite min/max of component 0 of `array`; returns the number of non-finite values.
-  /// range is (+inf, -inf) when there is no finite value.
-  static vtkIdType ComputeFiniteRange(vtkDataArray* array, double range[2]);
 
 protected:
   vtkFiberFieldPair();

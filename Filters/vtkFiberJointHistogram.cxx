@@ -2,7 +2,7 @@
 #include "vtkFiberJointHistogram.h"
 
 #include "FiberRangeGeometry.h"
-#include "vtkFiberFieldPair.h"
+#include "FiberFieldArrays.h"
 
 #include "vtkDataArrayRange.h"
 #include "vtkDataSet.h"
@@ -25,8 +25,9 @@ vtkStandardNewMacro(vtkFiberJointHistogram);
 
 vtkFiberJointHistogram::vtkFiberJointHistogram()
 {
-  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "f1");
-  this->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "f2");
+  // No names: the rule of FiberFieldArrays.h chooses (f1 and f2 when there are such arrays).
+  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "");
+  this->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "");
 }
 
 vtkFiberJointHistogram::~vtkFiberJointHistogram() = default;
@@ -63,35 +64,50 @@ int vtkFiberJointHistogram::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkImageData* output = vtkImageData::GetData(outputVector);
-  vtkDataArray* fields[2] = { this->GetInputArrayToProcess(0, inputVector),
-    this->GetInputArrayToProcess(1, inputVector) };
+  vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
+  // The arrays by the rule the representation uses (FiberFieldArrays.h): names that are
+  // given are kept, empty ones (nothing chosen yet) are filled in from the input's arrays.
+  std::string names[2];
+  int associations[2] = { vtkDataObject::FIELD_ASSOCIATION_POINTS,
+    vtkDataObject::FIELD_ASSOCIATION_POINTS };
   for (int c = 0; c < 2; ++c)
   {
+    vtkInformation* info = this->GetInputArrayInformation(c);
+    if (info && info->Has(vtkDataObject::FIELD_NAME()))
+    {
+      names[c] = info->Get(vtkDataObject::FIELD_NAME());
+    }
+    if (info && info->Has(vtkDataObject::FIELD_ASSOCIATION()))
+    {
+      associations[c] = info->Get(vtkDataObject::FIELD_ASSOCIATION());
+    }
+  }
+  const fibersurfaces::FieldArraysInfo arrays = fibersurfaces::DescribeFieldArrays(input);
+  fibersurfaces::ChooseFiberArrays(fibersurfaces::FieldCandidates(arrays), names);
+  vtkDataArray* fields[2] = { nullptr, nullptr };
+  for (int c = 0; c < 2; ++c)
+  {
+    std::string why;
+    fields[c] = input ? fibersurfaces::FindFieldArray(input, names[c], associations[c], why) : nullptr;
     if (!fields[c])
     {
-      vtkErrorMacro(<< "Array " << c + 1 << " for the joint histogram is missing.");
-      return 0;
-    }
-    if (fields[c]->GetNumberOfComponents() != 1)
-    {
-      vtkErrorMacro(<< "Array '" << fields[c]->GetName() << "' has "
-                    << fields[c]->GetNumberOfComponents() << " components; need 1.");
+      vtkErrorMacro(<< "Array " << c + 1 << " for the joint histogram: "
+                    << (input ? why : std::string("the input is not a dataset")) << ".");
       return 0;
     }
   }
-  if (fields[0]->GetNumberOfTuples() != fields[1]->GetNumberOfTuples())
-  {
-    vtkErrorMacro(<< "The two arrays have different lengths.");
-    return 0;
-  }
+  this->SetUsedArrayNames(names[0], names[1]);
   const int bins[2] = { std::max(1, this->NumberOfBins[0]), std::max(1, this->NumberOfBins[1]) };
 
   // Ranges: custom, or finite data ranges widened like the renderer's for constant fields.
   double ranges[2][2];
   this->NumberOfNonFinite = 0;
+  fibersurfaces::FiberFieldRanges found;
+  found.Include(fields[0], fields[1]);
   for (int c = 0; c < 2; ++c)
   {
-    vtkFiberFieldPair::ComputeFiniteRange(fields[c], ranges[c]);
+    ranges[c][0] = found.Range[c][0];
+    ranges[c][1] = found.Range[c][1];
     if (this->UseCustomRanges)
     {
       const double* custom = c == 0 ? this->Range1 : this->Range2;
@@ -188,6 +204,12 @@ int vtkFiberJointHistogram::RequestData(
   return 1;
 }
 
+void vtkFiberJointHistogram::SetUsedArrayNames(const std::string& first, const std::string& second)
+{
+  this->UsedArrayNames[0] = first;
+  this->UsedArrayNames[1] = second;
+}
+
 void vtkFiberJointHistogram::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -197,4 +219,6 @@ void vtkFiberJointHistogram::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Range2: " << this->Range2[0] << " " << this->Range2[1] << "\n";
   os << indent << "LogScale: " << this->LogScale << "\n";
   os << indent << "MaximumCount: " << this->MaximumCount << "\n";
+  os << indent << "UsedArrays: '" << this->UsedArrayNames[0] << "', '" << this->UsedArrayNames[1]
+     << "'\n";
 }

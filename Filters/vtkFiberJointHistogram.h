@@ -5,7 +5,8 @@
  *
  * A thin wrapper over VTK's vtkExtractHistogram2D (the statistics filter) that adds what the
  * fiber surface editor needs: point arrays of any dataset selected with
- * SetInputArrayToProcess(0/1, ...), NaN/inf rows masked out instead of binned, constant fields
+ * SetInputArrayToProcess(0/1, ...) (empty names: chosen, checked and ranged by the rule of
+ * FiberFieldArrays.h, as the representation does), NaN/inf rows masked out instead of binned, constant fields
  * given the same widened range as the renderer (FiberRangeMap), an optional custom (global)
  * range, and a log-scaled count array.
  *
@@ -20,6 +21,8 @@
 
 #include "FiberSurfacesFiltersModule.h" // for export macro
 #include "vtkImageAlgorithm.h"
+
+#include <string> // for std::string
 
 class FIBERSURFACESFILTERS_EXPORT vtkFiberJointHistogram : public vtkImageAlgorithm
 {
@@ -53,6 +56,11 @@ public:
   vtkBooleanMacro(LogScale, bool);
   ///@}
 
+  /// The arrays binned at the last update (the ones named with SetInputArrayToProcess, or
+  /// chosen by the rule of FiberFieldArrays.h when none was named).
+  const char* GetUsedArray1() const { return this->UsedArrayNames[0].c_str(); }
+  const char* GetUsedArray2() const { return this->UsedArrayNames[1].c_str(); }
+
   /// Largest bin count and the number of samples skipped as non-finite, after an update.
   vtkGetMacro(MaximumCount, double);
   vtkGetMacro(NumberOfNonFinite, vtkIdType);
@@ -70,6 +78,9 @@ private:
   vtkFiberJointHistogram(const vtkFiberJointHistogram&) = delete;
   void operator=(const vtkFiberJointHistogram&) = delete;
 
+  void SetUsedArrayNames(const std::string& first, const std::string& second);
+
+  std::string UsedArrayNames[2];
   int NumberOfBins[2] = { 256, 256 };
   bool UseCustomRanges = false;
   double Range1[2] = { 0.0, 1.0 };

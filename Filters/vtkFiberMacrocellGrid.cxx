@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFiberMacrocellGrid.h"
 
+#include "FiberFieldArrays.h"
 #include "FiberMacrocellGrid.h"
 
 #include "vtkCellData.h"
@@ -16,6 +17,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include <vector>
 
@@ -23,8 +25,9 @@ vtkStandardNewMacro(vtkFiberMacrocellGrid);
 
 vtkFiberMacrocellGrid::vtkFiberMacrocellGrid()
 {
-  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "f1");
-  this->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "f2");
+  // No names: the rule of FiberFieldArrays.h chooses (f1 and f2 when there are such arrays).
+  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "");
+  this->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "");
 }
 
 vtkFiberMacrocellGrid::~vtkFiberMacrocellGrid() = default;
@@ -70,25 +73,32 @@ int vtkFiberMacrocellGrid::RequestData(
     vtkErrorMacro(<< "Input is not image data.");
     return 0;
   }
-  vtkDataArray* fields[2] = { this->GetInputArrayToProcess(0, inputVector),
-    this->GetInputArrayToProcess(1, inputVector) };
+  // The arrays by the rule the representation uses (FiberFieldArrays.h).
+  std::string names[2];
+  int associations[2] = { vtkDataObject::FIELD_ASSOCIATION_POINTS,
+    vtkDataObject::FIELD_ASSOCIATION_POINTS };
   for (int c = 0; c < 2; ++c)
   {
+    vtkInformation* info = this->GetInputArrayInformation(c);
+    if (info && info->Has(vtkDataObject::FIELD_NAME()))
+    {
+      names[c] = info->Get(vtkDataObject::FIELD_NAME());
+    }
+    if (info && info->Has(vtkDataObject::FIELD_ASSOCIATION()))
+    {
+      associations[c] = info->Get(vtkDataObject::FIELD_ASSOCIATION());
+    }
+  }
+  fibersurfaces::ChooseFiberArrays(
+    fibersurfaces::FieldCandidates(fibersurfaces::DescribeFieldArrays(input)), names);
+  vtkDataArray* fields[2] = { nullptr, nullptr };
+  for (int c = 0; c < 2; ++c)
+  {
+    std::string why;
+    fields[c] = fibersurfaces::FindFieldArray(input, names[c], associations[c], why);
     if (!fields[c])
     {
-      vtkErrorMacro(<< "Point array " << c + 1
-                    << " is missing: select two single-component point arrays.");
-      return 0;
-    }
-    if (fields[c]->GetNumberOfComponents() != 1)
-    {
-      vtkErrorMacro(<< "Array '" << fields[c]->GetName() << "' has "
-                    << fields[c]->GetNumberOfComponents() << " components; need 1.");
-      return 0;
-    }
-    if (fields[c]->GetNumberOfTuples() != input->GetNumberOfPoints())
-    {
-      vtkErrorMacro(<< "Array '" << fields[c]->GetName() << "' is not a point array.");
+      vtkErrorMacro(<< "Array " << c + 1 << " for the macrocells: " << why << ".");
       return 0;
     }
   }

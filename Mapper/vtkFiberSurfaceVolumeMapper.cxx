@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFiberSurfaceVolumeMapper.h"
 
+#include "FiberFieldArrays.h"
 #include "FiberMacrocellGrid.h"
 #include "FiberRangeGeometry.h"
 #include "vtkFiberFieldPair.h"
@@ -13,7 +14,6 @@
 #include "FiberSurfaceRayCast.h"
 
 #include "vtkCallbackCommand.h"
-#include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
@@ -87,6 +87,7 @@ struct vtkFiberSurfaceVolumeMapper::vtkInternals
   double LoopWarningSegment = 0.0;     // segment and size of the last loop-limit check
   int LoopWarningDims[3] = { 0, 0, 0 };
   vtkMTimeType WarnedPolygonsTime = 0;
+  std::string LastInputError; // the input problem last reported (PrepareInput)
 
   // Uniform values prepared on the CPU.
   int PolygonCount = 0;
@@ -224,7 +225,7 @@ bool vtkFiberSurfaceVolumeMapper::PrepareInput()
   vtkAlgorithm* producer = this->GetInputAlgorithm();
   if (!producer)
   {
-    vtkErrorMacro(<< "No input: connect a vtkImageData with two point arrays.");
+    this->ReportInputError("No input: connect a vtkImageData with two point arrays.");
     return false;
   }
   producer->Update();
@@ -232,8 +233,8 @@ bool vtkFiberSurfaceVolumeMapper::PrepareInput()
   if (!image)
   {
     vtkDataObject* data = this->GetInputDataObject(0, 0);
-    vtkErrorMacro(<< "Fiber surfaces need vtkImageData input, not "
-                  << (data ? data->GetClassName() : "nothing") << ".");
+    this->ReportInputError(std::string("Fiber surfaces need vtkImageData input, not ") +
+      (data ? data->GetClassName() : "nothing") + ".");
     return false;
   }
   const char* names[2] = { this->FiberArray1, this->FiberArray2 };
@@ -242,23 +243,16 @@ bool vtkFiberSurfaceVolumeMapper::PrepareInput()
   {
     if (!names[c] || !*names[c])
     {
-      vtkErrorMacro(<< "FiberArray" << c + 1 << " is not set.");
+      this->ReportInputError("FiberArray" + std::to_string(c + 1) + " is not set.");
       return false;
     }
-    arrays[c] = image->GetPointData()->GetArray(names[c]);
+    // The rule and the words the representation and the filters use (FiberFieldArrays.h).
+    std::string why;
+    arrays[c] = fibersurfaces::FindFieldArray(
+      image, names[c], vtkDataObject::FIELD_ASSOCIATION_POINTS, why);
     if (!arrays[c])
     {
-      if (image->GetCellData()->GetArray(names[c]))
-      {
-        vtkErrorMacro(<< "'" << names[c]
-                      << "' is cell data; fiber surfaces need point data (apply Cell Data to "
-                         "Point Data first).");
-      }
-      else
-      {
-        vtkErrorMacro(<< "The input has no point array named '" << names[c] << "' (it has "
-                      << image->GetPointData()->GetNumberOfArrays() << " point arrays).");
-      }
+      this->ReportInputError("FiberArray" + std::to_string(c + 1) + ": " + why + ".");
       return false;
     }
   }
@@ -266,8 +260,9 @@ bool vtkFiberSurfaceVolumeMapper::PrepareInput()
   image->GetDimensions(dims);
   if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
   {
-    vtkErrorMacro(<< "Fiber surfaces need at least 2 points along each axis; the input is "
-                  << dims[0] << " x " << dims[1] << " x " << dims[2] << ".");
+    this->ReportInputError("Fiber surfaces need at least 2 points along each axis; the input is " +
+      std::to_string(dims[0]) + " x " + std::to_string(dims[1]) + " x " +
+      std::to_string(dims[2]) + ".");
     return false;
   }
   vtkFiberFieldPair* pair = this->Internals->Pair;
@@ -275,7 +270,8 @@ bool vtkFiberSurfaceVolumeMapper::PrepareInput()
   pair->SetField2(arrays[1]);
   if (!pair->Update())
   {
-    return false; // the pair has reported why
+    this->Internals->LastInputError = "the field pair"; // it has reported why
+    return false;
   }
   std::copy(dims, dims + 3, this->Internals->Dims);
 
@@ -302,7 +298,28 @@ bool vtkFiberSurfaceVolumeMapper::PrepareInput()
   this->SetScalarMode(VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
   this->SelectScalarArray(names[0]);
   this->LastInputValid = true;
+  this->Internals->LastInputError.clear();
   return true;
+}
+
+void vtkFiberSurfaceVolumeMapper::ReportInputError(const std::string& error)
+{
+  // Once per problem, not at every frame: the mapper is asked to render again and again.
+  if (error != this->Internals->LastInputError)
+  {
+    this->Internals->LastInputError = error;
+    vtkErrorMacro(<< error);
+  }
+}
+
+void vtkFiberSurfaceVolumeMapper::GetRange1(double range[2])
+{
+  this->Internals->Pair->GetRange1(range);
+}
+
+void vtkFiberSurfaceVolumeMapper::GetRange2(double range[2])
+{
+  this->Internals->Pair->GetRange2(range);
 }
 
 void vtkFiberSurfaceVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)

@@ -41,6 +41,8 @@
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
 #include "vtkSmartPointer.h" // for vtkSmartPointer
 
+#include <string> // for std::string
+
 class vtkFiberFieldPair;
 class vtkFiberPolygonSet;
 class vtkFiberSignedDistanceField;
@@ -87,6 +89,8 @@ public:
   bool GetUseCustomRanges();
   void SetRange1(double lo, double hi);
   void SetRange2(double lo, double hi);
+  void GetRange1(double range[2]);
+  void GetRange2(double range[2]);
   ///@}
 
   ///@{
@@ -196,6 +200,8 @@ protected:
   /// Checks the input and arrays, packs the field pair and hands it to the base class as its
   /// scalars. False (after an error message) when there is nothing valid to draw.
   bool PrepareInput();
+  /// Reports an input problem with vtkErrorMacro, unless it is the one reported last.
+  void ReportInputError(const std::string& error);
   void InstallShaderReplacements(vtkVolume* vol);
   void UpdateTextures(vtkRenderer* ren);
   void UpdateUniforms(vtkRenderer* ren, vtkVolume* vol);

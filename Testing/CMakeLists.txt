@@ -3,7 +3,7 @@ include(GoogleTest)
 
 # Unit tests of the range-space math: no OpenGL, no render window.
 add_executable(FiberFiltersTests
-  Cxx/TestFiberArrayChoice.cxx
+  Cxx/TestFiberFieldArrays.cxx
   Cxx/TestFiberDefaultPolygon.cxx
   Cxx/TestFiberFieldPair.cxx
   Cxx/TestFiberJointHistogram.cxx

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pqFiberJointHistogramFetcher.h"
 
-#include "FiberArrayChoice.h"
+#include "FiberFieldArrays.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkDataArray.h"
@@ -24,20 +24,34 @@
 
 namespace
 {
-/// The single-component numeric point arrays, in the data's order.
-std::vector<std::string> FieldArrays(vtkPVDataSetAttributesInformation* pointInfo)
+/// What ParaView's data information says about the arrays, for the rule of FiberFieldArrays.h
+/// (the representation applies the same rule to the data itself).
+fibersurfaces::FieldArraysInfo DescribeFieldArrays(vtkPVDataInformation* info)
 {
-  std::vector<std::string> names;
+  fibersurfaces::FieldArraysInfo arrays;
+  vtkPVDataSetAttributesInformation* pointInfo = info ? info->GetPointDataInformation() : nullptr;
   for (int i = 0; pointInfo && i < pointInfo->GetNumberOfArrays(); ++i)
   {
     vtkPVArrayInformation* array = pointInfo->GetArrayInformation(i);
-    if (array && array->GetName() && array->GetNumberOfComponents() == 1 &&
-      array->GetDataType() != VTK_STRING)
+    if (array && array->GetName())
     {
-      names.emplace_back(array->GetName());
+      fibersurfaces::FieldArrayInfo entry;
+      entry.Name = array->GetName();
+      entry.Components = array->GetNumberOfComponents();
+      entry.Numeric = array->GetDataType() != VTK_STRING && array->GetDataType() != VTK_VARIANT;
+      arrays.PointArrays.push_back(entry);
     }
   }
-  return names;
+  vtkPVDataSetAttributesInformation* cellInfo = info ? info->GetCellDataInformation() : nullptr;
+  for (int i = 0; cellInfo && i < cellInfo->GetNumberOfArrays(); ++i)
+  {
+    vtkPVArrayInformation* array = cellInfo->GetArrayInformation(i);
+    if (array && array->GetName())
+    {
+      arrays.CellArrays.emplace_back(array->GetName());
+    }
+  }
+  return arrays;
 }
 }
 
@@ -57,38 +71,18 @@ bool pqFiberJointHistogramFetcher::ResolveArrays(vtkPVDataInformation* info,
   const std::string requested[2], const int associations[2], std::string resolved[2],
   std::string& error)
 {
-  vtkPVDataSetAttributesInformation* pointInfo = info ? info->GetPointDataInformation() : nullptr;
+  // The representation's rule and words (FiberFieldArrays.h), on the data information.
+  const fibersurfaces::FieldArraysInfo arrays = DescribeFieldArrays(info);
   std::string names[2] = { requested[0], requested[1] };
+  fibersurfaces::ChooseFiberArrays(fibersurfaces::FieldCandidates(arrays), names);
   for (int c = 0; c < 2; ++c)
   {
-    if (!names[c].empty() && associations[c] != vtkDataObject::FIELD_ASSOCIATION_POINTS)
+    const int association =
+      requested[c].empty() ? vtkDataObject::FIELD_ASSOCIATION_POINTS : associations[c];
+    const std::string why = fibersurfaces::CheckFieldArray(arrays, names[c], association);
+    if (!why.empty())
     {
-      error = "FiberArray" + std::to_string(c + 1) + " '" + names[c] +
-        "' is not a point array; fiber surfaces need point arrays.";
-      return false;
-    }
-  }
-  fibersurfaces::ChooseFiberArrays(FieldArrays(pointInfo), names); // as the representation
-  for (int c = 0; c < 2; ++c)
-  {
-    if (names[c].empty())
-    {
-      error = "FiberArray" + std::to_string(c + 1) +
-        ": the input has no (further) single-component point array to use.";
-      return false;
-    }
-    vtkPVArrayInformation* array =
-      pointInfo ? pointInfo->GetArrayInformation(names[c].c_str()) : nullptr;
-    if (!array)
-    {
-      error = "FiberArray" + std::to_string(c + 1) + ": the input has no point array named '" +
-        names[c] + "'.";
-      return false;
-    }
-    if (array->GetNumberOfComponents() != 1)
-    {
-      error = "FiberArray" + std::to_string(c + 1) + ": '" + names[c] + "' has " +
-        std::to_string(array->GetNumberOfComponents()) + " components; one is needed.";
+      error = "FiberArray" + std::to_string(c + 1) + ": " + why + ".";
       return false;
     }
     resolved[c] = names[c];

@@ -19,9 +19,8 @@
  * image geometry (origin = min + bin/2, spacing = bin width). The proxies are kept and reused
  * while the input stays the same, so a refresh only re-executes them.
  *
- * Array resolution mirrors vtkFiberSurfaceRepresentation::ResolveArrays, on the input's data
- * information: an empty FiberArray1 takes the first single-component point array, an empty
- * FiberArray2 (or one equal to FiberArray1) the first other one.
+ * The arrays are chosen and checked by the representation's rule (FiberFieldArrays.h), applied
+ * to the input's data information.
  */
 #ifndef pqFiberJointHistogramFetcher_h
 #define pqFiberJointHistogramFetcher_h

@@ -1,23 +1,24 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFiberSurfaceRepresentation.h"
 
-#include "vtkAlgorithm.h"
+#include "FiberDefaultPolygon.h"
+#include "FiberFieldArrays.h"
+#include "vtkCommunicator.h"
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
-#include "FiberArrayChoice.h"
-#include "FiberDefaultPolygon.h"
 #include "vtkFiberPolygonSet.h"
 #include "vtkFiberSurfaceVolumeMapper.h"
 #include "vtkImageData.h"
-#include "vtkObjectFactory.h"
 #include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkMultiProcessController.h"
-#include "vtkCommunicator.h"
-#include "vtkRenderer.h"
+#include "vtkObjectFactory.h"
 #include "vtkPVLODVolume.h"
 #include "vtkPVRenderView.h"
-#include "vtkPolyDataMapper.h"
 #include "vtkPointData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkRenderer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
@@ -29,57 +30,11 @@ namespace
 /// Bins per axis of the histogram the default polygon is placed on.
 constexpr int DefaultPolygonBins = 32;
 
-/// Single-component point array `name` of `image`, or null with `why` set.
-vtkDataArray* FindFieldArray(vtkImageData* image, const std::string& name, std::string& why)
+/// The controller the data is split over, or null when there is one process.
+vtkMultiProcessController* ParallelController()
 {
-  vtkAbstractArray* abstract = image->GetPointData()->GetAbstractArray(name.c_str());
-  if (!abstract)
-  {
-    vtkPointData* pd = image->GetPointData();
-    if (pd->GetNumberOfArrays() == 0)
-    {
-      why = "the input has no point arrays at all; fiber surfaces need two single-component "
-            "point arrays";
-      return nullptr;
-    }
-    why = "the input has no point array named '" + name + "' (it has";
-    for (int i = 0; i < pd->GetNumberOfArrays(); ++i)
-    {
-      const char* other = pd->GetArrayName(i);
-      why += std::string(i ? ", '" : " '") + (other ? other : "") + "'";
-    }
-    why += ")";
-    return nullptr;
-  }
-  vtkDataArray* array = vtkDataArray::SafeDownCast(abstract);
-  if (!array)
-  {
-    why = "point array '" + name + "' is not numeric";
-    return nullptr;
-  }
-  if (array->GetNumberOfComponents() != 1)
-  {
-    why = "point array '" + name + "' has " + std::to_string(array->GetNumberOfComponents()) +
-      " components; fiber surfaces need single-component fields";
-    return nullptr;
-  }
-  return array;
-}
-
-/// The single-component numeric point arrays of `image`, in order.
-std::vector<std::string> FieldArrays(vtkImageData* image)
-{
-  std::vector<std::string> names;
-  vtkPointData* pd = image->GetPointData();
-  for (int i = 0; i < pd->GetNumberOfArrays(); ++i)
-  {
-    vtkDataArray* array = pd->GetArray(i);
-    if (array && array->GetName() && array->GetNumberOfComponents() == 1)
-    {
-      names.emplace_back(array->GetName());
-    }
-  }
-  return names;
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  return controller && controller->GetNumberOfProcesses() > 1 ? controller : nullptr;
 }
 }
 
@@ -135,27 +90,14 @@ void vtkFiberSurfaceRepresentation::SetFiberArray2(
 void vtkFiberSurfaceRepresentation::SetFiberArray(int which, int fieldAssociation, const char* name)
 {
   const std::string text = name ? name : "";
+  if (this->ArrayNames[which] == text && this->ArrayAssociations[which] == fieldAssociation)
+  {
+    return;
+  }
   this->ArrayNames[which] = text;
   this->ArrayAssociations[which] = fieldAssociation;
-  const std::string error = this->AssociationError(which);
-  if (!error.empty())
-  {
-    this->ReportError(error); // now, and not again at the next render
-  }
-  // Not Modified(): re-executing the representation would re-connect the mapper's input.
-  // The new name is picked up at the next render.
-}
-
-std::string vtkFiberSurfaceRepresentation::AssociationError(int which) const
-{
-  if (this->ArrayNames[which].empty() ||
-    this->ArrayAssociations[which] == vtkDataObject::FIELD_ASSOCIATION_POINTS)
-  {
-    return std::string();
-  }
-  return "FiberArray" + std::to_string(which + 1) + ": '" + this->ArrayNames[which] +
-    "' is not a point array (field association " + std::to_string(this->ArrayAssociations[which]) +
-    "); fiber surfaces need point data (apply Cell Data to Point Data first).";
+  // The arrays are data work (choice, checks, ranges, the default polygon): RequestData.
+  this->MarkModified();
 }
 
 void vtkFiberSurfaceRepresentation::ClearFiberPolygons()
@@ -238,43 +180,88 @@ int vtkFiberSurfaceRepresentation::ProcessViewRequest(
   return 1;
 }
 
-bool vtkFiberSurfaceRepresentation::ResolveArrays(vtkImageData* image, std::string& error)
+int vtkFiberSurfaceRepresentation::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  std::string names[2] = { this->ArrayNames[0], this->ArrayNames[1] };
-  for (int c = 0; c < 2; ++c)
+  if (!this->Superclass::RequestData(request, inputVector, outputVector))
   {
-    error = this->AssociationError(c);
-    if (!error.empty())
-    {
-      return false;
-    }
+    return 0;
   }
-  fibersurfaces::ChooseFiberArrays(FieldArrays(image), names);
+  DataAnalysis analysis;
+  analysis.Generation = this->Analysis.Generation + 1;
+  vtkImageData* image = nullptr;
+  int wholeExtent[6] = { 0, -1, 0, -1, 0, -1 };
+  if (inputVector[0]->GetNumberOfInformationObjects() == 1)
+  {
+    image = vtkImageData::GetData(inputVector[0], 0);
+    vtkStreamingDemandDrivenPipeline::GetWholeExtent(
+      inputVector[0]->GetInformationObject(0), wholeExtent);
+  }
+  if (image && image->GetNumberOfPoints() == 0)
+  {
+    image = nullptr; // an empty piece (a rank without data, or the client)
+  }
+  analysis.HasData = image != nullptr;
+  if (image)
+  {
+    analysis.InputError = this->ResolveArrays(image);
+    analysis.Usable = analysis.InputError.empty();
+    analysis.Arrays[0] = this->ResolvedArrays[0];
+    analysis.Arrays[1] = this->ResolvedArrays[1];
+  }
+
+  // This rank's finite ranges, then the whole dataset's: every rank must normalise alike and
+  // place the same default polygon, or pieces would disagree at their borders. Collective:
+  // every rank gets here whenever the representation executes, data or not.
+  if (analysis.Usable)
+  {
+    analysis.Ranges.Include(image->GetPointData()->GetArray(analysis.Arrays[0].c_str()),
+      image->GetPointData()->GetArray(analysis.Arrays[1].c_str()));
+  }
+  if (vtkMultiProcessController* controller = ParallelController())
+  {
+    double local[4], global[4];
+    analysis.Ranges.GetMaximumReducible(local);
+    controller->AllReduce(local, global, 4, vtkCommunicator::MAX_OP);
+    analysis.Ranges.SetFromMaximumReducible(global);
+    double counts[2] = { analysis.Ranges.NonFinite[0], analysis.Ranges.NonFinite[1] };
+    controller->AllReduce(counts, analysis.Ranges.NonFinite, 2, vtkCommunicator::SUM_OP);
+  }
+  this->Analysis = analysis;
+  this->PlaceDefaultPolygon(analysis.Usable ? image : nullptr, wholeExtent);
+  this->ReportError(this->Analysis.InputError);
+  return 1;
+}
+
+std::string vtkFiberSurfaceRepresentation::ResolveArrays(vtkImageData* image)
+{
+  this->ResolvedArrays[0].clear();
+  this->ResolvedArrays[1].clear();
+  std::string names[2] = { this->ArrayNames[0], this->ArrayNames[1] };
+  const fibersurfaces::FieldArraysInfo arrays = fibersurfaces::DescribeFieldArrays(image);
+  fibersurfaces::ChooseFiberArrays(fibersurfaces::FieldCandidates(arrays), names);
   for (int c = 0; c < 2; ++c)
   {
-    if (names[c].empty())
+    const int association = this->ArrayNames[c].empty() ? vtkDataObject::FIELD_ASSOCIATION_POINTS
+                                                        : this->ArrayAssociations[c];
+    const std::string why = fibersurfaces::CheckFieldArray(arrays, names[c], association);
+    if (!why.empty())
     {
-      error = "FiberArray" + std::to_string(c + 1) +
-        ": the input has no (further) single-component point array to use.";
-      return false;
-    }
-    std::string why;
-    if (!FindFieldArray(image, names[c], why))
-    {
-      error = "FiberArray" + std::to_string(c + 1) + ": " + why + ".";
-      return false;
+      return "FiberArray" + std::to_string(c + 1) + ": " + why + ".";
     }
   }
   if (names[0] == names[1])
   {
     // Allowed (the range is the diagonal, so the surfaces are isosurfaces where a polygon
-    // crosses it) but rarely meant: usually the data has only one field.
+    // crosses it), but rarely meant: say so once.
     if (this->SameArrayWarned != names[0])
     {
       vtkWarningMacro(<< "FiberArray1 and FiberArray2 both use '" << names[0]
-                      << "' (the input has no other single-component point array): fiber "
-                         "surfaces of one field against itself are only its isosurfaces. "
-                         "Add a second field, e.g. with the Calculator or Gradient filter.");
+                      << "': the fiber surfaces of one field against itself are its "
+                         "isosurfaces. "
+                      << (fibersurfaces::FieldCandidates(arrays).size() < 2
+                             ? "Add a second field, e.g. with the Calculator or Gradient filter."
+                             : "Choose another FiberArray2 for a second field."));
     }
     this->SameArrayWarned = names[0];
   }
@@ -284,94 +271,95 @@ bool vtkFiberSurfaceRepresentation::ResolveArrays(vtkImageData* image, std::stri
   }
   this->ResolvedArrays[0] = names[0];
   this->ResolvedArrays[1] = names[1];
-  return true;
+  return std::string();
 }
 
-bool vtkFiberSurfaceRepresentation::UpdatePolygons(vtkImageData* image, const double range1[2],
-  const double range2[2], const int wholeMaximum[3], bool dataChanged, std::string& error)
+void vtkFiberSurfaceRepresentation::PlaceDefaultPolygon(
+  vtkImageData* image, const int wholeExtent[6])
 {
-  // Every input to this decision is the same on all ranks (the ranges and the data-changed
-  // flag are reduced over the controller, the properties are set everywhere), so the
-  // histogram reduction below is reached by every rank or by none.
+  // A box around the densest region of a coarse joint histogram of the whole dataset (all
+  // ranks), so that a surface shows at once. Each rank bins only the points it owns: pieces
+  // share their border planes, and a plane counted twice can tip the densest bin of a nearly
+  // flat histogram. Collective (the SUM below) on every rank, data or not.
+  const fibersurfaces::FiberFieldRanges& ranges = this->Analysis.Ranges;
+  std::vector<double> counts(DefaultPolygonBins * DefaultPolygonBins, 0.0);
+  if (image && ranges.HasValues())
+  {
+    vtkDataArray* a1 = image->GetPointData()->GetArray(this->Analysis.Arrays[0].c_str());
+    vtkDataArray* a2 = image->GetPointData()->GetArray(this->Analysis.Arrays[1].c_str());
+    int extent[6];
+    image->GetExtent(extent);
+    int owned[6];
+    for (int a = 0; a < 3; ++a)
+    {
+      const bool knownWhole = wholeExtent[2 * a] <= wholeExtent[2 * a + 1];
+      owned[2 * a] = extent[2 * a];
+      owned[2 * a + 1] = knownWhole && extent[2 * a + 1] < wholeExtent[2 * a + 1]
+        ? extent[2 * a + 1] - 1
+        : extent[2 * a + 1];
+    }
+    const double* range1 = ranges.Range[0];
+    const double* range2 = ranges.Range[1];
+    const double w1 = range1[1] - range1[0], w2 = range2[1] - range2[0];
+    for (int k = owned[4]; k <= owned[5]; ++k)
+    {
+      for (int j = owned[2]; j <= owned[3]; ++j)
+      {
+        for (int i = owned[0]; i <= owned[1]; ++i)
+        {
+          int ijk[3] = { i, j, k };
+          const vtkIdType id = image->ComputePointId(ijk);
+          const double v1 = a1->GetTuple1(id), v2 = a2->GetTuple1(id);
+          if (!std::isfinite(v1) || !std::isfinite(v2))
+          {
+            continue;
+          }
+          const int b1 = w1 > 0 ? static_cast<int>((v1 - range1[0]) / w1 * DefaultPolygonBins) : 0;
+          const int b2 = w2 > 0 ? static_cast<int>((v2 - range2[0]) / w2 * DefaultPolygonBins) : 0;
+          counts[std::min(std::max(b1, 0), DefaultPolygonBins - 1) +
+            DefaultPolygonBins * std::min(std::max(b2, 0), DefaultPolygonBins - 1)] += 1.0;
+        }
+      }
+    }
+  }
+  if (vtkMultiProcessController* controller = ParallelController())
+  {
+    std::vector<double> total(counts.size(), 0.0);
+    controller->AllReduce(counts.data(), total.data(), static_cast<vtkIdType>(counts.size()),
+      vtkCommunicator::SUM_OP);
+    counts.swap(total);
+  }
+  this->Analysis.DefaultTriplets.clear();
+  if (!ranges.HasValues())
+  {
+    return;
+  }
+  const auto box = fibersurfaces::DensestRegionBox(
+    counts.data(), DefaultPolygonBins, DefaultPolygonBins, ranges.Range[0], ranges.Range[1], 3);
+  for (const auto& v : box)
+  {
+    this->Analysis.DefaultTriplets.insert(this->Analysis.DefaultTriplets.end(), { 0.0, v[0], v[1] });
+  }
+}
+
+bool vtkFiberSurfaceRepresentation::UpdatePolygons(std::string& error)
+{
   const bool useDefault = this->Triplets.empty();
-  const bool rangesChanged = dataChanged || range1[0] != this->BuiltRanges[0] ||
-    range1[1] != this->BuiltRanges[1] || range2[0] != this->BuiltRanges[2] ||
-    range2[1] != this->BuiltRanges[3];
   if (this->Built && this->Triplets == this->BuiltTriplets && this->Colors == this->BuiltColors &&
-    this->Closed == this->BuiltClosed && !(useDefault && rangesChanged))
+    this->Closed == this->BuiltClosed &&
+    !(useDefault && this->Analysis.Generation != this->BuiltGeneration))
   {
     error = this->BuiltError;
     return error.empty();
   }
-
-  std::vector<double> triplets = this->Triplets;
-  if (useDefault)
-  {
-    // A box around the densest region of a coarse joint histogram of the whole dataset (all
-    // ranks), so that a surface shows at once.
-    // Each rank bins only the points it owns: pieces share their border planes, and a
-    // plane counted twice can tip the densest bin of a nearly flat histogram.
-    std::vector<double> counts(DefaultPolygonBins * DefaultPolygonBins, 0.0);
-    if (image)
-    {
-      vtkDataArray* a1 = image->GetPointData()->GetArray(this->ResolvedArrays[0].c_str());
-      vtkDataArray* a2 = image->GetPointData()->GetArray(this->ResolvedArrays[1].c_str());
-      int extent[6];
-      image->GetExtent(extent);
-      int owned[6];
-      for (int a = 0; a < 3; ++a)
-      {
-        owned[2 * a] = extent[2 * a];
-        owned[2 * a + 1] = extent[2 * a + 1] < wholeMaximum[a] ? extent[2 * a + 1] - 1 : extent[2 * a + 1];
-      }
-      const double w1 = range1[1] - range1[0], w2 = range2[1] - range2[0];
-      for (int k = owned[4]; k <= owned[5]; ++k)
-      {
-        for (int j = owned[2]; j <= owned[3]; ++j)
-        {
-          for (int i = owned[0]; i <= owned[1]; ++i)
-          {
-            int ijk[3] = { i, j, k };
-            const vtkIdType id = image->ComputePointId(ijk);
-            const double v1 = a1->GetTuple1(id), v2 = a2->GetTuple1(id);
-            if (!std::isfinite(v1) || !std::isfinite(v2))
-            {
-              continue;
-            }
-            const int b1 = w1 > 0 ? static_cast<int>((v1 - range1[0]) / w1 * DefaultPolygonBins) : 0;
-            const int b2 = w2 > 0 ? static_cast<int>((v2 - range2[0]) / w2 * DefaultPolygonBins) : 0;
-            counts[std::min(std::max(b1, 0), DefaultPolygonBins - 1) +
-              DefaultPolygonBins * std::min(std::max(b2, 0), DefaultPolygonBins - 1)] += 1.0;
-          }
-        }
-      }
-    }
-    vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-    if (controller && controller->GetNumberOfProcesses() > 1)
-    {
-      std::vector<double> total(counts.size(), 0.0);
-      controller->AllReduce(counts.data(), total.data(), static_cast<vtkIdType>(counts.size()),
-        vtkCommunicator::SUM_OP);
-      counts.swap(total);
-    }
-    const auto box = fibersurfaces::DensestRegionBox(
-      counts.data(), DefaultPolygonBins, DefaultPolygonBins, range1, range2, 3);
-    triplets.clear();
-    for (const auto& v : box)
-    {
-      triplets.insert(triplets.end(), { 0.0, v[0], v[1] });
-    }
-  }
-
   this->Built = true;
   this->BuiltTriplets = this->Triplets;
   this->BuiltColors = this->Colors;
   this->BuiltClosed = this->Closed;
-  std::copy(range1, range1 + 2, this->BuiltRanges);
-  std::copy(range2, range2 + 2, this->BuiltRanges + 2);
-
+  this->BuiltGeneration = this->Analysis.Generation;
   this->Polygons->RemoveAllPolygons();
-  this->BuiltError = this->BuildPolygons(triplets);
+  this->BuiltError =
+    this->BuildPolygons(useDefault ? this->Analysis.DefaultTriplets : this->Triplets);
   error = this->BuiltError;
   return error.empty();
 }
@@ -434,98 +422,23 @@ void vtkFiberSurfaceRepresentation::UpdateMapperParameters()
 {
   vtkFiberSurfaceVolumeMapper* mapper = this->GetFiberMapper();
 
-  // Deliberately no SelectScalarArray/SetScalarMode (the mapper selects its packed
-  // "FiberFieldPair" itself) and no transfer-function changes on the property.
+  // Deliberately no SelectScalarArray/SetScalarMode (the mapper selects its packed field pair
+  // itself) and no transfer-function changes on the property. Everything pushed here was
+  // worked out in RequestData; the setters modify nothing when the value is unchanged.
+  const DataAnalysis& analysis = this->Analysis;
   bool visible = false;
-  std::string error;
-  vtkAlgorithm* producer = mapper->GetInputAlgorithm();
-  if (producer)
+  if (analysis.Usable)
   {
-    producer->Update();
-  }
-  vtkImageData* image = vtkImageData::SafeDownCast(mapper->GetInputDataObject(0, 0));
-  if (image && image->GetNumberOfPoints() == 0)
-  {
-    image = nullptr; // an empty piece (a rank without data, or the client)
-  }
-  if (!image)
-  {
-    // No data on this process (or not image data): nothing to draw, nothing to report here.
-    this->ResolvedArrays[0].clear();
-    this->ResolvedArrays[1].clear();
-  }
-  const bool resolved = image && this->ResolveArrays(image, error);
-  // This rank's finite ranges (empty without data), then the whole dataset's over all ranks:
-  // every rank must normalise alike and place the same default polygon, or pieces would
-  // disagree at their borders. Collective: every rank gets here at each render, data or not.
-  // [-min1, max1, -min2, max2, data changed, largest point index along x, y, z]
-  double ranges[8] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, 0.0,
-    -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-  if (resolved)
-  {
-    for (int c = 0; c < 2; ++c)
-    {
-      double range[2];
-      image->GetPointData()->GetArray(this->ResolvedArrays[c].c_str())->GetFiniteRange(range, 0);
-      if (range[0] <= range[1])
-      {
-        ranges[2 * c] = -range[0]; // minima as negated maxima: one MAX reduction for all
-        ranges[2 * c + 1] = range[1];
-      }
-    }
-    ranges[4] = image->GetMTime() != this->BuiltImageTime ? 1.0 : 0.0;
-    int extent[6];
-    image->GetExtent(extent);
-    for (int a = 0; a < 3; ++a)
-    {
-      ranges[5 + a] = extent[2 * a + 1];
-    }
-    this->BuiltImageTime = image->GetMTime();
-  }
-  for (int c = 0; c < 2; ++c)
-  {
-    if (ranges[2 * c] == VTK_DOUBLE_MAX)
-    {
-      ranges[2 * c] = -VTK_DOUBLE_MAX; // nothing here: neutral for MAX
-      ranges[2 * c + 1] = -VTK_DOUBLE_MAX;
-    }
-  }
-  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-  const bool parallel = controller && controller->GetNumberOfProcesses() > 1;
-  if (parallel)
-  {
-    double global[8];
-    controller->AllReduce(ranges, global, 8, vtkCommunicator::MAX_OP);
-    std::copy(global, global + 8, ranges);
-  }
-  const double range1[2] = { -ranges[0], ranges[1] };
-  const double range2[2] = { -ranges[2], ranges[3] };
-  const bool anyData = range1[0] <= range1[1] && range2[0] <= range2[1];
-  const int wholeMaximum[3] = { static_cast<int>(ranges[5]), static_cast<int>(ranges[6]),
-    static_cast<int>(ranges[7]) };
-  if (resolved)
-  {
-    mapper->SetFiberArray1(this->ResolvedArrays[0].c_str()); // no Modified when unchanged
-    mapper->SetFiberArray2(this->ResolvedArrays[1].c_str());
-    if (parallel && anyData)
-    {
-      mapper->SetUseCustomRanges(true);
-      mapper->SetRange1(range1[0], range1[1]);
-      mapper->SetRange2(range2[0], range2[1]);
-    }
-  }
-  if (anyData)
-  {
+    mapper->SetFiberArray1(analysis.Arrays[0].c_str());
+    mapper->SetFiberArray2(analysis.Arrays[1].c_str());
+    // The global ranges, also with one process: one rule for the normalisation everywhere.
+    mapper->SetUseCustomRanges(true);
+    mapper->SetRange1(analysis.Ranges.Range[0][0], analysis.Ranges.Range[0][1]);
+    mapper->SetRange2(analysis.Ranges.Range[1][0], analysis.Ranges.Range[1][1]);
     std::string polygonError;
-    const bool polygonsValid =
-      this->UpdatePolygons(resolved ? image : nullptr, range1, range2, wholeMaximum, ranges[4] > 0.0, polygonError);
-    visible = resolved && polygonsValid;
-    if (resolved && !polygonsValid)
-    {
-      error = polygonError;
-    }
+    visible = this->UpdatePolygons(polygonError);
+    this->ReportError(polygonError);
   }
-  this->ReportError(error);
   this->InputValid = visible;
   this->Actor->SetVisibility(visible && this->GetVisibility());
 

@@ -7,10 +7,10 @@
  * the vtkFiberPolygonSet the mapper draws and fills it from the server-manager properties
  * (DESIGN.md section 3), all in data units of the two fields:
  * - FiberArray1 / FiberArray2: SetFiberArray1/2 with the usual array-selection signature. Only
- *   point arrays with one component are usable. An empty name picks the first single-component
- *   point array (FiberArray1) or the first one other than FiberArray1 (FiberArray2); when both
- *   name the same array (what ParaView's array domain gives for data without `f1`/`f2`),
- *   FiberArray2 is replaced by the first other single-component point array.
+ *   point arrays with one component are usable. An empty name is chosen by the rule of
+ *   FiberFieldArrays.h (f1 and f2, else the first two single-component point arrays); names
+ *   that are given are drawn as given, the same array for both too (with one warning: the
+ *   fiber surfaces of (f, f) are isosurfaces of f).
  * - FiberPolygons: ClearFiberPolygons + AddFiberPolygonVertex(index, value1, value2) triplets.
  *   With no vertices at all, one default polygon is drawn, so that a surface appears: a box
  *   around the densest region of a 32 x 32 joint histogram (fibersurfaces::DensestRegionBox).
@@ -20,11 +20,18 @@
  *   (missing: closed).
  * - FiberSegmentSize, FiberMacrocellSize, FiberInterpolation, FiberGuaranteedHits: forwarded.
  *
- * The setters only stage values: the polygon set is rebuilt (and only when it really changed)
- * when the view renders. Neither a polygon edit nor one of the forwarded uniforms modifies the
+ * Where the work happens (as in ParaView's StreamLines representation): everything that
+ * reads the data runs in RequestData, once per data or array change, on every rank: the
+ * arrays are chosen and checked by the rule of FiberFieldArrays.h, their finite ranges are
+ * reduced over the ranks into one FiberFieldRanges, and the default polygon is placed on a
+ * joint histogram reduced over the ranks. Each collective runs on every rank whenever
+ * RequestData runs, data or not. The render pass (REQUEST_RENDER) only connects the mapper's
+ * input and pushes cached values: the arrays, the global ranges (always, serial or not) and
+ * the polygons, which it rebuilds (through the polygon codec) only when the staged
+ * properties changed. Neither a polygon edit nor one of the forwarded uniforms modifies the
  * mapper, so they never rebuild the shader; the mapper's scalar array selection (its packed
- * "FiberFieldPair") is left to the mapper, unlike vtkImageVolumeRepresentation which selects
- * the colouring array every frame.
+ * field pair) is left to the mapper, unlike vtkImageVolumeRepresentation which selects the
+ * colouring array every frame.
  *
  * Input problems (unknown or cell arrays, multi-component arrays, bad polygon lists) are reported
  * with vtkErrorMacro, once per change, and the surface is hidden until they are fixed.
@@ -32,6 +39,7 @@
 #ifndef vtkFiberSurfaceRepresentation_h
 #define vtkFiberSurfaceRepresentation_h
 
+#include "FiberFieldArrays.h"                  // for FiberFieldRanges
 #include "FiberSurfacesRepresentationModule.h" // for export macro
 #include "vtkImageVolumeRepresentation.h"
 #include "vtkNew.h" // for vtkNew
@@ -105,7 +113,7 @@ public:
   /// pvpython helper (fibersurfaces.set_polygons) reads it through an information property.
   const char* GetFiberPolygonsProblems();
 
-  /// The arrays used at the last render (after the defaults were applied); empty if none.
+  /// The arrays drawn (after the defaults were applied, at the last data update); empty if none.
   const char* GetResolvedFiberArray1() const { return this->ResolvedArrays[0].c_str(); }
   const char* GetResolvedFiberArray2() const { return this->ResolvedArrays[1].c_str(); }
 
@@ -113,8 +121,13 @@ protected:
   vtkFiberSurfaceRepresentation();
   ~vtkFiberSurfaceRepresentation() override;
 
+  /// The base class's caching and delivery, then the data work: arrays, global ranges, the
+  /// default polygon (collectives on every rank).
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
   /// Replaces the base class's version: no scalar array selection, no transfer-function mode
-  /// changes; resolves the arrays, applies staged polygons, hides the surface on bad input.
+  /// changes; pushes the cached arrays and ranges, applies staged polygons, hides the surface
+  /// on bad input. No data access and no collective.
   void UpdateMapperParameters() override;
 
 private:
@@ -122,17 +135,14 @@ private:
   void operator=(const vtkFiberSurfaceRepresentation&) = delete;
 
   void SetFiberArray(int which, int fieldAssociation, const char* name);
-  /// The error for a FiberArray that is not a point array, or empty.
-  std::string AssociationError(int which) const;
-  /// Picks the two arrays for `image`; false (with `error` set) when there are none usable.
-  bool ResolveArrays(vtkImageData* image, std::string& error);
+  /// Chooses and checks the arrays on this rank's data; the error, or empty.
+  std::string ResolveArrays(vtkImageData* image);
+  /// The 32 x 32 joint histogram of this rank's owned points over `ranges`, summed over the
+  /// ranks (collective), and the box around its densest region.
+  void PlaceDefaultPolygon(vtkImageData* image, const int wholeExtent[6]);
   /// Rebuilds the polygon set from the staged lists when they (or, for the default polygon,
-  /// the ranges) changed. False (with `error` set) when the staged list is malformed.
-  /// `image` is this rank's piece (null without data); the ranges are the whole dataset's,
-  /// `wholeMaximum` its largest point index per axis, and `dataChanged` whether any rank's data
-  /// changed, so that the decisions agree on all ranks.
-  bool UpdatePolygons(vtkImageData* image, const double range1[2], const double range2[2],
-    const int wholeMaximum[3], bool dataChanged, std::string& error);
+  /// the data) changed. False (with `error` set) when the staged list is malformed.
+  bool UpdatePolygons(std::string& error);
   /// Fills the polygon set from `triplets` and the staged colours/flags; the error, or empty.
   std::string BuildPolygons(const std::vector<double>& triplets);
   void ReportError(const std::string& error);
@@ -142,6 +152,20 @@ private:
 
   std::string ArrayNames[2];
   int ArrayAssociations[2] = { 0, 0 };
+
+  /// What RequestData found (the same on every rank, except Usable and InputError on ranks
+  /// without data).
+  struct DataAnalysis
+  {
+    bool HasData = false;       // this rank holds points
+    bool Usable = false;        // ... and the arrays are usable
+    std::string InputError;     // why not (empty without data)
+    std::string Arrays[2];      // the arrays drawn
+    fibersurfaces::FiberFieldRanges Ranges; // global over ranks
+    std::vector<double> DefaultTriplets;    // the default box, (0, value1, value2) x 4
+    unsigned long Generation = 0;           // counts RequestData runs
+  };
+  DataAnalysis Analysis;
   std::string ResolvedArrays[2];
 
   // Staged property values.
@@ -154,13 +178,12 @@ private:
   std::vector<double> BuiltTriplets;
   std::vector<double> BuiltColors;
   std::vector<int> BuiltClosed;
-  double BuiltRanges[4] = { 0, 0, 0, 0 };
-  vtkMTimeType BuiltImageTime = 0;
+  unsigned long BuiltGeneration = 0;
   std::string BuiltError;
 
   std::string LastError;
   std::string PolygonsProblems;
-  std::string SameArrayWarned; // the array both fields resolved to, once warned about
+  std::string SameArrayWarned; // the array both fields use, once warned about
 };
 
 #endif

@@ -151,5 +151,5 @@ TEST(JointHistogram, MissingArraysAreReported)
   histogram->SetInputData(TwoFieldImage({ 0.0, 1.0 }, { 0.0, 1.0 }));
   histogram->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "nope");
   histogram->Update();
-  EXPECT_TRUE(messages->ErrorContains("Array 2 for the joint histogram is missing"));
+  EXPECT_TRUE(messages->ErrorContains("Array 2 for the joint histogram: the input has no point array named 'nope'"));
 }

@@ -238,7 +238,7 @@ TEST(MacrocellGrid, FilterRefusesBadArrays)
   EXPECT_TRUE(messages->ErrorContains("has 3 components"));
   grid->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "missing");
   grid->Update();
-  EXPECT_TRUE(messages->ErrorContains("is missing"));
+  EXPECT_TRUE(messages->ErrorContains("Array 1 for the macrocells: the input has no point array named 'missing'"));
 }
 
 namespace

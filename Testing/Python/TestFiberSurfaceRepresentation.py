@@ -128,7 +128,7 @@ representation = display.GetClientSideObject().GetActiveRepresentation()
 assert representation.GetClassName() == 'vtkFiberSurfaceRepresentation'
 observer = representation.AddObserver('ErrorEvent', on_error)
 for bad, expected in ((['POINTS', 'no_such_array'], "no point array named 'no_such_array'"),
-                      (['CELLS', 'f1'], 'is not a point array')):
+                      (['CELLS', 'f1'], "'f1' is a cell array, not a point array")):
     display.FiberArray1 = bad
     pixels = non_background_pixels(shoot(view, 'FiberRepresentationBad.png'))
     assert pixels == 0, (bad, pixels)

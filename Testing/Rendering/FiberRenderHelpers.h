@@ -4,6 +4,7 @@
 #ifndef FiberRenderHelpers_h
 #define FiberRenderHelpers_h
 
+#include "FiberFieldArrays.h"
 #include "FiberReferenceTracer.h"
 #include "vtkFiberPolygonSet.h"
 #include "vtkFiberSurfaceVolumeMapper.h"
@@ -208,10 +209,10 @@ inline std::vector<double> TracerReference(FiberScene& scene, double stepVoxels,
   tracer.Width = size[0];
   tracer.Height = size[1];
   tracer.StepVoxels = stepVoxels;
-  double r1[2], r2[2];
-  image->GetPointData()->GetArray("f1")->GetRange(r1);
-  image->GetPointData()->GetArray("f2")->GetRange(r2);
-  tracer.RangeMap = fibersurfaces::FiberRangeMap::FromDataRange(r1, r2);
+  // The finite ranges the mapper normalises over (the rule of FiberFieldArrays.h).
+  fibersurfaces::FiberFieldRanges ranges;
+  ranges.Include(image->GetPointData()->GetArray("f1"), image->GetPointData()->GetArray("f2"));
+  tracer.RangeMap = fibersurfaces::FiberRangeMap::FromDataRange(ranges.Range[0], ranges.Range[1]);
   tracer.SetPolygons(scene.Polygons);
   return tracer.Trace(field, field.GetGrid()).Distance;
 }

@@ -282,7 +282,7 @@ TEST(FiberSurfaceRendering, BadInputIsReportedAndNothingIsDrawn)
   scene.Mapper->SetInputData(cells);
   scene.Mapper->SetFiberArray2("f2");
   scene.Render();
-  EXPECT_TRUE(messages->ErrorContains("'f1' is cell data"));
+  EXPECT_TRUE(messages->ErrorContains("'f1' is a cell array, not a point array"));
 
   // A 3-component array.
   vtkNew<vtkImageData> vectors;
@@ -300,7 +300,7 @@ TEST(FiberSurfaceRendering, BadInputIsReportedAndNothingIsDrawn)
   scene.Mapper->SetInputData(vectors);
   scene.Render();
   EXPECT_FALSE(scene.Mapper->GetLastInputValid());
-  EXPECT_TRUE(messages->ErrorContains("('f1') has 3 components"));
+  EXPECT_TRUE(messages->ErrorContains("point array 'f1' has 3 components"));
 
   // A flat (1 x N x M) volume.
   vtkNew<vtkFiberTestVolume> flat;

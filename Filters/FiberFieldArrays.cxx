@@ -1,0 +1,270 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "FiberFieldArrays.h"
+
+#include "vtkArrayDispatch.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDataArrayRange.h"
+#include "vtkDataObject.h"
+#include "vtkDataSet.h"
+#include "vtkPointData.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+
+namespace fibersurfaces
+{
+namespace
+{
+struct FiniteRangeWorker
+{
+  double Range[2] = { HUGE_VAL, -HUGE_VAL };
+  vtkIdType NonFinite = 0;
+
+  template <typename ArrayT>
+  void operator()(ArrayT* array)
+  {
+    const auto values = vtk::DataArrayValueRange<1>(array);
+    struct Partial
+    {
+      double Lo = HUGE_VAL, Hi = -HUGE_VAL;
+      vtkIdType Bad = 0;
+    };
+    vtkSMPThreadLocal<Partial> partials;
+    vtkSMPTools::For(0, values.size(), [&](vtkIdType begin, vtkIdType end) {
+      Partial& p = partials.Local();
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        const double v = static_cast<double>(values[i]);
+        if (!std::isfinite(v))
+        {
+          ++p.Bad;
+          continue;
+        }
+        p.Lo = std::min(p.Lo, v);
+        p.Hi = std::max(p.Hi, v);
+      }
+    });
+    for (const Partial& p : partials)
+    {
+      this->Range[0] = std::min(this->Range[0], p.Lo);
+      this->Range[1] = std::max(this->Range[1], p.Hi);
+      this->NonFinite += p.Bad;
+    }
+  }
+};
+
+const FieldArrayInfo* FindPointArray(const FieldArraysInfo& info, const std::string& name)
+{
+  for (const FieldArrayInfo& array : info.PointArrays)
+  {
+    if (array.Name == name)
+    {
+      return &array;
+    }
+  }
+  return nullptr;
+}
+
+bool Contains(const std::vector<std::string>& names, const std::string& name)
+{
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+}
+
+std::vector<std::string> FieldCandidates(const FieldArraysInfo& info)
+{
+  std::vector<std::string> names;
+  for (const FieldArrayInfo& array : info.PointArrays)
+  {
+    if (!array.Name.empty() && array.Numeric && array.Components == 1)
+    {
+      names.push_back(array.Name);
+    }
+  }
+  return names;
+}
+
+void ChooseFiberArrays(const std::vector<std::string>& candidates, std::string names[2])
+{
+  auto pick = [&](const char* preferred, const std::string& exclude) {
+    if (Contains(candidates, preferred) && exclude != preferred)
+    {
+      return std::string(preferred);
+    }
+    for (const std::string& name : candidates)
+    {
+      if (name != exclude)
+      {
+        return name;
+      }
+    }
+    return std::string();
+  };
+  if (names[0].empty())
+  {
+    names[0] = pick("f1", names[1]);
+  }
+  if (names[1].empty())
+  {
+    names[1] = pick("f2", names[0]);
+    if (names[1].empty())
+    {
+      names[1] = names[0]; // one field only: both use it (the caller warns)
+    }
+  }
+}
+
+std::string CheckFieldArray(const FieldArraysInfo& info, const std::string& name, int association)
+{
+  if (name.empty())
+  {
+    return info.PointArrays.empty()
+      ? std::string("the input has no point arrays at all; fiber surfaces need two "
+                    "single-component point arrays")
+      : std::string("the input has no (further) single-component point array to use");
+  }
+  const bool isCellArray = Contains(info.CellArrays, name);
+  if (association == vtkDataObject::FIELD_ASSOCIATION_CELLS ||
+    (!FindPointArray(info, name) && isCellArray))
+  {
+    return "'" + name + "' is a cell array, not a point array; fiber surfaces need point " +
+      "arrays (apply Cell Data to Point Data first)";
+  }
+  if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS &&
+    association != vtkDataObject::FIELD_ASSOCIATION_POINTS_THEN_CELLS)
+  {
+    return "'" + name + "' is not a point array; fiber surfaces need point arrays";
+  }
+  const FieldArrayInfo* array = FindPointArray(info, name);
+  if (!array)
+  {
+    if (info.PointArrays.empty())
+    {
+      return "the input has no point arrays at all; fiber surfaces need two single-component "
+             "point arrays";
+    }
+    std::string why = "the input has no point array named '" + name + "' (its point arrays:";
+    for (std::size_t i = 0; i < info.PointArrays.size(); ++i)
+    {
+      why += std::string(i ? ", '" : " '") + info.PointArrays[i].Name + "'";
+    }
+    return why + ")";
+  }
+  if (!array->Numeric)
+  {
+    return "point array '" + name + "' is not numeric";
+  }
+  if (array->Components != 1)
+  {
+    return "point array '" + name + "' has " + std::to_string(array->Components) +
+      " components; fiber surfaces need single-component point arrays (extract one component "
+      "or the magnitude first, e.g. with the Calculator)";
+  }
+  return std::string();
+}
+
+FieldArraysInfo DescribeFieldArrays(vtkDataSet* data)
+{
+  FieldArraysInfo info;
+  if (!data)
+  {
+    return info;
+  }
+  vtkPointData* pd = data->GetPointData();
+  for (int i = 0; i < pd->GetNumberOfArrays(); ++i)
+  {
+    vtkAbstractArray* array = pd->GetAbstractArray(i);
+    if (array && array->GetName())
+    {
+      FieldArrayInfo entry;
+      entry.Name = array->GetName();
+      entry.Components = array->GetNumberOfComponents();
+      entry.Numeric = vtkDataArray::SafeDownCast(array) != nullptr;
+      info.PointArrays.push_back(entry);
+    }
+  }
+  vtkCellData* cd = data->GetCellData();
+  for (int i = 0; i < cd->GetNumberOfArrays(); ++i)
+  {
+    if (const char* name = cd->GetArrayName(i))
+    {
+      info.CellArrays.emplace_back(name);
+    }
+  }
+  return info;
+}
+
+vtkDataArray* FindFieldArray(
+  vtkDataSet* data, const std::string& name, int association, std::string& why)
+{
+  why = CheckFieldArray(DescribeFieldArrays(data), name, association);
+  return why.empty() ? data->GetPointData()->GetArray(name.c_str()) : nullptr;
+}
+
+vtkIdType ComputeFiniteRange(vtkDataArray* array, double range[2])
+{
+  FiniteRangeWorker worker;
+  if (array && !vtkArrayDispatch::Dispatch::Execute(array, worker))
+  {
+    worker(array); // vtkDataArray fallback for unusual array types
+  }
+  range[0] = worker.Range[0];
+  range[1] = worker.Range[1];
+  return worker.NonFinite;
+}
+
+void FiberFieldRanges::Include(vtkDataArray* field1, vtkDataArray* field2)
+{
+  vtkDataArray* fields[2] = { field1, field2 };
+  for (int c = 0; c < 2; ++c)
+  {
+    double range[2];
+    this->NonFinite[c] += static_cast<double>(ComputeFiniteRange(fields[c], range));
+    this->Range[c][0] = std::min(this->Range[c][0], range[0]);
+    this->Range[c][1] = std::max(this->Range[c][1], range[1]);
+  }
+}
+
+void FiberFieldRanges::Include(const FiberFieldRanges& other)
+{
+  for (int c = 0; c < 2; ++c)
+  {
+    this->Range[c][0] = std::min(this->Range[c][0], other.Range[c][0]);
+    this->Range[c][1] = std::max(this->Range[c][1], other.Range[c][1]);
+    this->NonFinite[c] += other.NonFinite[c];
+  }
+}
+
+void FiberFieldRanges::GetMaximumReducible(double values[4]) const
+{
+  for (int c = 0; c < 2; ++c)
+  {
+    values[2 * c] = -this->Range[c][0];
+    values[2 * c + 1] = this->Range[c][1];
+  }
+}
+
+void FiberFieldRanges::SetFromMaximumReducible(const double values[4])
+{
+  for (int c = 0; c < 2; ++c)
+  {
+    this->Range[c][0] = -values[2 * c];
+    this->Range[c][1] = values[2 * c + 1];
+  }
+}
+
+bool FiberFieldRanges::operator==(const FiberFieldRanges& other) const
+{
+  for (int c = 0; c < 2; ++c)
+  {
+    if (this->Range[c][0] != other.Range[c][0] || this->Range[c][1] != other.Range[c][1] ||
+      this->NonFinite[c] != other.NonFinite[c])
+    {
+      return false;
+    }
+  }
+  return true;
+}
+}

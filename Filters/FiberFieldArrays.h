@@ -1,0 +1,104 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file FiberFieldArrays.h
+ * @brief The one rule for the two fields of a fiber surface: which arrays are chosen when the
+ * user named none, whether a named array is usable (with the message, in ParaView's words),
+ * and their finite ranges.
+ *
+ * The mapper, the representation, the joint histogram and macrocell filters, the GUI panel
+ * (on ParaView's data information, through FieldArraysInfo) and the tests all call these, so
+ * they choose, refuse and normalise alike.
+ *
+ * - **Candidates** are the single-component numeric point arrays, in the dataset's order.
+ * - **Choice** (ChooseFiberArrays): a name that is given is kept, even when both name the same
+ *   array (the fiber surface of (f, f) is well defined; the caller warns once). An empty first
+ *   name takes `f1` when there is one, else the first candidate; an empty second name takes
+ *   `f2` when there is one other than the first name, else the first candidate other than the
+ *   first name, else (one field only) the first name.
+ * - **Ranges** are finite min/max: NaN and +-inf are left out and counted. FiberFieldRanges
+ *   holds the pair for one dataset, several blocks or several ranks (Include), so that one
+ *   struct carries the global ranges the mapper normalises over.
+ */
+#ifndef FiberFieldArrays_h
+#define FiberFieldArrays_h
+
+#include "FiberSurfacesFiltersModule.h" // for export macro
+#include "vtkType.h"                    // for vtkIdType
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+class vtkDataArray;
+class vtkDataSet;
+
+namespace fibersurfaces
+{
+/// One array as the rule sees it (from a vtkDataSet, or from ParaView's data information).
+struct FieldArrayInfo
+{
+  std::string Name;
+  int Components = 1;
+  bool Numeric = true;
+};
+
+/// The arrays of one dataset that matter for the choice and for the messages.
+struct FieldArraysInfo
+{
+  std::vector<FieldArrayInfo> PointArrays;
+  std::vector<std::string> CellArrays;
+};
+
+/// The single-component numeric point arrays of `info`, in order.
+FIBERSURFACESFILTERS_EXPORT std::vector<std::string> FieldCandidates(const FieldArraysInfo& info);
+
+/// Fills empty names by the rule above; names that are given are kept.
+FIBERSURFACESFILTERS_EXPORT void ChooseFiberArrays(
+  const std::vector<std::string>& candidates, std::string names[2]);
+
+/**
+ * Is `name` (of field association `association`, vtkDataObject::FIELD_ASSOCIATION_*) usable
+ * as a fiber field of a dataset described by `info`? Empty when it is, else why not, as a
+ * phrase to put after "FiberArray1: " or similar: a cell array, no point arrays at all, no
+ * such point array (naming the ones there are), not numeric, more than one component.
+ */
+FIBERSURFACESFILTERS_EXPORT std::string CheckFieldArray(
+  const FieldArraysInfo& info, const std::string& name, int association);
+
+/// What `data`'s point and cell data hold, for the functions above.
+FIBERSURFACESFILTERS_EXPORT FieldArraysInfo DescribeFieldArrays(vtkDataSet* data);
+
+/// The usable point array `name` of `data`, or null with `why` set (CheckFieldArray's words).
+FIBERSURFACESFILTERS_EXPORT vtkDataArray* FindFieldArray(
+  vtkDataSet* data, const std::string& name, int association, std::string& why);
+
+/// Finite min/max of component 0 of `array` (threads); returns how many values are NaN or
+/// infinite. The range is (+inf, -inf) when there is no finite value.
+FIBERSURFACESFILTERS_EXPORT vtkIdType ComputeFiniteRange(vtkDataArray* array, double range[2]);
+
+/// The finite ranges of the two fields over one or more datasets (blocks, ranks).
+struct FIBERSURFACESFILTERS_EXPORT FiberFieldRanges
+{
+  double Range[2][2] = { { HUGE_VAL, -HUGE_VAL }, { HUGE_VAL, -HUGE_VAL } };
+  /// NaN / infinite values seen, per field.
+  double NonFinite[2] = { 0.0, 0.0 };
+
+  /// Does field c have a finite value anywhere?
+  bool HasValues(int c) const { return this->Range[c][0] <= this->Range[c][1]; }
+  bool HasValues() const { return this->HasValues(0) && this->HasValues(1); }
+  /// Adds the two arrays' finite ranges.
+  void Include(vtkDataArray* field1, vtkDataArray* field2);
+  /// Adds another set's ranges (another block or rank).
+  void Include(const FiberFieldRanges& other);
+
+  /// The ranges as (-min1, max1, -min2, max2): one MAX reduction over ranks combines them
+  /// (a rank without values gives -inf, neutral for MAX). NonFinite is summed separately.
+  void GetMaximumReducible(double values[4]) const;
+  void SetFromMaximumReducible(const double values[4]);
+
+  bool operator==(const FiberFieldRanges& other) const;
+  bool operator!=(const FiberFieldRanges& other) const { return !(*this == other); }
+};
+}
+
+#endif

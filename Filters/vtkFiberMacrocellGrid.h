@@ -27,7 +27,9 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// Voxels per macrocell edge (default 2, the reference paper's best; clamped to [1, 256]).
+  /// Voxels per macrocell edge (default 8, the Fiber Surface representation's and the
+  /// mapper's default, so that the filter shows the cells the renderer skips; clamped to
+  /// [1, 256]).
   vtkSetClampMacro(MacrocellSize, int, 1, 256);
   vtkGetMacro(MacrocellSize, int);
   ///@}
@@ -45,7 +47,7 @@ private:
   vtkFiberMacrocellGrid(const vtkFiberMacrocellGrid&) = delete;
   void operator=(const vtkFiberMacrocellGrid&) = delete;
 
-  int MacrocellSize = 2;
+  int MacrocellSize = 8;
 };
 
 #endif

@@ -48,6 +48,7 @@ if (FIBERSURFACES_WITH_PANEL)
       FiberSurfaces::Editor
       FiberSurfaces::Filters
       FiberSurfaces::Mapper
+      FiberSurfaces::Representation
       ParaView::pqComponents
       ParaView::pqCore
       ParaView::RemotingServerManager

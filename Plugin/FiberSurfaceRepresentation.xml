@@ -17,21 +17,26 @@
 
       <StringVectorProperty name="FiberArray1" label="Fiber Array 1" command="SetFiberArray1"
         number_of_elements="5" element_types="0 0 0 0 2"
-        default_values_delimiter=";" default_values="0;0;0;0;f1">
-        <ArrayListDomain name="array_list" attribute_type="Scalars">
+        default_values_delimiter=";" default_values="0;0;0;0;">
+        <FiberArrayListDomain name="array_list" attribute_type="Scalars" fiber_array="1">
           <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
-        </ArrayListDomain>
-        <Documentation>First field: a single-component point array.</Documentation>
+        </FiberArrayListDomain>
+        <Documentation>First field: a single-component point array. By default f1, else the
+          first single-component point array.</Documentation>
       </StringVectorProperty>
 
       <StringVectorProperty name="FiberArray2" label="Fiber Array 2" command="SetFiberArray2"
         number_of_elements="5" element_types="0 0 0 0 2"
-        default_values_delimiter=";" default_values="1;0;0;0;f2">
-        <ArrayListDomain name="array_list" attribute_type="Scalars">
-          <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
-        </ArrayListDomain>
-        <Documentation>Second field: a single-component point array. If it names the same
-          array as FiberArray1, the next single-component point array is used.</Documentation>
+        default_values_delimiter=";" default_values="1;0;0;0;">
+        <FiberArrayListDomain name="array_list" attribute_type="Scalars" fiber_array="2">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+            <Property name="FiberArray1" function="FirstArray"/>
+          </RequiredProperties>
+        </FiberArrayListDomain>
+        <Documentation>Second field: a single-component point array. By default f2, else the
+          first single-component point array other than FiberArray1. The same array as
+          FiberArray1 is drawn as chosen (its isosurfaces), with a warning.</Documentation>
       </StringVectorProperty>
 
       <DoubleVectorProperty name="FiberPolygons" label="Fiber Polygons"
@@ -41,6 +46,29 @@
         <Documentation>Control polygons as flat (polygon index, value1, value2) triplets,
           vertices in order, polygon indices non-decreasing. Empty: one box around the densest
           region of the two fields' joint histogram.</Documentation>
+      </DoubleVectorProperty>
+
+      <!-- What is drawn, for the panel, the Fiber Histogram View and pvpython. -->
+      <StringVectorProperty name="FiberArray1Drawn" command="GetResolvedFiberArray1"
+        information_only="1" number_of_elements="1" panel_visibility="never">
+        <Documentation>The first field drawn (FiberArray1, or the array chosen for
+          it).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="FiberArray2Drawn" command="GetResolvedFiberArray2"
+        information_only="1" number_of_elements="1" panel_visibility="never">
+        <Documentation>The second field drawn.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="FiberRanges" command="GetFiberRanges"
+        information_only="1" number_of_elements="4" default_values="0 1 0 1" panel_visibility="never">
+        <Documentation>The finite ranges of the two fields over the whole dataset (all blocks
+          and ranks): min1, max1, min2, max2.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="FiberDefaultPolygon" command="GetFiberDefaultPolygon"
+        information_only="1" number_of_elements="12"
+        default_values="0 0 0 0 0 0 0 0 0 0 0 0" panel_visibility="never">
+        <Documentation>The polygon drawn while FiberPolygons is empty, as (polygon index,
+          value1, value2) triplets: a box around the densest region of the joint
+          histogram.</Documentation>
       </DoubleVectorProperty>
 
       <StringVectorProperty name="FiberPolygonsProblems" command="GetFiberPolygonsProblems"
@@ -105,6 +133,10 @@
         </ShareProperties>
         <ExposedProperties>
           <Property name="FiberPolygonsProblems"/>
+          <Property name="FiberArray1Drawn"/>
+          <Property name="FiberArray2Drawn"/>
+          <Property name="FiberRanges"/>
+          <Property name="FiberDefaultPolygon"/>
           <PropertyGroup label="Fiber Surfaces">
             <Property name="FiberArray1"/>
             <Property name="FiberArray2"/>

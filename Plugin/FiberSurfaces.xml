@@ -39,16 +39,28 @@
         <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1"/>
       </InputProperty>
       <StringVectorProperty name="Array1" label="Array 1" command="SetInputArrayToProcess"
-        number_of_elements="5" element_types="0 0 0 0 2" default_values_delimiter=";" default_values="0;0;0;0;f1">
-        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+        number_of_elements="5" element_types="0 0 0 0 2" default_values_delimiter=";" default_values="0;0;0;0;">
+        <FiberArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array" fiber_array="1">
           <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
-        </ArrayListDomain>
+        </FiberArrayListDomain>
       </StringVectorProperty>
       <StringVectorProperty name="Array2" label="Array 2" command="SetInputArrayToProcess"
-        number_of_elements="5" element_types="0 0 0 0 2" default_values_delimiter=";" default_values="1;0;0;0;f2">
-        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
-          <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
-        </ArrayListDomain>
+        number_of_elements="5" element_types="0 0 0 0 2" default_values_delimiter=";" default_values="1;0;0;0;">
+        <FiberArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array" fiber_array="2">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+            <Property name="Array1" function="FirstArray"/>
+          </RequiredProperties>
+        </FiberArrayListDomain>
+      </StringVectorProperty>
+      <StringVectorProperty name="Array1Used" command="GetUsedArray1" information_only="1"
+        number_of_elements="1" panel_visibility="never">
+        <Documentation>The first array binned at the last update (Array 1, or the one chosen
+          by the Fiber Surface representation's rule when none is named).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="Array2Used" command="GetUsedArray2" information_only="1"
+        number_of_elements="1" panel_visibility="never">
+        <Documentation>The second array binned at the last update.</Documentation>
       </StringVectorProperty>
       <IntVectorProperty name="NumberOfBins" command="SetNumberOfBins" number_of_elements="2" default_values="256 256">
         <IntRangeDomain name="range" min="1 1" max="4096 4096"/>
@@ -79,18 +91,21 @@
         <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1"/>
       </InputProperty>
       <StringVectorProperty name="Array1" label="Array 1" command="SetInputArrayToProcess"
-        number_of_elements="5" element_types="0 0 0 0 2" default_values_delimiter=";" default_values="0;0;0;0;f1">
-        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+        number_of_elements="5" element_types="0 0 0 0 2" default_values_delimiter=";" default_values="0;0;0;0;">
+        <FiberArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array" fiber_array="1">
           <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
-        </ArrayListDomain>
+        </FiberArrayListDomain>
       </StringVectorProperty>
       <StringVectorProperty name="Array2" label="Array 2" command="SetInputArrayToProcess"
-        number_of_elements="5" element_types="0 0 0 0 2" default_values_delimiter=";" default_values="1;0;0;0;f2">
-        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
-          <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
-        </ArrayListDomain>
+        number_of_elements="5" element_types="0 0 0 0 2" default_values_delimiter=";" default_values="1;0;0;0;">
+        <FiberArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array" fiber_array="2">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+            <Property name="Array1" function="FirstArray"/>
+          </RequiredProperties>
+        </FiberArrayListDomain>
       </StringVectorProperty>
-      <IntVectorProperty name="MacrocellSize" command="SetMacrocellSize" number_of_elements="1" default_values="2">
+      <IntVectorProperty name="MacrocellSize" command="SetMacrocellSize" number_of_elements="1" default_values="8">
         <IntRangeDomain name="range" min="1" max="256"/>
       </IntVectorProperty>
     </SourceProxy>

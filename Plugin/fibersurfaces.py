@@ -81,13 +81,49 @@ def set_polygons(display, polygons, colors=None, closed=None):
         raise ValueError(' '.join(problems))
 
 
+def _information(display, name):
+    display.SMProxy.UpdatePropertyInformation()
+    return display.GetProperty(name).GetData()
+
+
+def get_default_polygon(display):
+    """The polygon the representation draws while FiberPolygons is empty (a box around the
+    densest region of the joint histogram, placed at the last data update), as a list of
+    (value1, value2) vertices; [] before the display has data."""
+    flat = list(_information(display, 'FiberDefaultPolygon'))
+    vertices = [(flat[i + 1], flat[i + 2]) for i in range(0, len(flat) - 2, 3)]
+    if not vertices or any(v != v for vertex in vertices for v in vertex):  # NaN: no data yet
+        return []
+    return vertices
+
+
+def get_ranges(display):
+    """The finite ranges of the two fields drawn, over the whole dataset (all blocks and
+    ranks): ((min1, max1), (min2, max2)), or None before the display has data."""
+    r = list(_information(display, 'FiberRanges'))
+    if any(v != v for v in r):
+        return None
+    return (r[0], r[1]), (r[2], r[3])
+
+
+def get_arrays(display):
+    """The two point arrays drawn: FiberArray1/FiberArray2, or the ones the representation
+    chose for them."""
+    return _information(display, 'FiberArray1Drawn'), _information(display, 'FiberArray2Drawn')
+
+
 def get_polygons(display):
-    """The display's polygons as a list of [(value1, value2), ...] lists."""
+    """The polygons the display draws, as a list of [(value1, value2), ...] lists: those of
+    FiberPolygons, or the default polygon while FiberPolygons is empty."""
     flat = list(display.FiberPolygons)
-    polygons = []
+    if not flat:
+        default = get_default_polygon(display)
+        return [default] if default else []
+    # As the codec reads the list: a new polygon where the index changes (gaps make none).
+    polygons, previous = [], None
     for i in range(0, len(flat) - 2, 3):
-        index = int(flat[i])
-        while len(polygons) <= index:
+        if flat[i] != previous:
             polygons.append([])
-        polygons[index].append((flat[i + 1], flat[i + 2]))
+            previous = flat[i]
+        polygons[-1].append((flat[i + 1], flat[i + 2]))
     return polygons

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pqFiberJointHistogramFetcher.h"
 
-#include "FiberFieldArrays.h"
+#include "FiberArrayInformation.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkDataArray.h"
@@ -22,39 +22,6 @@
 #include <string>
 #include <vector>
 
-namespace
-{
-/// What ParaView's data information says about the arrays, for the rule of FiberFieldArrays.h
-/// (the representation applies the same rule to the data itself).
-fibersurfaces::FieldArraysInfo DescribeFieldArrays(vtkPVDataInformation* info)
-{
-  fibersurfaces::FieldArraysInfo arrays;
-  vtkPVDataSetAttributesInformation* pointInfo = info ? info->GetPointDataInformation() : nullptr;
-  for (int i = 0; pointInfo && i < pointInfo->GetNumberOfArrays(); ++i)
-  {
-    vtkPVArrayInformation* array = pointInfo->GetArrayInformation(i);
-    if (array && array->GetName())
-    {
-      fibersurfaces::FieldArrayInfo entry;
-      entry.Name = array->GetName();
-      entry.Components = array->GetNumberOfComponents();
-      entry.Numeric = array->GetDataType() != VTK_STRING && array->GetDataType() != VTK_VARIANT;
-      arrays.PointArrays.push_back(entry);
-    }
-  }
-  vtkPVDataSetAttributesInformation* cellInfo = info ? info->GetCellDataInformation() : nullptr;
-  for (int i = 0; cellInfo && i < cellInfo->GetNumberOfArrays(); ++i)
-  {
-    vtkPVArrayInformation* array = cellInfo->GetArrayInformation(i);
-    if (array && array->GetName())
-    {
-      arrays.CellArrays.emplace_back(array->GetName());
-    }
-  }
-  return arrays;
-}
-}
-
 pqFiberJointHistogramFetcher::pqFiberJointHistogramFetcher() = default;
 
 pqFiberJointHistogramFetcher::~pqFiberJointHistogramFetcher() = default;
@@ -72,7 +39,7 @@ bool pqFiberJointHistogramFetcher::ResolveArrays(vtkPVDataInformation* info,
   std::string& error)
 {
   // The representation's rule and words (FiberFieldArrays.h), on the data information.
-  const fibersurfaces::FieldArraysInfo arrays = DescribeFieldArrays(info);
+  const fibersurfaces::FieldArraysInfo arrays = fibersurfaces::DescribeFieldArrays(info);
   std::string names[2] = { requested[0], requested[1] };
   fibersurfaces::ChooseFiberArrays(fibersurfaces::FieldCandidates(arrays), names);
   for (int c = 0; c < 2; ++c)

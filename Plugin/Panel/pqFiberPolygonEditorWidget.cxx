@@ -42,6 +42,7 @@
 #include <QVBoxLayout>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -298,6 +299,14 @@ pqFiberPolygonEditorWidget::pqFiberPolygonEditorWidget(
         property, vtkCommand::ModifiedEvent, this, SLOT(scheduleHistogramUpdate()));
     }
   }
+  // The published default polygon changes when the representation re-executes (new data,
+  // other arrays): refresh the chart from the properties then.
+  pqServerManagerModel* smModel = pqApplicationCore::instance()->getServerManagerModel();
+  if (auto representation = smModel ? smModel->findItem<pqDataRepresentation*>(smproxy) : nullptr)
+  {
+    QObject::connect(representation, &pqDataRepresentation::dataUpdated, this,
+      &pqFiberPolygonEditorWidget::schedulePropertiesToChart);
+  }
   if (smproxy->GetProperty("Input"))
   {
     auto input = vtkSMPropertyHelper(smproxy, "Input").GetAsProxy();
@@ -398,19 +407,19 @@ void pqFiberPolygonEditorWidget::updateChartFromProperties()
   internals.ShowingDefault = triplets.empty();
   if (internals.ShowingDefault)
   {
-    // What the representation draws for an empty list: a box over the middle 40% of both
-    // ranges (vtkFiberSurfaceRepresentation::UpdatePolygons).
-    vtkDataArray* r1 = internals.Histogram
-      ? internals.Histogram->GetFieldData()->GetArray("FiberRange1") : nullptr;
-    vtkDataArray* r2 = internals.Histogram
-      ? internals.Histogram->GetFieldData()->GetArray("FiberRange2") : nullptr;
-    if (r1 && r2)
+    // Exactly the polygon the representation draws for an empty list, as it publishes it
+    // (FiberDefaultPolygon, pulled from the server: it places it on the whole dataset's
+    // histogram). A first drag writes it, edited, into FiberPolygons.
+    if (vtkSMProperty* published = this->proxy()->GetProperty("FiberDefaultPolygon"))
     {
-      const double w1 = r1->GetComponent(1, 0) - r1->GetComponent(0, 0);
-      const double w2 = r2->GetComponent(1, 0) - r2->GetComponent(0, 0);
-      const double lo1 = r1->GetComponent(0, 0) + 0.3 * w1, hi1 = r1->GetComponent(0, 0) + 0.7 * w1;
-      const double lo2 = r2->GetComponent(0, 0) + 0.3 * w2, hi2 = r2->GetComponent(0, 0) + 0.7 * w2;
-      triplets = { 0, lo1, lo2, 0, hi1, lo2, 0, hi1, hi2, 0, lo1, hi2 };
+      this->proxy()->UpdatePropertyInformation(published);
+      std::vector<double> box = DoubleElements(published);
+      const bool known = box.size() == 12 &&
+        std::all_of(box.begin(), box.end(), [](double v) { return std::isfinite(v); });
+      if (known)
+      {
+        triplets = box;
+      }
     }
   }
   internals.SettingChart = true;

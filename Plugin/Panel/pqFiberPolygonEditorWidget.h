@@ -15,8 +15,9 @@
  *   through the properties' ModifiedEvent, coalesced into one update per event-loop turn.
  * The editor fires nothing for unchanged input, so the two directions cannot loop.
  *
- * While FiberPolygons is empty the chart shows the default box the representation draws (the
- * middle 40% of both ranges) without writing it; the first edit makes it explicit.
+ * While FiberPolygons is empty the chart shows the default box the representation draws, as
+ * the representation publishes it (the information property FiberDefaultPolygon), without
+ * writing it; the first edit (a drag of one of its vertices, say) makes it explicit.
  *
  * The histogram is computed on the server over the representation's resolved FiberArray1/2
  * and moved to the client (pqFiberJointHistogramFetcher), so the panel also works against a

@@ -1,4 +1,10 @@
 # The ParaView representation "Fiber Surface" (DESIGN.md section 3): a
 # vtkImageVolumeRepresentation driving a vtkFiberSurfaceVolumeMapper.
 vtk_module_add_module(FiberSurfaces::Representation
-  CLASSES vtkFiberSurfaceRepresentation)
+  CLASSES
+    vtkFiberSurfaceRepresentation
+    vtkSMFiberArrayListDomain
+  SOURCES
+    FiberArrayInformation.cxx
+  HEADERS
+    FiberArrayInformation.h)

@@ -380,6 +380,29 @@ std::string vtkFiberSurfaceRepresentation::BuildPolygons(const std::vector<doubl
   return std::string();
 }
 
+double* vtkFiberSurfaceRepresentation::GetFiberRanges()
+{
+  for (int c = 0; c < 2; ++c)
+  {
+    const bool known = this->Analysis.Ranges.HasValues(c);
+    for (int e = 0; e < 2; ++e)
+    {
+      this->PublishedRanges[2 * c + e] = known ? this->Analysis.Ranges.Range[c][e] : std::nan("");
+    }
+  }
+  return this->PublishedRanges;
+}
+
+double* vtkFiberSurfaceRepresentation::GetFiberDefaultPolygon()
+{
+  const std::vector<double>& box = this->Analysis.DefaultTriplets;
+  for (std::size_t i = 0; i < 12; ++i)
+  {
+    this->PublishedDefaultPolygon[i] = box.size() == 12 ? box[i] : std::nan("");
+  }
+  return this->PublishedDefaultPolygon;
+}
+
 const char* vtkFiberSurfaceRepresentation::GetFiberPolygonsProblems()
 {
   vtkNew<vtkFiberPolygonSet> polygons;

@@ -113,9 +113,19 @@ public:
   /// pvpython helper (fibersurfaces.set_polygons) reads it through an information property.
   const char* GetFiberPolygonsProblems();
 
-  /// The arrays drawn (after the defaults were applied, at the last data update); empty if none.
-  const char* GetResolvedFiberArray1() const { return this->ResolvedArrays[0].c_str(); }
-  const char* GetResolvedFiberArray2() const { return this->ResolvedArrays[1].c_str(); }
+  ///@{
+  /// What is drawn, published for the panel, the view and pvpython (information-only
+  /// properties FiberArray1Drawn, FiberArray2Drawn, FiberRanges, FiberDefaultPolygon), as
+  /// worked out at the last data update:
+  /// - the two arrays (after the defaults were applied); empty if none;
+  /// - the global finite ranges (min1, max1, min2, max2; NaN without data);
+  /// - the default polygon, drawn while FiberPolygons is empty: the four vertices of the box
+  ///   as (polygon index 0, value1, value2) triplets (NaN without data).
+  const char* GetResolvedFiberArray1() const { return this->Analysis.Arrays[0].c_str(); }
+  const char* GetResolvedFiberArray2() const { return this->Analysis.Arrays[1].c_str(); }
+  double* GetFiberRanges() VTK_SIZEHINT(4);
+  double* GetFiberDefaultPolygon() VTK_SIZEHINT(12);
+  ///@}
 
 protected:
   vtkFiberSurfaceRepresentation();
@@ -167,6 +177,8 @@ private:
   };
   DataAnalysis Analysis;
   std::string ResolvedArrays[2];
+  double PublishedRanges[4];
+  double PublishedDefaultPolygon[12];
 
   // Staged property values.
   std::vector<double> Triplets;

@@ -1,4 +1,4 @@
-# GUI test of the polygon editor panel (issue #5): the real ParaView client plays a QtTesting
+# GUI test of the polygon editor panel: the real ParaView client plays a QtTesting
 # XML script under Xvfb. Only with the panel built and the paraview executable present.
 find_program(FIBERSURFACES_PARAVIEW_EXECUTABLE paraview)
 if (NOT FIBERSURFACES_PARAVIEW_EXECUTABLE)
@@ -12,10 +12,10 @@ set(_fibersurfaces_gui_output "${CMAKE_BINARY_DIR}/Testing/Temporary/GUI")
 file(MAKE_DIRECTORY "${_fibersurfaces_gui_output}")
 
 # --dr: no user settings (the layout, hence the chart's size, is the default one).
-# --test-threshold: vtkImageDifference's thresholded error. Played without the drag, the chart
-# scores 97 against its baseline and the render view 2164. After Add and the triangle's drag,
-# against the images before: chart 103, view 195; after unchecking Closed, against the closed
-# triangle: chart 35, view 11. A rerun scores 0.
+# --test-threshold: vtkImageDifference's thresholded error. The default box the chart shows is
+# the representation's (published as FiberDefaultPolygon): the chart of the old panel default
+# (the middle 40 % of both ranges) scores 21 against the baseline. Played without the first
+# drag, the chart scores 69 against its baseline and the render view 505. A rerun scores 0.
 add_test(NAME GUI.FiberPolygonPanel
   COMMAND "${FIBERSURFACES_PARAVIEW_EXECUTABLE}" --dr
     "--plugin-search-paths=${CMAKE_BINARY_DIR}/lib/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/FiberSurfaces"

@@ -20,6 +20,18 @@ set_tests_properties(Python.FiberSurfaceRepresentation PROPERTIES
   TIMEOUT 180
   LABELS "python")
 
+# Properties hold what is drawn: the arrays chosen with nothing chosen (representation and
+# histogram filter alike), no placeholder names before the first update, the same array twice,
+# and the one default polygon (published, returned by the helper, drawn).
+add_test(NAME Python.FiberSurfaceDefaults
+  COMMAND ParaView::pvpython --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestFiberSurfaceDefaults.py" "${_fibersurfaces_plugin}"
+    "${CMAKE_CURRENT_BINARY_DIR}/FiberSurfaceDefaults")
+set_tests_properties(Python.FiberSurfaceDefaults PROPERTIES
+  PASS_REGULAR_EXPRESSION "TestFiberSurfaceDefaults: ok"
+  TIMEOUT 180
+  LABELS "python")
+
 # Bad and awkward input to the representation: messages and what is drawn, case by case.
 add_test(NAME Python.FiberSurfaceBadInput
   COMMAND ParaView::pvpython --force-offscreen-rendering

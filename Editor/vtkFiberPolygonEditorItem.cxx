@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFiberPolygonEditorItem.h"
 
+#include "FiberRangeGeometry.h"
 #include "vtkFiberPolygonSet.h"
 
 #include "vtkAxis.h"
@@ -25,7 +26,9 @@
 
 namespace
 {
-using ScenePoint = std::array<double, 2>;
+/// Scene pixels, as a range-space point: FiberRangeGeometry.h's distance and even-odd inside
+/// test (the renderer's rule) apply to it.
+using ScenePoint = fibersurfaces::Point2;
 
 // Pieces per edge on a log axis: a straight edge in data units is a curve there.
 constexpr int LogAxisPiecesPerEdge = 24;
@@ -38,34 +41,6 @@ struct ScenePath
   std::vector<int> EdgeOf;
   bool Closed = false;
 };
-
-double DistanceToSegment(const ScenePoint& p, const ScenePoint& a, const ScenePoint& b, ScenePoint& closest)
-{
-  const double dx = b[0] - a[0], dy = b[1] - a[1];
-  const double length2 = dx * dx + dy * dy;
-  double t = length2 > 0.0 ? ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / length2 : 0.0;
-  t = std::min(1.0, std::max(0.0, t));
-  closest = { a[0] + t * dx, a[1] + t * dy };
-  return std::hypot(p[0] - closest[0], p[1] - closest[1]);
-}
-
-/// Even-odd inside test of a closed outline (the renderer's rule, FiberRangeGeometry.h).
-bool InsideEvenOdd(const std::vector<ScenePoint>& outline, const ScenePoint& p)
-{
-  bool inside = false;
-  const std::size_t n = outline.size();
-  for (std::size_t i = 0, j = n - 1; i < n; j = i++)
-  {
-    const ScenePoint& a = outline[i];
-    const ScenePoint& b = outline[j];
-    if ((a[1] > p[1]) != (b[1] > p[1]) &&
-      p[0] < (b[0] - a[0]) * (p[1] - a[1]) / (b[1] - a[1]) + a[0])
-    {
-      inside = !inside;
-    }
-  }
-  return inside;
-}
 
 /**
  * Fills a closed outline with the even-odd rule, as trapezoids. The context device's
@@ -708,8 +683,11 @@ vtkFiberPolygonEditorItem::Pick vtkFiberPolygonEditorItem::PickAt(double x, doub
     const ScenePath& path = paths[p];
     for (std::size_t k = 0; k + 1 < path.Points.size(); ++k)
     {
-      ScenePoint closest;
-      const double d = DistanceToSegment(at, path.Points[k], path.Points[k + 1], closest);
+      // Scene pixels are a 2D space like range space: the range geometry's own rules.
+      const ScenePoint closest =
+        fibersurfaces::ClosestPointOnSegment(at, path.Points[k], path.Points[k + 1]);
+      const double d = std::sqrt(
+        fibersurfaces::SegmentDistanceSquared(at, path.Points[k], path.Points[k + 1]));
       if (d <= bestEdge && (pick.Edge < 0 || d < bestEdge))
       {
         bestEdge = d;
@@ -726,7 +704,7 @@ vtkFiberPolygonEditorItem::Pick vtkFiberPolygonEditorItem::PickAt(double x, doub
 
   for (int p : order)
   {
-    if (mapped[p] && paths[p].Closed && InsideEvenOdd(paths[p].Points, at))
+    if (mapped[p] && paths[p].Closed && fibersurfaces::IsInside(paths[p].Points, at))
     {
       pick.Polygon = p;
       pick.Inside = true;

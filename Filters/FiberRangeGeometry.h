@@ -116,6 +116,21 @@ inline double SegmentDistanceSquared(const Point2& p, const Point2& a, const Poi
   return ex * ex + ey * ey;
 }
 
+/// The point of the segment [a, b] closest to p (a degenerate segment is a point).
+inline Point2 ClosestPointOnSegment(const Point2& p, const Point2& a, const Point2& b)
+{
+  const double dx = b[0] - a[0];
+  const double dy = b[1] - a[1];
+  const double len2 = dx * dx + dy * dy;
+  double t = 0.0;
+  if (len2 > 0.0)
+  {
+    t = ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2;
+    t = std::min(1.0, std::max(0.0, t));
+  }
+  return { a[0] + t * dx, a[1] + t * dy };
+}
+
 /// Does the horizontal ray from p towards +x cross the segment [a, b]? Half-open in y so that
 /// a vertex on the ray is counted once, and horizontal edges never count.
 inline bool RayCrossesSegment(const Point2& p, const Point2& a, const Point2& b)

@@ -146,3 +146,17 @@ TEST(RangeGeometry, RangeMapWidensConstantFields)
   EXPECT_EQ(badMap.Min[0], 0.0);
   EXPECT_EQ(badMap.Width[0], 1.0);
 }
+
+TEST(RangeGeometry, ClosestPointOnSegmentMatchesTheDistance)
+{
+  using fibersurfaces::Point2;
+  const Point2 a = { 0.0, 0.0 }, b = { 4.0, 0.0 };
+  EXPECT_EQ(fibersurfaces::ClosestPointOnSegment({ 1.0, 3.0 }, a, b), (Point2{ 1.0, 0.0 }));
+  EXPECT_EQ(fibersurfaces::ClosestPointOnSegment({ -2.0, 1.0 }, a, b), a); // clamped to an end
+  EXPECT_EQ(fibersurfaces::ClosestPointOnSegment({ 9.0, -1.0 }, a, b), b);
+  EXPECT_EQ(fibersurfaces::ClosestPointOnSegment({ 5.0, 5.0 }, a, a), a); // a point
+  const Point2 p = { 2.5, -1.5 }, c = { 1.0, 2.0 };
+  const Point2 q = fibersurfaces::ClosestPointOnSegment(p, a, c);
+  EXPECT_NEAR((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]),
+    fibersurfaces::SegmentDistanceSquared(p, a, c), 1e-12);
+}

@@ -9,15 +9,16 @@ set(classes
 # Plain C++ cores (no VTK object model) that the VTK classes wrap and the tests drive directly.
 set(sources
   FiberDefaultPolygon.cxx
+  FiberFieldArrays.cxx
   FiberMacrocellGrid.cxx
   FiberMacrocellSpeed.cxx
   FiberRayCaster.cxx
   FiberReferenceTracer.cxx
   FiberTestFunctions.cxx)
 set(headers
-  FiberArrayChoice.h
   FiberCommandLine.h
   FiberDefaultPolygon.h
+  FiberFieldArrays.h
   FiberMacrocellGrid.h
   FiberRangeGeometry.h
   FiberRayCaster.h

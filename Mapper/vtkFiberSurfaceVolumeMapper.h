@@ -47,6 +47,8 @@
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
 #include "vtkSmartPointer.h" // for vtkSmartPointer
 
+#include <string> // for std::string
+
 class vtkFiberFieldPair;
 class vtkFiberPolygonSet;
 class vtkFiberSignedDistanceField;
@@ -104,6 +106,8 @@ public:
   bool GetUseCustomRanges();
   void SetRange1(double lo, double hi);
   void SetRange2(double lo, double hi);
+  void GetRange1(double range[2]);
+  void GetRange2(double range[2]);
   ///@}
 
   ///@{
@@ -256,6 +260,8 @@ protected:
   /// Uploads the colour field and the lookup table when they changed; true when colouring
   /// by an array.
   bool UpdateColorTextures(vtkRenderer* ren);
+  /// Reports an input problem with vtkErrorMacro, unless it is the one reported last.
+  void ReportInputError(const std::string& error);
   void InstallShaderReplacements(vtkVolume* vol);
   void UpdateTextures(vtkRenderer* ren);
   void UpdateUniforms(vtkRenderer* ren, vtkVolume* vol);

@@ -3,8 +3,8 @@ include(GoogleTest)
 
 # Unit tests of the range-space math: no OpenGL, no render window.
 add_executable(FiberFiltersTests
-  Cxx/TestFiberArrayChoice.cxx
   Cxx/TestFiberCommandLine.cxx
+  Cxx/TestFiberFieldArrays.cxx
   Cxx/TestFiberDefaultPolygon.cxx
   Cxx/TestFiberFieldPair.cxx
   Cxx/TestFiberJointHistogram.cxx

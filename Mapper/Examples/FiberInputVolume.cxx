@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "FiberInputVolume.h"
 
-#include "FiberArrayChoice.h"
+#include "FiberFieldArrays.h"
 #include "FiberCommandLine.h"
 #include "FiberDefaultPolygon.h"
 #include "vtkFiberJointHistogram.h"

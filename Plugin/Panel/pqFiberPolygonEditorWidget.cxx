@@ -18,6 +18,7 @@
 #include "vtkFiberHistogramChart.h"
 #include "vtkFiberPolygonEditorItem.h"
 #include "vtkFiberPolygonSet.h"
+#include "vtkFiberSurfaceVolumeMapper.h"
 #include "vtkFieldData.h"
 #include "vtkGenericOpenGLRenderWindow.h"
 #include "vtkImageData.h"
@@ -41,16 +42,14 @@
 #include <QVBoxLayout>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
 namespace
 {
-/// The representation's palette for polygons without a colour (vtkFiberSurfaceRepresentation).
-const double DefaultColors[4][4] = { { 0.25, 0.55, 0.90, 1.0 }, { 0.90, 0.45, 0.20, 1.0 },
-  { 0.35, 0.75, 0.35, 1.0 }, { 0.80, 0.30, 0.70, 1.0 } };
 /// The mapper draws at most this many polygons.
-const int MaximumPolygons = 4;
+constexpr int MaximumPolygons = vtkFiberSurfaceVolumeMapper::MaximumNumberOfPolygons;
 const int HistogramBins = 256;
 /// The chart's size in the panel: at least this wide (it grows with the dock), this high.
 const int ChartMinimumWidth = 250;
@@ -300,6 +299,14 @@ pqFiberPolygonEditorWidget::pqFiberPolygonEditorWidget(
         property, vtkCommand::ModifiedEvent, this, SLOT(scheduleHistogramUpdate()));
     }
   }
+  // The published default polygon changes when the representation re-executes (new data,
+  // other arrays): refresh the chart from the properties then.
+  pqServerManagerModel* smModel = pqApplicationCore::instance()->getServerManagerModel();
+  if (auto representation = smModel ? smModel->findItem<pqDataRepresentation*>(smproxy) : nullptr)
+  {
+    QObject::connect(representation, &pqDataRepresentation::dataUpdated, this,
+      &pqFiberPolygonEditorWidget::schedulePropertiesToChart);
+  }
   if (smproxy->GetProperty("Input"))
   {
     auto input = vtkSMPropertyHelper(smproxy, "Input").GetAsProxy();
@@ -400,19 +407,19 @@ void pqFiberPolygonEditorWidget::updateChartFromProperties()
   internals.ShowingDefault = triplets.empty();
   if (internals.ShowingDefault)
   {
-    // What the representation draws for an empty list: a box over the middle 40% of both
-    // ranges (vtkFiberSurfaceRepresentation::UpdatePolygons).
-    vtkDataArray* r1 = internals.Histogram
-      ? internals.Histogram->GetFieldData()->GetArray("FiberRange1") : nullptr;
-    vtkDataArray* r2 = internals.Histogram
-      ? internals.Histogram->GetFieldData()->GetArray("FiberRange2") : nullptr;
-    if (r1 && r2)
+    // Exactly the polygon the representation draws for an empty list, as it publishes it
+    // (FiberDefaultPolygon, pulled from the server: it places it on the whole dataset's
+    // histogram). A first drag writes it, edited, into FiberPolygons.
+    if (vtkSMProperty* published = this->proxy()->GetProperty("FiberDefaultPolygon"))
     {
-      const double w1 = r1->GetComponent(1, 0) - r1->GetComponent(0, 0);
-      const double w2 = r2->GetComponent(1, 0) - r2->GetComponent(0, 0);
-      const double lo1 = r1->GetComponent(0, 0) + 0.3 * w1, hi1 = r1->GetComponent(0, 0) + 0.7 * w1;
-      const double lo2 = r2->GetComponent(0, 0) + 0.3 * w2, hi2 = r2->GetComponent(0, 0) + 0.7 * w2;
-      triplets = { 0, lo1, lo2, 0, hi1, lo2, 0, hi1, hi2, 0, lo1, hi2 };
+      this->proxy()->UpdatePropertyInformation(published);
+      std::vector<double> box = DoubleElements(published);
+      const bool known = box.size() == 12 &&
+        std::all_of(box.begin(), box.end(), [](double v) { return std::isfinite(v); });
+      if (known)
+      {
+        triplets = box;
+      }
     }
   }
   internals.SettingChart = true;
@@ -492,7 +499,9 @@ void pqFiberPolygonEditorWidget::addPolygon()
   const double c1 = 0.5 * (r1[0] + r1[1]), c2 = 0.5 * (r2[0] + r2[1]);
   const double h1 = 0.15 * (r1[1] - r1[0]), h2 = 0.15 * (r2[1] - r2[0]);
   const double triangle[6] = { c1 - h1, c2 - h2, c1 + h1, c2 - h2, c1, c2 + h2 };
-  const int added = editor->AddPolygon(triangle, 3, true, DefaultColors[count % 4]);
+  double rgba[4];
+  vtkFiberPolygonSet::GetDefaultColor(count, rgba);
+  const int added = editor->AddPolygon(triangle, 3, true, rgba);
   if (added >= 0)
   {
     editor->SetSelection(added, -1);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFiberPolygonEditorItem.h"
 
+#include "FiberRangeGeometry.h"
 #include "vtkFiberPolygonSet.h"
 
 #include "vtkAxis.h"
@@ -25,12 +26,9 @@
 
 namespace
 {
-using ScenePoint = std::array<double, 2>;
-
-// The representation's default colours (Plugin/Representation), so that a polygon without a
-// colour looks the same in the editor and in the render view.
-const double DefaultColors[4][4] = { { 0.25, 0.55, 0.90, 1.0 }, { 0.90, 0.45, 0.20, 1.0 },
-  { 0.35, 0.75, 0.35, 1.0 }, { 0.80, 0.30, 0.70, 1.0 } };
+/// Scene pixels, as a range-space point: FiberRangeGeometry.h's distance and even-odd inside
+/// test (the renderer's rule) apply to it.
+using ScenePoint = fibersurfaces::Point2;
 
 // Pieces per edge on a log axis: a straight edge in data units is a curve there.
 constexpr int LogAxisPiecesPerEdge = 24;
@@ -43,34 +41,6 @@ struct ScenePath
   std::vector<int> EdgeOf;
   bool Closed = false;
 };
-
-double DistanceToSegment(const ScenePoint& p, const ScenePoint& a, const ScenePoint& b, ScenePoint& closest)
-{
-  const double dx = b[0] - a[0], dy = b[1] - a[1];
-  const double length2 = dx * dx + dy * dy;
-  double t = length2 > 0.0 ? ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / length2 : 0.0;
-  t = std::min(1.0, std::max(0.0, t));
-  closest = { a[0] + t * dx, a[1] + t * dy };
-  return std::hypot(p[0] - closest[0], p[1] - closest[1]);
-}
-
-/// Even-odd inside test of a closed outline (the renderer's rule, FiberRangeGeometry.h).
-bool InsideEvenOdd(const std::vector<ScenePoint>& outline, const ScenePoint& p)
-{
-  bool inside = false;
-  const std::size_t n = outline.size();
-  for (std::size_t i = 0, j = n - 1; i < n; j = i++)
-  {
-    const ScenePoint& a = outline[i];
-    const ScenePoint& b = outline[j];
-    if ((a[1] > p[1]) != (b[1] > p[1]) &&
-      p[0] < (b[0] - a[0]) * (p[1] - a[1]) / (b[1] - a[1]) + a[0])
-    {
-      inside = !inside;
-    }
-  }
-  return inside;
-}
 
 /**
  * Fills a closed outline with the even-odd rule, as trapezoids. The context device's
@@ -323,9 +293,9 @@ int vtkFiberPolygonEditorItem::AddPolygon(const double* xy, int count, bool clos
       return -1;
     }
   }
-  const int index = this->Polygons->GetNumberOfPolygons();
-  const double* color = rgba ? rgba : DefaultColors[index % 4];
-  const int added = this->Polygons->AddPolygon(xy, count, closed, color);
+  double color[4];
+  vtkFiberPolygonSet::GetDefaultColor(this->Polygons->GetNumberOfPolygons(), color);
+  const int added = this->Polygons->AddPolygon(xy, count, closed, rgba ? rgba : color);
   this->PolygonsChanged();
   return added;
 }
@@ -462,51 +432,23 @@ bool vtkFiberPolygonEditorItem::RemoveVertexChecked(int polygon, int vertex)
 bool vtkFiberPolygonEditorItem::SetFromFiberPolygonProperties(const std::vector<double>& triplets,
   const std::vector<double>& colors, const std::vector<int>& closed)
 {
-  if (triplets.size() % 3 != 0)
-  {
-    vtkWarningMacro(<< "FiberPolygons: expected (polygon index, value1, value2) triplets, got "
-                    << triplets.size() << " numbers; polygons unchanged.");
-    return false;
-  }
-  for (std::size_t i = 0; i < triplets.size(); i += 3)
-  {
-    const double index = triplets[i];
-    if (!(index >= 0.0) || index != std::floor(index) || index > 1e6 || (i > 0 && index < triplets[i - 3]))
-    {
-      vtkWarningMacro(<< "FiberPolygons: polygon index " << index << " of vertex " << i / 3
-                      << " must be a non-negative whole number, not smaller than the one before;"
-                         " polygons unchanged.");
-      return false;
-    }
-    if (!std::isfinite(triplets[i + 1]) || !std::isfinite(triplets[i + 2]))
-    {
-      vtkWarningMacro(<< "FiberPolygons: vertex " << i / 3 << " is not finite; polygons unchanged.");
-      return false;
-    }
-  }
-
+  // The one codec of the three properties (vtkFiberPolygonSet::SetFromProperties), so that
+  // the editor reads a list exactly as the representation draws it.
   vtkNew<vtkFiberPolygonSet> next;
-  if (!next->SetFromTriplets(triplets.data(), static_cast<int>(triplets.size())))
+  std::string error;
+  std::vector<std::string> notes;
+  if (!next->SetFromProperties(triplets, colors, closed, &error, &notes))
   {
+    vtkWarningMacro(<< error << " The polygons are unchanged.");
     return false;
+  }
+  for (const std::string& note : notes)
+  {
+    vtkWarningMacro(<< note);
   }
   const int count = next->GetNumberOfPolygons();
-  if (!colors.empty() && colors.size() != 4 * static_cast<std::size_t>(count))
-  {
-    vtkWarningMacro(<< "FiberPolygonColors holds " << colors.size() / 4.0 << " colours for " << count
-                    << " polygons; the others use default colours.");
-  }
-  if (!closed.empty() && closed.size() != static_cast<std::size_t>(count))
-  {
-    vtkWarningMacro(<< "FiberPolygonClosed holds " << closed.size() << " flags for " << count
-                    << " polygons; the others are closed.");
-  }
   for (int p = 0; p < count; ++p)
   {
-    const std::size_t c = 4 * static_cast<std::size_t>(p);
-    const double* rgba = c + 4 <= colors.size() ? colors.data() + c : DefaultColors[p % 4];
-    next->SetColor(p, rgba[0], rgba[1], rgba[2], rgba[3]);
-    next->SetClosed(p, static_cast<std::size_t>(p) < closed.size() ? closed[p] != 0 : true);
     std::string reason;
     if (next->GetNumberOfVertices(p) > 0 && !next->IsValid(p, &reason))
     {
@@ -515,17 +457,11 @@ bool vtkFiberPolygonEditorItem::SetFromFiberPolygonProperties(const std::vector<
   }
 
   // Unchanged input fires nothing, so that a widget syncing both ways does not loop.
-  std::vector<double> oldTriplets, oldColors;
-  std::vector<int> oldClosed;
-  this->GetFiberPolygonProperties(oldTriplets, oldColors, oldClosed);
-  std::vector<double> newColors(4 * static_cast<std::size_t>(count));
-  std::vector<int> newClosed(count);
-  for (int p = 0; p < count; ++p)
-  {
-    next->GetColor(p, newColors.data() + 4 * p);
-    newClosed[p] = next->GetClosed(p) ? 1 : 0;
-  }
-  if (oldTriplets == next->GetTriplets() && oldColors == newColors && oldClosed == newClosed)
+  std::vector<double> oldTriplets, oldColors, newTriplets, newColors;
+  std::vector<int> oldClosed, newClosed;
+  this->Polygons->GetProperties(oldTriplets, oldColors, oldClosed);
+  next->GetProperties(newTriplets, newColors, newClosed);
+  if (oldTriplets == newTriplets && oldColors == newColors && oldClosed == newClosed)
   {
     return true;
   }
@@ -547,15 +483,7 @@ bool vtkFiberPolygonEditorItem::SetFromFiberPolygonProperties(const std::vector<
 void vtkFiberPolygonEditorItem::GetFiberPolygonProperties(
   std::vector<double>& triplets, std::vector<double>& colors, std::vector<int>& closed)
 {
-  triplets = this->Polygons->GetTriplets();
-  const int count = this->Polygons->GetNumberOfPolygons();
-  colors.assign(4 * static_cast<std::size_t>(count), 0.0);
-  closed.assign(count, 0);
-  for (int p = 0; p < count; ++p)
-  {
-    this->Polygons->GetColor(p, colors.data() + 4 * p);
-    closed[p] = this->Polygons->GetClosed(p) ? 1 : 0;
-  }
+  this->Polygons->GetProperties(triplets, colors, closed);
 }
 
 bool vtkFiberPolygonEditorItem::SetFromFiberPolygonProperties(
@@ -755,8 +683,11 @@ vtkFiberPolygonEditorItem::Pick vtkFiberPolygonEditorItem::PickAt(double x, doub
     const ScenePath& path = paths[p];
     for (std::size_t k = 0; k + 1 < path.Points.size(); ++k)
     {
-      ScenePoint closest;
-      const double d = DistanceToSegment(at, path.Points[k], path.Points[k + 1], closest);
+      // Scene pixels are a 2D space like range space: the range geometry's own rules.
+      const ScenePoint closest =
+        fibersurfaces::ClosestPointOnSegment(at, path.Points[k], path.Points[k + 1]);
+      const double d = std::sqrt(
+        fibersurfaces::SegmentDistanceSquared(at, path.Points[k], path.Points[k + 1]));
       if (d <= bestEdge && (pick.Edge < 0 || d < bestEdge))
       {
         bestEdge = d;
@@ -773,7 +704,7 @@ vtkFiberPolygonEditorItem::Pick vtkFiberPolygonEditorItem::PickAt(double x, doub
 
   for (int p : order)
   {
-    if (mapped[p] && paths[p].Closed && InsideEvenOdd(paths[p].Points, at))
+    if (mapped[p] && paths[p].Closed && fibersurfaces::IsInside(paths[p].Points, at))
     {
       pick.Polygon = p;
       pick.Inside = true;

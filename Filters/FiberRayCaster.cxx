@@ -77,6 +77,53 @@ struct Frame
   double IndexToDataset[9] = {};
   float NormalToDataset[9] = {}; // transpose of dataset -> index: gradients transform with it
 
+  // Colour by a point array (null: the polygons' colours).
+  const float* ColorValues = nullptr;
+  const float* ColorTable = nullptr; // RGBA entries
+  int ColorTableSize = 0;
+  float ColorRange[2] = { 0.0f, 1.0f };
+  bool ColorLog = false;
+  float ColorNan[3] = { 0.5f, 0.5f, 0.5f };
+
+  /// The colouring array's colour at index-space point q (the shader's fiberColorByArray):
+  /// trilinear with clamped indices, then the table, linearly interpolated.
+  void ColorAt(const float q[3], float rgb[3]) const
+  {
+    int base[3];
+    float w[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      const float c = std::min(std::max(q[a], 0.0f), this->Last[a]);
+      base[a] = std::min(static_cast<int>(c), this->BaseLimitIndex[a]);
+      w[a] = c - static_cast<float>(base[a]);
+    }
+    const std::size_t sx = this->Stride[1] / 2, sy = this->Stride[2] / 2; // scalar strides
+    const std::size_t step[3] = { this->Dims[0] > 1 ? 1u : 0u, this->Dims[1] > 1 ? sx : 0u,
+      this->Dims[2] > 1 ? sy : 0u };
+    const float* v = this->ColorValues + base[0] + base[1] * sx + base[2] * sy;
+    auto at = [&](int i, int j, int k) { return v[i * step[0] + j * step[1] + k * step[2]]; };
+    const float y0 = Mix(Mix(at(0, 0, 0), at(1, 0, 0), w[0]), Mix(at(0, 1, 0), at(1, 1, 0), w[0]), w[1]);
+    const float y1 = Mix(Mix(at(0, 0, 1), at(1, 0, 1), w[0]), Mix(at(0, 1, 1), at(1, 1, 1), w[0]), w[1]);
+    float value = Mix(y0, y1, w[2]);
+    if (this->ColorLog)
+    {
+      value = value > 0.0f ? std::log10(value) : this->ColorRange[0] - 1.0f;
+    }
+    if (std::isnan(value))
+    {
+      std::copy(this->ColorNan, this->ColorNan + 3, rgb);
+      return;
+    }
+    const float x = std::min(std::max((value - this->ColorRange[0]) / (this->ColorRange[1] - this->ColorRange[0]), 0.0f), 1.0f);
+    const float position = x * static_cast<float>(this->ColorTableSize - 1);
+    const int i = std::min(static_cast<int>(position), this->ColorTableSize - 2);
+    const float t = position - static_cast<float>(i);
+    for (int c = 0; c < 3; ++c)
+    {
+      rgb[c] = Mix(this->ColorTable[4 * i + c], this->ColorTable[4 * (i + 1) + c], t);
+    }
+  }
+
   // Camera.
   double ClipToIndex[16] = {};
   double IndexToClip[16] = {};
@@ -427,7 +474,11 @@ struct FastCompositor
       }
     }
     // Blinn-Phong with the renderer's lights; a headlight when none is on.
-    const float* base = f.Color[p];
+    float base[4] = { f.Color[p][0], f.Color[p][1], f.Color[p][2], f.Color[p][3] };
+    if (f.ColorValues)
+    {
+      f.ColorAt(q, base);
+    }
     float color[3];
     for (int c = 0; c < 3; ++c)
     {
@@ -692,6 +743,8 @@ struct FiberRayCaster::Internals
 
   int Resolution = 0;
   std::vector<float> Sdf; // RGBA per texel, as the mapper's texture
+
+  FiberRayCaster::ColorBy Coloring;
 };
 
 FiberRayCaster::FiberRayCaster()
@@ -776,21 +829,14 @@ void FiberRayCaster::SetDistanceField(int resolution, const std::vector<const fl
   in.LiveDirty = true;
 }
 
-bool FiberRayCaster::SetPolygons(vtkFiberPolygonSet* polygons, vtkFiberSignedDistanceField* distance,
-  const FiberRangeMap& map, int maximumExactVertices)
+std::vector<FiberRayCaster::Polygon> FiberRayCaster::DrawnPolygons(vtkFiberPolygonSet* polygons,
+  vtkFiberSignedDistanceField* distance, const FiberRangeMap& map, int maximumExactVertices, bool* fits,
+  std::vector<int>* dropped)
 {
   std::vector<Polygon> drawn;
-  std::vector<const float*> planes;
   const int count = polygons ? std::min(polygons->GetNumberOfPolygons(), MaxPolygons) : 0;
-  int totalVertices = 0;
-  for (int p = 0; p < count; ++p)
-  {
-    if (distance->GetPolygonValid(p))
-    {
-      totalVertices += static_cast<int>(polygons->GetCleanVertices(p).size());
-    }
-  }
   int used = 0;
+  bool allFit = true;
   for (int p = 0; p < count; ++p)
   {
     Polygon polygon;
@@ -812,12 +858,41 @@ bool FiberRayCaster::SetPolygons(vtkFiberPolygonSet* polygons, vtkFiberSignedDis
       }
       used += static_cast<int>(vertices.size());
     }
+    else
+    {
+      allFit = false;
+      if (dropped)
+      {
+        dropped->push_back(p);
+      }
+    }
     drawn.push_back(polygon);
+  }
+  if (fits)
+  {
+    *fits = allFit;
+  }
+  return drawn;
+}
+
+bool FiberRayCaster::SetPolygons(vtkFiberPolygonSet* polygons, vtkFiberSignedDistanceField* distance,
+  const FiberRangeMap& map, int maximumExactVertices)
+{
+  bool fits = true;
+  this->SetPolygons(DrawnPolygons(polygons, distance, map, maximumExactVertices, &fits));
+  std::vector<const float*> planes;
+  const int count = polygons ? std::min(polygons->GetNumberOfPolygons(), MaxPolygons) : 0;
+  for (int p = 0; p < count; ++p)
+  {
     planes.push_back(distance->GetPlane(p));
   }
-  this->SetPolygons(drawn);
   this->SetDistanceField(distance->GetResolution(), planes, static_cast<float>(distance->GetMaximumDistance()));
-  return totalVertices <= maximumExactVertices;
+  return fits;
+}
+
+void FiberRayCaster::SetColorBy(const ColorBy& colorBy)
+{
+  this->Internal->Coloring = colorBy;
 }
 
 double FiberRayCaster::UpdateLiveCells()
@@ -953,6 +1028,16 @@ void FiberRayCaster::Render(const View& view, const Settings& settings, const Ma
   {
     std::copy(material.LightDirection[i], material.LightDirection[i] + 3, f.LightDirection[i]);
     std::copy(material.LightColor[i], material.LightColor[i] + 3, f.LightColor[i]);
+  }
+  const ColorBy& coloring = in.Coloring;
+  if (coloring.Values && coloring.Table.size() >= 8)
+  {
+    f.ColorValues = coloring.Values;
+    f.ColorTable = coloring.Table.data();
+    f.ColorTableSize = static_cast<int>(coloring.Table.size() / 4);
+    std::copy(coloring.Range, coloring.Range + 2, f.ColorRange);
+    f.ColorLog = coloring.Log;
+    std::copy(coloring.NanColor, coloring.NanColor + 3, f.ColorNan);
   }
   std::copy(view.IndexToDataset, view.IndexToDataset + 9, f.IndexToDataset);
   {

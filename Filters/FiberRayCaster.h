@@ -151,6 +151,17 @@ public:
   void BuildMacrocells(int cellSize, int halo);
   const MacrocellLayout& GetMacrocellLayout() const { return this->Layout; }
 
+  /**
+   * The polygons vtkFiberSurfaceVolumeMapper draws, on either backend: the first
+   * MaximumNumberOfPolygons of the set, in normalised range space with `map`; invalid ones
+   * (as the SDF builder found them, call distance->Update() first) without vertices; the
+   * vertices of the others while they fit into `maximumExactVertices` in all, and none for
+   * the rest (their distances then come from the planes; open polylines are not drawn).
+   * `fits`: whether every valid polygon got its vertices; `dropped` lists those that did not.
+   */
+  static std::vector<Polygon> DrawnPolygons(vtkFiberPolygonSet* polygons, vtkFiberSignedDistanceField* distance,
+    const FiberRangeMap& map, int maximumExactVertices, bool* fits, std::vector<int>* dropped = nullptr);
+
   /// The polygons (the first MaximumNumberOfPolygons are drawn).
   void SetPolygons(const std::vector<Polygon>& polygons);
   /// The signed distance planes, one per polygon (Resolution^2 floats, as
@@ -164,6 +175,19 @@ public:
    */
   bool SetPolygons(vtkFiberPolygonSet* polygons, vtkFiberSignedDistanceField* distance,
     const FiberRangeMap& map, int maximumExactVertices = 256);
+
+  /// Colour by a point array (vtkFiberSurfaceVolumeMapper::SetColorArray): each hit takes the
+  /// table's colour at the value interpolated trilinearly at the hit (its polygon's opacity
+  /// stays), as the shader's fiberColorByArray. Values null: the polygons' colours.
+  struct ColorBy
+  {
+    const float* Values = nullptr; // one per point, x fastest; used in place, must outlive the renders
+    std::vector<float> Table;      // RGBA entries evenly over Range, linearly interpolated
+    float Range[2] = { 0.0f, 1.0f }; // log10 of the table's range when Log
+    bool Log = false;
+    float NanColor[3] = { 0.5f, 0.5f, 0.5f };
+  };
+  void SetColorBy(const ColorBy& colorBy);
 
   /// Recomputes the live flags per macrocell and polygon (the shader's fiberLive test on the
   /// macrocell's range box). Render() calls it when polygons, planes or macrocells changed;

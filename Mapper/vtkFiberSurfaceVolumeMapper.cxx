@@ -4,6 +4,7 @@
 #include "FiberFieldArrays.h"
 #include "FiberMacrocellGrid.h"
 #include "FiberRangeGeometry.h"
+#include "FiberRayCaster.h"
 #include "vtkFiberFieldPair.h"
 #include "vtkFiberFrameCompositor.h"
 #include "vtkFiberPolygonSet.h"
@@ -33,7 +34,9 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkPointData.h"
+#include "vtkMatrix3x3.h"
 #include "vtkRenderer.h"
+#include "vtkSMPTools.h"
 #include "vtkScalarsToColors.h"
 #include "vtkShaderProperty.h"
 #include "vtkTextureObject.h"
@@ -45,7 +48,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -114,6 +119,56 @@ double MillisecondsSince(std::chrono::steady_clock::time_point start)
 {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
+
+static_assert(vtkFiberSurfaceVolumeMapper::MaximumNumberOfLights ==
+    fibersurfaces::FiberRayCaster::MaximumNumberOfLights,
+  "both backends shade with the same lights");
+
+/// The volume property's material and the renderer's switched-on lights, as directions
+/// towards each light in dataset space (positional lights are taken as directional, from
+/// their focal point), as both backends shade.
+fibersurfaces::FiberRayCaster::Material CollectMaterial(vtkRenderer* ren, vtkVolume* vol)
+{
+  fibersurfaces::FiberRayCaster::Material material;
+  vtkVolumeProperty* property = vol->GetProperty();
+  material.Ambient = static_cast<float>(property->GetAmbient());
+  material.Diffuse = static_cast<float>(property->GetDiffuse());
+  material.Specular = static_cast<float>(property->GetSpecular());
+  material.SpecularPower = static_cast<float>(std::max(1.0, property->GetSpecularPower()));
+  vtkNew<vtkMatrix4x4> worldToDataset;
+  vtkMatrix4x4::Invert(vol->GetMatrix(), worldToDataset);
+  vtkLightCollection* lights = ren->GetLights();
+  vtkCollectionSimpleIterator it;
+  lights->InitTraversal(it);
+  int count = 0;
+  while (vtkLight* light = lights->GetNextLight(it))
+  {
+    if (!light->GetSwitch() || count >= vtkFiberSurfaceVolumeMapper::MaximumNumberOfLights)
+    {
+      continue;
+    }
+    double position[3], focal[3];
+    light->GetTransformedPosition(position);
+    light->GetTransformedFocalPoint(focal);
+    const double world[4] = { position[0] - focal[0], position[1] - focal[1], position[2] - focal[2], 0.0 };
+    double dataset[4];
+    worldToDataset->MultiplyPoint(world, dataset);
+    const double length = std::sqrt(dataset[0] * dataset[0] + dataset[1] * dataset[1] + dataset[2] * dataset[2]);
+    if (!(length > 0.0))
+    {
+      continue;
+    }
+    const double* diffuse = light->GetDiffuseColor();
+    for (int c = 0; c < 3; ++c)
+    {
+      material.LightDirection[count][c] = static_cast<float>(dataset[c] / length);
+      material.LightColor[count][c] = static_cast<float>(diffuse[c] * light->GetIntensity());
+    }
+    ++count;
+  }
+  material.NumberOfLights = count;
+  return material;
+}
 }
 
 // The shader keeps one polygon per component of a vec4 (distances, closed flags) and per
@@ -129,10 +184,19 @@ struct vtkFiberSurfaceVolumeMapper::vtkInternals
   vtkSmartPointer<vtkTextureObject> DistanceTexture;
   vtkSmartPointer<vtkTextureObject> MacrocellTexture;
   vtkSmartPointer<vtkTextureObject> SpeedTexture;
+  // What both backends draw from, built on the CPU when it changed; a version counts builds.
   fibersurfaces::MacrocellLayout Layout;
+  std::vector<float> MacrocellRanges; // 4 per macrocell: min1, max1, min2, max2
+  std::vector<float> MacrocellSpeeds; // 1 per macrocell
   vtkMTimeType MacrocellPairTime = 0; // MTime of the packed array the macrocells came from
   int MacrocellSizeBuilt = 0;
-  vtkMTimeType DistanceUploadTime = 0;
+  unsigned long MacrocellVersion = 0;
+  vtkMTimeType DistanceBuiltTime = 0;
+  unsigned long DistanceVersion = 0;
+  std::vector<fibersurfaces::FiberRayCaster::Polygon> Drawn; // the polygons drawn, normalised
+  // What the GPU holds of it.
+  unsigned long MacrocellUploadedVersion = 0;
+  unsigned long DistanceUploadedVersion = 0;
   vtkWeakPointer<vtkShaderProperty> InstalledOn;
   int InstalledVariant = -1; // the compiled-in choices of the installed shader
   int Dims[3] = { 1, 1, 1 };
@@ -161,12 +225,28 @@ struct vtkFiberSurfaceVolumeMapper::vtkInternals
   std::string WarnedColorArray;  // the missing array last warned about
   bool ColorFieldUploaded = false;
   vtkMTimeType ColorTableUploadTime = 0;
+  std::vector<float> ColorTableRGBA; // ColorTableSize RGBA entries over the table's range
+  vtkMTimeType ColorTableBuiltTime = 0;
   vtkSmartPointer<vtkTextureObject> ColorFieldTexture;
   vtkSmartPointer<vtkTextureObject> ColorTableTexture;
   static constexpr int ColorTableSize = 1024;
   float ColorRange[2] = { 0.0f, 1.0f }; // log10 of the range for a log-scale table
   bool ColorLog = false;
   float ColorNan[4] = { 0.5f, 0.5f, 0.5f, 1.0f };
+
+  // The CPU backend: the caster, what it was last given (to hand it only changes), its
+  // frame and the depth it stops at.
+  fibersurfaces::FiberRayCaster Caster;
+  const float* CasterPair = nullptr;
+  vtkMTimeType CasterPairTime = 0;
+  unsigned long CasterMacrocellVersion = 0;
+  unsigned long CasterDistanceVersion = 0;
+  vtkMTimeType CasterPolygonsTime = 0;
+  fibersurfaces::FiberRayCaster::Image Frame;
+  std::vector<float> OpaqueDepth;
+  vtkSmartPointer<vtkOpenGLFramebufferObject> ResolveFramebuffer; // multisampled depth reads
+  vtkSmartPointer<vtkTextureObject> ResolveDepth;
+  int ResolveDepthFormat = -1;
 
   // Seconds the last frame at each subsampling factor took (0: not measured yet), for the
   // adaptive factor.
@@ -365,6 +445,35 @@ void vtkFiberSurfaceVolumeMapper::PrepareColorField()
     in.ColorValuesMode = component;
     in.ColorFieldUploaded = false;
   }
+  // The table, sampled over its range (in log10 for a log-scale table), for both backends.
+  vtkScalarsToColors* table = in.ColorTable;
+  if (in.ColorTableRGBA.empty() || table->GetMTime() != in.ColorTableBuiltTime)
+  {
+    const double* range = table->GetRange();
+    in.ColorLog = table->UsingLogScale() != 0 && range[0] > 0.0 && range[1] > 0.0;
+    const double lo = in.ColorLog ? std::log10(range[0]) : range[0];
+    const double hi = in.ColorLog ? std::log10(range[1]) : range[1];
+    in.ColorRange[0] = static_cast<float>(lo);
+    in.ColorRange[1] = static_cast<float>(hi > lo ? hi : lo + 1e-30);
+    in.ColorTableRGBA.assign(4 * vtkInternals::ColorTableSize, 1.0f);
+    for (int i = 0; i < vtkInternals::ColorTableSize; ++i)
+    {
+      const double x = lo + (hi - lo) * i / (vtkInternals::ColorTableSize - 1);
+      double rgb[3];
+      table->GetColor(in.ColorLog ? std::pow(10.0, x) : x, rgb);
+      for (int c = 0; c < 3; ++c)
+      {
+        in.ColorTableRGBA[4 * i + c] = static_cast<float>(rgb[c]);
+      }
+    }
+    double nan[3] = { 0.5, 0.5, 0.5 };
+    table->GetColor(std::nan(""), nan);
+    for (int c = 0; c < 3; ++c)
+    {
+      in.ColorNan[c] = static_cast<float>(nan[c]);
+    }
+    in.ColorTableBuiltTime = table->GetMTime();
+  }
   in.ColorByActive = true;
 }
 
@@ -392,34 +501,10 @@ bool vtkFiberSurfaceVolumeMapper::UpdateColorTextures(vtkRenderer* ren)
       in.Dims[0], in.Dims[1], in.Dims[2], 1, VTK_FLOAT, in.ColorValues.data());
     in.ColorFieldUploaded = true;
   }
-  // The table, sampled over its range (in log10 for a log-scale table).
   vtkScalarsToColors* table = in.ColorTable;
   if (!in.ColorTableTexture || table->GetMTime() != in.ColorTableUploadTime)
   {
-    const double* range = table->GetRange();
-    in.ColorLog = table->UsingLogScale() != 0 && range[0] > 0.0 && range[1] > 0.0;
-    const double lo = in.ColorLog ? std::log10(range[0]) : range[0];
-    const double hi = in.ColorLog ? std::log10(range[1]) : range[1];
-    in.ColorRange[0] = static_cast<float>(lo);
-    in.ColorRange[1] = static_cast<float>(hi > lo ? hi : lo + 1e-30);
-    std::vector<float> rgba(4 * vtkInternals::ColorTableSize);
-    for (int i = 0; i < vtkInternals::ColorTableSize; ++i)
-    {
-      const double x = lo + (hi - lo) * i / (vtkInternals::ColorTableSize - 1);
-      double rgb[3];
-      table->GetColor(in.ColorLog ? std::pow(10.0, x) : x, rgb);
-      for (int c = 0; c < 3; ++c)
-      {
-        rgba[4 * i + c] = static_cast<float>(rgb[c]);
-      }
-      rgba[4 * i + 3] = 1.0f;
-    }
-    double nan[3] = { 0.5, 0.5, 0.5 };
-    table->GetColor(std::nan(""), nan);
-    for (int c = 0; c < 3; ++c)
-    {
-      in.ColorNan[c] = static_cast<float>(nan[c]);
-    }
+    const std::vector<float>& rgba = in.ColorTableRGBA;
     if (!in.ColorTableTexture)
     {
       in.ColorTableTexture = vtkSmartPointer<vtkTextureObject>::New();
@@ -429,7 +514,8 @@ bool vtkFiberSurfaceVolumeMapper::UpdateColorTextures(vtkRenderer* ren)
     in.ColorTableTexture->SetMagnificationFilter(vtkTextureObject::Linear);
     in.ColorTableTexture->SetWrapS(vtkTextureObject::ClampToEdge);
     in.ColorTableTexture->SetWrapT(vtkTextureObject::ClampToEdge);
-    in.ColorTableTexture->Create2DFromRaw(vtkInternals::ColorTableSize, 1, 4, VTK_FLOAT, rgba.data());
+    in.ColorTableTexture->Create2DFromRaw(
+      vtkInternals::ColorTableSize, 1, 4, VTK_FLOAT, const_cast<float*>(rgba.data()));
     in.ColorTableUploadTime = table->GetMTime();
   }
   return true;
@@ -626,23 +712,51 @@ void vtkFiberSurfaceVolumeMapper::InstallShaderReplacements(vtkVolume* vol)
   this->Internals->InstalledVariant = variant;
 }
 
-void vtkFiberSurfaceVolumeMapper::UpdateTextures(vtkRenderer* ren)
+void vtkFiberSurfaceVolumeMapper::UpdateSharedData()
 {
   vtkInternals& in = *this->Internals;
-  auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
-
   // Macrocells: from the packed pair, only when the data or the cell size changed.
   vtkFloatArray* packed = in.Pair->GetOutput();
   const int halo = this->Interpolation == CUBIC_BSPLINE ? 1 : 0;
-  if (!in.MacrocellTexture || packed->GetMTime() != in.MacrocellPairTime ||
+  if (in.MacrocellRanges.empty() || packed->GetMTime() != in.MacrocellPairTime ||
     in.MacrocellSizeBuilt != this->MacrocellSize || in.Layout.Halo != halo)
   {
     const auto start = std::chrono::steady_clock::now();
     in.Layout = fibersurfaces::MacrocellLayout::Make(in.Dims, this->MacrocellSize, halo);
-    std::vector<float> ranges(4 * in.Layout.NumberOfMacrocells());
-    fibersurfaces::ComputeMacrocellRanges(packed->GetPointer(0), in.Layout, ranges.data());
-    std::vector<float> speeds(in.Layout.NumberOfMacrocells());
-    fibersurfaces::ComputeMacrocellSpeedBounds(packed->GetPointer(0), in.Layout, speeds.data());
+    in.MacrocellRanges.assign(4 * in.Layout.NumberOfMacrocells(), 0.0f);
+    fibersurfaces::ComputeMacrocellRanges(packed->GetPointer(0), in.Layout, in.MacrocellRanges.data());
+    in.MacrocellSpeeds.assign(in.Layout.NumberOfMacrocells(), 0.0f);
+    fibersurfaces::ComputeMacrocellSpeedBounds(packed->GetPointer(0), in.Layout, in.MacrocellSpeeds.data());
+    in.MacrocellPairTime = packed->GetMTime();
+    in.MacrocellSizeBuilt = this->MacrocellSize;
+    ++in.MacrocellVersion;
+    this->LastMacrocellMilliseconds = MillisecondsSince(start);
+    ++this->MacrocellBuildCount;
+  }
+
+  // Signed distance fields: rebuilt by the SDF object only when polygons or ranges changed.
+  vtkFiberSignedDistanceField* distance = in.Distance;
+  distance->SetPolygons(in.Polygons);
+  distance->SetRange1(in.Pair->GetUsedRange1());
+  distance->SetRange2(in.Pair->GetUsedRange2());
+  const auto start = std::chrono::steady_clock::now();
+  distance->Update();
+  const vtkMTimeType sdfTime = std::max(distance->GetMTime(), in.Polygons->GetMTime());
+  if (sdfTime != in.DistanceBuiltTime)
+  {
+    in.DistanceBuiltTime = sdfTime;
+    ++in.DistanceVersion;
+    this->LastDistanceFieldMilliseconds = MillisecondsSince(start);
+    ++this->DistanceFieldBuildCount;
+  }
+}
+
+void vtkFiberSurfaceVolumeMapper::UploadTextures(vtkRenderer* ren)
+{
+  vtkInternals& in = *this->Internals;
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  if (!in.MacrocellTexture || in.MacrocellUploadedVersion != in.MacrocellVersion)
+  {
     auto upload = [&](vtkSmartPointer<vtkTextureObject>& texture, int components, float* data) {
       if (!texture)
       {
@@ -657,24 +771,14 @@ void vtkFiberSurfaceVolumeMapper::UpdateTextures(vtkRenderer* ren)
       texture->Create3DFromRaw(in.Layout.Cells[0], in.Layout.Cells[1], in.Layout.Cells[2],
         components, VTK_FLOAT, data);
     };
-    upload(in.MacrocellTexture, 4, ranges.data());
-    upload(in.SpeedTexture, 1, speeds.data());
-    in.MacrocellPairTime = packed->GetMTime();
-    in.MacrocellSizeBuilt = this->MacrocellSize;
-    this->LastMacrocellMilliseconds = MillisecondsSince(start);
-    ++this->MacrocellBuildCount;
+    upload(in.MacrocellTexture, 4, in.MacrocellRanges.data());
+    upload(in.SpeedTexture, 1, in.MacrocellSpeeds.data());
+    in.MacrocellUploadedVersion = in.MacrocellVersion;
   }
-
-  // Signed distance fields: rebuilt by the SDF object only when polygons or ranges changed.
-  vtkFiberSignedDistanceField* distance = in.Distance;
-  distance->SetPolygons(in.Polygons);
-  distance->SetRange1(in.Pair->GetUsedRange1());
-  distance->SetRange2(in.Pair->GetUsedRange2());
-  const auto start = std::chrono::steady_clock::now();
-  distance->Update();
-  const vtkMTimeType sdfTime = std::max(distance->GetMTime(), in.Polygons->GetMTime());
-  if (!in.DistanceTexture || sdfTime != in.DistanceUploadTime)
+  if (!in.DistanceTexture || in.DistanceUploadedVersion != in.DistanceVersion)
   {
+    const auto start = std::chrono::steady_clock::now();
+    vtkFiberSignedDistanceField* distance = in.Distance;
     const int r = distance->GetResolution();
     const std::size_t texels = static_cast<std::size_t>(r) * r;
     std::vector<float> rgba(4 * texels, static_cast<float>(distance->GetMaximumDistance()));
@@ -697,9 +801,11 @@ void vtkFiberSurfaceVolumeMapper::UpdateTextures(vtkRenderer* ren)
     in.DistanceTexture->SetWrapS(vtkTextureObject::ClampToEdge);
     in.DistanceTexture->SetWrapT(vtkTextureObject::ClampToEdge);
     in.DistanceTexture->Create2DFromRaw(r, r, 4, VTK_FLOAT, rgba.data());
-    in.DistanceUploadTime = sdfTime;
-    this->LastDistanceFieldMilliseconds = MillisecondsSince(start);
-    ++this->DistanceFieldBuildCount;
+    if (in.DistanceUploadedVersion != in.DistanceVersion)
+    {
+      this->LastDistanceFieldMilliseconds += MillisecondsSince(start); // an edit's whole cost
+    }
+    in.DistanceUploadedVersion = in.DistanceVersion;
   }
 }
 
@@ -734,11 +840,6 @@ const char* vtkFiberSurfaceVolumeMapper::GetOpenGLRenderer() const
 void vtkFiberSurfaceVolumeMapper::WarnAboutLoopLimits()
 {
   vtkInternals& in = *this->Internals;
-  if (in.Renderer.empty())
-  {
-    const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-    in.Renderer = renderer ? renderer : "unknown";
-  }
   // Mesa's llvmpipe (software OpenGL) ends a shader invocation once one counter, shared by
   // all its loops, reaches LlvmpipeLoopIterations for a group of pixels; each fixed-step
   // sample costs a few iterations (see LlvmpipeSampleBudget). Rays would silently lose the
@@ -774,7 +875,7 @@ void vtkFiberSurfaceVolumeMapper::WarnAboutLoopLimits()
   }
 }
 
-void vtkFiberSurfaceVolumeMapper::UpdateUniforms(vtkRenderer* ren, vtkVolume* vol)
+void vtkFiberSurfaceVolumeMapper::PreparePolygons()
 {
   vtkInternals& in = *this->Internals;
   vtkFiberPolygonSet* polygons = in.Polygons;
@@ -788,27 +889,42 @@ void vtkFiberSurfaceVolumeMapper::UpdateUniforms(vtkRenderer* ren, vtkVolume* vo
                     << " to " << total - 1 << " are not drawn.");
   }
   in.PolygonCount = std::min(total, MaximumNumberOfPolygons);
-  const auto map = fibersurfaces::FiberRangeMap::FromDataRange(
-    in.Pair->GetUsedRange1(), in.Pair->GetUsedRange2());
   // Vertices of every drawn polygon, normalised: open polylines need them for the chord
   // test, closed polygons for exact distances. Invalid polygons get none (never hit).
-  int totalVertices = 0;
-  for (int p = 0; p < in.PolygonCount; ++p)
-  {
-    if (in.Distance->GetPolygonValid(p))
-    {
-      totalVertices += static_cast<int>(polygons->GetCleanVertices(p).size());
-    }
-  }
-  const bool fits = totalVertices <= MaximumNumberOfExactVertices;
+  const auto map = fibersurfaces::FiberRangeMap::FromDataRange(
+    in.Pair->GetUsedRange1(), in.Pair->GetUsedRange2());
+  bool fits = true;
+  std::vector<int> dropped;
+  in.Drawn = fibersurfaces::FiberRayCaster::DrawnPolygons(
+    polygons, in.Distance, map, MaximumNumberOfExactVertices, &fits, &dropped);
   in.Exact = this->ExactDistance && fits;
   if (!fits && warn)
   {
+    int totalVertices = 0;
+    for (int p = 0; p < in.PolygonCount; ++p)
+    {
+      totalVertices += in.Distance->GetPolygonValid(p)
+        ? static_cast<int>(polygons->GetCleanVertices(p).size())
+        : 0;
+    }
     vtkWarningMacro(<< "The polygons have " << totalVertices << " vertices, more than the "
                     << MaximumNumberOfExactVertices
-                    << " the shader holds: distances come from the SDF texture, and open "
+                    << " the mapper holds: distances come from the SDF texture, and open "
                        "polylines that do not fit are not drawn.");
+    for (int p : dropped)
+    {
+      if (!polygons->GetClosed(p))
+      {
+        vtkWarningMacro(<< "Open polyline " << p << " is not drawn: the mapper holds "
+                        << MaximumNumberOfExactVertices << " vertices in all.");
+      }
+    }
   }
+}
+
+void vtkFiberSurfaceVolumeMapper::UpdateUniforms(vtkRenderer* ren, vtkVolume* vol)
+{
+  vtkInternals& in = *this->Internals;
   int used = 0;
   for (int p = 0; p < MaximumNumberOfPolygons; ++p)
   {
@@ -816,39 +932,20 @@ void vtkFiberSurfaceVolumeMapper::UpdateUniforms(vtkRenderer* ren, vtkVolume* vo
     in.VertexCount[p] = 0;
     in.Closed[p] = 1.0f;
     std::fill(in.Colors[p], in.Colors[p] + 4, 0.0f);
-    if (p >= in.PolygonCount)
+    if (p >= static_cast<int>(in.Drawn.size()))
     {
       continue;
     }
-    double rgba[4];
-    polygons->GetColor(p, rgba);
-    for (int c = 0; c < 4; ++c)
+    const auto& polygon = in.Drawn[p];
+    std::copy(polygon.Color, polygon.Color + 4, in.Colors[p]);
+    in.Closed[p] = polygon.Closed ? 1.0f : 0.0f;
+    for (const auto& u : polygon.Vertices)
     {
-      in.Colors[p][c] = static_cast<float>(std::min(1.0, std::max(0.0, rgba[c])));
-    }
-    in.Closed[p] = polygons->GetClosed(p) ? 1.0f : 0.0f;
-    if (!in.Distance->GetPolygonValid(p))
-    {
-      continue; // reported by the SDF builder
-    }
-    const auto vertices = polygons->GetCleanVertices(p);
-    if (used + static_cast<int>(vertices.size()) > MaximumNumberOfExactVertices)
-    {
-      if (!polygons->GetClosed(p) && warn)
-      {
-        vtkWarningMacro(<< "Open polyline " << p << " is not drawn: the shader holds "
-                        << MaximumNumberOfExactVertices << " vertices in all.");
-      }
-      continue;
-    }
-    for (const auto& v : vertices)
-    {
-      const auto u = map.Normalise(v);
-      in.Vertices[2 * used] = static_cast<float>(u[0]);
-      in.Vertices[2 * used + 1] = static_cast<float>(u[1]);
+      in.Vertices[2 * used] = u[0];
+      in.Vertices[2 * used + 1] = u[1];
       ++used;
     }
-    in.VertexCount[p] = static_cast<int>(vertices.size());
+    in.VertexCount[p] = static_cast<int>(polygon.Vertices.size());
   }
 
   vtkUniforms* uniforms = vol->GetShaderProperty()->GetFragmentCustomUniforms();
@@ -873,50 +970,12 @@ void vtkFiberSurfaceVolumeMapper::UpdateUniforms(vtkRenderer* ren, vtkVolume* vo
   uniforms->SetUniform1iv("fiber_vertexStart", MaximumNumberOfPolygons, in.VertexStart);
   uniforms->SetUniform1iv("fiber_vertexCount", MaximumNumberOfPolygons, in.VertexCount);
   uniforms->SetUniformf("fiber_sdfResolution", static_cast<float>(in.Distance->GetResolution()));
-  vtkVolumeProperty* property = vol->GetProperty();
-  const float material[4] = { static_cast<float>(property->GetAmbient()),
-    static_cast<float>(property->GetDiffuse()), static_cast<float>(property->GetSpecular()),
-    static_cast<float>(std::max(1.0, property->GetSpecularPower())) };
+  const fibersurfaces::FiberRayCaster::Material shading = CollectMaterial(ren, vol);
+  const float material[4] = { shading.Ambient, shading.Diffuse, shading.Specular, shading.SpecularPower };
   uniforms->SetUniform4f("fiber_material", material);
-
-  // The renderer's lights, as directions towards the light in dataset space (positional
-  // lights are taken as directional, from their focal point).
-  float lightDirection[MaximumNumberOfLights][3] = {};
-  float lightColor[MaximumNumberOfLights][3] = {};
-  int lightCount = 0;
-  vtkNew<vtkMatrix4x4> worldToDataset;
-  vtkMatrix4x4::Invert(vol->GetMatrix(), worldToDataset);
-  vtkLightCollection* lights = ren->GetLights();
-  vtkCollectionSimpleIterator it;
-  lights->InitTraversal(it);
-  while (vtkLight* light = lights->GetNextLight(it))
-  {
-    if (!light->GetSwitch() || lightCount >= MaximumNumberOfLights)
-    {
-      continue;
-    }
-    double position[3], focal[3];
-    light->GetTransformedPosition(position);
-    light->GetTransformedFocalPoint(focal);
-    const double world[4] = { position[0] - focal[0], position[1] - focal[1], position[2] - focal[2], 0.0 };
-    double dataset[4];
-    worldToDataset->MultiplyPoint(world, dataset);
-    const double length = std::sqrt(dataset[0] * dataset[0] + dataset[1] * dataset[1] + dataset[2] * dataset[2]);
-    if (!(length > 0.0))
-    {
-      continue;
-    }
-    const double* diffuse = light->GetDiffuseColor();
-    for (int c = 0; c < 3; ++c)
-    {
-      lightDirection[lightCount][c] = static_cast<float>(dataset[c] / length);
-      lightColor[lightCount][c] = static_cast<float>(diffuse[c] * light->GetIntensity());
-    }
-    ++lightCount;
-  }
-  uniforms->SetUniformi("fiber_lightCount", lightCount);
-  uniforms->SetUniform3fv("fiber_lightDirection", MaximumNumberOfLights, lightDirection);
-  uniforms->SetUniform3fv("fiber_lightColor", MaximumNumberOfLights, lightColor);
+  uniforms->SetUniformi("fiber_lightCount", shading.NumberOfLights);
+  uniforms->SetUniform3fv("fiber_lightDirection", MaximumNumberOfLights, shading.LightDirection);
+  uniforms->SetUniform3fv("fiber_lightColor", MaximumNumberOfLights, shading.LightColor);
   uniforms->SetUniformi("fiber_sdf", in.DistanceTexture->GetTextureUnit());
   uniforms->SetUniformi("fiber_macrocells", in.MacrocellTexture->GetTextureUnit());
   uniforms->SetUniformi("fiber_macrocellSpeed", in.SpeedTexture->GetTextureUnit());
@@ -928,6 +987,28 @@ void vtkFiberSurfaceVolumeMapper::UpdateUniforms(vtkRenderer* ren, vtkVolume* vo
     uniforms->SetUniformi("fiber_colorLog", in.ColorLog ? 1 : 0);
     uniforms->SetUniform4f("fiber_colorNan", in.ColorNan);
   }
+}
+
+void vtkFiberSurfaceVolumeMapper::SetBackend(int backend)
+{
+  this->Backend = backend == BACKEND_GPU || backend == BACKEND_CPU ? backend : BACKEND_AUTO;
+}
+
+bool vtkFiberSurfaceVolumeMapper::IsSoftwareRenderer(const char* glRenderer)
+{
+  // Mesa's gallium software drivers (llvmpipe, softpipe, and OSMesa, which reports one of
+  // them), OpenSWR, Mesa's classic swrast, and the software fallbacks of other platforms.
+  std::string text = glRenderer ? glRenderer : "";
+  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return std::tolower(c); });
+  for (const char* name : { "llvmpipe", "softpipe", "swr", "software rasterizer", "osmesa",
+         "gdi generic", "microsoft basic render" })
+  {
+    if (text.find(name) != std::string::npos)
+    {
+      return true;
+    }
+  }
+  return false;
 }
 
 void vtkFiberSurfaceVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
@@ -942,6 +1023,38 @@ void vtkFiberSurfaceVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     vtkErrorMacro(<< "Fiber surfaces need an OpenGL render window.");
     return;
   }
+  vtkInternals& in = *this->Internals;
+  if (in.Renderer.empty())
+  {
+    const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    in.Renderer = renderer ? renderer : "unknown";
+  }
+  this->UpdateSharedData();
+  this->PreparePolygons();
+  // Picking goes through the base class's selection passes, which only the GPU path has.
+  const bool cpu = !ren->GetSelector() &&
+    (this->Backend == BACKEND_CPU || (this->Backend == BACKEND_AUTO && IsSoftwareRenderer(in.Renderer.c_str())));
+  const int backend = cpu ? BACKEND_CPU : BACKEND_GPU;
+  if (backend != this->LastBackend)
+  {
+    // The adaptive subsampling factor learns frame times per backend.
+    std::fill(in.FrameSeconds, in.FrameSeconds + MaximumAdaptiveSubsamplingFactor + 1, 0.0);
+  }
+  this->LastBackend = backend;
+  if (cpu)
+  {
+    this->RenderOnCPU(ren, vol);
+  }
+  else
+  {
+    this->RenderOnGPU(ren, vol);
+  }
+}
+
+void vtkFiberSurfaceVolumeMapper::RenderOnGPU(vtkRenderer* ren, vtkVolume* vol)
+{
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  this->LastSamples = 0;
   // The base class uploads the field pair as one 3D texture and, unlike its partitioned
   // mode, does not split it: refuse (once per input size) instead of letting the upload fail.
   const int* dims = this->Internals->Dims;
@@ -961,7 +1074,7 @@ void vtkFiberSurfaceVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   }
   this->WarnAboutLoopLimits();
   this->InstallShaderReplacements(vol);
-  this->UpdateTextures(ren);
+  this->UploadTextures(ren);
   this->Internals->DistanceTexture->Activate();
   this->Internals->MacrocellTexture->Activate();
   this->Internals->SpeedTexture->Activate();
@@ -1000,7 +1113,7 @@ void vtkFiberSurfaceVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     state->vtkglEnable(GL_CULL_FACE);
     state->vtkglCullFace(GL_BACK);
-    const int factor = this->SubsamplingFactorFor(ren, vol);
+    const int factor = this->SubsamplingFactorFor(ren, vol, true);
     const auto start = std::chrono::steady_clock::now();
     this->LastSubsamplingFactor = factor > 1 && this->RenderSubsampled(ren, vol, factor) ? factor : 1;
     if (this->LastSubsamplingFactor == 1)
@@ -1030,7 +1143,7 @@ void vtkFiberSurfaceVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   this->Internals->DistanceTexture->Deactivate();
 }
 
-int vtkFiberSurfaceVolumeMapper::SubsamplingFactorFor(vtkRenderer* ren, vtkVolume* vol)
+int vtkFiberSurfaceVolumeMapper::SubsamplingFactorFor(vtkRenderer* ren, vtkVolume* vol, bool blitsDepth)
 {
   const double allocated = vol->GetAllocatedRenderTime();
   if (!this->InteractiveSubsampling || this->InteractiveSubsamplingFactor == 1 || !(allocated < 1.0) ||
@@ -1055,7 +1168,7 @@ int vtkFiberSurfaceVolumeMapper::SubsamplingFactorFor(vtkRenderer* ren, vtkVolum
   // does not allow.
   GLint samples = 0;
   glGetIntegerv(GL_SAMPLE_BUFFERS, &samples);
-  if (samples > 0)
+  if (blitsDepth && samples > 0)
   {
     return 1;
   }
@@ -1199,8 +1312,215 @@ bool vtkFiberSurfaceVolumeMapper::RenderSubsampled(vtkRenderer* ren, vtkVolume* 
   return true;
 }
 
+void vtkFiberSurfaceVolumeMapper::RenderOnCPU(vtkRenderer* ren, vtkVolume* vol)
+{
+  vtkInternals& in = *this->Internals;
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  int size[2], origin[2];
+  ren->GetTiledSizeAndOrigin(size, size + 1, origin, origin + 1);
+  if (size[0] < 1 || size[1] < 1)
+  {
+    return;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  // Debian's VTK defaults to the Sequential SMP backend: use threads unless the process
+  // chose a backend itself.
+  static bool threadsChosen = false;
+  if (!threadsChosen)
+  {
+    threadsChosen = true;
+    const char* chosen = std::getenv("VTK_SMP_BACKEND_IN_USE");
+    if ((!chosen || !*chosen) && std::string(vtkSMPTools::GetBackend()) == "Sequential")
+    {
+      vtkSMPTools::SetBackend("STDThread");
+    }
+  }
+
+  // The caster's inputs, each when it changed.
+  fibersurfaces::FiberRayCaster& caster = in.Caster;
+  vtkFloatArray* packed = in.Pair->GetOutput();
+  if (packed->GetPointer(0) != in.CasterPair || packed->GetMTime() != in.CasterPairTime ||
+    !std::equal(in.Dims, in.Dims + 3, caster.GetMacrocellLayout().PointDims) ||
+    in.CasterMacrocellVersion != in.MacrocellVersion)
+  {
+    caster.SetVolume(packed->GetPointer(0), in.Dims);
+    caster.SetMacrocells(in.Layout, in.MacrocellRanges.data(), in.MacrocellSpeeds.data());
+    in.CasterPair = packed->GetPointer(0);
+    in.CasterPairTime = packed->GetMTime();
+    in.CasterMacrocellVersion = in.MacrocellVersion;
+  }
+  if (in.CasterDistanceVersion != in.DistanceVersion || in.CasterPolygonsTime != in.Polygons->GetMTime())
+  {
+    const auto edit = std::chrono::steady_clock::now();
+    caster.SetPolygons(in.Drawn);
+    std::vector<const float*> planes;
+    for (int p = 0; p < in.Distance->GetNumberOfPlanes() && p < MaximumNumberOfPolygons; ++p)
+    {
+      planes.push_back(in.Distance->GetPlane(p));
+    }
+    caster.SetDistanceField(
+      in.Distance->GetResolution(), planes, static_cast<float>(in.Distance->GetMaximumDistance()));
+    caster.UpdateLiveCells();
+    if (in.CasterDistanceVersion != in.DistanceVersion)
+    {
+      this->LastDistanceFieldMilliseconds += MillisecondsSince(edit); // an edit's whole cost
+    }
+    in.CasterDistanceVersion = in.DistanceVersion;
+    in.CasterPolygonsTime = in.Polygons->GetMTime();
+  }
+  fibersurfaces::FiberRayCaster::ColorBy coloring;
+  if (in.ColorByActive)
+  {
+    coloring.Values = in.ColorValues.data();
+    coloring.Table = in.ColorTableRGBA;
+    std::copy(in.ColorRange, in.ColorRange + 2, coloring.Range);
+    coloring.Log = in.ColorLog;
+    std::copy(in.ColorNan, in.ColorNan + 3, coloring.NanColor);
+  }
+  caster.SetColorBy(coloring);
+
+  // The view: clip <- world (the camera) <- dataset (the volume's matrix) <- index (the
+  // image's origin, spacing and direction, from its extent's first point).
+  fibersurfaces::FiberRayCaster::View view;
+  view.Width = size[0];
+  view.Height = size[1];
+  vtkImageData* image = vtkImageData::SafeDownCast(this->GetInputDataObject(0, 0));
+  double spacing[3];
+  image->GetSpacing(spacing);
+  vtkMatrix3x3* direction = image->GetDirectionMatrix();
+  int extent[6];
+  image->GetExtent(extent);
+  double first[3];
+  image->TransformIndexToPhysicalPoint(extent[0], extent[2], extent[4], first);
+  vtkNew<vtkMatrix4x4> indexToClip;
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const double m = direction->GetElement(r, c) * spacing[c];
+      indexToClip->SetElement(r, c, m);
+      view.IndexToDataset[3 * r + c] = m;
+    }
+    indexToClip->SetElement(r, 3, first[r]);
+  }
+  vtkMatrix4x4::Multiply4x4(vol->GetMatrix(), indexToClip, indexToClip);
+  vtkMatrix4x4::Multiply4x4(
+    ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1),
+    indexToClip, indexToClip);
+  for (int r = 0; r < 4; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      view.IndexToClip[4 * r + c] = indexToClip->GetElement(r, c);
+    }
+  }
+  // Rays stop at the opaque geometry already drawn: the depth of the viewport.
+  in.OpaqueDepth.resize(static_cast<std::size_t>(size[0]) * size[1]);
+  if (this->ReadViewportDepth(window, origin, size, in.OpaqueDepth.data()))
+  {
+    view.OpaqueDepth = in.OpaqueDepth.data();
+  }
+
+  fibersurfaces::FiberRayCaster::Settings settings;
+  settings.SegmentSize = this->SegmentSize;
+  settings.RefinementIterations = this->RefinementIterations;
+  settings.GuaranteedHits = this->GuaranteedHits;
+  settings.MinimumStep = this->MinimumStep;
+  settings.ExactDistance = in.Exact;
+  settings.SkipEmptySpace = this->SkipEmptySpace;
+  settings.Filter = this->Interpolation == CUBIC_BSPLINE
+    ? fibersurfaces::FiberRayCaster::Interpolation::CubicBSpline
+    : fibersurfaces::FiberRayCaster::Interpolation::Linear;
+  const int factor = this->SubsamplingFactorFor(ren, vol, false);
+  settings.PixelStride = factor;
+  caster.Render(view, settings, CollectMaterial(ren, vol), in.Frame);
+  this->LastSubsamplingFactor = factor;
+  this->LastSamples = in.Frame.Samples;
+
+  in.Compositor->UploadFrame(window, size[0], size[1], in.Frame.Color.data(), in.Frame.Depth.data());
+  const int target[4] = { origin[0], origin[1], size[0], size[1] };
+  const float scale[2] = { 1.0f, 1.0f };
+  const float offset[2] = { 0.0f, 0.0f };
+  in.Compositor->Draw(window, target, scale, offset);
+  if (factor <= MaximumAdaptiveSubsamplingFactor)
+  {
+    in.FrameSeconds[factor] = 1e-3 * MillisecondsSince(start);
+  }
+}
+
+bool vtkFiberSurfaceVolumeMapper::ReadViewportDepth(
+  vtkOpenGLRenderWindow* window, const int origin[2], const int size[2], float* depth)
+{
+  vtkInternals& in = *this->Internals;
+  vtkOpenGLState* state = window->GetState();
+  GLint samples = 0;
+  glGetIntegerv(GL_SAMPLE_BUFFERS, &samples);
+  const int format = ReadFramebufferDepthFormat();
+  if (format < 0)
+  {
+    return false;
+  }
+  state->PushReadFramebufferBinding();
+  if (samples > 0)
+  {
+    // A multisampled depth buffer cannot be read directly: resolve it into a single-sample
+    // one of the same format first.
+    if (!in.ResolveFramebuffer || in.ResolveDepthFormat != format)
+    {
+      if (in.ResolveFramebuffer)
+      {
+        in.ResolveFramebuffer->ReleaseGraphicsResources(window);
+      }
+      in.ResolveDepth = vtkSmartPointer<vtkTextureObject>::New();
+      in.ResolveDepth->SetContext(window);
+      if (format == DepthStencil)
+      {
+        in.ResolveDepth->AllocateDepthStencil(size[0], size[1]);
+      }
+      else
+      {
+        in.ResolveDepth->AllocateDepth(size[0], size[1], format);
+      }
+      in.ResolveFramebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+      in.ResolveFramebuffer->SetContext(window);
+      state->PushDrawFramebufferBinding();
+      in.ResolveFramebuffer->Bind(GL_DRAW_FRAMEBUFFER);
+      in.ResolveFramebuffer->AddDepthAttachment(in.ResolveDepth);
+      state->PopDrawFramebufferBinding();
+      in.ResolveDepthFormat = format;
+    }
+    int last[2];
+    in.ResolveFramebuffer->GetLastSize(last);
+    if (last[0] != size[0] || last[1] != size[1])
+    {
+      in.ResolveFramebuffer->Resize(size[0], size[1]);
+    }
+    state->PushDrawFramebufferBinding();
+    in.ResolveFramebuffer->Bind(GL_DRAW_FRAMEBUFFER);
+    state->vtkglBlitFramebuffer(origin[0], origin[1], origin[0] + size[0], origin[1] + size[1], 0, 0,
+      size[0], size[1], GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    state->PopDrawFramebufferBinding();
+    in.ResolveFramebuffer->Bind(GL_READ_FRAMEBUFFER);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, size[0], size[1], GL_DEPTH_COMPONENT, GL_FLOAT, depth);
+  }
+  else
+  {
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(origin[0], origin[1], size[0], size[1], GL_DEPTH_COMPONENT, GL_FLOAT, depth);
+  }
+  state->PopReadFramebufferBinding();
+  return true;
+}
+
 void vtkFiberSurfaceVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
+  if (this->Internals->ResolveFramebuffer)
+  {
+    this->Internals->ResolveFramebuffer->ReleaseGraphicsResources(window);
+    this->Internals->ResolveFramebuffer = nullptr;
+    this->Internals->ResolveDepth = nullptr;
+  }
   this->Internals->Compositor->ReleaseGraphicsResources(window);
   for (auto* texture : { &this->Internals->SubsampleColor, &this->Internals->SubsampleDepth,
          &this->Internals->ColorFieldTexture, &this->Internals->ColorTableTexture })
@@ -1229,8 +1549,8 @@ void vtkFiberSurfaceVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
       *texture = nullptr;
     }
   }
-  this->Internals->MacrocellPairTime = 0;
-  this->Internals->DistanceUploadTime = 0;
+  this->Internals->MacrocellUploadedVersion = 0;
+  this->Internals->DistanceUploadedVersion = 0;
   this->Internals->ColorFieldUploaded = false;
   this->Superclass::ReleaseGraphicsResources(window);
 }

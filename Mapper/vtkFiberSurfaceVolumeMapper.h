@@ -53,6 +53,7 @@ class vtkFiberFieldPair;
 class vtkFiberPolygonSet;
 class vtkFiberSignedDistanceField;
 class vtkImageData;
+class vtkOpenGLRenderWindow;
 class vtkScalarsToColors;
 class vtkTextureObject;
 
@@ -190,6 +191,35 @@ public:
   int GetDistanceFieldResolution();
   ///@}
 
+  enum Backends
+  {
+    BACKEND_AUTO = 0, ///< the CPU on a software rasteriser, else the GPU
+    BACKEND_GPU = 1,  ///< the GLSL in VTK's ray caster
+    BACKEND_CPU = 2   ///< fibersurfaces::FiberRayCaster: C++, float, vtkSMPTools threads
+  };
+
+  ///@{
+  /// Where frames are ray cast (default BACKEND_AUTO). The CPU backend draws the same frame
+  /// as the GPU (the same samples, brackets, refinement and shading, in C++) with
+  /// vtkSMPTools threads, and puts its colour and depth into the render with the depth test,
+  /// so surfaces occlude and are occluded by geometry as on the GPU. Where OpenGL is a
+  /// software rasteriser (llvmpipe, softpipe, SWR, OSMesa: see IsSoftwareRenderer), that is
+  /// an order of magnitude faster than the GLSL; BACKEND_AUTO picks it there. Hardware
+  /// selection (picking) always uses the GPU path. Not a shader change. When the process has
+  /// chosen no vtkSMPTools backend (no VTK_SMP_BACKEND_IN_USE) and it is Sequential, the
+  /// first CPU frame switches it to STDThread.
+  void SetBackend(int backend);
+  int GetBackend() const { return this->Backend; }
+  void SetBackendToAuto() { this->SetBackend(BACKEND_AUTO); }
+  void SetBackendToGPU() { this->SetBackend(BACKEND_GPU); }
+  void SetBackendToCPU() { this->SetBackend(BACKEND_CPU); }
+  /// The backend that drew the last frame: BACKEND_GPU or BACKEND_CPU (BACKEND_AUTO before
+  /// the first frame).
+  int GetLastBackend() const { return this->LastBackend; }
+  /// Is this GL_RENDERER string a software rasteriser?
+  static bool IsSoftwareRenderer(const char* glRenderer);
+  ///@}
+
   ///@{
   /// Colour by a point array (ParaView's Color By): each surface takes the colour of this
   /// array's value at the hit, through ColorLookupTable (its range, log scale and NaN
@@ -223,6 +253,8 @@ public:
   void SetInteractiveSubsamplingFactor(int factor);
   int GetInteractiveSubsamplingFactor() const { return this->InteractiveSubsamplingFactor; }
   static constexpr int MaximumAdaptiveSubsamplingFactor = 4;
+  /// The rays' march samples of the last CPU frame (0 for GPU frames): for benchmarks.
+  unsigned long long GetLastSamples() const { return this->LastSamples; }
   /// The subsampling factor of the last frame drawn (1: full resolution).
   int GetLastSubsamplingFactor() const { return this->LastSubsamplingFactor; }
   ///@}
@@ -263,7 +295,13 @@ protected:
   /// Reports an input problem with vtkErrorMacro, unless it is the one reported last.
   void ReportInputError(const std::string& error);
   void InstallShaderReplacements(vtkVolume* vol);
-  void UpdateTextures(vtkRenderer* ren);
+  /// Builds what both backends draw from when it changed: the macrocells (ranges and speed
+  /// bounds) and the signed distance fields (counted by the build counters).
+  void UpdateSharedData();
+  /// The drawn polygons (both backends), with the warnings about what is not drawn.
+  void PreparePolygons();
+  /// GPU: uploads the macrocells and the distance fields when they changed.
+  void UploadTextures(vtkRenderer* ren);
   void UpdateUniforms(vtkRenderer* ren, vtkVolume* vol);
   /// Warns (once per segment size and volume size) when fixed segments need more samples per
   /// ray than llvmpipe's shader loop limit allows.
@@ -271,11 +309,19 @@ protected:
   /// The subsampling factor for this frame: 1 for still frames, and during interaction the
   /// chosen or adaptive factor where the frame can be drawn off screen (no tiles, picking or
   /// multisampled framebuffer).
-  int SubsamplingFactorFor(vtkRenderer* ren, vtkVolume* vol);
+  int SubsamplingFactorFor(vtkRenderer* ren, vtkVolume* vol, bool blitsDepth);
+  /// Reads the window depth of the viewport from the bound read framebuffer (resolving a
+  /// multisampled one), rows from the bottom; false when it has no depth buffer.
+  bool ReadViewportDepth(vtkOpenGLRenderWindow* window, const int origin[2], const int size[2], float* depth);
   /// Ray casts the frame at 1/factor resolution into an off-screen framebuffer that holds the
   /// scene's depth, downsampled, and draws it into the viewport with its depth. False (and
   /// nothing drawn) when the framebuffer cannot be made.
   bool RenderSubsampled(vtkRenderer* ren, vtkVolume* vol, int factor);
+  /// The GLSL frame: textures, uniforms and VTK's ray caster (at full or reduced resolution).
+  void RenderOnGPU(vtkRenderer* ren, vtkVolume* vol);
+  /// The C++ frame: rays from the renderer's camera, termination from the framebuffer's
+  /// depth, drawn into the viewport with vtkFiberFrameCompositor.
+  void RenderOnCPU(vtkRenderer* ren, vtkVolume* vol);
 
   char* FiberArray1 = nullptr;
   char* FiberArray2 = nullptr;
@@ -293,9 +339,12 @@ protected:
   int DistanceFieldBuildCount = 0;
   int MacrocellBuildCount = 0;
   bool LastInputValid = false;
+  int Backend = BACKEND_AUTO;
+  int LastBackend = BACKEND_AUTO;
   bool InteractiveSubsampling = true;
   int InteractiveSubsamplingFactor = 0;
   int LastSubsamplingFactor = 1;
+  unsigned long long LastSamples = 0;
 
 private:
   vtkFiberSurfaceVolumeMapper(const vtkFiberSurfaceVolumeMapper&) = delete;

@@ -167,7 +167,7 @@ circle = [(0.5 + 0.3 * math.cos(2 * math.pi * k / 10000), 0.3 * math.sin(2 * mat
           for k in range(10000)]
 display.FiberPolygons = triplets([circle])
 assert surface_pixels(shoot('10000-vertices')) > 1000
-assert said('10000 vertices, more than the 256 the shader holds'), messages
+assert said('10000 vertices, more than the 256 the mapper holds'), messages
 
 case('six polygons, more than the four drawn: a warning naming the ones left out')
 rings = [[(0.1 + 0.12 * p, -0.8), (0.16 + 0.12 * p, -0.8), (0.16 + 0.12 * p, 0.8), (0.1 + 0.12 * p, 0.8)]

@@ -34,6 +34,17 @@
 
 namespace fibertest
 {
+/// The backend the rendering tests run on: FIBERSURFACES_TEST_BACKEND=gpu|cpu (ctest runs
+/// FiberRenderingTests once with each), else the mapper's default (Auto).
+inline int TestBackend()
+{
+  const char* name = std::getenv("FIBERSURFACES_TEST_BACKEND");
+  const std::string backend = name ? name : "";
+  return backend == "gpu" ? vtkFiberSurfaceVolumeMapper::BACKEND_GPU
+    : backend == "cpu"    ? vtkFiberSurfaceVolumeMapper::BACKEND_CPU
+                          : vtkFiberSurfaceVolumeMapper::BACKEND_AUTO;
+}
+
 struct FiberScene
 {
   vtkNew<vtkFiberTestVolume> Source;
@@ -46,6 +57,7 @@ struct FiberScene
 
   FiberScene(int preset, int dims, int width, int height)
   {
+    this->Mapper->SetBackend(TestBackend());
     this->Source->SetPreset(preset);
     this->Source->SetDimensions(dims, dims, dims);
     this->Source->GetDefaultPolygons(this->Polygons);

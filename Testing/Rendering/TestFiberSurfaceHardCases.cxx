@@ -95,7 +95,7 @@ TEST(FiberSurfaceHardCases, TenThousandVertexPolygonUsesTheDistanceTexture)
   }
   SetSinglePolygon(scene, circle);
   scene.Render();
-  EXPECT_TRUE(messages->WarningContains("10000 vertices, more than the 256 the shader holds"));
+  EXPECT_TRUE(messages->WarningContains("10000 vertices, more than the 256 the mapper holds"));
   std::cout << "SDF build for 10000 vertices: " << scene.Mapper->GetLastDistanceFieldMilliseconds()
             << " ms" << std::endl;
   const DepthErrors e = CompareDepths(scene.RenderedDistances(), PrismReference(scene), 2.0 / (dims - 1));
@@ -233,9 +233,17 @@ TEST(FiberSurfaceHardCases, SegmentSizeExtremes)
 
   scene.Mapper->SetSegmentSize(0.001);
   scene.Render();
-  Report("segment 0.001 voxel", CompareDepths(scene.RenderedDistances(), reference, 2.0 / (dims - 1)));
-  const bool llvmpipe = renderer.find("llvmpipe") != std::string::npos;
+  const DepthErrors finest = CompareDepths(scene.RenderedDistances(), reference, 2.0 / (dims - 1));
+  Report("segment 0.001 voxel", finest);
+  // The loop cap is the GLSL's on llvmpipe: the CPU backend has none and stays exact.
+  const bool gpu = scene.Mapper->GetLastBackend() == vtkFiberSurfaceVolumeMapper::BACKEND_GPU;
+  const bool llvmpipe = gpu && renderer.find("llvmpipe") != std::string::npos;
   EXPECT_EQ(messages->WarningContains("llvmpipe (software OpenGL) stops shader loops"), llvmpipe);
+  if (!gpu)
+  {
+    EXPECT_LE(finest.RmsVoxels, 0.02);
+    EXPECT_LE(finest.MissedFraction + finest.FalseFraction, 0.005);
+  }
 
   scene.Mapper->SetSegmentSize(16.0);
   scene.Render();
@@ -305,11 +313,23 @@ TEST(FiberSurfaceHardCases, SmallestVolumes)
 
 TEST(FiberSurfaceHardCases, VolumeBeyondTheTextureLimitIsRefused)
 {
-  // One axis one point longer than GL_MAX_3D_TEXTURE_SIZE (2048 on llvmpipe): a clear error
-  // naming the limit, nothing drawn, and the next valid input renders again.
+  // One axis one point longer than GL_MAX_3D_TEXTURE_SIZE (2048 on llvmpipe): on the GPU, a
+  // clear error naming the limit, nothing drawn, and the next valid input renders again. The
+  // CPU backend has no texture limit and draws it.
   FiberScene scene(vtkFiberTestVolume::PRISM, 16, 64, 64);
   vtkNew<fibertest::MessageCollector> messages;
   messages->Attach(scene.Mapper);
+  if (fibertest::TestBackend() == vtkFiberSurfaceVolumeMapper::BACKEND_CPU)
+  {
+    const int dims = 2049;
+    scene.Source->SetDimensions(dims, 3, 3);
+    scene.Render();
+    EXPECT_TRUE(scene.Mapper->GetLastInputValid());
+    EXPECT_EQ(scene.Mapper->GetLastBackend(), vtkFiberSurfaceVolumeMapper::BACKEND_CPU);
+    EXPECT_FALSE(messages->ErrorContains("texture limit"));
+    return;
+  }
+  scene.Mapper->SetBackendToGPU(); // the limit is the GPU's
   scene.Render();
   ASSERT_TRUE(scene.Mapper->GetLastInputValid());
   const int maximum =

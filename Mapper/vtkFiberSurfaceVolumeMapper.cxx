@@ -1573,6 +1573,9 @@ void vtkFiberSurfaceVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "InteractiveSubsampling: " << this->InteractiveSubsampling << " (factor "
      << (this->InteractiveSubsamplingFactor ? std::to_string(this->InteractiveSubsamplingFactor) : "adaptive")
      << ")\n";
+  const char* backends[] = { "Auto", "GPU", "CPU" };
+  os << indent << "Backend: " << backends[this->Backend] << "\n";
+  os << indent << "LastBackend: " << backends[this->LastBackend] << "\n";
   os << indent << "LastSubsamplingFactor: " << this->LastSubsamplingFactor << "\n";
   os << indent << "ColorArray: " << (this->Internals->ColorArray.empty() ? "(none)" : this->Internals->ColorArray)
      << (this->Internals->ColorByActive ? " (colouring)" : "") << "\n";

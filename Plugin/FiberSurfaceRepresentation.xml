@@ -121,6 +121,20 @@
           no crossing thicker than the minimum step is missed.</Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="FiberBackend" label="Fiber Backend"
+        command="SetFiberBackend" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Auto"/>
+          <Entry value="1" text="GPU"/>
+          <Entry value="2" text="CPU"/>
+        </EnumerationDomain>
+        <Documentation>Where the fiber surfaces are ray cast. GPU: the GLSL in VTK's volume
+          ray caster. CPU: a multi-threaded C++ ray caster of the same frame, drawn into the
+          view with its depth; much faster where OpenGL is a software rasteriser (pvserver
+          nodes without GPUs, llvmpipe, OSMesa). Auto: the CPU on a software rasteriser, the
+          GPU otherwise.</Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="FiberInteractiveSubsampling" label="Fiber Interactive Subsampling"
         command="SetFiberInteractiveSubsampling" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
@@ -154,6 +168,7 @@
             <Property name="FiberInterpolation"/>
             <Property name="FiberGuaranteedHits" panel_visibility="advanced"/>
             <Property name="FiberInteractiveSubsampling" panel_visibility="advanced"/>
+            <Property name="FiberBackend" panel_visibility="advanced"/>
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                        property="Representation" value="Fiber Surface"/>

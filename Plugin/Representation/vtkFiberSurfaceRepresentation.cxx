@@ -140,6 +140,16 @@ void vtkFiberSurfaceRepresentation::SetFiberInteractiveSubsampling(int subsample
   this->GetFiberMapper()->SetInteractiveSubsampling(subsample != 0); // no shader change
 }
 
+void vtkFiberSurfaceRepresentation::SetFiberBackend(int backend)
+{
+  if (backend < vtkFiberSurfaceVolumeMapper::BACKEND_AUTO || backend > vtkFiberSurfaceVolumeMapper::BACKEND_CPU)
+  {
+    vtkErrorMacro(<< "FiberBackend must be 0 (Auto), 1 (GPU) or 2 (CPU), not " << backend << ".");
+    return;
+  }
+  this->GetFiberMapper()->SetBackend(backend); // no shader change
+}
+
 void vtkFiberSurfaceRepresentation::SetFiberMacrocellSize(int voxels)
 {
   this->GetFiberMapper()->SetMacrocellSize(voxels);

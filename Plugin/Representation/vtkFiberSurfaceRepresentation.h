@@ -19,7 +19,7 @@
  * - FiberPolygonClosed: ClearFiberPolygonClosed + AddFiberPolygonClosed(flag) per polygon
  *   (missing: closed).
  * - FiberSegmentSize, FiberMacrocellSize, FiberInterpolation, FiberGuaranteedHits,
- *   FiberInteractiveSubsampling: forwarded.
+ *   FiberInteractiveSubsampling, FiberBackend: forwarded.
  *
  * Where the work happens (as in ParaView's StreamLines representation): everything that
  * reads the data runs in RequestData, once per data or array change, on every rank: the
@@ -104,6 +104,9 @@ public:
   void SetFiberGuaranteedHits(int guaranteed);
   /// Reduced resolution (with depth) during interactive renders; full resolution on still ones.
   void SetFiberInteractiveSubsampling(int subsample);
+  /// 0: Auto (the CPU on a software rasteriser), 1: GPU, 2: CPU
+  /// (vtkFiberSurfaceVolumeMapper::Backends).
+  void SetFiberBackend(int backend);
 
   /// The mapper and the polygon set this representation drives (for tests and inspection).
   vtkFiberSurfaceVolumeMapper* GetFiberMapper();

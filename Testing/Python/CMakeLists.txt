@@ -53,44 +53,62 @@ set_tests_properties(Python.FiberSurfaceBadInput PROPERTIES
   LABELS "python")
 
 # pvbatch on 2 MPI ranks against one process (the serial images are the fixture): no seams at
-# the piece borders, the default polygon from the whole dataset's histogram.
+# the piece borders, the default polygon from the whole dataset's histogram. And client-server:
+# the test starts pvserver on a free localhost port and connects to it. Both on each backend
+# of the mapper (FiberBackend, from FIBERSURFACES_TEST_BACKEND).
 find_program(FIBERSURFACES_MPIEXEC NAMES mpiexec mpirun)
-set(_fibersurfaces_parallel_dir "${CMAKE_CURRENT_BINARY_DIR}/FiberSurfaceParallel")
-add_test(NAME Python.FiberSurfaceParallelSerialReference
-  COMMAND ParaView::pvbatch --force-offscreen-rendering
-    "${CMAKE_CURRENT_SOURCE_DIR}/TestFiberSurfaceParallel.py" "${_fibersurfaces_plugin}"
-    "${_fibersurfaces_parallel_dir}" reference)
-set_tests_properties(Python.FiberSurfaceParallelSerialReference PROPERTIES
-  PASS_REGULAR_EXPRESSION "TestFiberSurfaceParallel: ok"
-  FIXTURES_SETUP FiberSurfaceParallelSerial
-  TIMEOUT 180
-  LABELS "python;mpi")
-if (FIBERSURFACES_MPIEXEC)
-  # --allow-run-as-root and --oversubscribe are Open MPI's: CI runs as root on 2 cores.
-  add_test(NAME Python.FiberSurfaceParallelTwoRanks
-    COMMAND "${FIBERSURFACES_MPIEXEC}" --allow-run-as-root --oversubscribe -np 2
-      $<TARGET_FILE:ParaView::pvbatch> --force-offscreen-rendering
+foreach (_backend IN ITEMS GPU CPU)
+  string(TOLOWER "${_backend}" _backend_lower)
+  set(_fibersurfaces_parallel_dir "${CMAKE_CURRENT_BINARY_DIR}/FiberSurfaceParallel${_backend}")
+  add_test(NAME Python.${_backend}.FiberSurfaceParallelSerialReference
+    COMMAND ParaView::pvbatch --force-offscreen-rendering
       "${CMAKE_CURRENT_SOURCE_DIR}/TestFiberSurfaceParallel.py" "${_fibersurfaces_plugin}"
-      "${_fibersurfaces_parallel_dir}" compare
-      "${PROJECT_SOURCE_DIR}/Testing/Baselines/FiberRepresentationRevolution.png")
-  set_tests_properties(Python.FiberSurfaceParallelTwoRanks PROPERTIES
+      "${_fibersurfaces_parallel_dir}" reference)
+  set_tests_properties(Python.${_backend}.FiberSurfaceParallelSerialReference PROPERTIES
     PASS_REGULAR_EXPRESSION "TestFiberSurfaceParallel: ok"
-    FIXTURES_REQUIRED FiberSurfaceParallelSerial
+    FIXTURES_SETUP FiberSurfaceParallelSerial${_backend}
+    ENVIRONMENT "FIBERSURFACES_TEST_BACKEND=${_backend_lower}"
     TIMEOUT 180
     LABELS "python;mpi")
-endif ()
+  if (FIBERSURFACES_MPIEXEC)
+    # --allow-run-as-root and --oversubscribe are Open MPI's: CI runs as root on 2 cores.
+    add_test(NAME Python.${_backend}.FiberSurfaceParallelTwoRanks
+      COMMAND "${FIBERSURFACES_MPIEXEC}" --allow-run-as-root --oversubscribe -np 2
+        -x FIBERSURFACES_TEST_BACKEND
+        $<TARGET_FILE:ParaView::pvbatch> --force-offscreen-rendering
+        "${CMAKE_CURRENT_SOURCE_DIR}/TestFiberSurfaceParallel.py" "${_fibersurfaces_plugin}"
+        "${_fibersurfaces_parallel_dir}" compare
+        "${PROJECT_SOURCE_DIR}/Testing/Baselines/FiberRepresentationRevolution.png")
+    set_tests_properties(Python.${_backend}.FiberSurfaceParallelTwoRanks PROPERTIES
+      PASS_REGULAR_EXPRESSION "TestFiberSurfaceParallel: ok"
+      FIXTURES_REQUIRED FiberSurfaceParallelSerial${_backend}
+      ENVIRONMENT "FIBERSURFACES_TEST_BACKEND=${_backend_lower}"
+      TIMEOUT 180
+      LABELS "python;mpi")
+  endif ()
+  add_test(NAME Python.${_backend}.FiberSurfaceClientServer
+    COMMAND ParaView::pvpython
+      "${CMAKE_CURRENT_SOURCE_DIR}/TestFiberSurfaceClientServer.py" $<TARGET_FILE:ParaView::pvserver>
+      "${_fibersurfaces_plugin}"
+      "${PROJECT_SOURCE_DIR}/Testing/Baselines/FiberRepresentationRevolution.png"
+      "${CMAKE_CURRENT_BINARY_DIR}/FiberSurfaceClientServer${_backend}")
+  set_tests_properties(Python.${_backend}.FiberSurfaceClientServer PROPERTIES
+    PASS_REGULAR_EXPRESSION "TestFiberSurfaceClientServer: ok"
+    ENVIRONMENT "FIBERSURFACES_TEST_BACKEND=${_backend_lower}"
+    TIMEOUT 240
+    LABELS "python;client-server")
+endforeach ()
 
-# Client-server: the test starts pvserver on a free localhost port and connects to it.
-add_test(NAME Python.FiberSurfaceClientServer
-  COMMAND ParaView::pvpython
-    "${CMAKE_CURRENT_SOURCE_DIR}/TestFiberSurfaceClientServer.py" $<TARGET_FILE:ParaView::pvserver>
-    "${_fibersurfaces_plugin}"
-    "${PROJECT_SOURCE_DIR}/Testing/Baselines/FiberRepresentationRevolution.png"
-    "${CMAKE_CURRENT_BINARY_DIR}/FiberSurfaceClientServer")
-set_tests_properties(Python.FiberSurfaceClientServer PROPERTIES
-  PASS_REGULAR_EXPRESSION "TestFiberSurfaceClientServer: ok"
-  TIMEOUT 240
-  LABELS "python;client-server")
+# The FiberBackend property: its values, both backends drawing the same image in a view,
+# and interactive renders on the CPU backend.
+add_test(NAME Python.FiberSurfaceBackend
+  COMMAND ParaView::pvpython --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestFiberSurfaceBackend.py" "${_fibersurfaces_plugin}"
+    "${CMAKE_CURRENT_BINARY_DIR}/FiberSurfaceBackend")
+set_tests_properties(Python.FiberSurfaceBackend PROPERTIES
+  PASS_REGULAR_EXPRESSION "TestFiberSurfaceBackend: ok"
+  TIMEOUT 180
+  LABELS "python")
 
 # Python Trace of the fiber properties replays to the same image.
 add_test(NAME Python.FiberSurfaceTrace

@@ -13,7 +13,7 @@ import time
 
 from paraview.simple import *
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
-from fibertesting import VASE, THRESHOLD, fiber_mapper, image_error, place_camera, style_view
+from fibertesting import VASE, THRESHOLD, fiber_mapper, image_error, place_camera, style_view, use_test_backend
 
 pvserver, plugin, baseline, outdir = sys.argv[1:5]
 os.makedirs(outdir, exist_ok=True)
@@ -48,6 +48,7 @@ try:
     view.RemoteRenderThreshold = 0  # render on the server whatever the data size
     display = Show(volume, view)
     display.Representation = 'Fiber Surface'
+    use_test_backend(display)
     display.Ambient = 0.25
     display.Diffuse = 0.75
     display.Specular = 0.25

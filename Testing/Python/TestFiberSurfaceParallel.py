@@ -18,7 +18,7 @@ from paraview import servermanager
 import numpy
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
-from fibertesting import VASE, THRESHOLD, fiber_mapper, image_error, pixels, place_camera, style_view
+from fibertesting import VASE, THRESHOLD, fiber_mapper, image_error, mapper_state, pixels, place_camera, style_view, use_test_backend
 
 plugin, outdir, mode = sys.argv[1:4]
 baseline = sys.argv[4] if len(sys.argv) > 4 else None
@@ -51,6 +51,7 @@ view = CreateRenderView()
 style_view(view)
 display = Show(volume, view)
 display.Representation = 'Fiber Surface'
+use_test_backend(display)
 display.Ambient = 0.25
 display.Diffuse = 0.75
 display.Specular = 0.25
@@ -62,8 +63,11 @@ place_camera(view)
 
 # This rank's piece: with 2 ranks, rank 0 must hold only part of the volume.
 local_points = fiber_mapper(view).GetDataSetInput().GetNumberOfPoints()
-print('TestFiberSurfaceParallel: %d rank(s), rank 0 holds %s of %d points'
-      % (ranks, local_points, 48 ** 3))
+backend = mapper_state(fiber_mapper(view), 'LastBackend')
+print('TestFiberSurfaceParallel: %d rank(s), rank 0 holds %s of %d points, drawn by the %s backend'
+      % (ranks, local_points, 48 ** 3, backend))
+requested = use_test_backend(display)
+assert requested is None or backend == requested, (backend, requested)
 
 failures = []
 for name, polygons in (('vase', VASE), ('default', [])):

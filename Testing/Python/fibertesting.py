@@ -1,5 +1,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """Helpers shared by the pvpython/pvbatch tests (imported from the tests' own folder)."""
+import os
+
 from vtkmodules.util import numpy_support
 from vtkmodules.vtkImagingCore import vtkImageDifference
 from vtkmodules.vtkIOImage import vtkPNGReader
@@ -68,3 +70,25 @@ def place_camera(view):
     view.CameraFocalPoint = [0.0, 0.0, 0.0]
     view.CameraViewUp = [0.0, 0.0, 1.0]
     view.CameraViewAngle = 30.0
+
+
+def test_backend():
+    """The backend a test run asks for (FIBERSURFACES_TEST_BACKEND=gpu|cpu), or None."""
+    name = os.environ.get('FIBERSURFACES_TEST_BACKEND', '').upper()
+    return name if name in ('GPU', 'CPU') else None
+
+
+def use_test_backend(display):
+    """Sets the display's FiberBackend to the run's backend, if the run asks for one."""
+    backend = test_backend()
+    if backend:
+        display.FiberBackend = backend
+    return backend
+
+
+def mapper_state(mapper, key):
+    """A value from the mapper's PrintSelf (the plugin's classes are not Python-wrapped)."""
+    for line in str(mapper).splitlines():
+        if line.strip().startswith(key + ':'):
+            return line.split(':', 1)[1].strip()
+    raise AssertionError('no %s in the mapper\'s PrintSelf' % key)

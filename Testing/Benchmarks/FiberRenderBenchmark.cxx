@@ -12,12 +12,15 @@
 // nothing about time.
 //
 //   FiberRenderBenchmark [--quick] [--json FILE] [--image N] [--section NAME]...
-//     sections: fiber, stock, edit (edit latency and volume scaling), frame (frame time of
-//     the default settings; not in the default set); default fiber, stock, edit
+//     sections: fiber, stock, edit (edit latency, volume scaling, memory), scaling (the CPU
+//     backend against volume and image size), frame (frame time of the default settings;
+//     not in the default set); default fiber, stock, edit, scaling
 //     --frames N: timed frames per measurement (default 3, quick 1)
 //     --dims N: the test presets' size in the frame section (default: 64, Revolution 128)
-//     --still-only: the frame section without interactive frames (the only ones that use
-//       mapper API newer than the shader restructure, see compare_frame_times.sh)
+//     --still-only: the frame section with the mapper's default backend and still frames
+//       only: no mapper API newer than the shader restructure (compare_frame_times.sh)
+//     --backend gpu|cpu|both: the fiber mapper's backends to measure (default both:
+//       methods fiber_mapper, the GLSL, and fiber_cpu)
 //     --segments S1,S2,...: the fiber section's segment sizes (voxels)
 //     --dataset NAME (e.g. "Marschner-Lobb", "Isabel speed t30/t31"): only those data sets
 #include "FiberRenderHelpers.h"
@@ -38,6 +41,7 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -68,6 +72,7 @@ struct Options
   int Frames = -1;              // timed frames per measurement (-1: 3, quick 1)
   int FrameDims = -1;           // the frame section's preset size (-1: per preset)
   bool StillOnly = false;       // frame section: no interactive frames (for older mappers)
+  std::vector<std::string> BackendNames = { "gpu", "cpu" }; // --backend
   bool WantsDataset(const std::string& name) const
   {
     return this->Datasets.empty() ||
@@ -115,6 +120,8 @@ struct Record
   int Refine = -1;             // bool: secant/bisection refinement on (fiber mapper)
   int Guaranteed = -1;         // bool (fiber mapper)
   int Interactive = -1;        // bool: rendered as an interactive frame (frame section)
+  int Threads = -1;            // SMP threads, where a row sets them (frame section)
+  double MemoryMiB = NaN;      // resident memory the backend's first frame added (edit section)
   std::string Interp = "linear";
   double Band = NaN;           // 2D TF band width, normalised range units (stock)
   double SampleDistance = NaN; // voxels (stock)
@@ -219,6 +226,8 @@ public:
     PutBool(os, "refine", r.Refine);
     PutBool(os, "guaranteed", r.Guaranteed);
     PutBool(os, "interactive", r.Interactive);
+    PutInt(os, "threads", r.Threads, r.Threads > 0);
+    Put(os, "memory_added_mib", r.MemoryMiB);
     os << ",\"interp\":" << JsonString(r.Interp);
     Put(os, "band", r.Band);
     Put(os, "sample_distance", r.SampleDistance);
@@ -294,6 +303,76 @@ Timing TimeFrames(FiberScene& scene, int frames, double slowMs)
   std::sort(ms.begin(), ms.end());
   std::sort(cpu.begin(), cpu.end());
   return { ms[ms.size() / 2], ms.front(), ms.back(), frames, cpu[cpu.size() / 2] };
+}
+
+/// TimeFrames for each of the mapper's backends, their frames interleaved (A B A B ...): one
+/// warm-up frame each, then `frames` timed frames each, the camera nudged as in TimeFrames.
+/// The last frame drawn is the last backend's at the starting camera.
+std::vector<Timing> TimeBackendsInterleaved(
+  FiberScene& scene, const std::vector<int>& backends, int frames, double slowMs)
+{
+  vtkCamera* camera = scene.Renderer->GetActiveCamera();
+  camera->Azimuth(0.5);
+  bool away = true;
+  bool slow = false;
+  for (int backend : backends)
+  {
+    scene.Mapper->SetBackend(backend);
+    const auto warm = Clock::now();
+    scene.Render();
+    slow = slow || MillisecondsSince(warm) > slowMs;
+  }
+  if (slow)
+  {
+    frames = 1;
+  }
+  std::vector<std::vector<double>> ms(backends.size()), cpu(backends.size());
+  for (int f = 0; f < frames; ++f)
+  {
+    const bool wantAway = (frames - 1 - f) % 2 == 1;
+    if (wantAway != away)
+    {
+      camera->Azimuth(wantAway ? 0.5 : -0.5);
+      away = wantAway;
+    }
+    for (std::size_t b = 0; b < backends.size(); ++b)
+    {
+      scene.Mapper->SetBackend(backends[b]);
+      const auto start = Clock::now();
+      const double cpuStart = ProcessCpuMilliseconds();
+      scene.Render();
+      ms[b].push_back(MillisecondsSince(start));
+      cpu[b].push_back(ProcessCpuMilliseconds() - cpuStart);
+    }
+  }
+  std::vector<Timing> timings;
+  for (std::size_t b = 0; b < backends.size(); ++b)
+  {
+    std::sort(ms[b].begin(), ms[b].end());
+    std::sort(cpu[b].begin(), cpu[b].end());
+    timings.push_back({ ms[b][ms[b].size() / 2], ms[b].front(), ms[b].back(), frames, cpu[b][cpu[b].size() / 2] });
+  }
+  return timings;
+}
+
+const char* MethodOf(int backend)
+{
+  return backend == vtkFiberSurfaceVolumeMapper::BACKEND_CPU ? "fiber_cpu" : "fiber_mapper";
+}
+
+/// Resident memory of this process in MiB (VmRSS of /proc/self/status).
+double ResidentMiB()
+{
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+  {
+    if (line.compare(0, 6, "VmRSS:") == 0)
+    {
+      return std::atof(line.c_str() + 6) / 1024.0;
+    }
+  }
+  return NaN;
 }
 
 /// The window's depth buffer as it is (no re-render, unlike vtkWindowToImageFilter's default).
@@ -656,6 +735,17 @@ struct Suite
   double SlowMs = 4000.0;
   std::vector<Record> Records;
 
+  /// The fiber mapper's backends the fiber, frame and edit sections measure (--backend).
+  std::vector<int> Backends() const
+  {
+    std::vector<int> backends;
+    for (const std::string& name : this->Opt.BackendNames)
+    {
+      backends.push_back(name == "cpu" ? vtkFiberSurfaceVolumeMapper::BACKEND_CPU : vtkFiberSurfaceVolumeMapper::BACKEND_GPU);
+    }
+    return backends;
+  }
+
   void Emit(const Record& r)
   {
     this->Json.Write(r);
@@ -679,25 +769,32 @@ struct Suite
       mapper->SetGuaranteedHits(guaranteed);
       mapper->SetRefinementIterations(refine ? defaultRefinement : 0);
       mapper->SetMacrocellSize(macrocell);
-      Record r;
-      r.Section = "fiber";
-      r.Method = "fiber_mapper";
-      b.FillRecord(r);
-      r.Segment = segment;
-      r.Macrocell = macrocell;
-      r.Refine = refine;
-      r.Guaranteed = guaranteed;
-      r.Interp = interp;
-      r.ReferenceStep = step;
-      const Timing t = TimeFrames(b.Scene, this->Frames, this->SlowMs);
-      r.SetTiming(t);
-      r.Errors = CompareDepths(b.Scene.DistancesFromDepth(CurrentDepthBuffer(b.Scene)), reference, voxel);
-      r.HasErrors = true;
-      r.MacrocellBuildMs = mapper->GetLastMacrocellMilliseconds();
-      this->Emit(r);
-      PrintErrorRow(r,
-        std::string(guaranteed ? "guaranteed" : "fixed") + " | " + interp + " | " + Format("%g", segment) + " | " +
-          (refine ? "on" : "off") + " | " + std::to_string(macrocell));
+      // Both backends, their frames interleaved; each one's errors from its own frame.
+      const std::vector<int> backends = this->Backends();
+      const std::vector<Timing> timings = TimeBackendsInterleaved(b.Scene, backends, this->Frames, this->SlowMs);
+      for (std::size_t k = 0; k < backends.size(); ++k)
+      {
+        Record r;
+        r.Section = "fiber";
+        r.Method = MethodOf(backends[k]);
+        b.FillRecord(r);
+        r.Segment = segment;
+        r.Macrocell = macrocell;
+        r.Refine = refine;
+        r.Guaranteed = guaranteed;
+        r.Interp = interp;
+        r.ReferenceStep = step;
+        r.SetTiming(timings[k]);
+        mapper->SetBackend(backends[k]);
+        b.Scene.Render();
+        r.Errors = CompareDepths(b.Scene.DistancesFromDepth(CurrentDepthBuffer(b.Scene)), reference, voxel);
+        r.HasErrors = true;
+        r.MacrocellBuildMs = mapper->GetLastMacrocellMilliseconds();
+        this->Emit(r);
+        PrintErrorRow(r,
+          std::string(r.Method) + " | " + (guaranteed ? "guaranteed" : "fixed") + " | " + interp + " | " +
+            Format("%g", segment) + " | " + (refine ? "on" : "off") + " | " + std::to_string(macrocell));
+      }
     };
     for (double segment : segments)
     {
@@ -781,8 +878,8 @@ struct Suite
   {
     std::printf("## Frame time, default settings (segment 0.25, macrocell 8), %dx%d, the presets' own polygons\n\n",
       this->Opt.Image, this->Opt.Image);
-    std::printf("| data | volume | polygons | mode | ms median | ms min | ms max | frames | CPU ms median (all threads) "
-                "| subsampling factors |\n|---|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("| data | volume | polygons | method | mode | ms median | ms min | ms max | frames | CPU ms median (all "
+                "threads) | subsampling factors |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const Dataset& d : datasets)
     {
       const bool standard = d.Preset == vtkFiberTestVolume::MOLECULAR_ORBITAL ||
@@ -793,80 +890,113 @@ struct Suite
       }
       const int size = dims > 0 ? dims : (d.Preset == vtkFiberTestVolume::REVOLUTION ? 128 : 64);
       BenchScene b(d, size, this->Opt.Image, /*opaque=*/false);
-      for (bool guaranteed : { false, true })
-      {
-        b.Scene.Mapper->SetGuaranteedHits(guaranteed);
+      auto emit = [&](const char* method, const char* mode, bool guaranteed, bool interactive, int threads,
+                    const Timing& t, const std::string& factors) {
         Record r;
         r.Section = "frame";
-        r.Method = "fiber_mapper";
+        r.Method = method;
         b.FillRecord(r);
         r.Segment = b.Scene.Mapper->GetSegmentSize();
         r.Macrocell = b.Scene.Mapper->GetMacrocellSize();
         r.Refine = true;
         r.Guaranteed = guaranteed;
-        r.Interactive = false;
-        const Timing t = TimeFrames(b.Scene, this->Frames, 1e9);
+        r.Interactive = interactive;
+        r.Threads = threads;
         r.SetTiming(t);
         this->Emit(r);
-        std::printf("| %s | %dx%dx%d | %d | %s | %.1f | %.1f | %.1f | %d | %.1f | |\n", r.Dataset.c_str(),
-          r.Dims[0], r.Dims[1], r.Dims[2], r.Polygons, guaranteed ? "guaranteed" : "fixed", r.MsMedian, r.MsMin,
-          r.MsMax, r.Frames, t.CpuMedian);
-      }
+        std::printf("| %s | %dx%dx%d | %d | %s | %s | %.1f | %.1f | %.1f | %d | %.1f | %s |\n", r.Dataset.c_str(),
+          r.Dims[0], r.Dims[1], r.Dims[2], r.Polygons, method, mode, r.MsMedian, r.MsMin, r.MsMax, r.Frames,
+          t.CpuMedian, factors.c_str());
+      };
       if (this->Opt.StillOnly)
       {
+        // For mapper libraries older than SetBackend: the mapper's default backend, still frames.
+        for (bool guaranteed : { false, true })
+        {
+          b.Scene.Mapper->SetGuaranteedHits(guaranteed);
+          emit("fiber_mapper", guaranteed ? "guaranteed" : "fixed", guaranteed, false, -1,
+            TimeFrames(b.Scene, this->Frames, 1e9), "");
+        }
         continue;
       }
-      // Still and interactive frames interleaved (S I S I ...): an interactive frame is one
-      // at vtkRenderWindowInteractor's desired update rate while dragging (15/s).
-      b.Scene.Mapper->SetGuaranteedHits(false);
-      std::vector<double> ms[2], cpu[2];
-      std::vector<int> factors;
-      vtkCamera* camera = b.Scene.Renderer->GetActiveCamera();
-      for (int f = -2; f < 2 * this->Frames; ++f) // the first two: warm-up
+      const std::vector<int> backends = this->Backends();
+      // Still frames of each backend, interleaved.
+      for (bool guaranteed : { false, true })
       {
-        const bool interactive = (f + 2) % 2 == 1;
-        b.Scene.Window->SetDesiredUpdateRate(interactive ? 15.0 : 0.0001);
-        camera->Azimuth(f % 4 < 2 ? 0.5 : -0.5);
-        const auto start = Clock::now();
-        const double cpuStart = ProcessCpuMilliseconds();
-        b.Scene.Render();
-        if (f >= 0)
+        b.Scene.Mapper->SetGuaranteedHits(guaranteed);
+        const std::vector<Timing> t = TimeBackendsInterleaved(b.Scene, backends, this->Frames, 1e9);
+        for (std::size_t k = 0; k < backends.size(); ++k)
         {
-          ms[interactive].push_back(MillisecondsSince(start));
-          cpu[interactive].push_back(ProcessCpuMilliseconds() - cpuStart);
-          if (interactive)
-          {
-            factors.push_back(b.Scene.Mapper->GetLastSubsamplingFactor());
-          }
+          emit(MethodOf(backends[k]), guaranteed ? "guaranteed" : "fixed", guaranteed, false, -1, t[k], "1");
         }
       }
-      b.Scene.Window->SetDesiredUpdateRate(0.0001);
-      for (int interactive : { 0, 1 })
+      b.Scene.Mapper->SetGuaranteedHits(false);
+      // Still and interactive frames interleaved (S I S I ...), per backend: an interactive
+      // frame is one at vtkRenderWindowInteractor's desired update rate while dragging (15/s).
+      vtkCamera* camera = b.Scene.Renderer->GetActiveCamera();
+      for (int backend : backends)
       {
-        std::sort(ms[interactive].begin(), ms[interactive].end());
-        std::sort(cpu[interactive].begin(), cpu[interactive].end());
-        Record r;
-        r.Section = "frame";
-        r.Method = "fiber_mapper";
-        b.FillRecord(r);
-        r.Segment = b.Scene.Mapper->GetSegmentSize();
-        r.Macrocell = b.Scene.Mapper->GetMacrocellSize();
-        r.Refine = true;
-        r.Guaranteed = false;
-        r.Interactive = interactive;
-        r.SetTiming({ ms[interactive][ms[interactive].size() / 2], ms[interactive].front(), ms[interactive].back(),
-          static_cast<int>(ms[interactive].size()), cpu[interactive][cpu[interactive].size() / 2] });
-        this->Emit(r);
-        std::string factorList;
-        for (int factor : factors)
+        b.Scene.Mapper->SetBackend(backend);
+        std::vector<double> ms[2], cpu[2];
+        std::string factors;
+        for (int f = -2; f < 2 * this->Frames; ++f) // the first two: warm-up
         {
-          factorList += (factorList.empty() ? "" : ",") + std::to_string(factor);
+          const bool interactive = (f + 2) % 2 == 1;
+          b.Scene.Window->SetDesiredUpdateRate(interactive ? 15.0 : 0.0001);
+          camera->Azimuth(f % 4 < 2 ? 0.5 : -0.5);
+          const auto start = Clock::now();
+          const double cpuStart = ProcessCpuMilliseconds();
+          b.Scene.Render();
+          if (f >= 0)
+          {
+            ms[interactive].push_back(MillisecondsSince(start));
+            cpu[interactive].push_back(ProcessCpuMilliseconds() - cpuStart);
+            if (interactive)
+            {
+              factors += (factors.empty() ? "" : ",") + std::to_string(b.Scene.Mapper->GetLastSubsamplingFactor());
+            }
+          }
         }
-        std::printf("| %s | %dx%dx%d | %d | %s | %.1f | %.1f | %.1f | %d | %.1f | %s |\n", r.Dataset.c_str(),
-          r.Dims[0], r.Dims[1], r.Dims[2], r.Polygons,
-          interactive ? "fixed, interactive (interleaved)" : "fixed, still (interleaved)", r.MsMedian, r.MsMin,
-          r.MsMax, r.Frames, r.Frames ? cpu[interactive][cpu[interactive].size() / 2] : 0.0,
-          interactive ? factorList.c_str() : "1");
+        b.Scene.Window->SetDesiredUpdateRate(0.0001);
+        for (int interactive : { 0, 1 })
+        {
+          std::sort(ms[interactive].begin(), ms[interactive].end());
+          std::sort(cpu[interactive].begin(), cpu[interactive].end());
+          const Timing t{ ms[interactive][ms[interactive].size() / 2], ms[interactive].front(), ms[interactive].back(),
+            static_cast<int>(ms[interactive].size()), cpu[interactive][cpu[interactive].size() / 2] };
+          emit(MethodOf(backend), interactive ? "fixed, interactive (interleaved)" : "fixed, still (interleaved)",
+            false, interactive, -1, t, interactive ? factors : "1");
+        }
+      }
+      // The CPU backend on 1 and 2 threads, interleaved (vtkSMPTools::Initialize).
+      if (std::find(backends.begin(), backends.end(), vtkFiberSurfaceVolumeMapper::BACKEND_CPU) != backends.end())
+      {
+        b.Scene.Mapper->SetBackendToCPU();
+        std::vector<double> ms[2], cpu[2];
+        for (int f = -2; f < 2 * this->Frames; ++f)
+        {
+          const int threads = (f + 2) % 2 + 1;
+          vtkSMPTools::Initialize(threads);
+          camera->Azimuth(f % 4 < 2 ? 0.5 : -0.5);
+          const auto start = Clock::now();
+          const double cpuStart = ProcessCpuMilliseconds();
+          b.Scene.Render();
+          if (f >= 0)
+          {
+            ms[threads - 1].push_back(MillisecondsSince(start));
+            cpu[threads - 1].push_back(ProcessCpuMilliseconds() - cpuStart);
+          }
+        }
+        vtkSMPTools::Initialize(0);
+        for (int threads : { 1, 2 })
+        {
+          auto& m = ms[threads - 1];
+          auto& c = cpu[threads - 1];
+          std::sort(m.begin(), m.end());
+          std::sort(c.begin(), c.end());
+          emit("fiber_cpu", threads == 1 ? "fixed, 1 thread (interleaved)" : "fixed, 2 threads (interleaved)", false,
+            false, threads, { m[m.size() / 2], m.front(), m.back(), static_cast<int>(m.size()), c[c.size() / 2] }, "1");
+        }
       }
     }
     std::printf("\n");
@@ -875,52 +1005,106 @@ struct Suite
   // Edit latency and frame time against volume size (Molecular Orbital, fixed image).
   void EditRows(const std::vector<int>& sizes)
   {
-    std::printf("## Molecular Orbital, segment 0.25, %dx%d: polygon-edit latency and frame time against volume size\n\n",
+    std::printf("## Molecular Orbital, segment 0.25, %dx%d: polygon-edit latency, frame time and memory against volume size\n\n",
       this->Opt.Image, this->Opt.Image);
     std::printf("Edit: one vertex moves (vtkFiberPolygonSet::SetVertex), then one frame renders. \"edit CPU ms\" is the "
-                "work the edit triggers (SDF rebuild + upload, vtkFiberSurfaceVolumeMapper::GetLastDistanceFieldMilliseconds), "
-                "the quantity of Wu et al.'s Table 1; \"edit to frame end\" is the wall time from the change to the end of "
-                "the next frame; \"macrocell rebuilds\" counts macrocell grid builds during the edits (0: no per-voxel work).\n\n");
-    std::printf("| volume | voxels | ms median | ms min | ms max | first load: macrocell build ms | edit CPU ms (median) | edit to frame end ms (median) | macrocell rebuilds |\n");
-    std::printf("|---|---|---|---|---|---|---|---|---|\n");
+                "work the edit triggers (SDF rebuild + upload, or + the CPU caster's live flags: "
+                "vtkFiberSurfaceVolumeMapper::GetLastDistanceFieldMilliseconds), the quantity of Wu et al.'s Table 1; "
+                "\"edit to frame end\" is the wall time from the change to the end of the next frame; \"macrocell "
+                "rebuilds\" counts macrocell grid builds during the edits (0: no per-voxel work). \"memory\" is the "
+                "resident memory the first frame added (the packed float pair, 8 bytes per voxel, on both backends; "
+                "llvmpipe's copy of the 3D texture on the GPU backend; the macrocells; the CPU caster's live flags and "
+                "frame buffers).\n\n");
+    std::printf("| method | volume | voxels | ms median | ms min | ms max | first load: macrocell build ms | edit CPU ms (median) | "
+                "edit to frame end ms (median) | macrocell rebuilds | first frame added MiB |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
     Dataset orbital{ "Molecular Orbital", vtkFiberTestVolume::MOLECULAR_ORBITAL };
     for (int dims : sizes)
     {
-      BenchScene b(orbital, dims, this->Opt.Image);
-      Record r;
-      r.Section = "edit";
-      r.Method = "fiber_mapper";
-      b.FillRecord(r);
-      vtkFiberSurfaceVolumeMapper* mapper = b.Scene.Mapper;
-      r.Segment = mapper->GetSegmentSize();
-      r.Macrocell = mapper->GetMacrocellSize();
-      r.Refine = true;
-      r.Guaranteed = false;
-      const Timing t = TimeFrames(b.Scene, this->Frames, this->SlowMs);
-      r.SetTiming(t);
-      r.MacrocellBuildMs = mapper->GetLastMacrocellMilliseconds();
-      const int macrocellBuilds = mapper->GetMacrocellBuildCount();
-      const int edits = t.Frames >= 3 ? 3 : 1;
-      std::vector<double> cpu, frame;
-      for (int e = 0; e < edits; ++e)
+      for (int backend : this->Backends())
       {
-        double v[2];
-        b.Scene.Polygons->GetVertex(0, 0, v);
-        const auto start = Clock::now();
-        b.Scene.Polygons->SetVertex(0, 0, v[0] + (e % 2 ? -0.01 : 0.01), v[1]);
+        BenchScene b(orbital, dims, this->Opt.Image);
+        b.Scene.Source->Update();
+        Record r;
+        r.Section = "edit";
+        r.Method = MethodOf(backend);
+        b.FillRecord(r);
+        vtkFiberSurfaceVolumeMapper* mapper = b.Scene.Mapper;
+        mapper->SetBackend(backend);
+        r.Segment = mapper->GetSegmentSize();
+        r.Macrocell = mapper->GetMacrocellSize();
+        r.Refine = true;
+        r.Guaranteed = false;
+        const double before = ResidentMiB();
         b.Scene.Render();
-        frame.push_back(MillisecondsSince(start));
-        cpu.push_back(mapper->GetLastDistanceFieldMilliseconds());
+        r.MemoryMiB = ResidentMiB() - before;
+        const Timing t = TimeFrames(b.Scene, this->Frames, this->SlowMs);
+        r.SetTiming(t);
+        r.MacrocellBuildMs = mapper->GetLastMacrocellMilliseconds();
+        const int macrocellBuilds = mapper->GetMacrocellBuildCount();
+        const int edits = t.Frames >= 3 ? 3 : 1;
+        std::vector<double> cpu, frame;
+        for (int e = 0; e < edits; ++e)
+        {
+          double v[2];
+          b.Scene.Polygons->GetVertex(0, 0, v);
+          const auto start = Clock::now();
+          b.Scene.Polygons->SetVertex(0, 0, v[0] + (e % 2 ? -0.01 : 0.01), v[1]);
+          b.Scene.Render();
+          frame.push_back(MillisecondsSince(start));
+          cpu.push_back(mapper->GetLastDistanceFieldMilliseconds());
+        }
+        std::sort(cpu.begin(), cpu.end());
+        std::sort(frame.begin(), frame.end());
+        r.EditMs = cpu[cpu.size() / 2];
+        r.EditFrameMs = frame[frame.size() / 2];
+        r.EditMacrocellBuilds = mapper->GetMacrocellBuildCount() - macrocellBuilds;
+        this->Emit(r);
+        std::printf("| %s | %d^3 | %.1fM | %.1f | %.1f | %.1f | %.1f | %.2f | %.1f | %d | %.0f |\n", r.Method.c_str(), dims,
+          dims * static_cast<double>(dims) * dims / 1e6, r.MsMedian, r.MsMin, r.MsMax, r.MacrocellBuildMs, r.EditMs,
+          r.EditFrameMs, r.EditMacrocellBuilds, r.MemoryMiB);
       }
-      std::sort(cpu.begin(), cpu.end());
-      std::sort(frame.begin(), frame.end());
-      r.EditMs = cpu[cpu.size() / 2];
-      r.EditFrameMs = frame[frame.size() / 2];
-      r.EditMacrocellBuilds = mapper->GetMacrocellBuildCount() - macrocellBuilds;
-      this->Emit(r);
-      std::printf("| %d^3 | %.1fM | %.1f | %.1f | %.1f | %.1f | %.2f | %.1f | %d |\n", dims,
-        dims * static_cast<double>(dims) * dims / 1e6, r.MsMedian, r.MsMin, r.MsMax, r.MacrocellBuildMs, r.EditMs,
-        r.EditFrameMs, r.EditMacrocellBuilds);
+    }
+    std::printf("\n");
+  }
+
+  // Frame time of the CPU backend against volume size and image size (Molecular Orbital).
+  void ScalingRows(const std::vector<int>& sizes, const std::vector<int>& images)
+  {
+    std::printf("## CPU backend: frame time against volume size and image size (Molecular Orbital, 3 polygons, segment "
+                "0.25, median of %d frames)\n\n| volume |", this->Frames);
+    for (int image : images)
+    {
+      std::printf(" %dx%d ms |", image, image);
+    }
+    std::printf("\n|---|");
+    for (std::size_t k = 0; k < images.size(); ++k)
+    {
+      std::printf("---|");
+    }
+    std::printf("\n");
+    Dataset orbital{ "Molecular Orbital", vtkFiberTestVolume::MOLECULAR_ORBITAL };
+    for (int dims : sizes)
+    {
+      BenchScene b(orbital, dims, images.front());
+      b.Scene.Mapper->SetBackendToCPU();
+      std::printf("| %d^3 |", dims);
+      for (int image : images)
+      {
+        b.Scene.Window->SetSize(image, image);
+        Record r;
+        r.Section = "scaling";
+        r.Method = "fiber_cpu";
+        b.FillRecord(r);
+        r.Segment = b.Scene.Mapper->GetSegmentSize();
+        r.Macrocell = b.Scene.Mapper->GetMacrocellSize();
+        r.Refine = true;
+        r.Guaranteed = false;
+        r.SetTiming(TimeFrames(b.Scene, this->Frames, this->SlowMs));
+        this->Emit(r);
+        std::printf(" %.1f |", r.MsMedian);
+      }
+      std::printf("\n");
     }
     std::printf("\n");
   }
@@ -1048,7 +1232,7 @@ struct Suite
       }
     }
     std::printf("\n| edit goal | volume | edit CPU ms | <= 5 ms |\n|---|---|---|---|\n");
-    const Record* previous = nullptr;
+    std::map<std::string, const Record*> previous; // per method
     std::vector<std::string> scaling;
     for (const Record& r : this->Records)
     {
@@ -1056,16 +1240,17 @@ struct Suite
       {
         continue;
       }
-      std::printf("| edit | %d^3 | %.2f | %s |\n", r.Dims[0], r.EditMs, r.EditMs <= 5.0 ? "met" : "missed");
-      if (previous)
+      std::printf("| edit (%s) | %d^3 | %.2f | %s |\n", r.Method.c_str(), r.Dims[0], r.EditMs,
+        r.EditMs <= 5.0 ? "met" : "missed");
+      if (const Record* p = previous[r.Method])
       {
-        const double ratio = r.MsMedian / previous->MsMedian;
-        scaling.push_back(Format("| %g^3 -> %g^3 | %.2f | ", previous->Dims[0], r.Dims[0], ratio) +
-          (ratio <= 1.5 ? "met |" : "missed |"));
+        const double ratio = r.MsMedian / p->MsMedian;
+        scaling.push_back(Format("| %g^3 -> %g^3 | ", p->Dims[0], r.Dims[0]) + r.Method +
+          Format(" | %.2f | ", ratio) + (ratio <= 1.5 ? "met |" : "missed |"));
       }
-      previous = &r;
+      previous[r.Method] = &r;
     }
-    std::printf("\n| scaling goal | frame time ratio at 8x voxels | <= 1.5x |\n|---|---|---|\n");
+    std::printf("\n| scaling goal | method | frame time ratio at 8x voxels | <= 1.5x |\n|---|---|---|---|\n");
     for (const std::string& row : scaling)
     {
       std::printf("%s\n", row.c_str());
@@ -1117,6 +1302,16 @@ int main(int argc, char* argv[])
     {
       opt.Frames = std::max(1, std::atoi(argv[++i]));
     }
+    else if (arg == "--backend" && i + 1 < argc)
+    {
+      const std::string name = argv[++i];
+      if (name != "gpu" && name != "cpu" && name != "both")
+      {
+        std::cerr << "FiberRenderBenchmark: --backend takes gpu, cpu or both, not " << name << "\n";
+        return 2;
+      }
+      opt.BackendNames = name == "both" ? std::vector<std::string>{ "gpu", "cpu" } : std::vector<std::string>{ name };
+    }
     else if (arg == "--still-only")
     {
       opt.StillOnly = true;
@@ -1128,7 +1323,8 @@ int main(int argc, char* argv[])
     else
     {
       std::cerr << "usage: FiberRenderBenchmark [--quick] [--json FILE] [--image N] [--section fiber|stock|edit|frame]... "
-                   "[--dataset NAME]... [--segments S1,S2,...] [--frames N] [--dims N] [--still-only]\n";
+                   "[--dataset NAME]... [--segments S1,S2,...] [--frames N] [--dims N] [--still-only] "
+                   "[--backend gpu|cpu|both]\n";
       return arg == "--help" ? 0 : 1;
     }
   }
@@ -1185,7 +1381,7 @@ int main(int argc, char* argv[])
   {
     std::printf("## Fiber surface mapper: speed against error (reference: CPU tracer, step %g voxel; test presets %d^3)\n\n",
       step, presetDims);
-    PrintErrorHeader("mode | filter | segment (voxel) | refinement | macrocell", "---|---|---|---|---|");
+    PrintErrorHeader("method | mode | filter | segment (voxel) | refinement | macrocell", "---|---|---|---|---|---|");
     for (const Dataset& d : datasets)
     {
       if (!opt.WantsDataset(d.Name))
@@ -1261,6 +1457,11 @@ int main(int argc, char* argv[])
   if (opt.Wants("edit"))
   {
     suite.EditRows(opt.Quick ? std::vector<int>{ 16, 32 } : std::vector<int>{ 64, 128, 256, 512 });
+  }
+  if (opt.Wants("scaling") && std::find(opt.BackendNames.begin(), opt.BackendNames.end(), "cpu") != opt.BackendNames.end())
+  {
+    suite.ScalingRows(opt.Quick ? std::vector<int>{ 16, 32 } : std::vector<int>{ 64, 128, 256, 512 },
+      opt.Quick ? std::vector<int>{ 32, 64 } : std::vector<int>{ 192, 400, 800 });
   }
   suite.PrintGoals();
   std::printf("OpenGL renderer: %s\n\n", GLRenderer.c_str());

@@ -39,8 +39,10 @@ REQUIRED = {
     "false_px_frac": (NUMBER, True),
     "edit_ms": (NUMBER, True),
 }
-METHODS = {"fiber_mapper", "stock_2dtf"}
-SECTIONS = {"fiber", "stock", "edit"}
+METHODS = {"fiber_mapper", "fiber_cpu", "stock_2dtf"}
+SECTIONS = {"fiber", "stock", "edit", "scaling", "frame"}
+# Every run with all default sections has these (frame is opt-in).
+REQUIRED_SECTIONS = {"fiber", "stock", "edit", "scaling"}
 
 
 def check_record(number, record, errors):
@@ -104,7 +106,7 @@ def check_file(path):
     sections = {r.get("section") for r in records}
     for m in sorted(METHODS - methods):
         errors.append("no record of method %s" % m)
-    for s in sorted(SECTIONS - sections):
+    for s in sorted(REQUIRED_SECTIONS - sections):
         errors.append("no record of section %s" % s)
     interps = {r.get("interp") for r in records if r.get("section") == "fiber"}
     if not {"linear", "bspline"} <= interps:

@@ -721,12 +721,17 @@ void vtkFiberSurfaceVolumeMapper::UpdateSharedData()
   if (in.MacrocellRanges.empty() || packed->GetMTime() != in.MacrocellPairTime ||
     in.MacrocellSizeBuilt != this->MacrocellSize || in.Layout.Halo != halo)
   {
+    // Seconds for large volumes: the mapper is a vtkAlgorithm, so progress observers (a
+    // representation, a progress bar) see it.
     const auto start = std::chrono::steady_clock::now();
+    this->UpdateProgress(0.0);
     in.Layout = fibersurfaces::MacrocellLayout::Make(in.Dims, this->MacrocellSize, halo);
     in.MacrocellRanges.assign(4 * in.Layout.NumberOfMacrocells(), 0.0f);
     fibersurfaces::ComputeMacrocellRanges(packed->GetPointer(0), in.Layout, in.MacrocellRanges.data());
+    this->UpdateProgress(0.5);
     in.MacrocellSpeeds.assign(in.Layout.NumberOfMacrocells(), 0.0f);
     fibersurfaces::ComputeMacrocellSpeedBounds(packed->GetPointer(0), in.Layout, in.MacrocellSpeeds.data());
+    this->UpdateProgress(1.0);
     in.MacrocellPairTime = packed->GetMTime();
     in.MacrocellSizeBuilt = this->MacrocellSize;
     ++in.MacrocellVersion;
@@ -884,9 +889,12 @@ void vtkFiberSurfaceVolumeMapper::PreparePolygons()
   in.WarnedPolygonsTime = polygons->GetMTime();
   if (total > MaximumNumberOfPolygons && warn)
   {
+    const std::string leftOut = total - 1 == MaximumNumberOfPolygons
+      ? "polygon " + std::to_string(MaximumNumberOfPolygons) + " is"
+      : "polygons " + std::to_string(MaximumNumberOfPolygons) + " to " + std::to_string(total - 1) + " are";
     vtkWarningMacro(<< total << " control polygons given; this mapper draws at most "
-                    << MaximumNumberOfPolygons << ", polygons " << MaximumNumberOfPolygons
-                    << " to " << total - 1 << " are not drawn.");
+                    << MaximumNumberOfPolygons << " (0 to " << MaximumNumberOfPolygons - 1 << "), "
+                    << leftOut << " not drawn.");
   }
   in.PolygonCount = std::min(total, MaximumNumberOfPolygons);
   // Vertices of every drawn polygon, normalised: open polylines need them for the chord

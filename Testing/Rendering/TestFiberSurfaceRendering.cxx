@@ -6,6 +6,7 @@
 #include "FiberTestHelpers.h"
 
 #include "vtkActor.h"
+#include "vtkCallbackCommand.h"
 #include "vtkCellData.h"
 #include "vtkLight.h"
 #include "vtkLookupTable.h"
@@ -173,10 +174,21 @@ TEST(FiberSurfaceRendering, EditsCostOnlyWhatTheyChange)
   EXPECT_EQ(scene.Mapper->GetMTime(), mapperTime);
   EXPECT_EQ(scene.Volume->GetShaderProperty()->GetShaderMTime(), shaderTime);
 
-  // New data: the macrocells are rebuilt.
+  // New data: the macrocells are rebuilt, with progress from 0 to 1 (the mapper is a
+  // vtkAlgorithm: ParaView's progress observers see it).
+  std::vector<double> progress;
+  vtkNew<vtkCallbackCommand> progressObserver;
+  progressObserver->SetClientData(&progress);
+  progressObserver->SetCallback([](vtkObject*, unsigned long, void* data, void* call) {
+    static_cast<std::vector<double>*>(data)->push_back(*static_cast<double*>(call));
+  });
+  scene.Mapper->AddObserver(vtkCommand::ProgressEvent, progressObserver);
   scene.Source->SetDimensions(24, 24, 24);
   scene.Render();
   EXPECT_EQ(scene.Mapper->GetMacrocellBuildCount(), macrocells + 1);
+  ASSERT_GE(progress.size(), 2u);
+  EXPECT_EQ(progress.front(), 0.0);
+  EXPECT_EQ(progress.back(), 1.0);
 }
 
 TEST(FiberSurfaceRendering, SkippingNeverChangesTheSurface)
@@ -322,6 +334,11 @@ TEST(FiberSurfaceRendering, BadInputIsReportedAndNothingIsDrawn)
   scene.Render();
   EXPECT_TRUE(scene.Mapper->GetLastInputValid());
   EXPECT_TRUE(messages->WarningContains("polygons 4 to 5 are not drawn"));
+  // One too many: the one left out is named alone.
+  scene.Polygons->RemovePolygon(5);
+  scene.Render();
+  EXPECT_TRUE(messages->WarningContains("5 control polygons given; this mapper draws at most 4 (0 to 3), "
+                                        "polygon 4 is not drawn"));
 
   // An invalid polygon is reported (through the mapper) and simply not drawn.
   const double line[] = { -0.5, 0.0, 0.0, 0.0, 0.5, 0.0 };

@@ -161,6 +161,192 @@ void ComputeRanges(const T* pair, const MacrocellLayout& layout, T* out)
 }
 }
 
+int SubcellGrid::DefaultSplit(int cellSize)
+{
+  for (int split : { 4, 2 })
+  {
+    if (cellSize % split == 0 && cellSize / split >= 2)
+    {
+      return split;
+    }
+  }
+  return 1;
+}
+
+namespace
+{
+/// Code of a lower bound v in [lo, hi]: the largest whose decoded value is <= v.
+std::uint8_t EncodeLower(float lo, float hi, float v)
+{
+  int q = hi > lo ? static_cast<int>((v - lo) / (hi - lo) * 255.0f) : 0;
+  q = std::min(255, std::max(0, q + 1));
+  while (q > 0 && SubcellGrid::Decode(lo, hi, q) > v)
+  {
+    --q;
+  }
+  return static_cast<std::uint8_t>(q);
+}
+
+/// Code of an upper bound v in [lo, hi]: the smallest whose decoded value is >= v.
+std::uint8_t EncodeUpper(float lo, float hi, float v)
+{
+  int q = hi > lo ? static_cast<int>((v - lo) / (hi - lo) * 255.0f) : 0;
+  q = std::min(255, std::max(0, q - 1));
+  while (q < 255 && SubcellGrid::Decode(lo, hi, q) < v)
+  {
+    ++q;
+  }
+  return static_cast<std::uint8_t>(q);
+}
+
+struct SubBox
+{
+  float Lo1, Hi1, Lo2, Hi2;
+  bool NoData;
+  static SubBox Empty()
+  {
+    const float inf = std::numeric_limits<float>::infinity();
+    return { inf, -inf, inf, -inf, false };
+  }
+  void Add(float a, float b)
+  {
+    // One comparison per select: NaN never enters a bound.
+    this->Lo1 = a < this->Lo1 ? a : this->Lo1;
+    this->Hi1 = a > this->Hi1 ? a : this->Hi1;
+    this->Lo2 = b < this->Lo2 ? b : this->Lo2;
+    this->Hi2 = b > this->Hi2 ? b : this->Hi2;
+    this->NoData = this->NoData || a != a || b != b;
+  }
+  void Merge(const SubBox& o)
+  {
+    this->Lo1 = std::min(this->Lo1, o.Lo1);
+    this->Hi1 = std::max(this->Hi1, o.Hi1);
+    this->Lo2 = std::min(this->Lo2, o.Lo2);
+    this->Hi2 = std::max(this->Hi2, o.Hi2);
+    this->NoData = this->NoData || o.NoData;
+  }
+};
+}
+
+void ComputeSubcellGrid(const float* pair, const MacrocellLayout& layout, int split, SubcellGrid& out)
+{
+  if (split < 1 || split > 4 || layout.CellSize % split != 0)
+  {
+    split = 1;
+  }
+  out.Layout = layout;
+  out.Split = split;
+  const std::size_t cells = layout.NumberOfMacrocells();
+  const int per = split * split * split;
+  out.Boxes.assign(4 * cells, 0.0f);
+  out.Codes.assign(4 * cells * per, 0);
+  out.NoData.assign(cells, 0);
+  const MacrocellLayout sub = MacrocellLayout::Make(layout.PointDims, layout.CellSize / split, layout.Halo);
+  const std::size_t sy = 2 * static_cast<std::size_t>(layout.PointDims[0]);
+  const std::size_t sz = sy * static_cast<std::size_t>(layout.PointDims[1]);
+  vtkSMPTools::For(0, layout.Cells[2], [&](vtkIdType zBegin, vtkIdType zEnd) {
+    // Separable per macrocell: boxes of the subcells' x ranges per point row, merged over
+    // the subcells' y ranges, then over their z ranges.
+    std::vector<SubBox> rows, planes;
+    for (vtkIdType mz = zBegin; mz < zEnd; ++mz)
+    {
+      for (int my = 0; my < layout.Cells[1]; ++my)
+      {
+        for (int mx = 0; mx < layout.Cells[0]; ++mx)
+        {
+          const int m3[3] = { mx, my, static_cast<int>(mz) };
+          int first[3][4], last[3][4], lo[3], hi[3];
+          for (int a = 0; a < 3; ++a)
+          {
+            for (int f = 0; f < split; ++f)
+            {
+              sub.PointRange(a, m3[a] * split + f, &first[a][f], &last[a][f]);
+            }
+            lo[a] = first[a][0];
+            hi[a] = last[a][0];
+            for (int f = 1; f < split; ++f)
+            {
+              lo[a] = std::min(lo[a], first[a][f]);
+              hi[a] = std::max(hi[a], last[a][f]);
+            }
+          }
+          const int ly = hi[1] - lo[1] + 1, lz = hi[2] - lo[2] + 1;
+          rows.assign(static_cast<std::size_t>(lz) * ly * split, SubBox::Empty());
+          for (int z = lo[2]; z <= hi[2]; ++z)
+          {
+            for (int y = lo[1]; y <= hi[1]; ++y)
+            {
+              const float* row = pair + z * sz + y * sy;
+              SubBox* dst = &rows[(static_cast<std::size_t>(z - lo[2]) * ly + (y - lo[1])) * split];
+              for (int f = 0; f < split; ++f)
+              {
+                for (int x = first[0][f]; x <= last[0][f]; ++x)
+                {
+                  dst[f].Add(row[2 * x], row[2 * x + 1]);
+                }
+              }
+            }
+          }
+          planes.assign(static_cast<std::size_t>(lz) * split * split, SubBox::Empty());
+          for (int z = 0; z < lz; ++z)
+          {
+            for (int fy = 0; fy < split; ++fy)
+            {
+              for (int y = first[1][fy]; y <= last[1][fy]; ++y)
+              {
+                for (int fx = 0; fx < split; ++fx)
+                {
+                  planes[(static_cast<std::size_t>(z) * split + fy) * split + fx].Merge(
+                    rows[(static_cast<std::size_t>(z) * ly + (y - lo[1])) * split + fx]);
+                }
+              }
+            }
+          }
+          SubBox boxes[64];
+          SubBox all = SubBox::Empty();
+          for (int fz = 0; fz < split; ++fz)
+          {
+            for (int s = 0; s < split * split; ++s)
+            {
+              SubBox box = SubBox::Empty();
+              for (int z = first[2][fz]; z <= last[2][fz]; ++z)
+              {
+                box.Merge(planes[static_cast<std::size_t>(z - lo[2]) * split * split + s]);
+              }
+              boxes[fz * split * split + s] = box;
+              all.Merge(box);
+            }
+          }
+          const std::size_t m = (static_cast<std::size_t>(mz) * layout.Cells[1] + my) * layout.Cells[0] + mx;
+          float* b = &out.Boxes[4 * m];
+          b[0] = all.Lo1;
+          b[1] = all.Hi1;
+          b[2] = all.Lo2;
+          b[3] = all.Hi2;
+          std::uint64_t noData = 0;
+          std::uint8_t* q = &out.Codes[4 * m * per];
+          for (int s = 0; s < per; ++s, q += 4)
+          {
+            const SubBox& box = boxes[s];
+            noData |= box.NoData ? (std::uint64_t(1) << s) : 0;
+            if (!(box.Lo1 <= box.Hi1 && box.Lo2 <= box.Hi2))
+            {
+              q[0] = q[2] = 255;
+              q[1] = q[3] = 0;
+              continue;
+            }
+            q[0] = EncodeLower(all.Lo1, all.Hi1, box.Lo1);
+            q[1] = EncodeUpper(all.Lo1, all.Hi1, box.Hi1);
+            q[2] = EncodeLower(all.Lo2, all.Hi2, box.Lo2);
+            q[3] = EncodeUpper(all.Lo2, all.Hi2, box.Hi2);
+          }
+          out.NoData[m] = noData;
+        }
+      }
+    }
+  });
+}
+
 void ComputeMacrocellRanges(const float* pair, const MacrocellLayout& layout, float* out)
 {
   ComputeRanges(pair, layout, out);

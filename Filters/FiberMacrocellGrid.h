@@ -20,6 +20,8 @@
 #include "FiberSurfacesFiltersModule.h" // for export macro
 
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 namespace fibersurfaces
 {
@@ -61,6 +63,66 @@ FIBERSURFACESFILTERS_EXPORT void ComputeMacrocellRanges(
  */
 FIBERSURFACESFILTERS_EXPORT void ComputeMacrocellSpeedBounds(
   const float* pair, const MacrocellLayout& layout, float* out);
+
+/**
+ * Each macrocell of a layout split into Split^3 subcells of edge CellSize / Split, each with
+ * the range box of its points (its own voxels, the forward neighbour points and the halo, as
+ * a macrocell of that edge) stored in 8 bits per bound within its macrocell's box and rounded
+ * outwards, so that every value a sample inside the subcell can interpolate lies in the
+ * decoded box; and per subcell whether one of its points has no data (NaN in either field).
+ * 4 bytes per subcell: with subcells of 2 voxels, 1/16 of the packed pair.
+ *
+ * Built once per data change, like the macrocell ranges; a renderer that knows the polygons
+ * tests the subcells of the macrocells it reaches (the fast CPU caster's finer empty-space
+ * skipping), so that an edit does no work per subcell.
+ */
+struct FIBERSURFACESFILTERS_EXPORT SubcellGrid
+{
+  MacrocellLayout Layout; // the macrocells
+  int Split = 1;          // subcells per macrocell edge
+  /// Per macrocell, the union of its subcells' boxes (min1, max1, min2, max2): the box of
+  /// ComputeMacrocellRanges; (+inf, -inf) where it has no data at all.
+  std::vector<float> Boxes;
+  /// Per subcell, macrocell-major (subcells x fastest within a macrocell), the codes of
+  /// (min1, max1, min2, max2): min codes 255 and max codes 0 for a subcell without data.
+  std::vector<std::uint8_t> Codes;
+  /// Per macrocell, bit (z * Split + y) * Split + x set where that subcell has a point
+  /// without data; Split <= 4, so 64 bits hold them.
+  std::vector<std::uint64_t> NoData;
+
+  /// The largest split of 4, 2 or 1 that divides `cellSize` into subcells of at least 2 voxels.
+  static int DefaultSplit(int cellSize);
+  int SubcellSize() const { return this->Layout.CellSize / this->Split; }
+  int SubcellsPerMacrocell() const { return this->Split * this->Split * this->Split; }
+  std::size_t MemoryBytes() const
+  {
+    return this->Boxes.size() * sizeof(float) + this->Codes.size() + this->NoData.size() * sizeof(std::uint64_t);
+  }
+  /// Decodes code `q` of a bound between lo and hi (the macrocell's bounds of that field).
+  static float Decode(float lo, float hi, int q)
+  {
+    return q >= 255 ? hi : lo + static_cast<float>(q) * ((hi - lo) * (1.0f / 255.0f));
+  }
+  /// The decoded box (min1, max1, min2, max2) of subcell s of macrocell m; min > max where
+  /// the subcell has no data.
+  void SubcellBox(std::size_t m, int s, float box[4]) const
+  {
+    const float* b = &this->Boxes[4 * m];
+    const std::uint8_t* q = &this->Codes[4 * (m * this->SubcellsPerMacrocell() + s)];
+    box[0] = Decode(b[0], b[1], q[0]);
+    box[1] = Decode(b[0], b[1], q[1]);
+    box[2] = Decode(b[2], b[3], q[2]);
+    box[3] = Decode(b[2], b[3], q[3]);
+  }
+};
+
+/**
+ * Builds `out` for `layout` (its CellSize must be a multiple of `split`, split in 1..4; else
+ * split 1 is used) from `pair` (as for ComputeMacrocellRanges). Multithreaded over
+ * macrocell z slabs with vtkSMPTools; O(points).
+ */
+FIBERSURFACESFILTERS_EXPORT void ComputeSubcellGrid(
+  const float* pair, const MacrocellLayout& layout, int split, SubcellGrid& out);
 } // namespace fibersurfaces
 
 #endif

@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -52,6 +53,16 @@ struct Frame
   int Cells[3] = { 1, 1, 1 };
   const std::uint8_t* LiveMask = nullptr;
   const float* Speeds = nullptr;
+  // Subcells (FiberMacrocellGrid.h SubcellGrid): finer empty-space skipping in the live
+  // macrocells of fixed steps, their must-sample bits computed on first use after each edit.
+  const SubcellGrid* Subcells = nullptr;
+  bool SubcellSkipping = false;
+  int Split = 1;
+  float SubcellSize = 1.0f;
+  std::uint8_t OpenPolygons = 0; // bits of the open polylines
+  std::atomic<std::uint64_t>* SubcellMust = nullptr;
+  std::atomic<std::uint32_t>* SubcellStamp = nullptr;
+  std::uint32_t Epoch = 0;
 
   // Polygons (normalised range space) and their signed distance planes (RGBA per texel).
   int PolygonCount = 0;
@@ -161,6 +172,68 @@ struct Frame
 #endif
   }
 
+  /// The shader's fiberLive on a range box (min1, max1, min2, max2), per polygon: a
+  /// 1-Lipschitz distance cannot reach the boundary from the box centre when it exceeds the
+  /// half diagonal; the margin of two texels covers the bilinear lookup's error (and so exact
+  /// distances too). Empty boxes (only NaN) never are live.
+  std::uint8_t LiveBits(const float box[4]) const
+  {
+    const float lo[2] = { box[0], box[2] };
+    const float hi[2] = { box[1], box[3] };
+    if (!(lo[0] <= hi[0] && lo[1] <= hi[1]))
+    {
+      return 0;
+    }
+    const float centre[2] = { 0.5f * (lo[0] + hi[0]), 0.5f * (lo[1] + hi[1]) };
+    const float clamped[2] = { std::min(std::max(centre[0], 0.0f), 1.0f), std::min(std::max(centre[1], 0.0f), 1.0f) };
+    const float reach = 0.5f * std::hypot(hi[0] - lo[0], hi[1] - lo[1]) +
+      std::hypot(centre[0] - clamped[0], centre[1] - clamped[1]) + 2.0f * this->Texel;
+    float d[MaxPolygons];
+    this->Lookup(clamped, d);
+    std::uint8_t bits = 0;
+    for (int p = 0; p < this->PolygonCount; ++p)
+    {
+      if (std::abs(d[p]) <= reach)
+      {
+        bits |= static_cast<std::uint8_t>(1u << p);
+      }
+    }
+    return bits;
+  }
+
+  /// The subcells of live macrocell m whose grid samples the march must take: those a drawn
+  /// polygon live in m may cross, and those with no-data points (a skipped no-data sample
+  /// would join brackets that the shader keeps apart); all of them where an open polyline is
+  /// live (a chord between samples in different subcells may meet it). Computed on the first
+  /// visit after each edit, by whichever thread gets there first.
+  std::uint64_t MustSample(std::size_t m) const
+  {
+    if (this->SubcellStamp[m].load(std::memory_order_acquire) == this->Epoch)
+    {
+      return this->SubcellMust[m].load(std::memory_order_relaxed);
+    }
+    const int count = this->Subcells->SubcellsPerMacrocell();
+    const std::uint64_t all = count >= 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << count) - 1;
+    const std::uint8_t coarse = this->LiveMask[m];
+    std::uint64_t bits = all;
+    if ((coarse & this->OpenPolygons) == 0)
+    {
+      bits = this->Subcells->NoData[m];
+      for (int sub = 0; sub < count; ++sub)
+      {
+        float box[4];
+        this->Subcells->SubcellBox(m, sub, box);
+        if ((this->LiveBits(box) & coarse) != 0)
+        {
+          bits |= std::uint64_t(1) << sub;
+        }
+      }
+    }
+    this->SubcellMust[m].store(bits, std::memory_order_relaxed);
+    this->SubcellStamp[m].store(this->Epoch, std::memory_order_release);
+    return bits;
+  }
+
   /// Exact signed distance of u to polygon p (the shader's fiberExactDistance).
   float ExactDistance(int p, const float u[2]) const
   {
@@ -198,13 +271,33 @@ struct Frame
   void Distances(const float u[2], float d[MaxPolygons]) const
   {
     this->Lookup(u, d);
-    if (this->Exact)
+    if (!this->Exact)
     {
-      for (int p = 0; p < this->PolygonCount; ++p)
-      {
-        d[p] = this->Refined(p, d[p], u);
-      }
+      return;
     }
+#if defined(__SSE2__)
+    // Refined() on the 4 lanes at once: the lookup less 1.5 texels with its sign (the same
+    // bits as Sign(l) * (|l| - 1.5 texel)), and exact distances only in the lanes within 2
+    // texels of a boundary (rare: most samples are farther).
+    const __m128 l = _mm_loadu_ps(d);
+    const __m128 signBit = _mm_set1_ps(-0.0f);
+    const __m128 magnitude = _mm_andnot_ps(signBit, l);
+    const __m128 offset = _mm_sub_ps(magnitude, _mm_set1_ps(1.5f * this->Texel));
+    _mm_storeu_ps(d, _mm_or_ps(offset, _mm_and_ps(l, signBit)));
+    unsigned near = static_cast<unsigned>(_mm_movemask_ps(_mm_cmplt_ps(magnitude, _mm_set1_ps(2.0f * this->Texel)))) &
+      ((1u << this->PolygonCount) - 1u);
+    while (near != 0)
+    {
+      const int p = __builtin_ctz(near);
+      near &= near - 1;
+      d[p] = this->ExactDistance(p, u);
+    }
+#else
+    for (int p = 0; p < this->PolygonCount; ++p)
+    {
+      d[p] = this->Refined(p, d[p], u);
+    }
+#endif
   }
 
   float Distance(int p, const float u[2]) const
@@ -524,6 +617,101 @@ struct FastCompositor
   }
 };
 
+/**
+ * Fixed steps in live macrocell m (cell index `cell`) over [tIn, tOut]: the grid samples the
+ * plain march takes there (RayMarch::March), less those whose brackets stay in subcells no
+ * polygon can cross. A bracket touches a must-sample subcell only if both its ends lie within
+ * a segment of it along the ray, so the samples within a segment (and a rounding margin) of
+ * the must-sample subcells are kept: a claim. Claims reach into the neighbouring macrocells:
+ * `pending` is where the previous live macrocell's last claim ends (returned for the next),
+ * and the last grid sample of every macrocell is kept for a claim of the next one. Every
+ * bracket in which a boundary can be crossed is then the plain march's, with the same
+ * samples at its ends; those skipped lie in brackets with no sign change (every subcell
+ * they cross is farther from each boundary than the live test's reach).
+ */
+template <typename March>
+float MarchSubcells(const Frame& f, March& march, std::size_t m, const float cell[3], const float q0[3],
+  const float dir[3], const float inv[3], float tIn, float tOut, float speed, float pending)
+{
+  march.Enter(tIn);
+  const float margin = f.Policy.Segment + 1e-3f;
+  const std::uint64_t must = f.MustSample(m);
+  const int split = f.Split;
+  const int count = split * split * split;
+  const std::uint64_t all = count >= 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << count) - 1;
+  float k = march.FirstGridIndexAfter(tIn);
+  if (must == all)
+  {
+    march.MarchGrid(k, tOut, speed);
+    return tOut + margin;
+  }
+  if (pending > tIn)
+  {
+    k = march.MarchGrid(k, std::min(pending, tOut), speed);
+  }
+  float claimEnd = -std::numeric_limits<float>::infinity();
+  auto claim = [&](float x, float y) {
+    claimEnd = y + margin;
+    k = march.MarchGrid(std::max(k, march.FirstGridIndexAfter(x - margin)), std::min(claimEnd, tOut), speed);
+  };
+  if (must != 0)
+  {
+    // The subcell DDA inside the macrocell.
+    const float n = f.SubcellSize;
+    int sub[3], first[3], step[3];
+    float tNext[3], tDelta[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      first[a] = static_cast<int>(cell[a]) * split;
+      const float x = (q0[a] + tIn * dir[a]) / n;
+      const int s = x > 0.0f ? static_cast<int>(x) : 0; // floor, clamped below at 0
+      sub[a] = std::min(std::max(s, first[a]), first[a] + split - 1);
+      step[a] = dir[a] > 0.0f ? 1 : -1;
+      tNext[a] = (static_cast<float>(sub[a] + (dir[a] > 0.0f ? 1 : 0)) * n - q0[a]) * inv[a];
+      tDelta[a] = n * std::abs(inv[a]);
+    }
+    float t = tIn;
+    float runStart = -1.0f, runEnd = -1.0f;
+    for (int i = 0; i < 3 * split + 3; ++i)
+    {
+      const float exit = std::min(std::min(tNext[0], tNext[1]), std::min(tNext[2], tOut));
+      const int bit = ((sub[2] - first[2]) * split + (sub[1] - first[1])) * split + (sub[0] - first[0]);
+      if ((must >> bit) & 1u)
+      {
+        runStart = runStart < 0.0f ? t : runStart;
+        runEnd = exit;
+      }
+      else if (runStart >= 0.0f)
+      {
+        claim(runStart, runEnd);
+        runStart = -1.0f;
+      }
+      if (exit >= tOut)
+      {
+        break;
+      }
+      const int axis = (tNext[0] <= tNext[1] && tNext[0] <= tNext[2]) ? 0 : (tNext[1] <= tNext[2] ? 1 : 2);
+      sub[axis] += step[axis];
+      tNext[axis] += tDelta[axis];
+      t = exit;
+      if (sub[axis] < first[axis] || sub[axis] >= first[axis] + split)
+      {
+        // Rounding left the macrocell before tOut: the rest of it is must-sample.
+        runStart = runStart < 0.0f ? t : runStart;
+        runEnd = tOut;
+        break;
+      }
+    }
+    if (runStart >= 0.0f)
+    {
+      claim(runStart, runEnd);
+    }
+  }
+  // The last grid sample at or before tOut, for a claim of the next macrocell.
+  march.MarchGrid(std::max(k, march.FirstGridIndexAfter(tOut) - 1.0f), tOut, speed);
+  return claimEnd;
+}
+
 /// The 3D DDA over the macrocells between tStart and tEnd (the shader's fiberTraverse).
 template <typename March>
 void TraverseMacrocells(const Frame& f, March& march, const float q0[3], const float dir[3], float tStart, float tEnd)
@@ -541,6 +729,7 @@ void TraverseMacrocells(const Frame& f, March& march, const float q0[3], const f
     tDelta[a] = n * std::abs(inv[a]);
   }
   float tIn = tStart;
+  float pending = -std::numeric_limits<float>::infinity();
   for (int i = 0; i < 100000; ++i)
   {
     const float tOut = std::min(std::min(tNext[0], tNext[1]), std::min(tNext[2], tEnd));
@@ -549,11 +738,22 @@ void TraverseMacrocells(const Frame& f, March& march, const float q0[3], const f
         static_cast<std::size_t>(f.Cells[1]) * static_cast<std::size_t>(cell[2]));
     if (!f.SkipEmpty || f.LiveMask[m] != 0)
     {
-      march.March(tIn, tOut, f.Speeds[m]);
+      // Fixed steps skip samples by distance (RayMarch::MarchGrid) only where all have data.
+      const bool noData = f.Subcells->NoData[m] != 0;
+      const float speed = !f.Policy.Guaranteed && noData ? std::numeric_limits<float>::infinity() : f.Speeds[m];
+      if (f.SubcellSkipping)
+      {
+        pending = MarchSubcells(f, march, m, cell, q0, dir, inv, tIn, tOut, speed, pending);
+      }
+      else
+      {
+        march.March(tIn, tOut, speed);
+      }
     }
     else
     {
       march.Interrupt(tIn);
+      pending = -std::numeric_limits<float>::infinity();
     }
     if (march.Done() || tOut >= tEnd)
     {
@@ -734,6 +934,12 @@ struct FiberRayCaster::Internals
   std::vector<float> Speeds;
   std::vector<std::uint8_t> LiveMask;
   bool LiveDirty = true;
+  SubcellGrid Subcells; // from the volume, once per data change
+  bool SubcellsDirty = true;
+  // Per macrocell, the subcells' must-sample bits and the epoch they were computed in.
+  std::unique_ptr<std::atomic<std::uint64_t>[]> SubcellMust;
+  std::unique_ptr<std::atomic<std::uint32_t>[]> SubcellStamp;
+  std::uint32_t Epoch = 0;
   double LiveFraction = 0.0;
 
   std::vector<Polygon> Polygons;
@@ -766,6 +972,7 @@ bool FiberRayCaster::SetVolume(const float* pair, const int dims[3])
   {
     in.Dims[a] = ok ? dims[a] : 0;
   }
+  in.SubcellsDirty = true;
   return ok;
 }
 
@@ -777,6 +984,7 @@ void FiberRayCaster::SetMacrocells(const MacrocellLayout& layout, const float* r
   in.Ranges.assign(ranges, ranges + 4 * cells);
   in.Speeds.assign(speeds, speeds + cells);
   in.LiveDirty = true;
+  in.SubcellsDirty = true;
 }
 
 void FiberRayCaster::BuildMacrocells(int cellSize, int halo)
@@ -792,6 +1000,7 @@ void FiberRayCaster::BuildMacrocells(int cellSize, int halo)
   ComputeMacrocellRanges(in.Pair, this->Layout, in.Ranges.data());
   ComputeMacrocellSpeedBounds(in.Pair, this->Layout, in.Speeds.data());
   in.LiveDirty = true;
+  in.SubcellsDirty = true;
 }
 
 void FiberRayCaster::SetPolygons(const std::vector<Polygon>& polygons)
@@ -911,41 +1120,18 @@ double FiberRayCaster::UpdateLiveCells()
     Frame f;
     f.Sdf = in.Sdf.data();
     f.Resolution = in.Resolution;
-    const float texel = 1.0f / static_cast<float>(in.Resolution);
+    f.Texel = 1.0f / static_cast<float>(in.Resolution);
+    f.PolygonCount = polygons;
     const float* ranges = in.Ranges.data();
     std::uint8_t* mask = in.LiveMask.data();
-    // The shader's fiberLive: a 1-Lipschitz distance cannot reach the boundary from the box
-    // centre when it exceeds the half diagonal; the margin of two texels covers the bilinear
-    // lookup's error (and so exact distances too). Empty boxes (only NaN) never are live.
     vtkSMPTools::For(0, static_cast<vtkIdType>(cells), [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType m = begin; m < end; ++m)
       {
-        const float* box = ranges + 4 * m;
-        const float lo[2] = { box[0], box[2] };
-        const float hi[2] = { box[1], box[3] };
-        if (!(lo[0] <= hi[0] && lo[1] <= hi[1]))
-        {
-          continue;
-        }
-        const float centre[2] = { 0.5f * (lo[0] + hi[0]), 0.5f * (lo[1] + hi[1]) };
-        const float clamped[2] = { std::min(std::max(centre[0], 0.0f), 1.0f),
-          std::min(std::max(centre[1], 0.0f), 1.0f) };
-        const float reach = 0.5f * std::hypot(hi[0] - lo[0], hi[1] - lo[1]) +
-          std::hypot(centre[0] - clamped[0], centre[1] - clamped[1]) + 2.0f * texel;
-        float d[MaxPolygons];
-        f.Lookup(clamped, d);
-        std::uint8_t bits = 0;
-        for (int p = 0; p < polygons; ++p)
-        {
-          if (std::abs(d[p]) <= reach)
-          {
-            bits |= static_cast<std::uint8_t>(1u << p);
-          }
-        }
-        mask[m] = bits;
+        mask[m] = f.LiveBits(ranges + 4 * m);
       }
     });
   }
+  ++in.Epoch; // the subcells' must-sample bits are computed again on first use
   std::size_t live = 0;
   for (std::uint8_t bits : in.LiveMask)
   {
@@ -984,6 +1170,20 @@ void FiberRayCaster::Render(const View& view, const Settings& settings, const Ma
     return;
   }
   this->UpdateLiveCells();
+  if (in.SubcellsDirty)
+  {
+    // Once per data change (O(volume)), like the macrocell ranges.
+    ComputeSubcellGrid(in.Pair, this->Layout, SubcellGrid::DefaultSplit(this->Layout.CellSize), in.Subcells);
+    in.SubcellMust.reset(new std::atomic<std::uint64_t>[cells]);
+    in.SubcellStamp.reset(new std::atomic<std::uint32_t>[cells]);
+    for (std::size_t m = 0; m < cells; ++m)
+    {
+      in.SubcellMust[m].store(0, std::memory_order_relaxed);
+      in.SubcellStamp[m].store(0, std::memory_order_relaxed);
+    }
+    in.SubcellsDirty = false;
+    ++in.Epoch;
+  }
 
   Frame f;
   f.Pair = in.Pair;
@@ -1000,10 +1200,17 @@ void FiberRayCaster::Render(const View& view, const Settings& settings, const Ma
   f.CellSize = static_cast<float>(this->Layout.CellSize);
   f.LiveMask = in.LiveMask.data();
   f.Speeds = in.Speeds.data();
+  f.Subcells = &in.Subcells;
+  f.Split = in.Subcells.Split;
+  f.SubcellSize = static_cast<float>(in.Subcells.SubcellSize());
+  f.SubcellMust = in.SubcellMust.get();
+  f.SubcellStamp = in.SubcellStamp.get();
+  f.Epoch = in.Epoch;
   f.PolygonCount = static_cast<int>(in.Polygons.size());
   for (int p = 0; p < f.PolygonCount; ++p)
   {
     f.Closed[p] = in.Polygons[p].Closed;
+    f.OpenPolygons |= static_cast<std::uint8_t>(f.Closed[p] ? 0u : 1u << p);
     f.Start[p] = in.Start[p];
     f.Count[p] = in.Count[p];
     std::copy(in.Polygons[p].Color, in.Polygons[p].Color + 4, f.Color[p]);
@@ -1019,6 +1226,9 @@ void FiberRayCaster::Render(const View& view, const Settings& settings, const Ma
   f.Policy.MinimumStep = static_cast<float>(std::min(1.0, std::max(1e-6, settings.MinimumStep)));
   f.Policy.RefinementIterations = std::min(32, std::max(0, settings.RefinementIterations));
   f.Policy.Secant = true;
+  // Fixed steps leave out samples that no crossing can be near (same brackets, same frame).
+  f.Policy.SkipByDistance = !f.Policy.Guaranteed && settings.SkipWithinMacrocells;
+  f.SubcellSkipping = f.Policy.SkipByDistance && f.SkipEmpty && f.Split > 1;
   f.Material[0] = material.Ambient;
   f.Material[1] = material.Diffuse;
   f.Material[2] = material.Specular;

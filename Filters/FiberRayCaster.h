@@ -69,6 +69,11 @@ public:
     double MinimumStep = 1e-3; // voxels, [1e-6, 1]
     bool ExactDistance = true; // false: distances from the SDF planes only
     bool SkipEmptySpace = true;
+    /// Fixed steps: leave out the samples of live macrocells that no crossing can be near
+    /// (subcells no polygon can cross, distances farther than the field can move), keeping
+    /// every bracket in which a boundary is crossed. The same frame; false samples every
+    /// grid point of the live macrocells, as the shader.
+    bool SkipWithinMacrocells = true;
     Interpolation Filter = Interpolation::Linear;
     /// Interactive subsampling: trace every n-th pixel in each direction and replicate its
     /// colour and depth to its n x n block (1: every pixel).

@@ -55,6 +55,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 namespace fibersurfaces
 {
@@ -76,6 +77,11 @@ struct MarchPolicy
   Real MinimumStep = Real(1e-3); // the floor of a guaranteed step
   int RefinementIterations = 6;
   bool Secant = true; // secant/bisection + final secant; false: bisection, first point past
+  /// Fixed steps: leave out the grid samples that no crossing can be near (RayMarch::March).
+  /// Needs a model whose d[] are, for every polygon, lower bounds on the distance to its
+  /// boundary (signed for closed polygons, unsigned for open ones) that change sign only on
+  /// the boundary.
+  bool SkipByDistance = false;
 };
 
 template <typename Model, typename Compositor>
@@ -93,6 +99,10 @@ public:
     , GridOrigin(gridOrigin)
     , Polygons(std::min(model.NumberOfPolygons(), Capacity))
   {
+    for (int p = 0; p < this->Polygons; ++p)
+    {
+      this->HasOpen = this->HasOpen || !model.Closed(p);
+    }
   }
 
   bool Done() const { return this->Finished; }
@@ -101,13 +111,10 @@ public:
   std::uint64_t NumberOfSamples() const { return this->Samples; }
 
   /// Samples the stretch [a, b] in which crossings may happen; `speed` bounds |du/dt| there
-  /// (guaranteed steps only; 0: no variation, one step to b).
+  /// (0: no variation; guaranteed steps then take one step to b).
   void March(Real a, Real b, Real speed)
   {
-    if (!this->HavePrevious)
-    {
-      this->Sample(a);
-    }
+    this->Enter(a);
     if (this->Policy.Guaranteed)
     {
       // The bilinear SDF lookup is at most sqrt(2)-Lipschitz, so no step of
@@ -118,13 +125,8 @@ public:
         Real step = this->Policy.Segment;
         if (this->HavePrevious)
         {
-          Real nearest = std::abs(this->PreviousD[0]);
-          for (int p = 1; p < this->Polygons; ++p)
-          {
-            nearest = std::min(nearest, std::abs(this->PreviousD[p]));
-          }
           step = speed > Real(0)
-            ? std::max(nearest / (Real(1.41421356) * speed), this->Policy.MinimumStep)
+            ? std::max(this->Nearest() / (Real(1.41421356) * speed), this->Policy.MinimumStep)
             : (b - t);
         }
         t = std::min(t + step, b);
@@ -132,17 +134,80 @@ public:
       }
       return;
     }
-    Real k = std::floor((a - this->GridOrigin) / this->Policy.Segment) + Real(1);
+    this->MarchGrid(this->FirstGridIndexAfter(a), b, speed);
+  }
+
+  /// The start of a live stretch at a: its first sample when no bracket is open.
+  void Enter(Real a)
+  {
+    if (!this->HavePrevious)
+    {
+      this->Sample(a);
+    }
+  }
+
+  /// Fixed steps: the index k of the first grid sample t0 + k * segment after a, as March
+  /// computes it for the stretch that starts at a.
+  Real FirstGridIndexAfter(Real a) const
+  {
+    return std::floor((a - this->GridOrigin) / this->Policy.Segment) + Real(1);
+  }
+
+  /// Fixed steps: the grid samples k = first, first + 1, ... while t0 + k * segment <= b;
+  /// returns the index after the last one considered. March() of a stretch [a, b] is Enter(a)
+  /// and MarchGrid(FirstGridIndexAfter(a), b, speed); a caller that knows more about where
+  /// crossings can be may cover a stretch's grid samples with several calls.
+  ///
+  /// With SkipByDistance some samples are left out without changing any bracket in which a
+  /// boundary is crossed: after a sample whose smallest distance is r, no boundary is within
+  /// r / (sqrt(2) speed) along the ray (the guaranteed steps' bound), so every grid sample
+  /// before the last one within that reach (and at most b) has that sample's signs, and no
+  /// bracket between them is crossed; those samples are skipped. The last grid sample at or
+  /// before b is always taken, so the bracket that reaches beyond b is the plain march's.
+  /// `speed` must bound |du/dt| from above and be +inf where a sample may have no data
+  /// (skipping one would join brackets that the plain march keeps apart).
+  Real MarchGrid(Real first, Real b, Real speed)
+  {
+    const Real segment = this->Policy.Segment;
+    // 1 / (sqrt(2) speed), less a relative margin for the float error of the bound.
+    Real reachPerDistance = Real(0);
+    if (this->Policy.SkipByDistance && speed < std::numeric_limits<Real>::infinity())
+    {
+      reachPerDistance =
+        speed > Real(0) ? Real(0.999) / (Real(1.41421356) * speed) : std::numeric_limits<Real>::infinity();
+    }
+    Real k = first;
     for (int i = 0; i < 100000000 && !this->Finished; ++i)
     {
-      const Real t = this->GridOrigin + k * this->Policy.Segment;
+      const Real t = this->GridOrigin + k * segment;
       if (t > b)
       {
         break;
       }
       this->Sample(t);
       k += Real(1);
+      if (reachPerDistance > Real(0) && this->HavePrevious)
+      {
+        const Real nearest = this->Nearest();
+        if (!(nearest > Real(0)))
+        {
+          continue;
+        }
+        const Real limit = std::min(t + nearest * reachPerDistance, b);
+        if (this->GridOrigin + (k + Real(1)) * segment <= limit)
+        {
+          // The last grid sample at or before the limit, tested with the loop's own
+          // expression so that rounding never skips the last grid sample at or before b.
+          Real last = std::floor((limit - this->GridOrigin) / segment);
+          while (last > k && this->GridOrigin + last * segment > limit)
+          {
+            last -= Real(1);
+          }
+          k = std::max(k, last);
+        }
+      }
     }
+    return k;
   }
 
   /// A stretch that no crossing can reach starts at t: close the open bracket there, then
@@ -175,7 +240,7 @@ public:
     Real u[2];
     Real d[Capacity]; // the model writes every polygon's (the fast one all of them)
     const bool valid = this->Range.Sample(t, u, d);
-    if (this->HavePrevious && valid)
+    if (this->HavePrevious && valid && this->MayCross(d))
     {
       this->Bracket(t, u, d);
     }
@@ -199,6 +264,33 @@ public:
 
 private:
   static Real Mix(Real a, Real b, Real w) { return a * (Real(1) - w) + b * w; }
+
+  /// The smallest |d| of the previous sample.
+  Real Nearest() const
+  {
+    Real nearest = std::abs(this->PreviousD[0]);
+    for (int p = 1; p < this->Polygons; ++p)
+    {
+      nearest = std::min(nearest, std::abs(this->PreviousD[p]));
+    }
+    return nearest;
+  }
+
+  /// Whether the bracket ending at d1 may be crossed: some closed polygon changes sign, or
+  /// there is an open polyline (its chord test is Bracket's).
+  bool MayCross(const Real* d1) const
+  {
+    if (this->HasOpen)
+    {
+      return true;
+    }
+    bool change = false;
+    for (int p = 0; p < this->Polygons; ++p)
+    {
+      change |= (this->PreviousD[p] < Real(0)) != (d1[p] < Real(0));
+    }
+    return change;
+  }
 
   void Bracket(Real t1, const Real u1[2], const Real* d1)
   {
@@ -282,6 +374,7 @@ private:
   MarchPolicy<Real> Policy;
   Real GridOrigin;
   int Polygons;
+  bool HasOpen = false;
   bool HavePrevious = false;
   bool Finished = false;
   Real PreviousT = Real(0);

@@ -638,6 +638,87 @@ TEST(FiberRayCaster, SkippingEmptySpaceDoesNotChangeTheFrame)
   }
 }
 
+/// Renders the scene with and without skipping inside the live macrocells (subcells and
+/// distance jumps, fixed steps): the frames must be the same bits, with fewer samples.
+void ExpectSkippingWithinMacrocellsKeepsTheFrame(CasterScene& scene, const std::string& name, double maximumRatio)
+{
+  scene.Settings.SkipWithinMacrocells = true;
+  const Caster::Image skipping = scene.Render();
+  scene.Settings.SkipWithinMacrocells = false;
+  const Caster::Image plain = scene.Render();
+  scene.Settings.SkipWithinMacrocells = true;
+  std::cout << name << ": " << skipping.Samples << " samples, " << plain.Samples << " without skipping inside "
+            << "macrocells; " << HitCount(plain) << " pixels hit" << std::endl;
+  EXPECT_GT(HitCount(plain), 500u) << name;
+  EXPECT_LE(static_cast<double>(skipping.Samples), maximumRatio * static_cast<double>(plain.Samples)) << name;
+  EXPECT_EQ(0, std::memcmp(skipping.Color.data(), plain.Color.data(), plain.Color.size() * sizeof(float))) << name;
+  EXPECT_EQ(0, std::memcmp(skipping.Depth.data(), plain.Depth.data(), plain.Depth.size() * sizeof(float))) << name;
+  EXPECT_EQ(0, std::memcmp(skipping.HitPoint.data(), plain.HitPoint.data(), plain.HitPoint.size() * sizeof(float)))
+    << name;
+}
+
+TEST(FiberRayCaster, SkippingWithinMacrocellsKeepsTheFrame)
+{
+  // Every bracket in which a boundary can be crossed keeps its samples, so the frames are
+  // bit-identical: three polygons, one translucent (several hits per ray), for the macrocell
+  // sizes that split into 4^3 subcells of 2 voxels (the default 8), 2^3 of 2 and 3 voxels,
+  // 4^3 of 4 voxels, and not at all (5: distance jumps only).
+  CasterScene scene(vtkFiberTestVolume::MOLECULAR_ORBITAL, 48, 160, 160);
+  for (int size : { 8, 4, 6, 16, 5 })
+  {
+    scene.MacrocellSize = size;
+    scene.Prepare();
+    ExpectSkippingWithinMacrocellsKeepsTheFrame(scene, "Molecular Orbital, macrocell " + std::to_string(size), 0.8);
+  }
+  scene.MacrocellSize = 8;
+  scene.Settings.Filter = Caster::Interpolation::CubicBSpline; // subcells with a halo
+  scene.Prepare();
+  ExpectSkippingWithinMacrocellsKeepsTheFrame(scene, "Molecular Orbital, cubic B-spline", 0.8);
+  scene.Settings.Filter = Caster::Interpolation::Linear;
+  scene.Settings.ExactDistance = false; // distances from the planes only
+  ExpectSkippingWithinMacrocellsKeepsTheFrame(scene, "Molecular Orbital, distance field only", 0.8);
+  scene.Settings.ExactDistance = true;
+  scene.Camera.Position = { 0.55, -0.75, 0.1 }; // inside the volume
+  scene.Camera.ViewAngle = 70.0;
+  scene.ClippingRange[0] = 0.01;
+  scene.ClippingRange[1] = 5.0;
+  ExpectSkippingWithinMacrocellsKeepsTheFrame(scene, "Molecular Orbital, camera inside", 0.8);
+}
+
+TEST(FiberRayCaster, SkippingWithinMacrocellsKeepsOpenPolylinesAndNoData)
+{
+  // An open polyline's chord test may meet it between samples in different subcells, and a
+  // skipped no-data sample would join brackets across the no-data border (a false wall
+  // there): both keep their samples.
+  CasterScene prism(vtkFiberTestVolume::PRISM, 48, 160, 160);
+  prism.SetSinglePolygon({ -0.6, -0.5, 0.6, -0.5, 0.2, 0.0, 0.6, 0.5, -0.6, 0.5 }, /*closed=*/false);
+  ExpectSkippingWithinMacrocellsKeepsTheFrame(prism, "Prism, open arrow", 0.95);
+  CasterScene orbital(vtkFiberTestVolume::MOLECULAR_ORBITAL, 48, 160, 160);
+  for (int p = 0; p < orbital.Polygons->GetNumberOfPolygons(); ++p)
+  {
+    orbital.Polygons->SetClosed(p, p != 1); // one open polyline among closed polygons
+  }
+  orbital.Prepare();
+  ExpectSkippingWithinMacrocellsKeepsTheFrame(orbital, "Molecular Orbital, an open polyline", 0.95);
+  // A no-data slab |x| < 0.1 (points 18 to 21 of 40, inside one macrocell) through a square
+  // whose wall x = 0 lies in it: samples on both sides of the slab differ in sign, but no
+  // bracket joins them.
+  auto image = SampledBox(
+    40, [](double x, double, double) { return std::abs(x) < 0.1 ? std::nan("") : x; },
+    [](double, double y, double) { return y; });
+  CasterScene noData(image, 160, 160);
+  noData.SetSinglePolygon({ -0.5, -0.5, 0.0, -0.5, 0.0, 0.5, -0.5, 0.5 });
+  ExpectSkippingWithinMacrocellsKeepsTheFrame(noData, "square with a wall in a no-data slab", 0.95);
+  // f1 steps from -0.5 to 0.5 across a no-data plane x = 0: the speed bound, blind to the
+  // step, would let a distance jump cross it from far inside to far outside.
+  auto step = SampledBox(
+    41, [](double x, double, double) { return std::abs(x) < 1e-9 ? std::nan("") : (x < 0 ? -0.5 : 0.5) + 0.05 * x; },
+    [](double, double y, double) { return y; });
+  CasterScene stepScene(step, 160, 160);
+  stepScene.SetSinglePolygon({ -0.7, -0.5, 0.0, -0.5, 0.0, 0.5, -0.7, 0.5 });
+  ExpectSkippingWithinMacrocellsKeepsTheFrame(stepScene, "a step across a no-data plane", 0.95);
+}
+
 TEST(FiberRayCaster, OneAndTwoThreadsGiveIdenticalFrames)
 {
   CasterScene scene(vtkFiberTestVolume::MOLECULAR_ORBITAL, 48, 150, 130);

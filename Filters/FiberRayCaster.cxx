@@ -623,18 +623,38 @@ struct FastCompositor
  * polygon can cross. A bracket touches a must-sample subcell only if both its ends lie within
  * a segment of it along the ray, so the samples within a segment (and a rounding margin) of
  * the must-sample subcells are kept: a claim. Claims reach into the neighbouring macrocells:
- * `pending` is where the previous live macrocell's last claim ends (returned for the next),
- * and the last grid sample of every macrocell is kept for a claim of the next one. Every
+ * `pending` is where the previous live macrocell's last claim ends (for the next one), and
+ * the last grid sample of a macrocell, when it was not taken, is deferred (`deferred`: its
+ * index, and `deferredEnd` the macrocell's end) until the first claim of the next live
+ * macrocell says whether it reaches back to it (a dead macrocell in between drops it: the
+ * shader closes the bracket at its entry, where no crossing can be). Every
  * bracket in which a boundary can be crossed is then the plain march's, with the same
  * samples at its ends; those skipped lie in brackets with no sign change (every subcell
  * they cross is farther from each boundary than the live test's reach).
  */
-template <typename March>
-float MarchSubcells(const Frame& f, March& march, std::size_t m, const float cell[3], const float q0[3],
-  const float dir[3], const float inv[3], float tIn, float tOut, float speed, float pending)
+struct SubcellCarry
 {
-  march.Enter(tIn);
+  float Pending = -std::numeric_limits<float>::infinity(); // end of the last claim
+  float Deferred = -1.0f;   // grid index of the last sample of the previous macrocell, or < 0
+  float DeferredEnd = 0.0f; // that macrocell's end
+  float DeferredSpeed = 0.0f;
+};
+
+template <typename March>
+void MarchSubcells(const Frame& f, March& march, std::size_t m, const float cell[3], const float q0[3],
+  const float dir[3], const float inv[3], float tIn, float tOut, float speed, SubcellCarry& carry)
+{
   const float margin = f.Policy.Segment + 1e-3f;
+  // The deferred sample comes before everything in this macrocell, the entry sample included
+  // (which it makes unnecessary where the shader has it too).
+  auto takeDeferred = [&](float from) {
+    if (carry.Deferred >= 0.0f && march.GridTime(carry.Deferred) >= from)
+    {
+      march.MarchGrid(carry.Deferred, carry.DeferredEnd, carry.DeferredSpeed);
+    }
+    carry.Deferred = -1.0f;
+  };
+  const float pending = carry.Pending;
   const std::uint64_t must = f.MustSample(m);
   const int split = f.Split;
   const int count = split * split * split;
@@ -642,16 +662,30 @@ float MarchSubcells(const Frame& f, March& march, std::size_t m, const float cel
   float k = march.FirstGridIndexAfter(tIn);
   if (must == all)
   {
+    takeDeferred(tIn - margin);
+    march.Enter(tIn);
     march.MarchGrid(k, tOut, speed);
-    return tOut + margin;
+    carry.Pending = tOut + margin;
+    return;
   }
+  bool entered = false;
+  auto enter = [&](float from) {
+    if (!entered)
+    {
+      takeDeferred(from);
+      march.Enter(tIn);
+      entered = true;
+    }
+  };
   if (pending > tIn)
   {
+    enter(std::numeric_limits<float>::infinity()); // the previous claim took that sample
     k = march.MarchGrid(k, std::min(pending, tOut), speed);
   }
   float claimEnd = -std::numeric_limits<float>::infinity();
   auto claim = [&](float x, float y) {
     claimEnd = y + margin;
+    enter(x - margin);
     k = march.MarchGrid(std::max(k, march.FirstGridIndexAfter(x - margin)), std::min(claimEnd, tOut), speed);
   };
   if (must != 0)
@@ -707,9 +741,12 @@ float MarchSubcells(const Frame& f, March& march, std::size_t m, const float cel
       claim(runStart, runEnd);
     }
   }
-  // The last grid sample at or before tOut, for a claim of the next macrocell.
-  march.MarchGrid(std::max(k, march.FirstGridIndexAfter(tOut) - 1.0f), tOut, speed);
-  return claimEnd;
+  enter(std::numeric_limits<float>::infinity());
+  // The last grid sample at or before tOut, deferred for a claim of the next macrocell.
+  carry.Deferred = std::max(k, march.FirstGridIndexAfter(tOut) - 1.0f);
+  carry.DeferredEnd = tOut;
+  carry.DeferredSpeed = speed;
+  carry.Pending = claimEnd;
 }
 
 /// The 3D DDA over the macrocells between tStart and tEnd (the shader's fiberTraverse).
@@ -729,7 +766,7 @@ void TraverseMacrocells(const Frame& f, March& march, const float q0[3], const f
     tDelta[a] = n * std::abs(inv[a]);
   }
   float tIn = tStart;
-  float pending = -std::numeric_limits<float>::infinity();
+  SubcellCarry carry;
   for (int i = 0; i < 100000; ++i)
   {
     const float tOut = std::min(std::min(tNext[0], tNext[1]), std::min(tNext[2], tEnd));
@@ -743,7 +780,7 @@ void TraverseMacrocells(const Frame& f, March& march, const float q0[3], const f
       const float speed = !f.Policy.Guaranteed && noData ? std::numeric_limits<float>::infinity() : f.Speeds[m];
       if (f.SubcellSkipping)
       {
-        pending = MarchSubcells(f, march, m, cell, q0, dir, inv, tIn, tOut, speed, pending);
+        MarchSubcells(f, march, m, cell, q0, dir, inv, tIn, tOut, speed, carry);
       }
       else
       {
@@ -753,7 +790,7 @@ void TraverseMacrocells(const Frame& f, March& march, const float q0[3], const f
     else
     {
       march.Interrupt(tIn);
-      pending = -std::numeric_limits<float>::infinity();
+      carry = SubcellCarry();
     }
     if (march.Done() || tOut >= tEnd)
     {
@@ -806,8 +843,15 @@ template <bool UseBSpline>
 std::uint64_t TracePixel(const Frame& f, double x, double y, float opaqueDepth, PixelResult& out)
 {
   double nearPoint[3], farPoint[3], termPoint[3];
-  if (!Unproject(f.ClipToIndex, x, y, -1.0, nearPoint) || !Unproject(f.ClipToIndex, x, y, 1.0, farPoint) ||
-    !Unproject(f.ClipToIndex, x, y, 2.0 * opaqueDepth - 1.0, termPoint))
+  if (!Unproject(f.ClipToIndex, x, y, -1.0, nearPoint) || !Unproject(f.ClipToIndex, x, y, 1.0, farPoint))
+  {
+    return 0;
+  }
+  if (opaqueDepth == 1.0f) // nothing opaque: the far point (the same unprojection)
+  {
+    std::copy(farPoint, farPoint + 3, termPoint);
+  }
+  else if (!Unproject(f.ClipToIndex, x, y, 2.0 * opaqueDepth - 1.0, termPoint))
   {
     return 0;
   }

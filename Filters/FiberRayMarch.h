@@ -153,6 +153,9 @@ public:
     return std::floor((a - this->GridOrigin) / this->Policy.Segment) + Real(1);
   }
 
+  /// Fixed steps: where grid sample k is.
+  Real GridTime(Real k) const { return this->GridOrigin + k * this->Policy.Segment; }
+
   /// Fixed steps: the grid samples k = first, first + 1, ... while t0 + k * segment <= b;
   /// returns the index after the last one considered. March() of a stretch [a, b] is Enter(a)
   /// and MarchGrid(FirstGridIndexAfter(a), b, speed); a caller that knows more about where

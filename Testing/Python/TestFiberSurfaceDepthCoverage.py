@@ -85,11 +85,15 @@ def place(view, position):
 
 
 failures = []
-for preset in ['Revolution', 'Molecular Orbital', 'Prism']:
+for preset, backend in [('Revolution', 'GPU'), ('Molecular Orbital', 'GPU'), ('Prism', 'GPU'),
+                        ('Revolution', 'CPU'), ('Molecular Orbital', 'CPU')]:
     volume = FiberTestVolume(Preset=preset, Dimensions=[128, 128, 128])
     view = make_view()
     display = Show(volume, view)
     display.Representation = 'Fiber Surface'
+    # Both backends: the GLSL (at reduced resolution in interactive renders, as frames on
+    # llvmpipe are far too slow for the interactive rate) and the CPU backend.
+    display.FiberBackend = backend
     scene = SceneDepth(view)
     Render(view)
     mapper = None
@@ -99,6 +103,8 @@ for preset in ['Revolution', 'Molecular Orbital', 'Prism']:
         if m is not None and m.GetClassName() == 'vtkFiberSurfaceVolumeMapper':
             mapper = m
     assert mapper is not None
+    renderer = view.GetRenderWindow().ReportCapabilities().lower()
+    slow_backend = backend == 'GPU' and any(name in renderer for name in ('llvmpipe', 'softpipe', 'swr'))
     for position in CAMERAS:
         place(view, position)
         for interactive in (False, True):
@@ -111,12 +117,14 @@ for preset in ['Revolution', 'Molecular Orbital', 'Prism']:
             without_depth = int((coloured & ~deep).sum())
             without_colour = int((deep & ~coloured).sum())
             factor = subsampling_factor(mapper)
-            print(f'{preset} {position} {"interactive" if interactive else "still"} (factor {factor}): '
+            print(f'{preset} {backend} {position} {"interactive" if interactive else "still"} (factor {factor}): '
                   f'{int(coloured.sum())} coloured, {without_depth} without depth, {without_colour} depth '
                   f'without colour', flush=True)
             if coloured.sum() < 1000 or without_depth or without_colour:
                 failures.append((preset, position, interactive))
-            if interactive and factor < 2:
+            # The factor adapts: full resolution when a full frame fits the interactive
+            # update rate. The GLSL on llvmpipe never fits at 256^2 (the CPU backend may).
+            if interactive and factor < 2 and slow_backend:
                 failures.append((preset, position, 'interactive render at full resolution'))
     Delete(display)
     Delete(view)

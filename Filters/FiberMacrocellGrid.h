@@ -11,8 +11,8 @@
  *
  * NaN values are ignored (comparisons with NaN are false); a macrocell with only NaN gets
  * min = +inf, max = -inf (an empty box that no polygon can cross). Infinite values do enter
- * the boxes: callers map them first (the mapper packs every non-finite value as -1, "no
- * data"; vtkFiberMacrocellGrid turns them into NaN).
+ * the boxes: callers map them first (the mapper's field pair packs every non-finite value as
+ * NaN, "no data"; vtkFiberMacrocellGrid turns them into NaN too).
  */
 #ifndef FiberMacrocellGrid_h
 #define FiberMacrocellGrid_h

@@ -58,7 +58,7 @@ public:
   ///@}
 
   ///@{
-  /// Packed value for NaN/inf samples (default -1).
+  /// Packed value for NaN/inf samples (default NaN, "no data").
   vtkSetMacro(NonFiniteValue, float);
   vtkGetMacro(NonFiniteValue, float);
   ///@}

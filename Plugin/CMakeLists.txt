@@ -1,4 +1,4 @@
-# The Qt polygon editor panel (issue #5): a property-group widget for the Fiber Surface
+# The Qt polygon editor panel: a property-group widget for the Fiber Surface
 # representation's polygon properties. Only when ParaView has its Qt GUI; without it the
 # plugin is the same minus the panel (the properties get ParaView's default widgets).
 set(_fibersurfaces_panel_sources)

@@ -3,7 +3,7 @@
 // section 5 measures): the Revolution closed form, and the CPU reference tracer on the same
 // sampled (trilinear) volume. Each test prints its measures.
 #include "FiberClosedForms.h"
-#include "FiberRenderHelpers.h"
+#include "FiberDepthExpectations.h"
 
 #include "vtkDoubleArray.h"
 
@@ -12,6 +12,7 @@
 #include <cmath>
 
 using fibertest::CompareDepths;
+using fibertest::ExpectDepthAccuracy;
 using fibertest::DepthErrors;
 using fibertest::FiberScene;
 using fibertest::MakeOpaque;
@@ -39,12 +40,8 @@ TEST(FiberSurfaceAccuracy, RevolutionFixedSegmentsAgainstClosedForm)
   FiberScene scene(vtkFiberTestVolume::REVOLUTION, dims, 512, 512);
   scene.Mapper->SetSegmentSize(0.25);
   scene.Render();
-  const DepthErrors e =
-    CompareDepths(scene.RenderedDistances(), RevolutionReference(scene), 2.0 / (dims - 1));
-  Report("Revolution 128^3 @512^2, segment 0.25, fixed", e);
-  EXPECT_GT(e.ReferenceHits, 50000u);
-  EXPECT_LE(e.RmsVoxels, 0.02);
-  EXPECT_LE(e.MissedFraction + e.FalseFraction, 0.005);
+  ExpectDepthAccuracy("Revolution 128^3 @512^2, segment 0.25, fixed", scene.RenderedDistances(),
+    RevolutionReference(scene), 2.0 / (dims - 1), 0.02, 0.005, 50000u);
 }
 
 TEST(FiberSurfaceAccuracy, RevolutionGuaranteedAgainstClosedForm)
@@ -77,12 +74,9 @@ TEST(FiberSurfaceAccuracy, MolecularOrbitalAgainstReferenceTracer)
   {
     scene.Mapper->SetManualTrilinear(manual);
     scene.Render();
-    const DepthErrors e = CompareDepths(scene.RenderedDistances(), reference, 2.0 / (dims - 1));
-    Report(manual ? "Molecular Orbital 48^3 @160^2 vs tracer, manual trilinear"
-                  : "Molecular Orbital 48^3 @160^2 vs tracer, hardware trilinear", e);
-    EXPECT_GT(e.ReferenceHits, 3000u);
-    EXPECT_LE(e.RmsVoxels, 0.02);
-    EXPECT_LE(e.MissedFraction + e.FalseFraction, 0.005);
+    ExpectDepthAccuracy(manual ? "Molecular Orbital 48^3 @160^2 vs tracer, manual trilinear"
+                               : "Molecular Orbital 48^3 @160^2 vs tracer, hardware trilinear",
+      scene.RenderedDistances(), reference, 2.0 / (dims - 1), 0.02, 0.005, 3000u);
   }
 }
 
@@ -97,12 +91,9 @@ TEST(FiberSurfaceAccuracy, CubicBSplineAgainstReferenceTracer)
   scene.Mapper->SetSegmentSize(0.25);
   scene.Render();
   const std::vector<double> rendered = scene.RenderedDistances();
-  const DepthErrors e = CompareDepths(rendered,
-    TracerReference(scene, 0.02, fibersurfaces::ImageSampler::Interpolation::CubicBSpline), 2.0 / (dims - 1));
-  Report("Molecular Orbital 24^3 @160^2 B-spline vs B-spline tracer", e);
-  EXPECT_GT(e.ReferenceHits, 3000u);
-  EXPECT_LE(e.RmsVoxels, 0.02);
-  EXPECT_LE(e.MissedFraction + e.FalseFraction, 0.005);
+  ExpectDepthAccuracy("Molecular Orbital 24^3 @160^2 B-spline vs B-spline tracer", rendered,
+    TracerReference(scene, 0.02, fibersurfaces::ImageSampler::Interpolation::CubicBSpline),
+    2.0 / (dims - 1), 0.02, 0.005, 3000u);
   // And it is really a different surface from the trilinear one.
   const DepthErrors againstLinear = CompareDepths(rendered, TracerReference(scene, 0.02), 2.0 / (dims - 1));
   Report("  same render vs the trilinear tracer", againstLinear);
@@ -172,12 +163,11 @@ TEST(FiberSurfaceAccuracy, OrientedAnisotropicGridPerspectiveAndParallel)
     LookAtImage(scene, image, 3.0, parallel);
     scene.Window->Render();
     const double voxel = 0.04; // the smallest spacing
-    const DepthErrors e = CompareDepths(scene.RenderedDistances(),
-      TracerReference(scene, 0.02, fibersurfaces::ImageSampler::Interpolation::Linear, image), voxel);
-    Report(parallel ? "Oriented anisotropic grid, parallel" : "Oriented anisotropic grid, perspective", e);
-    EXPECT_GT(e.ReferenceHits, 2000u);
-    EXPECT_LE(e.RmsVoxels, 0.02);
-    EXPECT_LE(e.MissedFraction + e.FalseFraction, 0.005);
+    ExpectDepthAccuracy(
+      parallel ? "Oriented anisotropic grid, parallel" : "Oriented anisotropic grid, perspective",
+      scene.RenderedDistances(),
+      TracerReference(scene, 0.02, fibersurfaces::ImageSampler::Interpolation::Linear, image),
+      voxel, 0.02, 0.005, 2000u);
   }
 }
 
@@ -194,11 +184,8 @@ TEST(FiberSurfaceAccuracy, CameraInsideTheVolume)
   camera->SetViewAngle(70.0);
   camera->SetClippingRange(0.01, 5.0);
   scene.Window->Render();
-  const DepthErrors e = CompareDepths(scene.RenderedDistances(), TracerReference(scene, 0.02), 2.0 / (dims - 1));
-  Report("Camera inside the volume", e);
-  EXPECT_GT(e.ReferenceHits, 3000u);
-  EXPECT_LE(e.RmsVoxels, 0.02);
-  EXPECT_LE(e.MissedFraction + e.FalseFraction, 0.005);
+  ExpectDepthAccuracy("Camera inside the volume", scene.RenderedDistances(),
+    TracerReference(scene, 0.02), 2.0 / (dims - 1), 0.02, 0.005, 3000u);
 }
 
 TEST(FiberSurfaceAccuracy, LargeOffsetsAndTinyRangesGiveTheSameSurface)
@@ -240,9 +227,6 @@ TEST(FiberSurfaceAccuracy, LargeOffsetsAndTinyRangesGiveTheSameSurface)
     }
   }
   shifted.Render();
-  const DepthErrors e = CompareDepths(shifted.RenderedDistances(), expected, 2.0 / (dims - 1));
-  Report("1e6 + 1e-3 f1, -1e-9 f2 vs plain", e);
-  EXPECT_GT(e.ReferenceHits, 1500u);
-  EXPECT_LE(e.RmsVoxels, 1e-3);
-  EXPECT_LE(e.MissedFraction + e.FalseFraction, 0.002);
+  ExpectDepthAccuracy("1e6 + 1e-3 f1, -1e-9 f2 vs plain", shifted.RenderedDistances(), expected,
+    2.0 / (dims - 1), 1e-3, 0.002, 1500u);
 }

@@ -5,7 +5,7 @@
 // polygon vertices and along the surface, plateaus lying exactly on a polygon edge, the
 // extremes of the segment size, the smallest volumes, and the GL texture limit.
 #include "FiberClosedForms.h"
-#include "FiberRenderHelpers.h"
+#include "FiberDepthExpectations.h"
 #include "FiberTestHelpers.h"
 
 #include "vtkDoubleArray.h"
@@ -19,6 +19,7 @@
 #include <cmath>
 
 using fibertest::CompareDepths;
+using fibertest::ExpectDepthAccuracy;
 using fibertest::DepthErrors;
 using fibertest::FiberScene;
 using fibertest::MakeOpaque;
@@ -98,11 +99,8 @@ TEST(FiberSurfaceHardCases, TenThousandVertexPolygonUsesTheDistanceTexture)
   EXPECT_TRUE(messages->WarningContains("10000 vertices, more than the 256 the shader holds"));
   std::cout << "SDF build for 10000 vertices: " << scene.Mapper->GetLastDistanceFieldMilliseconds()
             << " ms" << std::endl;
-  const DepthErrors e = CompareDepths(scene.RenderedDistances(), PrismReference(scene), 2.0 / (dims - 1));
-  Report("10000-vertex circle vs closed form", e);
-  EXPECT_GT(e.ReferenceHits, 6000u);
-  EXPECT_LE(e.RmsVoxels, 0.05);
-  EXPECT_LE(e.MissedFraction + e.FalseFraction, 0.005);
+  ExpectDepthAccuracy("10000-vertex circle vs closed form", scene.RenderedDistances(),
+    PrismReference(scene), 2.0 / (dims - 1), 0.05, 0.005, 6000u);
 }
 
 TEST(FiberSurfaceHardCases, SliverThinnerThanATexelIsFoundByGuaranteedHits)
@@ -121,12 +119,9 @@ TEST(FiberSurfaceHardCases, SliverThinnerThanATexelIsFoundByGuaranteedHits)
   Report("sliver, fixed segments 0.25", fixed);
   scene.Mapper->SetGuaranteedHits(true);
   scene.Render();
-  const DepthErrors guaranteed = CompareDepths(scene.RenderedDistances(), reference, 2.0 / (dims - 1));
-  Report("sliver, guaranteed", guaranteed);
-  EXPECT_GT(guaranteed.ReferenceHits, 2000u);
+  ExpectDepthAccuracy("sliver, guaranteed", scene.RenderedDistances(), reference,
+    2.0 / (dims - 1), 0.05, 0.01, 2000u);
   EXPECT_GT(fixed.MissedFraction, 0.2); // the failure mode this case exists for
-  EXPECT_LE(guaranteed.MissedFraction + guaranteed.FalseFraction, 0.01);
-  EXPECT_LE(guaranteed.RmsVoxels, 0.05);
 }
 
 TEST(FiberSurfaceHardCases, RaysThroughVerticesAndAlongTheWalls)
@@ -146,10 +141,8 @@ TEST(FiberSurfaceHardCases, RaysThroughVerticesAndAlongTheWalls)
   scene.Render();
   std::vector<double> reference = PrismReference(scene);
   std::vector<double> rendered = scene.RenderedDistances();
-  const DepthErrors vertex = CompareDepths(rendered, reference, voxel);
-  Report("square prism, rays through the vertex edge", vertex);
-  EXPECT_LE(vertex.RmsVoxels, 0.02);
-  EXPECT_LE(vertex.MissedFraction + vertex.FalseFraction, 0.005);
+  ExpectDepthAccuracy(
+    "square prism, rays through the vertex edge", rendered, reference, voxel, 0.02, 0.005);
   int columnHits = 0;
   for (int j = 0; j < 161; ++j)
   {
@@ -169,13 +162,10 @@ TEST(FiberSurfaceHardCases, RaysThroughVerticesAndAlongTheWalls)
   camera->SetViewAngle(20.0);
   scene.Render();
   reference = PrismReference(scene);
-  const DepthErrors grazing = CompareDepths(scene.RenderedDistances(), reference, voxel);
-  Report("square prism seen along its walls (grazing)", grazing);
-  EXPECT_GT(grazing.ReferenceHits, 1000u);
   // Along a grazing ray a depth error is the lateral error divided by the grazing angle's
   // sine (here 0.03 to 0.2): allow proportionally more, but the walls must all be there.
-  EXPECT_LE(grazing.RmsVoxels, 0.2);
-  EXPECT_LE(grazing.MissedFraction + grazing.FalseFraction, 0.01);
+  ExpectDepthAccuracy("square prism seen along its walls (grazing)", scene.RenderedDistances(),
+    reference, voxel, 0.2, 0.01, 1000u);
 }
 
 TEST(FiberSurfaceHardCases, PlateauExactlyOnAPolygonEdge)
@@ -198,13 +188,10 @@ TEST(FiberSurfaceHardCases, PlateauExactlyOnAPolygonEdge)
     scene.Mapper->SetGuaranteedHits(guaranteed);
     scene.Mapper->SetMinimumStep(0.05);
     scene.Render();
-    const DepthErrors e = CompareDepths(scene.RenderedDistances(),
+    ExpectDepthAccuracy(guaranteed ? "plateau on an edge, guaranteed" : "plateau on an edge, fixed",
+      scene.RenderedDistances(),
       TracerReference(scene, 0.02, fibersurfaces::ImageSampler::Interpolation::Linear, image),
-      2.0 / (dims - 1));
-    Report(guaranteed ? "plateau on an edge, guaranteed" : "plateau on an edge, fixed", e);
-    EXPECT_GT(e.ReferenceHits, 2000u);
-    EXPECT_LE(e.RmsVoxels, 0.05);
-    EXPECT_LE(e.MissedFraction + e.FalseFraction, 0.01);
+      2.0 / (dims - 1), 0.05, 0.01, 2000u);
   }
 }
 
@@ -286,11 +273,8 @@ TEST(FiberSurfaceHardCases, SmallestVolumes)
   scene.Mapper->SetSegmentSize(0.002);
   scene.Render();
   const std::vector<double> reference = PrismReference(scene);
-  DepthErrors e = CompareDepths(scene.RenderedDistances(), reference, 2.0 / 47);
-  Report("2x2x2 volume vs closed form (in 1/47 of the box)", e);
-  EXPECT_GT(e.ReferenceHits, 2000u);
-  EXPECT_LE(e.RmsVoxels, 0.02);
-  EXPECT_LE(e.MissedFraction + e.FalseFraction, 0.005);
+  ExpectDepthAccuracy("2x2x2 volume vs closed form (in 1/47 of the box)",
+    scene.RenderedDistances(), reference, 2.0 / 47, 0.02, 0.005, 2000u);
 
   for (const auto& dims : { std::array<int, 3>{ 1, 1, 1 }, std::array<int, 3>{ 1, 5, 7 } })
   {
@@ -304,7 +288,7 @@ TEST(FiberSurfaceHardCases, SmallestVolumes)
   scene.Source->SetDimensions(2, 2, 2);
   scene.Render();
   EXPECT_TRUE(scene.Mapper->GetLastInputValid());
-  e = CompareDepths(scene.RenderedDistances(), reference, 2.0 / 47);
+  const DepthErrors e = CompareDepths(scene.RenderedDistances(), reference, 2.0 / 47);
   EXPECT_LE(e.MissedFraction + e.FalseFraction, 0.005);
 }
 

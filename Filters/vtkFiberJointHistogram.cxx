@@ -97,6 +97,8 @@ int vtkFiberJointHistogram::RequestData(
     }
   }
   this->SetUsedArrayNames(names[0], names[1]);
+  // Progress at each pass over the data, so that ParaView's progress bar moves on large volumes.
+  this->UpdateProgress(0.0);
   const int bins[2] = { std::max(1, this->NumberOfBins[0]), std::max(1, this->NumberOfBins[1]) };
 
   // Ranges: custom, or finite data ranges widened like the renderer's for constant fields.
@@ -115,6 +117,7 @@ int vtkFiberJointHistogram::RequestData(
       ranges[c][1] = custom[1];
     }
   }
+  this->UpdateProgress(0.25);
   const auto map = fibersurfaces::FiberRangeMap::FromDataRange(ranges[0], ranges[1]);
   for (int c = 0; c < 2; ++c)
   {
@@ -153,6 +156,7 @@ int vtkFiberJointHistogram::RequestData(
     column->SetName(columnNames[c]);
     table->AddColumn(column);
   }
+  this->UpdateProgress(0.5);
   vtkNew<vtkExtractHistogram2D> histogram;
   histogram->SetInputData(table);
   histogram->AddColumnPair(columnNames[0], columnNames[1]);
@@ -163,6 +167,7 @@ int vtkFiberJointHistogram::RequestData(
   histogram->SetRowMask(mask);
   histogram->SetLearnOption(true);
   histogram->Update();
+  this->UpdateProgress(0.9);
   vtkImageData* image = histogram->GetOutputHistogramImage();
   vtkDataArray* counts = image ? image->GetPointData()->GetScalars() : nullptr;
   if (!counts || counts->GetNumberOfTuples() != static_cast<vtkIdType>(bins[0]) * bins[1])
@@ -201,6 +206,7 @@ int vtkFiberJointHistogram::RequestData(
     range->InsertNextValue(map.Max[c]);
     output->GetFieldData()->AddArray(range);
   }
+  this->UpdateProgress(1.0);
   return 1;
 }
 

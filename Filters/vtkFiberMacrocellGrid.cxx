@@ -109,6 +109,7 @@ int vtkFiberMacrocellGrid::RequestData(
   // The filter reports data units, so pack (f1, f2) as doubles rather than normalised floats.
   // Infinities become NaN, which the reduction ignores: a macrocell's box holds its finite
   // values only, as the renderer's does.
+  this->UpdateProgress(0.0); // so that ParaView's progress bar moves on large volumes
   const vtkIdType n = input->GetNumberOfPoints();
   std::vector<double> pair(2 * static_cast<std::size_t>(n));
   for (int c = 0; c < 2; ++c)
@@ -130,7 +131,9 @@ int vtkFiberMacrocellGrid::RequestData(
   ranges->SetComponentName(2, "Min2");
   ranges->SetComponentName(3, "Max2");
   ranges->SetNumberOfTuples(static_cast<vtkIdType>(layout.NumberOfMacrocells()));
+  this->UpdateProgress(0.4);
   fibersurfaces::ComputeMacrocellRanges(pair.data(), layout, ranges->GetPointer(0));
+  this->UpdateProgress(0.9);
 
   double spacing[3];
   input->GetSpacing(spacing);
@@ -148,6 +151,7 @@ int vtkFiberMacrocellGrid::RequestData(
   output->SetSpacing(spacing);
   output->SetDirectionMatrix(input->GetDirectionMatrix());
   output->GetCellData()->AddArray(ranges);
+  this->UpdateProgress(1.0);
   return 1;
 }
 

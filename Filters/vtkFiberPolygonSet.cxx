@@ -539,6 +539,59 @@ bool vtkFiberPolygonSet::IsValid(int polygon, std::string* reason) const
   return true;
 }
 
+namespace
+{
+/// Does the segment [a, b] meet the closed box [lo, hi]? (Liang-Barsky clipping.)
+bool SegmentMeetsBox(const Point2& a, const Point2& b, const double lo[2], const double hi[2])
+{
+  double t0 = 0.0, t1 = 1.0;
+  for (int c = 0; c < 2; ++c)
+  {
+    const double d = b[c] - a[c];
+    if (d == 0.0)
+    {
+      if (a[c] < lo[c] || a[c] > hi[c])
+      {
+        return false;
+      }
+      continue;
+    }
+    double tEnter = (lo[c] - a[c]) / d, tLeave = (hi[c] - a[c]) / d;
+    if (tEnter > tLeave)
+    {
+      std::swap(tEnter, tLeave);
+    }
+    t0 = std::max(t0, tEnter);
+    t1 = std::min(t1, tLeave);
+    if (t0 > t1)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+}
+
+bool vtkFiberPolygonSet::BoundaryMeetsBox(
+  int polygon, const double range1[2], const double range2[2]) const
+{
+  const std::vector<Point2> verts = this->GetCleanVertices(polygon);
+  const double lo[2] = { range1[0], range2[0] }, hi[2] = { range1[1], range2[1] };
+  if (verts.size() == 1)
+  {
+    return SegmentMeetsBox(verts[0], verts[0], lo, hi);
+  }
+  const std::size_t n = verts.size();
+  for (std::size_t s = 0; s < fibersurfaces::SegmentCount(n, this->GetClosed(polygon)); ++s)
+  {
+    if (SegmentMeetsBox(verts[s], verts[(s + 1) % n], lo, hi))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 bool vtkFiberPolygonSet::IsSelfIntersecting(int polygon) const
 {
   const std::vector<Point2> verts = this->GetCleanVertices(polygon);

@@ -39,9 +39,12 @@
           FiberArray1 is drawn as chosen (its isosurfaces), with a warning.</Documentation>
       </StringVectorProperty>
 
+      <!-- One number per command, so that the representation sees the list as it was set
+           and reports a length that is not a multiple of 3 (three per command would drop the
+           rest silently). -->
       <DoubleVectorProperty name="FiberPolygons" label="Fiber Polygons"
-        command="AddFiberPolygonVertex" clean_command="ClearFiberPolygons"
-        repeat_command="1" number_of_elements_per_command="3"
+        command="AddFiberPolygonValue" clean_command="ClearFiberPolygons"
+        repeat_command="1" number_of_elements_per_command="1"
         number_of_elements="0">
         <Documentation>Control polygons as flat (polygon index, value1, value2) triplets,
           vertices in order, polygon indices non-decreasing. Empty: one box around the densest
@@ -78,8 +81,8 @@
       </StringVectorProperty>
 
       <DoubleVectorProperty name="FiberPolygonColors" label="Fiber Polygon Colors"
-        command="AddFiberPolygonColor" clean_command="ClearFiberPolygonColors"
-        repeat_command="1" number_of_elements_per_command="4"
+        command="AddFiberPolygonColorValue" clean_command="ClearFiberPolygonColors"
+        repeat_command="1" number_of_elements_per_command="1"
         number_of_elements="0">
         <Documentation>RGBA per polygon (alpha below 1: translucent). Polygons without a
           colour get a default one.</Documentation>
@@ -96,13 +99,15 @@
       <DoubleVectorProperty name="FiberSegmentSize" label="Fiber Segment Size"
         command="SetFiberSegmentSize" number_of_elements="1" default_values="0.25">
         <DoubleRangeDomain name="range" min="0.001" max="64"/>
-        <Documentation>March segment in voxels.</Documentation>
+        <Documentation>March segment in voxels, from 0.001 to 64 (values outside are clamped,
+          with a warning).</Documentation>
       </DoubleVectorProperty>
 
       <IntVectorProperty name="FiberMacrocellSize" label="Fiber Macrocell Size"
         command="SetFiberMacrocellSize" number_of_elements="1" default_values="8">
         <IntRangeDomain name="range" min="1" max="64"/>
-        <Documentation>Voxels per macrocell edge (empty-space skipping).</Documentation>
+        <Documentation>Voxels per macrocell edge (empty-space skipping), from 1 to 64 (values
+          outside are clamped, with a warning).</Documentation>
       </IntVectorProperty>
 
       <IntVectorProperty name="FiberInterpolation" label="Fiber Interpolation"

@@ -105,9 +105,9 @@ void vtkFiberSurfaceRepresentation::ClearFiberPolygons()
   this->Triplets.clear();
 }
 
-void vtkFiberSurfaceRepresentation::AddFiberPolygonVertex(double index, double value1, double value2)
+void vtkFiberSurfaceRepresentation::AddFiberPolygonValue(double value)
 {
-  this->Triplets.insert(this->Triplets.end(), { index, value1, value2 });
+  this->Triplets.push_back(value);
 }
 
 void vtkFiberSurfaceRepresentation::ClearFiberPolygonColors()
@@ -115,9 +115,9 @@ void vtkFiberSurfaceRepresentation::ClearFiberPolygonColors()
   this->Colors.clear();
 }
 
-void vtkFiberSurfaceRepresentation::AddFiberPolygonColor(double r, double g, double b, double a)
+void vtkFiberSurfaceRepresentation::AddFiberPolygonColorValue(double component)
 {
-  this->Colors.insert(this->Colors.end(), { r, g, b, a });
+  this->Colors.push_back(component);
 }
 
 void vtkFiberSurfaceRepresentation::ClearFiberPolygonClosed()
@@ -132,12 +132,24 @@ void vtkFiberSurfaceRepresentation::AddFiberPolygonClosed(int closed)
 
 void vtkFiberSurfaceRepresentation::SetFiberSegmentSize(double voxels)
 {
-  this->GetFiberMapper()->SetSegmentSize(voxels); // a uniform: no Modified
+  vtkFiberSurfaceVolumeMapper* mapper = this->GetFiberMapper();
+  mapper->SetSegmentSize(voxels); // a uniform: no Modified
+  if (mapper->GetSegmentSize() != voxels)
+  {
+    vtkWarningMacro(<< "FiberSegmentSize " << voxels << " is outside [0.001, 64] voxels: "
+                    << "the segment is clamped to " << mapper->GetSegmentSize() << " voxels.");
+  }
 }
 
 void vtkFiberSurfaceRepresentation::SetFiberMacrocellSize(int voxels)
 {
-  this->GetFiberMapper()->SetMacrocellSize(voxels);
+  vtkFiberSurfaceVolumeMapper* mapper = this->GetFiberMapper();
+  mapper->SetMacrocellSize(voxels);
+  if (mapper->GetMacrocellSize() != voxels)
+  {
+    vtkWarningMacro(<< "FiberMacrocellSize " << voxels << " is outside [1, 64] voxels: "
+                    << "the macrocells are " << mapper->GetMacrocellSize() << " voxels wide.");
+  }
 }
 
 void vtkFiberSurfaceRepresentation::SetFiberInterpolation(int interpolation)
@@ -187,6 +199,9 @@ int vtkFiberSurfaceRepresentation::RequestData(
   {
     return 0;
   }
+  // Progress at each pass over the data (ranges, then the default polygon's histogram), so
+  // that ParaView's progress bar moves on large volumes.
+  this->UpdateProgress(0.0);
   DataAnalysis analysis;
   analysis.Generation = this->Analysis.Generation + 1;
   vtkImageData* image = nullptr;
@@ -228,8 +243,10 @@ int vtkFiberSurfaceRepresentation::RequestData(
     controller->AllReduce(counts, analysis.Ranges.NonFinite, 2, vtkCommunicator::SUM_OP);
   }
   this->Analysis = analysis;
+  this->UpdateProgress(0.5);
   this->PlaceDefaultPolygon(analysis.Usable ? image : nullptr, wholeExtent);
   this->ReportError(this->Analysis.InputError);
+  this->UpdateProgress(1.0);
   return 1;
 }
 
@@ -303,6 +320,10 @@ void vtkFiberSurfaceRepresentation::PlaceDefaultPolygon(
     const double w1 = range1[1] - range1[0], w2 = range2[1] - range2[0];
     for (int k = owned[4]; k <= owned[5]; ++k)
     {
+      if ((k - owned[4]) % 16 == 15)
+      {
+        this->UpdateProgress(0.5 + 0.5 * (k - owned[4]) / (owned[5] - owned[4] + 1.0));
+      }
       for (int j = owned[2]; j <= owned[3]; ++j)
       {
         for (int i = owned[0]; i <= owned[1]; ++i)
@@ -361,7 +382,38 @@ bool vtkFiberSurfaceRepresentation::UpdatePolygons(std::string& error)
   this->BuiltError =
     this->BuildPolygons(useDefault ? this->Analysis.DefaultTriplets : this->Triplets);
   error = this->BuiltError;
+  if (error.empty() && !useDefault)
+  {
+    this->WarnAboutPolygonsOutsideTheRanges();
+  }
   return error.empty();
+}
+
+void vtkFiberSurfaceRepresentation::WarnAboutPolygonsOutsideTheRanges()
+{
+  const fibersurfaces::FiberFieldRanges& ranges = this->Analysis.Ranges;
+  if (!ranges.HasValues())
+  {
+    return;
+  }
+  for (int p = 0; p < this->Polygons->GetNumberOfPolygons(); ++p)
+  {
+    if (!this->Polygons->IsValid(p) ||
+      this->Polygons->BoundaryMeetsBox(p, ranges.Range[0], ranges.Range[1]))
+    {
+      continue;
+    }
+    // Its boundary never meets a value pair the data has: an empty image otherwise unexplained.
+    const std::vector<fibersurfaces::Point2> vertices = this->Polygons->GetCleanVertices(p);
+    const bool encloses = this->Polygons->GetClosed(p) &&
+      fibersurfaces::IsInside(vertices, { ranges.Range[0][0], ranges.Range[1][0] });
+    vtkWarningMacro(<< "FiberPolygons: polygon " << p
+                    << (encloses ? " encloses the fields' whole ranges" : " lies entirely outside the fields' ranges")
+                    << " (" << this->Analysis.Arrays[0] << " in [" << ranges.Range[0][0] << ", "
+                    << ranges.Range[0][1] << "], " << this->Analysis.Arrays[1] << " in ["
+                    << ranges.Range[1][0] << ", " << ranges.Range[1][1]
+                    << "]): its boundary meets no value pair of the data, so it draws nothing.");
+  }
 }
 
 std::string vtkFiberSurfaceRepresentation::BuildPolygons(const std::vector<double>& triplets)

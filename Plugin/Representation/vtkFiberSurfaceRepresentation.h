@@ -11,10 +11,11 @@
  *   FiberFieldArrays.h (f1 and f2, else the first two single-component point arrays); names
  *   that are given are drawn as given, the same array for both too (with one warning: the
  *   fiber surfaces of (f, f) are isosurfaces of f).
- * - FiberPolygons: ClearFiberPolygons + AddFiberPolygonVertex(index, value1, value2) triplets.
+ * - FiberPolygons: ClearFiberPolygons + AddFiberPolygonValue, flat (index, value1, value2)
+ *   triplets.
  *   With no vertices at all, one default polygon is drawn, so that a surface appears: a box
  *   around the densest region of a 32 x 32 joint histogram (fibersurfaces::DensestRegionBox).
- * - FiberPolygonColors: ClearFiberPolygonColors + AddFiberPolygonColor(r, g, b, a) per polygon;
+ * - FiberPolygonColors: ClearFiberPolygonColors + AddFiberPolygonColorValue, RGBA per polygon;
  *   missing colours are taken from a small palette.
  * - FiberPolygonClosed: ClearFiberPolygonClosed + AddFiberPolygonClosed(flag) per polygon
  *   (missing: closed).
@@ -76,15 +77,16 @@ public:
   ///@}
 
   ///@{
-  /// Control polygons as (polygon index, value1, value2) vertices, in data units.
+  /// Control polygons as flat (polygon index, value1, value2) triplets, in data units, one
+  /// number at a time (so that a list of the wrong length reaches the codec as it was set).
   void ClearFiberPolygons();
-  void AddFiberPolygonVertex(double index, double value1, double value2);
+  void AddFiberPolygonValue(double value);
   ///@}
 
   ///@{
-  /// One RGBA colour per polygon (alpha < 1: translucent).
+  /// One RGBA colour per polygon (alpha < 1: translucent), one component at a time.
   void ClearFiberPolygonColors();
-  void AddFiberPolygonColor(double r, double g, double b, double a);
+  void AddFiberPolygonColorValue(double component);
   ///@}
 
   ///@{
@@ -93,9 +95,10 @@ public:
   void AddFiberPolygonClosed(int closed);
   ///@}
 
-  /// March segment in voxels.
+  /// March segment in voxels; outside the mapper's [1e-3, 64] it is clamped, with a warning
+  /// that says to what.
   void SetFiberSegmentSize(double voxels);
-  /// Voxels per macrocell edge.
+  /// Voxels per macrocell edge; outside [1, 64] clamped, with a warning.
   void SetFiberMacrocellSize(int voxels);
   /// 0: linear, 1: cubic B-spline.
   void SetFiberInterpolation(int interpolation);
@@ -153,6 +156,8 @@ private:
   /// Rebuilds the polygon set from the staged lists when they (or, for the default polygon,
   /// the data) changed. False (with `error` set) when the staged list is malformed.
   bool UpdatePolygons(std::string& error);
+  /// Warns about each polygon whose boundary misses the fields' global ranges (it draws nothing).
+  void WarnAboutPolygonsOutsideTheRanges();
   /// Fills the polygon set from `triplets` and the staged colours/flags; the error, or empty.
   std::string BuildPolygons(const std::vector<double>& triplets);
   void ReportError(const std::string& error);

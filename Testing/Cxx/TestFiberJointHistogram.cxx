@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "FiberTestHelpers.h"
 #include "vtkFiberJointHistogram.h"
+#include "vtkFiberMacrocellGrid.h"
 
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -13,6 +16,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -152,4 +156,36 @@ TEST(JointHistogram, MissingArraysAreReported)
   histogram->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "nope");
   histogram->Update();
   EXPECT_TRUE(messages->ErrorContains("Array 2 for the joint histogram: the input has no point array named 'nope'"));
+}
+
+// ParaView's progress bar follows vtkAlgorithm progress: both filters report it, from 0 to 1.
+TEST(JointHistogram, BothFiltersReportProgressFromZeroToOne)
+{
+  vtkNew<vtkFiberJointHistogram> histogram;
+  vtkNew<vtkFiberMacrocellGrid> grid;
+  std::vector<double> a(27), b(27);
+  for (int i = 0; i < 27; ++i)
+  {
+    a[i] = i;
+    b[i] = 27 - i;
+  }
+  vtkSmartPointer<vtkImageData> image = TwoFieldImage(a, b);
+  image->SetDimensions(3, 3, 3);
+  for (vtkAlgorithm* filter : { static_cast<vtkAlgorithm*>(histogram), static_cast<vtkAlgorithm*>(grid) })
+  {
+    std::vector<double> seen;
+    vtkNew<vtkCallbackCommand> progress;
+    progress->SetClientData(&seen);
+    progress->SetCallback([](vtkObject* caller, unsigned long, void* clientData, void*) {
+      static_cast<std::vector<double>*>(clientData)->push_back(
+        static_cast<vtkAlgorithm*>(caller)->GetProgress());
+    });
+    filter->AddObserver(vtkCommand::ProgressEvent, progress);
+    filter->SetInputDataObject(image);
+    filter->Update();
+    ASSERT_GE(seen.size(), 3u) << filter->GetClassName();
+    EXPECT_EQ(seen.front(), 0.0);
+    EXPECT_EQ(seen.back(), 1.0);
+    EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
+  }
 }

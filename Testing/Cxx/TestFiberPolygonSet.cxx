@@ -277,3 +277,21 @@ TEST(PolygonSet, PropertiesCodecRefusesEachMalformedListWithItsOwnMessage)
   EXPECT_TRUE(error.empty());
   EXPECT_EQ(set->GetNumberOfPolygons(), 0);
 }
+
+TEST(PolygonSet, BoundaryMeetsBoxTellsPolygonsThatCannotDrawAnything)
+{
+  vtkNew<vtkFiberPolygonSet> set;
+  const double r1[2] = { 0.0, 1.0 }, r2[2] = { -1.0, 1.0 };
+  const int inside = Add(set, { 0.2, -0.5, 0.8, -0.5, 0.5, 0.5 });
+  const int across = Add(set, { 0.5, 0.0, 3.0, 0.0, 3.0, 2.0 });      // one edge enters the box
+  const int outside = Add(set, { 2.0, 2.0, 3.0, 2.0, 3.0, 3.0 });     // the case
+  const int around = Add(set, { -5.0, -5.0, 5.0, -5.0, 5.0, 5.0, -5.0, 5.0 }); // encloses it
+  const int corner = Add(set, { 1.0, 1.0, 2.0, 1.0, 2.0, 2.0 });      // touches the corner
+  const int openLine = Add(set, { -1.0, 0.5, 2.0, 0.5 }, false);      // an open line through it
+  EXPECT_TRUE(set->BoundaryMeetsBox(inside, r1, r2));
+  EXPECT_TRUE(set->BoundaryMeetsBox(across, r1, r2));
+  EXPECT_FALSE(set->BoundaryMeetsBox(outside, r1, r2));
+  EXPECT_FALSE(set->BoundaryMeetsBox(around, r1, r2));
+  EXPECT_TRUE(set->BoundaryMeetsBox(corner, r1, r2));
+  EXPECT_TRUE(set->BoundaryMeetsBox(openLine, r1, r2));
+}

@@ -154,9 +154,14 @@ display.FiberPolygons = triplets([[(0.2, -0.6), (0.7, 0.6), (0.7, -0.6), (0.2, 0
 assert surface_pixels(shoot('bow-tie')) > 1000
 assert said('intersects itself'), messages
 
-case('vertices far outside the data range: no surface, no crash')
+case('vertices far outside the data range: no surface, no crash, a warning naming the ranges')
 display.FiberPolygons = triplets([[(50, 50), (60, 50), (60, 60)]])
 assert surface_pixels(shoot('far-outside')) == 0
+assert said("polygon 0 lies entirely outside the fields' ranges (f1 in [0.0456198, 1.41421], f2 in [-1, 1])"), messages
+case('a polygon enclosing the whole range: no surface, a warning')
+display.FiberPolygons = triplets([[(-5, -5), (5, -5), (5, 5), (-5, 5)]])
+assert surface_pixels(shoot('enclosing')) == 0
+assert said("polygon 0 encloses the fields' whole ranges"), messages
 case('vertices beyond what can be normalised (1e300): refused with a message')
 display.FiberPolygons = triplets([[(0.2, -0.5), (1e300, -0.5), (0.5, 0.5)]])
 assert surface_pixels(shoot('huge')) == 0
@@ -181,12 +186,32 @@ display.FiberPolygons = [1, 0.2, 0.1, 0, 0.3, 0.2, 0, 0.4, 0.3]
 assert surface_pixels(shoot('bad-indices')) == 0
 assert said('smaller than the index'), messages
 
-case('a list that is not triplets cannot be set (the property takes 3 numbers per vertex)')
-try:
-    display.FiberPolygons = [0, 0.2]
-except Exception:
-    pass
+case('a list that is not triplets: refused with its own message')
+display.FiberPolygons = [0, 0.2, 0.1, 0, 0.3]
+assert surface_pixels(shoot('not-triplets')) == 0
+assert said('FiberPolygons holds 5 numbers, which are not (polygon index, value1, value2) triplets'), messages
+
+case('an index that is not a whole number: refused with its own message')
+display.FiberPolygons = [0.5, 0.2, 0.1, 0.5, 0.3, 0.2, 0.5, 0.4, 0.3]
+assert surface_pixels(shoot('half-index')) == 0
+assert said('has polygon index 0.5; an index is a whole number'), messages
+
 display.FiberPolygons = triplets([VASE])
+case('colours that are not RGBA: a warning, default colours')
+display.FiberPolygonColors = [0.9, 0.2, 0.2]
+shoot('rgb')
+assert said('FiberPolygonColors holds 3 numbers, not RGBA'), messages
+display.FiberPolygonColors = []
+
+for size, used in ((0, 0.001), (-1, 0.001), (1e-4, 0.001), (1000, 64)):
+    case('FiberSegmentSize %g: clamped to %g, with a warning that says so' % (size, used))
+    display.FiberSegmentSize = size
+    assert said('FiberSegmentSize %g is outside [0.001, 64] voxels: the segment is clamped to %g'
+                % (size, used)), messages
+display.FiberSegmentSize = 0.25
+domain = display.GetProperty('FiberSegmentSize').SMProperty.GetDomain('range')
+assert (domain.GetMinimum(0), domain.GetMaximum(0)) == (0.001, 64.0), 'the XML domain is the clamp'
+
 assert image_error(shoot('back'), reference) <= THRESHOLD
 Hide(clean, view)
 
@@ -282,7 +307,10 @@ shown.Representation = 'Fiber Surface'
 shown.FiberArray1 = ['CELLS', 'c1']
 shown.FiberArray2 = ['CELLS', 'c2']
 assert surface_pixels(shoot('cells')) == 0
+shoot('cells-again')
 assert said('Cell Data to Point Data'), messages
+cell_errors = [m for m in messages if "'c1' is a cell array, not a point array" in m]
+assert len(cell_errors) == 1, ('reported once per change', messages)
 Hide(source, view)
 
 for kind, data in (('polydata', vtkPolyData()), ('unstructured grid', vtkUnstructuredGrid())):

@@ -5,7 +5,12 @@
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDataArrayRange.h"
+#include "vtkCompositeDataSet.h"
 #include "vtkDataObject.h"
+#include "vtkDataObjectTree.h"
+#include "vtkDataObjectTreeIterator.h"
+#include "vtkInformation.h"
+#include "vtkSmartPointer.h"
 #include "vtkDataSet.h"
 #include "vtkPointData.h"
 #include "vtkSMPThreadLocal.h"
@@ -163,6 +168,65 @@ std::string CheckFieldArray(const FieldArraysInfo& info, const std::string& name
       "or the magnitude first, e.g. with the Calculator)";
   }
   return std::string();
+}
+
+std::vector<FieldBlock> CollectFieldBlocks(vtkDataObject* data)
+{
+  std::vector<FieldBlock> blocks;
+  auto tree = vtkDataObjectTree::SafeDownCast(data);
+  if (!tree)
+  {
+    if (data)
+    {
+      blocks.push_back({ data, std::string() });
+    }
+    return blocks;
+  }
+  vtkSmartPointer<vtkDataObjectTreeIterator> it;
+  it.TakeReference(tree->NewTreeIterator());
+  it->VisitOnlyLeavesOn();
+  it->TraverseSubTreeOn();
+  it->SkipEmptyNodesOff();
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  {
+    FieldBlock block;
+    block.Data = it->GetCurrentDataObject();
+    vtkInformation* meta = it->HasCurrentMetaData() ? it->GetCurrentMetaData() : nullptr;
+    if (meta && meta->Has(vtkCompositeDataSet::NAME()) && meta->Get(vtkCompositeDataSet::NAME()))
+    {
+      block.Name = meta->Get(vtkCompositeDataSet::NAME());
+    }
+    else
+    {
+      block.Name = "block " + std::to_string(it->GetCurrentFlatIndex());
+    }
+    if (block.Data && !vtkDataObjectTree::SafeDownCast(block.Data))
+    {
+      blocks.push_back(block);
+    }
+  }
+  return blocks;
+}
+
+std::string DescribeSkippedBlocks(
+  const std::vector<std::pair<std::string, std::string>>& skipped, std::size_t total)
+{
+  if (skipped.empty())
+  {
+    return std::string();
+  }
+  std::string text = std::to_string(skipped.size()) + " of " + std::to_string(total) +
+    (total == 1 ? " block" : " blocks") + (skipped.size() == 1 ? " is" : " are") + " skipped:";
+  for (std::size_t i = 0; i < skipped.size(); ++i)
+  {
+    std::string why = skipped[i].second;
+    if (!why.empty() && why.back() == '.')
+    {
+      why.pop_back(); // a sentence of its own elsewhere; here it sits in brackets
+    }
+    text += std::string(i ? ", '" : " '") + skipped[i].first + "' (" + why + ")";
+  }
+  return text;
 }
 
 FieldArraysInfo DescribeFieldArrays(vtkDataSet* data)

@@ -27,9 +27,11 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 class vtkDataArray;
+class vtkDataObject;
 class vtkDataSet;
 
 namespace fibersurfaces
@@ -64,6 +66,28 @@ FIBERSURFACESFILTERS_EXPORT void ChooseFiberArrays(
  */
 FIBERSURFACESFILTERS_EXPORT std::string CheckFieldArray(
   const FieldArraysInfo& info, const std::string& name, int association);
+
+/// One leaf of a dataset: the dataset itself (a plain dataset is one block) or a leaf of a
+/// composite dataset, with the name users see (the block's NAME, else "block N").
+struct FieldBlock
+{
+  vtkDataObject* Data = nullptr; // may be any leaf type, or null (an empty block)
+  std::string Name;
+};
+
+/**
+ * The leaves of `data`, in order: the dataset itself when it is not composite (with an empty
+ * name), else every leaf of the composite tree (vtkMultiBlockDataSet, vtkPartitionedDataSet,
+ * vtkPartitionedDataSetCollection), named by its NAME meta-data or as "block N" (N the flat
+ * index, as ParaView's Multiblock Inspector shows it).
+ */
+FIBERSURFACESFILTERS_EXPORT std::vector<FieldBlock> CollectFieldBlocks(vtkDataObject* data);
+
+/// One sentence naming the skipped blocks with their reasons, e.g. "2 of 5 blocks are skipped:
+/// 'sphere' (not image data but vtkPolyData), 'block 3' (the input has no point array ...)",
+/// or empty when `skipped` is.
+FIBERSURFACESFILTERS_EXPORT std::string DescribeSkippedBlocks(
+  const std::vector<std::pair<std::string, std::string>>& skipped, std::size_t total);
 
 /// What `data`'s point and cell data hold, for the functions above.
 FIBERSURFACESFILTERS_EXPORT FieldArraysInfo DescribeFieldArrays(vtkDataSet* data);

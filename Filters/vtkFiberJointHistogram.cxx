@@ -5,6 +5,7 @@
 #include "FiberFieldArrays.h"
 
 #include "vtkDataArrayRange.h"
+#include "vtkDataObjectTree.h"
 #include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
 #include "vtkExtractHistogram2D.h"
@@ -34,7 +35,9 @@ vtkFiberJointHistogram::~vtkFiberJointHistogram() = default;
 
 int vtkFiberJointHistogram::FillInputPortInformation(int, vtkInformation* info)
 {
+  // Composite data is binned as a whole: one histogram over all its blocks.
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObjectTree");
   return 1;
 }
 
@@ -64,9 +67,12 @@ int vtkFiberJointHistogram::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkImageData* output = vtkImageData::GetData(outputVector);
-  vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0]);
+  // Progress at each pass over the data, so that ParaView's progress bar moves on large volumes.
+  this->UpdateProgress(0.0);
   // The arrays by the rule the representation uses (FiberFieldArrays.h): names that are
-  // given are kept, empty ones (nothing chosen yet) are filled in from the input's arrays.
+  // given are kept, empty ones (nothing chosen yet) are filled in from the input's arrays
+  // (for composite data, from the first block that has point arrays).
   std::string names[2];
   int associations[2] = { vtkDataObject::FIELD_ASSOCIATION_POINTS,
     vtkDataObject::FIELD_ASSOCIATION_POINTS };
@@ -82,30 +88,86 @@ int vtkFiberJointHistogram::RequestData(
       associations[c] = info->Get(vtkDataObject::FIELD_ASSOCIATION());
     }
   }
-  const fibersurfaces::FieldArraysInfo arrays = fibersurfaces::DescribeFieldArrays(input);
-  fibersurfaces::ChooseFiberArrays(fibersurfaces::FieldCandidates(arrays), names);
-  vtkDataArray* fields[2] = { nullptr, nullptr };
-  for (int c = 0; c < 2; ++c)
+  const bool composite = vtkDataObjectTree::SafeDownCast(input) != nullptr;
+  const std::vector<fibersurfaces::FieldBlock> blocks = fibersurfaces::CollectFieldBlocks(input);
+  for (const fibersurfaces::FieldBlock& block : blocks)
   {
-    std::string why;
-    fields[c] = input ? fibersurfaces::FindFieldArray(input, names[c], associations[c], why) : nullptr;
-    if (!fields[c])
+    vtkDataSet* data = vtkDataSet::SafeDownCast(block.Data);
+    const fibersurfaces::FieldArraysInfo arrays = fibersurfaces::DescribeFieldArrays(data);
+    if (data && !arrays.PointArrays.empty())
     {
-      vtkErrorMacro(<< "Array " << c + 1 << " for the joint histogram: "
-                    << (input ? why : std::string("the input is not a dataset")) << ".");
-      return 0;
+      fibersurfaces::ChooseFiberArrays(fibersurfaces::FieldCandidates(arrays), names);
+      break;
     }
   }
+  // One histogram over every block that has both arrays; the others are skipped and named.
+  struct Fields
+  {
+    vtkDataArray* Array[2];
+  };
+  std::vector<Fields> usable;
+  std::vector<std::pair<std::string, std::string>> skipped;
+  std::string firstProblem;
+  for (const fibersurfaces::FieldBlock& block : blocks)
+  {
+    vtkDataSet* data = vtkDataSet::SafeDownCast(block.Data);
+    if (!data)
+    {
+      skipped.emplace_back(block.Name,
+        std::string("not a dataset but ") + block.Data->GetClassName());
+      continue;
+    }
+    Fields fields = { { nullptr, nullptr } };
+    std::string why;
+    for (int c = 0; c < 2 && why.empty(); ++c)
+    {
+      fields.Array[c] = fibersurfaces::FindFieldArray(data, names[c], associations[c], why);
+      if (!why.empty() && firstProblem.empty())
+      {
+        firstProblem = "Array " + std::to_string(c + 1) + " for the joint histogram: " + why;
+      }
+      if (!why.empty())
+      {
+        why = "Array " + std::to_string(c + 1) + ": " + why;
+      }
+    }
+    if (!why.empty())
+    {
+      skipped.emplace_back(block.Name, why);
+      continue;
+    }
+    usable.push_back(fields);
+  }
+  if (usable.empty())
+  {
+    if (!composite)
+    {
+      vtkErrorMacro(<< (input ? firstProblem : std::string("There is no input")) << ".");
+    }
+    else
+    {
+      vtkErrorMacro(<< "No block can be binned: "
+                    << fibersurfaces::DescribeSkippedBlocks(skipped, blocks.size()) << ".");
+    }
+    return 0;
+  }
+  if (!skipped.empty())
+  {
+    vtkWarningMacro(<< "Fiber Joint Histogram: "
+                    << fibersurfaces::DescribeSkippedBlocks(skipped, blocks.size()) << ".");
+  }
   this->SetUsedArrayNames(names[0], names[1]);
-  // Progress at each pass over the data, so that ParaView's progress bar moves on large volumes.
-  this->UpdateProgress(0.0);
   const int bins[2] = { std::max(1, this->NumberOfBins[0]), std::max(1, this->NumberOfBins[1]) };
 
-  // Ranges: custom, or finite data ranges widened like the renderer's for constant fields.
+  // Ranges: custom, or the finite data ranges over all blocks, widened like the renderer's
+  // for constant fields.
   double ranges[2][2];
   this->NumberOfNonFinite = 0;
   fibersurfaces::FiberFieldRanges found;
-  found.Include(fields[0], fields[1]);
+  for (const Fields& fields : usable)
+  {
+    found.Include(fields.Array[0], fields.Array[1]);
+  }
   for (int c = 0; c < 2; ++c)
   {
     ranges[c][0] = found.Range[c][0];
@@ -129,57 +191,65 @@ int vtkFiberJointHistogram::RequestData(
     }
   }
 
-  // Rows with a NaN/inf in either field are masked: vtkExtractHistogram2D would otherwise
-  // turn them into an invalid bin index.
-  const vtkIdType n = fields[0]->GetNumberOfTuples();
-  vtkNew<vtkUnsignedCharArray> mask;
-  mask->SetNumberOfTuples(n);
-  {
-    const auto v1 = vtk::DataArrayValueRange<1>(fields[0]);
-    const auto v2 = vtk::DataArrayValueRange<1>(fields[1]);
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      const bool finite = std::isfinite(static_cast<double>(v1[i])) && std::isfinite(static_cast<double>(v2[i]));
-      mask->SetValue(i, finite ? 1 : 0);
-      this->NumberOfNonFinite += finite ? 0 : 1;
-    }
-  }
-
-  // Columns under names of our own (shallow copies): the input arrays may be unnamed or share
-  // one name, and vtkExtractHistogram2D selects columns by name.
-  vtkNew<vtkTable> table;
-  const char* columnNames[2] = { "FiberField1", "FiberField2" };
-  for (int c = 0; c < 2; ++c)
-  {
-    auto column = vtkSmartPointer<vtkDataArray>::Take(fields[c]->NewInstance());
-    column->ShallowCopy(fields[c]);
-    column->SetName(columnNames[c]);
-    table->AddColumn(column);
-  }
-  this->UpdateProgress(0.5);
-  vtkNew<vtkExtractHistogram2D> histogram;
-  histogram->SetInputData(table);
-  histogram->AddColumnPair(columnNames[0], columnNames[1]);
-  histogram->SetNumberOfBins(bins[0], bins[1]);
-  histogram->SetUseCustomHistogramExtents(true);
-  histogram->SetCustomHistogramExtents(map.Min[0], map.Max[0], map.Min[1], map.Max[1]);
-  histogram->SetScalarTypeToDouble();
-  histogram->SetRowMask(mask);
-  histogram->SetLearnOption(true);
-  histogram->Update();
-  this->UpdateProgress(0.9);
-  vtkImageData* image = histogram->GetOutputHistogramImage();
-  vtkDataArray* counts = image ? image->GetPointData()->GetScalars() : nullptr;
-  if (!counts || counts->GetNumberOfTuples() != static_cast<vtkIdType>(bins[0]) * bins[1])
-  {
-    vtkErrorMacro(<< "vtkExtractHistogram2D produced no histogram.");
-    return 0;
-  }
-
   vtkNew<vtkDoubleArray> count;
   count->SetName("Count");
-  count->DeepCopy(counts);
-  count->SetName("Count");
+  count->SetNumberOfTuples(static_cast<vtkIdType>(bins[0]) * bins[1]);
+  count->FillValue(0.0);
+  for (std::size_t b = 0; b < usable.size(); ++b)
+  {
+    vtkDataArray* const* fields = usable[b].Array;
+    // Rows with a NaN/inf in either field are masked: vtkExtractHistogram2D would otherwise
+    // turn them into an invalid bin index.
+    const vtkIdType n = fields[0]->GetNumberOfTuples();
+    vtkNew<vtkUnsignedCharArray> mask;
+    mask->SetNumberOfTuples(n);
+    {
+      const auto v1 = vtk::DataArrayValueRange<1>(fields[0]);
+      const auto v2 = vtk::DataArrayValueRange<1>(fields[1]);
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        const bool finite =
+          std::isfinite(static_cast<double>(v1[i])) && std::isfinite(static_cast<double>(v2[i]));
+        mask->SetValue(i, finite ? 1 : 0);
+        this->NumberOfNonFinite += finite ? 0 : 1;
+      }
+    }
+
+    // Columns under names of our own (shallow copies): the input arrays may be unnamed or
+    // share one name, and vtkExtractHistogram2D selects columns by name.
+    vtkNew<vtkTable> table;
+    const char* columnNames[2] = { "FiberField1", "FiberField2" };
+    for (int c = 0; c < 2; ++c)
+    {
+      auto column = vtkSmartPointer<vtkDataArray>::Take(fields[c]->NewInstance());
+      column->ShallowCopy(fields[c]);
+      column->SetName(columnNames[c]);
+      table->AddColumn(column);
+    }
+    vtkNew<vtkExtractHistogram2D> histogram;
+    histogram->SetInputData(table);
+    histogram->AddColumnPair(columnNames[0], columnNames[1]);
+    histogram->SetNumberOfBins(bins[0], bins[1]);
+    histogram->SetUseCustomHistogramExtents(true);
+    histogram->SetCustomHistogramExtents(map.Min[0], map.Max[0], map.Min[1], map.Max[1]);
+    histogram->SetScalarTypeToDouble();
+    histogram->SetRowMask(mask);
+    histogram->SetLearnOption(true);
+    histogram->Update();
+    vtkImageData* image = histogram->GetOutputHistogramImage();
+    vtkDataArray* counts = image ? image->GetPointData()->GetScalars() : nullptr;
+    if (!counts || counts->GetNumberOfTuples() != count->GetNumberOfTuples())
+    {
+      vtkErrorMacro(<< "vtkExtractHistogram2D produced no histogram.");
+      return 0;
+    }
+    for (vtkIdType i = 0; i < count->GetNumberOfTuples(); ++i)
+    {
+      count->SetValue(i, count->GetValue(i) + counts->GetTuple1(i));
+    }
+    this->UpdateProgress(0.25 + 0.65 * (b + 1.0) / usable.size());
+  }
+
   vtkNew<vtkDoubleArray> logCount;
   logCount->SetName("LogCount");
   logCount->SetNumberOfTuples(count->GetNumberOfTuples());

@@ -4,7 +4,8 @@
  * @brief Joint 2D histogram of two point arrays, as an image in data units.
  *
  * A thin wrapper over VTK's vtkExtractHistogram2D (the statistics filter) that adds what the
- * fiber surface editor needs: point arrays of any dataset selected with
+ * fiber surface editor needs: one histogram over all blocks of composite data (blocks that
+ * lack the arrays are skipped, with one warning naming them); point arrays of any dataset selected with
  * SetInputArrayToProcess(0/1, ...) (empty names: chosen, checked and ranged by the rule of
  * FiberFieldArrays.h, as the representation does), NaN/inf rows masked out instead of binned, constant fields
  * given the same widened range as the renderer (FiberRangeMap), an optional custom (global)

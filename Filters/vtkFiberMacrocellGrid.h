@@ -9,7 +9,9 @@
  * direction; the last cell of an axis may cover fewer than n voxels of the input), with a
  * 4-component double cell array "MacrocellRange" = (min1, max1, min2, max2) in data units.
  * Each range includes the forward-neighbour points (see FiberMacrocellGrid.h), so it bounds
- * every trilinear sample inside the macrocell. NaN and +-inf values are left out of the
+ * every trilinear sample inside the macrocell. Composite input (image blocks) keeps its block
+ * structure: one grid per block; blocks that are not images or lack the arrays are left
+ * empty, with one warning naming them. NaN and +-inf values are left out of the
  * boxes; a macrocell without a finite value gets (+inf, -inf). The mapper calls the same core routine on
  * its normalised float pair; this filter is for inspection in ParaView and for tests.
  */
@@ -18,6 +20,8 @@
 
 #include "FiberSurfacesFiltersModule.h" // for export macro
 #include "vtkImageAlgorithm.h"
+
+#include <string> // for std::string
 
 class FIBERSURFACESFILTERS_EXPORT vtkFiberMacrocellGrid : public vtkImageAlgorithm
 {
@@ -39,6 +43,12 @@ protected:
   ~vtkFiberMacrocellGrid() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  /// Adds REQUEST_DATA_OBJECT (an image for an image, a tree of the input's kind for a tree)
+  /// to vtkImageAlgorithm's requests.
+  vtkTypeBool ProcessRequest(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -46,6 +56,10 @@ protected:
 private:
   vtkFiberMacrocellGrid(const vtkFiberMacrocellGrid&) = delete;
   void operator=(const vtkFiberMacrocellGrid&) = delete;
+
+  /// The grid of one image; false with `why` set when an array is not usable.
+  bool ComputeGrid(vtkImageData* input, const std::string names[2], const int associations[2],
+    vtkImageData* output, std::string& why);
 
   int MacrocellSize = 8;
 };

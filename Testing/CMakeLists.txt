@@ -4,6 +4,7 @@ include(GoogleTest)
 # Unit tests of the range-space math: no OpenGL, no render window.
 add_executable(FiberFiltersTests
   Cxx/TestFiberFieldArrays.cxx
+  Cxx/TestFiberCompositeFilters.cxx
   Cxx/TestFiberDefaultPolygon.cxx
   Cxx/TestFiberFieldPair.cxx
   Cxx/TestFiberJointHistogram.cxx

@@ -6,13 +6,19 @@
 #include "vtkCommunicator.h"
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
+#include "vtkBoundingBox.h"
+#include "vtkDataObjectTree.h"
 #include "vtkFiberPolygonSet.h"
+#include "vtkFiberSurfaceBlockMapper.h"
 #include "vtkFiberSurfaceVolumeMapper.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMath.h"
+#include "vtkOutlineSource.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
+#include "vtkPartitionedDataSet.h"
 #include "vtkPVLODVolume.h"
 #include "vtkPVRenderView.h"
 #include "vtkPointData.h"
@@ -45,6 +51,7 @@ vtkFiberSurfaceRepresentation::vtkFiberSurfaceRepresentation()
   vtkNew<vtkFiberSurfaceVolumeMapper> mapper;
   mapper->SetPolygons(this->Polygons);
   this->VolumeMapper = mapper;
+  this->BlockMapper->SetPrototype(mapper);
   // The fiber mapper shades with the volume property's ambient/diffuse/specular and ignores
   // the transfer functions; keep the property in a fixed, simple mode so that nothing flips it
   // (each flip would rebuild the shader). UseTransfer2D stays off: the base class's 2D branch
@@ -181,11 +188,16 @@ int vtkFiberSurfaceRepresentation::ProcessViewRequest(
   {
     return 0;
   }
+  // An image goes to the fiber mapper itself, composite data to the block mapper, which
+  // draws it block by block with the fiber mapper's settings.
   vtkAlgorithmOutput* volumeProducer = vtkPVRenderView::GetPieceProducer(inInfo, this, 0);
-  if (this->VolumeMapper->GetNumberOfInputConnections(0) != 1 ||
-    this->VolumeMapper->GetInputConnection(0, 0) != volumeProducer)
+  vtkAbstractVolumeMapper* mapper = this->Analysis.Composite
+    ? static_cast<vtkAbstractVolumeMapper*>(this->BlockMapper.Get())
+    : static_cast<vtkAbstractVolumeMapper*>(this->VolumeMapper.Get());
+  if (mapper->GetNumberOfInputConnections(0) != 1 ||
+    mapper->GetInputConnection(0, 0) != volumeProducer)
   {
-    this->VolumeMapper->SetInputConnection(volumeProducer);
+    mapper->SetInputConnection(volumeProducer);
   }
   this->UpdateMapperParameters();
   this->OutlineMapper->SetInputConnection(vtkPVRenderView::GetPieceProducer(inInfo, this, 1));
@@ -195,40 +207,153 @@ int vtkFiberSurfaceRepresentation::ProcessViewRequest(
 int vtkFiberSurfaceRepresentation::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  if (!this->Superclass::RequestData(request, inputVector, outputVector))
+  vtkDataObject* given = inputVector[0]->GetNumberOfInformationObjects() == 1
+    ? vtkDataObject::GetData(inputVector[0], 0)
+    : nullptr;
+  if (!vtkDataObjectTree::SafeDownCast(given))
   {
-    return 0;
+    // An image (or nothing, on the client): the base class caches and outlines it.
+    if (!this->Superclass::RequestData(request, inputVector, outputVector))
+    {
+      return 0;
+    }
+  }
+  else
+  {
+    // Composite data: the base class would warn for a vtkPartitionedDataSet (its mapper is not
+    // a vtkMultiBlockVolumeMapper). Its bounds and outline are those of the whole tree; the
+    // cache, the blocks that can be drawn, is made below.
+    if (!this->vtkVolumeRepresentation::RequestData(request, inputVector, outputVector))
+    {
+      return 0;
+    }
+    vtkMath::UninitializeBounds(this->DataBounds);
+    vtkBoundingBox box;
+    for (const fibersurfaces::FieldBlock& block : fibersurfaces::CollectFieldBlocks(given))
+    {
+      auto image = vtkImageData::SafeDownCast(block.Data);
+      if (image && image->GetNumberOfPoints() > 0)
+      {
+        box.AddBounds(image->GetBounds());
+      }
+    }
+    if (box.IsValid())
+    {
+      box.GetBounds(this->DataBounds);
+      this->OutlineSource->SetBounds(this->DataBounds);
+      this->OutlineSource->Update();
+    }
+    this->Actor->SetEnableLOD(0);
+    this->DataSize = given->GetActualMemorySize();
   }
   // Progress at each pass over the data (ranges, then the default polygon's histogram), so
   // that ParaView's progress bar moves on large volumes.
   this->UpdateProgress(0.0);
   DataAnalysis analysis;
   analysis.Generation = this->Analysis.Generation + 1;
-  vtkImageData* image = nullptr;
+  vtkDataObject* input = nullptr;
   int wholeExtent[6] = { 0, -1, 0, -1, 0, -1 };
   if (inputVector[0]->GetNumberOfInformationObjects() == 1)
   {
-    image = vtkImageData::GetData(inputVector[0], 0);
+    input = vtkDataObject::GetData(inputVector[0], 0);
     vtkStreamingDemandDrivenPipeline::GetWholeExtent(
       inputVector[0]->GetInformationObject(0), wholeExtent);
   }
-  if (image && image->GetNumberOfPoints() == 0)
-  {
-    image = nullptr; // an empty piece (a rank without data, or the client)
-  }
-  analysis.HasData = image != nullptr;
-  if (image)
-  {
-    analysis.InputError = this->ResolveArrays(image);
-    analysis.Usable = analysis.InputError.empty();
-    analysis.Arrays[0] = this->ResolvedArrays[0];
-    analysis.Arrays[1] = this->ResolvedArrays[1];
-  }
+  analysis.Composite = vtkDataObjectTree::SafeDownCast(input) != nullptr;
 
-  // This rank's finite ranges, then the whole dataset's: every rank must normalise alike and
-  // place the same default polygon, or pieces would disagree at their borders. Collective:
-  // every rank gets here whenever the representation executes, data or not.
+  // This rank's image blocks (a plain image is one block). Empty ones are a rank without data,
+  // or the client; blocks that are not images or lack the arrays are skipped and named.
+  std::vector<vtkImageData*> images;
+  std::vector<std::pair<std::string, std::string>> skipped;
+  const std::vector<fibersurfaces::FieldBlock> blocks = fibersurfaces::CollectFieldBlocks(input);
+  std::vector<const fibersurfaces::FieldBlock*> imageBlocks;
+  for (const fibersurfaces::FieldBlock& block : blocks)
+  {
+    auto image = vtkImageData::SafeDownCast(block.Data);
+    if (!image)
+    {
+      skipped.emplace_back(block.Name, std::string("not image data but ") + block.Data->GetClassName());
+    }
+    else if (image->GetNumberOfPoints() > 0)
+    {
+      imageBlocks.push_back(&block);
+    }
+  }
+  // The arrays: chosen on the first image block that has point arrays, checked on each.
+  vtkImageData* chooser = nullptr;
+  for (const fibersurfaces::FieldBlock* block : imageBlocks)
+  {
+    auto image = vtkImageData::SafeDownCast(block->Data);
+    chooser = chooser ? chooser : image;
+    if (image->GetPointData()->GetNumberOfArrays() > 0)
+    {
+      chooser = image;
+      break;
+    }
+  }
+  if (chooser)
+  {
+    this->ChooseArrays(chooser, analysis.Arrays);
+  }
+  for (const fibersurfaces::FieldBlock* block : imageBlocks)
+  {
+    auto image = vtkImageData::SafeDownCast(block->Data);
+    const std::string why = this->CheckArrays(image, analysis.Arrays);
+    if (why.empty())
+    {
+      images.push_back(image);
+    }
+    else if (analysis.Composite)
+    {
+      skipped.emplace_back(block->Name, why);
+    }
+    else
+    {
+      analysis.InputError = why;
+    }
+  }
+  analysis.HasData = !imageBlocks.empty();
+  analysis.Usable = !images.empty();
+  if (analysis.Composite && !skipped.empty())
+  {
+    const std::string text = fibersurfaces::DescribeSkippedBlocks(skipped, blocks.size());
+    if (analysis.Usable && text != this->SkippedBlocksWarned)
+    {
+      vtkWarningMacro(<< "Fiber Surface: " << text << ".");
+    }
+    else if (!analysis.Usable)
+    {
+      analysis.InputError = "Fiber Surface: no block can be drawn: " + text + ".";
+    }
+    this->SkippedBlocksWarned = text;
+  }
+  else
+  {
+    this->SkippedBlocksWarned.clear();
+  }
   if (analysis.Usable)
+  {
+    this->WarnAboutTheSameArray(images.front(), analysis.Arrays);
+  }
+  if (analysis.Composite)
+  {
+    // The blocks the mapper draws: only those with both arrays, block by block.
+    vtkNew<vtkPartitionedDataSet> drawn;
+    for (unsigned int b = 0; b < images.size(); ++b)
+    {
+      drawn->SetPartition(b, images[b]);
+    }
+    this->Cache = drawn.Get();
+  }
+  this->Actor->SetMapper(analysis.Composite
+      ? static_cast<vtkAbstractVolumeMapper*>(this->BlockMapper.Get())
+      : static_cast<vtkAbstractVolumeMapper*>(this->VolumeMapper.Get()));
+
+  // This rank's finite ranges, then the whole dataset's (all blocks, all ranks): every block
+  // and rank must normalise alike and place the same default polygon, or they would disagree
+  // at their borders. Collective: every rank gets here whenever the representation executes,
+  // data or not.
+  for (vtkImageData* image : images)
   {
     analysis.Ranges.Include(image->GetPointData()->GetArray(analysis.Arrays[0].c_str()),
       image->GetPointData()->GetArray(analysis.Arrays[1].c_str()));
@@ -244,19 +369,27 @@ int vtkFiberSurfaceRepresentation::RequestData(
   }
   this->Analysis = analysis;
   this->UpdateProgress(0.5);
-  this->PlaceDefaultPolygon(analysis.Usable ? image : nullptr, wholeExtent);
+  // A plain image may be one piece of a split dataset: its owned points end one plane short
+  // of the whole extent's border. Composite blocks are counted whole.
+  const int noExtent[6] = { 0, -1, 0, -1, 0, -1 };
+  this->PlaceDefaultPolygon(images, analysis.Composite ? noExtent : wholeExtent);
   this->ReportError(this->Analysis.InputError);
   this->UpdateProgress(1.0);
   return 1;
 }
 
-std::string vtkFiberSurfaceRepresentation::ResolveArrays(vtkImageData* image)
+void vtkFiberSurfaceRepresentation::ChooseArrays(vtkImageData* image, std::string names[2]) const
 {
-  this->ResolvedArrays[0].clear();
-  this->ResolvedArrays[1].clear();
-  std::string names[2] = { this->ArrayNames[0], this->ArrayNames[1] };
+  names[0] = this->ArrayNames[0];
+  names[1] = this->ArrayNames[1];
+  fibersurfaces::ChooseFiberArrays(
+    fibersurfaces::FieldCandidates(fibersurfaces::DescribeFieldArrays(image)), names);
+}
+
+std::string vtkFiberSurfaceRepresentation::CheckArrays(
+  vtkImageData* image, const std::string names[2]) const
+{
   const fibersurfaces::FieldArraysInfo arrays = fibersurfaces::DescribeFieldArrays(image);
-  fibersurfaces::ChooseFiberArrays(fibersurfaces::FieldCandidates(arrays), names);
   for (int c = 0; c < 2; ++c)
   {
     const int association = this->ArrayNames[c].empty() ? vtkDataObject::FIELD_ASSOCIATION_POINTS
@@ -267,32 +400,34 @@ std::string vtkFiberSurfaceRepresentation::ResolveArrays(vtkImageData* image)
       return "FiberArray" + std::to_string(c + 1) + ": " + why + ".";
     }
   }
-  if (names[0] == names[1])
-  {
-    // Allowed (the range is the diagonal, so the surfaces are isosurfaces where a polygon
-    // crosses it), but rarely meant: say so once.
-    if (this->SameArrayWarned != names[0])
-    {
-      vtkWarningMacro(<< "FiberArray1 and FiberArray2 both use '" << names[0]
-                      << "': the fiber surfaces of one field against itself are its "
-                         "isosurfaces. "
-                      << (fibersurfaces::FieldCandidates(arrays).size() < 2
-                             ? "Add a second field, e.g. with the Calculator or Gradient filter."
-                             : "Choose another FiberArray2 for a second field."));
-    }
-    this->SameArrayWarned = names[0];
-  }
-  else
-  {
-    this->SameArrayWarned.clear();
-  }
-  this->ResolvedArrays[0] = names[0];
-  this->ResolvedArrays[1] = names[1];
   return std::string();
 }
 
+void vtkFiberSurfaceRepresentation::WarnAboutTheSameArray(
+  vtkImageData* image, const std::string names[2])
+{
+  if (names[0] != names[1])
+  {
+    this->SameArrayWarned.clear();
+    return;
+  }
+  // Allowed (the range is the diagonal, so the surfaces are isosurfaces where a polygon
+  // crosses it), but rarely meant: say so once.
+  if (this->SameArrayWarned != names[0])
+  {
+    const bool oneField =
+      fibersurfaces::FieldCandidates(fibersurfaces::DescribeFieldArrays(image)).size() < 2;
+    vtkWarningMacro(<< "FiberArray1 and FiberArray2 both use '" << names[0]
+                    << "': the fiber surfaces of one field against itself are its "
+                       "isosurfaces. "
+                    << (oneField ? "Add a second field, e.g. with the Calculator or Gradient filter."
+                                 : "Choose another FiberArray2 for a second field."));
+  }
+  this->SameArrayWarned = names[0];
+}
+
 void vtkFiberSurfaceRepresentation::PlaceDefaultPolygon(
-  vtkImageData* image, const int wholeExtent[6])
+  const std::vector<vtkImageData*>& images, const int wholeExtent[6])
 {
   // A box around the densest region of a coarse joint histogram of the whole dataset (all
   // ranks), so that a surface shows at once. Each rank bins only the points it owns: pieces
@@ -300,8 +435,9 @@ void vtkFiberSurfaceRepresentation::PlaceDefaultPolygon(
   // flat histogram. Collective (the SUM below) on every rank, data or not.
   const fibersurfaces::FiberFieldRanges& ranges = this->Analysis.Ranges;
   std::vector<double> counts(DefaultPolygonBins * DefaultPolygonBins, 0.0);
-  if (image && ranges.HasValues())
+  for (std::size_t b = 0; b < images.size() && ranges.HasValues(); ++b)
   {
+    vtkImageData* image = images[b];
     vtkDataArray* a1 = image->GetPointData()->GetArray(this->Analysis.Arrays[0].c_str());
     vtkDataArray* a2 = image->GetPointData()->GetArray(this->Analysis.Arrays[1].c_str());
     int extent[6];
@@ -322,7 +458,8 @@ void vtkFiberSurfaceRepresentation::PlaceDefaultPolygon(
     {
       if ((k - owned[4]) % 16 == 15)
       {
-        this->UpdateProgress(0.5 + 0.5 * (k - owned[4]) / (owned[5] - owned[4] + 1.0));
+        this->UpdateProgress(
+          0.5 + 0.5 * (b + (k - owned[4]) / (owned[5] - owned[4] + 1.0)) / images.size());
       }
       for (int j = owned[2]; j <= owned[3]; ++j)
       {
@@ -532,9 +669,9 @@ void vtkFiberSurfaceRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FiberArray1: " << this->ArrayNames[0] << " (using "
-     << this->ResolvedArrays[0] << ")\n";
+     << this->Analysis.Arrays[0] << ")\n";
   os << indent << "FiberArray2: " << this->ArrayNames[1] << " (using "
-     << this->ResolvedArrays[1] << ")\n";
+     << this->Analysis.Arrays[1] << ")\n";
   os << indent << "Staged vertices: " << this->Triplets.size() / 3
      << ", colours: " << this->Colors.size() / 4 << ", closed flags: " << this->Closed.size()
      << "\n";

@@ -34,6 +34,12 @@
  * field pair) is left to the mapper, unlike vtkImageVolumeRepresentation which selects the
  * colouring array every frame.
  *
+ * Composite input (vtkMultiBlockDataSet, vtkPartitionedDataSet, vtkPartitionedDataSetCollection
+ * of image data) is drawn block by block by a vtkFiberSurfaceBlockMapper, as ParaView's Volume
+ * representation draws it, with one polygon set for all blocks; the ranges and the default
+ * polygon are global over the blocks (and ranks). Blocks that are not images or lack the
+ * arrays are skipped, with one warning that names them.
+ *
  * Input problems (unknown or cell arrays, multi-component arrays, bad polygon lists) are reported
  * with vtkErrorMacro, once per change, and the surface is hidden until they are fixed.
  */
@@ -49,6 +55,7 @@
 #include <vector> // for std::vector
 
 class vtkFiberPolygonSet;
+class vtkFiberSurfaceBlockMapper;
 class vtkFiberSurfaceVolumeMapper;
 class vtkImageData;
 
@@ -148,11 +155,15 @@ private:
   void operator=(const vtkFiberSurfaceRepresentation&) = delete;
 
   void SetFiberArray(int which, int fieldAssociation, const char* name);
-  /// Chooses and checks the arrays on this rank's data; the error, or empty.
-  std::string ResolveArrays(vtkImageData* image);
-  /// The 32 x 32 joint histogram of this rank's owned points over `ranges`, summed over the
-  /// ranks (collective), and the box around its densest region.
-  void PlaceDefaultPolygon(vtkImageData* image, const int wholeExtent[6]);
+  /// The arrays to draw for `image` (the properties, empty ones chosen by the rule).
+  void ChooseArrays(vtkImageData* image, std::string names[2]) const;
+  /// Why `image` cannot be drawn with `names`, or empty.
+  std::string CheckArrays(vtkImageData* image, const std::string names[2]) const;
+  /// Warns once when both fields are one array.
+  void WarnAboutTheSameArray(vtkImageData* image, const std::string names[2]);
+  /// The 32 x 32 joint histogram of this rank's owned points of `images` over the global
+  /// ranges, summed over the ranks (collective), and the box around its densest region.
+  void PlaceDefaultPolygon(const std::vector<vtkImageData*>& images, const int wholeExtent[6]);
   /// Rebuilds the polygon set from the staged lists when they (or, for the default polygon,
   /// the data) changed. False (with `error` set) when the staged list is malformed.
   bool UpdatePolygons(std::string& error);
@@ -172,8 +183,9 @@ private:
   /// without data).
   struct DataAnalysis
   {
+    bool Composite = false;     // the input is composite data, drawn block by block
     bool HasData = false;       // this rank holds points
-    bool Usable = false;        // ... and the arrays are usable
+    bool Usable = false;        // ... and the arrays are usable (on at least one block)
     std::string InputError;     // why not (empty without data)
     std::string Arrays[2];      // the arrays drawn
     fibersurfaces::FiberFieldRanges Ranges; // global over ranks
@@ -181,7 +193,8 @@ private:
     unsigned long Generation = 0;           // counts RequestData runs
   };
   DataAnalysis Analysis;
-  std::string ResolvedArrays[2];
+  vtkNew<vtkFiberSurfaceBlockMapper> BlockMapper;
+  std::string SkippedBlocksWarned;
   double PublishedRanges[4];
   double PublishedDefaultPolygon[12];
 

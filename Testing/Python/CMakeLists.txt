@@ -32,6 +32,17 @@ set_tests_properties(Python.FiberSurfaceDefaults PROPERTIES
   TIMEOUT 180
   LABELS "python")
 
+# Composite inputs: multiblock and partitioned data of image blocks drawn block by block, global
+# ranges and default polygon, skipped blocks named once, the filters over blocks.
+add_test(NAME Python.FiberSurfaceComposite
+  COMMAND ParaView::pvpython --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestFiberSurfaceComposite.py" "${_fibersurfaces_plugin}"
+    "${CMAKE_CURRENT_BINARY_DIR}/FiberSurfaceComposite")
+set_tests_properties(Python.FiberSurfaceComposite PROPERTIES
+  PASS_REGULAR_EXPRESSION "TestFiberSurfaceComposite: ok"
+  TIMEOUT 240
+  LABELS "python")
+
 # Bad and awkward input to the representation: messages and what is drawn, case by case.
 add_test(NAME Python.FiberSurfaceBadInput
   COMMAND ParaView::pvpython --force-offscreen-rendering

@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class vtkFiberSurfaceBlockMapper
+ * @brief Draws the fiber surfaces of composite data (image blocks) block by block, as ParaView's
+ * Volume representation does with vtkMultiBlockVolumeMapper.
+ *
+ * One vtkFiberSurfaceVolumeMapper per image block of the input (a vtkPartitionedDataSet or
+ * any other vtkDataObjectTree), all drawing into the same vtkVolume, sorted back to front so
+ * that translucent polygons composite correctly across blocks (each block's mapper writes the
+ * depth of its first opaque hit, so opaque surfaces occlude across blocks either way). Every
+ * block mapper copies its settings from one prototype mapper (the representation's) before
+ * each render: the same arrays, the same global ranges, the same vtkFiberPolygonSet (shared,
+ * so a polygon edit reaches every block), the same marching and shading parameters.
+ *
+ * A subclass of vtkMultiBlockVolumeMapper only so that ParaView's vtkPVLODVolume renders it
+ * (its CanRender accepts that class for composite input); the superclass's own block mappers
+ * are never created.
+ */
+#ifndef vtkFiberSurfaceBlockMapper_h
+#define vtkFiberSurfaceBlockMapper_h
+
+#include "FiberSurfacesRepresentationModule.h" // for export macro
+#include "vtkMultiBlockVolumeMapper.h"
+#include "vtkSmartPointer.h" // for vtkSmartPointer
+#include "vtkWeakPointer.h"  // for vtkWeakPointer
+
+#include <vector> // for std::vector
+
+class vtkFiberSurfaceVolumeMapper;
+class vtkImageData;
+
+class FIBERSURFACESREPRESENTATION_EXPORT vtkFiberSurfaceBlockMapper : public vtkMultiBlockVolumeMapper
+{
+public:
+  static vtkFiberSurfaceBlockMapper* New();
+  vtkTypeMacro(vtkFiberSurfaceBlockMapper, vtkMultiBlockVolumeMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The mapper whose settings (arrays, ranges, polygons, parameters) every block copies.
+  void SetPrototype(vtkFiberSurfaceVolumeMapper* prototype);
+  vtkFiberSurfaceVolumeMapper* GetPrototype();
+  ///@}
+
+  /// The block mappers of the last render, in the input's block order.
+  int GetNumberOfBlockMappers() const { return static_cast<int>(this->Mappers.size()); }
+  vtkFiberSurfaceVolumeMapper* GetBlockMapper(int block);
+
+  void Render(vtkRenderer* ren, vtkVolume* vol) override;
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
+protected:
+  vtkFiberSurfaceBlockMapper();
+  ~vtkFiberSurfaceBlockMapper() override;
+
+private:
+  vtkFiberSurfaceBlockMapper(const vtkFiberSurfaceBlockMapper&) = delete;
+  void operator=(const vtkFiberSurfaceBlockMapper&) = delete;
+
+  /// One mapper per non-empty image block (reused while the blocks stay the same objects).
+  void UpdateBlockMappers();
+  /// Copies the prototype's settings into `mapper` (setters that do not modify on no change).
+  void CopySettings(vtkFiberSurfaceVolumeMapper* mapper);
+
+  vtkWeakPointer<vtkFiberSurfaceVolumeMapper> Prototype;
+  std::vector<vtkSmartPointer<vtkFiberSurfaceVolumeMapper>> Mappers;
+  std::vector<vtkImageData*> Blocks;
+};
+
+#endif

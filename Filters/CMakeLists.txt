@@ -12,13 +12,17 @@ set(sources
   FiberFieldArrays.cxx
   FiberMacrocellGrid.cxx
   FiberMacrocellSpeed.cxx
+  FiberRayCaster.cxx
   FiberReferenceTracer.cxx
   FiberTestFunctions.cxx)
 set(headers
+  FiberCommandLine.h
   FiberDefaultPolygon.h
   FiberFieldArrays.h
   FiberMacrocellGrid.h
   FiberRangeGeometry.h
+  FiberRayCaster.h
+  FiberRayMarch.h
   FiberReferenceTracer.h
   FiberTestFunctions.h)
 

@@ -28,8 +28,14 @@
  *   mapper (no shader rebuild) and take effect at the next render;
  * - a new field array, range or MacrocellSize repacks the fields / rebuilds the macrocells;
  * - the number of polygons is a uniform too (up to MaximumNumberOfPolygons);
- * - only the reconstruction filter (Interpolation, ManualTrilinear) is compiled into the
- *   shader, since a software rasteriser pays for both sides of a branch on the hot path.
+ * - only the reconstruction filter (Interpolation, ManualTrilinear) and whether any drawn
+ *   polygon is an open polyline are compiled into the shader, since a software rasteriser
+ *   pays for every statement in the sample loop, taken or not: opening the first polyline,
+ *   or closing the last, rebuilds the shader once.
+ *
+ * The shader's sample loop only walks the macrocells, samples and notes the first bracket
+ * that a boundary crosses; the crossing is located, sorted and shaded once, after the loop,
+ * which then continues behind translucent hits (Shaders/FiberSurfaceTraversal.glsl).
  *
  * Input errors (no image data, missing or multi-component arrays, cell data, too many
  * polygons or open-polyline vertices) are reported with vtkErrorMacro and nothing is drawn.
@@ -47,6 +53,8 @@ class vtkFiberFieldPair;
 class vtkFiberPolygonSet;
 class vtkFiberSignedDistanceField;
 class vtkImageData;
+class vtkOpenGLRenderWindow;
+class vtkScalarsToColors;
 class vtkTextureObject;
 
 class FIBERSURFACESMAPPER_EXPORT vtkFiberSurfaceVolumeMapper : public vtkOpenGLGPUVolumeRayCastMapper
@@ -61,10 +69,20 @@ public:
   /// Vertices of all polygons together that the shader can hold (a uniform array): open
   /// polylines need them; closed polygons use them for exact distances.
   static constexpr int MaximumNumberOfExactVertices = 256;
+  /// The renderer's lights the shading uses (switched-on lights beyond these are ignored).
+  static constexpr int MaximumNumberOfLights = 4;
 
-  /// Fixed-step samples per ray that llvmpipe (Mesa's software OpenGL, which ends shader loops
-  /// after 65535 iterations) renders reliably, measured; beyond it the mapper warns.
-  static constexpr int LlvmpipeSampleBudget = 2000;
+  /// llvmpipe (Mesa's software OpenGL) ends a shader invocation's loops after this many
+  /// iterations of all its loops together. A fixed-step sample costs about
+  /// 1 + 2 * (polygons drawn) of them (the sample loop, and per polygon the distance loop and
+  /// at least one pass of its segment loop), so the mapper warns when a ray may need more
+  /// samples than LlvmpipeSampleBudget(polygons). Measured on the Prism test volume with one
+  /// triangle: 18 000 samples per ray render exactly, 27 000 lose 0.7 % of the pixels.
+  static constexpr int LlvmpipeLoopIterations = 65535;
+  static constexpr int LlvmpipeSampleBudget(int polygons)
+  {
+    return LlvmpipeLoopIterations / (1 + 2 * (polygons > 1 ? polygons : 1));
+  }
 
   ///@{
   /// Names of the two single-component point arrays (default "f1" and "f2").
@@ -173,6 +191,74 @@ public:
   int GetDistanceFieldResolution();
   ///@}
 
+  enum Backends
+  {
+    BACKEND_AUTO = 0, ///< the CPU on a software rasteriser, else the GPU
+    BACKEND_GPU = 1,  ///< the GLSL in VTK's ray caster
+    BACKEND_CPU = 2   ///< fibersurfaces::FiberRayCaster: C++, float, vtkSMPTools threads
+  };
+
+  ///@{
+  /// Where frames are ray cast (default BACKEND_AUTO). The CPU backend draws the same frame
+  /// as the GPU (the same samples, brackets, refinement and shading, in C++) with
+  /// vtkSMPTools threads, and puts its colour and depth into the render with the depth test,
+  /// so surfaces occlude and are occluded by geometry as on the GPU. Where OpenGL is a
+  /// software rasteriser (llvmpipe, softpipe, SWR, OSMesa: see IsSoftwareRenderer), that is
+  /// an order of magnitude faster than the GLSL; BACKEND_AUTO picks it there. Hardware
+  /// selection (picking) always uses the GPU path. Not a shader change. When the process has
+  /// chosen no vtkSMPTools backend (no VTK_SMP_BACKEND_IN_USE) and it is Sequential, the
+  /// first CPU frame switches it to STDThread.
+  void SetBackend(int backend);
+  int GetBackend() const { return this->Backend; }
+  void SetBackendToAuto() { this->SetBackend(BACKEND_AUTO); }
+  void SetBackendToGPU() { this->SetBackend(BACKEND_GPU); }
+  void SetBackendToCPU() { this->SetBackend(BACKEND_CPU); }
+  /// The backend that drew the last frame: BACKEND_GPU or BACKEND_CPU (BACKEND_AUTO before
+  /// the first frame).
+  int GetLastBackend() const { return this->LastBackend; }
+  /// Is this GL_RENDERER string a software rasteriser?
+  static bool IsSoftwareRenderer(const char* glRenderer);
+  ///@}
+
+  ///@{
+  /// Colour by a point array (ParaView's Color By): each surface takes the colour of this
+  /// array's value at the hit, through ColorLookupTable (its range, log scale and NaN
+  /// colour; a vector array by the table's vector mode: its magnitude or one component),
+  /// instead of its polygon's colour; the polygon's opacity stays. Null or empty (the
+  /// default), or no table: the polygons' colours. The array is interpolated trilinearly.
+  /// Starting or stopping colouring by an array rebuilds the shader once; changing the
+  /// array's values or the table only uploads a texture.
+  void SetColorArray(const char* name);
+  const char* GetColorArray() const;
+  void SetColorLookupTable(vtkScalarsToColors* table);
+  vtkScalarsToColors* GetColorLookupTable();
+  /// Did the last render colour by an array? (false when none is set, or it was not found)
+  bool GetLastColorByArray() const;
+  ///@}
+
+  ///@{
+  /// Interactive subsampling (default on): while the user interacts, frames are ray cast at
+  /// 1/factor of the viewport's resolution in each direction and drawn into the scene with
+  /// their depth, so that the surfaces keep occluding and being occluded by geometry; still
+  /// frames are full resolution. A frame is interactive when the volume's allocated render
+  /// time is below 1 s, VTK's convention (the render window's desired update rate:
+  /// vtkRenderWindowInteractor and ParaView's interactive renders set it high).
+  ///
+  /// InteractiveSubsamplingFactor 0 (the default) picks the factor per frame: the smallest of
+  /// 1 to MaximumAdaptiveSubsamplingFactor whose frame time, as last measured (or estimated
+  /// from another factor's, as the pixel count), fits the allocated render time. A fast GPU
+  /// thus stays at full resolution. 1 to 8 fix the factor. Neither is a shader change.
+  void SetInteractiveSubsampling(bool subsample) { this->InteractiveSubsampling = subsample; }
+  bool GetInteractiveSubsampling() const { return this->InteractiveSubsampling; }
+  void SetInteractiveSubsamplingFactor(int factor);
+  int GetInteractiveSubsamplingFactor() const { return this->InteractiveSubsamplingFactor; }
+  static constexpr int MaximumAdaptiveSubsamplingFactor = 4;
+  /// The rays' march samples of the last CPU frame (0 for GPU frames): for benchmarks.
+  unsigned long long GetLastSamples() const { return this->LastSamples; }
+  /// The subsampling factor of the last frame drawn (1: full resolution).
+  int GetLastSubsamplingFactor() const { return this->LastSubsamplingFactor; }
+  ///@}
+
   /// Milliseconds the last SDF rebuild + upload took (the cost of a polygon edit), and the
   /// last macrocell build (the cost of a data change).
   double GetLastDistanceFieldMilliseconds() const { return this->LastDistanceFieldMilliseconds; }
@@ -200,14 +286,42 @@ protected:
   /// Checks the input and arrays, packs the field pair and hands it to the base class as its
   /// scalars. False (after an error message) when there is nothing valid to draw.
   bool PrepareInput();
+  /// The scalar values of ColorArray per point (float), when colouring by an array; warns
+  /// (once per name) when the array is missing.
+  void PrepareColorField();
+  /// Uploads the colour field and the lookup table when they changed; true when colouring
+  /// by an array.
+  bool UpdateColorTextures(vtkRenderer* ren);
   /// Reports an input problem with vtkErrorMacro, unless it is the one reported last.
   void ReportInputError(const std::string& error);
   void InstallShaderReplacements(vtkVolume* vol);
-  void UpdateTextures(vtkRenderer* ren);
+  /// Builds what both backends draw from when it changed: the macrocells (ranges and speed
+  /// bounds) and the signed distance fields (counted by the build counters).
+  void UpdateSharedData();
+  /// The drawn polygons (both backends), with the warnings about what is not drawn.
+  void PreparePolygons();
+  /// GPU: uploads the macrocells and the distance fields when they changed.
+  void UploadTextures(vtkRenderer* ren);
   void UpdateUniforms(vtkRenderer* ren, vtkVolume* vol);
   /// Warns (once per segment size and volume size) when fixed segments need more samples per
   /// ray than llvmpipe's shader loop limit allows.
   void WarnAboutLoopLimits();
+  /// The subsampling factor for this frame: 1 for still frames, and during interaction the
+  /// chosen or adaptive factor where the frame can be drawn off screen (no tiles, picking or
+  /// multisampled framebuffer).
+  int SubsamplingFactorFor(vtkRenderer* ren, vtkVolume* vol, bool blitsDepth);
+  /// Reads the window depth of the viewport from the bound read framebuffer (resolving a
+  /// multisampled one), rows from the bottom; false when it has no depth buffer.
+  bool ReadViewportDepth(vtkOpenGLRenderWindow* window, const int origin[2], const int size[2], float* depth);
+  /// Ray casts the frame at 1/factor resolution into an off-screen framebuffer that holds the
+  /// scene's depth, downsampled, and draws it into the viewport with its depth. False (and
+  /// nothing drawn) when the framebuffer cannot be made.
+  bool RenderSubsampled(vtkRenderer* ren, vtkVolume* vol, int factor);
+  /// The GLSL frame: textures, uniforms and VTK's ray caster (at full or reduced resolution).
+  void RenderOnGPU(vtkRenderer* ren, vtkVolume* vol);
+  /// The C++ frame: rays from the renderer's camera, termination from the framebuffer's
+  /// depth, drawn into the viewport with vtkFiberFrameCompositor.
+  void RenderOnCPU(vtkRenderer* ren, vtkVolume* vol);
 
   char* FiberArray1 = nullptr;
   char* FiberArray2 = nullptr;
@@ -225,6 +339,12 @@ protected:
   int DistanceFieldBuildCount = 0;
   int MacrocellBuildCount = 0;
   bool LastInputValid = false;
+  int Backend = BACKEND_AUTO;
+  int LastBackend = BACKEND_AUTO;
+  bool InteractiveSubsampling = true;
+  int InteractiveSubsamplingFactor = 0;
+  int LastSubsamplingFactor = 1;
+  unsigned long long LastSamples = 0;
 
 private:
   vtkFiberSurfaceVolumeMapper(const vtkFiberSurfaceVolumeMapper&) = delete;

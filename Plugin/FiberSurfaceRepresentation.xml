@@ -125,6 +125,29 @@
         <Documentation>Step by range-space sphere tracing instead of fixed segments, so that
           no crossing thicker than the minimum step is missed.</Documentation>
       </IntVectorProperty>
+
+      <IntVectorProperty name="FiberBackend" label="Fiber Backend"
+        command="SetFiberBackend" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Auto"/>
+          <Entry value="1" text="GPU"/>
+          <Entry value="2" text="CPU"/>
+        </EnumerationDomain>
+        <Documentation>Where the fiber surfaces are ray cast. GPU: the GLSL in VTK's volume
+          ray caster. CPU: a multi-threaded C++ ray caster of the same frame, drawn into the
+          view with its depth; much faster where OpenGL is a software rasteriser (pvserver
+          nodes without GPUs, llvmpipe, OSMesa). Auto: the CPU on a software rasteriser, the
+          GPU otherwise.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="FiberInteractiveSubsampling" label="Fiber Interactive Subsampling"
+        command="SetFiberInteractiveSubsampling" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>While the view is being interacted with, ray cast at a reduced image
+          resolution (chosen so that a frame fits the interactive update rate) and write the
+          depth of every pixel, so that the surfaces keep occluding geometry; still renders are
+          full resolution.</Documentation>
+      </IntVectorProperty>
     </RepresentationProxy>
 
     <Extension name="UniformGridRepresentation">
@@ -149,6 +172,8 @@
             <Property name="FiberMacrocellSize"/>
             <Property name="FiberInterpolation"/>
             <Property name="FiberGuaranteedHits" panel_visibility="advanced"/>
+            <Property name="FiberInteractiveSubsampling" panel_visibility="advanced"/>
+            <Property name="FiberBackend" panel_visibility="advanced"/>
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                        property="Representation" value="Fiber Surface"/>

@@ -3,6 +3,7 @@ include(GoogleTest)
 
 # Unit tests of the range-space math: no OpenGL, no render window.
 add_executable(FiberFiltersTests
+  Cxx/TestFiberCommandLine.cxx
   Cxx/TestFiberFieldArrays.cxx
   Cxx/TestFiberCompositeFilters.cxx
   Cxx/TestFiberDefaultPolygon.cxx
@@ -11,6 +12,7 @@ add_executable(FiberFiltersTests
   Cxx/TestFiberMacrocellGrid.cxx
   Cxx/TestFiberPolygonSet.cxx
   Cxx/TestFiberRangeGeometry.cxx
+  Cxx/TestFiberRayCaster.cxx
   Cxx/TestFiberReferenceTracer.cxx
   Cxx/TestFiberSignedDistanceField.cxx
   Cxx/TestFiberTestVolume.cxx)

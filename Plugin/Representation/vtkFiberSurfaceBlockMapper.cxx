@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <string>
 
 vtkStandardNewMacro(vtkFiberSurfaceBlockMapper);
 
@@ -93,6 +94,17 @@ void vtkFiberSurfaceBlockMapper::CopySettings(vtkFiberSurfaceVolumeMapper* mappe
   mapper->SetManualTrilinear(from->GetManualTrilinear());
   mapper->SetExactDistance(from->GetExactDistance());
   mapper->SetMacrocellSize(from->GetMacrocellSize());
+  mapper->SetBackend(from->GetBackend());
+  mapper->SetInteractiveSubsampling(from->GetInteractiveSubsampling());
+  mapper->SetInteractiveSubsamplingFactor(from->GetInteractiveSubsamplingFactor());
+  if (std::string(mapper->GetColorArray()) != from->GetColorArray())
+  {
+    mapper->SetColorArray(from->GetColorArray());
+  }
+  if (mapper->GetColorLookupTable() != from->GetColorLookupTable())
+  {
+    mapper->SetColorLookupTable(from->GetColorLookupTable());
+  }
   if (mapper->GetDistanceFieldResolution() != from->GetDistanceFieldResolution())
   {
     mapper->SetDistanceFieldResolution(from->GetDistanceFieldResolution());

@@ -19,7 +19,8 @@
  *   missing colours are taken from a small palette.
  * - FiberPolygonClosed: ClearFiberPolygonClosed + AddFiberPolygonClosed(flag) per polygon
  *   (missing: closed).
- * - FiberSegmentSize, FiberMacrocellSize, FiberInterpolation, FiberGuaranteedHits: forwarded.
+ * - FiberSegmentSize, FiberMacrocellSize, FiberInterpolation, FiberGuaranteedHits,
+ *   FiberInteractiveSubsampling, FiberBackend: forwarded.
  *
  * Where the work happens (as in ParaView's StreamLines representation): everything that
  * reads the data runs in RequestData, once per data or array change, on every rank: the
@@ -111,6 +112,11 @@ public:
   void SetFiberInterpolation(int interpolation);
   /// Range-space sphere tracing instead of fixed segments.
   void SetFiberGuaranteedHits(int guaranteed);
+  /// Reduced resolution (with depth) during interactive renders; full resolution on still ones.
+  void SetFiberInteractiveSubsampling(int subsample);
+  /// 0: Auto (the CPU on a software rasteriser), 1: GPU, 2: CPU
+  /// (vtkFiberSurfaceVolumeMapper::Backends).
+  void SetFiberBackend(int backend);
 
   /// The mapper and the polygon set this representation drives (for tests and inspection).
   vtkFiberSurfaceVolumeMapper* GetFiberMapper();

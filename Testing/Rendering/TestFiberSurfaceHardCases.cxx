@@ -96,7 +96,7 @@ TEST(FiberSurfaceHardCases, TenThousandVertexPolygonUsesTheDistanceTexture)
   }
   SetSinglePolygon(scene, circle);
   scene.Render();
-  EXPECT_TRUE(messages->WarningContains("10000 vertices, more than the 256 the shader holds"));
+  EXPECT_TRUE(messages->WarningContains("10000 vertices, more than the 256 the mapper holds"));
   std::cout << "SDF build for 10000 vertices: " << scene.Mapper->GetLastDistanceFieldMilliseconds()
             << " ms" << std::endl;
   ExpectDepthAccuracy("10000-vertex circle vs closed form", scene.RenderedDistances(),
@@ -197,11 +197,12 @@ TEST(FiberSurfaceHardCases, PlateauExactlyOnAPolygonEdge)
 
 TEST(FiberSurfaceHardCases, SegmentSizeExtremes)
 {
-  // A tiny segment must be as exact as the default. On llvmpipe, whose shader loops stop
-  // after 65535 iterations, 0.003 voxel (18 000 samples per ray here) loses surfaces far
-  // along the ray: the mapper must say so, and 0.03 voxel (1 800 samples) must be exact.
-  // 16 voxels (half the volume per step) may miss surfaces but must neither crash nor
-  // invent them, and the hits it finds are refined onto the surface.
+  // A tiny segment must be as exact as the default: 0.003 voxel is 18 000 samples per ray
+  // here. On llvmpipe, whose shader loops stop after 65535 iterations, 0.001 voxel (54 000
+  // samples) loses surfaces far along the ray: the mapper must say so. (Before the sample
+  // loop was flattened, 0.003 voxel already lost 36 % of the pixels.) 16 voxels (half the
+  // volume per step) may miss surfaces but must neither crash nor invent them, and the hits
+  // it finds are refined onto the surface.
   const int dims = 32;
   FiberScene scene(vtkFiberTestVolume::PRISM, dims, 96, 96);
   vtkNew<fibertest::MessageCollector> messages;
@@ -211,23 +212,25 @@ TEST(FiberSurfaceHardCases, SegmentSizeExtremes)
   scene.Mapper->SetSegmentSize(0.003);
   scene.Render();
   const std::string renderer = scene.Mapper->GetOpenGLRenderer();
-  const bool llvmpipe = renderer.find("llvmpipe") != std::string::npos;
-  DepthErrors fine = CompareDepths(scene.RenderedDistances(), reference, 2.0 / (dims - 1));
+  const DepthErrors fine = CompareDepths(scene.RenderedDistances(), reference, 2.0 / (dims - 1));
   Report("segment 0.003 voxel on " + renderer, fine);
-  if (llvmpipe)
-  {
-    EXPECT_TRUE(messages->WarningContains("llvmpipe (software OpenGL) stops shader loops"));
-    scene.Mapper->SetSegmentSize(0.03);
-    scene.Render();
-    fine = CompareDepths(scene.RenderedDistances(), reference, 2.0 / (dims - 1));
-    Report("segment 0.03 voxel", fine);
-  }
-  else
-  {
-    EXPECT_FALSE(messages->WarningContains("stops shader loops"));
-  }
   EXPECT_LE(fine.RmsVoxels, 0.02);
   EXPECT_LE(fine.MissedFraction + fine.FalseFraction, 0.005);
+  EXPECT_FALSE(messages->WarningContains("stops shader loops"));
+
+  scene.Mapper->SetSegmentSize(0.001);
+  scene.Render();
+  const DepthErrors finest = CompareDepths(scene.RenderedDistances(), reference, 2.0 / (dims - 1));
+  Report("segment 0.001 voxel", finest);
+  // The loop cap is the GLSL's on llvmpipe: the CPU backend has none and stays exact.
+  const bool gpu = scene.Mapper->GetLastBackend() == vtkFiberSurfaceVolumeMapper::BACKEND_GPU;
+  const bool llvmpipe = gpu && renderer.find("llvmpipe") != std::string::npos;
+  EXPECT_EQ(messages->WarningContains("llvmpipe (software OpenGL) stops shader loops"), llvmpipe);
+  if (!gpu)
+  {
+    EXPECT_LE(finest.RmsVoxels, 0.02);
+    EXPECT_LE(finest.MissedFraction + finest.FalseFraction, 0.005);
+  }
 
   scene.Mapper->SetSegmentSize(16.0);
   scene.Render();
@@ -294,11 +297,23 @@ TEST(FiberSurfaceHardCases, SmallestVolumes)
 
 TEST(FiberSurfaceHardCases, VolumeBeyondTheTextureLimitIsRefused)
 {
-  // One axis one point longer than GL_MAX_3D_TEXTURE_SIZE (2048 on llvmpipe): a clear error
-  // naming the limit, nothing drawn, and the next valid input renders again.
+  // One axis one point longer than GL_MAX_3D_TEXTURE_SIZE (2048 on llvmpipe): on the GPU, a
+  // clear error naming the limit, nothing drawn, and the next valid input renders again. The
+  // CPU backend has no texture limit and draws it.
   FiberScene scene(vtkFiberTestVolume::PRISM, 16, 64, 64);
   vtkNew<fibertest::MessageCollector> messages;
   messages->Attach(scene.Mapper);
+  if (fibertest::TestBackend() == vtkFiberSurfaceVolumeMapper::BACKEND_CPU)
+  {
+    const int dims = 2049;
+    scene.Source->SetDimensions(dims, 3, 3);
+    scene.Render();
+    EXPECT_TRUE(scene.Mapper->GetLastInputValid());
+    EXPECT_EQ(scene.Mapper->GetLastBackend(), vtkFiberSurfaceVolumeMapper::BACKEND_CPU);
+    EXPECT_FALSE(messages->ErrorContains("texture limit"));
+    return;
+  }
+  scene.Mapper->SetBackendToGPU(); // the limit is the GPU's
   scene.Render();
   ASSERT_TRUE(scene.Mapper->GetLastInputValid());
   const int maximum =

@@ -114,6 +114,13 @@ error, seams = image_error(path, reference), seam_pixels(path, reference)
 check(error <= THRESHOLD and seams <= 20,
       'two blocks drawn block by block give the whole image: error %g, %d seam pixels' % (error, seams))
 check(not any('rror' in m for m in messages), 'no error: %s' % messages)
+for backend in ('GPU', 'CPU'):
+    grouped.FiberBackend = backend
+    path = shoot(grouped, 'grouped-' + backend)
+    error, seams = image_error(path, reference), seam_pixels(path, reference)
+    check(error <= THRESHOLD and seams <= 20, 'block by block on the %s backend: error %g, %d seam '
+          'pixels' % (backend, error, seams))
+grouped.FiberBackend = 'Auto'
 
 # A block without the arrays: skipped, named once. (A block that is not image data, such as
 # polydata, makes ParaView offer its geometry representations instead; the C++ tests of the

@@ -96,6 +96,14 @@
           entries are closed.</Documentation>
       </IntVectorProperty>
 
+      <!-- The display's Opacity (shared with the other representations of the display). -->
+      <DoubleVectorProperty name="Opacity" command="SetOpacity" number_of_elements="1"
+        default_values="1.0">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Scales every polygon's alpha: 1 draws the polygons' own opacities, less
+          makes every fiber surface translucent.</Documentation>
+      </DoubleVectorProperty>
+
       <DoubleVectorProperty name="FiberSegmentSize" label="Fiber Segment Size"
         command="SetFiberSegmentSize" number_of_elements="1" default_values="0.25">
         <DoubleRangeDomain name="range" min="0.001" max="64"/>

@@ -25,6 +25,7 @@
 #include "vtkPolyDataMapper.h"
 #include "vtkRenderer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkColorTransferFunction.h"
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
@@ -519,7 +520,7 @@ bool vtkFiberSurfaceRepresentation::UpdatePolygons(std::string& error)
 {
   const bool useDefault = this->Triplets.empty();
   if (this->Built && this->Triplets == this->BuiltTriplets && this->Colors == this->BuiltColors &&
-    this->Closed == this->BuiltClosed &&
+    this->Closed == this->BuiltClosed && this->Opacity == this->BuiltOpacity &&
     !(useDefault && this->Analysis.Generation != this->BuiltGeneration))
   {
     error = this->BuiltError;
@@ -530,6 +531,7 @@ bool vtkFiberSurfaceRepresentation::UpdatePolygons(std::string& error)
   this->BuiltColors = this->Colors;
   this->BuiltClosed = this->Closed;
   this->BuiltGeneration = this->Analysis.Generation;
+  this->BuiltOpacity = this->Opacity;
   this->Polygons->RemoveAllPolygons();
   this->BuiltError =
     this->BuildPolygons(useDefault ? this->Analysis.DefaultTriplets : this->Triplets);
@@ -581,7 +583,61 @@ std::string vtkFiberSurfaceRepresentation::BuildPolygons(const std::vector<doubl
   {
     vtkWarningMacro(<< note);
   }
+  // The display's Opacity scales every polygon's own alpha.
+  for (int p = 0; p < this->Polygons->GetNumberOfPolygons() && this->Opacity != 1.0; ++p)
+  {
+    double rgba[4];
+    this->Polygons->GetColor(p, rgba);
+    this->Polygons->SetColor(p, rgba[0], rgba[1], rgba[2], rgba[3] * this->Opacity);
+  }
   return std::string();
+}
+
+void vtkFiberSurfaceRepresentation::SetOpacity(double opacity)
+{
+  // Not Modified(): the polygons are rebuilt at the next render (no data work).
+  this->Opacity = std::min(1.0, std::max(0.0, std::isfinite(opacity) ? opacity : 1.0));
+}
+
+void vtkFiberSurfaceRepresentation::UpdateColorBy(vtkFiberSurfaceVolumeMapper* mapper)
+{
+  // ParaView's Color By: ColorArrayName is input array 0 of this representation, the
+  // display's lookup table reaches the volume property as its colour function (SetColor).
+  std::string name;
+  int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  vtkInformation* info = this->GetInputArrayInformation(0);
+  if (info && info->Has(vtkDataObject::FIELD_NAME()) && info->Get(vtkDataObject::FIELD_NAME()))
+  {
+    name = info->Get(vtkDataObject::FIELD_NAME());
+    if (info->Has(vtkDataObject::FIELD_ASSOCIATION()))
+    {
+      association = info->Get(vtkDataObject::FIELD_ASSOCIATION());
+    }
+  }
+  if (!name.empty() && association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
+  {
+    if (this->ColorByWarned != name)
+    {
+      vtkWarningMacro(<< "Color By '" << name << "': a cell array cannot colour a fiber surface, "
+                      << "which lies between the points; the polygons' colours are used (apply "
+                      << "Cell Data to Point Data to colour by it).");
+    }
+    this->ColorByWarned = name;
+    name.clear();
+  }
+  else
+  {
+    this->ColorByWarned.clear();
+  }
+  if (name != mapper->GetColorArray())
+  {
+    mapper->SetColorArray(name.c_str()); // starting or stopping rebuilds the shader once
+  }
+  vtkScalarsToColors* table = name.empty() ? nullptr : this->Property->GetRGBTransferFunction(0);
+  if (mapper->GetColorLookupTable() != table)
+  {
+    mapper->SetColorLookupTable(table);
+  }
 }
 
 double* vtkFiberSurfaceRepresentation::GetFiberRanges()
@@ -665,6 +721,7 @@ void vtkFiberSurfaceRepresentation::UpdateMapperParameters()
     std::string polygonError;
     visible = this->UpdatePolygons(polygonError);
     this->ReportError(polygonError);
+    this->UpdateColorBy(mapper);
   }
   this->InputValid = visible;
   this->Actor->SetVisibility(visible && this->GetVisibility());
@@ -687,6 +744,7 @@ void vtkFiberSurfaceRepresentation::PrintSelf(ostream& os, vtkIndent indent)
      << this->Analysis.Arrays[0] << ")\n";
   os << indent << "FiberArray2: " << this->ArrayNames[1] << " (using "
      << this->Analysis.Arrays[1] << ")\n";
+  os << indent << "Opacity: " << this->Opacity << "\n";
   os << indent << "Staged vertices: " << this->Triplets.size() / 3
      << ", colours: " << this->Colors.size() / 4 << ", closed flags: " << this->Closed.size()
      << "\n";

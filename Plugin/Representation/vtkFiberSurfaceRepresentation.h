@@ -41,6 +41,11 @@
  * polygon are global over the blocks (and ranks). Blocks that are not images or lack the
  * arrays are skipped, with one warning that names them.
  *
+ * ParaView's display controls: Opacity scales every polygon's alpha; Color By a point array
+ * (ColorArrayName, with the display's lookup table, LookupTable) colours each surface by that
+ * array's value at the hit (vtkFiberSurfaceVolumeMapper::SetColorArray), so the scalar bar
+ * matches the image; Solid Color returns to the polygons' colours.
+ *
  * Input problems (unknown or cell arrays, multi-component arrays, bad polygon lists) are reported
  * with vtkErrorMacro, once per change, and the surface is hidden until they are fixed.
  */
@@ -118,6 +123,14 @@ public:
   /// (vtkFiberSurfaceVolumeMapper::Backends).
   void SetFiberBackend(int backend);
 
+  ///@{
+  /// ParaView's display Opacity: scales every polygon's alpha (1, the default: the polygons'
+  /// own opacities; below 1 every surface is translucent). Rebuilds the distance fields'
+  /// colours only, not the shader.
+  void SetOpacity(double opacity);
+  double GetOpacity() const { return this->Opacity; }
+  ///@}
+
   /// The mapper and the polygon set this representation drives (for tests and inspection).
   vtkFiberSurfaceVolumeMapper* GetFiberMapper();
   vtkFiberPolygonSet* GetFiberPolygonSet();
@@ -173,6 +186,8 @@ private:
   /// Rebuilds the polygon set from the staged lists when they (or, for the default polygon,
   /// the data) changed. False (with `error` set) when the staged list is malformed.
   bool UpdatePolygons(std::string& error);
+  /// Pushes ParaView's Color By (ColorArrayName, the lookup table) to the mapper.
+  void UpdateColorBy(vtkFiberSurfaceVolumeMapper* mapper);
   /// Warns about each polygon whose boundary misses the fields' global ranges (it draws nothing).
   void WarnAboutPolygonsOutsideTheRanges();
   /// Fills the polygon set from `triplets` and the staged colours/flags; the error, or empty.
@@ -215,6 +230,9 @@ private:
   std::vector<double> BuiltColors;
   std::vector<int> BuiltClosed;
   unsigned long BuiltGeneration = 0;
+  double BuiltOpacity = 1.0;
+  double Opacity = 1.0;
+  std::string ColorByWarned; // the cell array Color By last warned about
   std::string BuiltError;
 
   std::string LastError;

@@ -42,6 +42,17 @@ set_tests_properties(Python.FiberSurfaceDefaults PROPERTIES
   TIMEOUT 180
   LABELS "python")
 
+# ParaView's display controls: Opacity scales the polygons' alpha, Color By a point array
+# colours the surfaces through the display's lookup table, Solid Color returns; both backends.
+add_test(NAME Python.FiberSurfaceDisplay
+  COMMAND ParaView::pvpython --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestFiberSurfaceDisplay.py" "${_fibersurfaces_plugin}"
+    "${CMAKE_CURRENT_BINARY_DIR}/FiberSurfaceDisplay")
+set_tests_properties(Python.FiberSurfaceDisplay PROPERTIES
+  PASS_REGULAR_EXPRESSION "TestFiberSurfaceDisplay: ok"
+  TIMEOUT 240
+  LABELS "python")
+
 # Composite inputs: multiblock and partitioned data of image blocks drawn block by block, global
 # ranges and default polygon, skipped blocks named once, the filters over blocks.
 add_test(NAME Python.FiberSurfaceComposite

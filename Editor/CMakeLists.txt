@@ -4,4 +4,5 @@
 vtk_module_add_module(FiberSurfaces::Editor
   CLASSES
     vtkFiberHistogramChart
+    vtkFiberHistogramChartImage
     vtkFiberPolygonEditorItem)

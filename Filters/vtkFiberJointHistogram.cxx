@@ -280,6 +280,52 @@ int vtkFiberJointHistogram::RequestData(
   return 1;
 }
 
+vtkSmartPointer<vtkImageData> vtkFiberJointHistogram::FromCounts(vtkImageData* counts)
+{
+  vtkDataArray* values = counts ? counts->GetPointData()->GetArray("Count") : nullptr;
+  if (!values && counts)
+  {
+    values = counts->GetPointData()->GetScalars();
+  }
+  int dims[3] = { 0, 0, 0 };
+  if (counts)
+  {
+    counts->GetDimensions(dims);
+  }
+  if (!values || values->GetNumberOfTuples() != static_cast<vtkIdType>(dims[0]) * dims[1])
+  {
+    return nullptr;
+  }
+  auto histogram = vtkSmartPointer<vtkImageData>::New();
+  histogram->CopyStructure(counts);
+  vtkNew<vtkDoubleArray> count;
+  count->DeepCopy(values);
+  count->SetName("Count");
+  vtkNew<vtkDoubleArray> logCount;
+  logCount->SetName("LogCount");
+  logCount->SetNumberOfTuples(count->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < count->GetNumberOfTuples(); ++i)
+  {
+    logCount->SetValue(i, std::log10(1.0 + count->GetValue(i)));
+  }
+  histogram->GetPointData()->AddArray(count);
+  histogram->GetPointData()->AddArray(logCount);
+  histogram->GetPointData()->SetActiveScalars("LogCount");
+  double origin[3], spacing[3];
+  histogram->GetOrigin(origin);
+  histogram->GetSpacing(spacing);
+  for (int c = 0; c < 2; ++c)
+  {
+    vtkNew<vtkDoubleArray> range;
+    range->SetName(c == 0 ? "FiberRange1" : "FiberRange2");
+    const double lo = origin[c] - 0.5 * spacing[c];
+    range->InsertNextValue(lo);
+    range->InsertNextValue(lo + dims[c] * spacing[c]);
+    histogram->GetFieldData()->AddArray(range);
+  }
+  return histogram;
+}
+
 void vtkFiberJointHistogram::SetUsedArrayNames(const std::string& first, const std::string& second)
 {
   this->UsedArrayNames[0] = first;

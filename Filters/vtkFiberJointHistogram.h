@@ -22,6 +22,7 @@
 
 #include "FiberSurfacesFiltersModule.h" // for export macro
 #include "vtkImageAlgorithm.h"
+#include "vtkSmartPointer.h" // for vtkSmartPointer
 
 #include <string> // for std::string
 
@@ -61,6 +62,14 @@ public:
   /// chosen by the rule of FiberFieldArrays.h when none was named).
   const char* GetUsedArray1() const { return this->UsedArrayNames[0].c_str(); }
   const char* GetUsedArray2() const { return this->UsedArrayNames[1].c_str(); }
+
+  /**
+   * A histogram in this filter's layout (Count, LogCount active, FiberRange1/2) made from an
+   * image that holds only the counts as its active scalars (or "Count") on the bin-centre
+   * geometry: what a reduction over ranks with vtkImageMathematics leaves of this filter's
+   * output. Null when `counts` has no counts.
+   */
+  static vtkSmartPointer<vtkImageData> FromCounts(vtkImageData* counts);
 
   /// Largest bin count and the number of samples skipped as non-finite, after an update.
   vtkGetMacro(MaximumCount, double);

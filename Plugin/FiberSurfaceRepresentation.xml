@@ -1,4 +1,23 @@
 <ServerManagerConfiguration>
+  <ProxyGroup name="misc">
+    <!-- What a Fiber Surface display draws, read where its data is (information properties of
+         the display itself are read from the client's object, which in client-server mode
+         holds no data). The panel and the pvpython helpers use it. -->
+    <Proxy name="FiberSurfacePublished" class="vtkFiberSurfacePublished" processes="dataserver">
+      <ProxyProperty name="Representation" command="SetRepresentation">
+        <Documentation>The display (a representation proxy shown as Fiber Surface).</Documentation>
+      </ProxyProperty>
+      <StringVectorProperty name="FiberArray1Drawn" command="GetResolvedFiberArray1"
+        information_only="1" number_of_elements="1"/>
+      <StringVectorProperty name="FiberArray2Drawn" command="GetResolvedFiberArray2"
+        information_only="1" number_of_elements="1"/>
+      <DoubleVectorProperty name="FiberRanges" command="GetFiberRanges"
+        information_only="1" number_of_elements="4" default_values="0 1 0 1"/>
+      <DoubleVectorProperty name="FiberDefaultPolygon" command="GetFiberDefaultPolygon"
+        information_only="1" number_of_elements="12" default_values="0 0 0 0 0 0 0 0 0 0 0 0"/>
+    </Proxy>
+  </ProxyGroup>
+
   <ProxyGroup name="representations">
     <!-- The "Fiber Surface" representation of image data (DESIGN.md section 3). It is a
          UniformGridVolumeRepresentation (all its volume properties stay available) whose
@@ -51,7 +70,10 @@
           region of the two fields' joint histogram.</Documentation>
       </DoubleVectorProperty>
 
-      <!-- What is drawn, for the panel, the Fiber Histogram View and pvpython. -->
+      <!-- What is drawn. ParaView reads these from this process's object: in builtin and MPI
+           sessions that is what is drawn; in client-server mode the client's object holds no
+           data, so the panel and pvpython read them through the data-server proxy
+           misc/FiberSurfacePublished (fibersurfaces.get_arrays, get_ranges, ...). -->
       <StringVectorProperty name="FiberArray1Drawn" command="GetResolvedFiberArray1"
         information_only="1" number_of_elements="1" panel_visibility="never">
         <Documentation>The first field drawn (FiberArray1, or the array chosen for

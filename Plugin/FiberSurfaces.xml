@@ -80,6 +80,34 @@
         default_values="0 1" panel_visibility="advanced"/>
     </SourceProxy>
 
+    <SourceProxy name="FiberHistogramChartImage" class="vtkFiberHistogramChartImage"
+      label="Fiber Histogram Chart Image">
+      <Documentation short_help="The polygon editor's chart (joint histogram and polygons) as an image.">
+        Renders the Fiber Polygons panel's chart of a Fiber Joint Histogram (or of its counts
+        alone, summed over the ranks) with the given polygons, off screen, into an RGB image.
+        pvpython's fibersurfaces.save_histogram uses it.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkImageData"/></DataTypeDomain>
+      </InputProperty>
+      <IntVectorProperty name="Size" command="SetSize" number_of_elements="2" default_values="400 400">
+        <IntRangeDomain name="range" min="16 16" max="8192 8192"/>
+      </IntVectorProperty>
+      <StringVectorProperty name="FieldName1" command="SetFieldName1" number_of_elements="1" default_values="f1"/>
+      <StringVectorProperty name="FieldName2" command="SetFieldName2" number_of_elements="1" default_values="f2"/>
+      <DoubleVectorProperty name="FiberPolygons" command="AddPolygonValue" clean_command="ClearPolygonValues"
+        repeat_command="1" number_of_elements_per_command="1" number_of_elements="0">
+        <Documentation>As the Fiber Surface representation's FiberPolygons.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="FiberPolygonColors" command="AddPolygonColorValue"
+        clean_command="ClearPolygonColorValues" repeat_command="1"
+        number_of_elements_per_command="1" number_of_elements="0"/>
+      <IntVectorProperty name="FiberPolygonClosed" command="AddPolygonClosed"
+        clean_command="ClearPolygonClosed" repeat_command="1"
+        number_of_elements_per_command="1" number_of_elements="0"/>
+    </SourceProxy>
+
     <SourceProxy name="FiberMacrocellGrid" class="vtkFiberMacrocellGrid" label="Fiber Macrocell Grid">
       <Documentation short_help="Min/max of two point arrays over n^3-voxel macrocells.">
         One cell per macrocell with MacrocellRange = (min1, max1, min2, max2), including the

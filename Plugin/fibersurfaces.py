@@ -82,8 +82,13 @@ def set_polygons(display, polygons, colors=None, closed=None):
 
 
 def _information(display, name):
-    display.SMProxy.UpdatePropertyInformation()
-    return display.GetProperty(name).GetData()
+    """An information property of what the display draws, read where the data is: through a
+    data-server proxy (FiberSurfacePublished), since the display's own information
+    properties are read from the client's object, which in client-server mode has no data."""
+    from paraview import servermanager
+    published = servermanager.misc.FiberSurfacePublished(Representation=display)
+    published.UpdatePropertyInformation()
+    return published.GetProperty(name).GetData()
 
 
 def get_default_polygon(display):
@@ -127,3 +132,146 @@ def get_polygons(display):
             previous = flat[i]
         polygons[-1].append((flat[i + 1], flat[i + 2]))
     return polygons
+
+
+def box_around(display, centre, half_widths=None):
+    """A box polygon (four counter-clockwise vertices, data units) centred on
+    `centre` = (value1, value2), reaching half_widths = (w1, w2) to each side; without
+    half_widths, 10 % of each field's range (FiberRanges). Pass it to set_polygons."""
+    (c1, c2) = (float(centre[0]), float(centre[1]))
+    if half_widths is None:
+        ranges = get_ranges(display)
+        if ranges is None:
+            raise ValueError('the display has no data yet (Render first), so its ranges are '
+                             'unknown: give half_widths')
+        half_widths = (0.1 * (ranges[0][1] - ranges[0][0]), 0.1 * (ranges[1][1] - ranges[1][0]))
+    w1, w2 = abs(float(half_widths[0])), abs(float(half_widths[1]))
+    if not (w1 > 0 and w2 > 0):
+        raise ValueError('half_widths must be positive, not %r' % (half_widths,))
+    return [(c1 - w1, c2 - w2), (c1 + w1, c2 - w2), (c1 + w1, c2 + w2), (c1 - w1, c2 + w2)]
+
+
+def _convex_hull(points):
+    """Counter-clockwise convex hull (Andrew's monotone chain) of (x, y) points."""
+    points = sorted(set(points))
+    if len(points) < 3:
+        return points
+
+    def cross(o, a, b):
+        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+    lower, upper = [], []
+    for p in points:
+        while len(lower) >= 2 and cross(lower[-2], lower[-1], p) <= 0:
+            lower.pop()
+        lower.append(p)
+    for p in reversed(points):
+        while len(upper) >= 2 and cross(upper[-2], upper[-1], p) <= 0:
+            upper.pop()
+        upper.append(p)
+    return lower[:-1] + upper[:-1]
+
+
+def _histogram_proxies(display, bins):
+    """Fiber Joint Histogram of the display's drawn arrays over its global ranges, summed over
+    the ranks (as the panel's histogram): the proxies, for Fetch."""
+    from paraview import servermanager
+    arrays = get_arrays(display)
+    ranges = get_ranges(display)
+    if ranges is None or not all(arrays):
+        raise ValueError('the display draws nothing yet (Render it first, with usable arrays)')
+    histogram = servermanager.filters.FiberJointHistogram(
+        Input=display.Input,
+        Array1=['POINTS', arrays[0]], Array2=['POINTS', arrays[1]], NumberOfBins=[bins, bins],
+        LogScale=0, UseCustomRanges=1, Range1=list(ranges[0]), Range2=list(ranges[1]))
+    reduction = servermanager.filters.ReductionFilter(
+        Input=histogram, PostGatherHelperName='vtkImageMathematics')
+    return histogram, reduction
+
+
+def joint_histogram(display, bins=256):
+    """The joint histogram of the display's two fields over their global ranges, on this
+    (client) process: a vtkImageData of bins x bins points at the bin centres, with Count and
+    LogCount and the field data FiberRange1/FiberRange2 (vtkFiberJointHistogram's layout)."""
+    from paraview import servermanager
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+    histogram, reduction = _histogram_proxies(display, bins)
+    counts = vtkImageData()
+    counts.DeepCopy(servermanager.Fetch(reduction))
+    # The reduction keeps the counts only: rebuild LogCount and the ranges from the geometry.
+    image = vtkImageData()
+    image.CopyStructure(counts)
+    count = counts.GetPointData().GetScalars()
+    count.SetName('Count')
+    image.GetPointData().AddArray(count)
+    from vtkmodules.vtkCommonCore import vtkDoubleArray
+    import math
+    log_count = vtkDoubleArray()
+    log_count.SetName('LogCount')
+    log_count.SetNumberOfTuples(count.GetNumberOfTuples())
+    for i in range(count.GetNumberOfTuples()):
+        log_count.SetValue(i, math.log10(1.0 + count.GetTuple1(i)))
+    image.GetPointData().AddArray(log_count)
+    origin, spacing = image.GetOrigin(), image.GetSpacing()
+    for c, name in enumerate(('FiberRange1', 'FiberRange2')):
+        r = vtkDoubleArray()
+        r.SetName(name)
+        r.InsertNextValue(origin[c] - 0.5 * spacing[c])
+        r.InsertNextValue(origin[c] + (bins - 0.5) * spacing[c])
+        image.GetFieldData().AddArray(r)
+    return image
+
+
+def polygon_from_histogram_region(display, range1, range2, min_count=1, bins=256):
+    """A polygon (data units) around the part of the joint histogram inside the region
+    range1 x range2 = (lo1, hi1) x (lo2, hi2) that holds data: the convex hull of the bins
+    there with at least `min_count` samples. Pass it to set_polygons. Raises ValueError when
+    no bin of the region holds that many."""
+    from vtkmodules.util import numpy_support
+    image = joint_histogram(display, bins)
+    counts = numpy_support.vtk_to_numpy(image.GetPointData().GetArray('Count'))
+    nx, ny, _ = image.GetDimensions()
+    origin, spacing = image.GetOrigin(), image.GetSpacing()
+    lo1, hi1 = sorted(float(v) for v in range1)
+    lo2, hi2 = sorted(float(v) for v in range2)
+    corners = []
+    for j in range(ny):
+        v2 = origin[1] + j * spacing[1]
+        for i in range(nx):
+            v1 = origin[0] + i * spacing[0]
+            if counts[i + nx * j] >= min_count and lo1 <= v1 <= hi1 and lo2 <= v2 <= hi2:
+                h1, h2 = 0.5 * spacing[0], 0.5 * spacing[1]
+                corners += [(v1 - h1, v2 - h2), (v1 + h1, v2 - h2), (v1 + h1, v2 + h2),
+                            (v1 - h1, v2 + h2)]
+    if not corners:
+        raise ValueError('no bin of [%g, %g] x [%g, %g] holds %d samples'
+                         % (lo1, hi1, lo2, hi2, min_count))
+    # Clipped to the region: the hull of the bins' corners may reach half a bin beyond it.
+    return [(min(max(a, lo1), hi1), min(max(b, lo2), hi2)) for a, b in _convex_hull(corners)]
+
+
+def save_histogram(display, path, size=(400, 400), bins=256):
+    """Writes the joint histogram of the display's two fields, with the polygons it draws
+    (its default polygon while FiberPolygons is empty), as the Fiber Polygons panel shows
+    them: the editor's own chart (vtkFiberHistogramChart) and colours, rendered where the
+    data is (the server) into a PNG at `path` on this machine."""
+    from paraview import servermanager
+    from vtkmodules.vtkIOImage import vtkPNGWriter
+    histogram, reduction = _histogram_proxies(display, bins)
+    flat = list(display.FiberPolygons)
+    if not flat:
+        flat = [c for v in get_default_polygon(display) for c in (0.0, v[0], v[1])]
+    arrays = get_arrays(display)
+    chart = servermanager.filters.FiberHistogramChartImage(
+        Input=reduction, Size=[int(size[0]), int(size[1])], FieldName1=arrays[0],
+        FieldName2=arrays[1], FiberPolygons=flat,
+        FiberPolygonColors=list(display.FiberPolygonColors),
+        FiberPolygonClosed=list(display.FiberPolygonClosed))
+    image = servermanager.Fetch(chart)
+    if image is None or image.GetNumberOfPoints() == 0:
+        raise RuntimeError('the chart image is empty (see the output messages)')
+    writer = vtkPNGWriter()
+    writer.SetFileName(str(path))
+    writer.SetInputData(image)
+    writer.Write()
+    return path
+

@@ -2,6 +2,7 @@
 #include "pqFiberJointHistogramFetcher.h"
 
 #include "FiberArrayInformation.h"
+#include "vtkFiberJointHistogram.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkDataArray.h"
@@ -171,32 +172,5 @@ vtkSmartPointer<vtkImageData> pqFiberJointHistogramFetcher::Fetch(
 
   // A clean copy in vtkFiberJointHistogram's layout (the reduction may have dropped the
   // other arrays and the field data).
-  auto histogram = vtkSmartPointer<vtkImageData>::New();
-  histogram->CopyStructure(moved);
-  vtkNew<vtkDoubleArray> count;
-  count->DeepCopy(counts);
-  count->SetName("Count");
-  vtkNew<vtkDoubleArray> logCount;
-  logCount->SetName("LogCount");
-  logCount->SetNumberOfTuples(count->GetNumberOfTuples());
-  for (vtkIdType i = 0; i < count->GetNumberOfTuples(); ++i)
-  {
-    logCount->SetValue(i, std::log10(1.0 + count->GetValue(i)));
-  }
-  histogram->GetPointData()->AddArray(count);
-  histogram->GetPointData()->AddArray(logCount);
-  histogram->GetPointData()->SetActiveScalars("LogCount");
-  double origin[3], spacing[3];
-  histogram->GetOrigin(origin);
-  histogram->GetSpacing(spacing);
-  for (int c = 0; c < 2; ++c)
-  {
-    vtkNew<vtkDoubleArray> range;
-    range->SetName(c == 0 ? "FiberRange1" : "FiberRange2");
-    const double lo = origin[c] - 0.5 * spacing[c];
-    range->InsertNextValue(lo);
-    range->InsertNextValue(lo + bins * spacing[c]);
-    histogram->GetFieldData()->AddArray(range);
-  }
-  return histogram;
+  return vtkFiberJointHistogram::FromCounts(moved);
 }

@@ -28,6 +28,7 @@
 #include "vtkSMPropertyGroup.h"
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMProxy.h"
+#include "vtkSMSessionProxyManager.h"
 #include "vtkSMSourceProxy.h"
 #include "vtkSmartPointer.h"
 
@@ -139,6 +140,8 @@ public:
   QTimer PropertiesTimer;
   QTimer RenderTimer;
   QPointer<pqPipelineSource> InputSource;
+  /// Reads what the representation draws where its data is (FiberSurfacePublished).
+  vtkSmartPointer<vtkSMProxy> Published;
 
   vtkSMProperty* Triplets = nullptr;
   vtkSMProperty* Colors = nullptr;
@@ -408,11 +411,24 @@ void pqFiberPolygonEditorWidget::updateChartFromProperties()
   if (internals.ShowingDefault)
   {
     // Exactly the polygon the representation draws for an empty list, as it publishes it
-    // (FiberDefaultPolygon, pulled from the server: it places it on the whole dataset's
-    // histogram). A first drag writes it, edited, into FiberPolygons.
-    if (vtkSMProperty* published = this->proxy()->GetProperty("FiberDefaultPolygon"))
+    // (FiberDefaultPolygon, placed on the whole dataset's histogram), read where the data is
+    // through a data-server proxy: the display's own information properties would be read
+    // from the client's object, which in client-server mode has no data. A first drag
+    // writes it, edited, into FiberPolygons.
+    if (!internals.Published)
     {
-      this->proxy()->UpdatePropertyInformation(published);
+      vtkSMSessionProxyManager* pxm = this->proxy()->GetSessionProxyManager();
+      internals.Published.TakeReference(pxm->NewProxy("misc", "FiberSurfacePublished"));
+      if (internals.Published)
+      {
+        vtkSMPropertyHelper(internals.Published, "Representation").Set(this->proxy());
+        internals.Published->UpdateVTKObjects();
+      }
+    }
+    if (vtkSMProperty* published =
+          internals.Published ? internals.Published->GetProperty("FiberDefaultPolygon") : nullptr)
+    {
+      internals.Published->UpdatePropertyInformation(published);
       std::vector<double> box = DoubleElements(published);
       const bool known = box.size() == 12 &&
         std::all_of(box.begin(), box.end(), [](double v) { return std::isfinite(v); });

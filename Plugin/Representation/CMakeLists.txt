@@ -3,6 +3,7 @@
 vtk_module_add_module(FiberSurfaces::Representation
   CLASSES
     vtkFiberSurfaceBlockMapper
+    vtkFiberSurfacePublished
     vtkFiberSurfaceRepresentation
     vtkSMFiberArrayListDomain
   SOURCES

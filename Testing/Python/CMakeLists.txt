@@ -42,6 +42,17 @@ set_tests_properties(Python.FiberSurfaceDefaults PROPERTIES
   TIMEOUT 180
   LABELS "python")
 
+# The helpers that make polygons from the joint histogram and save it with the editor's chart.
+add_test(NAME Python.FiberSurfaceHelpers
+  COMMAND ParaView::pvpython --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestFiberSurfaceHelpers.py" "${_fibersurfaces_plugin}"
+    "${PROJECT_SOURCE_DIR}/Testing/Baselines/FiberSaveHistogram.png"
+    "${CMAKE_CURRENT_BINARY_DIR}/FiberSurfaceHelpers")
+set_tests_properties(Python.FiberSurfaceHelpers PROPERTIES
+  PASS_REGULAR_EXPRESSION "TestFiberSurfaceHelpers: ok"
+  TIMEOUT 180
+  LABELS "python")
+
 # ParaView's display controls: Opacity scales the polygons' alpha, Color By a point array
 # colours the surfaces through the display's lookup table, Solid Color returns; both backends.
 add_test(NAME Python.FiberSurfaceDisplay

@@ -82,6 +82,18 @@ try:
     print('TestFiberSurfaceClientServer: vertex moved by 0.1: error %g' % moved_error)
     assert moved_error > THRESHOLD, moved_error
 
+    # The pvpython helpers against the server: the published polygon and ranges, and the
+    # joint histogram chart rendered on the server, the same image as in builtin mode.
+    import fibersurfaces
+    display.FiberPolygons = VASE
+    assert fibersurfaces.get_polygons(display)[0][0] == (VASE[1], VASE[2])
+    assert fibersurfaces.get_ranges(display) is not None
+    chart = fibersurfaces.save_histogram(display, os.path.join(outdir, 'FiberClientServerHistogram.png'))
+    chart_error = image_error(chart, os.path.join(os.path.dirname(baseline), 'FiberSaveHistogram.png'))
+    print('TestFiberSurfaceClientServer: save_histogram against the builtin baseline: error %g'
+          % chart_error)
+    assert chart_error <= THRESHOLD, chart_error
+
     for v in GetViews():
         Delete(v)
     print('TestFiberSurfaceClientServer: ok')

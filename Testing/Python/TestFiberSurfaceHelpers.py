@@ -1,0 +1,116 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""The fibersurfaces pvpython helpers that make polygons from the joint histogram and save it:
+box_around, polygon_from_histogram_region, joint_histogram and save_histogram (the editor's
+own chart, against an inspected baseline; a moved vertex fails it; the default polygon is the
+one drawn). Builtin session; Python.<backend>.FiberSurfaceClientServer runs save_histogram
+against a pvserver too.
+Run as: pvpython TestFiberSurfaceHelpers.py PLUGIN.so BASELINE.png OUTPUT_DIR [--write-baseline]"""
+import os
+import sys
+
+from paraview.simple import *
+from vtkmodules.util import numpy_support
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
+from fibertesting import VASE, THRESHOLD, image_error, pixels
+
+plugin, baseline, outdir = sys.argv[1:4]
+os.makedirs(outdir, exist_ok=True)
+LoadPlugin(plugin, remote=False, ns=globals())
+import fibersurfaces
+
+
+def check(condition, what):
+    assert condition, what
+    print('TestFiberSurfaceHelpers: ' + what)
+
+
+def raises(call, fragment):
+    try:
+        call()
+    except ValueError as error:
+        return fragment in str(error)
+    return False
+
+
+volume = FiberTestVolume(Preset='Revolution', Dimensions=[48, 48, 48])
+view = CreateRenderView()
+view.ViewSize = [200, 200]
+display = Show(volume, view)
+display.Representation = 'Fiber Surface'
+Render(view)
+(lo1, hi1), (lo2, hi2) = fibersurfaces.get_ranges(display)
+
+# box_around: explicit half widths, or 10 % of the ranges.
+box = fibersurfaces.box_around(display, (0.5, 0.1), (0.2, 0.3))
+check(box == [(0.3, -0.2), (0.7, -0.2), (0.7, 0.4), (0.3, 0.4)] or
+      max(abs(a - b) for p, q in zip(box, [(0.3, -0.2), (0.7, -0.2), (0.7, 0.4), (0.3, 0.4)])
+          for a, b in zip(p, q)) < 1e-12, 'box_around with half widths: %s' % box)
+box = fibersurfaces.box_around(display, (0.5, 0.1))
+check(abs((box[1][0] - box[0][0]) - 0.2 * (hi1 - lo1)) < 1e-12 and
+      abs((box[2][1] - box[1][1]) - 0.2 * (hi2 - lo2)) < 1e-12, 'box_around without: 10 % of the ranges')
+check(raises(lambda: fibersurfaces.box_around(display, (0.5, 0.1), (0.0, 0.1)), 'positive'),
+      'box_around refuses a zero width')
+
+# joint_histogram: every point counted once, over the display's ranges.
+histogram = fibersurfaces.joint_histogram(display, 64)
+counts = numpy_support.vtk_to_numpy(histogram.GetPointData().GetArray('Count'))
+check(counts.sum() == 48 ** 3 and histogram.GetDimensions()[:2] == (64, 64),
+      'joint_histogram counts all %d points in 64 x 64 bins' % counts.sum())
+r1 = histogram.GetFieldData().GetArray('FiberRange1')
+check(abs(r1.GetValue(0) - lo1) < 1e-9 and abs(r1.GetValue(1) - hi1) < 1e-9,
+      'over the display\'s ranges')
+
+# polygon_from_histogram_region: a convex polygon inside the region holding every occupied bin.
+region = ((0.2, 0.6), (-0.5, 0.5))
+polygon = fibersurfaces.polygon_from_histogram_region(display, *region, bins=64)
+nx = 64
+origin, spacing = histogram.GetOrigin(), histogram.GetSpacing()
+
+
+def inside(p, polygon):
+    """In or on a counter-clockwise convex polygon."""
+    n = len(polygon)
+    return all((polygon[(k + 1) % n][0] - polygon[k][0]) * (p[1] - polygon[k][1]) -
+               (polygon[(k + 1) % n][1] - polygon[k][1]) * (p[0] - polygon[k][0]) >= -1e-12
+               for k in range(n))
+
+
+occupied = [(origin[0] + i * spacing[0], origin[1] + j * spacing[1])
+            for j in range(nx) for i in range(nx) if counts[i + nx * j] > 0]
+in_region = [p for p in occupied if region[0][0] <= p[0] <= region[0][1] and
+             region[1][0] <= p[1] <= region[1][1]]
+check(len(polygon) >= 3 and all(region[0][0] <= a <= region[0][1] and region[1][0] <= b <= region[1][1]
+                                for a, b in polygon), 'the region\'s polygon lies in the region: %s' % polygon)
+check(in_region and all(inside(p, polygon) for p in in_region),
+      'and holds all %d occupied bins of the region' % len(in_region))
+check(raises(lambda: fibersurfaces.polygon_from_histogram_region(display, (-1.0, 0.0), (-0.5, 0.5)),
+             'holds 1 samples'), 'a region without data is refused')
+
+# save_histogram: the editor's chart with the display's polygons, as the panel draws it.
+fibersurfaces.set_polygons(display, [[(VASE[i + 1], VASE[i + 2]) for i in range(0, len(VASE), 3)]])
+saved = fibersurfaces.save_histogram(display, os.path.join(outdir, 'histogram.png'), size=(400, 400))
+if '--write-baseline' in sys.argv:
+    import shutil
+    shutil.copyfile(saved, baseline)
+check(pixels(saved).shape[:2] == (400, 400), 'save_histogram writes a 400 x 400 PNG')
+error = image_error(saved, baseline)
+check(error <= THRESHOLD, 'the chart matches its baseline (error %g)' % error)
+moved = list(VASE)
+moved[10] += 0.1
+display.FiberPolygons = moved
+error = image_error(fibersurfaces.save_histogram(display, os.path.join(outdir, 'moved.png')), baseline)
+check(error > THRESHOLD, 'a vertex moved by 0.1 fails the baseline (error %g)' % error)
+display.FiberPolygons = []
+Render(view)
+default_png = fibersurfaces.save_histogram(display, os.path.join(outdir, 'default.png'))
+fibersurfaces.set_polygons(display, [fibersurfaces.get_default_polygon(display)])
+explicit_png = fibersurfaces.save_histogram(display, os.path.join(outdir, 'explicit.png'))
+error = image_error(default_png, explicit_png)
+differing = int((abs(pixels(default_png) - pixels(explicit_png)).max(axis=2) > 2).sum())
+check(differing == 0, 'with no polygon it draws the default polygon (%d pixels differ from the '
+      'published box given explicitly)' % differing)
+
+for v in GetViews():
+    Delete(v)
+print('TestFiberSurfaceHelpers: ok')

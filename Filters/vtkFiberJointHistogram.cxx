@@ -89,6 +89,12 @@ int vtkFiberJointHistogram::RequestData(
     }
   }
   const bool composite = vtkDataObjectTree::SafeDownCast(input) != nullptr;
+  int wholeExtent[6] = { 0, -1, 0, -1, 0, -1 };
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  if (!composite && inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), wholeExtent);
+  }
   const std::vector<fibersurfaces::FieldBlock> blocks = fibersurfaces::CollectFieldBlocks(input);
   for (const fibersurfaces::FieldBlock& block : blocks)
   {
@@ -104,6 +110,7 @@ int vtkFiberJointHistogram::RequestData(
   struct Fields
   {
     vtkDataArray* Array[2];
+    vtkImageData* Image; // the block, when it is a piece of an image
   };
   std::vector<Fields> usable;
   std::vector<std::pair<std::string, std::string>> skipped;
@@ -117,7 +124,7 @@ int vtkFiberJointHistogram::RequestData(
         std::string("not a dataset but ") + block.Data->GetClassName());
       continue;
     }
-    Fields fields = { { nullptr, nullptr } };
+    Fields fields = { { nullptr, nullptr }, composite ? nullptr : vtkImageData::SafeDownCast(data) };
     std::string why;
     for (int c = 0; c < 2 && why.empty(); ++c)
     {
@@ -212,6 +219,31 @@ int vtkFiberJointHistogram::RequestData(
           std::isfinite(static_cast<double>(v1[i])) && std::isfinite(static_cast<double>(v2[i]));
         mask->SetValue(i, finite ? 1 : 0);
         this->NumberOfNonFinite += finite ? 0 : 1;
+      }
+    }
+    // A piece of an image split over MPI ranks shares its upper border planes with the next
+    // piece: count a point on one of them only in the piece that ends at the whole extent,
+    // so that the ranks' histograms sum to the whole image's.
+    if (usable[b].Image && wholeExtent[0] <= wholeExtent[1])
+    {
+      int extent[6];
+      usable[b].Image->GetExtent(extent);
+      const int dims[3] = { extent[1] - extent[0] + 1, extent[3] - extent[2] + 1,
+        extent[5] - extent[4] + 1 };
+      for (int a = 0; a < 3; ++a)
+      {
+        if (extent[2 * a + 1] >= wholeExtent[2 * a + 1] || dims[a] < 2)
+        {
+          continue;
+        }
+        for (vtkIdType i = 0; i < n; ++i)
+        {
+          const vtkIdType index[3] = { i % dims[0], (i / dims[0]) % dims[1], i / (dims[0] * dims[1]) };
+          if (index[a] == dims[a] - 1)
+          {
+            mask->SetValue(i, 0);
+          }
+        }
       }
     }
 

@@ -92,6 +92,23 @@ for name, polygons in (('vase', VASE), ('default', [])):
 if mode == 'compare':
     if ranks < 2 or not local_points or local_points >= 48 ** 3:
         failures.append('the volume was not split across ranks')
+    # The joint histogram over the ranks counts every point once (pieces share border planes),
+    # and save_histogram draws the builtin session's chart.
+    import fibersurfaces
+    from vtkmodules.util import numpy_support
+    display.FiberPolygons = VASE
+    total = numpy_support.vtk_to_numpy(
+        fibersurfaces.joint_histogram(display, 64).GetPointData().GetArray('Count')).sum()
+    print('TestFiberSurfaceParallel: joint histogram over %d ranks counts %d of %d points'
+          % (ranks, total, 48 ** 3))
+    if total != 48 ** 3:
+        failures.append('histogram count')
+    if baseline:
+        chart = fibersurfaces.save_histogram(display, os.path.join(outdir, 'ranks-histogram.png'))
+        error = image_error(chart, os.path.join(os.path.dirname(baseline), 'FiberSaveHistogram.png'))
+        print('TestFiberSurfaceParallel: save_histogram vs the builtin baseline: error %g' % error)
+        if error > THRESHOLD:
+            failures.append('save_histogram')
 for v in GetViews():
     Delete(v)
 # Never sys.exit() under pvbatch on one rank only: report and let the script end.

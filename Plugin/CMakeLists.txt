@@ -13,6 +13,8 @@ if (FIBERSURFACES_WITH_PANEL)
   list(APPEND _fibersurfaces_panel_sources
     Panel/pqFiberJointHistogramFetcher.cxx
     Panel/pqFiberJointHistogramFetcher.h
+    Panel/pqFiberPolygonChart.cxx
+    Panel/pqFiberPolygonChart.h
     Panel/pqFiberPolygonEditorWidget.cxx
     Panel/pqFiberPolygonEditorWidget.h)
 endif ()

@@ -10,7 +10,19 @@ if (FIBERSURFACES_WITH_PANEL)
     CLASS_NAME  pqFiberPolygonEditorWidget
     INTERFACES  _fibersurfaces_panel_interfaces
     SOURCES     _fibersurfaces_panel_sources)
+  # The Fiber Histogram View: the same chart in a view of the layout.
+  paraview_plugin_add_proxy(
+    NAME        FiberHistogramViews
+    INTERFACES  _fibersurfaces_view_interfaces
+    SOURCES     _fibersurfaces_view_sources
+    PROXY_TYPE  pqFiberHistogramView
+      XML_GROUP views
+      XML_NAME  FiberHistogramView)
+  list(APPEND _fibersurfaces_panel_interfaces ${_fibersurfaces_view_interfaces})
   list(APPEND _fibersurfaces_panel_sources
+    ${_fibersurfaces_view_sources}
+    Panel/pqFiberHistogramView.cxx
+    Panel/pqFiberHistogramView.h
     Panel/pqFiberJointHistogramFetcher.cxx
     Panel/pqFiberJointHistogramFetcher.h
     Panel/pqFiberPolygonChart.cxx

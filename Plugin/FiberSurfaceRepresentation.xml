@@ -1,4 +1,18 @@
 <ServerManagerConfiguration>
+  <ProxyGroup name="views">
+    <!-- The Fiber Histogram View: the joint histogram of the active Fiber Surface display with
+         its polygons, edited with the mouse, in the layout (its chart is the client's Qt widget,
+         pqFiberHistogramView; nothing renders on the servers). -->
+    <ViewProxy name="FiberHistogramView" class="vtkFiberHistogramView"
+               label="Fiber Histogram View"
+               processes="client|renderserver|dataserver"
+               base_proxygroup="internal_views" base_proxyname="ViewBase">
+      <Documentation>The joint histogram of the active source's Fiber Surface display, with
+        its control polygons, to edit them in a view of the layout (as in the Fiber Polygons
+        panel, linked both ways with the display).</Documentation>
+    </ViewProxy>
+  </ProxyGroup>
+
   <ProxyGroup name="misc">
     <!-- What a Fiber Surface display draws, read where its data is (information properties of
          the display itself are read from the client's object, which in client-server mode

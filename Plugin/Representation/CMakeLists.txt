@@ -2,6 +2,7 @@
 # vtkImageVolumeRepresentation driving a vtkFiberSurfaceVolumeMapper.
 vtk_module_add_module(FiberSurfaces::Representation
   CLASSES
+    vtkFiberHistogramView
     vtkFiberSurfaceBlockMapper
     vtkFiberSurfacePublished
     vtkFiberSurfaceRepresentation

@@ -8,6 +8,7 @@ endif ()
 
 set(FIBERSURFACES_BASELINE_DIR "${PROJECT_SOURCE_DIR}/Testing/Baselines")
 configure_file(FiberPolygonPanel.xml.in "${CMAKE_CURRENT_BINARY_DIR}/FiberPolygonPanel.xml" @ONLY)
+configure_file(FiberHistogramView.xml.in "${CMAKE_CURRENT_BINARY_DIR}/FiberHistogramView.xml" @ONLY)
 set(_fibersurfaces_gui_output "${CMAKE_BINARY_DIR}/Testing/Temporary/GUI")
 file(MAKE_DIRECTORY "${_fibersurfaces_gui_output}")
 
@@ -32,3 +33,23 @@ set_tests_properties(GUI.FiberPolygonPanel PROPERTIES
   ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=STDThread"
   FAIL_REGULAR_EXPRESSION "event FAILED;Failed Image Test;ImageNotFound;Success = +false;Segmentation fault"
   PASS_REGULAR_EXPRESSION "Success = +true")
+
+# The Fiber Histogram View beside the render view, linked both ways with the display and the
+# properties panel. --test-threshold 2: the view's chart before and after the panel's drag of
+# one vertex scores 5.4, after the view's own drag 52, the render view before and after the
+# view's drag 176; a rerun scores 0.
+add_test(NAME GUI.FiberHistogramView
+  COMMAND "${FIBERSURFACES_PARAVIEW_EXECUTABLE}" --dr
+    "--plugin-search-paths=${CMAKE_BINARY_DIR}/lib/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/FiberSurfaces"
+    --plugins=FiberSurfaces
+    "--script=${CMAKE_CURRENT_SOURCE_DIR}/FiberHistogramViewSetup.py"
+    "--test-script=${CMAKE_CURRENT_BINARY_DIR}/FiberHistogramView.xml"
+    "--test-directory=${_fibersurfaces_gui_output}"
+    --test-threshold=2
+    --exit)
+set_tests_properties(GUI.FiberHistogramView PROPERTIES
+  TIMEOUT 120
+  ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=STDThread"
+  FAIL_REGULAR_EXPRESSION "event FAILED;Failed Image Test;ImageNotFound;Success = +false;Segmentation fault"
+  PASS_REGULAR_EXPRESSION "Success = +true")
+

@@ -1,4 +1,37 @@
 <ServerManagerConfiguration>
+  <ProxyGroup name="views">
+    <!-- The Fiber Histogram View: the joint histogram of the active Fiber Surface display with
+         its polygons, edited with the mouse, in the layout (its chart is the client's Qt widget,
+         pqFiberHistogramView; nothing renders on the servers). -->
+    <ViewProxy name="FiberHistogramView" class="vtkFiberHistogramView"
+               label="Fiber Histogram View"
+               processes="client|renderserver|dataserver"
+               base_proxygroup="internal_views" base_proxyname="ViewBase">
+      <Documentation>The joint histogram of the active source's Fiber Surface display, with
+        its control polygons, to edit them in a view of the layout (as in the Fiber Polygons
+        panel, linked both ways with the display).</Documentation>
+    </ViewProxy>
+  </ProxyGroup>
+
+  <ProxyGroup name="misc">
+    <!-- What a Fiber Surface display draws, read where its data is (information properties of
+         the display itself are read from the client's object, which in client-server mode
+         holds no data). The panel and the pvpython helpers use it. -->
+    <Proxy name="FiberSurfacePublished" class="vtkFiberSurfacePublished" processes="dataserver">
+      <ProxyProperty name="Representation" command="SetRepresentation">
+        <Documentation>The display (a representation proxy shown as Fiber Surface).</Documentation>
+      </ProxyProperty>
+      <StringVectorProperty name="FiberArray1Drawn" command="GetResolvedFiberArray1"
+        information_only="1" number_of_elements="1"/>
+      <StringVectorProperty name="FiberArray2Drawn" command="GetResolvedFiberArray2"
+        information_only="1" number_of_elements="1"/>
+      <DoubleVectorProperty name="FiberRanges" command="GetFiberRanges"
+        information_only="1" number_of_elements="4" default_values="0 1 0 1"/>
+      <DoubleVectorProperty name="FiberDefaultPolygon" command="GetFiberDefaultPolygon"
+        information_only="1" number_of_elements="12" default_values="0 0 0 0 0 0 0 0 0 0 0 0"/>
+    </Proxy>
+  </ProxyGroup>
+
   <ProxyGroup name="representations">
     <!-- The "Fiber Surface" representation of image data (DESIGN.md section 3). It is a
          UniformGridVolumeRepresentation (all its volume properties stay available) whose
@@ -39,16 +72,22 @@
           FiberArray1 is drawn as chosen (its isosurfaces), with a warning.</Documentation>
       </StringVectorProperty>
 
+      <!-- One number per command, so that the representation sees the list as it was set
+           and reports a length that is not a multiple of 3 (three per command would drop the
+           rest silently). -->
       <DoubleVectorProperty name="FiberPolygons" label="Fiber Polygons"
-        command="AddFiberPolygonVertex" clean_command="ClearFiberPolygons"
-        repeat_command="1" number_of_elements_per_command="3"
+        command="AddFiberPolygonValue" clean_command="ClearFiberPolygons"
+        repeat_command="1" number_of_elements_per_command="1"
         number_of_elements="0">
         <Documentation>Control polygons as flat (polygon index, value1, value2) triplets,
           vertices in order, polygon indices non-decreasing. Empty: one box around the densest
           region of the two fields' joint histogram.</Documentation>
       </DoubleVectorProperty>
 
-      <!-- What is drawn, for the panel, the Fiber Histogram View and pvpython. -->
+      <!-- What is drawn. ParaView reads these from this process's object: in builtin and MPI
+           sessions that is what is drawn; in client-server mode the client's object holds no
+           data, so the panel and pvpython read them through the data-server proxy
+           misc/FiberSurfacePublished (fibersurfaces.get_arrays, get_ranges, ...). -->
       <StringVectorProperty name="FiberArray1Drawn" command="GetResolvedFiberArray1"
         information_only="1" number_of_elements="1" panel_visibility="never">
         <Documentation>The first field drawn (FiberArray1, or the array chosen for
@@ -78,8 +117,8 @@
       </StringVectorProperty>
 
       <DoubleVectorProperty name="FiberPolygonColors" label="Fiber Polygon Colors"
-        command="AddFiberPolygonColor" clean_command="ClearFiberPolygonColors"
-        repeat_command="1" number_of_elements_per_command="4"
+        command="AddFiberPolygonColorValue" clean_command="ClearFiberPolygonColors"
+        repeat_command="1" number_of_elements_per_command="1"
         number_of_elements="0">
         <Documentation>RGBA per polygon (alpha below 1: translucent). Polygons without a
           colour get a default one.</Documentation>
@@ -93,16 +132,26 @@
           entries are closed.</Documentation>
       </IntVectorProperty>
 
+      <!-- The display's Opacity (shared with the other representations of the display). -->
+      <DoubleVectorProperty name="Opacity" command="SetOpacity" number_of_elements="1"
+        default_values="1.0">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Scales every polygon's alpha: 1 draws the polygons' own opacities, less
+          makes every fiber surface translucent.</Documentation>
+      </DoubleVectorProperty>
+
       <DoubleVectorProperty name="FiberSegmentSize" label="Fiber Segment Size"
         command="SetFiberSegmentSize" number_of_elements="1" default_values="0.25">
         <DoubleRangeDomain name="range" min="0.001" max="64"/>
-        <Documentation>March segment in voxels.</Documentation>
+        <Documentation>March segment in voxels, from 0.001 to 64 (values outside are clamped,
+          with a warning).</Documentation>
       </DoubleVectorProperty>
 
       <IntVectorProperty name="FiberMacrocellSize" label="Fiber Macrocell Size"
         command="SetFiberMacrocellSize" number_of_elements="1" default_values="8">
         <IntRangeDomain name="range" min="1" max="64"/>
-        <Documentation>Voxels per macrocell edge (empty-space skipping).</Documentation>
+        <Documentation>Voxels per macrocell edge (empty-space skipping), from 1 to 64 (values
+          outside are clamped, with a warning).</Documentation>
       </IntVectorProperty>
 
       <IntVectorProperty name="FiberInterpolation" label="Fiber Interpolation"

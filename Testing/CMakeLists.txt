@@ -5,6 +5,7 @@ include(GoogleTest)
 add_executable(FiberFiltersTests
   Cxx/TestFiberCommandLine.cxx
   Cxx/TestFiberFieldArrays.cxx
+  Cxx/TestFiberCompositeFilters.cxx
   Cxx/TestFiberDefaultPolygon.cxx
   Cxx/TestFiberFieldPair.cxx
   Cxx/TestFiberJointHistogram.cxx

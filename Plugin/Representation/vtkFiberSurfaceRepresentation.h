@@ -11,10 +11,11 @@
  *   FiberFieldArrays.h (f1 and f2, else the first two single-component point arrays); names
  *   that are given are drawn as given, the same array for both too (with one warning: the
  *   fiber surfaces of (f, f) are isosurfaces of f).
- * - FiberPolygons: ClearFiberPolygons + AddFiberPolygonVertex(index, value1, value2) triplets.
+ * - FiberPolygons: ClearFiberPolygons + AddFiberPolygonValue, flat (index, value1, value2)
+ *   triplets.
  *   With no vertices at all, one default polygon is drawn, so that a surface appears: a box
  *   around the densest region of a 32 x 32 joint histogram (fibersurfaces::DensestRegionBox).
- * - FiberPolygonColors: ClearFiberPolygonColors + AddFiberPolygonColor(r, g, b, a) per polygon;
+ * - FiberPolygonColors: ClearFiberPolygonColors + AddFiberPolygonColorValue, RGBA per polygon;
  *   missing colours are taken from a small palette.
  * - FiberPolygonClosed: ClearFiberPolygonClosed + AddFiberPolygonClosed(flag) per polygon
  *   (missing: closed).
@@ -34,6 +35,17 @@
  * field pair) is left to the mapper, unlike vtkImageVolumeRepresentation which selects the
  * colouring array every frame.
  *
+ * Composite input (vtkMultiBlockDataSet, vtkPartitionedDataSet, vtkPartitionedDataSetCollection
+ * of image data) is drawn block by block by a vtkFiberSurfaceBlockMapper, as ParaView's Volume
+ * representation draws it, with one polygon set for all blocks; the ranges and the default
+ * polygon are global over the blocks (and ranks). Blocks that are not images or lack the
+ * arrays are skipped, with one warning that names them.
+ *
+ * ParaView's display controls: Opacity scales every polygon's alpha; Color By a point array
+ * (ColorArrayName, with the display's lookup table, LookupTable) colours each surface by that
+ * array's value at the hit (vtkFiberSurfaceVolumeMapper::SetColorArray), so the scalar bar
+ * matches the image; Solid Color returns to the polygons' colours.
+ *
  * Input problems (unknown or cell arrays, multi-component arrays, bad polygon lists) are reported
  * with vtkErrorMacro, once per change, and the surface is hidden until they are fixed.
  */
@@ -49,6 +61,7 @@
 #include <vector> // for std::vector
 
 class vtkFiberPolygonSet;
+class vtkFiberSurfaceBlockMapper;
 class vtkFiberSurfaceVolumeMapper;
 class vtkImageData;
 
@@ -77,15 +90,16 @@ public:
   ///@}
 
   ///@{
-  /// Control polygons as (polygon index, value1, value2) vertices, in data units.
+  /// Control polygons as flat (polygon index, value1, value2) triplets, in data units, one
+  /// number at a time (so that a list of the wrong length reaches the codec as it was set).
   void ClearFiberPolygons();
-  void AddFiberPolygonVertex(double index, double value1, double value2);
+  void AddFiberPolygonValue(double value);
   ///@}
 
   ///@{
-  /// One RGBA colour per polygon (alpha < 1: translucent).
+  /// One RGBA colour per polygon (alpha < 1: translucent), one component at a time.
   void ClearFiberPolygonColors();
-  void AddFiberPolygonColor(double r, double g, double b, double a);
+  void AddFiberPolygonColorValue(double component);
   ///@}
 
   ///@{
@@ -94,9 +108,10 @@ public:
   void AddFiberPolygonClosed(int closed);
   ///@}
 
-  /// March segment in voxels.
+  /// March segment in voxels; outside the mapper's [1e-3, 64] it is clamped, with a warning
+  /// that says to what.
   void SetFiberSegmentSize(double voxels);
-  /// Voxels per macrocell edge.
+  /// Voxels per macrocell edge; outside [1, 64] clamped, with a warning.
   void SetFiberMacrocellSize(int voxels);
   /// 0: linear, 1: cubic B-spline.
   void SetFiberInterpolation(int interpolation);
@@ -107,6 +122,14 @@ public:
   /// 0: Auto (the CPU on a software rasteriser), 1: GPU, 2: CPU
   /// (vtkFiberSurfaceVolumeMapper::Backends).
   void SetFiberBackend(int backend);
+
+  ///@{
+  /// ParaView's display Opacity: scales every polygon's alpha (1, the default: the polygons'
+  /// own opacities; below 1 every surface is translucent). Rebuilds the distance fields'
+  /// colours only, not the shader.
+  void SetOpacity(double opacity);
+  double GetOpacity() const { return this->Opacity; }
+  ///@}
 
   /// The mapper and the polygon set this representation drives (for tests and inspection).
   vtkFiberSurfaceVolumeMapper* GetFiberMapper();
@@ -151,14 +174,22 @@ private:
   void operator=(const vtkFiberSurfaceRepresentation&) = delete;
 
   void SetFiberArray(int which, int fieldAssociation, const char* name);
-  /// Chooses and checks the arrays on this rank's data; the error, or empty.
-  std::string ResolveArrays(vtkImageData* image);
-  /// The 32 x 32 joint histogram of this rank's owned points over `ranges`, summed over the
-  /// ranks (collective), and the box around its densest region.
-  void PlaceDefaultPolygon(vtkImageData* image, const int wholeExtent[6]);
+  /// The arrays to draw for `image` (the properties, empty ones chosen by the rule).
+  void ChooseArrays(vtkImageData* image, std::string names[2]) const;
+  /// Why `image` cannot be drawn with `names`, or empty.
+  std::string CheckArrays(vtkImageData* image, const std::string names[2]) const;
+  /// Warns once when both fields are one array.
+  void WarnAboutTheSameArray(vtkImageData* image, const std::string names[2]);
+  /// The 32 x 32 joint histogram of this rank's owned points of `images` over the global
+  /// ranges, summed over the ranks (collective), and the box around its densest region.
+  void PlaceDefaultPolygon(const std::vector<vtkImageData*>& images, const int wholeExtent[6]);
   /// Rebuilds the polygon set from the staged lists when they (or, for the default polygon,
   /// the data) changed. False (with `error` set) when the staged list is malformed.
   bool UpdatePolygons(std::string& error);
+  /// Pushes ParaView's Color By (ColorArrayName, the lookup table) to the mapper.
+  void UpdateColorBy(vtkFiberSurfaceVolumeMapper* mapper);
+  /// Warns about each polygon whose boundary misses the fields' global ranges (it draws nothing).
+  void WarnAboutPolygonsOutsideTheRanges();
   /// Fills the polygon set from `triplets` and the staged colours/flags; the error, or empty.
   std::string BuildPolygons(const std::vector<double>& triplets);
   void ReportError(const std::string& error);
@@ -173,8 +204,9 @@ private:
   /// without data).
   struct DataAnalysis
   {
+    bool Composite = false;     // the input is composite data, drawn block by block
     bool HasData = false;       // this rank holds points
-    bool Usable = false;        // ... and the arrays are usable
+    bool Usable = false;        // ... and the arrays are usable (on at least one block)
     std::string InputError;     // why not (empty without data)
     std::string Arrays[2];      // the arrays drawn
     fibersurfaces::FiberFieldRanges Ranges; // global over ranks
@@ -182,7 +214,8 @@ private:
     unsigned long Generation = 0;           // counts RequestData runs
   };
   DataAnalysis Analysis;
-  std::string ResolvedArrays[2];
+  vtkNew<vtkFiberSurfaceBlockMapper> BlockMapper;
+  std::string SkippedBlocksWarned;
   double PublishedRanges[4];
   double PublishedDefaultPolygon[12];
 
@@ -197,6 +230,9 @@ private:
   std::vector<double> BuiltColors;
   std::vector<int> BuiltClosed;
   unsigned long BuiltGeneration = 0;
+  double BuiltOpacity = 1.0;
+  double Opacity = 1.0;
+  std::string ColorByWarned; // the cell array Color By last warned about
   std::string BuiltError;
 
   std::string LastError;

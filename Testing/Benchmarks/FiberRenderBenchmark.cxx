@@ -23,6 +23,7 @@
 //       methods fiber_mapper, the GLSL, and fiber_cpu)
 //     --segments S1,S2,...: the fiber section's segment sizes (voxels)
 //     --dataset NAME (e.g. "Marschner-Lobb", "Isabel speed t30/t31"): only those data sets
+#include "FiberCommandLine.h"
 #include "FiberRenderHelpers.h"
 
 #include "vtkFloatArray.h"
@@ -69,8 +70,8 @@ struct Options
   std::vector<std::string> Sections;
   std::vector<std::string> Datasets;
   std::vector<double> Segments; // overrides the fiber section's segment sizes
-  int Frames = -1;              // timed frames per measurement (-1: 3, quick 1)
-  int FrameDims = -1;           // the frame section's preset size (-1: per preset)
+  int Frames = 3;               // timed frames per measurement (quick: 1 unless given)
+  int FrameDims = 0;            // the frame section's preset size (0: per preset)
   bool StillOnly = false;       // frame section: no interactive frames (for older mappers)
   std::vector<std::string> BackendNames = { "gpu", "cpu" }; // --backend
   bool WantsDataset(const std::string& name) const
@@ -1264,79 +1265,65 @@ int main(int argc, char* argv[])
 {
   Suite suite;
   Options& opt = suite.Opt;
-  bool imageGiven = false;
-  for (int i = 1; i < argc; ++i)
+  fibersurfaces::CommandLine cli("FiberRenderBenchmark",
+    "Frame time against error for the fiber mapper (GLSL and CPU backends) and VTK's stock 2D-transfer-function "
+    "ray caster, edit latency, memory and scaling. Markdown tables on stdout; --json adds one JSON object per "
+    "measurement. Needs a display (xvfb-run).");
+  std::string backend = "both";
+  cli.Flag("--quick", "small sizes, one frame per measurement (what ctest runs)", &opt.Quick);
+  cli.String("--json", "FILE", "write one JSON record per measurement", &opt.JsonPath);
+  cli.Int("--image", "N", "image width and height in pixels", &opt.Image, 16, 8192);
+  cli.Option("--section", "NAME",
+    "measure only this section (fiber, stock, edit, scaling, frame; repeatable; default all but frame)",
+    [&opt](const std::string& text) {
+      static const std::vector<std::string> known = { "fiber", "stock", "edit", "scaling", "frame" };
+      if (std::find(known.begin(), known.end(), text) == known.end())
+      {
+        return "expected fiber, stock, edit, scaling or frame, got '" + text + "'";
+      }
+      opt.Sections.push_back(text);
+      return std::string();
+    },
+    true);
+  cli.Strings("--dataset", "NAME", "only this data set (e.g. \"Molecular Orbital\", \"Isabel speed t30/t31\")",
+    &opt.Datasets);
+  cli.Option("--segments", "S1,S2,...", "the fiber section's segment sizes in voxels",
+    [&opt](const std::string& text) {
+      for (const std::string& item : fibersurfaces::CommandLine::Split(text, ','))
+      {
+        double segment = 0.0;
+        const std::string error = fibersurfaces::CommandLine::ParseDouble(item, 1e-3, 64.0, &segment);
+        if (!error.empty())
+        {
+          return error;
+        }
+        opt.Segments.push_back(segment);
+      }
+      return std::string();
+    });
+  cli.Int("--frames", "N", "timed frames per measurement (quick: 1 unless given)", &opt.Frames, 1, 1000);
+  cli.Int("--dims", "N", "the frame section's preset size (0: 64, Revolution 128)", &opt.FrameDims, 0, 2048);
+  cli.Choice("--backend", "NAME", "the fiber mapper's backends to measure", &backend, { "gpu", "cpu", "both" });
+  cli.Flag("--still-only",
+    "frame section: still frames with the mapper's default backend only (for mapper libraries older than "
+    "SetBackend, see compare_frame_times.sh)",
+    &opt.StillOnly);
+  int exitCode = 0;
+  if (!cli.ParseOrReport(argc, argv, &exitCode))
   {
-    const std::string arg = argv[i];
-    if (arg == "--quick")
-    {
-      opt.Quick = true;
-    }
-    else if (arg == "--json" && i + 1 < argc)
-    {
-      opt.JsonPath = argv[++i];
-    }
-    else if (arg == "--image" && i + 1 < argc)
-    {
-      opt.Image = std::max(16, std::atoi(argv[++i]));
-      imageGiven = true;
-    }
-    else if (arg == "--section" && i + 1 < argc)
-    {
-      opt.Sections.push_back(argv[++i]);
-    }
-    else if (arg == "--segments" && i + 1 < argc)
-    {
-      std::stringstream list(argv[++i]);
-      std::string item;
-      while (std::getline(list, item, ','))
-      {
-        opt.Segments.push_back(std::atof(item.c_str()));
-      }
-    }
-    else if (arg == "--dataset" && i + 1 < argc)
-    {
-      opt.Datasets.push_back(argv[++i]);
-    }
-    else if (arg == "--frames" && i + 1 < argc)
-    {
-      opt.Frames = std::max(1, std::atoi(argv[++i]));
-    }
-    else if (arg == "--backend" && i + 1 < argc)
-    {
-      const std::string name = argv[++i];
-      if (name != "gpu" && name != "cpu" && name != "both")
-      {
-        std::cerr << "FiberRenderBenchmark: --backend takes gpu, cpu or both, not " << name << "\n";
-        return 2;
-      }
-      opt.BackendNames = name == "both" ? std::vector<std::string>{ "gpu", "cpu" } : std::vector<std::string>{ name };
-    }
-    else if (arg == "--still-only")
-    {
-      opt.StillOnly = true;
-    }
-    else if (arg == "--dims" && i + 1 < argc)
-    {
-      opt.FrameDims = std::max(2, std::atoi(argv[++i]));
-    }
-    else
-    {
-      std::cerr << "usage: FiberRenderBenchmark [--quick] [--json FILE] [--image N] [--section fiber|stock|edit|frame]... "
-                   "[--dataset NAME]... [--segments S1,S2,...] [--frames N] [--dims N] [--still-only] "
-                   "[--backend gpu|cpu|both]\n";
-      return arg == "--help" ? 0 : 1;
-    }
+    return exitCode;
   }
+  opt.BackendNames = backend == "both" ? std::vector<std::string>{ "gpu", "cpu" } : std::vector<std::string>{ backend };
+  const bool imageGiven = cli.Given("--image");
   if (opt.Quick && !imageGiven)
   {
     opt.Image = 64;
   }
   // Debian's VTK defaults to the Sequential backend; use threads unless told otherwise.
-  const char* backend = std::getenv("VTK_SMP_BACKEND_IN_USE");
-  vtkSMPTools::SetBackend(backend && *backend ? backend : "STDThread");
+  const char* smpBackend = std::getenv("VTK_SMP_BACKEND_IN_USE");
+  vtkSMPTools::SetBackend(smpBackend && *smpBackend ? smpBackend : "STDThread");
   suite.Json.Open(opt.JsonPath);
-  suite.Frames = opt.Frames > 0 ? opt.Frames : (opt.Quick ? 1 : 3);
+  suite.Frames = opt.Quick && !cli.Given("--frames") ? 1 : opt.Frames;
   suite.SlowMs = opt.Quick ? 1000.0 : 4000.0;
   std::setvbuf(stdout, nullptr, _IOLBF, 0); // rows appear as they are measured
   std::printf("# FiberRenderBenchmark%s: %dx%d images, median/min/max of %d frames (1 when a frame takes > %g s), "

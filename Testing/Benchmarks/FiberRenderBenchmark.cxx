@@ -1387,11 +1387,11 @@ int main(int argc, char* argv[])
       }
       else if (isHard(d))
       {
-        segments = { 0.4, 0.2, 0.1, 0.05, 0.025, 0.012, 0.006, 0.003 };
+        segments = { 0.8, 0.4, 0.2, 0.1, 0.05, 0.025, 0.012, 0.006, 0.003 };
       }
       else
       {
-        segments = { 0.4, 0.1, 0.025, 0.012 };
+        segments = { 0.8, 0.4, 0.1, 0.025, 0.012 };
       }
       if (!opt.Segments.empty())
       {

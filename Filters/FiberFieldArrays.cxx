@@ -11,7 +11,9 @@
 #include "vtkDataObjectTreeIterator.h"
 #include "vtkInformation.h"
 #include "vtkSmartPointer.h"
+#include "vtkAlgorithm.h"
 #include "vtkDataSet.h"
+#include "vtkImageData.h"
 #include "vtkPointData.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
@@ -168,6 +170,35 @@ std::string CheckFieldArray(const FieldArraysInfo& info, const std::string& name
       "or the magnitude first, e.g. with the Calculator)";
   }
   return std::string();
+}
+
+void ResolveFiberArrays(vtkAlgorithm* algorithm, const std::vector<FieldBlock>& blocks, bool imagesOnly,
+  std::string names[2], int associations[2])
+{
+  for (int c = 0; c < 2; ++c)
+  {
+    names[c].clear();
+    associations[c] = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+    vtkInformation* info = algorithm->GetInputArrayInformation(c);
+    if (info && info->Has(vtkDataObject::FIELD_NAME()))
+    {
+      names[c] = info->Get(vtkDataObject::FIELD_NAME());
+    }
+    if (info && info->Has(vtkDataObject::FIELD_ASSOCIATION()))
+    {
+      associations[c] = info->Get(vtkDataObject::FIELD_ASSOCIATION());
+    }
+  }
+  for (const FieldBlock& block : blocks)
+  {
+    vtkDataSet* data = imagesOnly ? vtkImageData::SafeDownCast(block.Data) : vtkDataSet::SafeDownCast(block.Data);
+    const FieldArraysInfo arrays = DescribeFieldArrays(data);
+    if (data && !arrays.PointArrays.empty())
+    {
+      ChooseFiberArrays(FieldCandidates(arrays), names);
+      break;
+    }
+  }
 }
 
 std::vector<FieldBlock> CollectFieldBlocks(vtkDataObject* data)

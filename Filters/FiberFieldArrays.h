@@ -30,6 +30,7 @@
 #include <utility>
 #include <vector>
 
+class vtkAlgorithm;
 class vtkDataArray;
 class vtkDataObject;
 class vtkDataSet;
@@ -88,6 +89,15 @@ FIBERSURFACESFILTERS_EXPORT std::vector<FieldBlock> CollectFieldBlocks(vtkDataOb
 /// or empty when `skipped` is.
 FIBERSURFACESFILTERS_EXPORT std::string DescribeSkippedBlocks(
   const std::vector<std::pair<std::string, std::string>>& skipped, std::size_t total);
+
+/**
+ * The two arrays a filter works on: the names and associations selected on `algorithm`
+ * (SetInputArrayToProcess 0 and 1; points when none is given), with empty names filled in by
+ * ChooseFiberArrays from the first of `blocks` that has point arrays (with `imagesOnly`, the
+ * first vtkImageData block).
+ */
+FIBERSURFACESFILTERS_EXPORT void ResolveFiberArrays(vtkAlgorithm* algorithm, const std::vector<FieldBlock>& blocks,
+  bool imagesOnly, std::string names[2], int associations[2]);
 
 /// What `data`'s point and cell data hold, for the functions above.
 FIBERSURFACESFILTERS_EXPORT FieldArraysInfo DescribeFieldArrays(vtkDataSet* data);

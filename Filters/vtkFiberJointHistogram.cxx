@@ -73,21 +73,6 @@ int vtkFiberJointHistogram::RequestData(
   // The arrays by the rule the representation uses (FiberFieldArrays.h): names that are
   // given are kept, empty ones (nothing chosen yet) are filled in from the input's arrays
   // (for composite data, from the first block that has point arrays).
-  std::string names[2];
-  int associations[2] = { vtkDataObject::FIELD_ASSOCIATION_POINTS,
-    vtkDataObject::FIELD_ASSOCIATION_POINTS };
-  for (int c = 0; c < 2; ++c)
-  {
-    vtkInformation* info = this->GetInputArrayInformation(c);
-    if (info && info->Has(vtkDataObject::FIELD_NAME()))
-    {
-      names[c] = info->Get(vtkDataObject::FIELD_NAME());
-    }
-    if (info && info->Has(vtkDataObject::FIELD_ASSOCIATION()))
-    {
-      associations[c] = info->Get(vtkDataObject::FIELD_ASSOCIATION());
-    }
-  }
   const bool composite = vtkDataObjectTree::SafeDownCast(input) != nullptr;
   int wholeExtent[6] = { 0, -1, 0, -1, 0, -1 };
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
@@ -96,16 +81,9 @@ int vtkFiberJointHistogram::RequestData(
     inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), wholeExtent);
   }
   const std::vector<fibersurfaces::FieldBlock> blocks = fibersurfaces::CollectFieldBlocks(input);
-  for (const fibersurfaces::FieldBlock& block : blocks)
-  {
-    vtkDataSet* data = vtkDataSet::SafeDownCast(block.Data);
-    const fibersurfaces::FieldArraysInfo arrays = fibersurfaces::DescribeFieldArrays(data);
-    if (data && !arrays.PointArrays.empty())
-    {
-      fibersurfaces::ChooseFiberArrays(fibersurfaces::FieldCandidates(arrays), names);
-      break;
-    }
-  }
+  std::string names[2];
+  int associations[2];
+  fibersurfaces::ResolveFiberArrays(this, blocks, false, names, associations);
   // One histogram over every block that has both arrays; the others are skipped and named.
   struct Fields
   {

@@ -119,32 +119,10 @@ int vtkFiberMacrocellGrid::RequestData(
   this->UpdateProgress(0.0); // so that ParaView's progress bar moves on large volumes
   // The arrays by the rule the representation uses (FiberFieldArrays.h), from the first block
   // that has point arrays.
-  std::string names[2];
-  int associations[2] = { vtkDataObject::FIELD_ASSOCIATION_POINTS,
-    vtkDataObject::FIELD_ASSOCIATION_POINTS };
-  for (int c = 0; c < 2; ++c)
-  {
-    vtkInformation* info = this->GetInputArrayInformation(c);
-    if (info && info->Has(vtkDataObject::FIELD_NAME()))
-    {
-      names[c] = info->Get(vtkDataObject::FIELD_NAME());
-    }
-    if (info && info->Has(vtkDataObject::FIELD_ASSOCIATION()))
-    {
-      associations[c] = info->Get(vtkDataObject::FIELD_ASSOCIATION());
-    }
-  }
   const std::vector<fibersurfaces::FieldBlock> blocks = fibersurfaces::CollectFieldBlocks(input);
-  for (const fibersurfaces::FieldBlock& block : blocks)
-  {
-    auto image = vtkImageData::SafeDownCast(block.Data);
-    const fibersurfaces::FieldArraysInfo arrays = fibersurfaces::DescribeFieldArrays(image);
-    if (image && !arrays.PointArrays.empty())
-    {
-      fibersurfaces::ChooseFiberArrays(fibersurfaces::FieldCandidates(arrays), names);
-      break;
-    }
-  }
+  std::string names[2];
+  int associations[2];
+  fibersurfaces::ResolveFiberArrays(this, blocks, true, names, associations);
 
   auto inputTree = vtkDataObjectTree::SafeDownCast(input);
   if (!inputTree)

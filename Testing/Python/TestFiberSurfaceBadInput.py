@@ -16,7 +16,7 @@ from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPolyData, vtkUnstruct
 import numpy
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
-from fibertesting import THRESHOLD, image_error, surface_pixels
+from fibertesting import collect_messages, THRESHOLD, image_error, surface_pixels
 
 plugin, outdir = sys.argv[1:3]
 os.makedirs(outdir, exist_ok=True)
@@ -27,19 +27,7 @@ VASE = [(0.25, -0.7), (0.6, -0.7), (0.8, 0.1), (0.35, 0.7)]
 SIZE = 32
 
 # Everything vtkOutputWindow shows (what the GUI's output window and pvpython print).
-messages = []
-
-
-# vtkOutputWindow passes the text as call data; observe it through a Python callable that
-# declares the call-data type.
-@calldata_type(VTK_STRING)
-def collect(caller, event, text):
-    messages.append(text)
-
-
-window = vtkOutputWindow.GetInstance()
-window.AddObserver(vtkCommand.ErrorEvent, collect)
-window.AddObserver(vtkCommand.WarningEvent, collect)
+messages = collect_messages()
 
 
 def said(fragment):

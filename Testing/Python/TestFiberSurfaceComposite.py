@@ -23,43 +23,21 @@ from vtkmodules.vtkCommonDataModel import (vtkImageData, vtkPartitionedDataSet,
 import numpy
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
-from fibertesting import VASE, THRESHOLD, image_error, pixels, place_camera, style_view
+from fibertesting import collect_messages, VASE, THRESHOLD, image_error, pixels, place_camera, style_view, seam_pixels
 
 plugin, outdir = sys.argv[1:3]
 os.makedirs(outdir, exist_ok=True)
 LoadPlugin(plugin, remote=False, ns=globals())
 import fibersurfaces
 
-messages = []
-
-
-@calldata_type(VTK_STRING)
-def collect(caller, event, text):
-    messages.append(text)
-
-
-window = vtkOutputWindow.GetInstance()
-window.AddObserver(vtkCommand.ErrorEvent, collect)
-window.AddObserver(vtkCommand.WarningEvent, collect)
+# Everything vtkOutputWindow shows (what the GUI's output window and pvpython print).
+messages = collect_messages()
 
 
 def check(condition, what):
     assert condition, what
     print('TestFiberSurfaceComposite: ' + what)
 
-
-def seam_pixels(path, reference):
-    """Pixels off by more than 8 levels away from the reference's edges (as the MPI test)."""
-    a, b = pixels(path), pixels(reference)
-    edge = numpy.zeros(b.shape[:2], bool)
-    for dy in (-1, 0, 1):
-        for dx in (-1, 0, 1):
-            edge |= numpy.abs(b - numpy.roll(numpy.roll(b, dy, 0), dx, 1)).max(axis=2) > 24
-    near = edge.copy()
-    for dy in (-1, 0, 1):
-        for dx in (-1, 0, 1):
-            near |= numpy.roll(numpy.roll(edge, dy, 0), dx, 1)
-    return int((~near & (numpy.abs(a - b).max(axis=2) > 8)).sum())
 
 
 view = CreateRenderView()

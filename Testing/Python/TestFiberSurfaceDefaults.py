@@ -20,24 +20,15 @@ from vtkmodules.util.vtkConstants import VTK_STRING
 from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkCommand
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
-from fibertesting import THRESHOLD, image_error, surface_pixels, style_view
+from fibertesting import collect_messages, THRESHOLD, image_error, surface_pixels, style_view
 
 plugin, outdir = sys.argv[1:3]
 os.makedirs(outdir, exist_ok=True)
 LoadPlugin(plugin, remote=False, ns=globals())
 import fibersurfaces
 
-messages = []
-
-
-@calldata_type(VTK_STRING)
-def collect(caller, event, text):
-    messages.append(text)
-
-
-window = vtkOutputWindow.GetInstance()
-window.AddObserver(vtkCommand.ErrorEvent, collect)
-window.AddObserver(vtkCommand.WarningEvent, collect)
+# Everything vtkOutputWindow shows (what the GUI's output window and pvpython print).
+messages = collect_messages()
 
 
 def check(condition, what):

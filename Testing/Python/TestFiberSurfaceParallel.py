@@ -18,33 +18,16 @@ from paraview import servermanager
 import numpy
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
-from fibertesting import VASE, THRESHOLD, fiber_mapper, image_error, mapper_state, pixels, place_camera, style_view, use_test_backend
+from fibertesting import VASE, THRESHOLD, fiber_mapper, image_error, mapper_state, pixels, place_camera, style_view, use_test_backend, seam_pixels
 
 plugin, outdir, mode = sys.argv[1:4]
 baseline = sys.argv[4] if len(sys.argv) > 4 else None
 os.makedirs(outdir, exist_ok=True)
 LoadPlugin(plugin, remote=False, ns=globals())
 ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
-# vtkImageDifference forgives a one-pixel seam, so seams are counted directly: pixels that
-# differ by more than 8 levels away from the serial image's edges (silhouettes and creases,
-# where sub-pixel differences in where each rank starts its segments flip whole pixels).
-# Measured: 0-1 such pixels with correct gradients at piece borders, 172 with the clamped
+# Seams are counted with fibertesting.seam_pixels (vtkImageDifference forgives one). Measured: 0-1 such pixels with correct gradients at piece borders, 172 with the clamped
 # gradient that drew a dark line between the pieces.
 SEAM_PIXELS = 20
-
-
-def seam_pixels(path, reference):
-    a, b = pixels(path), pixels(reference)
-    edge = numpy.zeros(b.shape[:2], bool)
-    for dy in (-1, 0, 1):
-        for dx in (-1, 0, 1):
-            edge |= numpy.abs(b - numpy.roll(numpy.roll(b, dy, 0), dx, 1)).max(axis=2) > 24
-    near_edge = edge.copy()
-    for dy in (-1, 0, 1):
-        for dx in (-1, 0, 1):
-            near_edge |= numpy.roll(numpy.roll(edge, dy, 0), dx, 1)
-    return int((~near_edge & (numpy.abs(a - b).max(axis=2) > 8)).sum())
-
 
 volume = FiberTestVolume(Preset='Revolution', Dimensions=[48, 48, 48])
 view = CreateRenderView()

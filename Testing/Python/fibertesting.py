@@ -2,7 +2,11 @@
 """Helpers shared by the pvpython/pvbatch tests (imported from the tests' own folder)."""
 import os
 
+import numpy
 from vtkmodules.util import numpy_support
+from vtkmodules.util.misc import calldata_type
+from vtkmodules.util.vtkConstants import VTK_STRING
+from vtkmodules.vtkCommonCore import vtkCommand, vtkOutputWindow
 from vtkmodules.vtkImagingCore import vtkImageDifference
 from vtkmodules.vtkIOImage import vtkPNGReader
 
@@ -92,3 +96,36 @@ def mapper_state(mapper, key):
         if line.strip().startswith(key + ':'):
             return line.split(':', 1)[1].strip()
     raise AssertionError('no %s in the mapper\'s PrintSelf' % key)
+
+
+def collect_messages():
+    """A list that receives every error and warning vtkOutputWindow shows (what the GUI's
+    output window and pvpython print) from now on."""
+    messages = []
+
+    # vtkOutputWindow passes the text as call data; observe it through a Python callable
+    # that declares the call-data type.
+    @calldata_type(VTK_STRING)
+    def collect(caller, event, text):
+        messages.append(text)
+
+    window = vtkOutputWindow.GetInstance()
+    window.AddObserver(vtkCommand.ErrorEvent, collect)
+    window.AddObserver(vtkCommand.WarningEvent, collect)
+    return messages
+
+
+def seam_pixels(path, reference):
+    """Pixels that differ by more than 8 levels away from the reference's edges (silhouettes
+    and creases, where sub-pixel differences flip whole pixels). vtkImageDifference forgives a
+    one-pixel seam, so seams between MPI pieces or blocks are counted with this."""
+    a, b = pixels(path), pixels(reference)
+    edge = numpy.zeros(b.shape[:2], bool)
+    for dy in (-1, 0, 1):
+        for dx in (-1, 0, 1):
+            edge |= numpy.abs(b - numpy.roll(numpy.roll(b, dy, 0), dx, 1)).max(axis=2) > 24
+    near_edge = edge.copy()
+    for dy in (-1, 0, 1):
+        for dx in (-1, 0, 1):
+            near_edge |= numpy.roll(numpy.roll(edge, dy, 0), dx, 1)
+    return int((~near_edge & (numpy.abs(a - b).max(axis=2) > 8)).sum())

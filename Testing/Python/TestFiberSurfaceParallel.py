@@ -25,7 +25,8 @@ baseline = sys.argv[4] if len(sys.argv) > 4 else None
 os.makedirs(outdir, exist_ok=True)
 LoadPlugin(plugin, remote=False, ns=globals())
 ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
-# Seams are counted with fibertesting.seam_pixels (vtkImageDifference forgives one). Measured: 0-1 such pixels with correct gradients at piece borders, 172 with the clamped
+# Seams are counted with fibertesting.seam_pixels (vtkImageDifference forgives one).
+# Measured: 0-1 such pixels with correct gradients at piece borders, 172 with the clamped
 # gradient that drew a dark line between the pieces.
 SEAM_PIXELS = 20
 

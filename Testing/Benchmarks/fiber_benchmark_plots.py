@@ -31,13 +31,16 @@ PAPER_EDIT = [(1.8e6, 36.0), (16e6, 299.0), (134e6, 2613.0)]
 
 STYLES = {
     # name: (label, colour, marker)
-    "fixed": ("fiber mapper, fixed segments", "tab:blue", "o"),
-    "fixed_norefine": ("fiber mapper, fixed, no refinement", "tab:cyan", "v"),
-    "guaranteed": ("fiber mapper, guaranteed", "tab:green", "*"),
-    "bspline": ("fiber mapper, B-spline (vs B-spline ref.)", "tab:purple", "s"),
-    "bspline_guaranteed": ("fiber mapper, B-spline, guaranteed", "tab:pink", "P"),
+    "fixed": ("fixed segments", "tab:blue", "o"),
+    "fixed_norefine": ("fixed, no refinement", "tab:cyan", "v"),
+    "guaranteed": ("guaranteed", "tab:green", "*"),
+    "bspline": ("B-spline (vs B-spline ref.)", "tab:purple", "s"),
+    "bspline_guaranteed": ("B-spline, guaranteed", "tab:pink", "P"),
     "stock": ("stock ray caster, 2D TF band", "tab:red", "x"),
 }
+# The fiber mapper's backends: filled markers for the GLSL, hollow ones for the CPU backend.
+METHODS = {"fiber_mapper": ("fiber GLSL", True), "fiber_cpu": ("fiber CPU backend", False)}
+FIBER_METHODS = tuple(METHODS)
 
 
 def load(path):
@@ -94,14 +97,22 @@ def frontier(records, key, ylabel, path, title):
         ax = axes[index // cols][index % cols]
         subset = [r for r in records if r["dataset"] == name and r["section"] in ("fiber", "stock")]
         for style in STYLES:
-            points = [r for r in subset if style_of(r) == style]
-            if not points:
-                continue
-            label, colour, marker = STYLES[style]
-            xs = [r["ms_median"] for r in points]
-            ys = [max(FLOOR, key(r)) for r in points]
-            h = ax.scatter(xs, ys, c=colour, marker=marker, s=22, alpha=0.8, label=label)
-            handles[style] = h
+            for method in (("stock_2dtf",) if style == "stock" else FIBER_METHODS):
+                points = [r for r in subset if style_of(r) == style and r["method"] == method]
+                if not points:
+                    continue
+                label, colour, marker = STYLES[style]
+                filled = METHODS.get(method, ("", True))[1]
+                if method in METHODS:
+                    label = "%s, %s" % (METHODS[method][0], label)
+                xs = [r["ms_median"] for r in points]
+                ys = [max(FLOOR, key(r)) for r in points]
+                if filled or marker in ("x", "+"):
+                    h = ax.scatter(xs, ys, c=colour, marker=marker, s=22, alpha=0.8, label=label)
+                else:
+                    h = ax.scatter(xs, ys, facecolors="none", edgecolors=colour, marker=marker, s=26,
+                                   linewidths=1.0, alpha=0.9, label=label)
+                handles[label] = h
         if key is missed_false:
             ax.axhline(0.005, color="grey", lw=0.8, ls="--")
         ax.set_xscale("log")
@@ -115,8 +126,7 @@ def frontier(records, key, ylabel, path, title):
             ax.set_xlabel("frame time, ms (median)", fontsize=8)
     for index in range(len(names), rows * cols):
         axes[index // cols][index % cols].axis("off")
-    fig.legend([handles[s] for s in STYLES if s in handles], [STYLES[s][0] for s in STYLES if s in handles],
-               loc="lower center", ncol=3, fontsize=7, frameon=False)
+    fig.legend(list(handles.values()), list(handles), loc="lower center", ncol=4, fontsize=7, frameon=False)
     fig.suptitle("%s\n(%s; timings of a shared 2-core machine)" % (title, renderer_of(records)), fontsize=10)
     fig.tight_layout(rect=(0, 0.07, 1, 0.96))
     fig.savefig(path, dpi=72)
@@ -131,12 +141,12 @@ def rms(r):
     return r["rms_depth_err_vox"]
 
 
-def missed_vs_segment(records, path):
+def missed_vs_segment(records, path, method="fiber_mapper"):
     llvmpipe = "llvmpipe" in renderer_of(records)
     fig, ax = plt.subplots(figsize=(6.4, 4.8 if llvmpipe else 4.2))
     for name in datasets_of(records, ("fiber",)):
         points = [r for r in records if r["section"] == "fiber" and r["dataset"] == name and r["interp"] == "linear"
-                  and not r["guaranteed"] and r["refine"]]
+                  and not r["guaranteed"] and r["refine"] and r["method"] == method]
         # the macrocell sweep runs at one segment size; keep the default macrocell's rows
         if not points:
             continue
@@ -145,7 +155,8 @@ def missed_vs_segment(records, path):
         ax.plot([r["segment"] for r in points], [max(FLOOR, r["missed_px_frac"]) for r in points], marker="o",
                 ms=4, label=name)
         guaranteed = [r for r in records if r["section"] == "fiber" and r["dataset"] == name
-                      and r["interp"] == "linear" and r["guaranteed"] and r["macrocell"] == macro]
+                      and r["interp"] == "linear" and r["guaranteed"] and r["macrocell"] == macro
+                      and r["method"] == method]
         if guaranteed:
             line = ax.lines[-1]
             ax.scatter([guaranteed[0]["segment"] * 4], [max(FLOOR, guaranteed[0]["missed_px_frac"])], marker="*",
@@ -155,7 +166,7 @@ def missed_vs_segment(records, path):
     ax.axhline(0.005, color="grey", lw=0.8, ls="--")
     ax.set_xlabel("segment size, voxels (fixed segments, refinement on)")
     ax.set_ylabel("missed pixel fraction (zero drawn at %g)" % FLOOR)
-    ax.set_title("Fiber mapper: missed pixels against segment size\n(stars at the right: guaranteed mode; %s)"
+    ax.set_title("Fiber mapper (GLSL): missed pixels against segment size\n(stars at the right: guaranteed mode; %s)"
                  % renderer_of(records), fontsize=9)
     if llvmpipe:
         fig.text(0.02, 0.01, "llvmpipe ends a shader invocation after 65535 loop iterations (all loops together): rays\n"
@@ -169,15 +180,19 @@ def missed_vs_segment(records, path):
 
 
 def edit_latency(records, path):
-    edits = sorted((r for r in records if r["section"] == "edit"), key=voxels)
-    if not edits:
+    if not any(r["section"] == "edit" for r in records):
         return
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
-    ax.plot([voxels(r) for r in edits], [r["edit_ms"] for r in edits], marker="o",
-            label="this mapper: CPU work per edit (SDF rebuild + upload)")
-    frame = [r for r in edits if r.get("edit_frame_ms") is not None]
-    ax.plot([voxels(r) for r in frame], [r["edit_frame_ms"] for r in frame], marker="s", ls=":",
-            label="this mapper: edit to end of next frame (llvmpipe)")
+    for method in ("fiber_mapper", "fiber_cpu"):
+        edits = sorted((r for r in records if r["section"] == "edit" and r["method"] == method), key=voxels)
+        if not edits:
+            continue
+        name = METHODS[method][0]
+        ax.plot([voxels(r) for r in edits], [r["edit_ms"] for r in edits], marker="o",
+                label="%s: CPU work per edit" % name)
+        frame = [r for r in edits if r.get("edit_frame_ms") is not None]
+        ax.plot([voxels(r) for r in frame], [r["edit_frame_ms"] for r in frame], marker="s", ls=":",
+                label="%s: edit to end of next frame" % name)
     ax.plot([v for v, _ in PAPER_EDIT], [ms for _, ms in PAPER_EDIT], marker="^", color="black",
             label="Wu et al. 2016, Table 1 (GPU, 2^3 macrocells)")
     ax.axhline(5.0, color="grey", lw=0.8, ls="--", label="goal: 5 ms")
@@ -194,18 +209,24 @@ def edit_latency(records, path):
 
 
 def frame_vs_voxels(records, path):
-    edits = sorted((r for r in records if r["section"] == "edit"), key=voxels)
-    if not edits:
+    if not any(r["section"] == "edit" for r in records):
         return
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
-    xs = [voxels(r) for r in edits]
-    ax.errorbar(xs, [r["ms_median"] for r in edits],
-                yerr=[[r["ms_median"] - r["ms_min"] for r in edits], [r["ms_max"] - r["ms_median"] for r in edits]],
-                marker="o", capsize=3, label="this mapper (median, min-max)")
-    base_v, base_ms = xs[0], edits[0]["ms_median"]
-    for factor, label, ls in ((1.3, "paper: x1.3 per 8x voxels", "-."), (1.5, "goal: <= x1.5 per 8x voxels", "--")):
-        ax.plot(xs, [base_ms * factor ** math.log(v / base_v, 8) for v in xs], color="grey", ls=ls, lw=0.9,
-                label=label)
+    first = True
+    for method in ("fiber_mapper", "fiber_cpu"):
+        edits = sorted((r for r in records if r["section"] == "edit" and r["method"] == method), key=voxels)
+        if not edits:
+            continue
+        xs = [voxels(r) for r in edits]
+        ax.errorbar(xs, [r["ms_median"] for r in edits],
+                    yerr=[[r["ms_median"] - r["ms_min"] for r in edits], [r["ms_max"] - r["ms_median"] for r in edits]],
+                    marker="o", capsize=3, label="%s (median, min-max)" % METHODS[method][0])
+        base_v, base_ms = xs[0], edits[0]["ms_median"]
+        for factor, label, ls in ((1.3, "paper: x1.3 per 8x voxels", "-."), (1.5, "goal: <= x1.5 per 8x voxels", "--")):
+            ax.plot(xs, [base_ms * factor ** math.log(v / base_v, 8) for v in xs], color="grey", ls=ls, lw=0.9,
+                    label=label if first else None)
+        first = False
+    edits = sorted((r for r in records if r["section"] == "edit"), key=voxels)
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("voxels")

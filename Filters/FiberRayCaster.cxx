@@ -38,6 +38,14 @@ float Mix(float a, float b, float w)
   return a * (1.0f - w) + b * w;
 }
 
+/// Four segments of a drawn polygon, by component, for the exact distance: segment i runs
+/// from a_i to b_i, e_i = b_i - a_i, Len2 = |e_i|^2 (as SegmentDistanceSquared and
+/// RayCrossesSegment compute them). Unused slots lie far away, horizontal, and never count.
+struct alignas(16) SegmentChunk
+{
+  float Ax[4], Ay[4], By[4], Ex[4], Ey[4], Len2[4];
+};
+
 /// Everything one frame reads, prepared once per Render() in the layout the loops want.
 struct Frame
 {
@@ -71,6 +79,9 @@ struct Frame
   int Count[MaxPolygons] = {};
   float Color[MaxPolygons][4] = {};
   const RangePoint<float>* Vertices = nullptr;
+  const SegmentChunk* Segments = nullptr; // per polygon, SegmentChunks[p] from SegmentStart[p]
+  int SegmentStart[MaxPolygons] = {};
+  int SegmentChunks[MaxPolygons] = {};
   const float* Sdf = nullptr;
   int Resolution = 2;
   float Texel = 0.5f;
@@ -237,10 +248,42 @@ struct Frame
   /// Exact signed distance of u to polygon p (the shader's fiberExactDistance).
   float ExactDistance(int p, const float u[2]) const
   {
-    const RangePoint<float> point = { u[0], u[1] };
-    const RangePoint<float>* v = this->Vertices + this->Start[p];
     const int count = this->Count[p];
     const bool closed = this->Closed[p];
+#if defined(__SSE2__)
+    // Four segments at a time, each with SegmentDistanceSquared's and RayCrossesSegment's
+    // float operations in their order (the same bits as the scalar loop below).
+    const __m128 px = _mm_set1_ps(u[0]), py = _mm_set1_ps(u[1]);
+    const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
+    __m128 best = _mm_set1_ps(1e30f);
+    int crossings = 0;
+    const SegmentChunk* chunk = this->Segments + this->SegmentStart[p];
+    for (int i = 0; i < this->SegmentChunks[p]; ++i, ++chunk)
+    {
+      const __m128 ax = _mm_load_ps(chunk->Ax), ay = _mm_load_ps(chunk->Ay);
+      const __m128 ex = _mm_load_ps(chunk->Ex), ey = _mm_load_ps(chunk->Ey);
+      const __m128 len2 = _mm_load_ps(chunk->Len2);
+      const __m128 wx = _mm_sub_ps(px, ax), wy = _mm_sub_ps(py, ay);
+      __m128 t = _mm_div_ps(_mm_add_ps(_mm_mul_ps(wx, ex), _mm_mul_ps(wy, ey)), len2);
+      t = _mm_min_ps(_mm_max_ps(t, zero), one);
+      t = _mm_and_ps(t, _mm_cmpgt_ps(len2, zero)); // a point: t = 0
+      const __m128 rx = _mm_sub_ps(wx, _mm_mul_ps(t, ex)), ry = _mm_sub_ps(wy, _mm_mul_ps(t, ey));
+      best = _mm_min_ps(_mm_add_ps(_mm_mul_ps(rx, rx), _mm_mul_ps(ry, ry)), best);
+      if (closed)
+      {
+        const __m128 straddles =
+          _mm_xor_ps(_mm_cmple_ps(ay, py), _mm_cmple_ps(_mm_load_ps(chunk->By), py));
+        const __m128 x = _mm_add_ps(ax, _mm_div_ps(_mm_mul_ps(_mm_sub_ps(py, ay), ex), ey));
+        crossings += __builtin_popcount(static_cast<unsigned>(_mm_movemask_ps(_mm_and_ps(straddles, _mm_cmpgt_ps(x, px)))));
+      }
+    }
+    best = _mm_min_ps(best, _mm_movehl_ps(best, best));
+    best = _mm_min_ss(best, _mm_shuffle_ps(best, best, 1));
+    const float d = count > 0 ? std::sqrt(_mm_cvtss_f32(best)) : 2.0f;
+    return (crossings & 1) ? -d : d;
+#else
+    const RangePoint<float> point = { u[0], u[1] };
+    const RangePoint<float>* v = this->Vertices + this->Start[p];
     const int segments = closed ? count : count - 1;
     float best = 1e30f;
     bool inside = false;
@@ -256,6 +299,7 @@ struct Frame
     }
     const float d = count > 0 ? std::sqrt(best) : 2.0f;
     return inside ? -d : d;
+#endif
   }
 
   /// Distance of a lookup's polygon p: the exact one within two texels of the boundary, else
@@ -808,25 +852,153 @@ void TraverseMacrocells(const Frame& f, March& march, const float q0[3], const f
   march.Finish(tEnd);
 }
 
+/// The index-space point of clip point h (before the perspective division); false when not
+/// finite.
+bool Dehomogenise(const double h[4], double q[3])
+{
+  const double w = 1.0 / h[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    q[a] = h[a] * w;
+  }
+  return std::isfinite(q[0]) && std::isfinite(q[1]) && std::isfinite(q[2]);
+}
+
+/// One pixel's ray: index-space origin (its entry into [0, dims - 1]) and unit direction,
+/// its stretch [TStart, TEnd] and the direction towards the camera in dataset space.
+struct PixelRay
+{
+  float Q0[3];
+  float Dir[3];
+  float TStart;
+  float TEnd;
+  float View[3];
+};
+
+/// The ray through normalised device point (x, y), from the near plane to the far plane or
+/// the opaque geometry's depth; false when it misses the grid. Unprojection is affine in x
+/// and y before the perspective division: per frame, ClipToIndex's columns give the near
+/// and far points' homogeneous coordinates with two products per component; reciprocals
+/// replace divisions in double (29 bits more than the float results need).
+bool SetupRay(const Frame& f, double x, double y, float opaqueDepth, PixelRay& ray)
+{
+  const double* c = f.ClipToIndex;
+  double hNear[4], hFar[4];
+  for (int r = 0; r < 4; ++r)
+  {
+    const double xy = c[4 * r] * x + c[4 * r + 1] * y;
+    hNear[r] = xy + (c[4 * r + 3] - c[4 * r + 2]);
+    hFar[r] = xy + (c[4 * r + 3] + c[4 * r + 2]);
+  }
+  double nearPoint[3], farPoint[3], termPoint[3];
+  if (!Dehomogenise(hNear, nearPoint) || !Dehomogenise(hFar, farPoint))
+  {
+    return false;
+  }
+  if (opaqueDepth == 1.0f) // nothing opaque: the far point
+  {
+    std::copy(farPoint, farPoint + 3, termPoint);
+  }
+  else
+  {
+    const double z = 2.0 * opaqueDepth - 1.0;
+    double h[4];
+    for (int r = 0; r < 4; ++r)
+    {
+      h[r] = c[4 * r] * x + c[4 * r + 1] * y + (c[4 * r + 2] * z + c[4 * r + 3]);
+    }
+    if (!Dehomogenise(h, termPoint))
+    {
+      return false;
+    }
+  }
+  double dir[3] = { farPoint[0] - nearPoint[0], farPoint[1] - nearPoint[1], farPoint[2] - nearPoint[2] };
+  const double length = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
+  if (!(length > 0.0))
+  {
+    return false;
+  }
+  // Entry into [0, dims - 1] in double: the ray starts there, as the GPU's starts on the
+  // volume's bounding box (or at the near plane inside it), so that float positions along it
+  // keep their precision however far the camera is.
+  const double inverseLength = 1.0 / length;
+  double lo = 0.0, hi = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 3; ++a)
+  {
+    dir[a] *= inverseLength;
+    if (dir[a] == 0.0)
+    {
+      if (nearPoint[a] < 0.0 || nearPoint[a] > f.Last[a])
+      {
+        return false;
+      }
+      continue;
+    }
+    const double inverse = 1.0 / dir[a];
+    double ta = -nearPoint[a] * inverse;
+    double tb = (f.Last[a] - nearPoint[a]) * inverse;
+    if (ta > tb)
+    {
+      std::swap(ta, tb);
+    }
+    lo = std::max(lo, ta);
+    hi = std::min(hi, tb);
+  }
+  if (!(lo <= hi))
+  {
+    return false;
+  }
+  double q0d[3];
+  double term = 0.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    q0d[a] = nearPoint[a] + lo * dir[a];
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    term += (termPoint[a] - q0d[a]) * dir[a];
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    ray.Q0[a] = static_cast<float>(q0d[a]);
+    ray.Dir[a] = static_cast<float>(dir[a]);
+  }
+  // Clip to the grid and the opaque geometry in float, as the shader does.
+  float tStart = 0.0f, tExit = std::numeric_limits<float>::infinity();
+  for (int a = 0; a < 3; ++a)
+  {
+    const float safe = std::abs(ray.Dir[a]) > 1e-12f ? ray.Dir[a] : 1e-12f;
+    const float ta = (0.0f - ray.Q0[a]) / safe;
+    const float tb = (f.Last[a] - ray.Q0[a]) / safe;
+    tStart = std::max(tStart, std::min(ta, tb));
+    tExit = std::min(tExit, std::max(ta, tb));
+  }
+  ray.TStart = tStart;
+  ray.TEnd = std::min(tExit, static_cast<float>(term));
+  if (!(ray.TEnd > ray.TStart) || f.PolygonCount == 0)
+  {
+    return false;
+  }
+  double viewDs[3];
+  for (int r = 0; r < 3; ++r)
+  {
+    viewDs[r] = -(f.IndexToDataset[3 * r] * dir[0] + f.IndexToDataset[3 * r + 1] * dir[1] +
+      f.IndexToDataset[3 * r + 2] * dir[2]);
+  }
+  const double viewLength = std::sqrt(viewDs[0] * viewDs[0] + viewDs[1] * viewDs[1] + viewDs[2] * viewDs[2]);
+  for (int k = 0; k < 3; ++k)
+  {
+    ray.View[k] = static_cast<float>(viewDs[k] / viewLength);
+  }
+  return true;
+}
+
 void Transform(const double m[16], const double in[4], double out[4])
 {
   for (int r = 0; r < 4; ++r)
   {
     out[r] = m[4 * r] * in[0] + m[4 * r + 1] * in[1] + m[4 * r + 2] * in[2] + m[4 * r + 3] * in[3];
   }
-}
-
-/// The index-space point of normalised device point (x, y, z); false when not finite.
-bool Unproject(const double clipToIndex[16], double x, double y, double z, double q[3])
-{
-  const double ndc[4] = { x, y, z, 1.0 };
-  double h[4];
-  Transform(clipToIndex, ndc, h);
-  for (int a = 0; a < 3; ++a)
-  {
-    q[a] = h[a] / h[3];
-  }
-  return std::isfinite(q[0]) && std::isfinite(q[1]) && std::isfinite(q[2]);
 }
 
 struct PixelResult
@@ -842,100 +1014,15 @@ struct PixelResult
 template <bool UseBSpline>
 std::uint64_t TracePixel(const Frame& f, double x, double y, float opaqueDepth, PixelResult& out)
 {
-  double nearPoint[3], farPoint[3], termPoint[3];
-  if (!Unproject(f.ClipToIndex, x, y, -1.0, nearPoint) || !Unproject(f.ClipToIndex, x, y, 1.0, farPoint))
+  PixelRay ray;
+  if (!SetupRay(f, x, y, opaqueDepth, ray))
   {
     return 0;
   }
-  if (opaqueDepth == 1.0f) // nothing opaque: the far point (the same unprojection)
-  {
-    std::copy(farPoint, farPoint + 3, termPoint);
-  }
-  else if (!Unproject(f.ClipToIndex, x, y, 2.0 * opaqueDepth - 1.0, termPoint))
-  {
-    return 0;
-  }
-  double dir[3] = { farPoint[0] - nearPoint[0], farPoint[1] - nearPoint[1], farPoint[2] - nearPoint[2] };
-  const double length = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
-  if (!(length > 0.0))
-  {
-    return 0;
-  }
-  // Entry into [0, dims - 1] in double: the ray starts there, as the GPU's starts on the
-  // volume's bounding box (or at the near plane inside it), so that float positions along it
-  // keep their precision however far the camera is.
-  double lo = 0.0, hi = std::numeric_limits<double>::infinity();
-  for (int a = 0; a < 3; ++a)
-  {
-    dir[a] /= length;
-    if (dir[a] == 0.0)
-    {
-      if (nearPoint[a] < 0.0 || nearPoint[a] > f.Last[a])
-      {
-        return 0;
-      }
-      continue;
-    }
-    double ta = (0.0 - nearPoint[a]) / dir[a];
-    double tb = (f.Last[a] - nearPoint[a]) / dir[a];
-    if (ta > tb)
-    {
-      std::swap(ta, tb);
-    }
-    lo = std::max(lo, ta);
-    hi = std::min(hi, tb);
-  }
-  if (!(lo <= hi))
-  {
-    return 0;
-  }
-  double q0d[3];
-  double term = 0.0;
-  for (int a = 0; a < 3; ++a)
-  {
-    q0d[a] = nearPoint[a] + lo * dir[a];
-  }
-  for (int a = 0; a < 3; ++a)
-  {
-    term += (termPoint[a] - q0d[a]) * dir[a];
-  }
-
-  FastRange<UseBSpline> range{ f, {}, {} };
-  for (int a = 0; a < 3; ++a)
-  {
-    range.Q0[a] = static_cast<float>(q0d[a]);
-    range.Dir[a] = static_cast<float>(dir[a]);
-  }
-  // Clip to the grid and the opaque geometry in float, as the shader does.
-  float tStart = 0.0f, tExit = std::numeric_limits<float>::infinity();
-  for (int a = 0; a < 3; ++a)
-  {
-    const float safe = std::abs(range.Dir[a]) > 1e-12f ? range.Dir[a] : 1e-12f;
-    const float ta = (0.0f - range.Q0[a]) / safe;
-    const float tb = (f.Last[a] - range.Q0[a]) / safe;
-    tStart = std::max(tStart, std::min(ta, tb));
-    tExit = std::min(tExit, std::max(ta, tb));
-  }
-  const float tEnd = std::min(tExit, static_cast<float>(term));
-  if (!(tEnd > tStart) || f.PolygonCount == 0)
-  {
-    return 0;
-  }
-
-  FastCompositor<UseBSpline> compositor{ range, {} };
-  double viewDs[3];
-  for (int r = 0; r < 3; ++r)
-  {
-    viewDs[r] = -(f.IndexToDataset[3 * r] * dir[0] + f.IndexToDataset[3 * r + 1] * dir[1] +
-      f.IndexToDataset[3 * r + 2] * dir[2]);
-  }
-  const double viewLength = std::sqrt(viewDs[0] * viewDs[0] + viewDs[1] * viewDs[1] + viewDs[2] * viewDs[2]);
-  for (int c = 0; c < 3; ++c)
-  {
-    compositor.View[c] = static_cast<float>(viewDs[c] / viewLength);
-  }
-  RayMarch<FastRange<UseBSpline>, FastCompositor<UseBSpline>> march(range, compositor, f.Policy, tStart);
-  TraverseMacrocells(f, march, range.Q0, range.Dir, tStart, tEnd);
+  FastRange<UseBSpline> range{ f, { ray.Q0[0], ray.Q0[1], ray.Q0[2] }, { ray.Dir[0], ray.Dir[1], ray.Dir[2] } };
+  FastCompositor<UseBSpline> compositor{ range, { ray.View[0], ray.View[1], ray.View[2] } };
+  RayMarch<FastRange<UseBSpline>, FastCompositor<UseBSpline>> march(range, compositor, f.Policy, ray.TStart);
+  TraverseMacrocells(f, march, range.Q0, range.Dir, ray.TStart, ray.TEnd);
   if (compositor.FirstHit < 0.0f)
   {
     return march.NumberOfSamples();
@@ -990,6 +1077,9 @@ struct FiberRayCaster::Internals
   std::vector<RangePoint<float>> Vertices; // all drawn polygons' vertices, in order
   int Start[MaxPolygons] = {};
   int Count[MaxPolygons] = {};
+  std::vector<SegmentChunk> Segments; // all drawn polygons' segments, four by four
+  int SegmentStart[MaxPolygons] = {};
+  int SegmentChunks[MaxPolygons] = {};
 
   int Resolution = 0;
   std::vector<float> Sdf; // RGBA per texel, as the mapper's texture
@@ -1058,6 +1148,39 @@ void FiberRayCaster::SetPolygons(const std::vector<Polygon>& polygons)
     in.Start[p] = static_cast<int>(in.Vertices.size());
     in.Count[p] = static_cast<int>(in.Polygons[p].Vertices.size());
     in.Vertices.insert(in.Vertices.end(), in.Polygons[p].Vertices.begin(), in.Polygons[p].Vertices.end());
+  }
+  in.Segments.clear();
+  for (std::size_t p = 0; p < in.Polygons.size(); ++p)
+  {
+    const std::vector<RangePoint<float>>& v = in.Polygons[p].Vertices;
+    const int count = static_cast<int>(v.size());
+    const int segments = count == 0 ? 0 : (in.Polygons[p].Closed ? count : count - 1);
+    in.SegmentStart[p] = static_cast<int>(in.Segments.size());
+    in.SegmentChunks[p] = (segments + 3) / 4;
+    for (int c = 0; c < in.SegmentChunks[p]; ++c)
+    {
+      SegmentChunk chunk;
+      for (int i = 0; i < 4; ++i)
+      {
+        const int s = 4 * c + i;
+        if (s >= segments)
+        {
+          // Far away (no nearer than any real segment, squares still finite), horizontal.
+          chunk.Ax[i] = chunk.Ay[i] = chunk.By[i] = 1e18f;
+          chunk.Ex[i] = chunk.Ey[i] = chunk.Len2[i] = 0.0f;
+          continue;
+        }
+        const RangePoint<float>& a = v[s];
+        const RangePoint<float>& b = v[s + 1 == count ? 0 : s + 1];
+        chunk.Ax[i] = a[0];
+        chunk.Ay[i] = a[1];
+        chunk.By[i] = b[1];
+        chunk.Ex[i] = b[0] - a[0];
+        chunk.Ey[i] = b[1] - a[1];
+        chunk.Len2[i] = chunk.Ex[i] * chunk.Ex[i] + chunk.Ey[i] * chunk.Ey[i];
+      }
+      in.Segments.push_back(chunk);
+    }
   }
   in.LiveDirty = true;
 }
@@ -1260,6 +1383,9 @@ void FiberRayCaster::Render(const View& view, const Settings& settings, const Ma
     std::copy(in.Polygons[p].Color, in.Polygons[p].Color + 4, f.Color[p]);
   }
   f.Vertices = in.Vertices.data();
+  f.Segments = in.Segments.data();
+  std::copy(in.SegmentStart, in.SegmentStart + MaxPolygons, f.SegmentStart);
+  std::copy(in.SegmentChunks, in.SegmentChunks + MaxPolygons, f.SegmentChunks);
   f.Sdf = in.Sdf.data();
   f.Resolution = in.Resolution;
   f.Texel = 1.0f / static_cast<float>(in.Resolution);
@@ -1272,6 +1398,12 @@ void FiberRayCaster::Render(const View& view, const Settings& settings, const Ma
   f.Policy.Secant = true;
   // Fixed steps leave out samples that no crossing can be near (same brackets, same frame).
   f.Policy.SkipByDistance = !f.Policy.Guaranteed && settings.SkipWithinMacrocells;
+  // With exact distances every d is a lower bound on the distance to the boundary: the
+  // exact one within two texels of it, elsewhere the lookup less 1.5 texels (the bilinear
+  // lookup of exact texel distances is within sqrt(2) texels of the distance, and u stays in
+  // [0, 1]^2, where the clamped lookup keeps that bound). The lookup alone changes by up to
+  // sqrt(2) per unit of distance.
+  f.Policy.DistanceSlope = f.Exact ? 1.0f : 1.41421356f;
   f.SubcellSkipping = f.Policy.SkipByDistance && f.SkipEmpty && f.Split > 1;
   f.Material[0] = material.Ambient;
   f.Material[1] = material.Diffuse;

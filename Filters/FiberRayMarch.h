@@ -82,6 +82,10 @@ struct MarchPolicy
   /// boundary (signed for closed polygons, unsigned for open ones) that change sign only on
   /// the boundary.
   bool SkipByDistance = false;
+  /// How much d[] can change per unit of range-space distance, for the distance jumps of
+  /// SkipByDistance: sqrt(2) for a bilinear distance-field lookup, 1 where every d[] is a
+  /// lower bound on the distance to its boundary (of its sign, changing sign only there).
+  Real DistanceSlope = Real(1.41421356);
 };
 
 template <typename Model, typename Compositor>
@@ -163,7 +167,8 @@ public:
   ///
   /// With SkipByDistance some samples are left out without changing any bracket in which a
   /// boundary is crossed: after a sample whose smallest distance is r, no boundary is within
-  /// r / (sqrt(2) speed) along the ray (the guaranteed steps' bound), so every grid sample
+  /// r / (slope speed) along the ray (DistanceSlope: sqrt(2), the guaranteed steps' bound, for a
+  /// bilinear distance lookup; 1 for lower bounds on the distance), so every grid sample
   /// before the last one within that reach (and at most b) has that sample's signs, and no
   /// bracket between them is crossed; those samples are skipped. The last grid sample at or
   /// before b is always taken, so the bracket that reaches beyond b is the plain march's.
@@ -172,12 +177,12 @@ public:
   Real MarchGrid(Real first, Real b, Real speed)
   {
     const Real segment = this->Policy.Segment;
-    // 1 / (sqrt(2) speed), less a relative margin for the float error of the bound.
+    // 1 / (slope speed), less a relative margin for the float error of the bound.
     Real reachPerDistance = Real(0);
     if (this->Policy.SkipByDistance && speed < std::numeric_limits<Real>::infinity())
     {
-      reachPerDistance =
-        speed > Real(0) ? Real(0.999) / (Real(1.41421356) * speed) : std::numeric_limits<Real>::infinity();
+      reachPerDistance = speed > Real(0) ? Real(0.999) / (this->Policy.DistanceSlope * speed)
+                                         : std::numeric_limits<Real>::infinity();
     }
     Real k = first;
     for (int i = 0; i < 100000000 && !this->Finished; ++i)

@@ -1,30 +1,25 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// CPU ray caster benchmark (fibersurfaces::FiberRayCaster): frame time, ns per sample and
-// 1 -> 2 thread scaling, interleaved with the GLSL mapper (vtkFiberSurfaceVolumeMapper) on the
-// same scene, camera and settings, and the agreement of the two frames (pixel set, depth,
-// colour). Markdown tables on stdout; asserts nothing about time. The GLSL part needs a display
-// (xvfb-run -a -s "-screen 0 1280x1024x24 -noreset"); say which renderer gave the numbers.
+// CPU backend benchmark: vtkFiberSurfaceVolumeMapper's frames with SetBackendToCPU
+// (fibersurfaces::FiberRayCaster) on 1 and 2 threads, interleaved with its GLSL frames
+// (SetBackendToGPU) on the same scene, camera and settings; frame time, CPU time per march
+// sample, 1 -> 2 thread scaling and the agreement of the two frames (pixel set, depth, colour),
+// both read back from the window. Markdown tables on stdout; asserts nothing about time. Needs a
+// display (xvfb-run -a -s "-screen 0 1280x1024x24 -noreset"); say which renderer gave the numbers.
 //
 //   FiberCasterBenchmark [--quick] [--frames N] [--image N] [--no-gpu] [--scene TEXT]
 //                        [--minimum-step VOXELS] [--details]
 //     --scene: only the scenes whose name contains TEXT; --minimum-step: of guaranteed steps;
 //     --details: list the pixels where the two frames disagree by more than 1e-3 voxel.
 //
-// Times: wall time of the frame, and the process CPU time it took (less sensitive to other
+// Times: wall time of the mapper's render (the CPU backend's: the caster, the depth read-back
+// and the frame's upload and draw), and the process CPU time it took (less sensitive to other
 // load on a shared machine; with 2 threads, the sum over both).
 //
 // Scenes (issue 14): Molecular Orbital 64^3 with its 3 default polygons, Revolution 128^3, and
 // a polygon that matches nothing, at 400^2, camera (3.2, -4, 2.6) looking at the origin,
 // 30 degree view angle, segment 0.25 voxel, fixed steps (and guaranteed steps).
-#include "FiberRayCaster.h"
 #include "FiberRenderHelpers.h"
-#include "vtkFiberFieldPair.h"
-#include "vtkFiberSignedDistanceField.h"
 
-#include "vtkLight.h"
-#include "vtkLightCollection.h"
-#include "vtkMatrix3x3.h"
-#include "vtkMatrix4x4.h"
 #include "vtkSMPTools.h"
 #include "vtkUnsignedCharArray.h"
 
@@ -39,7 +34,6 @@
 #include <thread>
 #include <vector>
 
-namespace fs = fibersurfaces;
 using fibertest::FiberScene;
 using Clock = std::chrono::steady_clock;
 
@@ -72,149 +66,49 @@ double ProcessMilliseconds()
   return 1000.0 * static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
 }
 
-/// The CPU caster fed from a FiberScene the way the mapper's CPU backend would be: the same
-/// packed pair, distance planes, macrocells, polygons, camera matrices, material and lights.
-struct CpuSide
+/// One frame of the scene's mapper on a backend (the CPU one on `threads` threads), timed.
+struct TimedFrame
 {
-  vtkNew<vtkFiberFieldPair> Pair;
-  vtkNew<vtkFiberSignedDistanceField> Distance;
-  fs::FiberRayCaster Caster;
-  fs::FiberRayCaster::Settings Settings;
-  bool ExactFits = true;
-
-  void Prepare(FiberScene& scene)
-  {
-    vtkImageData* image = vtkImageData::SafeDownCast(scene.Mapper->GetInputDataObject(0, 0));
-    this->Pair->SetField1(image->GetPointData()->GetArray(scene.Mapper->GetFiberArray1()));
-    this->Pair->SetField2(image->GetPointData()->GetArray(scene.Mapper->GetFiberArray2()));
-    this->Pair->Update();
-    this->Distance->SetPolygons(scene.Polygons);
-    this->Distance->SetResolution(scene.Mapper->GetDistanceFieldResolution());
-    this->Distance->SetRange1(this->Pair->GetUsedRange1());
-    this->Distance->SetRange2(this->Pair->GetUsedRange2());
-    this->Distance->Update();
-    int dims[3];
-    image->GetDimensions(dims);
-    this->Caster.SetVolume(this->Pair->GetOutput()->GetPointer(0), dims);
-    const bool bspline = scene.Mapper->GetInterpolation() == vtkFiberSurfaceVolumeMapper::CUBIC_BSPLINE;
-    this->Caster.BuildMacrocells(scene.Mapper->GetMacrocellSize(), bspline ? 1 : 0);
-    this->ExactFits = this->Caster.SetPolygons(scene.Polygons, this->Distance,
-      fs::FiberRangeMap::FromDataRange(this->Pair->GetUsedRange1(), this->Pair->GetUsedRange2()));
-    this->Settings.SegmentSize = scene.Mapper->GetSegmentSize();
-    this->Settings.RefinementIterations = scene.Mapper->GetRefinementIterations();
-    this->Settings.GuaranteedHits = scene.Mapper->GetGuaranteedHits();
-    this->Settings.MinimumStep = scene.Mapper->GetMinimumStep();
-    this->Settings.ExactDistance = scene.Mapper->GetExactDistance() && this->ExactFits;
-    this->Settings.SkipEmptySpace = scene.Mapper->GetSkipEmptySpace();
-    this->Settings.Filter =
-      bspline ? fs::FiberRayCaster::Interpolation::CubicBSpline : fs::FiberRayCaster::Interpolation::Linear;
-  }
-
-  /// The renderer's camera as the caster's view: clip <- world <- dataset <- index.
-  static fs::FiberRayCaster::View View(FiberScene& scene)
-  {
-    vtkImageData* image = vtkImageData::SafeDownCast(scene.Mapper->GetInputDataObject(0, 0));
-    int* size = scene.Window->GetSize();
-    fs::FiberRayCaster::View view;
-    view.Width = size[0];
-    view.Height = size[1];
-    vtkCamera* camera = scene.Renderer->GetActiveCamera();
-    vtkNew<vtkMatrix4x4> worldToClip;
-    worldToClip->DeepCopy(
-      camera->GetCompositeProjectionTransformMatrix(scene.Renderer->GetTiledAspectRatio(), -1, 1));
-    double origin[3], spacing[3];
-    image->GetOrigin(origin);
-    image->GetSpacing(spacing);
-    vtkMatrix3x3* direction = image->GetDirectionMatrix();
-    vtkNew<vtkMatrix4x4> indexToDataset;
-    for (int r = 0; r < 3; ++r)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        indexToDataset->SetElement(r, c, direction->GetElement(r, c) * spacing[c]);
-        view.IndexToDataset[3 * r + c] = direction->GetElement(r, c) * spacing[c];
-      }
-      indexToDataset->SetElement(r, 3, origin[r]);
-    }
-    int extent[6];
-    image->GetExtent(extent);
-    double first[3];
-    image->TransformIndexToPhysicalPoint(extent[0], extent[2], extent[4], first);
-    for (int r = 0; r < 3; ++r)
-    {
-      indexToDataset->SetElement(r, 3, first[r]);
-    }
-    vtkNew<vtkMatrix4x4> indexToClip;
-    vtkMatrix4x4::Multiply4x4(scene.Volume->GetMatrix(), indexToDataset, indexToClip);
-    vtkMatrix4x4::Multiply4x4(worldToClip, indexToClip, indexToClip);
-    for (int r = 0; r < 4; ++r)
-    {
-      for (int c = 0; c < 4; ++c)
-      {
-        view.IndexToClip[4 * r + c] = indexToClip->GetElement(r, c);
-      }
-    }
-    return view;
-  }
-
-  /// The volume property's material and the renderer's lights in dataset space (as the
-  /// mapper's UpdateUniforms).
-  static fs::FiberRayCaster::Material Material(FiberScene& scene)
-  {
-    fs::FiberRayCaster::Material material;
-    vtkVolumeProperty* property = scene.Volume->GetProperty();
-    material.Ambient = static_cast<float>(property->GetAmbient());
-    material.Diffuse = static_cast<float>(property->GetDiffuse());
-    material.Specular = static_cast<float>(property->GetSpecular());
-    material.SpecularPower = static_cast<float>(std::max(1.0, property->GetSpecularPower()));
-    vtkNew<vtkMatrix4x4> worldToDataset;
-    vtkMatrix4x4::Invert(scene.Volume->GetMatrix(), worldToDataset);
-    vtkLightCollection* lights = scene.Renderer->GetLights();
-    vtkCollectionSimpleIterator it;
-    lights->InitTraversal(it);
-    while (vtkLight* light = lights->GetNextLight(it))
-    {
-      if (!light->GetSwitch() || material.NumberOfLights >= fs::FiberRayCaster::MaximumNumberOfLights)
-      {
-        continue;
-      }
-      double position[3], focal[3];
-      light->GetTransformedPosition(position);
-      light->GetTransformedFocalPoint(focal);
-      const double world[4] = { position[0] - focal[0], position[1] - focal[1], position[2] - focal[2], 0.0 };
-      double dataset[4];
-      worldToDataset->MultiplyPoint(world, dataset);
-      const double length = std::sqrt(dataset[0] * dataset[0] + dataset[1] * dataset[1] + dataset[2] * dataset[2]);
-      if (!(length > 0.0))
-      {
-        continue;
-      }
-      const double* diffuse = light->GetDiffuseColor();
-      for (int c = 0; c < 3; ++c)
-      {
-        material.LightDirection[material.NumberOfLights][c] = static_cast<float>(dataset[c] / length);
-        material.LightColor[material.NumberOfLights][c] = static_cast<float>(diffuse[c] * light->GetIntensity());
-      }
-      ++material.NumberOfLights;
-    }
-    return material;
-  }
-
-  double LastProcessMilliseconds = 0.0;
-
-  fs::FiberRayCaster::Image Render(FiberScene& scene, int threads)
-  {
-    fs::FiberRayCaster::Image image;
-    const fs::FiberRayCaster::View view = View(scene);
-    const fs::FiberRayCaster::Material material = Material(scene);
-    vtkSMPTools::LocalScope(vtkSMPTools::Config(threads, "STDThread", false), [&]() {
-      const double start = ProcessMilliseconds();
-      this->Caster.Render(view, this->Settings, material, image);
-      this->LastProcessMilliseconds = ProcessMilliseconds() - start;
-    });
-    return image;
-  }
+  double Milliseconds = 0.0;
+  double ProcessMilliseconds = 0.0;
+  unsigned long long Samples = 0;
 };
+
+TimedFrame RenderOn(FiberScene& scene, int backend, int threads = 2)
+{
+  TimedFrame frame;
+  scene.Mapper->SetBackend(backend);
+  auto render = [&]() {
+    const double process = ProcessMilliseconds();
+    const auto start = Clock::now();
+    scene.Render();
+    scene.Window->WaitForCompletion();
+    frame.Milliseconds = MillisecondsSince(start);
+    frame.ProcessMilliseconds = ProcessMilliseconds() - process;
+  };
+  if (backend == vtkFiberSurfaceVolumeMapper::BACKEND_CPU)
+  {
+    vtkSMPTools::LocalScope(vtkSMPTools::Config(threads, "STDThread", false), render);
+    frame.Samples = scene.Mapper->GetLastSamples();
+  }
+  else
+  {
+    render();
+  }
+  return frame;
+}
+
+/// The window's depth buffer as distances along the pixels' rays.
+std::vector<double> RenderedDistances(FiberScene& scene)
+{
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(scene.Window);
+  grab->ReadFrontBufferOff();
+  grab->ShouldRerenderOff();
+  grab->SetInputBufferTypeToZBuffer();
+  grab->Update();
+  return scene.DistancesFromDepth(grab->GetOutput()->GetPointData()->GetScalars());
+}
 
 /// The window's colour buffer (RGB, 8 bits) as it is.
 std::vector<unsigned char> ColourBuffer(FiberScene& scene)
@@ -237,36 +131,27 @@ struct Agreement
   int ColourMax = 0;
 };
 
-/// GLSL frame (in the window now) against the CPU frame of the same camera.
-Agreement Compare(FiberScene& scene, const fs::FiberRayCaster::Image& cpu, double voxel, bool details)
+/// The GLSL frame against the CPU frame of the same camera, both as the window holds them.
+Agreement Compare(FiberScene& scene, const std::vector<double>& gpu, const std::vector<unsigned char>& gpuRgb,
+  const std::vector<double>& cpu, const std::vector<unsigned char>& cpuRgb, double voxel, bool details)
 {
   Agreement a;
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(scene.Window);
-  grab->ReadFrontBufferOff();
-  grab->ShouldRerenderOff();
-  grab->SetInputBufferTypeToZBuffer();
-  grab->Update();
-  const std::vector<double> gpu = scene.DistancesFromDepth(grab->GetOutput()->GetPointData()->GetScalars());
-  vtkNew<vtkFloatArray> cpuDepth;
-  cpuDepth->SetArray(const_cast<float*>(cpu.Depth.data()), static_cast<vtkIdType>(cpu.Depth.size()), 1);
-  const std::vector<double> mine = scene.DistancesFromDepth(cpuDepth);
   std::vector<double> errors;
   for (std::size_t i = 0; i < gpu.size(); ++i)
   {
-    const bool g = std::isfinite(gpu[i]), c = std::isfinite(mine[i]);
+    const bool g = std::isfinite(gpu[i]), c = std::isfinite(cpu[i]);
     a.OnlyGpu += g && !c;
     a.OnlyCpu += c && !g;
     if (g && c)
     {
       ++a.Both;
-      errors.push_back(std::abs(gpu[i] - mine[i]) / voxel);
+      errors.push_back(std::abs(gpu[i] - cpu[i]) / voxel);
     }
-    if (details && (g != c || (g && std::abs(gpu[i] - mine[i]) > 1e-3 * voxel)))
+    if (details && (g != c || (g && std::abs(gpu[i] - cpu[i]) > 1e-3 * voxel)))
     {
       const int width = scene.Window->GetSize()[0];
       std::printf("    pixel (%d, %d): GLSL %.6f, CPU %.6f (world units)\n", static_cast<int>(i % width),
-        static_cast<int>(i / width), gpu[i], mine[i]);
+        static_cast<int>(i / width), gpu[i], cpu[i]);
     }
   }
   double sum = 0.0;
@@ -278,27 +163,15 @@ Agreement Compare(FiberScene& scene, const fs::FiberRayCaster::Image& cpu, doubl
   std::sort(errors.begin(), errors.end());
   a.RmsVoxels = errors.empty() ? 0.0 : std::sqrt(sum / errors.size());
   a.P99Voxels = errors.empty() ? 0.0 : errors[static_cast<std::size_t>(0.99 * (errors.size() - 1))];
-  // Colour: the premultiplied CPU colour blended over the background as the GL blend does
-  // (one, one minus source alpha), clamped and quantised.
-  const std::vector<unsigned char> rgb = ColourBuffer(scene);
-  double background[3];
-  scene.Renderer->GetBackground(background);
-  for (std::size_t i = 0; i < gpu.size(); ++i)
+  for (std::size_t i = 0; i < gpu.size() && 3 * i + 2 < cpuRgb.size() && 3 * i + 2 < gpuRgb.size(); ++i)
   {
-    const float* c = &cpu.Color[4 * i];
-    const double alpha = std::min(1.0f, std::max(0.0f, c[3]));
+    int worst = 0;
     for (int k = 0; k < 3; ++k)
     {
-      const double value = std::min(1.0f, std::max(0.0f, c[k])) + (1.0 - alpha) * background[k];
-      const int level = static_cast<int>(std::lround(255.0 * std::min(1.0, value)));
-      const int diff = std::abs(level - rgb[3 * i + k]);
-      a.ColourMax = std::max(a.ColourMax, diff);
-      if (diff > 2)
-      {
-        ++a.ColourOff;
-        break;
-      }
+      worst = std::max(worst, std::abs(static_cast<int>(cpuRgb[3 * i + k]) - static_cast<int>(gpuRgb[3 * i + k])));
     }
+    a.ColourMax = std::max(a.ColourMax, worst);
+    a.ColourOff += worst > 2;
   }
   return a;
 }
@@ -309,7 +182,7 @@ struct Row
   std::string Mode;
   double Gpu = NAN, Cpu1 = NAN, Cpu2 = NAN, Cpu1Process = NAN, Cpu2Process = NAN;
   std::uint64_t Samples = 0;
-  double LiveFraction = 0.0;
+  int Subsampling = 1; // the CPU frames' largest subsampling factor (1: full resolution)
 };
 
 void NudgeCamera(FiberScene& scene, int frame)
@@ -401,14 +274,15 @@ int main(int argc, char* argv[])
       scene.Mapper->SetGuaranteedHits(guaranteed);
       scene.Mapper->SetMinimumStep(opt.MinimumStep);
       scene.Mapper->SetManualTrilinear(true);
-      scene.Render(); // warm-up: input, textures, shader
+      if (opt.Gpu)
+      {
+        RenderOn(scene, vtkFiberSurfaceVolumeMapper::BACKEND_GPU); // warm-up: input, textures, shader
+      }
+      RenderOn(scene, vtkFiberSurfaceVolumeMapper::BACKEND_CPU); // warm-up: caster inputs, live flags
       if (renderer == "none")
       {
         renderer = scene.Mapper->GetOpenGLRenderer();
       }
-      CpuSide cpu;
-      cpu.Prepare(scene);
-      cpu.Render(scene, 2); // warm-up: live flags, caches
       Row row;
       row.Scene = spec.Name;
       row.Mode = guaranteed ? "guaranteed" : "fixed 0.25";
@@ -419,22 +293,16 @@ int main(int argc, char* argv[])
         NudgeCamera(scene, f);
         if (opt.Gpu)
         {
-          const auto start = Clock::now();
-          scene.Render();
-          scene.Window->WaitForCompletion();
-          gpuMs.push_back(MillisecondsSince(start));
+          gpuMs.push_back(RenderOn(scene, vtkFiberSurfaceVolumeMapper::BACKEND_GPU).Milliseconds);
         }
-        else
+        for (int threads : { 1, 2 })
         {
-          scene.Renderer->ResetCameraClippingRange(-1.5, 1.5, -1.5, 1.5, -1.5, 1.5);
+          const TimedFrame frame = RenderOn(scene, vtkFiberSurfaceVolumeMapper::BACKEND_CPU, threads);
+          (threads == 1 ? cpu1Ms : cpu2Ms).push_back(frame.Milliseconds);
+          (threads == 1 ? cpu1Process : cpu2Process).push_back(frame.ProcessMilliseconds);
+          row.Samples = frame.Samples;
+          row.Subsampling = std::max(row.Subsampling, scene.Mapper->GetLastSubsamplingFactor());
         }
-        const fs::FiberRayCaster::Image one = cpu.Render(scene, 1);
-        cpu1Ms.push_back(one.Milliseconds);
-        cpu1Process.push_back(cpu.LastProcessMilliseconds);
-        const fs::FiberRayCaster::Image two = cpu.Render(scene, 2);
-        cpu2Ms.push_back(two.Milliseconds);
-        cpu2Process.push_back(cpu.LastProcessMilliseconds);
-        row.Samples = two.Samples;
       }
       if (opt.Frames % 2 == 1)
       {
@@ -445,7 +313,6 @@ int main(int argc, char* argv[])
       row.Cpu2 = Median(cpu2Ms);
       row.Cpu1Process = Median(cpu1Process);
       row.Cpu2Process = Median(cpu2Process);
-      row.LiveFraction = cpu.Caster.GetLiveFraction();
       rows.push_back(row);
       if (opt.Gpu && !spec.MatchNothing)
       {
@@ -454,38 +321,42 @@ int main(int argc, char* argv[])
         for (bool manual : { true, false })
         {
           scene.Mapper->SetManualTrilinear(manual);
-          scene.Render();
-          const fs::FiberRayCaster::Image frame = cpu.Render(scene, 2);
+          RenderOn(scene, vtkFiberSurfaceVolumeMapper::BACKEND_GPU);
+          const std::vector<double> gpu = RenderedDistances(scene);
+          const std::vector<unsigned char> gpuRgb = ColourBuffer(scene);
+          RenderOn(scene, vtkFiberSurfaceVolumeMapper::BACKEND_CPU);
+          const std::vector<double> cpu = RenderedDistances(scene);
+          const std::vector<unsigned char> cpuRgb = ColourBuffer(scene);
           const std::string name =
             std::string(spec.Name) + ", " + row.Mode + (manual ? ", manual trilinear" : ", hardware trilinear");
           if (opt.Details)
           {
             std::printf("  %s:\n", name.c_str());
           }
-          agreements.push_back({ name, Compare(scene, frame, 2.0 / (spec.Dims - 1), opt.Details) });
+          agreements.push_back({ name, Compare(scene, gpu, gpuRgb, cpu, cpuRgb, 2.0 / (spec.Dims - 1), opt.Details) });
         }
       }
     }
   }
 
-  std::printf("\nFrame time at %dx%d, medians of %d interleaved frames (GLSL on %s; CPU: "
-              "FiberRayCaster, vtkSMPTools STDThread, %d hardware threads)\n\n",
+  std::printf("\nFrame time at %dx%d, medians of %d interleaved frames of vtkFiberSurfaceVolumeMapper (GLSL on %s; "
+              "CPU backend: FiberRayCaster, vtkSMPTools STDThread, %d hardware threads)\n\n",
     opt.Image, opt.Image, opt.Frames, renderer.c_str(), static_cast<int>(std::thread::hardware_concurrency()));
   std::printf("| scene | steps | GLSL ms | CPU 1 thread ms | CPU 2 threads ms | 1->2 threads | GLSL / CPU 2 | "
-              "CPU time 1 thread ms | CPU time 2 threads ms | samples | live macrocells | ns/sample (1 thread CPU "
+              "CPU time 1 thread ms | CPU time 2 threads ms | samples | CPU subsampling | ns/sample (1 thread CPU "
               "time) |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Row& r : rows)
   {
-    std::printf("| %s | %s | %.1f | %.1f | %.1f | %.2fx | %.1fx | %.1f | %.1f | %llu | %.1f %% | %.1f |\n",
+    std::printf("| %s | %s | %.1f | %.1f | %.1f | %.2fx | %.1fx | %.1f | %.1f | %llu | %d | %.1f |\n",
       r.Scene.c_str(), r.Mode.c_str(), r.Gpu, r.Cpu1, r.Cpu2, r.Cpu1 / r.Cpu2, r.Gpu / r.Cpu2, r.Cpu1Process,
-      r.Cpu2Process, static_cast<unsigned long long>(r.Samples), 100.0 * r.LiveFraction,
+      r.Cpu2Process, static_cast<unsigned long long>(r.Samples), r.Subsampling,
       r.Samples ? 1e6 * r.Cpu1Process / r.Samples : NAN);
   }
   if (!agreements.empty())
   {
-    std::printf("\nCPU frame vs GLSL frame, same camera (depths in voxels along the ray; colour: pixels more "
-                "than 2 of 255 levels apart)\n\n");
+    std::printf("\nCPU backend's frame vs GLSL frame, same camera, both read back from the window (depths in "
+                "voxels along the ray; colour: pixels more than 2 of 255 levels apart)\n\n");
     std::printf("| scene | GLSL only px | CPU only px | both px | rms depth diff | p99 | max | colour off px | "
                 "colour max diff |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|\n");

@@ -8,6 +8,7 @@
 #include "FiberCasterScene.h"
 #include "FiberClosedForms.h"
 #include "FiberDepthErrors.h"
+#include "FiberTestVolumes.h"
 
 #include "vtkDoubleArray.h"
 #include "vtkSMPTools.h"
@@ -48,34 +49,6 @@ std::vector<double> RevolutionReference(const CasterScene& scene)
   });
 }
 
-/// An image on the test volumes' box [-1, 1]^3 with f1 = g1(x, y, z), f2 = g2(x, y, z).
-vtkSmartPointer<vtkImageData> SampledBox(
-  int dims, std::function<double(double, double, double)> g1, std::function<double(double, double, double)> g2)
-{
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(dims, dims, dims);
-  const double h = 2.0 / (dims - 1);
-  image->SetOrigin(-1, -1, -1);
-  image->SetSpacing(h, h, h);
-  vtkNew<vtkDoubleArray> a1, a2;
-  a1->SetName("f1");
-  a2->SetName("f2");
-  for (int k = 0; k < dims; ++k)
-  {
-    for (int j = 0; j < dims; ++j)
-    {
-      for (int i = 0; i < dims; ++i)
-      {
-        const double x = -1 + i * h, y = -1 + j * h, z = -1 + k * h;
-        a1->InsertNextValue(g1(x, y, z));
-        a2->InsertNextValue(g2(x, y, z));
-      }
-    }
-  }
-  image->GetPointData()->AddArray(a1);
-  image->GetPointData()->AddArray(a2);
-  return image;
-}
 
 std::size_t HitCount(const Caster::Image& image)
 {
@@ -83,34 +56,6 @@ std::size_t HitCount(const Caster::Image& image)
 }
 
 
-/// Molecular Orbital on an oriented anisotropic grid (as the GPU accuracy test): origin
-/// (1, 2, 3), spacing (0.05, 0.04, 0.065), index axes rotated 30 degrees about z.
-vtkSmartPointer<vtkImageData> OrientedMolecularOrbital(const int dims[3])
-{
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(dims[0], dims[1], dims[2]);
-  image->SetOrigin(1.0, 2.0, 3.0);
-  image->SetSpacing(0.05, 0.04, 0.065);
-  const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
-  image->SetDirectionMatrix(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0);
-  vtkNew<vtkDoubleArray> f1, f2;
-  f1->SetName("f1");
-  f2->SetName("f2");
-  for (int k = 0; k < dims[2]; ++k)
-    for (int j = 0; j < dims[1]; ++j)
-      for (int i = 0; i < dims[0]; ++i)
-      {
-        const double p[3] = { -1.0 + 2.0 * i / (dims[0] - 1), -1.0 + 2.0 * j / (dims[1] - 1),
-          -1.0 + 2.0 * k / (dims[2] - 1) };
-        double f[2];
-        fs::EvaluateTestPreset(fs::TestPreset::MolecularOrbital, p, f);
-        f1->InsertNextValue(f[0]);
-        f2->InsertNextValue(f[1]);
-      }
-  image->GetPointData()->AddArray(f1);
-  image->GetPointData()->AddArray(f2);
-  return image;
-}
 
 /// Pixels where exactly one of two frames has a hit, and the largest depth difference (in
 /// voxels along the ray) where both have one.
@@ -247,7 +192,7 @@ TEST(FiberRayCaster, CubicBSplineMatchesReferenceTracer)
 TEST(FiberRayCaster, OrientedAnisotropicGridPerspectiveAndParallel)
 {
   const int dims[3] = { 40, 44, 30 };
-  CasterScene scene(OrientedMolecularOrbital(dims), 160, 160);
+  CasterScene scene(fibertest::OrientedMolecularOrbital(dims), 160, 160);
   vtkNew<vtkFiberTestVolume> preset;
   preset->SetPresetToMolecularOrbital();
   preset->GetDefaultPolygons(scene.Polygons);
@@ -438,7 +383,7 @@ TEST(FiberRayCaster, NoDataIsNeverCrossed)
   // f = (x, y) with f1 NaN for x > 0.1: a square whose right wall lies in the no-data half
   // must show its other walls and nothing along the no-data border; a square entirely in
   // the no-data half must not show at all. Against the tracer on the same data.
-  auto image = SampledBox(
+  auto image = fibertest::SampledBox(
     40, [](double x, double, double) { return x > 0.1 ? std::nan("") : x; },
     [](double, double y, double) { return y; });
   CasterScene scene(image, 160, 160);
@@ -507,7 +452,7 @@ TEST(FiberRayCaster, PlateauExactlyOnAPolygonEdge)
 {
   // f1 = min(x, 0.2): every sample of the plateau x >= 0.2 has d = 0 for the polygon's right
   // edge; the sign rule must put it on one side consistently (no speckle), as the tracer.
-  auto image = SampledBox(
+  auto image = fibertest::SampledBox(
     40, [](double x, double, double) { return std::min(x, 0.2); }, [](double, double y, double) { return y; });
   CasterScene scene(image, 160, 160);
   scene.SetSinglePolygon({ -0.5, -0.5, 0.2, -0.5, 0.2, 0.5, -0.5, 0.5 });
@@ -703,7 +648,7 @@ TEST(FiberRayCaster, SkippingWithinMacrocellsKeepsOpenPolylinesAndNoData)
   // A no-data slab |x| < 0.1 (points 18 to 21 of 40, inside one macrocell) through a square
   // whose wall x = 0 lies in it: samples on both sides of the slab differ in sign, but no
   // bracket joins them.
-  auto image = SampledBox(
+  auto image = fibertest::SampledBox(
     40, [](double x, double, double) { return std::abs(x) < 0.1 ? std::nan("") : x; },
     [](double, double y, double) { return y; });
   CasterScene noData(image, 160, 160);
@@ -711,7 +656,7 @@ TEST(FiberRayCaster, SkippingWithinMacrocellsKeepsOpenPolylinesAndNoData)
   ExpectSkippingWithinMacrocellsKeepsTheFrame(noData, "square with a wall in a no-data slab", 0.95);
   // f1 steps from -0.5 to 0.5 across a no-data plane x = 0: the speed bound, blind to the
   // step, would let a distance jump cross it from far inside to far outside.
-  auto step = SampledBox(
+  auto step = fibertest::SampledBox(
     41, [](double x, double, double) { return std::abs(x) < 1e-9 ? std::nan("") : (x < 0 ? -0.5 : 0.5) + 0.05 * x; },
     [](double, double y, double) { return y; });
   CasterScene stepScene(step, 160, 160);

@@ -4,6 +4,7 @@
 // sampled (trilinear) volume. Each test prints its measures.
 #include "FiberClosedForms.h"
 #include "FiberDepthExpectations.h"
+#include "FiberTestVolumes.h"
 
 #include "vtkDoubleArray.h"
 
@@ -102,36 +103,6 @@ TEST(FiberSurfaceAccuracy, CubicBSplineAgainstReferenceTracer)
 
 namespace
 {
-/// Molecular Orbital sampled on an arbitrary grid: origin (1, 2, 3), anisotropic spacing and
-/// a direction matrix rotating the index axes 30 degrees about z. The fields are the preset
-/// at the point's position in [-1, 1]^3 index-normalised coordinates, so the same shapes
-/// appear, sheared and rotated in world space.
-vtkSmartPointer<vtkImageData> OrientedMolecularOrbital(const int dims[3])
-{
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(dims[0], dims[1], dims[2]);
-  image->SetOrigin(1.0, 2.0, 3.0);
-  image->SetSpacing(0.05, 0.04, 0.065);
-  const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
-  image->SetDirectionMatrix(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0);
-  vtkNew<vtkDoubleArray> f1, f2;
-  f1->SetName("f1");
-  f2->SetName("f2");
-  for (int k = 0; k < dims[2]; ++k)
-    for (int j = 0; j < dims[1]; ++j)
-      for (int i = 0; i < dims[0]; ++i)
-      {
-        const double p[3] = { -1.0 + 2.0 * i / (dims[0] - 1), -1.0 + 2.0 * j / (dims[1] - 1),
-          -1.0 + 2.0 * k / (dims[2] - 1) };
-        double f[2];
-        fibersurfaces::EvaluateTestPreset(fibersurfaces::TestPreset::MolecularOrbital, p, f);
-        f1->InsertNextValue(f[0]);
-        f2->InsertNextValue(f[1]);
-      }
-  image->GetPointData()->AddArray(f1);
-  image->GetPointData()->AddArray(f2);
-  return image;
-}
 
 void LookAtImage(FiberScene& scene, vtkImageData* image, double distance, bool parallel)
 {
@@ -154,7 +125,7 @@ void LookAtImage(FiberScene& scene, vtkImageData* image, double distance, bool p
 TEST(FiberSurfaceAccuracy, OrientedAnisotropicGridPerspectiveAndParallel)
 {
   const int dims[3] = { 40, 44, 30 };
-  vtkSmartPointer<vtkImageData> image = OrientedMolecularOrbital(dims);
+  vtkSmartPointer<vtkImageData> image = fibertest::OrientedMolecularOrbital(dims);
   for (bool parallel : { false, true })
   {
     FiberScene scene(vtkFiberTestVolume::MOLECULAR_ORBITAL, 8, 160, 160);

@@ -6,6 +6,7 @@
 // extremes of the segment size, the smallest volumes, and the GL texture limit.
 #include "FiberClosedForms.h"
 #include "FiberDepthExpectations.h"
+#include "FiberTestVolumes.h"
 #include "FiberTestHelpers.h"
 
 #include "vtkDoubleArray.h"
@@ -47,35 +48,6 @@ void SetSinglePolygon(FiberScene& scene, const std::vector<double>& xy, bool clo
   scene.Polygons->SetColor(0, 0.3, 0.6, 0.9, 1.0);
 }
 
-/// An image on the test volumes' box [-1, 1]^3 with point arrays f1 = g1(x, y, z) and
-/// f2 = g2(x, y, z), in double.
-template <typename F1, typename F2>
-vtkSmartPointer<vtkImageData> SampledBox(int dims, F1 g1, F2 g2)
-{
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(dims, dims, dims);
-  const double h = 2.0 / (dims - 1);
-  image->SetOrigin(-1, -1, -1);
-  image->SetSpacing(h, h, h);
-  vtkNew<vtkDoubleArray> a1, a2;
-  a1->SetName("f1");
-  a2->SetName("f2");
-  for (int k = 0; k < dims; ++k)
-  {
-    for (int j = 0; j < dims; ++j)
-    {
-      for (int i = 0; i < dims; ++i)
-      {
-        const double x = -1 + i * h, y = -1 + j * h, z = -1 + k * h;
-        a1->InsertNextValue(g1(x, y, z));
-        a2->InsertNextValue(g2(x, y, z));
-      }
-    }
-  }
-  image->GetPointData()->AddArray(a1);
-  image->GetPointData()->AddArray(a2);
-  return image;
-}
 }
 
 TEST(FiberSurfaceHardCases, TenThousandVertexPolygonUsesTheDistanceTexture)
@@ -176,7 +148,7 @@ TEST(FiberSurfaceHardCases, PlateauExactlyOnAPolygonEdge)
   // and the same surface as the double-precision tracer with the same rule.
   const int dims = 40;
   FiberScene scene(vtkFiberTestVolume::PRISM, dims, 160, 160);
-  auto image = SampledBox(
+  auto image = fibertest::SampledBox(
     dims, [](double x, double, double) { return std::min(x, 0.2); },
     [](double, double y, double) { return y; });
   scene.Mapper->SetInputData(image);

@@ -81,6 +81,7 @@ struct Options
   std::vector<std::vector<fibersurfaces::Point2>> Polygons; // --polygon, in order
   double SegmentSize = 0.25; // voxels
   bool Guaranteed = false;
+  std::string Backend = "auto"; // the mapper's backend: auto, gpu or cpu
   fibersurfaces::TestPreset Preset = fibersurfaces::TestPreset::MolecularOrbital;
   int Dimensions = 64;
   int Bins = 256;
@@ -173,6 +174,10 @@ bool ParseArguments(int argc, char* argv[], Options* options, int* exitCode)
   cli.Double("--segment", "S", "march segment in voxels", &options->SegmentSize, 1e-3, 64.0);
   cli.Flag("--guaranteed", "guaranteed-hit marching (range-space sphere tracing)",
     &options->Guaranteed);
+  cli.Choice("--backend", "NAME",
+    "where the frame is ray cast: the GLSL (gpu), the C++ ray caster (cpu), or auto (the CPU on a "
+    "software rasteriser such as llvmpipe)",
+    &options->Backend, { "auto", "gpu", "cpu" });
   cli.Option("--size", "WxH",
     "image size in pixels, each " + std::to_string(MinSize) + ".." + std::to_string(MaxSize) +
       " (default 800x700)",
@@ -692,6 +697,9 @@ int RenderSurface(const Options& options, Scene& scene)
   mapper->SetPolygons(scene.Polygons);
   mapper->SetSegmentSize(options.SegmentSize);
   mapper->SetGuaranteedHits(options.Guaranteed);
+  mapper->SetBackend(options.Backend == "gpu" ? vtkFiberSurfaceVolumeMapper::BACKEND_GPU
+      : options.Backend == "cpu"             ? vtkFiberSurfaceVolumeMapper::BACKEND_CPU
+                                             : vtkFiberSurfaceVolumeMapper::BACKEND_AUTO);
   vtkNew<vtkVolumeProperty> property;
   property->SetAmbient(0.25);
   property->SetDiffuse(0.75);
@@ -755,8 +763,11 @@ int RenderSurface(const Options& options, Scene& scene)
             << (scene.Polygons->GetNumberOfPolygons() == 1 ? " polygon" : " polygons")
             << ", segment " << options.SegmentSize << " voxel"
             << (options.Guaranteed ? ", guaranteed hits" : "") << ")\n"
-            << "  first frame " << first << " ms (shader compile, texture upload), next frame "
-            << second << " ms on " << mapper->GetOpenGLRenderer() << "; SDF build "
+            << "  first frame " << first << " ms (set-up: macrocells, SDF, shader or caster), next frame "
+            << second << " ms, "
+            << (mapper->GetLastBackend() == vtkFiberSurfaceVolumeMapper::BACKEND_CPU ? "CPU backend"
+                                                                                   : "GPU backend")
+            << " on " << mapper->GetOpenGLRenderer() << "; SDF build "
             << mapper->GetLastDistanceFieldMilliseconds() << " ms, macrocells "
             << mapper->GetLastMacrocellMilliseconds() << " ms; total " << seconds << " s\n";
   if (!options.Baseline.empty())

@@ -115,6 +115,23 @@ int ReadFramebufferDepthFormat()
   }
 }
 
+/// A depth texture of `format` (ReadFramebufferDepthFormat's value), so that the scene's
+/// depth can be blitted into it.
+vtkSmartPointer<vtkTextureObject> NewDepthTexture(vtkOpenGLRenderWindow* window, int format, int width, int height)
+{
+  auto texture = vtkSmartPointer<vtkTextureObject>::New();
+  texture->SetContext(window);
+  if (format == DepthStencil)
+  {
+    texture->AllocateDepthStencil(width, height);
+  }
+  else
+  {
+    texture->AllocateDepth(width, height, format);
+  }
+  return texture;
+}
+
 double MillisecondsSince(std::chrono::steady_clock::time_point start)
 {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -1243,16 +1260,7 @@ bool vtkFiberSurfaceVolumeMapper::RenderSubsampled(vtkRenderer* ren, vtkVolume* 
     in.SubsampleColor = vtkSmartPointer<vtkTextureObject>::New();
     in.SubsampleColor->SetContext(window);
     in.SubsampleColor->Allocate2D(size[0], size[1], 4, VTK_UNSIGNED_CHAR);
-    in.SubsampleDepth = vtkSmartPointer<vtkTextureObject>::New();
-    in.SubsampleDepth->SetContext(window);
-    if (depthFormat == DepthStencil)
-    {
-      in.SubsampleDepth->AllocateDepthStencil(size[0], size[1]);
-    }
-    else
-    {
-      in.SubsampleDepth->AllocateDepth(size[0], size[1], depthFormat);
-    }
+    in.SubsampleDepth = NewDepthTexture(window, depthFormat, size[0], size[1]);
     in.SubsampleDepthFormat = depthFormat;
     in.SubsampleFramebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
     in.SubsampleFramebuffer->SetContext(window);
@@ -1479,16 +1487,7 @@ bool vtkFiberSurfaceVolumeMapper::ReadViewportDepth(
       {
         in.ResolveFramebuffer->ReleaseGraphicsResources(window);
       }
-      in.ResolveDepth = vtkSmartPointer<vtkTextureObject>::New();
-      in.ResolveDepth->SetContext(window);
-      if (format == DepthStencil)
-      {
-        in.ResolveDepth->AllocateDepthStencil(size[0], size[1]);
-      }
-      else
-      {
-        in.ResolveDepth->AllocateDepth(size[0], size[1], format);
-      }
+      in.ResolveDepth = NewDepthTexture(window, format, size[0], size[1]);
       in.ResolveFramebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
       in.ResolveFramebuffer->SetContext(window);
       state->PushDrawFramebufferBinding();

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <mutex>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -60,6 +61,9 @@ struct Frame
   float CellSize = 1.0f;
   int Cells[3] = { 1, 1, 1 };
   const std::uint8_t* LiveMask = nullptr;
+  /// Per macrocell, the max-norm distance in macrocells to the nearest live one (0: live,
+  /// capped at 255): the empty-space leaps of TraverseMacrocells.
+  const std::uint8_t* EmptyRadius = nullptr;
   const float* Speeds = nullptr;
   // Subcells (FiberMacrocellGrid.h SubcellGrid): finer empty-space skipping in the live
   // macrocells of fixed steps, their must-sample bits computed on first use after each edit.
@@ -88,7 +92,9 @@ struct Frame
 
   // Settings.
   bool Exact = true;
+
   bool SkipEmpty = true;
+  bool Leap = true; // Settings::LeapOverEmptySpace
   MarchPolicy<float> Policy;
 
   // Shading.
@@ -539,7 +545,8 @@ template <bool UseBSpline>
 struct FastCompositor
 {
   const FastRange<UseBSpline>& Range;
-  float View[3]; // towards the camera, dataset space
+  const double* RayDirection; // unit, index space, in double (the view vector is made from it)
+  float View[3] = { 0.0f, 0.0f, 0.0f }; // towards the camera, dataset space: at the first hit
   float Color[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
   float FirstHit = -1.0f;
   float OpaqueHit = -1.0f;
@@ -547,6 +554,22 @@ struct FastCompositor
   bool Composite(const MarchHit<float>& hit)
   {
     const Frame& f = this->Range.F;
+    if (this->FirstHit < 0.0f)
+    {
+      // Most rays hit nothing: the view vector is made for those that do.
+      const double* dir = this->RayDirection;
+      double viewDs[3];
+      for (int r = 0; r < 3; ++r)
+      {
+        viewDs[r] = -(f.IndexToDataset[3 * r] * dir[0] + f.IndexToDataset[3 * r + 1] * dir[1] +
+          f.IndexToDataset[3 * r + 2] * dir[2]);
+      }
+      const double viewLength = std::sqrt(viewDs[0] * viewDs[0] + viewDs[1] * viewDs[1] + viewDs[2] * viewDs[2]);
+      for (int k = 0; k < 3; ++k)
+      {
+        this->View[k] = static_cast<float>(viewDs[k] / viewLength);
+      }
+    }
     const int p = hit.Polygon;
     float q[3], u[2];
     this->Range.At(hit.T, q);
@@ -793,38 +816,51 @@ void MarchSubcells(const Frame& f, March& march, std::size_t m, const float cell
   carry.Pending = claimEnd;
 }
 
-/// The 3D DDA over the macrocells between tStart and tEnd (the shader's fiberTraverse).
+/// The 3D DDA over the macrocells between tStart and tEnd (the shader's fiberTraverse). Each
+/// crossing time is computed from the cell index (not accumulated), so that a ray can leap:
+/// in a dead macrocell whose empty radius is r (every macrocell within r - 1 of it, in the
+/// max norm, is dead too), the ray goes on from where it leaves that cube of dead macrocells.
+/// Only the first dead macrocell of a run does anything (it closes the open bracket), so the
+/// march sees the same calls with or without leaps.
 template <typename March>
 void TraverseMacrocells(const Frame& f, March& march, const float q0[3], const float dir[3], float tStart, float tEnd)
 {
   const float n = f.CellSize;
-  float inv[3], stepDir[3], cell[3], tNext[3], tDelta[3];
+  float inv[3], cell[3], face[3];
+  int index[3], step[3];
+  std::ptrdiff_t stride[3];
+  stride[0] = 1;
+  stride[1] = f.Cells[0];
+  stride[2] = static_cast<std::ptrdiff_t>(f.Cells[0]) * f.Cells[1];
   for (int a = 0; a < 3; ++a)
   {
     const float safe = std::abs(dir[a]) > 1e-12f ? dir[a] : 1e-12f;
     inv[a] = 1.0f / safe;
-    stepDir[a] = Sign(safe);
-    cell[a] = std::min(std::max(std::floor((q0[a] + tStart * dir[a]) / n), 0.0f),
-      static_cast<float>(f.Cells[a] - 1));
-    tNext[a] = ((cell[a] + std::max(stepDir[a], 0.0f)) * n - q0[a]) * inv[a];
-    tDelta[a] = n * std::abs(inv[a]);
+    step[a] = safe > 0.0f ? 1 : -1;
+    face[a] = safe > 0.0f ? 1.0f : 0.0f; // the exit face of a cell: its index plus this
+    index[a] = static_cast<int>(std::min(std::max(std::floor((q0[a] + tStart * dir[a]) / n), 0.0f),
+      static_cast<float>(f.Cells[a] - 1)));
   }
+  auto exitTime = [&](int a, int at) { return ((static_cast<float>(at) + face[a]) * n - q0[a]) * inv[a]; };
+  std::ptrdiff_t m = index[0] + stride[1] * index[1] + stride[2] * index[2];
   float tIn = tStart;
   SubcellCarry carry;
   for (int i = 0; i < 100000; ++i)
   {
-    const float tOut = std::min(std::min(tNext[0], tNext[1]), std::min(tNext[2], tEnd));
-    const std::size_t m = static_cast<std::size_t>(cell[0]) +
-      static_cast<std::size_t>(f.Cells[0]) * (static_cast<std::size_t>(cell[1]) +
-        static_cast<std::size_t>(f.Cells[1]) * static_cast<std::size_t>(cell[2]));
+    const float tx = exitTime(0, index[0]), ty = exitTime(1, index[1]), tz = exitTime(2, index[2]);
+    const float tOut = std::min(std::min(tx, ty), std::min(tz, tEnd));
     if (!f.SkipEmpty || f.LiveMask[m] != 0)
     {
+      for (int a = 0; a < 3; ++a)
+      {
+        cell[a] = static_cast<float>(index[a]);
+      }
       // Fixed steps skip samples by distance (RayMarch::MarchGrid) only where all have data.
       const bool noData = f.Subcells->NoData[m] != 0;
       const float speed = !f.Policy.Guaranteed && noData ? std::numeric_limits<float>::infinity() : f.Speeds[m];
       if (f.SubcellSkipping)
       {
-        MarchSubcells(f, march, m, cell, q0, dir, inv, tIn, tOut, speed, carry);
+        MarchSubcells(f, march, static_cast<std::size_t>(m), cell, q0, dir, inv, tIn, tOut, speed, carry);
       }
       else
       {
@@ -835,16 +871,54 @@ void TraverseMacrocells(const Frame& f, March& march, const float q0[3], const f
     {
       march.Interrupt(tIn);
       carry = SubcellCarry();
+      const int radius = f.Leap ? f.EmptyRadius[m] - 1 : 0; // the dead cube's half edge, in macrocells
+      if (radius >= 1)
+      {
+        // Leave the dead cube: through the face where the ray leaves it first, into the
+        // macrocell beyond; across the other axes, where the ray is then, kept in the cube
+        // (rounding at an edge can only put it into a neighbour that the next step corrects).
+        int far[3];
+        float tFar[3];
+        for (int a = 0; a < 3; ++a)
+        {
+          far[a] = index[a] + step[a] * radius;
+          tFar[a] = exitTime(a, far[a]);
+        }
+        const int axis = (tFar[0] <= tFar[1] && tFar[0] <= tFar[2]) ? 0 : (tFar[1] <= tFar[2] ? 1 : 2);
+        const float tLeave = tFar[axis];
+        if (tLeave >= tEnd)
+        {
+          break;
+        }
+        for (int a = 0; a < 3; ++a)
+        {
+          if (a == axis)
+          {
+            index[a] = far[a] + step[a];
+            continue;
+          }
+          const float x = std::floor((q0[a] + tLeave * dir[a]) / n);
+          const int lo = std::min(index[a], far[a]), hi = std::max(index[a], far[a]);
+          index[a] = std::min(std::max(static_cast<int>(std::min(std::max(x, -1.0f), 1e9f)), lo), hi);
+        }
+        if (index[axis] < 0 || index[axis] >= f.Cells[axis])
+        {
+          break;
+        }
+        m = index[0] + stride[1] * index[1] + stride[2] * index[2];
+        tIn = std::max(tIn, tLeave);
+        continue;
+      }
     }
     if (march.Done() || tOut >= tEnd)
     {
       break;
     }
-    const int axis = (tNext[0] <= tNext[1] && tNext[0] <= tNext[2]) ? 0 : (tNext[1] <= tNext[2] ? 1 : 2);
-    cell[axis] += stepDir[axis];
-    tNext[axis] += tDelta[axis];
+    const int axis = (tx <= ty && tx <= tz) ? 0 : (ty <= tz ? 1 : 2);
+    index[axis] += step[axis];
+    m += step[axis] * stride[axis];
     tIn = tOut;
-    if (cell[axis] < 0.0f || cell[axis] >= static_cast<float>(f.Cells[axis]))
+    if (index[axis] < 0 || index[axis] >= f.Cells[axis])
     {
       break;
     }
@@ -872,7 +946,7 @@ struct PixelRay
   float Dir[3];
   float TStart;
   float TEnd;
-  float View[3];
+  double Direction[3]; // Dir in double, for the view vector of the shading
 };
 
 /// The ray through normalised device point (x, y), from the near plane to the far plane or
@@ -975,22 +1049,8 @@ bool SetupRay(const Frame& f, double x, double y, float opaqueDepth, PixelRay& r
   }
   ray.TStart = tStart;
   ray.TEnd = std::min(tExit, static_cast<float>(term));
-  if (!(ray.TEnd > ray.TStart) || f.PolygonCount == 0)
-  {
-    return false;
-  }
-  double viewDs[3];
-  for (int r = 0; r < 3; ++r)
-  {
-    viewDs[r] = -(f.IndexToDataset[3 * r] * dir[0] + f.IndexToDataset[3 * r + 1] * dir[1] +
-      f.IndexToDataset[3 * r + 2] * dir[2]);
-  }
-  const double viewLength = std::sqrt(viewDs[0] * viewDs[0] + viewDs[1] * viewDs[1] + viewDs[2] * viewDs[2]);
-  for (int k = 0; k < 3; ++k)
-  {
-    ray.View[k] = static_cast<float>(viewDs[k] / viewLength);
-  }
-  return true;
+  std::copy(dir, dir + 3, ray.Direction);
+  return ray.TEnd > ray.TStart && f.PolygonCount > 0;
 }
 
 void Transform(const double m[16], const double in[4], double out[4])
@@ -1012,15 +1072,10 @@ struct PixelResult
 /// One pixel's ray, from the near plane to the far plane or the opaque geometry; returns
 /// the number of march samples.
 template <bool UseBSpline>
-std::uint64_t TracePixel(const Frame& f, double x, double y, float opaqueDepth, PixelResult& out)
+std::uint64_t TracePixel(const Frame& f, const PixelRay& ray, PixelResult& out)
 {
-  PixelRay ray;
-  if (!SetupRay(f, x, y, opaqueDepth, ray))
-  {
-    return 0;
-  }
   FastRange<UseBSpline> range{ f, { ray.Q0[0], ray.Q0[1], ray.Q0[2] }, { ray.Dir[0], ray.Dir[1], ray.Dir[2] } };
-  FastCompositor<UseBSpline> compositor{ range, { ray.View[0], ray.View[1], ray.View[2] } };
+  FastCompositor<UseBSpline> compositor{ range, ray.Direction };
   RayMarch<FastRange<UseBSpline>, FastCompositor<UseBSpline>> march(range, compositor, f.Policy, ray.TStart);
   TraverseMacrocells(f, march, range.Q0, range.Dir, ray.TStart, ray.TEnd);
   if (compositor.FirstHit < 0.0f)
@@ -1057,6 +1112,88 @@ void Multiply4(const double a[16], const double b[16], double out[16])
 }
 } // namespace
 
+namespace
+{
+/// Per macrocell, the max-norm distance (in macrocells, capped at 255) to the nearest live
+/// one: a forward and a backward raster pass, each taking the minimum over the 13 neighbours
+/// already visited plus one, which is exact for the max norm (the 3x3x3 neighbourhood is its
+/// unit ball). O(macrocells); 1/512 of the voxels at the default macrocell size.
+void ComputeEmptyRadius(const std::vector<std::uint8_t>& live, const int cells[3], std::vector<std::uint8_t>& radius)
+{
+  const int nx = cells[0], ny = cells[1], nz = cells[2];
+  radius.resize(live.size());
+  for (std::size_t m = 0; m < live.size(); ++m)
+  {
+    radius[m] = live[m] != 0 ? 0 : 255;
+  }
+  auto at = [&](int x, int y, int z) -> std::uint8_t& {
+    return radius[static_cast<std::size_t>(x) + static_cast<std::size_t>(nx) * (static_cast<std::size_t>(y) + static_cast<std::size_t>(ny) * z)];
+  };
+  auto pass = [&](int sign) {
+    // sign +1: ascending z, y, x, with the neighbours before the cell; -1: the reverse.
+    for (int zi = 0; zi < nz; ++zi)
+    {
+      const int z = sign > 0 ? zi : nz - 1 - zi;
+      for (int yi = 0; yi < ny; ++yi)
+      {
+        const int y = sign > 0 ? yi : ny - 1 - yi;
+        for (int xi = 0; xi < nx; ++xi)
+        {
+          const int x = sign > 0 ? xi : nx - 1 - xi;
+          std::uint8_t& r = at(x, y, z);
+          if (r == 0)
+          {
+            continue;
+          }
+          int best = r;
+          // The previous plane (z - sign), the previous row (y - sign) and the previous cell.
+          for (int dz = 0; dz <= 1; ++dz)
+          {
+            const int zz = z - sign * dz;
+            if (zz < 0 || zz >= nz)
+            {
+              continue;
+            }
+            for (int dy = (dz ? -1 : 0); dy <= 1; ++dy)
+            {
+              const int yy = y - sign * dy;
+              if (yy < 0 || yy >= ny)
+              {
+                continue;
+              }
+              for (int dx = -1; dx <= 1; ++dx)
+              {
+                if (!dz && !dy && dx <= 0)
+                {
+                  continue; // the cell itself and those not visited yet
+                }
+                if (!dz && !dy)
+                {
+                  // Within the row, only the previous cell.
+                  if (dx != 1)
+                  {
+                    continue;
+                  }
+                }
+                const int xx = x - sign * dx;
+                if (xx < 0 || xx >= nx)
+                {
+                  continue;
+                }
+                best = std::min(best, at(xx, yy, zz) + 1);
+              }
+            }
+          }
+          r = static_cast<std::uint8_t>(std::min(best, 255));
+        }
+      }
+    }
+  };
+  pass(+1);
+  pass(-1);
+}
+} // namespace
+
 struct FiberRayCaster::Internals
 {
   const float* Pair = nullptr;
@@ -1064,6 +1201,7 @@ struct FiberRayCaster::Internals
   std::vector<float> Ranges;
   std::vector<float> Speeds;
   std::vector<std::uint8_t> LiveMask;
+  std::vector<std::uint8_t> EmptyRadius; // see Frame::EmptyRadius
   bool LiveDirty = true;
   SubcellGrid Subcells; // from the volume, once per data change
   bool SubcellsDirty = true;
@@ -1298,6 +1436,7 @@ double FiberRayCaster::UpdateLiveCells()
       }
     });
   }
+  ComputeEmptyRadius(in.LiveMask, this->Layout.Cells, in.EmptyRadius);
   ++in.Epoch; // the subcells' must-sample bits are computed again on first use
   std::size_t live = 0;
   for (std::uint8_t bits : in.LiveMask)
@@ -1366,6 +1505,7 @@ void FiberRayCaster::Render(const View& view, const Settings& settings, const Ma
   f.Stride[2] = f.Stride[1] * static_cast<std::size_t>(in.Dims[1]);
   f.CellSize = static_cast<float>(this->Layout.CellSize);
   f.LiveMask = in.LiveMask.data();
+  f.EmptyRadius = in.EmptyRadius.data();
   f.Speeds = in.Speeds.data();
   f.Subcells = &in.Subcells;
   f.Split = in.Subcells.Split;
@@ -1391,6 +1531,7 @@ void FiberRayCaster::Render(const View& view, const Settings& settings, const Ma
   f.Texel = 1.0f / static_cast<float>(in.Resolution);
   f.Exact = settings.ExactDistance;
   f.SkipEmpty = settings.SkipEmptySpace;
+  f.Leap = settings.LeapOverEmptySpace;
   f.Policy.Segment = static_cast<float>(std::min(64.0, std::max(1e-3, settings.SegmentSize)));
   f.Policy.Guaranteed = settings.GuaranteedHits;
   f.Policy.MinimumStep = static_cast<float>(std::min(1.0, std::max(1e-6, settings.MinimumStep)));
@@ -1451,25 +1592,48 @@ void FiberRayCaster::Render(const View& view, const Settings& settings, const Ma
   const int tilesY = (tracedHeight + TileSize - 1) / TileSize;
   const bool bspline = settings.Filter == Interpolation::CubicBSpline;
   std::atomic<std::uint64_t> samples(0);
+  std::mutex regionMutex;
+  int region[4] = { width, height, 0, 0 }; // x0, y0, x1, y1 (exclusive)
   vtkSMPTools::For(0, static_cast<vtkIdType>(tilesX) * tilesY, 1, [&](vtkIdType begin, vtkIdType end) {
     std::uint64_t local = 0;
+    int localRegion[4] = { width, height, 0, 0 };
     for (vtkIdType tile = begin; tile < end; ++tile)
     {
       const int tx = static_cast<int>(tile % tilesX);
       const int ty = static_cast<int>(tile / tilesX);
+      const int x0 = tx * TileSize, x1 = std::min(tracedWidth, (tx + 1) * TileSize);
       for (int by = ty * TileSize; by < std::min(tracedHeight, (ty + 1) * TileSize); ++by)
       {
-        for (int bx = tx * TileSize; bx < std::min(tracedWidth, (tx + 1) * TileSize); ++bx)
+        // A row's rays first: their set-ups are independent, so they overlap in the core.
+        PixelRay rays[TileSize];
+        bool valid[TileSize];
+        const int py = by * stride;
+        const double y = 2.0 * (py + 0.5) / height - 1.0;
+        for (int bx = x0; bx < x1; ++bx)
         {
           const int px = bx * stride;
-          const int py = by * stride;
           const double x = 2.0 * (px + 0.5) / width - 1.0;
-          const double y = 2.0 * (py + 0.5) / height - 1.0;
           const float opaque = view.OpaqueDepth
             ? view.OpaqueDepth[static_cast<std::size_t>(py) * width + px]
             : 1.0f;
+          valid[bx - x0] = SetupRay(f, x, y, opaque, rays[bx - x0]);
+        }
+        for (int bx = x0; bx < x1; ++bx)
+        {
+          const int px = bx * stride;
           PixelResult result;
-          local += bspline ? TracePixel<true>(f, x, y, opaque, result) : TracePixel<false>(f, x, y, opaque, result);
+          if (valid[bx - x0])
+          {
+            local += bspline ? TracePixel<true>(f, rays[bx - x0], result) : TracePixel<false>(f, rays[bx - x0], result);
+          }
+          if (std::isnan(result.Hit[0]))
+          {
+            continue; // no hit: the frame starts so
+          }
+          localRegion[0] = std::min(localRegion[0], px);
+          localRegion[1] = std::min(localRegion[1], py);
+          localRegion[2] = std::max(localRegion[2], std::min(width, px + stride));
+          localRegion[3] = std::max(localRegion[3], std::min(height, py + stride));
           for (int yy = py; yy < std::min(height, py + stride); ++yy)
           {
             for (int xx = px; xx < std::min(width, px + stride); ++xx)
@@ -1484,8 +1648,23 @@ void FiberRayCaster::Render(const View& view, const Settings& settings, const Ma
       }
     }
     samples += local;
+    if (localRegion[2] > localRegion[0])
+    {
+      const std::lock_guard<std::mutex> lock(regionMutex);
+      region[0] = std::min(region[0], localRegion[0]);
+      region[1] = std::min(region[1], localRegion[1]);
+      region[2] = std::max(region[2], localRegion[2]);
+      region[3] = std::max(region[3], localRegion[3]);
+    }
   });
   image.Samples = samples.load();
+  if (region[2] > region[0])
+  {
+    image.HitRegion[0] = region[0];
+    image.HitRegion[1] = region[1];
+    image.HitRegion[2] = region[2] - region[0];
+    image.HitRegion[3] = region[3] - region[1];
+  }
   image.Milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 

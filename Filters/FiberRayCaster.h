@@ -74,6 +74,10 @@ public:
     /// every bracket in which a boundary is crossed. The same frame; false samples every
     /// grid point of the live macrocells, as the shader.
     bool SkipWithinMacrocells = true;
+    /// Leap over runs of dead macrocells: from a dead macrocell, straight out of the cube of
+    /// dead macrocells around it (their max-norm distance to the nearest live one is computed
+    /// on each edit). The same frame; false steps through every dead macrocell, as the shader.
+    bool LeapOverEmptySpace = true;
     Interpolation Filter = Interpolation::Linear;
     /// Interactive subsampling: trace every n-th pixel in each direction and replicate its
     /// colour and depth to its n x n block (1: every pixel).
@@ -137,6 +141,8 @@ public:
     std::vector<float> Depth;    // window depth of the depth hit; 1 where nothing was hit
     std::vector<float> HitPoint; // 3 per pixel: the depth hit in index space; NaN where none
     std::uint64_t Samples = 0;   // march samples of the whole frame
+    /// The pixels with a hit lie in this rectangle (x, y, width, height; 0 x 0 when none).
+    int HitRegion[4] = { 0, 0, 0, 0 };
     double Milliseconds = 0.0;   // wall time of Render
   };
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFiberFrameCompositor.h"
 
+#include <algorithm>
+
 #include "FiberSurfaceFrameComposite.h"
 
 #include "vtkObjectFactory.h"
@@ -41,8 +43,8 @@ void vtkFiberFrameCompositor::UploadFrame(
   this->UseTextures(this->UploadedColor, this->UploadedDepth);
 }
 
-void vtkFiberFrameCompositor::Draw(
-  vtkOpenGLRenderWindow* window, const int viewport[4], const float scale[2], const float offset[2])
+void vtkFiberFrameCompositor::Draw(vtkOpenGLRenderWindow* window, const int viewport[4], const float scale[2],
+  const float offset[2], const int region[4])
 {
   if (!this->Color || !this->Depth)
   {
@@ -86,7 +88,19 @@ void vtkFiberFrameCompositor::Draw(
   vtkOpenGLState::ScopedglEnableDisable cull(state, GL_CULL_FACE);
   vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(state);
   state->vtkglViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
-  state->vtkglScissor(viewport[0], viewport[1], viewport[2], viewport[3]);
+  if (region)
+  {
+    // Within the viewport: the scissor must not reach beyond it.
+    const int x0 = std::max(viewport[0], region[0]);
+    const int y0 = std::max(viewport[1], region[1]);
+    const int x1 = std::min(viewport[0] + viewport[2], region[0] + region[2]);
+    const int y1 = std::min(viewport[1] + viewport[3], region[1] + region[3]);
+    state->vtkglScissor(x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0));
+  }
+  else
+  {
+    state->vtkglScissor(viewport[0], viewport[1], viewport[2], viewport[3]);
+  }
   state->vtkglEnable(GL_DEPTH_TEST);
   state->vtkglDepthFunc(GL_LEQUAL);
   state->vtkglDepthMask(GL_TRUE);

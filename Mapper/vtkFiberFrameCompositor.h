@@ -44,8 +44,11 @@ public:
   void UploadFrame(vtkOpenGLRenderWindow* window, int width, int height, const float* rgba, const float* depth);
 
   /// Draws the frame over the viewport (x, y, width, height in window pixels) of the
-  /// currently bound draw framebuffer.
-  void Draw(vtkOpenGLRenderWindow* window, const int viewport[4], const float scale[2], const float offset[2]);
+  /// currently bound draw framebuffer; only inside `region` (x, y, width, height in window
+  /// pixels) when given: where the frame has hits, so that a software rasteriser shades no
+  /// fragment elsewhere.
+  void Draw(vtkOpenGLRenderWindow* window, const int viewport[4], const float scale[2], const float offset[2],
+    const int region[4] = nullptr);
 
   void ReleaseGraphicsResources(vtkWindow* window);
 

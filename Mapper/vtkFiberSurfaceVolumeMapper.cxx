@@ -1453,11 +1453,17 @@ void vtkFiberSurfaceVolumeMapper::RenderOnCPU(vtkRenderer* ren, vtkVolume* vol)
   this->LastSubsamplingFactor = factor;
   this->LastSamples = in.Frame.Samples;
 
-  in.Compositor->UploadFrame(window, size[0], size[1], in.Frame.Color.data(), in.Frame.Depth.data());
-  const int target[4] = { origin[0], origin[1], size[0], size[1] };
-  const float scale[2] = { 1.0f, 1.0f };
-  const float offset[2] = { 0.0f, 0.0f };
-  in.Compositor->Draw(window, target, scale, offset);
+  // Only the rectangle with hits is drawn (none: nothing is); the upload stays whole.
+  const int* hits = in.Frame.HitRegion;
+  if (hits[2] > 0 && hits[3] > 0)
+  {
+    in.Compositor->UploadFrame(window, size[0], size[1], in.Frame.Color.data(), in.Frame.Depth.data());
+    const int target[4] = { origin[0], origin[1], size[0], size[1] };
+    const int region[4] = { origin[0] + hits[0], origin[1] + hits[1], hits[2], hits[3] };
+    const float scale[2] = { 1.0f, 1.0f };
+    const float offset[2] = { 0.0f, 0.0f };
+    in.Compositor->Draw(window, target, scale, offset, region);
+  }
   if (factor <= MaximumAdaptiveSubsamplingFactor)
   {
     in.FrameSeconds[factor] = 1e-3 * MillisecondsSince(start);

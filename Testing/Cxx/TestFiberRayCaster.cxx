@@ -583,6 +583,80 @@ TEST(FiberRayCaster, SkippingEmptySpaceDoesNotChangeTheFrame)
   }
 }
 
+TEST(FiberRayCaster, LeapingOverDeadMacrocellsKeepsTheFrame)
+{
+  // Leaps start at a dead macrocell and end where the ray leaves the cube of dead macrocells
+  // around it: the march must see the same calls as when it steps through each of them.
+  // Small macrocells and a small polygon make long leaps that end next to live macrocells.
+  auto expectSameFrame = [](CasterScene& scene, const std::string& name) {
+    scene.Settings.LeapOverEmptySpace = true;
+    const Caster::Image leaping = scene.Render();
+    scene.Settings.LeapOverEmptySpace = false;
+    const Caster::Image stepping = scene.Render();
+    scene.Settings.LeapOverEmptySpace = true;
+    std::cout << name << ": " << HitCount(stepping) << " pixels hit, " << stepping.Samples << " samples" << std::endl;
+    EXPECT_GT(HitCount(stepping), 300u) << name;
+    EXPECT_EQ(leaping.Samples, stepping.Samples) << name;
+    EXPECT_EQ(0, std::memcmp(leaping.Color.data(), stepping.Color.data(), stepping.Color.size() * sizeof(float))) << name;
+    EXPECT_EQ(0, std::memcmp(leaping.Depth.data(), stepping.Depth.data(), stepping.Depth.size() * sizeof(float))) << name;
+  };
+  CasterScene orbital(vtkFiberTestVolume::MOLECULAR_ORBITAL, 64, 160, 160);
+  expectSameFrame(orbital, "Molecular Orbital, macrocell 8");
+  orbital.MacrocellSize = 2;
+  orbital.Prepare();
+  expectSameFrame(orbital, "Molecular Orbital, macrocell 2");
+  orbital.Settings.GuaranteedHits = true;
+  expectSameFrame(orbital, "Molecular Orbital, macrocell 2, guaranteed");
+  orbital.Settings.GuaranteedHits = false;
+  orbital.Camera.Position = { 0.1, -0.2, 0.15 }; // inside the volume
+  orbital.Camera.FocalPoint = { 1.0, 1.0, 0.5 };
+  expectSameFrame(orbital, "Molecular Orbital, macrocell 2, camera inside");
+  CasterScene revolution(vtkFiberTestVolume::REVOLUTION, 96, 160, 160);
+  revolution.MacrocellSize = 4;
+  revolution.Prepare();
+  revolution.Camera.Parallel = true;
+  revolution.Camera.ParallelScale = 1.2;
+  expectSameFrame(revolution, "Revolution, macrocell 4, parallel camera");
+  CasterScene prism(vtkFiberTestVolume::PRISM, 48, 161, 161);
+  prism.MacrocellSize = 2;
+  prism.SetSinglePolygon({ 0.1, 0.1, 0.3, 0.1, 0.3, 0.3, 0.1, 0.3 });
+  expectSameFrame(prism, "Prism, macrocell 2, a small polygon");
+}
+
+TEST(FiberRayCaster, HitRegionIsTheSmallestRectangleOfTheHits)
+{
+  // The mapper draws only this rectangle of the frame: it must hold every hit, tightly.
+  CasterScene scene(vtkFiberTestVolume::MOLECULAR_ORBITAL, 32, 150, 130);
+  for (int stride : { 1, 3 })
+  {
+    scene.Settings.PixelStride = stride;
+    const Caster::Image image = scene.Render();
+    int lo[2] = { image.Width, image.Height }, hi[2] = { 0, 0 };
+    for (int j = 0; j < image.Height; ++j)
+    {
+      for (int i = 0; i < image.Width; ++i)
+      {
+        if (!std::isnan(image.HitPoint[3 * (static_cast<std::size_t>(j) * image.Width + i)]))
+        {
+          lo[0] = std::min(lo[0], i);
+          lo[1] = std::min(lo[1], j);
+          hi[0] = std::max(hi[0], i + 1);
+          hi[1] = std::max(hi[1], j + 1);
+        }
+      }
+    }
+    ASSERT_GT(hi[0], lo[0]) << "stride " << stride;
+    EXPECT_EQ(lo[0], image.HitRegion[0]) << "stride " << stride;
+    EXPECT_EQ(lo[1], image.HitRegion[1]) << "stride " << stride;
+    EXPECT_EQ(hi[0] - lo[0], image.HitRegion[2]) << "stride " << stride;
+    EXPECT_EQ(hi[1] - lo[1], image.HitRegion[3]) << "stride " << stride;
+    EXPECT_LT(image.HitRegion[2] * image.HitRegion[3], image.Width * image.Height) << "stride " << stride;
+  }
+  scene.SetSinglePolygon({ 5, 5, 6, 5, 6, 6, 5, 6 }); // matches nothing
+  const Caster::Image empty = scene.Render();
+  EXPECT_EQ(0, empty.HitRegion[2] * empty.HitRegion[3]);
+}
+
 /// Renders the scene with and without skipping inside the live macrocells (subcells and
 /// distance jumps, fixed steps): the frames must be the same bits, with fewer samples.
 void ExpectSkippingWithinMacrocellsKeepsTheFrame(CasterScene& scene, const std::string& name, double maximumRatio)

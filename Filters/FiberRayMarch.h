@@ -17,8 +17,9 @@
  *   changes; an open polyline where the range-space chord of the bracket meets one of its
  *   segments, refined on the side function of the crossed segment when that changes sign;
  * - fixed steps sample the global grid t0 + k * segment, so that skipping empty space on or
- *   off samples the same points; guaranteed steps are |d| / (sqrt(2) G), never below the
- *   minimum step, with G the speed bound of the stretch (range units per unit of t);
+ *   off samples the same points; guaranteed steps are |d| / (slope G), never below the
+ *   minimum step, with G the speed bound of the stretch (range units per unit of t) and slope
+ *   the policy's DistanceSlope;
  * - refinement runs on real samples: secant steps kept inside the bracket alternating with
  *   bisection, then a final secant (Secant); or plain bisection returning the first point past
  *   the crossing (the reference tracer's oracle).
@@ -83,8 +84,9 @@ struct MarchPolicy
   /// the boundary.
   bool SkipByDistance = false;
   /// How much d[] can change per unit of range-space distance, for the distance jumps of
-  /// SkipByDistance: sqrt(2) for a bilinear distance-field lookup, 1 where every d[] is a
-  /// lower bound on the distance to its boundary (of its sign, changing sign only there).
+  /// SkipByDistance and the guaranteed steps: sqrt(2) for a bilinear distance-field lookup, 1
+  /// where every d[] is a lower bound on the distance to its boundary (of its sign, changing
+  /// sign only there).
   Real DistanceSlope = Real(1.41421356);
 };
 
@@ -121,8 +123,10 @@ public:
     this->Enter(a);
     if (this->Policy.Guaranteed)
     {
-      // The bilinear SDF lookup is at most sqrt(2)-Lipschitz, so no step of
-      // |d| / (sqrt(2) speed) can jump over a sign change.
+      // No step of |d| / (slope speed) can jump over a sign change: d changes by at most
+      // DistanceSlope per unit of range-space distance (sqrt(2) for a bilinear distance-field
+      // lookup, 1 for lower bounds on the distance), and u by at most speed per unit of t.
+      const Real perDistance = Real(1) / this->Policy.DistanceSlope;
       Real t = a;
       for (int i = 0; i < 1000000 && !this->Finished && t < b; ++i)
       {
@@ -130,7 +134,7 @@ public:
         if (this->HavePrevious)
         {
           step = speed > Real(0)
-            ? std::max(this->Nearest() / (Real(1.41421356) * speed), this->Policy.MinimumStep)
+            ? std::max(this->Nearest() * perDistance / speed, this->Policy.MinimumStep)
             : (b - t);
         }
         t = std::min(t + step, b);

@@ -9,7 +9,8 @@
 // The samples are exactly the ones of a nested "for each macrocell: for each sample" walk:
 // - fixed segments: the global grid t0 + k * segment (t0 = ray entry), so that skipping on or
 //   off samples the same points;
-// - guaranteed hits: steps of |d| / (sqrt(2) G), G the macrocell's bound on |du/ds|;
+// - guaranteed hits: steps of |d| / (slope G), G the macrocell's bound on |du/ds|, slope 1
+//   with exact distances and sqrt(2) for the SDF lookup alone;
 // - an entry sample where a live stretch starts without a previous sample, a closing sample
 //   at the entry of a dead macrocell that ends a live stretch (after which the bracket is
 //   forgotten), and a closing sample at the end of the ray.
@@ -111,15 +112,18 @@ float fiberTakeSampleInCell(out bool forget)
   }
   if (fiber_guaranteed == 1)
   {
-    // Range-space sphere tracing: the bilinear SDF lookup is at most sqrt(2)-Lipschitz, so
-    // no step of |d| / (sqrt(2) speed) can jump over a sign change.
+    // Range-space sphere tracing: no step of |d| / (slope speed) can jump over a sign
+    // change. The bilinear SDF lookup changes by at most sqrt(2) per unit of range distance;
+    // exact mode's distances are lower bounds on the distance to the boundary (exact near it,
+    // the lookup less 1.5 texels elsewhere), so slope 1 holds there (as the C++ caster).
     float step = fiber_segment;
     if (g_fiberHavePrev)
     {
       vec4 d = mix(vec4(1e30), abs(g_fiberPrevD), vec4(g_fiberDrawn));
       float nearest = min(min(d.x, d.y), min(d.z, d.w));
+      float slope = fiber_exact == 1 ? 1.0 : 1.41421356;
       step = g_fiberCellSpeed > 0.0
-        ? max(nearest / (1.41421356 * g_fiberCellSpeed), fiber_minimumStep)
+        ? max(nearest / (slope * g_fiberCellSpeed), fiber_minimumStep)
         : (g_fiberCellOut - g_fiberCursor);
     }
     g_fiberCursor = min(g_fiberCursor + step, g_fiberCellOut);

@@ -72,6 +72,7 @@ struct Options
   std::vector<double> Segments; // overrides the fiber section's segment sizes
   int Frames = 3;               // timed frames per measurement (quick: 1 unless given)
   int FrameDims = 0;            // the frame section's preset size (0: per preset)
+  double ReferenceStep = 0.01;  // the reference tracer's step in voxels (quick: 0.05 unless given)
   bool StillOnly = false;       // frame section: no interactive frames (for older mappers)
   std::vector<std::string> BackendNames = { "gpu", "cpu" }; // --backend
   bool WantsDataset(const std::string& name) const
@@ -1303,6 +1304,10 @@ int main(int argc, char* argv[])
     });
   cli.Int("--frames", "N", "timed frames per measurement (quick: 1 unless given)", &opt.Frames, 1, 1000);
   cli.Int("--dims", "N", "the frame section's preset size (0: 64, Revolution 128)", &opt.FrameDims, 0, 2048);
+  cli.Double("--reference-step", "VOXELS",
+    "fixed step of the reference tracer that the fiber and stock sections' errors are measured against "
+    "(quick: 0.05 unless given)",
+    &opt.ReferenceStep, 1e-5, 1.0);
   cli.Choice("--backend", "NAME", "the fiber mapper's backends to measure", &backend, { "gpu", "cpu", "both" });
   cli.Flag("--still-only",
     "frame section: still frames with the mapper's default backend only (for mapper libraries older than "
@@ -1318,6 +1323,10 @@ int main(int argc, char* argv[])
   if (opt.Quick && !imageGiven)
   {
     opt.Image = 64;
+  }
+  if (opt.Quick && !cli.Given("--reference-step"))
+  {
+    opt.ReferenceStep = 0.05;
   }
   // Debian's VTK defaults to the Sequential backend; use threads unless told otherwise.
   const char* smpBackend = std::getenv("VTK_SMP_BACKEND_IN_USE");
@@ -1361,7 +1370,7 @@ int main(int argc, char* argv[])
     return d.Preset == vtkFiberTestVolume::MARSCHNER_LOBB || d.Preset == vtkFiberTestVolume::MOLECULAR_ORBITAL;
   };
   const int presetDims = opt.Quick ? 24 : 64;
-  const double step = opt.Quick ? 0.05 : 0.01;
+  const double step = opt.ReferenceStep;
 
   // 1. This mapper.
   if (opt.Wants("fiber"))

@@ -66,7 +66,7 @@ public:
     double SegmentSize = 0.25;    // voxels, [1e-3, 64]
     int RefinementIterations = 6; // [0, 32]
     bool GuaranteedHits = false;
-    double MinimumStep = 1e-3; // voxels, [1e-6, 1]
+    double MinimumStep = 1e-4; // voxels, [1e-6, 1]
     bool ExactDistance = true; // false: distances from the SDF planes only
     bool SkipEmptySpace = true;
     /// Fixed steps: leave out the samples of live macrocells that no crossing can be near

@@ -75,7 +75,7 @@ struct MarchPolicy
 {
   Real Segment = Real(0.25);    // fixed step, and the first guaranteed step without a sample
   bool Guaranteed = false;      // range-space sphere tracing instead of fixed steps
-  Real MinimumStep = Real(1e-3); // the floor of a guaranteed step
+  Real MinimumStep = Real(1e-4); // the floor of a guaranteed step
   int RefinementIterations = 6;
   bool Secant = true; // secant/bisection + final secant; false: bisection, first point past
   /// Fixed steps: leave out the grid samples that no crossing can be near (RayMarch::March).
@@ -133,8 +133,10 @@ public:
         Real step = this->Policy.Segment;
         if (this->HavePrevious)
         {
+          // Never below 2-4 float ulps of t either (as the shader), so that t always moves on.
           step = speed > Real(0)
-            ? std::max(this->Nearest() * perDistance / speed, this->Policy.MinimumStep)
+            ? std::max(std::max(this->Nearest() * perDistance / speed, this->Policy.MinimumStep),
+                Real(2.4e-7) * std::abs(t))
             : (b - t);
         }
         t = std::min(t + step, b);

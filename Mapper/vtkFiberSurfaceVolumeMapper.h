@@ -131,10 +131,11 @@ public:
   ///@}
 
   ///@{
-  /// Guaranteed hits (default off): instead of fixed segments, step |d| / (sqrt 2 * G) where
-  /// G bounds |du/ds| in the macrocell (range-space sphere tracing), never less than
-  /// MinimumStep voxels. No crossing thicker than MinimumStep is stepped over, whatever its
-  /// shape; grazing rays cost more steps. Uniforms.
+  /// Guaranteed hits (default off): instead of fixed segments, step |d| / G where G bounds
+  /// |du/ds| in the macrocell (range-space sphere tracing; |d| / (sqrt 2 * G) when the
+  /// distances come from the SDF texture alone), never less than MinimumStep voxels. No
+  /// crossing thicker than MinimumStep is stepped over, whatever its shape; grazing rays cost
+  /// more steps. Uniforms.
   void SetGuaranteedHits(bool guaranteed);
   bool GetGuaranteedHits() const { return this->GuaranteedHits; }
   void SetMinimumStep(double voxels);
@@ -332,7 +333,7 @@ protected:
   bool ExactDistance = true;
   int Interpolation = LINEAR;
   bool ManualTrilinear = false;
-  double MinimumStep = 1e-3;
+  double MinimumStep = 1e-4;
   int MacrocellSize = 8;
   double LastDistanceFieldMilliseconds = 0.0;
   double LastMacrocellMilliseconds = 0.0;

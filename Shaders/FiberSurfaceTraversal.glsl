@@ -122,8 +122,9 @@ float fiberTakeSampleInCell(out bool forget)
       vec4 d = mix(vec4(1e30), abs(g_fiberPrevD), vec4(g_fiberDrawn));
       float nearest = min(min(d.x, d.y), min(d.z, d.w));
       float slope = fiber_exact == 1 ? 1.0 : 1.41421356;
+      // Never below 2-4 float ulps of the cursor either, so that it always moves on.
       step = g_fiberCellSpeed > 0.0
-        ? max(nearest / (slope * g_fiberCellSpeed), fiber_minimumStep)
+        ? max(max(nearest / (slope * g_fiberCellSpeed), fiber_minimumStep), 2.4e-7 * g_fiberCursor)
         : (g_fiberCellOut - g_fiberCursor);
     }
     g_fiberCursor = min(g_fiberCursor + step, g_fiberCellOut);

@@ -73,6 +73,8 @@ struct Options
   int Frames = 3;               // timed frames per measurement (quick: 1 unless given)
   int FrameDims = 0;            // the frame section's preset size (0: per preset)
   double ReferenceStep = 0.01;  // the reference tracer's step in voxels (quick: 0.05 unless given)
+  std::vector<double> MinimumSteps; // guaranteed rows: the mapper's minimum steps (none: its default)
+  bool GuaranteedOnly = false;  // fiber section: only guaranteed mode at the default macrocell size
   bool StillOnly = false;       // frame section: no interactive frames (for older mappers)
   std::vector<std::string> BackendNames = { "gpu", "cpu" }; // --backend
   bool WantsDataset(const std::string& name) const
@@ -132,6 +134,7 @@ struct Record
   bool HasErrors = false;
   DepthErrors Errors;
   double ReferenceStep = NaN;
+  double MinimumStep = NaN; // guaranteed rows: the mapper's minimum step, voxels
   double EditMs = NaN;      // CPU work an edit triggers (SDF rebuild + upload)
   double EditFrameMs = NaN; // polygon change -> end of the next frame
   int EditMacrocellBuilds = -1;
@@ -244,6 +247,7 @@ public:
     Put(os, "wrong_surface_px_frac", r.HasErrors ? r.Errors.WrongSurfaceFraction : NaN);
     PutInt(os, "reference_hits", static_cast<int>(r.Errors.ReferenceHits), r.HasErrors);
     Put(os, "reference_step_vox", r.ReferenceStep);
+    Put(os, "minimum_step_vox", r.MinimumStep);
     Put(os, "edit_ms", r.EditMs);
     Put(os, "edit_frame_ms", r.EditFrameMs);
     PutInt(os, "edit_macrocell_builds", r.EditMacrocellBuilds, r.EditMacrocellBuilds >= 0);
@@ -786,6 +790,7 @@ struct Suite
         r.Guaranteed = guaranteed;
         r.Interp = interp;
         r.ReferenceStep = step;
+        r.MinimumStep = guaranteed ? mapper->GetMinimumStep() : NaN;
         r.SetTiming(timings[k]);
         mapper->SetBackend(backends[k]);
         b.Scene.Render();
@@ -794,10 +799,33 @@ struct Suite
         r.MacrocellBuildMs = mapper->GetLastMacrocellMilliseconds();
         this->Emit(r);
         PrintErrorRow(r,
-          std::string(r.Method) + " | " + (guaranteed ? "guaranteed" : "fixed") + " | " + interp + " | " +
+          std::string(r.Method) + " | " +
+            (guaranteed ? (this->Opt.MinimumSteps.empty() ? std::string("guaranteed")
+                                                           : "guaranteed, minimum step " + Format("%g", r.MinimumStep))
+                        : std::string("fixed")) +
+            " | " + interp + " | " +
             Format("%g", segment) + " | " + (refine ? "on" : "off") + " | " + std::to_string(macrocell));
       }
     };
+    const double defaultMinimumStep = mapper->GetMinimumStep();
+    if (this->Opt.GuaranteedOnly)
+    {
+      // The guaranteed mode's accuracy at the default macrocell size, per minimum step, all
+      // against one reference (a fine one is expensive).
+      for (double minimum : this->Opt.MinimumSteps.empty() ? std::vector<double>{ defaultMinimumStep }
+                                                             : this->Opt.MinimumSteps)
+      {
+        mapper->SetMinimumStep(minimum);
+        measure(linear, "linear", 0.25, true, true, defaultMacrocell);
+      }
+      mapper->SetMinimumStep(defaultMinimumStep);
+      mapper->SetGuaranteedHits(false);
+      return;
+    }
+    if (!this->Opt.MinimumSteps.empty())
+    {
+      mapper->SetMinimumStep(this->Opt.MinimumSteps.front());
+    }
     for (double segment : segments)
     {
       measure(linear, "linear", segment, false, true, defaultMacrocell);
@@ -833,6 +861,7 @@ struct Suite
       measure(reference, "bspline", 0.25, true, true, defaultMacrocell);
     }
     // Leave the mapper at its defaults.
+    mapper->SetMinimumStep(defaultMinimumStep);
     mapper->SetInterpolation(vtkFiberSurfaceVolumeMapper::LINEAR);
     mapper->SetSegmentSize(0.25);
     mapper->SetGuaranteedHits(false);
@@ -1308,6 +1337,25 @@ int main(int argc, char* argv[])
     "fixed step of the reference tracer that the fiber and stock sections' errors are measured against "
     "(quick: 0.05 unless given)",
     &opt.ReferenceStep, 1e-5, 1.0);
+  cli.Option("--minimum-step", "M1,M2,...",
+    "the fiber section's guaranteed-mode minimum step in voxels (vtkFiberSurfaceVolumeMapper::SetMinimumStep; "
+    "default: the mapper's); with --guaranteed-only each one is measured, else the first",
+    [&opt](const std::string& text) {
+      for (const std::string& item : fibersurfaces::CommandLine::Split(text, ','))
+      {
+        double minimum = 0.0;
+        const std::string error = fibersurfaces::CommandLine::ParseDouble(item, 1e-6, 1.0, &minimum);
+        if (!error.empty())
+        {
+          return error;
+        }
+        opt.MinimumSteps.push_back(minimum);
+      }
+      return std::string();
+    });
+  cli.Flag("--guaranteed-only",
+    "fiber section: only guaranteed mode at the default macrocell size (with a fine --reference-step)",
+    &opt.GuaranteedOnly);
   cli.Choice("--backend", "NAME", "the fiber mapper's backends to measure", &backend, { "gpu", "cpu", "both" });
   cli.Flag("--still-only",
     "frame section: still frames with the mapper's default backend only (for mapper libraries older than "

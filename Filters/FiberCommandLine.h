@@ -154,6 +154,26 @@ public:
     return *this;
   }
 
+  /// A comma-separated list of finite numbers in [lo, hi], appended to `values`.
+  CommandLine& Doubles(const std::string& names, const std::string& valueName,
+    const std::string& help, std::vector<double>* values, double lo, double hi)
+  {
+    this->Option(names, valueName, Join(help, "each in " + Range(lo, hi)), [values, lo, hi](const std::string& text) {
+      for (const std::string& item : Split(text, ','))
+      {
+        double value = 0.0;
+        const std::string error = ParseDouble(item, lo, hi, &value);
+        if (!error.empty())
+        {
+          return error;
+        }
+        values->push_back(value);
+      }
+      return std::string();
+    });
+    return *this;
+  }
+
   /// One of `choices` (compared exactly).
   CommandLine& Choice(const std::string& names, const std::string& valueName,
     const std::string& help, std::string* value, const std::vector<std::string>& choices)

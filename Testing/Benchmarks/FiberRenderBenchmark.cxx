@@ -1317,42 +1317,17 @@ int main(int argc, char* argv[])
     true);
   cli.Strings("--dataset", "NAME", "only this data set (e.g. \"Molecular Orbital\", \"Isabel speed t30/t31\")",
     &opt.Datasets);
-  cli.Option("--segments", "S1,S2,...", "the fiber section's segment sizes in voxels",
-    [&opt](const std::string& text) {
-      for (const std::string& item : fibersurfaces::CommandLine::Split(text, ','))
-      {
-        double segment = 0.0;
-        const std::string error = fibersurfaces::CommandLine::ParseDouble(item, 1e-3, 64.0, &segment);
-        if (!error.empty())
-        {
-          return error;
-        }
-        opt.Segments.push_back(segment);
-      }
-      return std::string();
-    });
+  cli.Doubles("--segments", "S1,S2,...", "the fiber section's segment sizes in voxels", &opt.Segments, 1e-3, 64.0);
   cli.Int("--frames", "N", "timed frames per measurement (quick: 1 unless given)", &opt.Frames, 1, 1000);
   cli.Int("--dims", "N", "the frame section's preset size (0: 64, Revolution 128)", &opt.FrameDims, 0, 2048);
   cli.Double("--reference-step", "VOXELS",
     "fixed step of the reference tracer that the fiber and stock sections' errors are measured against "
     "(quick: 0.05 unless given)",
     &opt.ReferenceStep, 1e-5, 1.0);
-  cli.Option("--minimum-step", "M1,M2,...",
+  cli.Doubles("--minimum-step", "M1,M2,...",
     "the fiber section's guaranteed-mode minimum step in voxels (vtkFiberSurfaceVolumeMapper::SetMinimumStep; "
     "default: the mapper's); with --guaranteed-only each one is measured, else the first",
-    [&opt](const std::string& text) {
-      for (const std::string& item : fibersurfaces::CommandLine::Split(text, ','))
-      {
-        double minimum = 0.0;
-        const std::string error = fibersurfaces::CommandLine::ParseDouble(item, 1e-6, 1.0, &minimum);
-        if (!error.empty())
-        {
-          return error;
-        }
-        opt.MinimumSteps.push_back(minimum);
-      }
-      return std::string();
-    });
+    &opt.MinimumSteps, 1e-6, 1.0);
   cli.Flag("--guaranteed-only",
     "fiber section: only guaranteed mode at the default macrocell size (with a fine --reference-step)",
     &opt.GuaranteedOnly);

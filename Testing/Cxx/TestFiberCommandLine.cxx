@@ -82,6 +82,19 @@ TEST(CommandLine, NegativeNumbersAreValuesNotOptions)
   EXPECT_DOUBLE_EQ(value, -2.5);
 }
 
+TEST(CommandLine, ListsOfNumbers)
+{
+  std::vector<double> values;
+  CommandLine cli("P", "");
+  cli.Doubles("--steps", "S1,S2,...", "steps", &values, 1e-3, 1.0);
+  ASSERT_EQ(Parse(cli, { "--steps", "0.5,0.01,1" }), CommandLine::Status::Run) << cli.GetError();
+  EXPECT_EQ(values, (std::vector<double>{ 0.5, 0.01, 1.0 }));
+  EXPECT_EQ(Parse(cli, { "--steps", "0.5,2" }), CommandLine::Status::Error);
+  EXPECT_EQ(cli.GetError(), "--steps: expected a number in [0.001, 1], got '2'");
+  EXPECT_EQ(Parse(cli, { "--steps", "0.5,,0.1" }), CommandLine::Status::Error);
+  EXPECT_EQ(cli.GetError(), "--steps: expected a number in [0.001, 1], got ''");
+}
+
 TEST(CommandLine, ErrorsSayWhatIsWrong)
 {
   struct Case

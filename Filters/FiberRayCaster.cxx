@@ -1115,82 +1115,76 @@ void Multiply4(const double a[16], const double b[16], double out[16])
 namespace
 {
 /// Per macrocell, the max-norm distance (in macrocells, capped at 255) to the nearest live
-/// one: a forward and a backward raster pass, each taking the minimum over the 13 neighbours
-/// already visited plus one, which is exact for the max norm (the 3x3x3 neighbourhood is its
-/// unit ball). O(macrocells); 1/512 of the voxels at the default macrocell size.
+/// one: a forward and a backward raster pass over a grid padded with one dead layer, each
+/// taking the minimum over the 13 neighbours already visited plus one, which is exact for the
+/// max norm (the 3x3x3 neighbourhood is its unit ball). Per row, the 12 neighbours in the
+/// previous row and plane are reduced first (a loop the compiler vectorises), then the row's
+/// own recurrence runs. O(macrocells); 1/512 of the voxels at the default macrocell size.
 void ComputeEmptyRadius(const std::vector<std::uint8_t>& live, const int cells[3], std::vector<std::uint8_t>& radius)
 {
   const int nx = cells[0], ny = cells[1], nz = cells[2];
-  radius.resize(live.size());
-  for (std::size_t m = 0; m < live.size(); ++m)
+  const std::size_t px = static_cast<std::size_t>(nx) + 2, py = static_cast<std::size_t>(ny) + 2;
+  const std::size_t pz = static_cast<std::size_t>(nz) + 2;
+  std::vector<std::uint8_t> grid(px * py * pz, 255);
+  for (int z = 0; z < nz; ++z)
   {
-    radius[m] = live[m] != 0 ? 0 : 255;
-  }
-  auto at = [&](int x, int y, int z) -> std::uint8_t& {
-    return radius[static_cast<std::size_t>(x) + static_cast<std::size_t>(nx) * (static_cast<std::size_t>(y) + static_cast<std::size_t>(ny) * z)];
-  };
-  auto pass = [&](int sign) {
-    // sign +1: ascending z, y, x, with the neighbours before the cell; -1: the reverse.
-    for (int zi = 0; zi < nz; ++zi)
+    for (int y = 0; y < ny; ++y)
     {
-      const int z = sign > 0 ? zi : nz - 1 - zi;
-      for (int yi = 0; yi < ny; ++yi)
+      const std::uint8_t* in = &live[(static_cast<std::size_t>(z) * ny + y) * nx];
+      std::uint8_t* out = &grid[((z + 1) * py + (y + 1)) * px + 1];
+      for (int x = 0; x < nx; ++x)
       {
-        const int y = sign > 0 ? yi : ny - 1 - yi;
-        for (int xi = 0; xi < nx; ++xi)
+        out[x] = in[x] != 0 ? 0 : 255;
+      }
+    }
+  }
+  std::vector<std::uint8_t> before(px);
+  auto plus1 = [](std::uint8_t v) { return static_cast<std::uint8_t>(v == 255 ? 255 : v + 1); };
+  auto min3 = [](const std::uint8_t* r, std::size_t x) { return std::min(std::min(r[x - 1], r[x]), r[x + 1]); };
+  for (int sign : { 1, -1 })
+  {
+    const std::ptrdiff_t row = static_cast<std::ptrdiff_t>(px) * sign;
+    const std::ptrdiff_t plane = static_cast<std::ptrdiff_t>(px * py) * sign;
+    for (int zi = 1; zi <= nz; ++zi)
+    {
+      const std::size_t z = sign > 0 ? zi : nz + 1 - zi;
+      for (int yi = 1; yi <= ny; ++yi)
+      {
+        const std::size_t y = sign > 0 ? yi : ny + 1 - yi;
+        std::uint8_t* r = &grid[(z * py + y) * px];
+        const std::uint8_t* a = r - row;             // the previous row of this plane
+        const std::uint8_t* b = r - plane;           // the previous plane: rows y - 1, y, y + 1
+        for (std::size_t x = 1; x <= static_cast<std::size_t>(nx); ++x)
         {
-          const int x = sign > 0 ? xi : nx - 1 - xi;
-          std::uint8_t& r = at(x, y, z);
-          if (r == 0)
+          const std::uint8_t m = std::min(std::min(min3(a, x), min3(b - px, x)), std::min(min3(b, x), min3(b + px, x)));
+          before[x] = plus1(m);
+        }
+        if (sign > 0)
+        {
+          for (std::size_t x = 1; x <= static_cast<std::size_t>(nx); ++x)
           {
-            continue;
+            r[x] = std::min(std::min(r[x], before[x]), plus1(r[x - 1]));
           }
-          int best = r;
-          // The previous plane (z - sign), the previous row (y - sign) and the previous cell.
-          for (int dz = 0; dz <= 1; ++dz)
+        }
+        else
+        {
+          for (std::size_t x = nx; x >= 1; --x)
           {
-            const int zz = z - sign * dz;
-            if (zz < 0 || zz >= nz)
-            {
-              continue;
-            }
-            for (int dy = (dz ? -1 : 0); dy <= 1; ++dy)
-            {
-              const int yy = y - sign * dy;
-              if (yy < 0 || yy >= ny)
-              {
-                continue;
-              }
-              for (int dx = -1; dx <= 1; ++dx)
-              {
-                if (!dz && !dy && dx <= 0)
-                {
-                  continue; // the cell itself and those not visited yet
-                }
-                if (!dz && !dy)
-                {
-                  // Within the row, only the previous cell.
-                  if (dx != 1)
-                  {
-                    continue;
-                  }
-                }
-                const int xx = x - sign * dx;
-                if (xx < 0 || xx >= nx)
-                {
-                  continue;
-                }
-                best = std::min(best, at(xx, yy, zz) + 1);
-              }
-            }
+            r[x] = std::min(std::min(r[x], before[x]), plus1(r[x + 1]));
           }
-          r = static_cast<std::uint8_t>(std::min(best, 255));
         }
       }
     }
-  };
-  pass(+1);
-  pass(-1);
+  }
+  radius.resize(live.size());
+  for (int z = 0; z < nz; ++z)
+  {
+    for (int y = 0; y < ny; ++y)
+    {
+      const std::uint8_t* in = &grid[((z + 1) * py + (y + 1)) * px + 1];
+      std::copy(in, in + nx, &radius[(static_cast<std::size_t>(z) * ny + y) * nx]);
+    }
+  }
 }
 } // namespace
 
@@ -1203,6 +1197,7 @@ struct FiberRayCaster::Internals
   std::vector<std::uint8_t> LiveMask;
   std::vector<std::uint8_t> EmptyRadius; // see Frame::EmptyRadius
   bool LiveDirty = true;
+  bool EmptyRadiusDirty = true;
   SubcellGrid Subcells; // from the volume, once per data change
   bool SubcellsDirty = true;
   // Per macrocell, the subcells' must-sample bits and the epoch they were computed in.
@@ -1436,7 +1431,7 @@ double FiberRayCaster::UpdateLiveCells()
       }
     });
   }
-  ComputeEmptyRadius(in.LiveMask, this->Layout.Cells, in.EmptyRadius);
+  in.EmptyRadiusDirty = true; // the next frame computes it (not the edit: O(macrocells), serial)
   ++in.Epoch; // the subcells' must-sample bits are computed again on first use
   std::size_t live = 0;
   for (std::uint8_t bits : in.LiveMask)
@@ -1489,6 +1484,11 @@ void FiberRayCaster::Render(const View& view, const Settings& settings, const Ma
     }
     in.SubcellsDirty = false;
     ++in.Epoch;
+  }
+  if (in.EmptyRadiusDirty)
+  {
+    ComputeEmptyRadius(in.LiveMask, this->Layout.Cells, in.EmptyRadius);
+    in.EmptyRadiusDirty = false;
   }
 
   Frame f;

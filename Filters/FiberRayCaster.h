@@ -76,7 +76,8 @@ public:
     bool SkipWithinMacrocells = true;
     /// Leap over runs of dead macrocells: from a dead macrocell, straight out of the cube of
     /// dead macrocells around it (their max-norm distance to the nearest live one is computed
-    /// on each edit). The same frame; false steps through every dead macrocell, as the shader.
+    /// by the first frame after each edit). The same frame; false steps through every dead
+    /// macrocell, as the shader.
     bool LeapOverEmptySpace = true;
     Interpolation Filter = Interpolation::Linear;
     /// Interactive subsampling: trace every n-th pixel in each direction and replicate its

@@ -92,7 +92,6 @@ struct Frame
 
   // Settings.
   bool Exact = true;
-
   bool SkipEmpty = true;
   bool Leap = true; // Settings::LeapOverEmptySpace
   MarchPolicy<float> Policy;
@@ -1110,10 +1109,7 @@ void Multiply4(const double a[16], const double b[16], double out[16])
     }
   }
 }
-} // namespace
 
-namespace
-{
 /// Per macrocell, the max-norm distance (in macrocells, capped at 255) to the nearest live
 /// one: a forward and a backward raster pass over a grid padded with one dead layer, each
 /// taking the minimum over the 13 neighbours already visited plus one, which is exact for the

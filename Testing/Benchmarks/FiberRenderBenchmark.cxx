@@ -266,7 +266,7 @@ private:
 /// nudging the camera so every frame really draws. The camera alternates between two
 /// positions 0.5 degree apart and the last timed frame is at the starting one, so the depth
 /// buffer holds the frame of the current camera afterwards (read it without re-rendering,
-/// see CurrentDepthBuffer). When the warm-up frame takes longer than `slowMs`, one frame is
+/// see FiberScene::CurrentBuffer). When the warm-up frame takes longer than `slowMs`, one frame is
 /// timed (the sweeps would otherwise take hours on a software renderer).
 Timing TimeFrames(FiberScene& scene, int frames, double slowMs)
 {
@@ -379,18 +379,6 @@ double ResidentMiB()
     }
   }
   return NaN;
-}
-
-/// The window's depth buffer as it is (no re-render, unlike vtkWindowToImageFilter's default).
-vtkSmartPointer<vtkDataArray> CurrentDepthBuffer(FiberScene& scene)
-{
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(scene.Window);
-  grab->SetInputBufferTypeToZBuffer();
-  grab->ReadFrontBufferOff();
-  grab->ShouldRerenderOff();
-  grab->Update();
-  return grab->GetOutput()->GetPointData()->GetScalars();
 }
 
 //------------------------------------------------------------------------------------------
@@ -794,7 +782,8 @@ struct Suite
         r.SetTiming(timings[k]);
         mapper->SetBackend(backends[k]);
         b.Scene.Render();
-        r.Errors = CompareDepths(b.Scene.DistancesFromDepth(CurrentDepthBuffer(b.Scene)), reference, voxel);
+        r.Errors =
+          CompareDepths(b.Scene.DistancesFromDepth(b.Scene.CurrentBuffer(VTK_ZBUFFER)), reference, voxel);
         r.HasErrors = true;
         r.MacrocellBuildMs = mapper->GetLastMacrocellMilliseconds();
         this->Emit(r);
@@ -808,57 +797,56 @@ struct Suite
       }
     };
     const double defaultMinimumStep = mapper->GetMinimumStep();
+    const std::vector<double> minimumSteps =
+      this->Opt.MinimumSteps.empty() ? std::vector<double>{ defaultMinimumStep } : this->Opt.MinimumSteps;
     if (this->Opt.GuaranteedOnly)
     {
       // The guaranteed mode's accuracy at the default macrocell size, per minimum step, all
       // against one reference (a fine one is expensive).
-      for (double minimum : this->Opt.MinimumSteps.empty() ? std::vector<double>{ defaultMinimumStep }
-                                                             : this->Opt.MinimumSteps)
+      for (double minimum : minimumSteps)
       {
         mapper->SetMinimumStep(minimum);
         measure(linear, "linear", 0.25, true, true, defaultMacrocell);
       }
-      mapper->SetMinimumStep(defaultMinimumStep);
-      mapper->SetGuaranteedHits(false);
-      return;
     }
-    if (!this->Opt.MinimumSteps.empty())
+    else
     {
-      mapper->SetMinimumStep(this->Opt.MinimumSteps.front());
-    }
-    for (double segment : segments)
-    {
-      measure(linear, "linear", segment, false, true, defaultMacrocell);
-    }
-    measure(linear, "linear", 0.25, true, true, defaultMacrocell);
-    for (double segment : { segments.front(), segments[segments.size() / 2] })
-    {
-      measure(linear, "linear", segment, false, false, defaultMacrocell);
-    }
-    if (macrocells)
-    {
-      for (bool guaranteed : { false, true })
+      mapper->SetMinimumStep(minimumSteps.front());
+      for (double segment : segments)
       {
-        for (int n : { 1, 2, 4, 8 })
+        measure(linear, "linear", segment, false, true, defaultMacrocell);
+      }
+      measure(linear, "linear", 0.25, true, true, defaultMacrocell);
+      for (double segment : { segments.front(), segments[segments.size() / 2] })
+      {
+        measure(linear, "linear", segment, false, false, defaultMacrocell);
+      }
+      if (macrocells)
+      {
+        for (bool guaranteed : { false, true })
         {
-          if (n != defaultMacrocell || guaranteed)
+          for (int n : { 1, 2, 4, 8 })
           {
-            measure(linear, "linear", guaranteed ? 0.25 : 0.1, guaranteed, true, n);
+            if (n != defaultMacrocell || guaranteed)
+            {
+              measure(linear, "linear", guaranteed ? 0.25 : 0.1, guaranteed, true, n);
+            }
           }
         }
       }
-    }
-    if (bspline)
-    {
-      const std::vector<double> reference = b.Reference(step, fibersurfaces::ImageSampler::Interpolation::CubicBSpline);
-      for (double segment : segments)
+      if (bspline)
       {
-        if (segment >= 0.02)
+        const std::vector<double> reference =
+          b.Reference(step, fibersurfaces::ImageSampler::Interpolation::CubicBSpline);
+        for (double segment : segments)
         {
-          measure(reference, "bspline", segment, false, true, defaultMacrocell);
+          if (segment >= 0.02)
+          {
+            measure(reference, "bspline", segment, false, true, defaultMacrocell);
+          }
         }
+        measure(reference, "bspline", 0.25, true, true, defaultMacrocell);
       }
-      measure(reference, "bspline", 0.25, true, true, defaultMacrocell);
     }
     // Leave the mapper at its defaults.
     mapper->SetMinimumStep(defaultMinimumStep);

@@ -101,25 +101,14 @@ TimedFrame RenderOn(FiberScene& scene, int backend, int threads = 2)
 /// The window's depth buffer as distances along the pixels' rays.
 std::vector<double> RenderedDistances(FiberScene& scene)
 {
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(scene.Window);
-  grab->ReadFrontBufferOff();
-  grab->ShouldRerenderOff();
-  grab->SetInputBufferTypeToZBuffer();
-  grab->Update();
-  return scene.DistancesFromDepth(grab->GetOutput()->GetPointData()->GetScalars());
+  return scene.DistancesFromDepth(scene.CurrentBuffer(VTK_ZBUFFER));
 }
 
 /// The window's colour buffer (RGB, 8 bits) as it is.
 std::vector<unsigned char> ColourBuffer(FiberScene& scene)
 {
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(scene.Window);
-  grab->ReadFrontBufferOff();
-  grab->ShouldRerenderOff();
-  grab->SetInputBufferTypeToRGB();
-  grab->Update();
-  vtkUnsignedCharArray* rgb = vtkUnsignedCharArray::SafeDownCast(grab->GetOutput()->GetPointData()->GetScalars());
+  const vtkSmartPointer<vtkDataArray> buffer = scene.CurrentBuffer(VTK_RGB); // keeps it alive
+  vtkUnsignedCharArray* rgb = vtkUnsignedCharArray::SafeDownCast(buffer);
   return std::vector<unsigned char>(rgb->GetPointer(0), rgb->GetPointer(0) + 3 * rgb->GetNumberOfTuples());
 }
 

@@ -48,25 +48,24 @@ class SceneDepth:
         self.depth = numpy_support.vtk_to_numpy(values).reshape(SIZE, SIZE).copy()
 
 
-def colour(view):
+def window_buffer(view, kind):
+    """The view's window buffer as it is (no re-render): kind 'RGB' or 'ZBuffer'."""
     grab = vtkWindowToImageFilter()
     grab.SetInput(view.GetRenderWindow())
     grab.ReadFrontBufferOff()
     grab.ShouldRerenderOff()
-    grab.SetInputBufferTypeToRGB()
+    getattr(grab, 'SetInputBufferTypeTo' + kind)()
     grab.Update()
-    rgb = numpy_support.vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars())
+    return numpy_support.vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars())
+
+
+def colour(view):
+    rgb = window_buffer(view, 'RGB')
     return (np.abs(rgb.reshape(SIZE, SIZE, 3).astype(float) - BACKGROUND) > 1.5).any(axis=2)
 
 
 def final_depth(view):
-    grab = vtkWindowToImageFilter()
-    grab.SetInput(view.GetRenderWindow())
-    grab.ReadFrontBufferOff()
-    grab.ShouldRerenderOff()
-    grab.SetInputBufferTypeToZBuffer()
-    grab.Update()
-    return numpy_support.vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars()).reshape(SIZE, SIZE)
+    return window_buffer(view, 'ZBuffer').reshape(SIZE, SIZE)
 
 
 def subsampling_factor(mapper):

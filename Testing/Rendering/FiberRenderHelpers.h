@@ -114,6 +114,20 @@ struct FiberScene
     return this->DistancesFromDepth(grab->GetOutput()->GetPointData()->GetScalars());
   }
 
+  /// The window's buffer as it is, without rendering again (vtkWindowToImageFilter renders
+  /// first by default): VTK_RGB (unsigned char, 3 per pixel) or VTK_ZBUFFER (window depths),
+  /// rows from the bottom.
+  vtkSmartPointer<vtkDataArray> CurrentBuffer(int bufferType)
+  {
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(this->Window);
+    grab->SetInputBufferType(bufferType);
+    grab->ReadFrontBufferOff();
+    grab->ShouldRerenderOff();
+    grab->Update();
+    return grab->GetOutput()->GetPointData()->GetScalars();
+  }
+
   /// Per pixel, the distance along the pixel's ray to the point of window depth z (one value
   /// per pixel, rows from the bottom; 1 or NaN: nothing there, +inf).
   std::vector<double> DistancesFromDepth(vtkDataArray* z)

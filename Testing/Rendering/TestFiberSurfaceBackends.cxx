@@ -27,12 +27,7 @@ Frame Draw(FiberScene& scene, int backend)
   EXPECT_EQ(scene.Mapper->GetLastBackend(), backend);
   Frame f;
   f.Distance = scene.RenderedDistances(); // renders again, on the same backend
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(scene.Window);
-  grab->ReadFrontBufferOff();
-  grab->ShouldRerenderOff();
-  grab->Update();
-  vtkDataArray* rgb = grab->GetOutput()->GetPointData()->GetScalars();
+  const vtkSmartPointer<vtkDataArray> rgb = scene.CurrentBuffer(VTK_RGB);
   for (vtkIdType i = 0; i < rgb->GetNumberOfTuples(); ++i)
   {
     for (int c = 0; c < 3; ++c)

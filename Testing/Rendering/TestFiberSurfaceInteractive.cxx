@@ -27,13 +27,7 @@ Frame Grab(FiberScene& scene)
 {
   Frame f;
   f.Distance = scene.RenderedDistances();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(scene.Window);
-  grab->ReadFrontBufferOff();
-  grab->SetInputBufferTypeToRGB();
-  grab->ShouldRerenderOff();
-  grab->Update();
-  vtkDataArray* rgb = grab->GetOutput()->GetPointData()->GetScalars();
+  const vtkSmartPointer<vtkDataArray> rgb = scene.CurrentBuffer(VTK_RGB);
   double background[3];
   scene.Renderer->GetBackground(background);
   for (vtkIdType i = 0; i < rgb->GetNumberOfTuples(); ++i)

@@ -115,11 +115,7 @@ TEST(FiberSurfaceRendering, SceneLightsShadeTheSurface)
     light->SetFocalPoint(0, 0, 0);
     scene.Renderer->AddLight(light);
     scene.Render();
-    vtkNew<vtkWindowToImageFilter> grab;
-    grab->SetInput(scene.Window);
-    grab->ReadFrontBufferOff();
-    grab->Update();
-    vtkDataArray* rgb = grab->GetOutput()->GetPointData()->GetScalars();
+    const vtkSmartPointer<vtkDataArray> rgb = scene.CurrentBuffer(VTK_RGB);
     double sums[2] = { 0, 0 };
     for (int j = 0; j < 160; ++j)
       for (int i = 0; i < 160; ++i)
@@ -366,12 +362,7 @@ TEST(FiberSurfaceRendering, ColorByAPointArrayThroughTheLookupTable)
   EXPECT_TRUE(scene.Mapper->GetLastColorByArray());
   scene.SavePNG(std::string(FIBERSURFACES_TEMPORARY_DIR) + "/FiberColorByF2.png");
   const std::vector<double> distances = scene.RenderedDistances();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(scene.Window);
-  grab->ReadFrontBufferOff();
-  grab->ShouldRerenderOff();
-  grab->Update();
-  vtkDataArray* rgb = grab->GetOutput()->GetPointData()->GetScalars();
+  const vtkSmartPointer<vtkDataArray> rgb = scene.CurrentBuffer(VTK_RGB);
   const fibersurfaces::TracerCamera camera = scene.TracerCamera();
   std::size_t checked = 0, agreeing = 0;
   for (int j = 0; j < 240; ++j)

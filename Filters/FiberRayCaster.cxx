@@ -279,7 +279,9 @@ struct Frame
         const __m128 straddles =
           _mm_xor_ps(_mm_cmple_ps(ay, py), _mm_cmple_ps(_mm_load_ps(chunk->By), py));
         const __m128 x = _mm_add_ps(ax, _mm_div_ps(_mm_mul_ps(_mm_sub_ps(py, ay), ex), ey));
-        crossings += __builtin_popcount(static_cast<unsigned>(_mm_movemask_ps(_mm_and_ps(straddles, _mm_cmpgt_ps(x, px)))));
+        // Bits set in a 4-bit mask (a table: without -mpopcnt the builtin is a library call).
+        static const int bitsSet[16] = { 0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4 };
+        crossings += bitsSet[_mm_movemask_ps(_mm_and_ps(straddles, _mm_cmpgt_ps(x, px)))];
       }
     }
     best = _mm_min_ps(best, _mm_movehl_ps(best, best));
@@ -436,7 +438,7 @@ struct Frame
     std::size_t offset[3][4];
     for (int a = 0; a < 3; ++a)
     {
-      const float i = std::floor(q[a]);
+      const float i = Floor(q[a]);
       const float t = q[a] - i;
       const float t2 = t * t;
       const float t3 = t2 * t;
@@ -837,16 +839,18 @@ void TraverseMacrocells(const Frame& f, March& march, const float q0[3], const f
     inv[a] = 1.0f / safe;
     step[a] = safe > 0.0f ? 1 : -1;
     face[a] = safe > 0.0f ? 1.0f : 0.0f; // the exit face of a cell: its index plus this
-    index[a] = static_cast<int>(std::min(std::max(std::floor((q0[a] + tStart * dir[a]) / n), 0.0f),
+    index[a] = static_cast<int>(std::min(std::max(Floor((q0[a] + tStart * dir[a]) / n), 0.0f),
       static_cast<float>(f.Cells[a] - 1)));
   }
   auto exitTime = [&](int a, int at) { return ((static_cast<float>(at) + face[a]) * n - q0[a]) * inv[a]; };
   std::ptrdiff_t m = index[0] + stride[1] * index[1] + stride[2] * index[2];
   float tIn = tStart;
   SubcellCarry carry;
+  // The exit times of the current macrocell; a step changes only its axis's.
+  float exits[3] = { exitTime(0, index[0]), exitTime(1, index[1]), exitTime(2, index[2]) };
   for (int i = 0; i < 100000; ++i)
   {
-    const float tx = exitTime(0, index[0]), ty = exitTime(1, index[1]), tz = exitTime(2, index[2]);
+    const float tx = exits[0], ty = exits[1], tz = exits[2];
     const float tOut = std::min(std::min(tx, ty), std::min(tz, tEnd));
     if (!f.SkipEmpty || f.LiveMask[m] != 0)
     {
@@ -896,7 +900,7 @@ void TraverseMacrocells(const Frame& f, March& march, const float q0[3], const f
             index[a] = far[a] + step[a];
             continue;
           }
-          const float x = std::floor((q0[a] + tLeave * dir[a]) / n);
+          const float x = Floor((q0[a] + tLeave * dir[a]) / n);
           const int lo = std::min(index[a], far[a]), hi = std::max(index[a], far[a]);
           index[a] = std::min(std::max(static_cast<int>(std::min(std::max(x, -1.0f), 1e9f)), lo), hi);
         }
@@ -906,6 +910,10 @@ void TraverseMacrocells(const Frame& f, March& march, const float q0[3], const f
         }
         m = index[0] + stride[1] * index[1] + stride[2] * index[2];
         tIn = std::max(tIn, tLeave);
+        for (int a = 0; a < 3; ++a)
+        {
+          exits[a] = exitTime(a, index[a]);
+        }
         continue;
       }
     }
@@ -921,6 +929,7 @@ void TraverseMacrocells(const Frame& f, March& march, const float q0[3], const f
     {
       break;
     }
+    exits[axis] = exitTime(axis, index[axis]);
   }
   march.Finish(tEnd);
 }

@@ -57,6 +57,10 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace fibersurfaces
 {
@@ -89,6 +93,23 @@ struct MarchPolicy
   /// sign only there).
   Real DistanceSlope = Real(1.41421356);
 };
+
+/// std::floor, without the library call that baseline x86-64 (no SSE4.1 round) makes of it
+/// for float: the truncation, less 1 where it rounded up; the same value for every float
+/// (zero's sign aside), std::floor itself beyond 2^23 (already integral) and for NaN.
+template <typename Real>
+inline Real Floor(Real x)
+{
+  if constexpr (std::is_same<Real, float>::value)
+  {
+    if (std::abs(x) < 8388608.0f)
+    {
+      const float truncated = static_cast<float>(static_cast<int>(x));
+      return truncated > x ? truncated - 1.0f : truncated;
+    }
+  }
+  return std::floor(x);
+}
 
 template <typename Model, typename Compositor>
 class RayMarch
@@ -160,7 +181,7 @@ public:
   /// computes it for the stretch that starts at a.
   Real FirstGridIndexAfter(Real a) const
   {
-    return std::floor((a - this->GridOrigin) / this->Policy.Segment) + Real(1);
+    return Floor((a - this->GridOrigin) / this->Policy.Segment) + Real(1);
   }
 
   /// Fixed steps: where grid sample k is.
@@ -212,7 +233,7 @@ public:
         {
           // The last grid sample at or before the limit, tested with the loop's own
           // expression so that rounding never skips the last grid sample at or before b.
-          Real last = std::floor((limit - this->GridOrigin) / segment);
+          Real last = Floor((limit - this->GridOrigin) / segment);
           while (last > k && this->GridOrigin + last * segment > limit)
           {
             last -= Real(1);
@@ -279,6 +300,9 @@ public:
 private:
   static Real Mix(Real a, Real b, Real w) { return a * (Real(1) - w) + b * w; }
 
+  /// Float and 4 polygons: MayCross tests the first Polygons lanes at once.
+  static constexpr bool FourFloatLanes = std::is_same<Real, float>::value && Capacity == 4;
+
   /// The smallest |d| of the previous sample.
   Real Nearest() const
   {
@@ -298,6 +322,16 @@ private:
     {
       return true;
     }
+#if defined(__SSE2__)
+    if constexpr (FourFloatLanes)
+    {
+      // The lanes' d < 0 (not their sign bits: -0 is not negative) in one compare each.
+      const __m128 zero = _mm_setzero_ps();
+      const int before = _mm_movemask_ps(_mm_cmplt_ps(_mm_loadu_ps(this->PreviousD), zero));
+      const int after = _mm_movemask_ps(_mm_cmplt_ps(_mm_loadu_ps(d1), zero));
+      return ((before ^ after) & ((1 << this->Polygons) - 1)) != 0;
+    }
+#endif
     bool change = false;
     for (int p = 0; p < this->Polygons; ++p)
     {

@@ -3,11 +3,12 @@
 // closed forms and against the double-precision reference tracer on the same sampled data
 // (trilinear and cubic B-spline), with open polylines, translucent polygons, no-data regions,
 // the hard cases of the GPU tests, and the invariants of its implementation (skipping on or
-// off, 1 or 2 threads, pixel strides, opaque-geometry termination). Each accuracy test prints
-// the DESIGN.md section 5 measures.
+// off, 1 or 2 threads, pixel strides, opaque-geometry termination, the march's float Floor).
+// Each accuracy test prints the DESIGN.md section 5 measures.
 #include "FiberCasterScene.h"
 #include "FiberClosedForms.h"
 #include "FiberDepthErrors.h"
+#include "FiberRayMarch.h"
 #include "FiberTestVolumes.h"
 
 #include "vtkDoubleArray.h"
@@ -19,6 +20,7 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
+#include <limits>
 #include <string>
 
 namespace fs = fibersurfaces;
@@ -842,4 +844,26 @@ TEST(FiberRayCaster, NothingToDrawGivesAnEmptyFrame)
   scene.Polygons->RemoveAllPolygons();
   scene.Prepare();
   EXPECT_EQ(HitCount(scene.Render()), 0u);
+}
+
+TEST(FiberRayMarch, FloorIsStdFloor)
+{
+  // The march's float Floor (no library call) gives std::floor's value: integers, halves,
+  // values just off integers, tiny and huge magnitudes, infinities and NaN.
+  std::vector<float> values = { 0.0f, -0.0f, 0.5f, -0.5f, 1.0f, -1.0f, 1e-30f, -1e-30f, 2.999999f, -2.000001f,
+    8388607.5f, -8388607.5f, 8388608.0f, -8388608.0f, 16777217.0f, -3e9f, 3e38f,
+    std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity() };
+  for (int i = -2000; i <= 2000; ++i)
+  {
+    const float x = 0.37f * static_cast<float>(i);
+    values.push_back(x);
+    values.push_back(std::nextafter(std::round(x), 1e30f));
+    values.push_back(std::nextafter(std::round(x), -1e30f));
+  }
+  for (const float x : values)
+  {
+    EXPECT_EQ(fs::Floor(x), std::floor(x)) << x;
+  }
+  EXPECT_TRUE(std::isnan(fs::Floor(std::numeric_limits<float>::quiet_NaN())));
+  EXPECT_EQ(fs::Floor(-2.5), -3.0); // double: std::floor itself
 }

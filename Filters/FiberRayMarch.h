@@ -147,7 +147,9 @@ public:
       // No step of |d| / (slope speed) can jump over a sign change: d changes by at most
       // DistanceSlope per unit of range-space distance (sqrt(2) for a bilinear distance-field
       // lookup, 1 for lower bounds on the distance), and u by at most speed per unit of t.
-      const Real perDistance = Real(1) / this->Policy.DistanceSlope;
+      // The step per unit of distance, once per stretch: each step waits for the sample before
+      // it, so a multiplication there instead of a division shortens the whole chain.
+      const Real perDistance = speed > Real(0) ? Real(1) / (this->Policy.DistanceSlope * speed) : Real(0);
       Real t = a;
       for (int i = 0; i < 1000000 && !this->Finished && t < b; ++i)
       {
@@ -156,7 +158,7 @@ public:
         {
           // Never below 2-4 float ulps of t either (as the shader), so that t always moves on.
           step = speed > Real(0)
-            ? std::max(std::max(this->Nearest() * perDistance / speed, this->Policy.MinimumStep),
+            ? std::max(std::max(this->Nearest() * perDistance, this->Policy.MinimumStep),
                 Real(2.4e-7) * std::abs(t))
             : (b - t);
         }

@@ -148,8 +148,11 @@ public:
       // DistanceSlope per unit of range-space distance (sqrt(2) for a bilinear distance-field
       // lookup, 1 for lower bounds on the distance), and u by at most speed per unit of t.
       // The step per unit of distance, once per stretch: each step waits for the sample before
-      // it, so a multiplication there instead of a division shortens the whole chain.
-      const Real perDistance = speed > Real(0) ? Real(1) / (this->Policy.DistanceSlope * speed) : Real(0);
+      // it, so a multiplication there instead of a division shortens the whole chain. Finite
+      // even for a vanishing speed, so that a zero distance still steps by the minimum.
+      const Real perDistance = speed > Real(0)
+        ? std::min(Real(1) / (this->Policy.DistanceSlope * speed), std::numeric_limits<Real>::max())
+        : Real(0);
       Real t = a;
       for (int i = 0; i < 1000000 && !this->Finished && t < b; ++i)
       {

@@ -867,3 +867,50 @@ TEST(FiberRayMarch, FloorIsStdFloor)
   EXPECT_TRUE(std::isnan(fs::Floor(std::numeric_limits<float>::quiet_NaN())));
   EXPECT_EQ(fs::Floor(-2.5), -3.0); // double: std::floor itself
 }
+
+namespace
+{
+/// A range model whose every sample lies on the boundary of its one closed polygon.
+struct OnTheBoundary
+{
+  using Real = float;
+  static constexpr int MaximumNumberOfPolygons = 1;
+  mutable std::vector<float> Times;
+  int NumberOfPolygons() const { return 1; }
+  bool Closed(int) const { return true; }
+  bool Sample(float t, float u[2], float d[]) const
+  {
+    this->Times.push_back(t);
+    u[0] = u[1] = 0.5f;
+    d[0] = 0.0f;
+    return true;
+  }
+  float Chord(int, const float*, const float*, int*) const { return -1.0f; }
+  float Side(int, int, const float*) const { return 0.0f; }
+  float BoundaryValue(int, int, float) const { return 0.0f; }
+};
+struct NeverDone
+{
+  bool Composite(const fs::MarchHit<float>&) { return false; }
+};
+} // namespace
+
+TEST(FiberRayMarch, GuaranteedStepsSurviveAVanishingSpeedBound)
+{
+  // A sample on the boundary (distance 0) under a speed bound so small that 1 / (slope speed)
+  // overflows float: the steps must still be the minimum step, every one at a finite t.
+  OnTheBoundary model;
+  NeverDone sink;
+  fs::MarchPolicy<float> policy;
+  policy.Guaranteed = true;
+  policy.MinimumStep = 0.01f;
+  fs::RayMarch<OnTheBoundary, NeverDone> march(model, sink, policy, 0.0f);
+  march.March(0.0f, 1.0f, 1e-44f);
+  ASSERT_GE(model.Times.size(), 100u);
+  EXPECT_LE(model.Times.size(), 102u);
+  for (const float t : model.Times)
+  {
+    ASSERT_TRUE(std::isfinite(t));
+  }
+  EXPECT_EQ(model.Times.back(), 1.0f);
+}

@@ -103,15 +103,12 @@ struct FiberScene
   }
 
   /// Per pixel, the distance along the pixel's ray to the rendered surface (+inf: nothing),
-  /// from the depth buffer.
+  /// from the depth buffer of a frame rendered again (as vtkWindowToImageFilter does by
+  /// default: the window renders, the clipping range stays).
   std::vector<double> RenderedDistances()
   {
-    vtkNew<vtkWindowToImageFilter> grab;
-    grab->SetInput(this->Window);
-    grab->SetInputBufferTypeToZBuffer();
-    grab->ReadFrontBufferOff();
-    grab->Update();
-    return this->DistancesFromDepth(grab->GetOutput()->GetPointData()->GetScalars());
+    this->Window->Render();
+    return this->DistancesFromDepth(this->CurrentBuffer(VTK_ZBUFFER));
   }
 
   /// The window's buffer as it is, without rendering again (vtkWindowToImageFilter renders

@@ -27,20 +27,11 @@ struct Coverage
   std::size_t DepthWithoutColour = 0; // depth < 1, background colour
 };
 
+/// Colour and depth of the frame the window holds (both of one frame, not rendered again).
 Coverage MeasureCoverage(FiberScene& scene)
 {
-  vtkNew<vtkWindowToImageFilter> colourGrab;
-  colourGrab->SetInput(scene.Window);
-  colourGrab->ReadFrontBufferOff();
-  colourGrab->SetInputBufferTypeToRGB();
-  colourGrab->Update();
-  vtkNew<vtkWindowToImageFilter> depthGrab;
-  depthGrab->SetInput(scene.Window);
-  depthGrab->ReadFrontBufferOff();
-  depthGrab->SetInputBufferTypeToZBuffer();
-  depthGrab->Update();
-  vtkDataArray* colour = colourGrab->GetOutput()->GetPointData()->GetScalars();
-  vtkDataArray* depth = depthGrab->GetOutput()->GetPointData()->GetScalars();
+  const vtkSmartPointer<vtkDataArray> colour = scene.CurrentBuffer(VTK_RGB);
+  const vtkSmartPointer<vtkDataArray> depth = scene.CurrentBuffer(VTK_ZBUFFER);
   double background[3];
   scene.Renderer->GetBackground(background);
   Coverage c;

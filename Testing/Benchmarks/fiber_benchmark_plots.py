@@ -179,14 +179,19 @@ def missed_vs_segment(records, path, method="fiber_mapper"):
     plt.close(fig)
 
 
+def edit_rows_by_method(records):
+    """Per fiber method with edit rows: the method and its edit rows, by volume size."""
+    for method in FIBER_METHODS:
+        edits = sorted((r for r in records if r["section"] == "edit" and r["method"] == method), key=voxels)
+        if edits:
+            yield method, edits
+
+
 def edit_latency(records, path):
     if not any(r["section"] == "edit" for r in records):
         return
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
-    for method in ("fiber_mapper", "fiber_cpu"):
-        edits = sorted((r for r in records if r["section"] == "edit" and r["method"] == method), key=voxels)
-        if not edits:
-            continue
+    for method, edits in edit_rows_by_method(records):
         name = METHODS[method][0]
         ax.plot([voxels(r) for r in edits], [r["edit_ms"] for r in edits], marker="o",
                 label="%s: CPU work per edit" % name)
@@ -213,10 +218,7 @@ def frame_vs_voxels(records, path):
         return
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     first = True
-    for method in ("fiber_mapper", "fiber_cpu"):
-        edits = sorted((r for r in records if r["section"] == "edit" and r["method"] == method), key=voxels)
-        if not edits:
-            continue
+    for method, edits in edit_rows_by_method(records):
         xs = [voxels(r) for r in edits]
         ax.errorbar(xs, [r["ms_median"] for r in edits],
                     yerr=[[r["ms_median"] - r["ms_min"] for r in edits], [r["ms_max"] - r["ms_median"] for r in edits]],

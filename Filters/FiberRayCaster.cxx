@@ -39,6 +39,12 @@ float Mix(float a, float b, float w)
   return a * (1.0f - w) + b * w;
 }
 
+/// The DDAs' next axis: the one whose crossing time comes first (x before y before z on ties).
+int FirstCrossingAxis(float tx, float ty, float tz)
+{
+  return (tx <= ty && tx <= tz) ? 0 : (ty <= tz ? 1 : 2);
+}
+
 /// Four segments of a drawn polygon, by component, for the exact distance: segment i runs
 /// from a_i to b_i, e_i = b_i - a_i, Len2 = |e_i|^2 (as SegmentDistanceSquared and
 /// RayCrossesSegment compute them). Unused slots lie far away, horizontal, and never count.
@@ -792,7 +798,7 @@ void MarchSubcells(const Frame& f, March& march, std::size_t m, const float cell
       {
         break;
       }
-      const int axis = (tNext[0] <= tNext[1] && tNext[0] <= tNext[2]) ? 0 : (tNext[1] <= tNext[2] ? 1 : 2);
+      const int axis = FirstCrossingAxis(tNext[0], tNext[1], tNext[2]);
       sub[axis] += step[axis];
       tNext[axis] += tDelta[axis];
       t = exit;
@@ -887,7 +893,7 @@ void TraverseMacrocells(const Frame& f, March& march, const float q0[3], const f
           far[a] = index[a] + step[a] * radius;
           tFar[a] = exitTime(a, far[a]);
         }
-        const int axis = (tFar[0] <= tFar[1] && tFar[0] <= tFar[2]) ? 0 : (tFar[1] <= tFar[2] ? 1 : 2);
+        const int axis = FirstCrossingAxis(tFar[0], tFar[1], tFar[2]);
         const float tLeave = tFar[axis];
         if (tLeave >= tEnd)
         {
@@ -921,7 +927,7 @@ void TraverseMacrocells(const Frame& f, March& march, const float q0[3], const f
     {
       break;
     }
-    const int axis = (tx <= ty && tx <= tz) ? 0 : (ty <= tz ? 1 : 2);
+    const int axis = FirstCrossingAxis(tx, ty, tz);
     index[axis] += step[axis];
     m += step[axis] * stride[axis];
     tIn = tOut;

@@ -54,9 +54,15 @@ FIBERSURFACESFILTERS_EXPORT void ComputeMacrocellRanges(
   const double* pair, const MacrocellLayout& layout, double* out);
 /**
  * Per macrocell, a bound G on how fast the range point u = (f1, f2) can move along any unit
- * direction in index space (range units per voxel): for the trilinear interpolant,
- * |du/ds| <= sqrt(sum over fields and axes of (largest edge difference in the macrocell)^2),
- * because each partial derivative inside a cell interpolates that axis's edge differences.
+ * direction s in index space (range units per voxel). Inside a cell of the trilinear
+ * interpolant, d f_c / d x_a interpolates the cell's 4 edge differences along a, so it is at
+ * most their largest, E_ca; then |du/ds|^2 = sum_c (grad f_c . s)^2 <= sum_c (E_c . |s|)^2, at
+ * most the largest eigenvalue of E_1 E_1^T + E_2 E_2^T (a 2x2 Gram matrix's). G is the largest
+ * such bound over the macrocell's cells. It is never above sqrt(sum_c,a E_ca^2) with E taken
+ * over the whole macrocell, and up to sqrt(2) times below it where the fields' gradients are
+ * orthogonal or the steep cells of one field are not the other's (fewer guaranteed steps and
+ * longer distance skips). With a halo (the cubic B-spline, whose derivatives inside a cell mix
+ * the edges around it), E is taken over the whole macrocell, halo included.
  * A 1-Lipschitz distance d in range space can then change by at most G per voxel, so a step
  * of |d| / G never jumps over a boundary crossing (the guaranteed-hit mode). `out` receives
  * NumberOfMacrocells() values; `pair` is as for ComputeMacrocellRanges.

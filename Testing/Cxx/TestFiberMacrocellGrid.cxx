@@ -277,9 +277,11 @@ TEST(MacrocellGrid, SpeedBoundHoldsForTrilinearMotionInAnyDirection)
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::normal_distribution<double> gauss(0.0, 1.0);
+  // The halo (the cubic B-spline's layout) bounds over more cells, so the trilinear motion too.
+  for (const int halo : { 0, 1 })
   for (int n : { 1, 2, 3 })
   {
-    const auto layout = fs::MacrocellLayout::Make(dims, n);
+    const auto layout = fs::MacrocellLayout::Make(dims, n, halo);
     std::vector<float> bound(layout.NumberOfMacrocells());
     fs::ComputeMacrocellSpeedBounds(pair.data(), layout, bound.data());
     double tightest = 0.0;
@@ -312,10 +314,62 @@ TEST(MacrocellGrid, SpeedBoundHoldsForTrilinearMotionInAnyDirection)
       const double du2 = Trilinear(pair, dims, q, 1) - Trilinear(pair, dims, p, 1);
       const double speed = std::hypot(du1, du2) / step;
       const float g = bound[(static_cast<std::size_t>(m[2]) * layout.Cells[1] + m[1]) * layout.Cells[0] + m[0]];
-      ASSERT_LE(speed, g * (1 + 1e-6)) << "macrocell size " << n;
+      ASSERT_LE(speed, g * (1 + 1e-6)) << "macrocell size " << n << ", halo " << halo;
       tightest = std::max(tightest, speed / g);
     }
     // The bound is not vacuous: some motion comes within a factor 3 of it.
-    EXPECT_GT(tightest, 0.33) << "macrocell size " << n;
+    EXPECT_GT(tightest, 0.33) << "macrocell size " << n << ", halo " << halo;
   }
+}
+
+// u = (x, y) moves at hypot(s_x, s_y) <= 1 along a unit direction s, 1 in the xy plane; a sum
+// of the squared per-axis slopes of both fields would say sqrt(2).
+TEST(MacrocellGrid, SpeedBoundIsExactForOrthogonalLinearFields)
+{
+  const int dims[3] = { 9, 7, 6 };
+  std::vector<float> pair(2 * dims[0] * dims[1] * dims[2]);
+  for (int k = 0; k < dims[2]; ++k)
+    for (int j = 0; j < dims[1]; ++j)
+      for (int i = 0; i < dims[0]; ++i)
+      {
+        const std::size_t id = (static_cast<std::size_t>(k) * dims[1] + j) * dims[0] + i;
+        pair[2 * id] = static_cast<float>(i);
+        pair[2 * id + 1] = static_cast<float>(j);
+      }
+  for (const int halo : { 0, 1 })
+  for (int n : { 1, 2, 4 })
+  {
+    const auto layout = fs::MacrocellLayout::Make(dims, n, halo);
+    std::vector<float> bound(layout.NumberOfMacrocells());
+    fs::ComputeMacrocellSpeedBounds(pair.data(), layout, bound.data());
+    for (float g : bound)
+    {
+      EXPECT_GE(g, 1.0f);
+      EXPECT_LE(g, 1.0f + 1e-6f) << "macrocell size " << n << ", halo " << halo;
+    }
+  }
+}
+
+// One macrocell of three cells in a row (a flat z axis): f1 rises by 1 across the first cell
+// only, f2 = x' y' (local coordinates) in the last cell only, whose gradient (y', x') reaches
+// sqrt(2) at its far corner. Trilinear bounds are the cells' own, so the bound is sqrt(2); per-axis
+// maxima over the macrocell would mix the two cells' slopes (their Gram bound is 1.618, their sum
+// of squares sqrt(3)).
+TEST(MacrocellGrid, SpeedBoundTakesEachCellsOwnSlopes)
+{
+  const int dims[3] = { 4, 2, 1 };
+  const float f1[4] = { 0, 1, 1, 1 };
+  std::vector<float> pair(2 * 8);
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 4; ++i)
+    {
+      pair[2 * (j * 4 + i)] = f1[i];
+      pair[2 * (j * 4 + i) + 1] = (i == 3 && j == 1) ? 1.0f : 0.0f;
+    }
+  const auto layout = fs::MacrocellLayout::Make(dims, 3);
+  ASSERT_EQ(layout.NumberOfMacrocells(), 1u);
+  float bound = 0.0f;
+  fs::ComputeMacrocellSpeedBounds(pair.data(), layout, &bound);
+  EXPECT_GE(bound, std::sqrt(2.0f));
+  EXPECT_LE(bound, std::sqrt(2.0f) * (1.0f + 1e-6f));
 }

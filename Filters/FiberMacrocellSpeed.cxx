@@ -126,25 +126,31 @@ double LargestCellEigenvalue(const PairGrid& grid, const Span span[3], std::vect
     {
       const float* v = grid.At(span[0].Lo, span[1].Lo + j, k);
       const float* w = grid.At(span[0].Lo, span[1].Lo + j, k1);
+      const std::size_t row = static_cast<std::size_t>(j) * cx;
+      const float* nearX[2] = { layers[near][0][0].data() + row, layers[near][0][1].data() + row };
+      const float* nearY[2] = { layers[near][1][0].data() + row, layers[near][1][1].data() + row };
+      const float* farLayerX[2] = { layers[1 - near][0][0].data() + row, layers[1 - near][0][1].data() + row };
+      const float* farLayerY[2] = { layers[1 - near][1][0].data() + row, layers[1 - near][1][1].data() + row };
       for (int i = 0; i < cx; ++i, v += 2, w += 2)
       {
-        const std::size_t id = static_cast<std::size_t>(j) * cx + i;
-        double e[2][3];
+        float e[2][3];
         for (int c = 0; c < 2; ++c)
         {
-          e[c][0] = std::max(layers[near][0][c][id], layers[1 - near][0][c][id]);
-          e[c][1] = std::max(layers[near][1][c][id], layers[1 - near][1][c][id]);
+          e[c][0] = std::max(nearX[c][i], farLayerX[c][i]);
+          e[c][1] = std::max(nearY[c][i], farLayerY[c][i]);
           float z = Fold(0.0f, w[c], v[c]);
           z = Fold(z, w[farX + c], v[farX + c]);
           z = Fold(z, w[farY + c], v[farY + c]);
           e[c][2] = Fold(z, w[farY + farX + c], v[farY + farX + c]);
         }
-        // The trace bounds the eigenvalue: most cells need no square root.
-        const double trace = e[0][0] * e[0][0] + e[0][1] * e[0][1] + e[0][2] * e[0][2] +
+        // The trace bounds the eigenvalue, so most cells need no square root; in float, with
+        // a margin over its rounding, only to pass over those.
+        const float trace = e[0][0] * e[0][0] + e[0][1] * e[0][1] + e[0][2] * e[0][2] +
           e[1][0] * e[1][0] + e[1][1] * e[1][1] + e[1][2] * e[1][2];
-        if (trace > largest)
+        if (static_cast<double>(trace) * (1.0 + 1e-5) > largest)
         {
-          largest = std::max(largest, LargestEigenvalue(e));
+          const double exact[2][3] = { { e[0][0], e[0][1], e[0][2] }, { e[1][0], e[1][1], e[1][2] } };
+          largest = std::max(largest, LargestEigenvalue(exact));
         }
       }
     }

@@ -98,12 +98,6 @@ TimedFrame RenderOn(FiberScene& scene, int backend, int threads = 2)
   return frame;
 }
 
-/// The window's depth buffer as distances along the pixels' rays.
-std::vector<double> RenderedDistances(FiberScene& scene)
-{
-  return scene.DistancesFromDepth(scene.CurrentBuffer(VTK_ZBUFFER));
-}
-
 /// The window's colour buffer (RGB, 8 bits) as it is.
 std::vector<unsigned char> ColourBuffer(FiberScene& scene)
 {
@@ -311,10 +305,10 @@ int main(int argc, char* argv[])
         {
           scene.Mapper->SetManualTrilinear(manual);
           RenderOn(scene, vtkFiberSurfaceVolumeMapper::BACKEND_GPU);
-          const std::vector<double> gpu = RenderedDistances(scene);
+          const std::vector<double> gpu = scene.CurrentDistances();
           const std::vector<unsigned char> gpuRgb = ColourBuffer(scene);
           RenderOn(scene, vtkFiberSurfaceVolumeMapper::BACKEND_CPU);
-          const std::vector<double> cpu = RenderedDistances(scene);
+          const std::vector<double> cpu = scene.CurrentDistances();
           const std::vector<unsigned char> cpuRgb = ColourBuffer(scene);
           const std::string name =
             std::string(spec.Name) + ", " + row.Mode + (manual ? ", manual trilinear" : ", hardware trilinear");

@@ -782,8 +782,7 @@ struct Suite
         r.SetTiming(timings[k]);
         mapper->SetBackend(backends[k]);
         b.Scene.Render();
-        r.Errors =
-          CompareDepths(b.Scene.DistancesFromDepth(b.Scene.CurrentBuffer(VTK_ZBUFFER)), reference, voxel);
+        r.Errors = CompareDepths(b.Scene.CurrentDistances(), reference, voxel);
         r.HasErrors = true;
         r.MacrocellBuildMs = mapper->GetLastMacrocellMilliseconds();
         this->Emit(r);

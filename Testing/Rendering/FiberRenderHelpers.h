@@ -108,8 +108,11 @@ struct FiberScene
   std::vector<double> RenderedDistances()
   {
     this->Window->Render();
-    return this->DistancesFromDepth(this->CurrentBuffer(VTK_ZBUFFER));
+    return this->CurrentDistances();
   }
+
+  /// The same distances from the depth buffer as it is, without rendering again.
+  std::vector<double> CurrentDistances() { return this->DistancesFromDepth(this->CurrentBuffer(VTK_ZBUFFER)); }
 
   /// The window's buffer as it is, without rendering again (vtkWindowToImageFilter renders
   /// first by default): VTK_RGB (unsigned char, 3 per pixel) or VTK_ZBUFFER (window depths),

@@ -169,6 +169,13 @@ std::string CheckFieldArray(const FieldArraysInfo& info, const std::string& name
       " components; fiber surfaces need single-component point arrays (extract one component "
       "or the magnitude first, e.g. with the Calculator)";
   }
+  if (info.Points >= 0 && array->Tuples >= 0 && array->Tuples != info.Points)
+  {
+    return "point array '" + name + "' holds " + std::to_string(array->Tuples) +
+      " values but the dataset has " + std::to_string(info.Points) +
+      " points; a point array needs exactly one value per point (the reader or source that "
+      "made it is inconsistent)";
+  }
   return std::string();
 }
 
@@ -267,6 +274,7 @@ FieldArraysInfo DescribeFieldArrays(vtkDataSet* data)
   {
     return info;
   }
+  info.Points = data->GetNumberOfPoints();
   vtkPointData* pd = data->GetPointData();
   for (int i = 0; i < pd->GetNumberOfArrays(); ++i)
   {
@@ -277,6 +285,7 @@ FieldArraysInfo DescribeFieldArrays(vtkDataSet* data)
       entry.Name = array->GetName();
       entry.Components = array->GetNumberOfComponents();
       entry.Numeric = vtkDataArray::SafeDownCast(array) != nullptr;
+      entry.Tuples = array->GetNumberOfTuples();
       info.PointArrays.push_back(entry);
     }
   }

@@ -43,6 +43,8 @@ struct FieldArrayInfo
   std::string Name;
   int Components = 1;
   bool Numeric = true;
+  /// Tuples the array holds; -1 where unknown (ParaView's aggregated data information).
+  vtkIdType Tuples = -1;
 };
 
 /// The arrays of one dataset that matter for the choice and for the messages.
@@ -50,6 +52,9 @@ struct FieldArraysInfo
 {
   std::vector<FieldArrayInfo> PointArrays;
   std::vector<std::string> CellArrays;
+  /// Points of the dataset; -1 where unknown. A point array must hold one tuple per point:
+  /// a shorter one (a broken reader, a hand-made vtkImageData) would be read past its end.
+  vtkIdType Points = -1;
 };
 
 /// The single-component numeric point arrays of `info`, in order.
@@ -63,7 +68,8 @@ FIBERSURFACESFILTERS_EXPORT void ChooseFiberArrays(
  * Is `name` (of field association `association`, vtkDataObject::FIELD_ASSOCIATION_*) usable
  * as a fiber field of a dataset described by `info`? Empty when it is, else why not, as a
  * phrase to put after "FiberArray1: " or similar: a cell array, no point arrays at all, no
- * such point array (naming the ones there are), not numeric, more than one component.
+ * such point array (naming the ones there are), not numeric, more than one component, or a
+ * number of tuples other than the number of points (where both are known).
  */
 FIBERSURFACESFILTERS_EXPORT std::string CheckFieldArray(
   const FieldArraysInfo& info, const std::string& name, int association);

@@ -243,81 +243,126 @@ inline double Orient(const Point2& a, const Point2& b, const Point2& c)
   return Orient<double>(a, b, c);
 }
 
-/// The transversal case of a chord/segment intersection: the chord [p, q] and the segment
-/// [a, b] are not parallel and cross (or touch) at chord parameter *s in [0, 1]. Parallel
-/// pairs return false here; ChordCrossesSegment adds their collinear overlaps, while the
-/// GPU's chord test (and the fast CPU caster that mirrors it) leaves them to the next bracket.
+/// How a range-space chord meets a segment of an open polyline.
+enum class ChordContact
+{
+  None,
+  Crossing, // the chord passes from one side of the segment to the other, within it
+  Overlap   // both ends lie exactly on the segment's line and the chord overlaps it
+};
+
+/**
+ * Where the chord [p, q] (a ray's bracket mapped into range space) meets the segment [a, b].
+ *
+ * A crossing is decided by the sides of the chord's ends, Orient(a, b, .) < 0 or not, and not
+ * by the chord's own parameters: consecutive chords share their end sample, whose side is
+ * computed once in the same way, so a crossing through (or rounding onto) a shared sample is
+ * found by exactly one of the two chords. A parametric test with [0, 1] bounds on each chord
+ * drops such a crossing when both parameters round past their ends, which guaranteed steps
+ * (landing on the boundary itself) make common. A point exactly on the line belongs to the
+ * non-negative side: a chord that ends on the segment is crossed by the next chord that
+ * leaves to the negative side.
+ *
+ * Collinear chords (both sides exactly 0) that overlap the segment are an Overlap, at the
+ * first touching point: the range of a region lying on the polyline itself.
+ * *s is the chord parameter in [0, 1] of the contact.
+ */
 template <typename T>
-inline bool ChordCrossesSegmentTransversally(const RangePoint<T>& p, const RangePoint<T>& q,
+inline ChordContact ChordMeetsSegment(const RangePoint<T>& p, const RangePoint<T>& q,
   const RangePoint<T>& a, const RangePoint<T>& b, T* s)
 {
-  const T rx = q[0] - p[0];
-  const T ry = q[1] - p[1];
   const T ex = b[0] - a[0];
   const T ey = b[1] - a[1];
-  const T denom = rx * ey - ry * ex;
-  if (denom == T(0))
+  const T length2 = ex * ex + ey * ey;
+  if (!(length2 > T(0)))
   {
-    return false;
+    return ChordContact::None; // a point, not a segment
   }
-  const T wx = a[0] - p[0];
-  const T wy = a[1] - p[1];
-  const T t = (wx * ey - wy * ex) / denom; // along the chord
-  const T u = (wx * ry - wy * rx) / denom; // along the segment
-  if (!(t >= T(0) && t <= T(1) && u >= T(0) && u <= T(1)))
+  const T sideP = Orient<T>(a, b, p);
+  const T sideQ = Orient<T>(a, b, q);
+  if ((sideP < T(0)) != (sideQ < T(0)))
   {
-    return false;
+    // The line is crossed; is the crossing point within the segment? A few ulps of slack, so
+    // that a crossing through the vertex two segments share is not lost to both.
+    const T w = sideP / (sideP - sideQ);
+    const T x = p[0] + w * (q[0] - p[0]) - a[0];
+    const T y = p[1] + w * (q[1] - p[1]) - a[1];
+    const T along = (x * ex + y * ey) / length2;
+    const T slack = T(8) * std::numeric_limits<T>::epsilon();
+    if (!(along >= -slack && along <= T(1) + slack))
+    {
+      return ChordContact::None;
+    }
+    *s = w;
+    return ChordContact::Crossing;
   }
-  *s = t;
-  return true;
+  if (sideP != T(0) || sideQ != T(0))
+  {
+    return ChordContact::None;
+  }
+  // On the segment's line: the chord's parameters of the segment's ends.
+  const T rx = q[0] - p[0];
+  const T ry = q[1] - p[1];
+  const T rr = rx * rx + ry * ry;
+  if (!(rr > T(0)))
+  {
+    const T along = ((p[0] - a[0]) * ex + (p[1] - a[1]) * ey) / length2;
+    if (along >= T(0) && along <= T(1))
+    {
+      *s = T(0);
+      return ChordContact::Overlap;
+    }
+    return ChordContact::None;
+  }
+  const T t0 = ((a[0] - p[0]) * rx + (a[1] - p[1]) * ry) / rr;
+  const T t1 = ((b[0] - p[0]) * rx + (b[1] - p[1]) * ry) / rr;
+  const T lo = std::max(T(0), std::min(t0, t1));
+  const T hi = std::min(T(1), std::max(t0, t1));
+  if (lo > hi)
+  {
+    return ChordContact::None;
+  }
+  *s = lo;
+  return ChordContact::Overlap;
+}
+
+/// Does the chord [p, q] meet the segment [a, b] (ChordMeetsSegment, double)?
+inline bool ChordCrossesSegment(const Point2& p, const Point2& q, const Point2& a, const Point2& b, double* s)
+{
+  return ChordMeetsSegment<double>(p, q, a, b, s) != ChordContact::None;
 }
 
 /**
- * Intersection of the chord [p, q] (a ray segment mapped into range space) with the segment
- * [a, b]. Returns true and the chord parameter s in [0, 1] of the crossing when they properly
- * cross or touch; collinear overlaps report the first touching point. This is the test that
- * open polylines need, since they have no inside whose sign could change.
+ * The first contact of the chord [p, q] with the segments of a polyline, in `vertices`
+ * (RangePoint<T>, `count` of them, open: count - 1 segments): the smallest chord parameter,
+ * or a negative value when there is none, with its segment and whether it is an Overlap.
+ * The fast caster (float), the reference tracer (double) and the shader's fiberChord share
+ * this rule.
  */
-inline bool ChordCrossesSegment(const Point2& p, const Point2& q, const Point2& a, const Point2& b, double* s)
+template <typename T>
+inline T FirstChordContact(const RangePoint<T>* vertices, int count, const RangePoint<T>& p,
+  const RangePoint<T>& q, int* segment, bool* overlap)
 {
-  const double rx = q[0] - p[0];
-  const double ry = q[1] - p[1];
-  if (rx * (b[1] - a[1]) - ry * (b[0] - a[0]) != 0.0)
+  T best = T(-1);
+  *segment = 0;
+  *overlap = false;
+  for (int k = 0; k + 1 < count; ++k)
   {
-    return ChordCrossesSegmentTransversally<double>(p, q, a, b, s);
-  }
-  // Parallel: only a collinear overlap can touch.
-  const double wx = a[0] - p[0];
-  const double wy = a[1] - p[1];
-  if (wx * ry - wy * rx != 0.0)
-  {
-    return false;
-  }
-  const double rr = rx * rx + ry * ry;
-  if (rr == 0.0)
-  {
-    // The chord is a point: touching if it lies on the segment.
-    if (SegmentDistanceSquared(p, a, b) == 0.0)
+    T s;
+    const ChordContact contact = ChordMeetsSegment<T>(p, q, vertices[k], vertices[k + 1], &s);
+    if (contact != ChordContact::None && (best < T(0) || s < best))
     {
-      *s = 0.0;
-      return true;
+      best = s;
+      *segment = k;
+      *overlap = contact == ChordContact::Overlap;
     }
-    return false;
   }
-  const double t0 = (wx * rx + wy * ry) / rr;
-  const double t1 = ((b[0] - p[0]) * rx + (b[1] - p[1]) * ry) / rr;
-  const double lo = std::max(0.0, std::min(t0, t1));
-  const double hi = std::min(1.0, std::max(t0, t1));
-  if (lo > hi)
-  {
-    return false;
-  }
-  *s = lo;
-  return true;
+  return best;
 }
 
-/// First crossing of the chord [p, q] with any segment of a polyline/polygon boundary.
-/// Returns the smallest chord parameter, or a negative value when there is none.
+/// First contact of the chord [p, q] with any segment of a polyline/polygon boundary
+/// (ChordMeetsSegment). Returns the smallest chord parameter, or a negative value when there
+/// is none.
 inline double FirstChordCrossing(const std::vector<Point2>& verts, bool closed, const Point2& p, const Point2& q, std::size_t* segmentIndex = nullptr)
 {
   double best = -1.0;

@@ -97,7 +97,9 @@ struct Frame
   float Texel = 0.5f;
 
   // Settings.
-  bool Exact = true;
+  // Bit p: polygon p takes exact distances near its boundary (ExactDistance, and within the
+  // vertex budget); a polygon without the bit uses its SDF plane's lookup alone.
+  unsigned ExactMask = 0;
   bool SkipEmpty = true;
   bool Leap = true; // Settings::LeapOverEmptySpace
   MarchPolicy<float> Policy;
@@ -256,6 +258,12 @@ struct Frame
     return bits;
   }
 
+  /// An inside point exactly on the boundary (the even-odd rule puts a polygon's bottom edges
+  /// inside) gets this distance, negative, rather than -0, which the sign tests (d < 0) would
+  /// take for outside: data lying on such an edge over a region are drawn where the tracer's
+  /// inside test draws them (the shader's fiberExactDistance has the same constant).
+  static constexpr float InsideOnTheBoundary = 1e-30f;
+
   /// Exact signed distance of u to polygon p (the shader's fiberExactDistance).
   float ExactDistance(int p, const float u[2]) const
   {
@@ -293,7 +301,7 @@ struct Frame
     best = _mm_min_ps(best, _mm_movehl_ps(best, best));
     best = _mm_min_ss(best, _mm_shuffle_ps(best, best, 1));
     const float d = count > 0 ? std::sqrt(_mm_cvtss_f32(best)) : 2.0f;
-    return (crossings & 1) ? -d : d;
+    return (crossings & 1) ? -std::max(d, InsideOnTheBoundary) : d;
 #else
     const RangePoint<float> point = { u[0], u[1] };
     const RangePoint<float>* v = this->Vertices + this->Start[p];
@@ -311,7 +319,7 @@ struct Frame
       }
     }
     const float d = count > 0 ? std::sqrt(best) : 2.0f;
-    return inside ? -d : d;
+    return inside ? -std::max(d, InsideOnTheBoundary) : d;
 #endif
   }
 
@@ -328,10 +336,14 @@ struct Frame
   void Distances(const float u[2], float d[MaxPolygons]) const
   {
     this->Lookup(u, d);
-    if (!this->Exact)
+    if (this->ExactMask == 0)
     {
       return;
     }
+    // Polygons over the vertex budget keep their plain lookups (restored below).
+    const unsigned plain = ~this->ExactMask & ((1u << this->PolygonCount) - 1u);
+    float lookups[MaxPolygons];
+    std::copy(d, d + MaxPolygons, lookups);
 #if defined(__SSE2__)
     // Refined() on the 4 lanes at once: the lookup less 1.5 texels with its sign (the same
     // bits as Sign(l) * (|l| - 1.5 texel)), and exact distances only in the lanes within 2
@@ -342,7 +354,7 @@ struct Frame
     const __m128 offset = _mm_sub_ps(magnitude, _mm_set1_ps(1.5f * this->Texel));
     _mm_storeu_ps(d, _mm_or_ps(offset, _mm_and_ps(l, signBit)));
     unsigned near = static_cast<unsigned>(_mm_movemask_ps(_mm_cmplt_ps(magnitude, _mm_set1_ps(2.0f * this->Texel)))) &
-      ((1u << this->PolygonCount) - 1u);
+      this->ExactMask;
     while (near != 0)
     {
       const int p = __builtin_ctz(near);
@@ -352,16 +364,23 @@ struct Frame
 #else
     for (int p = 0; p < this->PolygonCount; ++p)
     {
-      d[p] = this->Refined(p, d[p], u);
+      d[p] = this->IsExact(p) ? this->Refined(p, d[p], u) : d[p];
     }
 #endif
+    for (unsigned rest = plain; rest != 0; rest &= rest - 1)
+    {
+      const int p = __builtin_ctz(rest);
+      d[p] = lookups[p];
+    }
   }
+
+  bool IsExact(int p) const { return ((this->ExactMask >> p) & 1u) != 0; }
 
   float Distance(int p, const float u[2]) const
   {
     float d[MaxPolygons];
     this->Lookup(u, d);
-    return this->Exact ? this->Refined(p, d[p], u) : d[p];
+    return this->IsExact(p) ? this->Refined(p, d[p], u) : d[p];
   }
 
   /// Signed side of u relative to segment s of open polyline p (the shader's fiberSide).
@@ -371,25 +390,11 @@ struct Frame
     return Orient<float>(v[s], v[s + 1], { u[0], u[1] });
   }
 
-  /// First crossing of the chord [u0, u1] with open polyline p (the shader's fiberChord):
-  /// parallel segments are left to the next bracket.
-  float Chord(int p, const float u0[2], const float u1[2], int* segment) const
+  /// First contact of the chord [u0, u1] with open polyline p (the shader's fiberChord).
+  float Chord(int p, const float u0[2], const float u1[2], int* segment, bool* overlap) const
   {
-    float best = -1.0f;
-    *segment = 0;
-    const RangePoint<float>* v = this->Vertices + this->Start[p];
-    const RangePoint<float> a = { u0[0], u0[1] };
-    const RangePoint<float> b = { u1[0], u1[1] };
-    for (int s = 0; s + 1 < this->Count[p]; ++s)
-    {
-      float t;
-      if (ChordCrossesSegmentTransversally<float>(a, b, v[s], v[s + 1], &t) && (best < 0.0f || t < best))
-      {
-        best = t;
-        *segment = s;
-      }
-    }
-    return best;
+    return FirstChordContact<float>(this->Vertices + this->Start[p], this->Count[p], { u0[0], u0[1] },
+      { u1[0], u1[1] }, segment, overlap);
   }
 
   /// Trilinear interpolation clamped at the border (the shader's fiberTrilinearManual), with
@@ -529,9 +534,9 @@ struct FastRange
     this->F.Distances(u, d);
     return true;
   }
-  float Chord(int p, const float u0[2], const float u1[2], int* segment) const
+  float Chord(int p, const float u0[2], const float u1[2], int* segment, bool* overlap) const
   {
-    return this->F.Chord(p, u0, u1, segment);
+    return this->F.Chord(p, u0, u1, segment, overlap);
   }
   float Side(int p, int segment, const float u[2]) const { return this->F.Side(p, segment, u); }
   float BoundaryValue(int p, int segment, float t) const
@@ -586,7 +591,7 @@ struct FastCompositor
     float dd[2];
     if (f.Closed[p])
     {
-      const float e = f.Exact ? 1e-3f : f.Texel;
+      const float e = f.IsExact(p) ? 1e-3f : f.Texel;
       const float xp[2] = { u[0] + e, u[1] }, xm[2] = { u[0] - e, u[1] };
       const float yp[2] = { u[0], u[1] + e }, ym[2] = { u[0], u[1] - e };
       dd[0] = f.Distance(p, xp) - f.Distance(p, xm);
@@ -1081,6 +1086,7 @@ struct PixelResult
   float Depth = 1.0f;
   float Hit[3] = { std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::quiet_NaN(),
     std::numeric_limits<float>::quiet_NaN() };
+  bool AlongBoundary = false; // RayMarch::RanAlongBoundary
 };
 
 /// One pixel's ray, from the near plane to the far plane or the opaque geometry; returns
@@ -1092,6 +1098,7 @@ std::uint64_t TracePixel(const Frame& f, const PixelRay& ray, PixelResult& out)
   FastCompositor<UseBSpline> compositor{ range, ray.Direction };
   RayMarch<FastRange<UseBSpline>, FastCompositor<UseBSpline>> march(range, compositor, f.Policy, ray.TStart);
   TraverseMacrocells(f, march, range.Q0, range.Dir, ray.TStart, ray.TEnd);
+  out.AlongBoundary = march.RanAlongBoundary();
   if (compositor.FirstHit < 0.0f)
   {
     return march.NumberOfSamples();
@@ -1381,6 +1388,7 @@ std::vector<FiberRayCaster::Polygon> FiberRayCaster::DrawnPolygons(vtkFiberPolyg
     else
     {
       allFit = false;
+      polygon.Exact = false;
       if (dropped)
       {
         dropped->push_back(p);
@@ -1472,6 +1480,7 @@ void FiberRayCaster::Render(const View& view, const Settings& settings, const Ma
   image.Depth.assign(pixels, 1.0f);
   image.HitPoint.assign(3 * pixels, std::numeric_limits<float>::quiet_NaN());
   image.Samples = 0;
+  image.RaysAlongBoundaries = 0;
   const std::size_t cells = this->Layout.NumberOfMacrocells();
   const bool ready = in.Pair && in.Resolution >= 2 && !in.Polygons.empty() && pixels > 0 &&
     in.Ranges.size() == 4 * cells && in.Speeds.size() == cells &&
@@ -1540,7 +1549,11 @@ void FiberRayCaster::Render(const View& view, const Settings& settings, const Ma
   f.Sdf = in.Sdf.data();
   f.Resolution = in.Resolution;
   f.Texel = 1.0f / static_cast<float>(in.Resolution);
-  f.Exact = settings.ExactDistance;
+  f.ExactMask = 0;
+  for (int p = 0; p < f.PolygonCount && settings.ExactDistance; ++p)
+  {
+    f.ExactMask |= in.Polygons[p].Exact ? 1u << p : 0u;
+  }
   f.SkipEmpty = settings.SkipEmptySpace;
   f.Leap = settings.LeapOverEmptySpace;
   f.Policy.Segment = static_cast<float>(std::min(64.0, std::max(1e-3, settings.SegmentSize)));
@@ -1555,7 +1568,8 @@ void FiberRayCaster::Render(const View& view, const Settings& settings, const Ma
   // lookup of exact texel distances is within sqrt(2) texels of the distance, and u stays in
   // [0, 1]^2, where the clamped lookup keeps that bound). The lookup alone changes by up to
   // sqrt(2) per unit of distance.
-  f.Policy.DistanceSlope = f.Exact ? 1.0f : 1.41421356f;
+  // One slope for all polygons: sqrt(2) as soon as one of them is on its lookup alone.
+  f.Policy.DistanceSlope = f.ExactMask == (1u << f.PolygonCount) - 1u ? 1.0f : 1.41421356f;
   f.SubcellSkipping = f.Policy.SkipByDistance && f.SkipEmpty && f.Split > 1;
   f.Material[0] = material.Ambient;
   f.Material[1] = material.Diffuse;
@@ -1603,10 +1617,11 @@ void FiberRayCaster::Render(const View& view, const Settings& settings, const Ma
   const int tilesY = (tracedHeight + TileSize - 1) / TileSize;
   const bool bspline = settings.Filter == Interpolation::CubicBSpline;
   std::atomic<std::uint64_t> samples(0);
+  std::atomic<std::uint64_t> alongBoundaries(0);
   std::mutex regionMutex;
   int region[4] = { width, height, 0, 0 }; // x0, y0, x1, y1 (exclusive)
   vtkSMPTools::For(0, static_cast<vtkIdType>(tilesX) * tilesY, 1, [&](vtkIdType begin, vtkIdType end) {
-    std::uint64_t local = 0;
+    std::uint64_t local = 0, localAlong = 0;
     int localRegion[4] = { width, height, 0, 0 };
     for (vtkIdType tile = begin; tile < end; ++tile)
     {
@@ -1636,6 +1651,7 @@ void FiberRayCaster::Render(const View& view, const Settings& settings, const Ma
           if (valid[bx - x0])
           {
             local += bspline ? TracePixel<true>(f, rays[bx - x0], result) : TracePixel<false>(f, rays[bx - x0], result);
+            localAlong += result.AlongBoundary ? 1 : 0;
           }
           if (std::isnan(result.Hit[0]))
           {
@@ -1659,6 +1675,7 @@ void FiberRayCaster::Render(const View& view, const Settings& settings, const Ma
       }
     }
     samples += local;
+    alongBoundaries += localAlong;
     if (localRegion[2] > localRegion[0])
     {
       const std::lock_guard<std::mutex> lock(regionMutex);
@@ -1669,6 +1686,7 @@ void FiberRayCaster::Render(const View& view, const Settings& settings, const Ma
     }
   });
   image.Samples = samples.load();
+  image.RaysAlongBoundaries = alongBoundaries.load();
   if (region[2] > region[0])
   {
     image.HitRegion[0] = region[0];

@@ -104,6 +104,9 @@ public:
     std::vector<RangePoint<float>> Vertices;
     bool Closed = true;
     float Color[4] = { 1.0f, 1.0f, 1.0f, 1.0f }; // A < 1: translucent
+    /// False for a polygon that did not fit the exact-vertex budget (DrawnPolygons): its
+    /// distances come from its SDF plane alone, while the others keep exact distances.
+    bool Exact = true;
   };
 
   /**
@@ -142,6 +145,10 @@ public:
     std::vector<float> Depth;    // window depth of the depth hit; 1 where nothing was hit
     std::vector<float> HitPoint; // 3 per pixel: the depth hit in index space; NaN where none
     std::uint64_t Samples = 0;   // march samples of the whole frame
+    /// Guaranteed mode: rays that ran along a boundary, where the step floor grew (RayMarch:
+    /// data lying on a polygon edge or a polyline over a region); those stretches were
+    /// sampled as fixed steps would.
+    std::uint64_t RaysAlongBoundaries = 0;
     /// The pixels with a hit lie in this rectangle (x, y, width, height; 0 x 0 when none).
     int HitRegion[4] = { 0, 0, 0, 0 };
     double Milliseconds = 0.0;   // wall time of Render
@@ -168,7 +175,8 @@ public:
    * MaximumNumberOfPolygons of the set, in normalised range space with `map`; invalid ones
    * (as the SDF builder found them, call distance->Update() first) without vertices; the
    * vertices of the others while they fit into `maximumExactVertices` in all, and none for
-   * the rest (their distances then come from the planes; open polylines are not drawn).
+   * the rest (Polygon::Exact false: their distances then come from the planes alone, the
+   * others keep exact distances; open polylines are not drawn).
    * `fits`: whether every valid polygon got its vertices; `dropped` lists those that did not.
    */
   static std::vector<Polygon> DrawnPolygons(vtkFiberPolygonSet* polygons, vtkFiberSignedDistanceField* distance,
@@ -181,9 +189,10 @@ public:
   void SetDistanceField(int resolution, const std::vector<const float*>& planes, float fill = 2.0f);
   /**
    * Polygons and planes the way vtkFiberSurfaceVolumeMapper prepares its uniforms: the first
-   * 4 polygons, normalised with `map`; invalid ones without vertices; exact distances only if
-   * all valid polygons have at most `maximumExactVertices` vertices in all (returned), else
-   * the polygons that do not fit get no vertices. Call distance->Update() first.
+   * 4 polygons, normalised with `map`; invalid ones without vertices; the valid ones keep
+   * exact distances while their vertices fit into `maximumExactVertices` in all, and those
+   * that do not fit fall back to their planes (returns whether all fit, as DrawnPolygons).
+   * Call distance->Update() first.
    */
   bool SetPolygons(vtkFiberPolygonSet* polygons, vtkFiberSignedDistanceField* distance,
     const FiberRangeMap& map, int maximumExactVertices = 256);

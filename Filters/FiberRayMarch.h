@@ -8,18 +8,28 @@
  * at t; the march decides where to sample, finds the brackets in which a polygon boundary is
  * crossed, refines each crossing, sorts the crossings of one bracket along the ray and hands
  * them, front to back, to a *compositor* that says when the ray is done. This is the loop of
- * Shaders/FiberSurfaceFunctions.glsl (fiberSample, fiberBracket, fiberRefine, fiberMarch):
+ * the shader (FiberSurfaceTraversal.glsl: fiberFindCrossing; FiberSurfaceShading.glsl:
+ * fiberResolveBracket, fiberRefine):
  *
  * - a bracket is the stretch between the previous sample and the current one; both must hold
  *   data (a sample without data ends the bracket chain, so no crossing is reported across a
  *   no-data gap);
  * - a closed polygon is crossed where the sign of its boundary value (negative inside)
  *   changes; an open polyline where the range-space chord of the bracket meets one of its
- *   segments, refined on the side function of the crossed segment when that changes sign;
+ *   segments (ChordMeetsSegment: decided by the sides of the samples, so a crossing through
+ *   a sample is found once), refined on the side function of the crossed segment;
+ * - a chord that lies on a segment's line and overlaps it (the range of a region lying on the
+ *   polyline itself) is a hit at its first touching point, once per overlap: the chords
+ *   after it that overlap too are not hits again;
  * - fixed steps sample the global grid t0 + k * segment, so that skipping empty space on or
  *   off samples the same points; guaranteed steps are |d| / (slope G), never below the
  *   minimum step, with G the speed bound of the stretch (range units per unit of t) and slope
  *   the policy's DistanceSlope;
+ * - the cost of a guaranteed ray is bounded: where the ray runs along a boundary (more than
+ *   FloorRunLimit steps in a row at the floor, e.g. data lying on a polyline or on a polygon
+ *   edge over a region), the floor doubles at each further step up to the fixed segment, and
+ *   falls back to the minimum step once a step is longer than the floor again. Such a
+ *   stretch is sampled as fixed steps would; RanAlongBoundary() says that it happened;
  * - refinement runs on real samples: secant steps kept inside the bracket alternating with
  *   bisection, then a final secant (Secant); or plain bisection returning the first point past
  *   the crossing (the reference tracer's oracle).
@@ -38,9 +48,9 @@
  *   // u(t) and the boundary value of every closed polygon (any value for open ones); false,
  *   // with u and d left unspecified, where there is no data.
  *   bool Sample(Real t, Real u[2], Real d[]) const;
- *   // First chord parameter in [0, 1] where [u0, u1] meets open polyline p, or < 0; and the
- *   // crossed segment.
- *   Real Chord(int polygon, const Real u0[2], const Real u1[2], int* segment) const;
+ *   // First chord parameter in [0, 1] where [u0, u1] meets open polyline p, or < 0; the
+ *   // crossed segment, and whether that contact is a collinear overlap (FirstChordContact).
+ *   Real Chord(int polygon, const Real u0[2], const Real u1[2], int* segment, bool* overlap) const;
  *   // Signed side of u relative to segment `segment` of open polyline p.
  *   Real Side(int polygon, int segment, const Real u[2]) const;
  *   // The function whose sign change marks p's boundary, at t: d for closed polygons, Side for
@@ -92,6 +102,12 @@ struct MarchPolicy
   /// where every d[] is a lower bound on the distance to its boundary (of its sign, changing
   /// sign only there).
   Real DistanceSlope = Real(1.41421356);
+  /// Consecutive guaranteed steps at the floor after which the floor starts to grow. An
+  /// approach to a crossing reaches the floor for a step or two; a silhouette that grazes a
+  /// surface (radius 10 voxels, within a minimum step of it) for some hundreds; data lying on
+  /// a boundary over a region for the whole stretch (160 s for a 64 x 64 frame before the
+  /// floor could grow). 256 steps of 1e-4 voxel: 0.026 voxel along the boundary.
+  static constexpr int FloorRunLimit = 256;
 };
 
 /// std::floor, without the library call that baseline x86-64 (no SSE4.1 round) makes of it
@@ -132,8 +148,11 @@ public:
     }
   }
 
+
   bool Done() const { return this->Finished; }
   bool HasPreviousSample() const { return this->HavePrevious; }
+  /// Whether a guaranteed stretch of this ray ran along a boundary (its floor grew).
+  bool RanAlongBoundary() const { return this->FloorGrew; }
   /// Samples taken by the march (refinement and shading evaluations not included).
   std::uint64_t NumberOfSamples() const { return this->Samples; }
 
@@ -159,11 +178,27 @@ public:
         Real step = this->Policy.Segment;
         if (this->HavePrevious)
         {
-          // Never below 2-4 float ulps of t either (as the shader), so that t always moves on.
-          step = speed > Real(0)
-            ? std::max(std::max(this->Nearest() * perDistance, this->Policy.MinimumStep),
-                Real(2.4e-7) * std::abs(t))
-            : (b - t);
+          step = b - t;
+          if (speed > Real(0))
+          {
+            const Real reach = this->Nearest() * perDistance;
+            if (!(reach > this->StepFloor))
+            {
+              // At the floor: a run of them is a ray along a boundary, not an approach.
+              if (++this->FloorRun > MarchPolicy<Real>::FloorRunLimit)
+              {
+                this->StepFloor = std::min(Real(2) * this->StepFloor, std::max(this->Policy.Segment, this->Policy.MinimumStep));
+                this->FloorGrew = true;
+              }
+            }
+            else
+            {
+              this->FloorRun = 0;
+              this->StepFloor = this->Policy.MinimumStep;
+            }
+            // Never below 2-4 float ulps of t either (as the shader), so that t always moves on.
+            step = std::max(std::max(reach, this->StepFloor), Real(2.4e-7) * std::abs(t));
+          }
         }
         t = std::min(t + step, b);
         this->Sample(t);
@@ -261,6 +296,7 @@ public:
         this->Sample(t);
       }
       this->HavePrevious = false;
+      this->OverlapMask = 0;
     }
   }
 
@@ -283,6 +319,10 @@ public:
     if (this->HavePrevious && valid && this->MayCross(d))
     {
       this->Bracket(t, u, d);
+    }
+    if (!valid)
+    {
+      this->OverlapMask = 0; // a no-data gap ends an overlap
     }
     this->HavePrevious = valid;
     this->PreviousT = t;
@@ -361,8 +401,12 @@ private:
         continue;
       }
       int segment = 0;
-      const Real s = this->Range.Chord(p, this->PreviousU, u1, &segment);
-      if (s >= Real(0))
+      bool overlap = false;
+      const Real s = this->Range.Chord(p, this->PreviousU, u1, &segment, &overlap);
+      const unsigned bit = 1u << p;
+      const bool overlapGoesOn = overlap && (this->OverlapMask & bit) != 0;
+      this->OverlapMask = (s >= Real(0) && overlap) ? (this->OverlapMask | bit) : (this->OverlapMask & ~bit);
+      if (s >= Real(0) && !overlapGoesOn)
       {
         const Real v0 = this->Range.Side(p, segment, this->PreviousU);
         const Real v1 = this->Range.Side(p, segment, u1);
@@ -429,6 +473,10 @@ private:
   int Polygons;
   bool HasOpen = false;
   bool HavePrevious = false;
+  unsigned OverlapMask = 0; // bit p: the last chord of open polyline p was a collinear overlap
+  Real StepFloor = Policy.MinimumStep; // guaranteed steps' floor (grows along a boundary)
+  int FloorRun = 0;                // guaranteed steps in a row at the floor
+  bool FloorGrew = false;
   bool Finished = false;
   Real PreviousT = Real(0);
   Real PreviousU[2] = { Real(0), Real(0) };

@@ -392,13 +392,11 @@ public:
     return true;
   }
 
-  double Chord(int p, const double u0[2], const double u1[2], int* segment) const
+  double Chord(int p, const double u0[2], const double u1[2], int* segment, bool* overlap) const
   {
-    std::size_t s = 0;
-    const double chord =
-      FirstChordCrossing(this->Tracer.Polygons[p].Vertices, false, { u0[0], u0[1] }, { u1[0], u1[1] }, &s);
-    *segment = static_cast<int>(s);
-    return chord;
+    const std::vector<Point2>& v = this->Tracer.Polygons[p].Vertices;
+    return FirstChordContact<double>(
+      v.data(), static_cast<int>(v.size()), { u0[0], u0[1] }, { u1[0], u1[1] }, segment, overlap);
   }
 
   double Side(int p, int segment, const double u[2]) const

@@ -5,6 +5,7 @@
 #include "FiberMacrocellGrid.h"
 #include "FiberRangeGeometry.h"
 #include "FiberRayCaster.h"
+#include "FiberRayMarch.h" // for MarchPolicy::FloorRunLimit, which the shader shares
 #include "vtkFiberFieldPair.h"
 #include "vtkFiberFrameCompositor.h"
 #include "vtkFiberPolygonSet.h"
@@ -223,6 +224,9 @@ struct vtkFiberSurfaceVolumeMapper::vtkInternals
   int LoopWarningDims[3] = { 0, 0, 0 };
   int LoopWarningPolygons = 0;
   vtkMTimeType WarnedPolygonsTime = 0;
+  // Guaranteed hits: the polygons' and the pair's MTimes when rays along a boundary were last
+  // reported, so that one scene says so once, not at every frame.
+  vtkMTimeType WarnedAlongBoundaries[2] = { 0, 0 };
   std::string LastInputError; // the input problem last reported (PrepareInput)
 
   // Interactive frames: the reduced-resolution framebuffer and the compositor that draws it.
@@ -276,7 +280,7 @@ struct vtkFiberSurfaceVolumeMapper::vtkInternals
   std::vector<float> Vertices = std::vector<float>(2 * MaximumNumberOfExactVertices, 0.0f);
   int VertexStart[MaximumNumberOfPolygons] = {};
   int VertexCount[MaximumNumberOfPolygons] = {};
-  bool Exact = true;
+  int ExactMask = 0; // bit p: polygon p takes exact distances (fiber_exact)
 };
 
 vtkStandardNewMacro(vtkFiberSurfaceVolumeMapper);
@@ -427,6 +431,20 @@ void vtkFiberSurfaceVolumeMapper::PrepareColorField()
       in.WarnedColorArray = in.ColorArray;
       vtkWarningMacro(<< "Colour by '" << in.ColorArray << "': the input has no point array of that "
                       << "name; the surfaces keep their polygons' colours.");
+    }
+    return;
+  }
+  if (array->GetNumberOfTuples() != image->GetNumberOfPoints())
+  {
+    // The caster and the shader read one colour value per point: a shorter array would be
+    // read past its end.
+    if (in.WarnedColorArray != in.ColorArray)
+    {
+      in.WarnedColorArray = in.ColorArray;
+      vtkWarningMacro(<< "Colour by '" << in.ColorArray << "': the point array holds "
+                      << array->GetNumberOfTuples() << " values but the image has "
+                      << image->GetNumberOfPoints()
+                      << " points; the surfaces keep their polygons' colours.");
     }
     return;
   }
@@ -722,7 +740,9 @@ void vtkFiberSurfaceVolumeMapper::InstallShaderReplacements(vtkVolume* vol)
     std::to_string(MaximumNumberOfLights) + "\n#define FIBER_BSPLINE " + (bspline ? "1" : "0") +
     "\n#define FIBER_MANUAL_TRILINEAR " + (this->ManualTrilinear ? "1" : "0") +
     "\n#define FIBER_OPEN_POLYLINES " + (openPolylines ? "1" : "0") +
-    "\n#define FIBER_COLOR_BY " + (colorBy ? "1" : "0") + "\n" + FiberSurfaceDeclarations;
+    "\n#define FIBER_COLOR_BY " + (colorBy ? "1" : "0") + "\n#define FIBER_FLOOR_RUN_LIMIT " +
+    std::to_string(fibersurfaces::MarchPolicy<float>::FloorRunLimit) +
+    "\n" + FiberSurfaceDeclarations;
   shaderProperty->AddFragmentShaderReplacement(
     "//VTK::CustomUniforms::Dec", true, declarations, false);
   this->Internals->InstalledOn = shaderProperty;
@@ -922,26 +942,33 @@ void vtkFiberSurfaceVolumeMapper::PreparePolygons()
   std::vector<int> dropped;
   in.Drawn = fibersurfaces::FiberRayCaster::DrawnPolygons(
     polygons, in.Distance, map, MaximumNumberOfExactVertices, &fits, &dropped);
-  in.Exact = this->ExactDistance && fits;
   if (!fits && warn)
   {
-    int totalVertices = 0;
-    for (int p = 0; p < in.PolygonCount; ++p)
-    {
-      totalVertices += in.Distance->GetPolygonValid(p)
-        ? static_cast<int>(polygons->GetCleanVertices(p).size())
-        : 0;
-    }
-    vtkWarningMacro(<< "The polygons have " << totalVertices << " vertices, more than the "
-                    << MaximumNumberOfExactVertices
-                    << " the mapper holds: distances come from the SDF texture, and open "
-                       "polylines that do not fit are not drawn.");
+    // The budget is shared in polygon order: a polygon that does not fit loses only its own
+    // exact distances (or, an open polyline, its chord test), never the others'.
     for (int p : dropped)
     {
-      if (!polygons->GetClosed(p))
+      int used = 0; // by the polygons before p
+      for (int q = 0; q < p; ++q)
       {
-        vtkWarningMacro(<< "Open polyline " << p << " is not drawn: the mapper holds "
-                        << MaximumNumberOfExactVertices << " vertices in all.");
+        used += static_cast<int>(in.Drawn[q].Vertices.size());
+      }
+      const int vertices = static_cast<int>(polygons->GetCleanVertices(p).size());
+      if (polygons->GetClosed(p))
+      {
+        vtkWarningMacro(<< "Polygon " << p << " has " << vertices
+                        << " vertices, more than the exact-distance budget has left ("
+                        << MaximumNumberOfExactVertices - used << " of "
+                        << MaximumNumberOfExactVertices
+                        << "): its distances come from the SDF texture alone, so its corners are "
+                           "rounded by about a texel; the other polygons keep exact distances.");
+      }
+      else
+      {
+        vtkWarningMacro(<< "Open polyline " << p << " is not drawn: it has " << vertices
+                        << " vertices, more than the " << MaximumNumberOfExactVertices - used
+                        << " left of the " << MaximumNumberOfExactVertices
+                        << " the mapper holds (simplify it, or close it).");
       }
     }
   }
@@ -972,6 +999,11 @@ void vtkFiberSurfaceVolumeMapper::UpdateUniforms(vtkRenderer* ren, vtkVolume* vo
     }
     in.VertexCount[p] = static_cast<int>(polygon.Vertices.size());
   }
+  in.ExactMask = 0;
+  for (int p = 0; p < static_cast<int>(in.Drawn.size()) && this->ExactDistance; ++p)
+  {
+    in.ExactMask |= in.Drawn[p].Exact ? 1 << p : 0;
+  }
 
   vtkUniforms* uniforms = vol->GetShaderProperty()->GetFragmentCustomUniforms();
   const float dims[3] = { static_cast<float>(in.Dims[0]), static_cast<float>(in.Dims[1]),
@@ -985,7 +1017,7 @@ void vtkFiberSurfaceVolumeMapper::UpdateUniforms(vtkRenderer* ren, vtkVolume* vo
   uniforms->SetUniformi("fiber_refineSteps", this->RefinementIterations);
   uniforms->SetUniformi("fiber_skipEmpty", this->SkipEmptySpace ? 1 : 0);
   uniforms->SetUniformi("fiber_guaranteed", this->GuaranteedHits ? 1 : 0);
-  uniforms->SetUniformi("fiber_exact", in.Exact ? 1 : 0);
+  uniforms->SetUniformi("fiber_exact", in.ExactMask);
   uniforms->SetUniformf("fiber_minimumStep", static_cast<float>(this->MinimumStep));
   uniforms->SetUniformi("fiber_polygonCount", in.PolygonCount);
   uniforms->SetUniform4f("fiber_closed", in.Closed);
@@ -1080,6 +1112,7 @@ void vtkFiberSurfaceVolumeMapper::RenderOnGPU(vtkRenderer* ren, vtkVolume* vol)
 {
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   this->LastSamples = 0;
+  this->LastRaysAlongBoundaries = 0;
   // The base class uploads the field pair as one 3D texture and, unlike its partitioned
   // mode, does not split it: refuse (once per input size) instead of letting the upload fail.
   const int* dims = this->Internals->Dims;
@@ -1442,7 +1475,7 @@ void vtkFiberSurfaceVolumeMapper::RenderOnCPU(vtkRenderer* ren, vtkVolume* vol)
   settings.RefinementIterations = this->RefinementIterations;
   settings.GuaranteedHits = this->GuaranteedHits;
   settings.MinimumStep = this->MinimumStep;
-  settings.ExactDistance = in.Exact;
+  settings.ExactDistance = this->ExactDistance; // per polygon: FiberRayCaster::Polygon::Exact
   settings.SkipEmptySpace = this->SkipEmptySpace;
   settings.Filter = this->Interpolation == CUBIC_BSPLINE
     ? fibersurfaces::FiberRayCaster::Interpolation::CubicBSpline
@@ -1452,6 +1485,18 @@ void vtkFiberSurfaceVolumeMapper::RenderOnCPU(vtkRenderer* ren, vtkVolume* vol)
   caster.Render(view, settings, CollectMaterial(ren, vol), in.Frame);
   this->LastSubsamplingFactor = factor;
   this->LastSamples = in.Frame.Samples;
+  this->LastRaysAlongBoundaries = in.Frame.RaysAlongBoundaries;
+  const vtkMTimeType scene[2] = { in.Polygons ? in.Polygons->GetMTime() : 0, in.Pair->GetMTime() };
+  if (in.Frame.RaysAlongBoundaries > 0 &&
+    (scene[0] != in.WarnedAlongBoundaries[0] || scene[1] != in.WarnedAlongBoundaries[1]))
+  {
+    in.WarnedAlongBoundaries[0] = scene[0];
+    in.WarnedAlongBoundaries[1] = scene[1];
+    vtkWarningMacro(<< "Guaranteed hits: " << in.Frame.RaysAlongBoundaries
+                    << " rays ran along a polygon boundary (the data lie on an edge or a polyline "
+                       "over a region); their steps grew to the segment size there, so that stretch "
+                       "is sampled as with GuaranteedHits off.");
+  }
 
   // Only the rectangle with hits is drawn (none: nothing is); the upload stays whole.
   const int* hits = in.Frame.HitRegion;

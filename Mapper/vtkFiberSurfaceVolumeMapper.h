@@ -135,7 +135,11 @@ public:
   /// |du/ds| in the macrocell (range-space sphere tracing; |d| / (sqrt 2 * G) when the
   /// distances come from the SDF texture alone), never less than MinimumStep voxels. No
   /// crossing thicker than MinimumStep is stepped over, whatever its shape; grazing rays cost
-  /// more steps. Uniforms.
+  /// more steps. Open polylines have the same guarantee (their chord test decides crossings
+  /// by the sides of the samples). Where a ray runs along a boundary for more than
+  /// MarchPolicy::FloorRunLimit (256) steps at the floor (data lying on an edge or a polyline
+  /// over a region), the floor doubles up to SegmentSize: the cost per ray stays bounded, that
+  /// stretch is sampled as fixed segments would, and the CPU backend warns once. Uniforms.
   void SetGuaranteedHits(bool guaranteed);
   bool GetGuaranteedHits() const { return this->GuaranteedHits; }
   void SetMinimumStep(double voxels);
@@ -256,6 +260,11 @@ public:
   static constexpr int MaximumAdaptiveSubsamplingFactor = 4;
   /// The rays' march samples of the last CPU frame (0 for GPU frames): for benchmarks.
   unsigned long long GetLastSamples() const { return this->LastSamples; }
+  /// Guaranteed hits, CPU frames: the rays of the last frame that ran along a polygon
+  /// boundary, where the steps grew to the segment size (fibersurfaces::MarchPolicy::
+  /// FloorRunLimit; warned about once per scene). The GLSL applies the same bound and cannot
+  /// count it: 0 for GPU frames.
+  unsigned long long GetLastRaysAlongBoundaries() const { return this->LastRaysAlongBoundaries; }
   /// The subsampling factor of the last frame drawn (1: full resolution).
   int GetLastSubsamplingFactor() const { return this->LastSubsamplingFactor; }
   ///@}
@@ -346,6 +355,7 @@ protected:
   int InteractiveSubsamplingFactor = 0;
   int LastSubsamplingFactor = 1;
   unsigned long long LastSamples = 0;
+  unsigned long long LastRaysAlongBoundaries = 0;
 
 private:
   vtkFiberSurfaceVolumeMapper(const vtkFiberSurfaceVolumeMapper&) = delete;

@@ -37,7 +37,8 @@ uniform int fiber_skipEmpty;          // 1: skip macrocells no boundary can cros
 uniform int fiber_polygonCount;
 uniform vec4 fiber_closed;            // per polygon: 1 closed, 0 open polyline
 uniform vec4 fiber_colors[FIBER_MAX_POLYGONS]; // per polygon RGBA (A < 1: translucent)
-uniform int fiber_exact;              // 1: exact distances from the vertices, 0: SDF texture
+uniform int fiber_exact;              // bit p: polygon p takes exact distances from its vertices,
+                                      // else its SDF texture channel alone (over the vertex budget)
 uniform vec2 fiber_vertices[FIBER_MAX_VERTICES]; // polygon vertices, normalised range space
 uniform int fiber_vertexStart[FIBER_MAX_POLYGONS];
 uniform int fiber_vertexCount[FIBER_MAX_POLYGONS];

@@ -14,6 +14,13 @@ bvec4 g_fiberDrawn;
 bvec4 g_fiberClosedDrawn;
 bvec4 g_fiberOpenDrawn;
 
+/// Bit p: the last chord of open polyline p was a collinear overlap (the range of a region on
+/// the polyline itself), which is a hit only where it starts (fibersurfaces::RayMarch's
+/// OverlapMask): as after fiberBracketCrosses, and as before the bracket it tested. Cleared
+/// at the start of a ray and whenever the bracket chain breaks (fiberAcceptSample).
+int g_fiberOverlapMask;
+int g_fiberOverlapBefore;
+
 void fiberPolygonMasks()
 {
   g_fiberDrawn = lessThan(vec4(0.0, 1.0, 2.0, 3.0), vec4(float(fiber_polygonCount)));
@@ -58,7 +65,8 @@ float fiberExactDistance(int poly, vec2 u)
     }
   }
   float d = count > 0 ? sqrt(best) : 2.0;
-  return inside ? -d : d;
+  // Inside and exactly on the boundary: negative, not -0 (FiberRayCaster's InsideOnTheBoundary).
+  return inside ? -max(d, 1e-30) : d;
 }
 
 /// Distances of u to every polygon. The SDF texture lookup is within sqrt(2) texels of the
@@ -76,38 +84,70 @@ vec4 fiberDistance(vec2 u)
   for (int poly = 0; poly < fiber_polygonCount; ++poly)
   {
     float lookup = d[poly];
-    d[poly] = abs(lookup) < 2.0 * texel ? fiberExactDistance(poly, u)
-                                        : sign(lookup) * (abs(lookup) - 1.5 * texel);
+    if (((fiber_exact >> poly) & 1) == 1)
+    {
+      d[poly] = abs(lookup) < 2.0 * texel ? fiberExactDistance(poly, u)
+                                          : sign(lookup) * (abs(lookup) - 1.5 * texel);
+    }
   }
   return d;
 }
 
-/// First crossing of the range-space chord [p, q] with open polyline `poly`: the chord
-/// parameter in [0, 1], or -1. `segment` receives the crossed segment. Mirrors
-/// fibersurfaces::FirstChordCrossing (ChordCrossesSegment), except that a chord parallel to a
-/// segment (the C++ collinear-overlap case) is left to the next bracket.
-float fiberChord(int poly, vec2 p, vec2 q, out int segment)
+/// First contact of the range-space chord [p, q] with open polyline `poly`: the chord
+/// parameter in [0, 1], or -1. `segment` receives the segment met, `overlap` whether the
+/// contact is a collinear overlap. Mirrors fibersurfaces::FirstChordContact
+/// (ChordMeetsSegment): a crossing is decided by the sides of p and q (fiberSide's sign),
+/// which consecutive chords share, so a crossing through a sample is found exactly once.
+float fiberChord(int poly, vec2 p, vec2 q, out int segment, out bool overlap)
 {
   float best = -1.0;
   segment = 0;
-  vec2 r = q - p;
+  overlap = false;
   int start = fiber_vertexStart[poly];
   for (int s = 0; s + 1 < fiber_vertexCount[poly]; ++s)
   {
     vec2 a = fiber_vertices[start + s];
-    vec2 e = fiber_vertices[start + s + 1] - a;
-    float denom = fiberCross(r, e);
-    if (denom == 0.0)
+    vec2 b = fiber_vertices[start + s + 1];
+    vec2 e = b - a;
+    float length2 = dot(e, e);
+    float sideP = fiberCross(e, p - a);
+    float sideQ = fiberCross(e, q - a);
+    float w = -1.0;
+    bool collinear = false;
+    if (!(length2 > 0.0))
     {
-      continue; // parallel: a grazing chord, left to the next bracket
+      // a point, not a segment
     }
-    vec2 w = a - p;
-    float t = fiberCross(w, e) / denom;
-    float v = fiberCross(w, r) / denom;
-    if (t >= 0.0 && t <= 1.0 && v >= 0.0 && v <= 1.0 && (best < 0.0 || t < best))
+    else if ((sideP < 0.0) != (sideQ < 0.0))
     {
-      best = t;
+      float c = sideP / (sideP - sideQ);
+      float along = dot(p + c * (q - p) - a, e) / length2;
+      w = (along >= -1e-6 && along <= 1.0 + 1e-6) ? c : -1.0;
+    }
+    else if (sideP == 0.0 && sideQ == 0.0)
+    {
+      vec2 r = q - p;
+      float rr = dot(r, r);
+      if (rr > 0.0)
+      {
+        float t0 = dot(a - p, r) / rr;
+        float t1 = dot(b - p, r) / rr;
+        float lo = max(0.0, min(t0, t1));
+        float hi = min(1.0, max(t0, t1));
+        w = lo <= hi ? lo : -1.0;
+      }
+      else
+      {
+        float along = dot(p - a, e) / length2;
+        w = (along >= 0.0 && along <= 1.0) ? 0.0 : -1.0;
+      }
+      collinear = true;
+    }
+    if (w >= 0.0 && (best < 0.0 || w < best))
+    {
+      best = w;
       segment = s;
+      overlap = collinear;
     }
   }
   return best;
@@ -131,13 +171,18 @@ bool fiberBracketCrosses(vec2 u0, vec4 d0, vec2 u1, vec4 d1)
   bvec4 signChange = notEqual(lessThan(d0, vec4(0.0)), lessThan(d1, vec4(0.0)));
   bool crosses = any(bvec4(vec4(signChange) * vec4(g_fiberClosedDrawn)));
 #if FIBER_OPEN_POLYLINES
+  g_fiberOverlapBefore = g_fiberOverlapMask;
   for (int poly = 0; poly < fiber_polygonCount; ++poly)
   {
     if (g_fiberOpenDrawn[poly])
     {
       int segment;
-      float s = fiberChord(poly, u0, u1, segment);
-      crosses = crosses || s >= 0.0;
+      bool overlap;
+      float s = fiberChord(poly, u0, u1, segment, overlap);
+      int bit = 1 << poly;
+      bool overlapGoesOn = overlap && (g_fiberOverlapBefore & bit) != 0;
+      g_fiberOverlapMask = (s >= 0.0 && overlap) ? (g_fiberOverlapMask | bit) : (g_fiberOverlapMask & ~bit);
+      crosses = crosses || (s >= 0.0 && !overlapGoesOn);
     }
   }
 #endif

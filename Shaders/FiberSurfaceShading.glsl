@@ -85,7 +85,7 @@ void fiberComposite(int poly, int segment, float t)
   vec2 dd;
   if (fiber_closed[poly] > 0.5)
   {
-    float e = fiber_exact == 1 ? 1e-3 : 1.0 / fiber_sdfResolution;
+    float e = ((fiber_exact >> poly) & 1) == 1 ? 1e-3 : 1.0 / fiber_sdfResolution;
     dd.x = fiberDistance(u + vec2(e, 0.0))[poly] - fiberDistance(u - vec2(e, 0.0))[poly];
     dd.y = fiberDistance(u + vec2(0.0, e))[poly] - fiberDistance(u - vec2(0.0, e))[poly];
   }
@@ -164,8 +164,9 @@ void fiberResolveBracket()
     else
     {
       int segment;
-      float s = fiberChord(poly, g_fiberPrevU, g_fiberCurU, segment);
-      if (s >= 0.0)
+      bool overlap;
+      float s = fiberChord(poly, g_fiberPrevU, g_fiberCurU, segment, overlap);
+      if (s >= 0.0 && !(overlap && (g_fiberOverlapBefore & (1 << poly)) != 0))
       {
         float v0 = fiberSide(poly, segment, g_fiberPrevU);
         float v1 = fiberSide(poly, segment, g_fiberCurU);

@@ -37,6 +37,8 @@ bool g_fiberEntryPending; // live stretch starts here without a previous sample
 bool g_fiberClosePending; // dead macrocell after a live stretch: close the bracket at its entry
 float g_fiberGridK;       // fixed segments: index of the next grid sample
 float g_fiberCursor;      // guaranteed hits: where the last sample in this macrocell was
+float g_fiberStepFloor;   // guaranteed hits: the step floor (grows along a boundary)
+int g_fiberFloorRun;      // guaranteed hits: steps in a row at the floor
 bool g_fiberFinalTaken;   // the closing sample at the end of the ray was taken
 int g_fiberIterations;
 
@@ -70,6 +72,9 @@ void fiberBeginRay(float tStart, float tEnd)
   g_fiberT0 = tStart;
   g_fiberTEnd = tEnd;
   g_fiberHavePrev = false;
+  g_fiberOverlapMask = 0;
+  g_fiberStepFloor = fiber_minimumStep;
+  g_fiberFloorRun = 0;
   g_fiberFinalTaken = false;
   g_fiberIterations = 0;
   float n = fiber_macrocellSize;
@@ -121,10 +126,20 @@ float fiberTakeSampleInCell(out bool forget)
     {
       vec4 d = mix(vec4(1e30), abs(g_fiberPrevD), vec4(g_fiberDrawn));
       float nearest = min(min(d.x, d.y), min(d.z, d.w));
-      float slope = fiber_exact == 1 ? 1.0 : 1.41421356;
+      // One slope for all polygons: sqrt(2) as soon as one of them is on its lookup alone.
+      float slope = fiber_exact == (1 << fiber_polygonCount) - 1 ? 1.0 : 1.41421356;
+      float reach = nearest / (slope * g_fiberCellSpeed);
+      // A run of more than FIBER_FLOOR_RUN_LIMIT steps at the floor is a ray along a boundary
+      // (data lying on an edge or a polyline): the floor doubles up to the segment, and falls
+      // back once a step is longer (fibersurfaces::RayMarch::FloorRunLimit).
+      bool atFloor = !(reach > g_fiberStepFloor);
+      g_fiberFloorRun = atFloor ? g_fiberFloorRun + 1 : 0;
+      g_fiberStepFloor = !atFloor ? fiber_minimumStep
+        : (g_fiberFloorRun > FIBER_FLOOR_RUN_LIMIT ? min(2.0 * g_fiberStepFloor, max(fiber_segment, fiber_minimumStep))
+                                                   : g_fiberStepFloor);
       // Never below 2-4 float ulps of the cursor either, so that it always moves on.
       step = g_fiberCellSpeed > 0.0
-        ? max(max(nearest / (slope * g_fiberCellSpeed), fiber_minimumStep), 2.4e-7 * g_fiberCursor)
+        ? max(max(reach, g_fiberStepFloor), 2.4e-7 * g_fiberCursor)
         : (g_fiberCellOut - g_fiberCursor);
     }
     g_fiberCursor = min(g_fiberCursor + step, g_fiberCellOut);
@@ -196,6 +211,7 @@ int fiberNextSample(out float t, out bool forget)
 void fiberAcceptSample()
 {
   g_fiberHavePrev = g_fiberCurValid && !g_fiberForgetCur;
+  g_fiberOverlapMask = g_fiberHavePrev ? g_fiberOverlapMask : 0;
   g_fiberPrevT = g_fiberCurT;
   g_fiberPrevD = g_fiberCurD;
   g_fiberPrevU = g_fiberCurU;

@@ -216,6 +216,13 @@ bool CheckFieldArray(vtkImageData* image, const std::string& path, const std::st
       " components; fiber surfaces need single-component fields";
     return false;
   }
+  if (array->GetNumberOfTuples() != image->GetNumberOfPoints())
+  {
+    *error = which + ": the point array holds " + std::to_string(array->GetNumberOfTuples()) +
+      " values but the image has " + std::to_string(image->GetNumberOfPoints()) +
+      " points; the file is inconsistent";
+    return false;
+  }
   return true;
 }
 

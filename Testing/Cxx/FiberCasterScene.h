@@ -114,10 +114,8 @@ struct CasterScene
   RayCaster::Image Render()
   {
     const RayCaster::View view = this->View();
-    RayCaster::Settings settings = this->Settings;
-    settings.ExactDistance = settings.ExactDistance && this->ExactFits;
     RayCaster::Image image;
-    this->Caster.Render(view, settings, this->Material, image);
+    this->Caster.Render(view, this->Settings, this->Material, image);
     return image;
   }
 

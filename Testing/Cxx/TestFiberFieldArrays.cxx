@@ -123,6 +123,22 @@ TEST(FieldArrays, CheckFieldArraySaysWhyInParaViewsWords)
   EXPECT_TRUE(why.empty());
   EXPECT_EQ(fibersurfaces::FindFieldArray(image, "velocity", points, why), nullptr);
   EXPECT_NE(why.find("3 components"), std::string::npos);
+
+  // One tuple per point, or the array is refused (read past its end otherwise).
+  fibersurfaces::FieldArraysInfo counted = info;
+  counted.Points = 4096;
+  counted.PointArrays[0].Tuples = 1000;
+  EXPECT_EQ(fibersurfaces::CheckFieldArray(counted, "f1", points),
+    "point array 'f1' holds 1000 values but the dataset has 4096 points; a point array needs "
+    "exactly one value per point (the reader or source that made it is inconsistent)");
+  counted.PointArrays[0].Tuples = -1; // unknown (ParaView's data information): not refused
+  EXPECT_EQ(fibersurfaces::CheckFieldArray(counted, "f1", points), "");
+  const vtkIdType n = image->GetNumberOfPoints();
+  f1->SetNumberOfTuples(n - 1);
+  EXPECT_EQ(fibersurfaces::FindFieldArray(image, "f1", points, why), nullptr);
+  EXPECT_NE(why.find("holds " + std::to_string(n - 1) + " values but the dataset has " + std::to_string(n) + " points"),
+    std::string::npos) << why;
+  f1->SetNumberOfTuples(n);
 }
 
 TEST(FieldArrays, FiniteRangesSkipNonFiniteValuesAndCombineOverBlocks)

@@ -158,6 +158,24 @@ TEST(JointHistogram, MissingArraysAreReported)
   EXPECT_TRUE(messages->ErrorContains("Array 2 for the joint histogram: the input has no point array named 'nope'"));
 }
 
+TEST(JointHistogram, ArraysShorterThanTheGridAreRefusedByBothFilters)
+{
+  // 64 points, 10 values: refused with both lengths, nothing read past the end.
+  auto image = TwoFieldImage(std::vector<double>(10, 0.5), std::vector<double>(10, 0.25));
+  image->SetDimensions(4, 4, 4);
+  vtkNew<vtkFiberJointHistogram> histogram;
+  vtkNew<vtkFiberMacrocellGrid> grid;
+  for (vtkAlgorithm* filter : { static_cast<vtkAlgorithm*>(histogram), static_cast<vtkAlgorithm*>(grid) })
+  {
+    vtkNew<fibertest::MessageCollector> messages;
+    messages->Attach(filter);
+    filter->SetInputDataObject(image);
+    filter->Update();
+    EXPECT_TRUE(messages->ErrorContains("point array 'f1' holds 10 values but the dataset has 64 points"))
+      << filter->GetClassName();
+  }
+}
+
 // ParaView's progress bar follows vtkAlgorithm progress: both filters report it, from 0 to 1.
 TEST(JointHistogram, BothFiltersReportProgressFromZeroToOne)
 {

@@ -128,6 +128,49 @@ TEST(FiberRayCaster, OpenPolylineMatchesClosedForm)
   }
 }
 
+TEST(FiberRayCaster, GuaranteedOpenPolylinesMatchTheClosedForm)
+{
+  // Random open polylines on f = (x, y), where the speed bound is exact: guaranteed steps land
+  // on the polyline itself (|d| / G is the whole way there), so a sample lies on it to float
+  // rounding. A chord test that decides each chord's crossing on its own (parametric, with
+  // [0, 1] bounds) then drops crossings whose parameter rounds past both chords' ends; the
+  // crossing must be decided by the sides of the samples, which two chords share.
+  CasterScene scene(vtkFiberTestVolume::PRISM, 32, 80, 80);
+  std::uint32_t state = 12345u;
+  auto uniform = [&state]() {
+    state = state * 1664525u + 1013904223u;
+    return static_cast<double>(state >> 8) / 16777216.0;
+  };
+  double worst[2] = { 0.0, 0.0 };
+  int failing[2] = { 0, 0 };
+  const int cases = 60;
+  for (int c = 0; c < cases; ++c)
+  {
+    std::vector<double> xy;
+    const int vertices = 2 + c % 5;
+    for (int v = 0; v < 2 * vertices; ++v)
+    {
+      xy.push_back(-0.85 + 1.7 * uniform());
+    }
+    scene.SetSinglePolygon(xy, /*closed=*/false);
+    scene.Prepare();
+    const std::vector<double> reference = PrismReference(scene);
+    for (int guaranteed = 0; guaranteed < 2; ++guaranteed)
+    {
+      scene.Settings.GuaranteedHits = guaranteed == 1;
+      const DepthErrors e = CompareDepths(scene.Distances(scene.Render()), reference, scene.Voxel());
+      const double missed = e.MissedFraction + e.FalseFraction;
+      worst[guaranteed] = std::max(worst[guaranteed], missed);
+      failing[guaranteed] += missed > 0.0005 ? 1 : 0;
+    }
+  }
+  scene.Settings.GuaranteedHits = false;
+  std::cout << cases << " random open polylines: fixed steps worst " << worst[0] << " (" << failing[0]
+            << " cases over 0.05 %), guaranteed worst " << worst[1] << " (" << failing[1] << " cases)" << std::endl;
+  EXPECT_EQ(failing[1], 0);
+  EXPECT_LE(worst[1], 0.0005);
+}
+
 TEST(FiberRayCaster, RevolutionMatchesClosedForm)
 {
   // Revolution 128^3, segment 0.25: the trilinear interpolant of sqrt(x^2 + y^2) is not the
@@ -471,6 +514,85 @@ TEST(FiberRayCaster, PlateauExactlyOnAPolygonEdge)
   }
 }
 
+TEST(FiberRayCaster, DataOnABoundaryOverARegionAreDrawnAtABoundedCost)
+{
+  // f2 is constant and lies exactly on an open polyline's segment (and on a closed polygon's
+  // edge): the distance is 0 along whole rays. Guaranteed steps used to crawl there at the
+  // minimum step (160 s for a 64 x 64 frame); now the floor grows after a run of floor steps,
+  // so the frame costs a few times a fixed-step frame and says which rays ran along a
+  // boundary. The overlap of an open polyline is drawn where the tracer draws it (its first
+  // point along the ray), once: a translucent polyline composites one layer, not one per chord.
+  auto image = fibertest::SampledBox(
+    24, [](double x, double, double) { return x; }, [](double, double, double) { return 0.7; });
+  CasterScene scene(image, 64, 64);
+  struct Case
+  {
+    const char* Name;
+    std::vector<double> Vertices;
+    bool Closed;
+  };
+  const Case cases[] = { { "open polyline on the data", { -0.5, 0.7, 0.5, 0.7 }, false },
+    { "closed polygon with an edge on the data", { -0.5, 0.7, 0.5, 0.7, 0.5, 0.9, -0.5, 0.9 }, true } };
+  for (const Case& c : cases)
+  {
+    scene.SetSinglePolygon(c.Vertices, c.Closed);
+    const std::vector<double> reference = scene.TracerReference(0.02);
+    scene.Settings.GuaranteedHits = false;
+    const Caster::Image fixed = scene.Render();
+    scene.Settings.GuaranteedHits = true;
+    const Caster::Image guaranteed = scene.Render();
+    std::cout << c.Name << ": fixed " << fixed.Samples << " samples, guaranteed " << guaranteed.Samples
+              << " samples, " << guaranteed.RaysAlongBoundaries << " rays along the boundary" << std::endl;
+    EXPECT_LE(guaranteed.Samples, 8 * fixed.Samples + 64 * 64 * 400) << c.Name;
+    // The opaque overlap ends its rays at once; the closed polygon's rays run along the edge.
+    EXPECT_EQ(guaranteed.RaysAlongBoundaries > 0, c.Closed) << c.Name;
+    EXPECT_EQ(fixed.RaysAlongBoundaries, 0u) << c.Name;
+    if (c.Closed)
+    {
+      // Which side an edge's own points lie on is decided by rounding in the interpolant:
+      // the double tracer's c (1 - w) + c w flips between sides along a ray, the caster's
+      // c + w (c - c) stays on the edge. Only the cost is compared here.
+      continue;
+    }
+    for (const Caster::Image* frame : { &fixed, &guaranteed })
+    {
+      const DepthErrors e = CompareDepths(scene.Distances(*frame), reference, scene.Voxel());
+      Report(std::string(c.Name) + (frame == &fixed ? ", fixed" : ", guaranteed"), e);
+      EXPECT_GT(e.ReferenceHits, 1000u) << c.Name;
+      EXPECT_LE(e.MissedFraction + e.FalseFraction, 0.01) << c.Name;
+    }
+  }
+  // Translucent overlap: one layer of alpha 0.4 wherever the polyline is drawn.
+  scene.SetSinglePolygon(cases[0].Vertices, false);
+  scene.Polygons->SetColor(0, 0.2, 0.8, 0.4, 0.4);
+  scene.Prepare();
+  scene.Settings.GuaranteedHits = false;
+  const std::uint64_t fixedSamples = scene.Render().Samples;
+  for (bool guaranteed : { false, true })
+  {
+    scene.Settings.GuaranteedHits = guaranteed;
+    const Caster::Image frame = scene.Render();
+    if (guaranteed)
+    {
+      // Translucent: the rays go on through the overlap, along the polyline.
+      EXPECT_GT(frame.RaysAlongBoundaries, 1000u);
+      EXPECT_LE(frame.Samples, 8 * fixedSamples + 64 * 64 * 400);
+    }
+    std::size_t hits = 0, oneLayer = 0;
+    for (std::size_t i = 0; i < frame.Depth.size(); ++i)
+    {
+      if (frame.Depth[i] < 1.0f)
+      {
+        ++hits;
+        oneLayer += std::abs(frame.Color[4 * i + 3] - 0.4f) < 1e-4f ? 1 : 0;
+      }
+    }
+    EXPECT_GT(hits, 1000u);
+    EXPECT_EQ(oneLayer, hits) << (guaranteed ? "guaranteed" : "fixed");
+  }
+  scene.Settings.GuaranteedHits = false;
+}
+
 TEST(FiberRayCaster, RaysThroughVerticesAndAlongTheWalls)
 {
   // The square prism's vertex edge in the middle column of an odd-sized image, then a
@@ -558,6 +680,51 @@ TEST(FiberRayCaster, TenThousandVertexPolygonUsesTheDistanceField)
   EXPECT_GT(e.ReferenceHits, 6000u);
   EXPECT_LE(e.RmsVoxels, 0.05);
   EXPECT_LE(e.MissedFraction + e.FalseFraction, 0.005);
+}
+
+TEST(FiberRayCaster, ExactDistanceBudgetIsPerPolygon)
+{
+  // A polygon over the exact-vertex budget falls back to its own plane; the others keep
+  // exact distances. A thin sliver loses its tips to the SDF's rounded corners: with the budget
+  // applied to all polygons (as before), adding a 1000-vertex circle cost the sliver ~10 % of
+  // its pixels. Counted: pixels the sliver's closed form hits where the frame has no hit at
+  // all (the circle can hide the sliver but never remove a hit).
+  CasterScene scene(vtkFiberTestVolume::PRISM, 48, 160, 160);
+  const std::vector<double> sliver = { -0.7, -0.6, 0.7, -0.52, 0.66, -0.46 };
+  scene.SetSinglePolygon(sliver);
+  const std::vector<double> reference = PrismReference(scene);
+  auto lost = [&](const Caster::Image& image) {
+    std::size_t hits = 0, missed = 0;
+    for (std::size_t i = 0; i < reference.size(); ++i)
+    {
+      if (std::isfinite(reference[i]))
+      {
+        ++hits;
+        missed += image.Depth[i] >= 1.0f ? 1 : 0;
+      }
+    }
+    return static_cast<double>(missed) / static_cast<double>(std::max<std::size_t>(hits, 1));
+  };
+  const double exactAlone = lost(scene.Render());
+  scene.Settings.ExactDistance = false;
+  const double planeAlone = lost(scene.Render());
+  scene.Settings.ExactDistance = true;
+
+  std::vector<double> circle;
+  for (int v = 0; v < 1000; ++v)
+  {
+    const double a = 2.0 * M_PI * v / 1000.0;
+    circle.push_back(-0.45 + 0.25 * std::cos(a));
+    circle.push_back(0.45 + 0.25 * std::sin(a));
+  }
+  scene.Polygons->AddPolygon(circle.data(), 1000, true);
+  scene.Prepare();
+  EXPECT_FALSE(scene.ExactFits);
+  const double exactWithCircle = lost(scene.Render());
+  std::cout << "sliver pixels lost: exact " << exactAlone << ", SDF only " << planeAlone
+            << ", exact beside a 1000-vertex circle " << exactWithCircle << std::endl;
+  EXPECT_GT(planeAlone, exactAlone + 0.02) << "the scene no longer shows the SDF's rounding";
+  EXPECT_LE(exactWithCircle, exactAlone + 1e-3);
 }
 
 TEST(FiberRayCaster, SkippingEmptySpaceDoesNotChangeTheFrame)
@@ -885,7 +1052,7 @@ struct OnTheBoundary
     d[0] = 0.0f;
     return true;
   }
-  float Chord(int, const float*, const float*, int*) const { return -1.0f; }
+  float Chord(int, const float*, const float*, int*, bool*) const { return -1.0f; }
   float Side(int, int, const float*) const { return 0.0f; }
   float BoundaryValue(int, int, float) const { return 0.0f; }
 };

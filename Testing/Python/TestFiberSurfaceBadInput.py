@@ -160,7 +160,7 @@ circle = [(0.5 + 0.3 * math.cos(2 * math.pi * k / 10000), 0.3 * math.sin(2 * mat
           for k in range(10000)]
 display.FiberPolygons = triplets([circle])
 assert surface_pixels(shoot('10000-vertices')) > 1000
-assert said('10000 vertices, more than the 256 the mapper holds'), messages
+assert said('Polygon 0 has 10000 vertices, more than the exact-distance budget has left'), messages
 
 case('six polygons, more than the four drawn: a warning naming the ones left out')
 rings = [[(0.1 + 0.12 * p, -0.8), (0.16 + 0.12 * p, -0.8), (0.16 + 0.12 * p, 0.8), (0.1 + 0.12 * p, 0.8)]
@@ -265,6 +265,33 @@ source, shown, png = fresh('an array that does not exist: refused', revolution_i
 assert said("no point array named 'nope'"), messages
 assert surface_pixels(png) == 0
 Hide(source, view)
+
+# Point arrays whose length is not the number of points (a broken reader, a hand-made image):
+# refused with the lengths before anything reads them (the representation used to read past
+# the end and crash in the default polygon's histogram).
+for title, length in (('short', 1000), ('long', 2 * SIZE ** 3), ('empty', 0)):
+    image = revolution_image()
+    bad = numpy_support.numpy_to_vtk(numpy.linspace(0.0, 1.0, length).astype('float32'), deep=1)
+    bad.SetName('f1')
+    image.GetPointData().RemoveArray('f1')
+    image.GetPointData().AddArray(bad)
+    source, shown, png = fresh('a %s f1 array (%d values): refused' % (title, length), image)
+    assert said("point array 'f1' holds %d values but the dataset has %d points" % (length, SIZE ** 3)), messages
+    assert surface_pixels(png) == 0
+    Hide(source, view)
+    Delete(source)
+
+huge = vtkImageData()
+huge.SetDimensions(2048, 2048, 2048)  # 8.6e9 points: more than a 32-bit count holds
+for name in ('f1', 'f2'):
+    array = numpy_support.numpy_to_vtk(numpy.arange(8, dtype='float32'), deep=1)
+    array.SetName(name)
+    huge.GetPointData().AddArray(array)
+source, shown, png = fresh('2048^3 points with 8-value arrays: refused, no crash', huge)
+assert said("point array 'f1' holds 8 values but the dataset has 8589934592 points"), messages
+assert surface_pixels(png) == 0
+Hide(source, view)
+Delete(source)
 
 one = vtkImageData()
 one.SetDimensions(8, 8, 8)

@@ -68,7 +68,8 @@ TEST(FiberSurfaceHardCases, TenThousandVertexPolygonUsesTheDistanceTexture)
   }
   SetSinglePolygon(scene, circle);
   scene.Render();
-  EXPECT_TRUE(messages->WarningContains("10000 vertices, more than the 256 the mapper holds"));
+  EXPECT_TRUE(messages->WarningContains(
+    "Polygon 0 has 10000 vertices, more than the exact-distance budget has left (256 of 256)"));
   std::cout << "SDF build for 10000 vertices: " << scene.Mapper->GetLastDistanceFieldMilliseconds()
             << " ms" << std::endl;
   ExpectDepthAccuracy("10000-vertex circle vs closed form", scene.RenderedDistances(),

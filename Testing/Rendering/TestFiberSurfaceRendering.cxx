@@ -13,6 +13,7 @@
 #include "vtkMath.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkShaderProperty.h"
@@ -310,6 +311,45 @@ TEST(FiberSurfaceRendering, BadInputIsReportedAndNothingIsDrawn)
   scene.Render();
   EXPECT_FALSE(scene.Mapper->GetLastInputValid());
   EXPECT_TRUE(messages->ErrorContains("point array 'f1' has 3 components"));
+
+  // Arrays shorter or longer than the grid, and empty (a broken reader): refused with both
+  // lengths before anything reads them (the release build used to crash in the macrocells).
+  for (const vtkIdType length : { vtkIdType(1000), vtkIdType(2 * 16 * 16 * 16), vtkIdType(0) })
+  {
+    vtkNew<vtkImageData> broken;
+    broken->SetDimensions(16, 16, 16);
+    vtkNew<vtkFloatArray> a1, a2;
+    a1->SetName("f1");
+    a2->SetName("f2");
+    a1->SetNumberOfTuples(length);
+    a2->SetNumberOfTuples(16 * 16 * 16);
+    a1->FillValue(0.25f);
+    a2->FillValue(0.5f);
+    broken->GetPointData()->AddArray(a1);
+    broken->GetPointData()->AddArray(a2);
+    scene.Mapper->SetInputData(broken);
+    scene.Render();
+    EXPECT_FALSE(scene.Mapper->GetLastInputValid());
+    EXPECT_TRUE(messages->ErrorContains(
+      "point array 'f1' holds " + std::to_string(length) + " values but the dataset has 4096 points"))
+      << length;
+  }
+  // A grid whose point count overflows 32 bits, with 8-value arrays.
+  vtkNew<vtkImageData> huge;
+  huge->SetDimensions(2048, 2048, 2048);
+  vtkNew<vtkFloatArray> h1, h2;
+  h1->SetName("f1");
+  h2->SetName("f2");
+  h1->SetNumberOfTuples(8);
+  h2->SetNumberOfTuples(8);
+  h1->FillValue(0.0f);
+  h2->FillValue(1.0f);
+  huge->GetPointData()->AddArray(h1);
+  huge->GetPointData()->AddArray(h2);
+  scene.Mapper->SetInputData(huge);
+  scene.Render();
+  EXPECT_FALSE(scene.Mapper->GetLastInputValid());
+  EXPECT_TRUE(messages->ErrorContains("point array 'f1' holds 8 values but the dataset has 8589934592 points"));
 
   // A flat (1 x N x M) volume.
   vtkNew<vtkFiberTestVolume> flat;

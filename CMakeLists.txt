@@ -115,6 +115,7 @@ endif ()
 add_subdirectory(Mapper/Examples)
 add_subdirectory(Editor/Examples)
 
-if (FIBERSURFACES_BUILD_FUZZERS)
-  add_subdirectory(Testing/Fuzz)
+if (FIBERSURFACES_BUILD_FUZZERS AND NOT FIBERSURFACES_BUILD_TESTING)
+  add_subdirectory(Testing/Fuzz) # the libFuzzer targets alone (Testing adds it otherwise)
 endif ()
+

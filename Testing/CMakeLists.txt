@@ -53,6 +53,7 @@ function (fibersurfaces_add_rendering_program name)
     MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 ${_fibersurfaces_program_MODULES})
 endfunction ()
 
+add_subdirectory(Fuzz)
 add_subdirectory(Rendering)
 add_subdirectory(Editor)
 

@@ -328,6 +328,22 @@ vtkFiberPolygonSet* vtkFiberSurfaceVolumeMapper::GetPolygons()
   return this->Internals->Polygons;
 }
 
+bool vtkFiberSurfaceVolumeMapper::GetAllPolygonsOpaque()
+{
+  vtkFiberPolygonSet* polygons = this->Internals->Polygons;
+  const int count = polygons ? std::min(polygons->GetNumberOfPolygons(), MaximumNumberOfPolygons) : 0;
+  for (int p = 0; p < count; ++p)
+  {
+    double rgba[4];
+    polygons->GetColor(p, rgba);
+    if (!(rgba[3] >= 1.0)) // the caster clamps alpha to [0, 1]
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
 void vtkFiberSurfaceVolumeMapper::SetUseCustomRanges(bool use)
 {
   this->Internals->Pair->SetUseCustomRanges(use);

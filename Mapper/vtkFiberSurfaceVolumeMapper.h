@@ -98,6 +98,10 @@ public:
   /// The control polygons, in data units. Editing them only rebuilds the SDF texture.
   void SetPolygons(vtkFiberPolygonSet* polygons);
   vtkFiberPolygonSet* GetPolygons();
+  /// Whether every polygon this mapper draws (the first MaximumNumberOfPolygons) is opaque
+  /// (alpha 1): the frame is then a plain opaque surface (vtkFiberSurfaceLODVolume draws it
+  /// with the opaque geometry, before FXAA). True when there are no polygons.
+  bool GetAllPolygonsOpaque();
   ///@}
 
   ///@{

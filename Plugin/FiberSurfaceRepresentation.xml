@@ -192,6 +192,15 @@
           depth of every pixel, so that the surfaces keep occluding geometry; still renders are
           full resolution.</Documentation>
       </IntVectorProperty>
+
+      <IntVectorProperty name="FiberMergeBlocks" label="Fiber Merge Blocks"
+        command="SetFiberMergeBlocks" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Composite input whose image blocks are pieces of one volume (the same
+          grid, covering a box point for point, e.g. Extract Subset halves that share a plane)
+          is drawn as that volume, so that nothing is lost or doubled where the blocks meet;
+          this copies the arrays the surfaces read once. Off: block by block.</Documentation>
+      </IntVectorProperty>
     </RepresentationProxy>
 
     <Extension name="UniformGridRepresentation">
@@ -218,6 +227,7 @@
             <Property name="FiberGuaranteedHits" panel_visibility="advanced"/>
             <Property name="FiberInteractiveSubsampling" panel_visibility="advanced"/>
             <Property name="FiberBackend" panel_visibility="advanced"/>
+            <Property name="FiberMergeBlocks" panel_visibility="advanced"/>
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                        property="Representation" value="Fiber Surface"/>

@@ -4,6 +4,7 @@ vtk_module_add_module(FiberSurfaces::Representation
   CLASSES
     vtkFiberHistogramView
     vtkFiberSurfaceBlockMapper
+    vtkFiberSurfaceLODVolume
     vtkFiberSurfacePublished
     vtkFiberSurfaceRepresentation
     vtkSMFiberArrayListDomain

@@ -2,18 +2,157 @@
 #include "vtkFiberSurfaceBlockMapper.h"
 
 #include "vtkCamera.h"
+#include "vtkDataArray.h"
 #include "vtkDataObjectTree.h"
 #include "vtkDataObjectTreeIterator.h"
 #include "vtkFiberSurfaceVolumeMapper.h"
 #include "vtkImageData.h"
+#include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
 #include "vtkRenderer.h"
 #include "vtkVolume.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <numeric>
 #include <string>
+
+namespace
+{
+/**
+ * The blocks as one image, when they are pieces of one: the same spacing and direction,
+ * origins a whole number of spacings apart (the same lattice), and extents whose union is a
+ * box that they cover point for point (sharing border planes or not). The image holds the
+ * named point arrays (each must be in every block, with the same type and components); a
+ * point two blocks share takes the later block's value (they are the same point of the volume
+ * they were cut from). The box must be covered cell for cell: blocks that share their border
+ * planes do, blocks whose points merely abut (24 | 25) leave the cells between them without
+ * data. Null when the blocks are not such pieces, or when there are fewer than 2.
+ */
+vtkSmartPointer<vtkImageData> MergeIntoOneImage(
+  const std::vector<vtkImageData*>& blocks, const std::vector<std::string>& names)
+{
+  if (blocks.size() < 2 || names.empty())
+  {
+    return nullptr;
+  }
+  vtkImageData* first = blocks.front();
+  const double* spacing = first->GetSpacing();
+  const double* origin = first->GetOrigin();
+  const double* direction = first->GetDirectionMatrix()->GetData();
+  std::vector<std::array<int, 6>> extents(blocks.size());
+  int whole[6] = { VTK_INT_MAX, VTK_INT_MIN, VTK_INT_MAX, VTK_INT_MIN, VTK_INT_MAX, VTK_INT_MIN };
+  for (std::size_t b = 0; b < blocks.size(); ++b)
+  {
+    vtkImageData* block = blocks[b];
+    const double* d = block->GetDirectionMatrix()->GetData();
+    for (int e = 0; e < 9; ++e)
+    {
+      if (std::abs(d[e] - direction[e]) > 1e-12)
+      {
+        return nullptr;
+      }
+    }
+    int extent[6];
+    block->GetExtent(extent);
+    for (int a = 0; a < 3; ++a)
+    {
+      if (std::abs(block->GetSpacing()[a] - spacing[a]) > 1e-9 * std::abs(spacing[a]) || spacing[a] == 0.0)
+      {
+        return nullptr;
+      }
+      // Origin offset in spacings along the (shared) axes: a whole number, or another lattice.
+      double along = 0.0;
+      for (int c = 0; c < 3; ++c)
+      {
+        along += direction[3 * c + a] * (block->GetOrigin()[c] - origin[c]);
+      }
+      const double shift = along / spacing[a];
+      const double wholeShift = std::round(shift);
+      if (std::abs(shift - wholeShift) > 1e-6)
+      {
+        return nullptr;
+      }
+      // The block's extent in the first block's index frame (its origin).
+      extents[b][2 * a] = extent[2 * a] + static_cast<int>(wholeShift);
+      extents[b][2 * a + 1] = extent[2 * a + 1] + static_cast<int>(wholeShift);
+      whole[2 * a] = std::min(whole[2 * a], extents[b][2 * a]);
+      whole[2 * a + 1] = std::max(whole[2 * a + 1], extents[b][2 * a + 1]);
+    }
+    for (const std::string& name : names)
+    {
+      vtkDataArray* array = block->GetPointData()->GetArray(name.c_str());
+      vtkDataArray* reference = first->GetPointData()->GetArray(name.c_str());
+      if (!array || !reference || array->GetDataType() != reference->GetDataType() ||
+        array->GetNumberOfComponents() != reference->GetNumberOfComponents() ||
+        array->GetNumberOfTuples() != block->GetNumberOfPoints())
+      {
+        return nullptr;
+      }
+    }
+  }
+  const vtkIdType nx = whole[1] - whole[0] + 1, ny = whole[3] - whole[2] + 1, nz = whole[5] - whole[4] + 1;
+  const vtkIdType points = nx * ny * nz;
+  // Covered cell for cell? Blocks that meet without a shared plane (points 24 and 25 in two
+  // blocks) leave the cells between them out of every block: those have no data, and the
+  // blocks are drawn as they are.
+  const vtkIdType cx = nx - 1, cy = ny - 1, cz = nz - 1;
+  if (cx < 1 || cy < 1 || cz < 1)
+  {
+    return nullptr;
+  }
+  std::vector<bool> covered(static_cast<std::size_t>(cx * cy * cz), false);
+  for (const auto& e : extents)
+  {
+    for (int k = e[4]; k < e[5]; ++k)
+    {
+      for (int j = e[2]; j < e[3]; ++j)
+      {
+        const vtkIdType row = ((k - whole[4]) * cy + (j - whole[2])) * cx;
+        std::fill(covered.begin() + row + (e[0] - whole[0]), covered.begin() + row + (e[1] - whole[0]), true);
+      }
+    }
+  }
+  if (std::find(covered.begin(), covered.end(), false) != covered.end())
+  {
+    return nullptr;
+  }
+  auto merged = vtkSmartPointer<vtkImageData>::New();
+  merged->SetOrigin(origin);
+  merged->SetSpacing(spacing);
+  merged->SetDirectionMatrix(first->GetDirectionMatrix());
+  merged->SetExtent(whole); // in the first block's index frame, as the extents above
+  for (const std::string& name : names)
+  {
+    vtkDataArray* reference = first->GetPointData()->GetArray(name.c_str());
+    vtkSmartPointer<vtkDataArray> array;
+    array.TakeReference(reference->NewInstance());
+    array->SetName(name.c_str());
+    array->SetNumberOfComponents(reference->GetNumberOfComponents());
+    array->SetNumberOfTuples(points);
+    for (std::size_t b = 0; b < blocks.size(); ++b)
+    {
+      vtkDataArray* source = blocks[b]->GetPointData()->GetArray(name.c_str());
+      const auto& e = extents[b];
+      const vtkIdType width = e[1] - e[0] + 1;
+      vtkIdType from = 0;
+      for (int k = e[4]; k <= e[5]; ++k)
+      {
+        for (int j = e[2]; j <= e[3]; ++j, from += width)
+        {
+          const vtkIdType to = ((k - whole[4]) * ny + (j - whole[2])) * nx + (e[0] - whole[0]);
+          array->InsertTuples(to, width, from, source);
+        }
+      }
+    }
+    merged->GetPointData()->AddArray(array);
+  }
+  return merged;
+}
+}
 
 vtkStandardNewMacro(vtkFiberSurfaceBlockMapper);
 
@@ -53,6 +192,39 @@ void vtkFiberSurfaceBlockMapper::UpdateBlockMappers()
         blocks.push_back(image);
       }
     }
+  }
+  // Pieces of one volume (ExtractSubset halves, a reader's partitions) are drawn as that
+  // volume: one image, so no crossing is lost or doubled at their shared planes and the
+  // gradients there are the whole volume's. Remade only when a block or a setting that names
+  // an array changes.
+  std::vector<std::string> names;
+  if (this->MergeTilingBlocks && this->Prototype)
+  {
+    const char* named[] = { this->Prototype->GetFiberArray1(), this->Prototype->GetFiberArray2(),
+      this->Prototype->GetColorArray() };
+    for (const char* name : named)
+    {
+      if (name && *name && std::find(names.begin(), names.end(), name) == names.end())
+      {
+        names.emplace_back(name);
+      }
+    }
+  }
+  vtkMTimeType newest = 0;
+  for (vtkImageData* block : blocks)
+  {
+    newest = std::max(newest, block->GetMTime());
+  }
+  if (blocks != this->MergedFrom || names != this->MergedArrays || newest > this->MergedTime)
+  {
+    this->Merged = this->MergeTilingBlocks ? MergeIntoOneImage(blocks, names) : nullptr;
+    this->MergedFrom = blocks;
+    this->MergedArrays = names;
+    this->MergedTime = newest;
+  }
+  if (this->Merged)
+  {
+    blocks.assign(1, this->Merged.Get());
   }
   if (blocks.size() < this->Mappers.size())
   {
@@ -177,4 +349,6 @@ void vtkFiberSurfaceBlockMapper::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Prototype: " << this->Prototype.Get() << "\n";
   os << indent << "NumberOfBlockMappers: " << this->Mappers.size() << "\n";
+  os << indent << "MergeTilingBlocks: " << this->MergeTilingBlocks << "\n";
+  os << indent << "DrawsMergedBlocks: " << (this->Merged ? 1 : 0) << "\n";
 }

@@ -12,6 +12,16 @@
  * each render: the same arrays, the same global ranges, the same vtkFiberPolygonSet (shared,
  * so a polygon edit reaches every block), the same marching and shading parameters.
  *
+ * Blocks that are pieces of one volume (the same lattice: spacing, direction, origins a whole
+ * number of spacings apart; extents that cover a box point for point, as ExtractSubset halves
+ * sharing a plane or a reader's partitions: a box covered cell for cell) are drawn as that
+ * volume (MergeTilingBlocks, on
+ * by default): one image of the arrays the mapper reads, copied once per data change, so that
+ * no crossing is lost or doubled at the shared planes and the shading there is the whole
+ * volume's. The copy costs the arrays' memory once more. Blocks with a gap between them (cells
+ * no block holds, as between blocks whose points abut without a shared plane) or of other
+ * lattices are drawn block by block: nothing is drawn in the gap.
+ *
  * A subclass of vtkMultiBlockVolumeMapper only so that ParaView's vtkPVLODVolume renders it
  * (its CanRender accepts that class for composite input); the superclass's own block mappers
  * are never created.
@@ -24,6 +34,7 @@
 #include "vtkSmartPointer.h" // for vtkSmartPointer
 #include "vtkWeakPointer.h"  // for vtkWeakPointer
 
+#include <string> // for std::string
 #include <vector> // for std::vector
 
 class vtkFiberSurfaceVolumeMapper;
@@ -42,7 +53,16 @@ public:
   vtkFiberSurfaceVolumeMapper* GetPrototype();
   ///@}
 
-  /// The block mappers of the last render, in the input's block order.
+  ///@{
+  /// Draw blocks that tile one volume as that volume (default on; see the class comment).
+  vtkSetMacro(MergeTilingBlocks, bool);
+  vtkGetMacro(MergeTilingBlocks, bool);
+  vtkBooleanMacro(MergeTilingBlocks, bool);
+  ///@}
+  /// Whether the last render drew the blocks merged into one image.
+  bool GetDrawsMergedBlocks() const { return this->Merged != nullptr; }
+
+  /// The block mappers of the last render, in the input's block order (one when merged).
   int GetNumberOfBlockMappers() const { return static_cast<int>(this->Mappers.size()); }
   vtkFiberSurfaceVolumeMapper* GetBlockMapper(int block);
 
@@ -64,7 +84,12 @@ private:
 
   vtkWeakPointer<vtkFiberSurfaceVolumeMapper> Prototype;
   std::vector<vtkSmartPointer<vtkFiberSurfaceVolumeMapper>> Mappers;
-  std::vector<vtkImageData*> Blocks;
+  std::vector<vtkImageData*> Blocks; // drawn (the merged image alone when merged)
+  bool MergeTilingBlocks = true;
+  vtkSmartPointer<vtkImageData> Merged;
+  std::vector<vtkImageData*> MergedFrom; // the blocks and arrays Merged was made of
+  std::vector<std::string> MergedArrays;
+  vtkMTimeType MergedTime = 0;
 };
 
 #endif

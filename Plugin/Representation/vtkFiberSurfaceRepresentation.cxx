@@ -10,6 +10,7 @@
 #include "vtkDataObjectTree.h"
 #include "vtkFiberPolygonSet.h"
 #include "vtkFiberSurfaceBlockMapper.h"
+#include "vtkFiberSurfaceLODVolume.h"
 #include "vtkFiberSurfaceVolumeMapper.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -60,8 +61,14 @@ vtkFiberSurfaceRepresentation::vtkFiberSurfaceRepresentation()
   this->Property->SetIndependentComponents(true);
   this->Property->SetTransferFunctionMode(vtkVolumeProperty::TF_1D);
   this->Property->SetInterpolationTypeToLinear();
-  // The base class's vtkPVLODVolume draws the fiber mapper (its LOD, the outline, shows
-  // during interaction when ParaView asks for LODs), so picking and selection work as usual.
+  // A vtkPVLODVolume draws the fiber mapper (its LOD, the outline, shows during interaction
+  // when ParaView asks for LODs), so picking and selection work as usual. Ours draws opaque
+  // fiber surfaces with the opaque geometry, before the view's FXAA (vtkFiberSurfaceLODVolume).
+  vtkNew<vtkFiberSurfaceLODVolume> actor;
+  actor->SetProperty(this->Property);
+  actor->SetLODMapper(this->OutlineMapper);
+  actor->SetFiberMapper(mapper);
+  this->Actor = actor.Get();
   this->Actor->SetMapper(mapper);
 }
 
@@ -152,6 +159,11 @@ void vtkFiberSurfaceRepresentation::SetFiberSegmentSize(double voxels)
 void vtkFiberSurfaceRepresentation::SetFiberInteractiveSubsampling(int subsample)
 {
   this->GetFiberMapper()->SetInteractiveSubsampling(subsample != 0); // no shader change
+}
+
+void vtkFiberSurfaceRepresentation::SetFiberMergeBlocks(int merge)
+{
+  this->BlockMapper->SetMergeTilingBlocks(merge != 0); // read at the next render
 }
 
 void vtkFiberSurfaceRepresentation::SetFiberBackend(int backend)

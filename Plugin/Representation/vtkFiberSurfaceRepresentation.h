@@ -21,6 +21,8 @@
  *   (missing: closed).
  * - FiberSegmentSize, FiberMacrocellSize, FiberInterpolation, FiberGuaranteedHits,
  *   FiberInteractiveSubsampling, FiberBackend: forwarded.
+ * - FiberMergeBlocks: composite input whose image blocks tile one volume is drawn as that
+ *   volume (vtkFiberSurfaceBlockMapper::MergeTilingBlocks, default on).
  *
  * Where the work happens (as in ParaView's StreamLines representation): everything that
  * reads the data runs in RequestData, once per data or array change, on every rank: the
@@ -119,6 +121,8 @@ public:
   void SetFiberGuaranteedHits(int guaranteed);
   /// Reduced resolution (with depth) during interactive renders; full resolution on still ones.
   void SetFiberInteractiveSubsampling(int subsample);
+  /// Blocks that tile one volume are drawn as that volume (a copy of the arrays it reads).
+  void SetFiberMergeBlocks(int merge);
   /// 0: Auto (the CPU on a software rasteriser), 1: GPU, 2: CPU
   /// (vtkFiberSurfaceVolumeMapper::Backends).
   void SetFiberBackend(int backend);

@@ -75,6 +75,27 @@ set_tests_properties(Python.FiberSurfaceComposite PROPERTIES
   TIMEOUT 240
   LABELS "python")
 
+# Blocks of one volume (Extract Subset pieces sharing planes, 2 to 4 along each axis, and the
+# Isabel pair of ../shared/data when it is there) draw exactly what the whole volume draws.
+add_test(NAME Python.FiberSurfaceBlocks
+  COMMAND ParaView::pvpython --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestFiberSurfaceBlocks.py" "${_fibersurfaces_plugin}"
+    "${CMAKE_CURRENT_BINARY_DIR}/FiberSurfaceBlocks" "${PROJECT_SOURCE_DIR}/../shared/data")
+set_tests_properties(Python.FiberSurfaceBlocks PROPERTIES
+  PASS_REGULAR_EXPRESSION "TestFiberSurfaceBlocks: ok"
+  TIMEOUT 300
+  LABELS "python")
+
+# The view's FXAA reaches opaque fiber surfaces as it reaches a stock Surface, on both backends.
+add_test(NAME Python.FiberSurfaceFXAA
+  COMMAND ParaView::pvpython --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestFiberSurfaceFXAA.py" "${_fibersurfaces_plugin}"
+    "${CMAKE_CURRENT_BINARY_DIR}/FiberSurfaceFXAA")
+set_tests_properties(Python.FiberSurfaceFXAA PROPERTIES
+  PASS_REGULAR_EXPRESSION "TestFiberSurfaceFXAA: ok"
+  TIMEOUT 240
+  LABELS "python")
+
 # Bad and awkward input to the representation: messages and what is drawn, case by case.
 add_test(NAME Python.FiberSurfaceBadInput
   COMMAND ParaView::pvpython --force-offscreen-rendering

@@ -31,6 +31,9 @@ def make_view():
     view.UseColorPaletteForBackground = 0
     view.Background = list(BACKGROUND / 255.0)
     view.LODThreshold = 1e9  # never the outline LOD: interactive renders draw the surface
+    # FXAA blends an opaque surface's silhouette into background pixels, which then have
+    # colour without depth, for fiber surfaces as for any surface (TestFiberSurfaceFXAA).
+    view.UseFXAA = 0
     return view
 
 

@@ -32,6 +32,9 @@ def check(condition, what):
 volume = FiberTestVolume(Preset='Revolution', Dimensions=[48, 48, 48])
 view = CreateRenderView()
 style_view(view)
+# The colours are checked pixel by pixel: without FXAA, which blends every opaque surface's
+# silhouette with the background (TestFiberSurfaceFXAA tests it).
+view.UseFXAA = 0
 display = Show(volume, view)
 display.Representation = 'Fiber Surface'
 display.FiberPolygons = VASE

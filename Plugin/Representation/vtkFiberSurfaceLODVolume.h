@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class vtkFiberSurfaceLODVolume
+ * @brief ParaView's volume actor for the Fiber Surface representation: opaque fiber surfaces
+ * are drawn with the opaque geometry, so that the render view's FXAA reaches them.
+ *
+ * vtkOpenGLRenderer runs FXAA after the opaque and translucent polygonal geometry and before
+ * the volumes ("volumes don't need AA"). A fiber surface is a surface, not a volume: where its
+ * polygons are all opaque, this actor draws it in RenderOpaqueGeometry (through the same
+ * vtkPVLODVolume chain: CanRender, the LOD prop, the mapper) and skips it in
+ * RenderVolumetricGeometry. The mapper writes its depth, so geometry drawn after it is
+ * occluded as by any opaque prop, and its rays stop at the opaque geometry drawn before it.
+ *
+ * It stays in the volume pass (as before) when a polygon is translucent (opaque geometry drawn
+ * later would cover the translucent layers), when the renderer does not use FXAA (nothing to
+ * gain; under MPI ParaView smooths the composited image instead), while picking or selecting,
+ * with SSAO, shadows or hidden-line removal (passes that re-render the opaque geometry or need
+ * its G-buffer), and while the outline LOD is shown.
+ */
+#ifndef vtkFiberSurfaceLODVolume_h
+#define vtkFiberSurfaceLODVolume_h
+
+#include "FiberSurfacesRepresentationModule.h" // for export macro
+#include "vtkPVLODVolume.h"
+#include "vtkWeakPointer.h" // for vtkWeakPointer
+
+class vtkFiberSurfaceVolumeMapper;
+
+class FIBERSURFACESREPRESENTATION_EXPORT vtkFiberSurfaceLODVolume : public vtkPVLODVolume
+{
+public:
+  static vtkFiberSurfaceLODVolume* New();
+  vtkTypeMacro(vtkFiberSurfaceLODVolume, vtkPVLODVolume);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// The mapper whose polygons decide whether every drawn surface is opaque (the
+  /// representation's; the block mapper shares its polygons).
+  void SetFiberMapper(vtkFiberSurfaceVolumeMapper* mapper);
+
+  int RenderOpaqueGeometry(vtkViewport* viewport) override;
+  int RenderVolumetricGeometry(vtkViewport* viewport) override;
+
+  /// Whether the last frame drew the fiber surfaces with the opaque geometry.
+  bool GetLastDrawnWithOpaqueGeometry() const { return this->LastDrawnWithOpaqueGeometry; }
+
+protected:
+  vtkFiberSurfaceLODVolume();
+  ~vtkFiberSurfaceLODVolume() override;
+
+private:
+  vtkFiberSurfaceLODVolume(const vtkFiberSurfaceLODVolume&) = delete;
+  void operator=(const vtkFiberSurfaceLODVolume&) = delete;
+
+  /// Should this frame draw the surfaces in the opaque pass (see the class comment)?
+  bool DrawsWithOpaqueGeometry(vtkViewport* viewport);
+
+  vtkWeakPointer<vtkFiberSurfaceVolumeMapper> FiberMapper;
+  bool DrawnInOpaquePass = false; // this frame's, until its volume pass
+  bool LastDrawnWithOpaqueGeometry = false;
+};
+
+#endif

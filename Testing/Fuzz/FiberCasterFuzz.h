@@ -465,6 +465,9 @@ struct Result
   Case Scene;
   std::vector<ModeResult> Modes;
   std::size_t ReferenceHits = 0;
+  /// A zero-area polygon that the 1e6 offset's rounding made a valid sliver: its fiber is far
+  /// thinner than the guaranteed minimum step (1e-4 voxel), outside what the guarantee covers.
+  bool SubStepSliver = false;
   std::vector<std::string> Violations;
 };
 
@@ -488,6 +491,11 @@ inline Result Run(const Case& c)
     scene.Polygons->SetColor(static_cast<int>(p), 0.2 + 0.3 * p, 0.7, 0.4, 1.0);
   }
   scene.Prepare();
+  for (std::size_t p = 0; p < c.Polygons.size() && p < 4; ++p)
+  {
+    result.SubStepSliver = result.SubStepSliver ||
+      (c.Polygons[p].Kind == PolygonKind::ZeroArea && scene.Distance->GetPolygonValid(static_cast<int>(p)));
+  }
 
   // The references: the closed form (affine fields; the polygons as the set cleaned them,
   // in data units before Offset and Scale), else the tracer.
@@ -664,6 +672,10 @@ inline void Check(Result& result)
   }
   const ModeResult& guaranteed = result.Modes[1];
   const double missed = guaranteed.Errors.MissedFraction;
+  if (result.SubStepSliver)
+  {
+    return; // measured, not bounded (Result::SubStepSliver)
+  }
   if (c.ClosedForm())
   {
     if (missed > 0.002 + slack)

@@ -168,14 +168,17 @@ bool vtkFiberHistogramChart::HistogramRanges(double ranges[2][2])
   }
   for (int c = 0; c < 2; ++c)
   {
-    vtkDataArray* range = this->Input->GetFieldData()->GetArray(c == 0 ? "FiberRange1" : "FiberRange2");
+    vtkDataArray* range =
+      this->Input->GetFieldData()->GetArray(c == 0 ? "FiberRange1" : "FiberRange2");
     if (!range || range->GetNumberOfValues() < 2)
     {
       return false;
     }
     ranges[c][0] = range->GetComponent(0, 0);
-    ranges[c][1] = range->GetNumberOfTuples() >= 2 ? range->GetComponent(1, 0) : range->GetComponent(0, 1);
-    if (!std::isfinite(ranges[c][0]) || !std::isfinite(ranges[c][1]) || !(ranges[c][1] > ranges[c][0]))
+    ranges[c][1] =
+      range->GetNumberOfTuples() >= 2 ? range->GetComponent(1, 0) : range->GetComponent(0, 1);
+    if (!std::isfinite(ranges[c][0]) || !std::isfinite(ranges[c][1]) ||
+      !(ranges[c][1] > ranges[c][0]))
     {
       return false;
     }
@@ -208,7 +211,8 @@ void vtkFiberHistogramChart::UpdateHistogramImage()
     vtkWarningMacro(<< "SetHistogram: expected vtkFiberJointHistogram's output (a 2D image with a "
                        "'Count' value per bin); got "
                     << dims[0] << " x " << dims[1] << " x " << dims[2] << " points"
-                    << (counts ? "" : " and no 'Count' array") << ". The chart shows no histogram.");
+                    << (counts ? "" : " and no 'Count' array")
+                    << ". The chart shows no histogram.");
   }
   else if (!this->HistogramRanges(ranges))
   {
@@ -472,7 +476,8 @@ bool vtkFiberHistogramChart::MouseWheelEvent(const vtkContextMouseEvent& mouse, 
   {
     return false;
   }
-  if (this->ZoomAbout(mouse.GetPos().GetX(), mouse.GetPos().GetY(), std::pow(this->ZoomStep, delta)))
+  if (this->ZoomAbout(
+        mouse.GetPos().GetX(), mouse.GetPos().GetY(), std::pow(this->ZoomStep, delta)))
   {
     this->InvokeEvent(vtkCommand::InteractionEvent);
   }
@@ -497,7 +502,8 @@ bool vtkFiberHistogramChart::Paint(vtkContext2D* painter)
     const float w = static_cast<float>(this->Scene->GetSceneWidth());
     const float h = static_cast<float>(this->Scene->GetSceneHeight());
     const float* m = this->PlotMargins;
-    this->SetSize(vtkRectf(m[0], m[1], std::max(10.f, w - m[0] - m[2]), std::max(10.f, h - m[1] - m[3])));
+    this->SetSize(
+      vtkRectf(m[0], m[1], std::max(10.f, w - m[0] - m[2]), std::max(10.f, h - m[1] - m[3])));
   }
   if (this->Input && this->Input->GetMTime() != this->DrawnTime)
   {
@@ -507,8 +513,8 @@ bool vtkFiberHistogramChart::Paint(vtkContext2D* painter)
   if (this->HaveHistogram && this->GetShowLegend() && this->Scene)
   {
     painter->ApplyTextProp(this->LegendTitleProperties);
-    painter->DrawString(static_cast<float>(this->Scene->GetSceneWidth()) - 6.f, this->Point2[1] + 14.f,
-      this->CountScale == LOG_COUNT ? "log10(1 + count)" : "count");
+    painter->DrawString(static_cast<float>(this->Scene->GetSceneWidth()) - 6.f,
+      this->Point2[1] + 14.f, this->CountScale == LOG_COUNT ? "log10(1 + count)" : "count");
   }
   return painted;
 }
@@ -516,8 +522,10 @@ bool vtkFiberHistogramChart::Paint(vtkContext2D* painter)
 void vtkFiberHistogramChart::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Histogram: " << this->Input.GetPointer() << (this->HaveHistogram ? "" : " (not shown)") << "\n";
-  os << indent << "CountScale: " << (this->CountScale == LOG_COUNT ? "log10(1 + count)" : "count") << "\n";
+  os << indent << "Histogram: " << this->Input.GetPointer()
+     << (this->HaveHistogram ? "" : " (not shown)") << "\n";
+  os << indent << "CountScale: " << (this->CountScale == LOG_COUNT ? "log10(1 + count)" : "count")
+     << "\n";
   os << indent << "LogAxis1: " << this->LogAxis1 << (this->LogActive[0] ? " (active)" : "") << "\n";
   os << indent << "LogAxis2: " << this->LogAxis2 << (this->LogActive[1] ? " (active)" : "") << "\n";
   os << indent << "ZoomStep: " << this->ZoomStep << "\n";

@@ -79,8 +79,10 @@ void FillEvenOdd(vtkContext2D* painter, const std::vector<ScenePoint>& outline)
       {
         continue;
       }
-      const double s = ((c[0] - a[0]) * (d[1] - c[1]) - (c[1] - a[1]) * (d[0] - c[0])) / denominator;
-      const double t = ((c[0] - a[0]) * (b[1] - a[1]) - (c[1] - a[1]) * (b[0] - a[0])) / denominator;
+      const double s =
+        ((c[0] - a[0]) * (d[1] - c[1]) - (c[1] - a[1]) * (d[0] - c[0])) / denominator;
+      const double t =
+        ((c[0] - a[0]) * (b[1] - a[1]) - (c[1] - a[1]) * (b[0] - a[0])) / denominator;
       if (s > 0.0 && s < 1.0 && t > 0.0 && t < 1.0)
       {
         heights.push_back(a[1] + s * (b[1] - a[1]));
@@ -157,9 +159,9 @@ double SceneToAxis(vtkAxis* axis, int component, double scene)
 struct vtkFiberPolygonEditorItem::Pick
 {
   int Polygon = -1;
-  int Vertex = -1;      // a vertex within VertexTolerance
-  int Edge = -1;        // else an edge within EdgeTolerance
-  bool Inside = false;  // else inside a closed polygon
+  int Vertex = -1;                  // a vertex within VertexTolerance
+  int Edge = -1;                    // else an edge within EdgeTolerance
+  bool Inside = false;              // else inside a closed polygon
   ScenePoint EdgePoint{ 0.0, 0.0 }; // closest point on Edge
 };
 
@@ -183,8 +185,7 @@ vtkStandardNewMacro(vtkFiberPolygonEditorItem);
 vtkFiberPolygonEditorItem::vtkFiberPolygonEditorItem()
   : Polygons(vtkSmartPointer<vtkFiberPolygonSet>::New())
   , Drag(new DragState)
-{
-}
+{}
 
 vtkFiberPolygonEditorItem::~vtkFiberPolygonEditorItem()
 {
@@ -277,11 +278,14 @@ void vtkFiberPolygonEditorItem::SetSelection(int polygon, int vertex)
 //------------------------------------------------------------------------------
 // Editing API
 
-int vtkFiberPolygonEditorItem::AddPolygon(const double* xy, int count, bool closed, const double rgba[4])
+int vtkFiberPolygonEditorItem::AddPolygon(
+  const double* xy, int count, bool closed, const double rgba[4])
 {
   if (!xy || count < (closed ? 3 : 2))
   {
-    vtkWarningMacro(<< "AddPolygon: " << (closed ? "a closed polygon needs at least 3" : "an open polyline needs at least 2")
+    vtkWarningMacro(<< "AddPolygon: "
+                    << (closed ? "a closed polygon needs at least 3"
+                               : "an open polyline needs at least 2")
                     << " vertices, got " << (xy ? count : 0) << "; nothing added.");
     return -1;
   }
@@ -400,7 +404,8 @@ void vtkFiberPolygonEditorItem::ScalePolygon(int polygon, double factor)
   }
   if (!(factor > 0.0) || !std::isfinite(factor))
   {
-    vtkWarningMacro(<< "ScalePolygon: the factor must be positive and finite, not " << factor << ".");
+    vtkWarningMacro(<< "ScalePolygon: the factor must be positive and finite, not " << factor
+                    << ".");
     return;
   }
   this->Polygons->ScalePolygon(polygon, factor);
@@ -415,7 +420,8 @@ bool vtkFiberPolygonEditorItem::RemoveVertexChecked(int polygon, int vertex)
   if (count <= minimum)
   {
     vtkWarningMacro(<< "Polygon " << polygon << " keeps its " << count << " vertices: "
-                    << (closed ? "a closed polygon needs at least 3" : "an open polyline needs at least 2")
+                    << (closed ? "a closed polygon needs at least 3"
+                               : "an open polyline needs at least 2")
                     << ". Remove the whole polygon instead (RemovePolygon).");
     return false;
   }
@@ -472,7 +478,8 @@ bool vtkFiberPolygonEditorItem::SetFromFiberPolygonProperties(const std::vector<
   {
     this->SelectionChanged(-1, -1);
   }
-  else if (this->SelectedPolygon >= 0 && this->SelectedVertex >= this->Polygons->GetNumberOfVertices(this->SelectedPolygon))
+  else if (this->SelectedPolygon >= 0 &&
+    this->SelectedVertex >= this->Polygons->GetNumberOfVertices(this->SelectedPolygon))
   {
     this->SelectionChanged(this->SelectedPolygon, -1);
   }
@@ -576,7 +583,8 @@ namespace
 {
 /// The outline of `polygon` in scene pixels; false when a vertex cannot be mapped.
 template <typename Mapper>
-bool BuildScenePath(vtkFiberPolygonSet* polygons, int polygon, bool logAxes, Mapper&& toScene, ScenePath& path)
+bool BuildScenePath(
+  vtkFiberPolygonSet* polygons, int polygon, bool logAxes, Mapper&& toScene, ScenePath& path)
 {
   const auto& vertices = polygons->GetVertices(polygon);
   const int n = static_cast<int>(vertices.size());
@@ -686,8 +694,8 @@ vtkFiberPolygonEditorItem::Pick vtkFiberPolygonEditorItem::PickAt(double x, doub
       // Scene pixels are a 2D space like range space: the range geometry's own rules.
       const ScenePoint closest =
         fibersurfaces::ClosestPointOnSegment(at, path.Points[k], path.Points[k + 1]);
-      const double d = std::sqrt(
-        fibersurfaces::SegmentDistanceSquared(at, path.Points[k], path.Points[k + 1]));
+      const double d =
+        std::sqrt(fibersurfaces::SegmentDistanceSquared(at, path.Points[k], path.Points[k + 1]));
       if (d <= bestEdge && (pick.Edge < 0 || d < bestEdge))
       {
         bestEdge = d;
@@ -814,7 +822,8 @@ bool vtkFiberPolygonEditorItem::Paint(vtkContext2D* painter)
         painter->GetBrush()->SetColorF(rgba[0], rgba[1], rgba[2], 1.0);
       }
       const float h = selected && v == this->SelectedVertex ? half + 1.5f : half;
-      painter->DrawRect(static_cast<float>(s[0]) - h, static_cast<float>(s[1]) - h, 2.f * h, 2.f * h);
+      painter->DrawRect(
+        static_cast<float>(s[0]) - h, static_cast<float>(s[1]) - h, 2.f * h, 2.f * h);
     }
   }
   painter->GetDevice()->EnableClipping(false);
@@ -832,7 +841,8 @@ bool vtkFiberPolygonEditorItem::Hit(const vtkContextMouseEvent& mouse)
     return false;
   }
   const vtkVector2f pos = mouse.GetPos();
-  return pos.GetX() >= rect[0] && pos.GetX() <= rect[2] && pos.GetY() >= rect[1] && pos.GetY() <= rect[3];
+  return pos.GetX() >= rect[0] && pos.GetX() <= rect[2] && pos.GetY() >= rect[1] &&
+    pos.GetY() <= rect[3];
 }
 
 bool vtkFiberPolygonEditorItem::MouseButtonPressEvent(const vtkContextMouseEvent& mouse)
@@ -883,7 +893,8 @@ bool vtkFiberPolygonEditorItem::MouseMoveEvent(const vtkContextMouseEvent& mouse
     return false;
   }
   if (drag.PolygonIndex >= this->Polygons->GetNumberOfPolygons() ||
-    static_cast<int>(drag.StartScene.size()) != this->Polygons->GetNumberOfVertices(drag.PolygonIndex))
+    static_cast<int>(drag.StartScene.size()) !=
+      this->Polygons->GetNumberOfVertices(drag.PolygonIndex))
   {
     drag.What = DragState::None; // the polygons changed under the drag
     return false;
@@ -893,7 +904,8 @@ bool vtkFiberPolygonEditorItem::MouseMoveEvent(const vtkContextMouseEvent& mouse
   // Vertices follow the cursor on screen (from where they were at the press, so that no
   // error accumulates); on a log axis that is a multiplicative move in data units.
   const int first = drag.What == DragState::Vertex ? drag.VertexIndex : 0;
-  const int last = drag.What == DragState::Vertex ? drag.VertexIndex + 1 : static_cast<int>(drag.StartScene.size());
+  const int last = drag.What == DragState::Vertex ? drag.VertexIndex + 1
+                                                  : static_cast<int>(drag.StartScene.size());
   bool changed = false;
   for (int v = first; v < last; ++v)
   {
@@ -982,7 +994,8 @@ bool vtkFiberPolygonEditorItem::KeyPressEvent(const vtkContextKeyEvent& key)
     symbol = key.GetInteractor()->GetKeySym();
   }
   const int polygon = this->SelectedPolygon;
-  const bool haveSelection = this->Interactive && polygon >= 0 && polygon < this->Polygons->GetNumberOfPolygons();
+  const bool haveSelection =
+    this->Interactive && polygon >= 0 && polygon < this->Polygons->GetNumberOfPolygons();
   if (haveSelection)
   {
     if (symbol == "Delete" || symbol == "BackSpace" || code == 127 || code == 8)

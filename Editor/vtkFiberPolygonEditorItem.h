@@ -39,7 +39,7 @@
 #define vtkFiberPolygonEditorItem_h
 
 #include "FiberSurfacesEditorModule.h" // for export macro
-#include "vtkCommand.h"                 // for vtkCommand::UserEvent
+#include "vtkCommand.h"                // for vtkCommand::UserEvent
 #include "vtkContextItem.h"
 #include "vtkSmartPointer.h" // for vtkSmartPointer
 #include "vtkWeakPointer.h"  // for vtkWeakPointer

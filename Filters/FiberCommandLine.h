@@ -55,17 +55,16 @@ public:
 
   enum class Status
   {
-    Run,   // parsed; the program goes on
-    Help,  // --help was given
-    Error  // GetError() says what was wrong
+    Run,  // parsed; the program goes on
+    Help, // --help was given
+    Error // GetError() says what was wrong
   };
 
   /// `program`: the name in the usage line; `description`: what the program does (help text).
   CommandLine(std::string program, std::string description)
     : Program(std::move(program))
     , Description(std::move(description))
-  {
-  }
+  {}
 
   /// Starts a group of options under a heading in the help ("Input", "Output", ...).
   CommandLine& Section(const std::string& title)
@@ -131,14 +130,13 @@ public:
   }
 
   /// A whole number in [lo, hi].
-  CommandLine& Int(const std::string& names, const std::string& valueName,
-    const std::string& help, int* value, int lo, int hi)
+  CommandLine& Int(const std::string& names, const std::string& valueName, const std::string& help,
+    int* value, int lo, int hi)
   {
     std::ostringstream shown;
     shown << lo << ".." << hi << "; default " << *value;
-    this->Option(names, valueName, Join(help, shown.str()), [value, lo, hi](const std::string& text) {
-      return ParseInt(text, lo, hi, value);
-    });
+    this->Option(names, valueName, Join(help, shown.str()),
+      [value, lo, hi](const std::string& text) { return ParseInt(text, lo, hi, value); });
     return *this;
   }
 
@@ -148,9 +146,8 @@ public:
   {
     std::ostringstream shown;
     shown << Range(lo, hi) << "; default " << *value;
-    this->Option(names, valueName, Join(help, shown.str()), [value, lo, hi](const std::string& text) {
-      return ParseDouble(text, lo, hi, value);
-    });
+    this->Option(names, valueName, Join(help, shown.str()),
+      [value, lo, hi](const std::string& text) { return ParseDouble(text, lo, hi, value); });
     return *this;
   }
 
@@ -158,19 +155,20 @@ public:
   CommandLine& Doubles(const std::string& names, const std::string& valueName,
     const std::string& help, std::vector<double>* values, double lo, double hi)
   {
-    this->Option(names, valueName, Join(help, "each in " + Range(lo, hi)), [values, lo, hi](const std::string& text) {
-      for (const std::string& item : Split(text, ','))
-      {
-        double value = 0.0;
-        const std::string error = ParseDouble(item, lo, hi, &value);
-        if (!error.empty())
+    this->Option(names, valueName, Join(help, "each in " + Range(lo, hi)),
+      [values, lo, hi](const std::string& text) {
+        for (const std::string& item : Split(text, ','))
         {
-          return error;
+          double value = 0.0;
+          const std::string error = ParseDouble(item, lo, hi, &value);
+          if (!error.empty())
+          {
+            return error;
+          }
+          values->push_back(value);
         }
-        values->push_back(value);
-      }
-      return std::string();
-    });
+        return std::string();
+      });
     return *this;
   }
 
@@ -185,14 +183,15 @@ public:
     }
     const std::string shown =
       "one of " + list + (value->empty() ? std::string() : "; default " + *value);
-    this->Option(names, valueName, Join(help, shown), [value, choices, list](const std::string& text) {
-      if (std::find(choices.begin(), choices.end(), text) == choices.end())
-      {
-        return "expected one of " + list + ", got '" + text + "'";
-      }
-      *value = text;
-      return std::string();
-    });
+    this->Option(
+      names, valueName, Join(help, shown), [value, choices, list](const std::string& text) {
+        if (std::find(choices.begin(), choices.end(), text) == choices.end())
+        {
+          return "expected one of " + list + ", got '" + text + "'";
+        }
+        *value = text;
+        return std::string();
+      });
     return *this;
   }
 
@@ -381,7 +380,8 @@ public:
     while (true)
     {
       const std::size_t at = text.find(separator, start);
-      pieces.push_back(text.substr(start, at == std::string::npos ? std::string::npos : at - start));
+      pieces.push_back(
+        text.substr(start, at == std::string::npos ? std::string::npos : at - start));
       if (at == std::string::npos)
       {
         return pieces;
@@ -488,7 +488,8 @@ private:
       for (std::size_t j = 1; j <= b.size(); ++j)
       {
         const std::size_t above = row[j];
-        row[j] = std::min({ row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1) });
+        row[j] =
+          std::min({ row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1) });
         diagonal = above;
       }
     }

@@ -28,7 +28,8 @@ std::array<Point2, 4> DensestRegionBox(const double* counts, int bins1, int bins
         for (int di = -1; di <= 1; ++di)
         {
           const int ii = i + di, jj = j + dj;
-          if (ii >= 0 && ii < bins1 && jj >= 0 && jj < bins2 && std::isfinite(counts[ii + bins1 * jj]))
+          if (ii >= 0 && ii < bins1 && jj >= 0 && jj < bins2 &&
+            std::isfinite(counts[ii + bins1 * jj]))
           {
             sum += counts[ii + bins1 * jj];
           }
@@ -45,8 +46,8 @@ std::array<Point2, 4> DensestRegionBox(const double* counts, int bins1, int bins
   }
   if (best < 0)
   {
-    return box(range1[0] + 0.3 * w1, range1[0] + 0.7 * w1, range2[0] + 0.3 * w2,
-      range2[0] + 0.7 * w2);
+    return box(
+      range1[0] + 0.3 * w1, range1[0] + 0.7 * w1, range2[0] + 0.3 * w2, range2[0] + 0.7 * w2);
   }
   const int i = best % bins1, j = best / bins1;
   const double bin1 = w1 / bins1, bin2 = w2 / bins2;

@@ -25,8 +25,8 @@ namespace fibersurfaces
  * halfWidthBins bins on each side, clamped to the ranges. Ties go to the bin nearest the
  * middle of the range. An empty histogram gives the box over the middle 40 % of both ranges.
  */
-FIBERSURFACESFILTERS_EXPORT std::array<Point2, 4> DensestRegionBox(const double* counts,
-  int bins1, int bins2, const double range1[2], const double range2[2], int halfWidthBins);
+FIBERSURFACESFILTERS_EXPORT std::array<Point2, 4> DensestRegionBox(const double* counts, int bins1,
+  int bins2, const double range1[2], const double range2[2], int halfWidthBins);
 }
 
 #endif

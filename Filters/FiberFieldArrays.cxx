@@ -179,8 +179,8 @@ std::string CheckFieldArray(const FieldArraysInfo& info, const std::string& name
   return std::string();
 }
 
-void ResolveFiberArrays(vtkAlgorithm* algorithm, const std::vector<FieldBlock>& blocks, bool imagesOnly,
-  std::string names[2], int associations[2])
+void ResolveFiberArrays(vtkAlgorithm* algorithm, const std::vector<FieldBlock>& blocks,
+  bool imagesOnly, std::string names[2], int associations[2])
 {
   for (int c = 0; c < 2; ++c)
   {
@@ -198,7 +198,8 @@ void ResolveFiberArrays(vtkAlgorithm* algorithm, const std::vector<FieldBlock>& 
   }
   for (const FieldBlock& block : blocks)
   {
-    vtkDataSet* data = imagesOnly ? vtkImageData::SafeDownCast(block.Data) : vtkDataSet::SafeDownCast(block.Data);
+    vtkDataSet* data =
+      imagesOnly ? vtkImageData::SafeDownCast(block.Data) : vtkDataSet::SafeDownCast(block.Data);
     const FieldArraysInfo arrays = DescribeFieldArrays(data);
     if (data && !arrays.PointArrays.empty())
     {

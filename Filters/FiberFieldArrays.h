@@ -102,8 +102,9 @@ FIBERSURFACESFILTERS_EXPORT std::string DescribeSkippedBlocks(
  * ChooseFiberArrays from the first of `blocks` that has point arrays (with `imagesOnly`, the
  * first vtkImageData block).
  */
-FIBERSURFACESFILTERS_EXPORT void ResolveFiberArrays(vtkAlgorithm* algorithm, const std::vector<FieldBlock>& blocks,
-  bool imagesOnly, std::string names[2], int associations[2]);
+FIBERSURFACESFILTERS_EXPORT void ResolveFiberArrays(vtkAlgorithm* algorithm,
+  const std::vector<FieldBlock>& blocks, bool imagesOnly, std::string names[2],
+  int associations[2]);
 
 /// What `data`'s point and cell data hold, for the functions above.
 FIBERSURFACESFILTERS_EXPORT FieldArraysInfo DescribeFieldArrays(vtkDataSet* data);

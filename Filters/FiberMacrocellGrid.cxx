@@ -228,7 +228,8 @@ struct SubBox
 };
 }
 
-void ComputeSubcellGrid(const float* pair, const MacrocellLayout& layout, int split, SubcellGrid& out)
+void ComputeSubcellGrid(
+  const float* pair, const MacrocellLayout& layout, int split, SubcellGrid& out)
 {
   if (split < 1 || split > 4 || layout.CellSize % split != 0)
   {
@@ -241,7 +242,8 @@ void ComputeSubcellGrid(const float* pair, const MacrocellLayout& layout, int sp
   out.Boxes.assign(4 * cells, 0.0f);
   out.Codes.assign(4 * cells * per, 0);
   out.NoData.assign(cells, 0);
-  const MacrocellLayout sub = MacrocellLayout::Make(layout.PointDims, layout.CellSize / split, layout.Halo);
+  const MacrocellLayout sub =
+    MacrocellLayout::Make(layout.PointDims, layout.CellSize / split, layout.Halo);
   const std::size_t sy = 2 * static_cast<std::size_t>(layout.PointDims[0]);
   const std::size_t sz = sy * static_cast<std::size_t>(layout.PointDims[1]);
   vtkSMPTools::For(0, layout.Cells[2], [&](vtkIdType zBegin, vtkIdType zEnd) {
@@ -317,7 +319,8 @@ void ComputeSubcellGrid(const float* pair, const MacrocellLayout& layout, int sp
               all.Merge(box);
             }
           }
-          const std::size_t m = (static_cast<std::size_t>(mz) * layout.Cells[1] + my) * layout.Cells[0] + mx;
+          const std::size_t m =
+            (static_cast<std::size_t>(mz) * layout.Cells[1] + my) * layout.Cells[0] + mx;
           float* b = &out.Boxes[4 * m];
           b[0] = all.Lo1;
           b[1] = all.Hi1;

@@ -102,7 +102,8 @@ struct FIBERSURFACESFILTERS_EXPORT SubcellGrid
   int SubcellsPerMacrocell() const { return this->Split * this->Split * this->Split; }
   std::size_t MemoryBytes() const
   {
-    return this->Boxes.size() * sizeof(float) + this->Codes.size() + this->NoData.size() * sizeof(std::uint64_t);
+    return this->Boxes.size() * sizeof(float) + this->Codes.size() +
+      this->NoData.size() * sizeof(std::uint64_t);
   }
   /// Decodes code `q` of a bound between lo and hi (the macrocell's bounds of that field).
   static float Decode(float lo, float hi, int q)

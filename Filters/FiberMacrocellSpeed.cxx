@@ -74,7 +74,8 @@ double MacrocellWideEigenvalue(const PairGrid& grid, const Span span[3])
       }
     }
   }
-  const double e[2][3] = { { edge[0][0], edge[0][1], edge[0][2] }, { edge[1][0], edge[1][1], edge[1][2] } };
+  const double e[2][3] = { { edge[0][0], edge[0][1], edge[0][2] },
+    { edge[1][0], edge[1][1], edge[1][2] } };
   return LargestEigenvalue(e);
 }
 
@@ -83,7 +84,8 @@ double MacrocellWideEigenvalue(const PairGrid& grid, const Span span[3])
 /// (tighter than one from per-axis maxima taken over different cells). `layers` is scratch:
 /// per point layer, axis (x, y) and field, every cell's x-edge bound (its 2 x-edges in that
 /// layer) and y-edge bound; the cell layer between two point layers reads both.
-double LargestCellEigenvalue(const PairGrid& grid, const Span span[3], std::vector<float> (&layers)[2][2][2])
+double LargestCellEigenvalue(
+  const PairGrid& grid, const Span span[3], std::vector<float> (&layers)[2][2][2])
 {
   const int cx = span[0].Cells(), cy = span[1].Cells(), cz = span[2].Cells();
   for (auto& layer : layers)
@@ -100,7 +102,7 @@ double LargestCellEigenvalue(const PairGrid& grid, const Span span[3], std::vect
   // 1-point axis).
   const std::size_t farX = span[0].Hi > span[0].Lo ? 2 : 0;
   const std::size_t farY = span[1].Hi > span[1].Lo ? 2 * grid.Nx : 0;
-  auto planeEdges = [&](int k, std::vector<float> (&edges)[2][2]) {
+  auto planeEdges = [&](int k, std::vector<float>(&edges)[2][2]) {
     for (int j = 0; j < cy; ++j)
     {
       const float* v = grid.At(span[0].Lo, span[1].Lo + j, k);
@@ -129,8 +131,10 @@ double LargestCellEigenvalue(const PairGrid& grid, const Span span[3], std::vect
       const std::size_t row = static_cast<std::size_t>(j) * cx;
       const float* nearX[2] = { layers[near][0][0].data() + row, layers[near][0][1].data() + row };
       const float* nearY[2] = { layers[near][1][0].data() + row, layers[near][1][1].data() + row };
-      const float* farLayerX[2] = { layers[1 - near][0][0].data() + row, layers[1 - near][0][1].data() + row };
-      const float* farLayerY[2] = { layers[1 - near][1][0].data() + row, layers[1 - near][1][1].data() + row };
+      const float* farLayerX[2] = { layers[1 - near][0][0].data() + row,
+        layers[1 - near][0][1].data() + row };
+      const float* farLayerY[2] = { layers[1 - near][1][0].data() + row,
+        layers[1 - near][1][1].data() + row };
       for (int i = 0; i < cx; ++i, v += 2, w += 2)
       {
         float e[2][3];
@@ -149,7 +153,8 @@ double LargestCellEigenvalue(const PairGrid& grid, const Span span[3], std::vect
           e[1][0] * e[1][0] + e[1][1] * e[1][1] + e[1][2] * e[1][2];
         if (static_cast<double>(trace) * (1.0 + 1e-5) > largest)
         {
-          const double exact[2][3] = { { e[0][0], e[0][1], e[0][2] }, { e[1][0], e[1][1], e[1][2] } };
+          const double exact[2][3] = { { e[0][0], e[0][1], e[0][2] },
+            { e[1][0], e[1][1], e[1][2] } };
           largest = std::max(largest, LargestEigenvalue(exact));
         }
       }
@@ -164,23 +169,24 @@ void ComputeMacrocellSpeedBounds(const float* pair, const MacrocellLayout& layou
 {
   const PairGrid grid{ pair, static_cast<std::size_t>(layout.PointDims[0]),
     static_cast<std::size_t>(layout.PointDims[1]) };
-  vtkSMPTools::For(0, static_cast<vtkIdType>(layout.NumberOfMacrocells()), [&](vtkIdType begin, vtkIdType end) {
-    std::vector<float> layers[2][2][2];
-    for (vtkIdType m = begin; m < end; ++m)
-    {
-      const int index[3] = { static_cast<int>(m % layout.Cells[0]),
-        static_cast<int>((m / layout.Cells[0]) % layout.Cells[1]),
-        static_cast<int>(m / (static_cast<vtkIdType>(layout.Cells[0]) * layout.Cells[1])) };
-      Span span[3];
-      for (int a = 0; a < 3; ++a)
+  vtkSMPTools::For(
+    0, static_cast<vtkIdType>(layout.NumberOfMacrocells()), [&](vtkIdType begin, vtkIdType end) {
+      std::vector<float> layers[2][2][2];
+      for (vtkIdType m = begin; m < end; ++m)
       {
-        layout.PointRange(a, index[a], &span[a].Lo, &span[a].Hi);
+        const int index[3] = { static_cast<int>(m % layout.Cells[0]),
+          static_cast<int>((m / layout.Cells[0]) % layout.Cells[1]),
+          static_cast<int>(m / (static_cast<vtkIdType>(layout.Cells[0]) * layout.Cells[1])) };
+        Span span[3];
+        for (int a = 0; a < 3; ++a)
+        {
+          layout.PointRange(a, index[a], &span[a].Lo, &span[a].Hi);
+        }
+        const double largest = layout.Halo > 0 ? MacrocellWideEigenvalue(grid, span)
+                                               : LargestCellEigenvalue(grid, span, layers);
+        // Rounded up so that float rounding never makes the bound smaller than the truth.
+        out[m] = std::nextafter(static_cast<float>(std::sqrt(largest)), HUGE_VALF);
       }
-      const double largest = layout.Halo > 0 ? MacrocellWideEigenvalue(grid, span)
-                                             : LargestCellEigenvalue(grid, span, layers);
-      // Rounded up so that float rounding never makes the bound smaller than the truth.
-      out[m] = std::nextafter(static_cast<float>(std::sqrt(largest)), HUGE_VALF);
-    }
-  });
+    });
 }
 } // namespace fibersurfaces

@@ -39,7 +39,7 @@ using Point2 = std::array<double, 2>;
 struct FiberRangeMap
 {
   double Min[2] = { 0.0, 0.0 };
-  double Max[2] = { 1.0, 1.0 }; // the data maximum itself (not Min + Width, which may round)
+  double Max[2] = { 1.0, 1.0 };   // the data maximum itself (not Min + Width, which may round)
   double Width[2] = { 1.0, 1.0 }; // Max - Min: +inf for ranges wider than the largest double
   /// Half of the width, always finite: Normalise works on halved values, which gives the same
   /// correctly rounded result as (v - Min) / Width (halving is exact) and cannot overflow for
@@ -68,7 +68,7 @@ struct FiberRangeMap
       {
         const double pad = std::max(std::abs(lo), 1.0) * 1e-6;
         const double largest = std::numeric_limits<double>::max();
-        hi = std::min(lo + pad, largest); // at the ends of the double range the widening
+        hi = std::min(lo + pad, largest);  // at the ends of the double range the widening
         lo = std::max(lo - pad, -largest); // becomes one-sided rather than overflow
       }
       map.Min[c] = lo;
@@ -85,14 +85,18 @@ struct FiberRangeMap
   {
     return (0.5 * value - 0.5 * this->Min[component]) / this->HalfWidth[component];
   }
-  Point2 Normalise(const Point2& v) const { return { this->Normalise(0, v[0]), this->Normalise(1, v[1]) }; }
+  Point2 Normalise(const Point2& v) const
+  {
+    return { this->Normalise(0, v[0]), this->Normalise(1, v[1]) };
+  }
   /// Normalised coordinates beyond this many range widths are refused: double arithmetic on
   /// them (crossings, distances) would lose more than 1e-7 of the range, and beyond ~1e308
   /// they are not even finite.
   static constexpr double MaximumNormalisedMagnitude = 1e9;
   bool IsRepresentable(const Point2& u) const
   {
-    return std::abs(u[0]) <= MaximumNormalisedMagnitude && std::abs(u[1]) <= MaximumNormalisedMagnitude;
+    return std::abs(u[0]) <= MaximumNormalisedMagnitude &&
+      std::abs(u[1]) <= MaximumNormalisedMagnitude;
   }
 
   double Denormalise(int component, double u) const
@@ -111,7 +115,8 @@ using RangePoint = std::array<T, 2>;
 /// Squared distance from p to the segment [a, b] (a degenerate segment is a point), as
 /// w - t e with w = p - a, e = b - a and t clamped to [0, 1] (the shader's formula).
 template <typename T>
-inline T SegmentDistanceSquared(const RangePoint<T>& p, const RangePoint<T>& a, const RangePoint<T>& b)
+inline T SegmentDistanceSquared(
+  const RangePoint<T>& p, const RangePoint<T>& a, const RangePoint<T>& b)
 {
   const T ex = b[0] - a[0];
   const T ey = b[1] - a[1];
@@ -151,7 +156,8 @@ inline Point2 ClosestPointOnSegment(const Point2& p, const Point2& a, const Poin
 /// Does the horizontal ray from p towards +x cross the segment [a, b]? Half-open in y so that
 /// a vertex on the ray is counted once, and horizontal edges never count.
 template <typename T>
-inline bool RayCrossesSegment(const RangePoint<T>& p, const RangePoint<T>& a, const RangePoint<T>& b)
+inline bool RayCrossesSegment(
+  const RangePoint<T>& p, const RangePoint<T>& a, const RangePoint<T>& b)
 {
   if ((a[1] <= p[1]) == (b[1] <= p[1]))
   {
@@ -327,7 +333,8 @@ inline ChordContact ChordMeetsSegment(const RangePoint<T>& p, const RangePoint<T
 }
 
 /// Does the chord [p, q] meet the segment [a, b] (ChordMeetsSegment, double)?
-inline bool ChordCrossesSegment(const Point2& p, const Point2& q, const Point2& a, const Point2& b, double* s)
+inline bool ChordCrossesSegment(
+  const Point2& p, const Point2& q, const Point2& a, const Point2& b, double* s)
 {
   return ChordMeetsSegment<double>(p, q, a, b, s) != ChordContact::None;
 }
@@ -363,7 +370,8 @@ inline T FirstChordContact(const RangePoint<T>* vertices, int count, const Range
 /// First contact of the chord [p, q] with any segment of a polyline/polygon boundary
 /// (ChordMeetsSegment). Returns the smallest chord parameter, or a negative value when there
 /// is none.
-inline double FirstChordCrossing(const std::vector<Point2>& verts, bool closed, const Point2& p, const Point2& q, std::size_t* segmentIndex = nullptr)
+inline double FirstChordCrossing(const std::vector<Point2>& verts, bool closed, const Point2& p,
+  const Point2& q, std::size_t* segmentIndex = nullptr)
 {
   double best = -1.0;
   const std::size_t n = verts.size();
@@ -383,7 +391,8 @@ inline double FirstChordCrossing(const std::vector<Point2>& verts, bool closed, 
 }
 
 /// Do the segments [a, b] and [c, d] properly cross (interiors intersect at one point)?
-inline bool SegmentsProperlyCross(const Point2& a, const Point2& b, const Point2& c, const Point2& d)
+inline bool SegmentsProperlyCross(
+  const Point2& a, const Point2& b, const Point2& c, const Point2& d)
 {
   const double o1 = Orient(a, b, c);
   const double o2 = Orient(a, b, d);

@@ -59,7 +59,7 @@ struct Frame
   // The field: interleaved (u1, u2) per point.
   const float* Pair = nullptr;
   int Dims[3] = { 0, 0, 0 };
-  float Last[3] = { 0, 0, 0 };      // dims - 1
+  float Last[3] = { 0, 0, 0 };         // dims - 1
   int BaseLimitIndex[3] = { 0, 0, 0 }; // max(dims - 2, 0): the last cell's base point
   std::size_t Stride[3] = { 2, 0, 0 };
 
@@ -137,8 +137,10 @@ struct Frame
       this->Dims[2] > 1 ? sy : 0u };
     const float* v = this->ColorValues + base[0] + base[1] * sx + base[2] * sy;
     auto at = [&](int i, int j, int k) { return v[i * step[0] + j * step[1] + k * step[2]]; };
-    const float y0 = Mix(Mix(at(0, 0, 0), at(1, 0, 0), w[0]), Mix(at(0, 1, 0), at(1, 1, 0), w[0]), w[1]);
-    const float y1 = Mix(Mix(at(0, 0, 1), at(1, 0, 1), w[0]), Mix(at(0, 1, 1), at(1, 1, 1), w[0]), w[1]);
+    const float y0 =
+      Mix(Mix(at(0, 0, 0), at(1, 0, 0), w[0]), Mix(at(0, 1, 0), at(1, 1, 0), w[0]), w[1]);
+    const float y1 =
+      Mix(Mix(at(0, 0, 1), at(1, 0, 1), w[0]), Mix(at(0, 1, 1), at(1, 1, 1), w[0]), w[1]);
     float value = Mix(y0, y1, w[2]);
     if (this->ColorLog)
     {
@@ -149,7 +151,9 @@ struct Frame
       std::copy(this->ColorNan, this->ColorNan + 3, rgb);
       return;
     }
-    const float x = std::min(std::max((value - this->ColorRange[0]) / (this->ColorRange[1] - this->ColorRange[0]), 0.0f), 1.0f);
+    const float x = std::min(
+      std::max((value - this->ColorRange[0]) / (this->ColorRange[1] - this->ColorRange[0]), 0.0f),
+      1.0f);
     const float position = x * static_cast<float>(this->ColorTableSize - 1);
     const int i = std::min(static_cast<int>(position), this->ColorTableSize - 2);
     const float t = position - static_cast<float>(i);
@@ -209,7 +213,8 @@ struct Frame
       return 0;
     }
     const float centre[2] = { 0.5f * (lo[0] + hi[0]), 0.5f * (lo[1] + hi[1]) };
-    const float clamped[2] = { std::min(std::max(centre[0], 0.0f), 1.0f), std::min(std::max(centre[1], 0.0f), 1.0f) };
+    const float clamped[2] = { std::min(std::max(centre[0], 0.0f), 1.0f),
+      std::min(std::max(centre[1], 0.0f), 1.0f) };
     const float reach = 0.5f * std::hypot(hi[0] - lo[0], hi[1] - lo[1]) +
       std::hypot(centre[0] - clamped[0], centre[1] - clamped[1]) + 2.0f * this->Texel;
     float d[MaxPolygons];
@@ -353,7 +358,8 @@ struct Frame
     const __m128 magnitude = _mm_andnot_ps(signBit, l);
     const __m128 offset = _mm_sub_ps(magnitude, _mm_set1_ps(1.5f * this->Texel));
     _mm_storeu_ps(d, _mm_or_ps(offset, _mm_and_ps(l, signBit)));
-    unsigned near = static_cast<unsigned>(_mm_movemask_ps(_mm_cmplt_ps(magnitude, _mm_set1_ps(2.0f * this->Texel)))) &
+    unsigned near = static_cast<unsigned>(
+                      _mm_movemask_ps(_mm_cmplt_ps(magnitude, _mm_set1_ps(2.0f * this->Texel)))) &
       this->ExactMask;
     while (near != 0)
     {
@@ -374,7 +380,10 @@ struct Frame
     }
   }
 
-  bool IsExact(int p) const { return ((this->ExactMask >> p) & 1u) != 0; }
+  bool IsExact(int p) const
+  {
+    return ((this->ExactMask >> p) & 1u) != 0;
+  }
 
   float Distance(int p, const float u[2]) const
   {
@@ -393,8 +402,8 @@ struct Frame
   /// First contact of the chord [u0, u1] with open polyline p (the shader's fiberChord).
   float Chord(int p, const float u0[2], const float u1[2], int* segment, bool* overlap) const
   {
-    return FirstChordContact<float>(this->Vertices + this->Start[p], this->Count[p], { u0[0], u0[1] },
-      { u1[0], u1[1] }, segment, overlap);
+    return FirstChordContact<float>(this->Vertices + this->Start[p], this->Count[p],
+      { u0[0], u0[1] }, { u1[0], u1[1] }, segment, overlap);
   }
 
   /// Trilinear interpolation clamped at the border (the shader's fiberTrilinearManual), with
@@ -460,7 +469,9 @@ struct Frame
       const int base = static_cast<int>(i) - 1;
       for (int k = 0; k < 4; ++k)
       {
-        offset[a][k] = static_cast<std::size_t>(std::min(this->Dims[a] - 1, std::max(0, base + k))) * this->Stride[a];
+        offset[a][k] =
+          static_cast<std::size_t>(std::min(this->Dims[a] - 1, std::max(0, base + k))) *
+          this->Stride[a];
       }
     }
     float sum0 = 0.0f, sum1 = 0.0f;
@@ -576,7 +587,8 @@ struct FastCompositor
         viewDs[r] = -(f.IndexToDataset[3 * r] * dir[0] + f.IndexToDataset[3 * r + 1] * dir[1] +
           f.IndexToDataset[3 * r + 2] * dir[2]);
       }
-      const double viewLength = std::sqrt(viewDs[0] * viewDs[0] + viewDs[1] * viewDs[1] + viewDs[2] * viewDs[2]);
+      const double viewLength =
+        std::sqrt(viewDs[0] * viewDs[0] + viewDs[1] * viewDs[1] + viewDs[2] * viewDs[2]);
       for (int k = 0; k < 3; ++k)
       {
         this->View[k] = static_cast<float>(viewDs[k] / viewLength);
@@ -629,11 +641,13 @@ struct FastCompositor
     float normal[3];
     for (int r = 0; r < 3; ++r)
     {
-      normal[r] = f.NormalToDataset[3 * r] * normalIndex[0] + f.NormalToDataset[3 * r + 1] * normalIndex[1] +
+      normal[r] = f.NormalToDataset[3 * r] * normalIndex[0] +
+        f.NormalToDataset[3 * r + 1] * normalIndex[1] +
         f.NormalToDataset[3 * r + 2] * normalIndex[2];
     }
     const float* view = this->View;
-    const float length = std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
+    const float length =
+      std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
     for (int c = 0; c < 3; ++c)
     {
       normal[c] = length > 0.0f ? normal[c] / length : view[c];
@@ -663,14 +677,17 @@ struct FastCompositor
       static const float white[3] = { 1.0f, 1.0f, 1.0f };
       const float* lightColor = lights > 0 ? f.LightColor[i] : white;
       float halfway[3] = { light[0] + view[0], light[1] + view[1], light[2] + view[2] };
-      const float hl = std::sqrt(halfway[0] * halfway[0] + halfway[1] * halfway[1] + halfway[2] * halfway[2]);
+      const float hl =
+        std::sqrt(halfway[0] * halfway[0] + halfway[1] * halfway[1] + halfway[2] * halfway[2]);
       for (float& c : halfway)
       {
         c = hl > 0.0f ? c / hl : 0.0f;
       }
-      const float diffuse = std::max(normal[0] * light[0] + normal[1] * light[1] + normal[2] * light[2], 0.0f);
+      const float diffuse =
+        std::max(normal[0] * light[0] + normal[1] * light[1] + normal[2] * light[2], 0.0f);
       const float specular = f.Material[2] *
-        std::pow(std::max(normal[0] * halfway[0] + normal[1] * halfway[1] + normal[2] * halfway[2], 0.0f),
+        std::pow(
+          std::max(normal[0] * halfway[0] + normal[1] * halfway[1] + normal[2] * halfway[2], 0.0f),
           f.Material[3]);
       for (int c = 0; c < 3; ++c)
       {
@@ -720,8 +737,9 @@ struct SubcellCarry
 };
 
 template <typename March>
-void MarchSubcells(const Frame& f, March& march, std::size_t m, const float cell[3], const float q0[3],
-  const float dir[3], const float inv[3], float tIn, float tOut, float speed, SubcellCarry& carry)
+void MarchSubcells(const Frame& f, March& march, std::size_t m, const float cell[3],
+  const float q0[3], const float dir[3], const float inv[3], float tIn, float tOut, float speed,
+  SubcellCarry& carry)
 {
   const float margin = f.Policy.Segment + 1e-3f;
   // The deferred sample comes before everything in this macrocell, the entry sample included
@@ -765,7 +783,8 @@ void MarchSubcells(const Frame& f, March& march, std::size_t m, const float cell
   auto claim = [&](float x, float y) {
     claimEnd = y + margin;
     enter(x - margin);
-    k = march.MarchGrid(std::max(k, march.FirstGridIndexAfter(x - margin)), std::min(claimEnd, tOut), speed);
+    k = march.MarchGrid(
+      std::max(k, march.FirstGridIndexAfter(x - margin)), std::min(claimEnd, tOut), speed);
   };
   if (must != 0)
   {
@@ -788,7 +807,8 @@ void MarchSubcells(const Frame& f, March& march, std::size_t m, const float cell
     for (int i = 0; i < 3 * split + 3; ++i)
     {
       const float exit = std::min(std::min(tNext[0], tNext[1]), std::min(tNext[2], tOut));
-      const int bit = ((sub[2] - first[2]) * split + (sub[1] - first[1])) * split + (sub[0] - first[0]);
+      const int bit =
+        ((sub[2] - first[2]) * split + (sub[1] - first[1])) * split + (sub[0] - first[0]);
       if ((must >> bit) & 1u)
       {
         runStart = runStart < 0.0f ? t : runStart;
@@ -835,7 +855,8 @@ void MarchSubcells(const Frame& f, March& march, std::size_t m, const float cell
 /// Only the first dead macrocell of a run does anything (it closes the open bracket), so the
 /// march sees the same calls with or without leaps.
 template <typename March>
-void TraverseMacrocells(const Frame& f, March& march, const float q0[3], const float dir[3], float tStart, float tEnd)
+void TraverseMacrocells(
+  const Frame& f, March& march, const float q0[3], const float dir[3], float tStart, float tEnd)
 {
   const float n = f.CellSize;
   float inv[3], cell[3], face[3];
@@ -850,10 +871,12 @@ void TraverseMacrocells(const Frame& f, March& march, const float q0[3], const f
     inv[a] = 1.0f / safe;
     step[a] = safe > 0.0f ? 1 : -1;
     face[a] = safe > 0.0f ? 1.0f : 0.0f; // the exit face of a cell: its index plus this
-    index[a] = static_cast<int>(std::min(std::max(Floor((q0[a] + tStart * dir[a]) / n), 0.0f),
-      static_cast<float>(f.Cells[a] - 1)));
+    index[a] = static_cast<int>(std::min(
+      std::max(Floor((q0[a] + tStart * dir[a]) / n), 0.0f), static_cast<float>(f.Cells[a] - 1)));
   }
-  auto exitTime = [&](int a, int at) { return ((static_cast<float>(at) + face[a]) * n - q0[a]) * inv[a]; };
+  auto exitTime = [&](int a, int at) {
+    return ((static_cast<float>(at) + face[a]) * n - q0[a]) * inv[a];
+  };
   std::ptrdiff_t m = index[0] + stride[1] * index[1] + stride[2] * index[2];
   float tIn = tStart;
   SubcellCarry carry;
@@ -871,10 +894,12 @@ void TraverseMacrocells(const Frame& f, March& march, const float q0[3], const f
       }
       // Fixed steps skip samples by distance (RayMarch::MarchGrid) only where all have data.
       const bool noData = f.Subcells->NoData[m] != 0;
-      const float speed = !f.Policy.Guaranteed && noData ? std::numeric_limits<float>::infinity() : f.Speeds[m];
+      const float speed =
+        !f.Policy.Guaranteed && noData ? std::numeric_limits<float>::infinity() : f.Speeds[m];
       if (f.SubcellSkipping)
       {
-        MarchSubcells(f, march, static_cast<std::size_t>(m), cell, q0, dir, inv, tIn, tOut, speed, carry);
+        MarchSubcells(
+          f, march, static_cast<std::size_t>(m), cell, q0, dir, inv, tIn, tOut, speed, carry);
       }
       else
       {
@@ -885,7 +910,8 @@ void TraverseMacrocells(const Frame& f, March& march, const float q0[3], const f
     {
       march.Interrupt(tIn);
       carry = SubcellCarry();
-      const int radius = f.Leap ? f.EmptyRadius[m] - 1 : 0; // the dead cube's half edge, in macrocells
+      const int radius =
+        f.Leap ? f.EmptyRadius[m] - 1 : 0; // the dead cube's half edge, in macrocells
       if (radius >= 1)
       {
         // Leave the dead cube: through the face where the ray leaves it first, into the
@@ -913,7 +939,8 @@ void TraverseMacrocells(const Frame& f, March& march, const float q0[3], const f
           }
           const float x = Floor((q0[a] + tLeave * dir[a]) / n);
           const int lo = std::min(index[a], far[a]), hi = std::max(index[a], far[a]);
-          index[a] = std::min(std::max(static_cast<int>(std::min(std::max(x, -1.0f), 1e9f)), lo), hi);
+          index[a] =
+            std::min(std::max(static_cast<int>(std::min(std::max(x, -1.0f), 1e9f)), lo), hi);
         }
         if (index[axis] < 0 || index[axis] >= f.Cells[axis])
         {
@@ -1005,7 +1032,8 @@ bool SetupRay(const Frame& f, double x, double y, float opaqueDepth, PixelRay& r
       return false;
     }
   }
-  double dir[3] = { farPoint[0] - nearPoint[0], farPoint[1] - nearPoint[1], farPoint[2] - nearPoint[2] };
+  double dir[3] = { farPoint[0] - nearPoint[0], farPoint[1] - nearPoint[1],
+    farPoint[2] - nearPoint[2] };
   const double length = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
   if (!(length > 0.0))
   {
@@ -1094,9 +1122,11 @@ struct PixelResult
 template <bool UseBSpline>
 std::uint64_t TracePixel(const Frame& f, const PixelRay& ray, PixelResult& out)
 {
-  FastRange<UseBSpline> range{ f, { ray.Q0[0], ray.Q0[1], ray.Q0[2] }, { ray.Dir[0], ray.Dir[1], ray.Dir[2] } };
+  FastRange<UseBSpline> range{ f, { ray.Q0[0], ray.Q0[1], ray.Q0[2] },
+    { ray.Dir[0], ray.Dir[1], ray.Dir[2] } };
   FastCompositor<UseBSpline> compositor{ range, ray.Direction };
-  RayMarch<FastRange<UseBSpline>, FastCompositor<UseBSpline>> march(range, compositor, f.Policy, ray.TStart);
+  RayMarch<FastRange<UseBSpline>, FastCompositor<UseBSpline>> march(
+    range, compositor, f.Policy, ray.TStart);
   TraverseMacrocells(f, march, range.Q0, range.Dir, ray.TStart, ray.TEnd);
   out.AlongBoundary = march.RanAlongBoundary();
   if (compositor.FirstHit < 0.0f)
@@ -1138,7 +1168,8 @@ void Multiply4(const double a[16], const double b[16], double out[16])
 /// max norm (the 3x3x3 neighbourhood is its unit ball). Per row, the 12 neighbours in the
 /// previous row and plane are reduced first (a loop the compiler vectorises), then the row's
 /// own recurrence runs. O(macrocells); 1/512 of the voxels at the default macrocell size.
-void ComputeEmptyRadius(const std::vector<std::uint8_t>& live, const int cells[3], std::vector<std::uint8_t>& radius)
+void ComputeEmptyRadius(
+  const std::vector<std::uint8_t>& live, const int cells[3], std::vector<std::uint8_t>& radius)
 {
   const int nx = cells[0], ny = cells[1], nz = cells[2];
   const std::size_t px = static_cast<std::size_t>(nx) + 2, py = static_cast<std::size_t>(ny) + 2;
@@ -1158,7 +1189,9 @@ void ComputeEmptyRadius(const std::vector<std::uint8_t>& live, const int cells[3
   }
   std::vector<std::uint8_t> before(px);
   auto plus1 = [](std::uint8_t v) { return static_cast<std::uint8_t>(v == 255 ? 255 : v + 1); };
-  auto min3 = [](const std::uint8_t* r, std::size_t x) { return std::min(std::min(r[x - 1], r[x]), r[x + 1]); };
+  auto min3 = [](const std::uint8_t* r, std::size_t x) {
+    return std::min(std::min(r[x - 1], r[x]), r[x + 1]);
+  };
   for (int sign : { 1, -1 })
   {
     const std::ptrdiff_t row = static_cast<std::ptrdiff_t>(px) * sign;
@@ -1170,11 +1203,12 @@ void ComputeEmptyRadius(const std::vector<std::uint8_t>& live, const int cells[3
       {
         const std::size_t y = sign > 0 ? yi : ny + 1 - yi;
         std::uint8_t* r = &grid[(z * py + y) * px];
-        const std::uint8_t* a = r - row;             // the previous row of this plane
-        const std::uint8_t* b = r - plane;           // the previous plane: rows y - 1, y, y + 1
+        const std::uint8_t* a = r - row;   // the previous row of this plane
+        const std::uint8_t* b = r - plane; // the previous plane: rows y - 1, y, y + 1
         for (std::size_t x = 1; x <= static_cast<std::size_t>(nx); ++x)
         {
-          const std::uint8_t m = std::min(std::min(min3(a, x), min3(b - px, x)), std::min(min3(b, x), min3(b + px, x)));
+          const std::uint8_t m =
+            std::min(std::min(min3(a, x), min3(b - px, x)), std::min(min3(b, x), min3(b + px, x)));
           before[x] = plus1(m);
         }
         if (sign > 0)
@@ -1240,8 +1274,7 @@ struct FiberRayCaster::Internals
 
 FiberRayCaster::FiberRayCaster()
   : Internal(new Internals)
-{
-}
+{}
 
 FiberRayCaster::~FiberRayCaster()
 {
@@ -1261,7 +1294,8 @@ bool FiberRayCaster::SetVolume(const float* pair, const int dims[3])
   return ok;
 }
 
-void FiberRayCaster::SetMacrocells(const MacrocellLayout& layout, const float* ranges, const float* speeds)
+void FiberRayCaster::SetMacrocells(
+  const MacrocellLayout& layout, const float* ranges, const float* speeds)
 {
   Internals& in = *this->Internal;
   this->Layout = layout;
@@ -1298,7 +1332,8 @@ void FiberRayCaster::SetPolygons(const std::vector<Polygon>& polygons)
   {
     in.Start[p] = static_cast<int>(in.Vertices.size());
     in.Count[p] = static_cast<int>(in.Polygons[p].Vertices.size());
-    in.Vertices.insert(in.Vertices.end(), in.Polygons[p].Vertices.begin(), in.Polygons[p].Vertices.end());
+    in.Vertices.insert(
+      in.Vertices.end(), in.Polygons[p].Vertices.begin(), in.Polygons[p].Vertices.end());
   }
   in.Segments.clear();
   for (std::size_t p = 0; p < in.Polygons.size(); ++p)
@@ -1336,7 +1371,8 @@ void FiberRayCaster::SetPolygons(const std::vector<Polygon>& polygons)
   in.LiveDirty = true;
 }
 
-void FiberRayCaster::SetDistanceField(int resolution, const std::vector<const float*>& planes, float fill)
+void FiberRayCaster::SetDistanceField(
+  int resolution, const std::vector<const float*>& planes, float fill)
 {
   Internals& in = *this->Internal;
   in.Resolution = resolution >= 2 ? resolution : 0;
@@ -1357,8 +1393,8 @@ void FiberRayCaster::SetDistanceField(int resolution, const std::vector<const fl
 }
 
 std::vector<FiberRayCaster::Polygon> FiberRayCaster::DrawnPolygons(vtkFiberPolygonSet* polygons,
-  vtkFiberSignedDistanceField* distance, const FiberRangeMap& map, int maximumExactVertices, bool* fits,
-  std::vector<int>* dropped)
+  vtkFiberSignedDistanceField* distance, const FiberRangeMap& map, int maximumExactVertices,
+  bool* fits, std::vector<int>* dropped)
 {
   std::vector<Polygon> drawn;
   const int count = polygons ? std::min(polygons->GetNumberOfPolygons(), MaxPolygons) : 0;
@@ -1403,8 +1439,8 @@ std::vector<FiberRayCaster::Polygon> FiberRayCaster::DrawnPolygons(vtkFiberPolyg
   return drawn;
 }
 
-bool FiberRayCaster::SetPolygons(vtkFiberPolygonSet* polygons, vtkFiberSignedDistanceField* distance,
-  const FiberRangeMap& map, int maximumExactVertices)
+bool FiberRayCaster::SetPolygons(vtkFiberPolygonSet* polygons,
+  vtkFiberSignedDistanceField* distance, const FiberRangeMap& map, int maximumExactVertices)
 {
   bool fits = true;
   this->SetPolygons(DrawnPolygons(polygons, distance, map, maximumExactVertices, &fits));
@@ -1414,7 +1450,8 @@ bool FiberRayCaster::SetPolygons(vtkFiberPolygonSet* polygons, vtkFiberSignedDis
   {
     planes.push_back(distance->GetPlane(p));
   }
-  this->SetDistanceField(distance->GetResolution(), planes, static_cast<float>(distance->GetMaximumDistance()));
+  this->SetDistanceField(
+    distance->GetResolution(), planes, static_cast<float>(distance->GetMaximumDistance()));
   return fits;
 }
 
@@ -1451,7 +1488,7 @@ double FiberRayCaster::UpdateLiveCells()
     });
   }
   in.EmptyRadiusDirty = true; // the next frame computes it (not the edit: O(macrocells), serial)
-  ++in.Epoch; // the subcells' must-sample bits are computed again on first use
+  ++in.Epoch;                 // the subcells' must-sample bits are computed again on first use
   std::size_t live = 0;
   for (std::uint8_t bits : in.LiveMask)
   {
@@ -1459,7 +1496,8 @@ double FiberRayCaster::UpdateLiveCells()
   }
   in.LiveFraction = cells > 0 ? static_cast<double>(live) / cells : 0.0;
   in.LiveDirty = false;
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+    .count();
 }
 
 double FiberRayCaster::GetLiveFraction() const
@@ -1467,7 +1505,8 @@ double FiberRayCaster::GetLiveFraction() const
   return this->Internal->LiveFraction;
 }
 
-void FiberRayCaster::Render(const View& view, const Settings& settings, const Material& material, Image& image)
+void FiberRayCaster::Render(
+  const View& view, const Settings& settings, const Material& material, Image& image)
 {
   const auto start = std::chrono::steady_clock::now();
   Internals& in = *this->Internal;
@@ -1487,14 +1526,16 @@ void FiberRayCaster::Render(const View& view, const Settings& settings, const Ma
     std::equal(in.Dims, in.Dims + 3, this->Layout.PointDims);
   if (!ready)
   {
-    image.Milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    image.Milliseconds =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return;
   }
   this->UpdateLiveCells();
   if (in.SubcellsDirty)
   {
     // Once per data change (O(volume)), like the macrocell ranges.
-    ComputeSubcellGrid(in.Pair, this->Layout, SubcellGrid::DefaultSplit(this->Layout.CellSize), in.Subcells);
+    ComputeSubcellGrid(
+      in.Pair, this->Layout, SubcellGrid::DefaultSplit(this->Layout.CellSize), in.Subcells);
     in.SubcellMust.reset(new std::atomic<std::uint64_t>[cells]);
     in.SubcellStamp.reset(new std::atomic<std::uint32_t>[cells]);
     for (std::size_t m = 0; m < cells; ++m)
@@ -1595,8 +1636,8 @@ void FiberRayCaster::Render(const View& view, const Settings& settings, const Ma
   {
     // Gradients transform with the transpose of d(index)/d(dataset).
     double m[16] = { view.IndexToDataset[0], view.IndexToDataset[1], view.IndexToDataset[2], 0,
-      view.IndexToDataset[3], view.IndexToDataset[4], view.IndexToDataset[5], 0, view.IndexToDataset[6],
-      view.IndexToDataset[7], view.IndexToDataset[8], 0, 0, 0, 0, 1 };
+      view.IndexToDataset[3], view.IndexToDataset[4], view.IndexToDataset[5], 0,
+      view.IndexToDataset[6], view.IndexToDataset[7], view.IndexToDataset[8], 0, 0, 0, 0, 1 };
     double inverse[16];
     vtkMatrix4x4::Invert(m, inverse);
     for (int r = 0; r < 3; ++r)
@@ -1620,71 +1661,72 @@ void FiberRayCaster::Render(const View& view, const Settings& settings, const Ma
   std::atomic<std::uint64_t> alongBoundaries(0);
   std::mutex regionMutex;
   int region[4] = { width, height, 0, 0 }; // x0, y0, x1, y1 (exclusive)
-  vtkSMPTools::For(0, static_cast<vtkIdType>(tilesX) * tilesY, 1, [&](vtkIdType begin, vtkIdType end) {
-    std::uint64_t local = 0, localAlong = 0;
-    int localRegion[4] = { width, height, 0, 0 };
-    for (vtkIdType tile = begin; tile < end; ++tile)
-    {
-      const int tx = static_cast<int>(tile % tilesX);
-      const int ty = static_cast<int>(tile / tilesX);
-      const int x0 = tx * TileSize, x1 = std::min(tracedWidth, (tx + 1) * TileSize);
-      for (int by = ty * TileSize; by < std::min(tracedHeight, (ty + 1) * TileSize); ++by)
+  vtkSMPTools::For(
+    0, static_cast<vtkIdType>(tilesX) * tilesY, 1, [&](vtkIdType begin, vtkIdType end) {
+      std::uint64_t local = 0, localAlong = 0;
+      int localRegion[4] = { width, height, 0, 0 };
+      for (vtkIdType tile = begin; tile < end; ++tile)
       {
-        // A row's rays first: their set-ups are independent, so they overlap in the core.
-        PixelRay rays[TileSize];
-        bool valid[TileSize];
-        const int py = by * stride;
-        const double y = 2.0 * (py + 0.5) / height - 1.0;
-        for (int bx = x0; bx < x1; ++bx)
+        const int tx = static_cast<int>(tile % tilesX);
+        const int ty = static_cast<int>(tile / tilesX);
+        const int x0 = tx * TileSize, x1 = std::min(tracedWidth, (tx + 1) * TileSize);
+        for (int by = ty * TileSize; by < std::min(tracedHeight, (ty + 1) * TileSize); ++by)
         {
-          const int px = bx * stride;
-          const double x = 2.0 * (px + 0.5) / width - 1.0;
-          const float opaque = view.OpaqueDepth
-            ? view.OpaqueDepth[static_cast<std::size_t>(py) * width + px]
-            : 1.0f;
-          valid[bx - x0] = SetupRay(f, x, y, opaque, rays[bx - x0]);
-        }
-        for (int bx = x0; bx < x1; ++bx)
-        {
-          const int px = bx * stride;
-          PixelResult result;
-          if (valid[bx - x0])
+          // A row's rays first: their set-ups are independent, so they overlap in the core.
+          PixelRay rays[TileSize];
+          bool valid[TileSize];
+          const int py = by * stride;
+          const double y = 2.0 * (py + 0.5) / height - 1.0;
+          for (int bx = x0; bx < x1; ++bx)
           {
-            local += bspline ? TracePixel<true>(f, rays[bx - x0], result) : TracePixel<false>(f, rays[bx - x0], result);
-            localAlong += result.AlongBoundary ? 1 : 0;
+            const int px = bx * stride;
+            const double x = 2.0 * (px + 0.5) / width - 1.0;
+            const float opaque =
+              view.OpaqueDepth ? view.OpaqueDepth[static_cast<std::size_t>(py) * width + px] : 1.0f;
+            valid[bx - x0] = SetupRay(f, x, y, opaque, rays[bx - x0]);
           }
-          if (std::isnan(result.Hit[0]))
+          for (int bx = x0; bx < x1; ++bx)
           {
-            continue; // no hit: the frame starts so
-          }
-          localRegion[0] = std::min(localRegion[0], px);
-          localRegion[1] = std::min(localRegion[1], py);
-          localRegion[2] = std::max(localRegion[2], std::min(width, px + stride));
-          localRegion[3] = std::max(localRegion[3], std::min(height, py + stride));
-          for (int yy = py; yy < std::min(height, py + stride); ++yy)
-          {
-            for (int xx = px; xx < std::min(width, px + stride); ++xx)
+            const int px = bx * stride;
+            PixelResult result;
+            if (valid[bx - x0])
             {
-              const std::size_t pixel = static_cast<std::size_t>(yy) * width + xx;
-              std::copy(result.Color, result.Color + 4, &image.Color[4 * pixel]);
-              image.Depth[pixel] = result.Depth;
-              std::copy(result.Hit, result.Hit + 3, &image.HitPoint[3 * pixel]);
+              local += bspline ? TracePixel<true>(f, rays[bx - x0], result)
+                               : TracePixel<false>(f, rays[bx - x0], result);
+              localAlong += result.AlongBoundary ? 1 : 0;
+            }
+            if (std::isnan(result.Hit[0]))
+            {
+              continue; // no hit: the frame starts so
+            }
+            localRegion[0] = std::min(localRegion[0], px);
+            localRegion[1] = std::min(localRegion[1], py);
+            localRegion[2] = std::max(localRegion[2], std::min(width, px + stride));
+            localRegion[3] = std::max(localRegion[3], std::min(height, py + stride));
+            for (int yy = py; yy < std::min(height, py + stride); ++yy)
+            {
+              for (int xx = px; xx < std::min(width, px + stride); ++xx)
+              {
+                const std::size_t pixel = static_cast<std::size_t>(yy) * width + xx;
+                std::copy(result.Color, result.Color + 4, &image.Color[4 * pixel]);
+                image.Depth[pixel] = result.Depth;
+                std::copy(result.Hit, result.Hit + 3, &image.HitPoint[3 * pixel]);
+              }
             }
           }
         }
       }
-    }
-    samples += local;
-    alongBoundaries += localAlong;
-    if (localRegion[2] > localRegion[0])
-    {
-      const std::lock_guard<std::mutex> lock(regionMutex);
-      region[0] = std::min(region[0], localRegion[0]);
-      region[1] = std::min(region[1], localRegion[1]);
-      region[2] = std::max(region[2], localRegion[2]);
-      region[3] = std::max(region[3], localRegion[3]);
-    }
-  });
+      samples += local;
+      alongBoundaries += localAlong;
+      if (localRegion[2] > localRegion[0])
+      {
+        const std::lock_guard<std::mutex> lock(regionMutex);
+        region[0] = std::min(region[0], localRegion[0]);
+        region[1] = std::min(region[1], localRegion[1]);
+        region[2] = std::max(region[2], localRegion[2]);
+        region[3] = std::max(region[3], localRegion[3]);
+      }
+    });
   image.Samples = samples.load();
   image.RaysAlongBoundaries = alongBoundaries.load();
   if (region[2] > region[0])
@@ -1694,11 +1736,12 @@ void FiberRayCaster::Render(const View& view, const Settings& settings, const Ma
     image.HitRegion[2] = region[2] - region[0];
     image.HitRegion[3] = region[3] - region[1];
   }
-  image.Milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  image.Milliseconds =
+    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-FiberRayCaster::View FiberRayCaster::View::FromCamera(const TracerCamera& camera, const TracerGrid& grid,
-  int width, int height, double nearPlane, double farPlane)
+FiberRayCaster::View FiberRayCaster::View::FromCamera(const TracerCamera& camera,
+  const TracerGrid& grid, int width, int height, double nearPlane, double farPlane)
 {
   View view;
   view.Width = width;
@@ -1711,10 +1754,10 @@ FiberRayCaster::View FiberRayCaster::View::FromCamera(const TracerCamera& camera
     camera.FocalPoint[1] - camera.Position[1], camera.FocalPoint[2] - camera.Position[2] });
   const double upDot =
     camera.ViewUp[0] * forward[0] + camera.ViewUp[1] * forward[1] + camera.ViewUp[2] * forward[2];
-  const Vec3 up = normalized({ camera.ViewUp[0] - upDot * forward[0], camera.ViewUp[1] - upDot * forward[1],
-    camera.ViewUp[2] - upDot * forward[2] });
-  const Vec3 right = { forward[1] * up[2] - forward[2] * up[1], forward[2] * up[0] - forward[0] * up[2],
-    forward[0] * up[1] - forward[1] * up[0] };
+  const Vec3 up = normalized({ camera.ViewUp[0] - upDot * forward[0],
+    camera.ViewUp[1] - upDot * forward[1], camera.ViewUp[2] - upDot * forward[2] });
+  const Vec3 right = { forward[1] * up[2] - forward[2] * up[1],
+    forward[2] * up[0] - forward[0] * up[2], forward[0] * up[1] - forward[1] * up[0] };
   // World -> view (camera at the origin looking down -z), as vtkCamera's view transform.
   const Vec3& e = camera.Position;
   const double worldToView[16] = { right[0], right[1], right[2],
@@ -1723,13 +1766,15 @@ FiberRayCaster::View FiberRayCaster::View::FromCamera(const TracerCamera& camera
     forward[0] * e[0] + forward[1] * e[1] + forward[2] * e[2], 0, 0, 0, 1 };
   // Clipping planes around the grid's bounding sphere (a small near plane from inside it).
   Vec3 centre, corner;
-  const Vec3 middle = { 0.5 * (grid.Dims[0] - 1), 0.5 * (grid.Dims[1] - 1), 0.5 * (grid.Dims[2] - 1) };
+  const Vec3 middle = { 0.5 * (grid.Dims[0] - 1), 0.5 * (grid.Dims[1] - 1),
+    0.5 * (grid.Dims[2] - 1) };
   grid.IndexToWorld(middle, centre);
   grid.IndexToWorld({ 0.0, 0.0, 0.0 }, corner);
   const double radius = std::sqrt((corner[0] - centre[0]) * (corner[0] - centre[0]) +
-    (corner[1] - centre[1]) * (corner[1] - centre[1]) + (corner[2] - centre[2]) * (corner[2] - centre[2]));
-  const double distance =
-    (centre[0] - e[0]) * forward[0] + (centre[1] - e[1]) * forward[1] + (centre[2] - e[2]) * forward[2];
+    (corner[1] - centre[1]) * (corner[1] - centre[1]) +
+    (corner[2] - centre[2]) * (corner[2] - centre[2]));
+  const double distance = (centre[0] - e[0]) * forward[0] + (centre[1] - e[1]) * forward[1] +
+    (centre[2] - e[2]) * forward[2];
   if (!(nearPlane < farPlane) || !(nearPlane > 0.0 || camera.Parallel))
   {
     farPlane = std::max(distance + 1.01 * radius, 1e-3);
@@ -1755,8 +1800,8 @@ FiberRayCaster::View FiberRayCaster::View::FromCamera(const TracerCamera& camera
     projection[14] = -1.0;
   }
   const double* m = grid.IndexToWorldMatrix;
-  const double indexToWorld[16] = { m[0], m[1], m[2], grid.Origin[0], m[3], m[4], m[5], grid.Origin[1], m[6],
-    m[7], m[8], grid.Origin[2], 0, 0, 0, 1 };
+  const double indexToWorld[16] = { m[0], m[1], m[2], grid.Origin[0], m[3], m[4], m[5],
+    grid.Origin[1], m[6], m[7], m[8], grid.Origin[2], 0, 0, 0, 1 };
   double indexToView[16];
   Multiply4(worldToView, indexToWorld, indexToView);
   Multiply4(projection, indexToView, view.IndexToClip);

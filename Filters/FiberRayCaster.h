@@ -92,7 +92,7 @@ public:
     float Diffuse = 0.75f;
     float Specular = 0.25f;
     float SpecularPower = 24.0f;
-    int NumberOfLights = 0;                         // 0: a headlight
+    int NumberOfLights = 0;                              // 0: a headlight
     float LightDirection[MaximumNumberOfLights][3] = {}; // unit, towards the light, dataset space
     float LightColor[MaximumNumberOfLights][3] = {};     // diffuse colour times intensity
   };
@@ -132,8 +132,8 @@ public:
     /// The view of a TracerCamera (vtkCamera's conventions) on a TracerGrid, with the volume
     /// matrix the identity. Without a clipping range (near >= far), near and far planes
     /// enclose the grid's bounding sphere (a small near plane when the camera is inside it).
-    static View FromCamera(const TracerCamera& camera, const TracerGrid& grid, int width, int height,
-      double nearPlane = 0.0, double farPlane = 0.0);
+    static View FromCamera(const TracerCamera& camera, const TracerGrid& grid, int width,
+      int height, double nearPlane = 0.0, double farPlane = 0.0);
   };
 
   /// One frame. Per pixel, rows from the bottom.
@@ -151,7 +151,7 @@ public:
     std::uint64_t RaysAlongBoundaries = 0;
     /// The pixels with a hit lie in this rectangle (x, y, width, height; 0 x 0 when none).
     int HitRegion[4] = { 0, 0, 0, 0 };
-    double Milliseconds = 0.0;   // wall time of Render
+    double Milliseconds = 0.0; // wall time of Render
   };
 
   FiberRayCaster();
@@ -179,8 +179,9 @@ public:
    * others keep exact distances; open polylines are not drawn).
    * `fits`: whether every valid polygon got its vertices; `dropped` lists those that did not.
    */
-  static std::vector<Polygon> DrawnPolygons(vtkFiberPolygonSet* polygons, vtkFiberSignedDistanceField* distance,
-    const FiberRangeMap& map, int maximumExactVertices, bool* fits, std::vector<int>* dropped = nullptr);
+  static std::vector<Polygon> DrawnPolygons(vtkFiberPolygonSet* polygons,
+    vtkFiberSignedDistanceField* distance, const FiberRangeMap& map, int maximumExactVertices,
+    bool* fits, std::vector<int>* dropped = nullptr);
 
   /// The polygons (the first MaximumNumberOfPolygons are drawn).
   void SetPolygons(const std::vector<Polygon>& polygons);
@@ -202,8 +203,9 @@ public:
   /// stays), as the shader's fiberColorByArray. Values null: the polygons' colours.
   struct ColorBy
   {
-    const float* Values = nullptr; // one per point, x fastest; used in place, must outlive the renders
-    std::vector<float> Table;      // RGBA entries evenly over Range, linearly interpolated
+    const float* Values =
+      nullptr;                // one per point, x fastest; used in place, must outlive the renders
+    std::vector<float> Table; // RGBA entries evenly over Range, linearly interpolated
     float Range[2] = { 0.0f, 1.0f }; // log10 of the table's range when Log
     bool Log = false;
     float NanColor[3] = { 0.5f, 0.5f, 0.5f };

@@ -87,8 +87,8 @@ struct MarchHit
 template <typename Real>
 struct MarchPolicy
 {
-  Real Segment = Real(0.25);    // fixed step, and the first guaranteed step without a sample
-  bool Guaranteed = false;      // range-space sphere tracing instead of fixed steps
+  Real Segment = Real(0.25);     // fixed step, and the first guaranteed step without a sample
+  bool Guaranteed = false;       // range-space sphere tracing instead of fixed steps
   Real MinimumStep = Real(1e-4); // the floor of a guaranteed step
   int RefinementIterations = 6;
   bool Secant = true; // secant/bisection + final secant; false: bisection, first point past
@@ -135,7 +135,8 @@ public:
   static constexpr int Capacity = Model::MaximumNumberOfPolygons;
 
   /// `gridOrigin` is t0 of the fixed-step grid t0 + k * segment (the ray's entry).
-  RayMarch(const Model& model, Compositor& compositor, const MarchPolicy<Real>& policy, Real gridOrigin)
+  RayMarch(
+    const Model& model, Compositor& compositor, const MarchPolicy<Real>& policy, Real gridOrigin)
     : Range(model)
     , Sink(compositor)
     , Policy(policy)
@@ -147,7 +148,6 @@ public:
       this->HasOpen = this->HasOpen || !model.Closed(p);
     }
   }
-
 
   bool Done() const { return this->Finished; }
   bool HasPreviousSample() const { return this->HavePrevious; }
@@ -187,7 +187,8 @@ public:
               // At the floor: a run of them is a ray along a boundary, not an approach.
               if (++this->FloorRun > MarchPolicy<Real>::FloorRunLimit)
               {
-                this->StepFloor = std::min(Real(2) * this->StepFloor, std::max(this->Policy.Segment, this->Policy.MinimumStep));
+                this->StepFloor = std::min(Real(2) * this->StepFloor,
+                  std::max(this->Policy.Segment, this->Policy.MinimumStep));
                 this->FloorGrew = true;
               }
             }
@@ -405,7 +406,8 @@ private:
       const Real s = this->Range.Chord(p, this->PreviousU, u1, &segment, &overlap);
       const unsigned bit = 1u << p;
       const bool overlapGoesOn = overlap && (this->OverlapMask & bit) != 0;
-      this->OverlapMask = (s >= Real(0) && overlap) ? (this->OverlapMask | bit) : (this->OverlapMask & ~bit);
+      this->OverlapMask =
+        (s >= Real(0) && overlap) ? (this->OverlapMask | bit) : (this->OverlapMask & ~bit);
       if (s >= Real(0) && !overlapGoesOn)
       {
         const Real v0 = this->Range.Side(p, segment, this->PreviousU);
@@ -475,7 +477,7 @@ private:
   bool HavePrevious = false;
   unsigned OverlapMask = 0; // bit p: the last chord of open polyline p was a collinear overlap
   Real StepFloor = Policy.MinimumStep; // guaranteed steps' floor (grows along a boundary)
-  int FloorRun = 0;                // guaranteed steps in a row at the floor
+  int FloorRun = 0;                    // guaranteed steps in a row at the floor
   bool FloorGrew = false;
   bool Finished = false;
   Real PreviousT = Real(0);

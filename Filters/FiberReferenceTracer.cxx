@@ -56,7 +56,8 @@ void BSplineWeights(double t, double w[4])
 }
 }
 
-void TracerCamera::Ray(double x, double y, int width, int height, Vec3& origin, Vec3& direction) const
+void TracerCamera::Ray(
+  double x, double y, int width, int height, Vec3& origin, Vec3& direction) const
 {
   const Vec3 forward = Normalized({ this->FocalPoint[0] - this->Position[0],
     this->FocalPoint[1] - this->Position[1], this->FocalPoint[2] - this->Position[2] });
@@ -80,9 +81,10 @@ void TracerCamera::Ray(double x, double y, int width, int height, Vec3& origin, 
   }
   const double halfHeight = std::tan(this->ViewAngle * Pi / 360.0);
   origin = this->Position;
-  direction = Normalized({ forward[0] + nx * halfHeight * aspect * right[0] + ny * halfHeight * up[0],
-    forward[1] + nx * halfHeight * aspect * right[1] + ny * halfHeight * up[1],
-    forward[2] + nx * halfHeight * aspect * right[2] + ny * halfHeight * up[2] });
+  direction =
+    Normalized({ forward[0] + nx * halfHeight * aspect * right[0] + ny * halfHeight * up[0],
+      forward[1] + nx * halfHeight * aspect * right[1] + ny * halfHeight * up[1],
+      forward[2] + nx * halfHeight * aspect * right[2] + ny * halfHeight * up[2] });
 }
 
 TracerGrid TracerGrid::FromImage(vtkImageData* image)
@@ -147,7 +149,8 @@ void TracerGrid::Update()
 
 void TracerGrid::WorldToIndex(const Vec3& world, Vec3& index) const
 {
-  const Vec3 d = { world[0] - this->Origin[0], world[1] - this->Origin[1], world[2] - this->Origin[2] };
+  const Vec3 d = { world[0] - this->Origin[0], world[1] - this->Origin[1],
+    world[2] - this->Origin[2] };
   MultiplyMatrix(this->WorldToIndexMatrix, d, index);
 }
 
@@ -167,7 +170,8 @@ void TracerGrid::IndexToWorld(const Vec3& index, Vec3& world) const
 
 double TracerGrid::MinimumSpacing() const
 {
-  return std::min({ std::abs(this->Spacing[0]), std::abs(this->Spacing[1]), std::abs(this->Spacing[2]) });
+  return std::min(
+    { std::abs(this->Spacing[0]), std::abs(this->Spacing[1]), std::abs(this->Spacing[2]) });
 }
 
 bool AnalyticSampler::Evaluate(const Vec3& world, double f[2]) const
@@ -176,7 +180,8 @@ bool AnalyticSampler::Evaluate(const Vec3& world, double f[2]) const
   return std::isfinite(f[0]) && std::isfinite(f[1]);
 }
 
-ImageSampler::ImageSampler(vtkImageData* image, vtkDataArray* field1, vtkDataArray* field2, Interpolation interpolation)
+ImageSampler::ImageSampler(
+  vtkImageData* image, vtkDataArray* field1, vtkDataArray* field2, Interpolation interpolation)
   : Grid(TracerGrid::FromImage(image))
   , Mode(interpolation)
 {
@@ -257,7 +262,8 @@ bool ImageSampler::Evaluate(const Vec3& world, double f[2]) const
 
 std::size_t TraceResult::HitCount() const
 {
-  return static_cast<std::size_t>(std::count_if(this->Polygon.begin(), this->Polygon.end(), [](int p) { return p >= 0; }));
+  return static_cast<std::size_t>(
+    std::count_if(this->Polygon.begin(), this->Polygon.end(), [](int p) { return p >= 0; }));
 }
 
 void ReferenceTracer::SetPolygons(vtkFiberPolygonSet* polygons)
@@ -286,7 +292,8 @@ void ReferenceTracer::SetPolygons(vtkFiberPolygonSet* polygons)
   }
 }
 
-bool ReferenceTracer::ClipToGrid(const TracerGrid& grid, const Vec3& origin, const Vec3& direction, double* t0, double* t1)
+bool ReferenceTracer::ClipToGrid(
+  const TracerGrid& grid, const Vec3& origin, const Vec3& direction, double* t0, double* t1)
 {
   Vec3 o, d;
   grid.WorldToIndex(origin, o);
@@ -348,13 +355,13 @@ public:
   using Real = double;
   static constexpr int MaximumNumberOfPolygons = ReferenceTracer::MaximumNumberOfPolygons;
 
-  ExactRange(const ReferenceTracer& tracer, const FieldSampler& field, const Vec3& origin, const Vec3& direction)
+  ExactRange(const ReferenceTracer& tracer, const FieldSampler& field, const Vec3& origin,
+    const Vec3& direction)
     : Tracer(tracer)
     , Field(field)
     , Origin(origin)
     , Direction(direction)
-  {
-  }
+  {}
 
   int NumberOfPolygons() const
   {
@@ -463,7 +470,8 @@ bool ReferenceTracer::TraceRay(const FieldSampler& field, const Vec3& origin, co
   return true;
 }
 
-Vec3 ReferenceTracer::Normal(const FieldSampler& field, int polygon, const Vec3& point, double h) const
+Vec3 ReferenceTracer::Normal(
+  const FieldSampler& field, int polygon, const Vec3& point, double h) const
 {
   const TracerPolygon& p = this->Polygons[polygon];
   auto rangePoint = [&](const Vec3& x, Point2& u) {
@@ -511,7 +519,8 @@ Vec3 ReferenceTracer::Normal(const FieldSampler& field, int polygon, const Vec3&
       {
         return { 0.0, 0.0, 0.0 };
       }
-      gradient[a] = okPlus ? (this->Side(polygon, up, segment) - this->Side(polygon, u0, segment)) / h
+      gradient[a] = okPlus
+        ? (this->Side(polygon, up, segment) - this->Side(polygon, u0, segment)) / h
         : okMinus ? (this->Side(polygon, u0, segment) - this->Side(polygon, um, segment)) / h
                   : 0.0;
       continue;

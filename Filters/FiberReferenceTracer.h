@@ -89,8 +89,7 @@ class FIBERSURFACESFILTERS_EXPORT AnalyticSampler : public FieldSampler
 public:
   explicit AnalyticSampler(TestPreset preset)
     : Preset(preset)
-  {
-  }
+  {}
   bool Evaluate(const Vec3& world, double f[2]) const override;
 
 private:
@@ -168,7 +167,8 @@ public:
   Vec3 Normal(const FieldSampler& field, int polygon, const Vec3& point, double h) const;
 
   /// Clips a ray to the grid box; false when it misses.
-  static bool ClipToGrid(const TracerGrid& grid, const Vec3& origin, const Vec3& direction, double* t0, double* t1);
+  static bool ClipToGrid(
+    const TracerGrid& grid, const Vec3& origin, const Vec3& direction, double* t0, double* t1);
 
 private:
   /// The function whose sign change marks polygon p's boundary at range point u.

@@ -84,7 +84,8 @@ double FractalNoise(const double p[3], int seed)
   for (int octave = 0; octave < 5; ++octave)
   {
     sum += amplitude *
-      GradientNoise(p[0] * frequency + 17.3, p[1] * frequency + 5.1, p[2] * frequency + 9.7, seed + octave);
+      GradientNoise(
+        p[0] * frequency + 17.3, p[1] * frequency + 5.1, p[2] * frequency + 9.7, seed + octave);
     amplitude *= 0.5;
     frequency *= 2.0;
   }

@@ -43,7 +43,8 @@ FIBERSURFACESFILTERS_EXPORT const char* TestPresetName(TestPreset preset);
 FIBERSURFACESFILTERS_EXPORT bool TestPresetFromName(const std::string& name, TestPreset* preset);
 
 /// (f1, f2) at world point p.
-FIBERSURFACESFILTERS_EXPORT void EvaluateTestPreset(TestPreset preset, const double p[3], double f[2]);
+FIBERSURFACESFILTERS_EXPORT void EvaluateTestPreset(
+  TestPreset preset, const double p[3], double f[2]);
 
 /// The default control polygons (vtkFiberPolygonSet text form, data units), from Data/.
 FIBERSURFACESFILTERS_EXPORT const char* TestPresetDefaultPolygons(TestPreset preset);

@@ -92,8 +92,9 @@ bool vtkFiberFieldPair::Update()
     }
     if (fields[c]->GetNumberOfComponents() != 1)
     {
-      vtkErrorMacro(<< "Field " << c + 1 << " ('" << (fields[c]->GetName() ? fields[c]->GetName() : "")
-                    << "') has " << fields[c]->GetNumberOfComponents()
+      vtkErrorMacro(<< "Field " << c + 1 << " ('"
+                    << (fields[c]->GetName() ? fields[c]->GetName() : "") << "') has "
+                    << fields[c]->GetNumberOfComponents()
                     << " components; fiber surfaces need single-component scalar arrays "
                        "(e.g. extract a magnitude or one component first).");
       return false;

@@ -19,8 +19,9 @@
  * outside [0, 1] because interpolation spreads it: every sample whose filter touches a
  * no-data point is NaN, so the mapper treats it as no data, as the reference tracer does,
  * instead of seeing values interpolated towards a marker (which drew false surfaces along the
- * border of no-data regions). Macrocell ranges and speed bounds ignore NaN. Inputs must be single-component arrays
- * with the same number of tuples; anything else is an error and Update() returns false.
+ * border of no-data regions). Macrocell ranges and speed bounds ignore NaN. Inputs must be
+ * single-component arrays with the same number of tuples; anything else is an error and Update()
+ * returns false.
  */
 #ifndef vtkFiberFieldPair_h
 #define vtkFiberFieldPair_h
@@ -28,7 +29,7 @@
 #include "FiberSurfacesFiltersModule.h" // for export macro
 #include "vtkObject.h"
 
-#include <limits> // for std::numeric_limits
+#include <limits>            // for std::numeric_limits
 #include "vtkSmartPointer.h" // for vtkSmartPointer
 
 class vtkDataArray;

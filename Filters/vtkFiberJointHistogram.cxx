@@ -98,11 +98,12 @@ int vtkFiberJointHistogram::RequestData(
     vtkDataSet* data = vtkDataSet::SafeDownCast(block.Data);
     if (!data)
     {
-      skipped.emplace_back(block.Name,
-        std::string("not a dataset but ") + block.Data->GetClassName());
+      skipped.emplace_back(
+        block.Name, std::string("not a dataset but ") + block.Data->GetClassName());
       continue;
     }
-    Fields fields = { { nullptr, nullptr }, composite ? nullptr : vtkImageData::SafeDownCast(data) };
+    Fields fields = { { nullptr, nullptr },
+      composite ? nullptr : vtkImageData::SafeDownCast(data) };
     std::string why;
     for (int c = 0; c < 2 && why.empty(); ++c)
     {
@@ -216,7 +217,8 @@ int vtkFiberJointHistogram::RequestData(
         }
         for (vtkIdType i = 0; i < n; ++i)
         {
-          const vtkIdType index[3] = { i % dims[0], (i / dims[0]) % dims[1], i / (dims[0] * dims[1]) };
+          const vtkIdType index[3] = { i % dims[0], (i / dims[0]) % dims[1],
+            i / (dims[0] * dims[1]) };
           if (index[a] == dims[a] - 1)
           {
             mask->SetValue(i, 0);

@@ -5,11 +5,11 @@
  *
  * A thin wrapper over VTK's vtkExtractHistogram2D (the statistics filter) that adds what the
  * fiber surface editor needs: one histogram over all blocks of composite data (blocks that
- * lack the arrays are skipped, with one warning naming them); point arrays of any dataset selected with
- * SetInputArrayToProcess(0/1, ...) (empty names: chosen, checked and ranged by the rule of
- * FiberFieldArrays.h, as the representation does), NaN/inf rows masked out instead of binned, constant fields
- * given the same widened range as the renderer (FiberRangeMap), an optional custom (global)
- * range, and a log-scaled count array.
+ * lack the arrays are skipped, with one warning naming them); point arrays of any dataset selected
+ * with SetInputArrayToProcess(0/1, ...) (empty names: chosen, checked and ranged by the rule of
+ * FiberFieldArrays.h, as the representation does), NaN/inf rows masked out instead of binned,
+ * constant fields given the same widened range as the renderer (FiberRangeMap), an optional custom
+ * (global) range, and a log-scaled count array.
  *
  * Output: vtkImageData of NumberOfBins[0] x NumberOfBins[1] x 1 points, one per bin, placed at
  * the bin CENTRES in data units (origin = min + width/2, spacing = bin width), with point

@@ -12,8 +12,8 @@
  * every trilinear sample inside the macrocell. Composite input (image blocks) keeps its block
  * structure: one grid per block; blocks that are not images or lack the arrays are left
  * empty, with one warning naming them. NaN and +-inf values are left out of the
- * boxes; a macrocell without a finite value gets (+inf, -inf). The mapper calls the same core routine on
- * its normalised float pair; this filter is for inspection in ParaView and for tests.
+ * boxes; a macrocell without a finite value gets (+inf, -inf). The mapper calls the same core
+ * routine on its normalised float pair; this filter is for inspection in ParaView and for tests.
  */
 #ifndef vtkFiberMacrocellGrid_h
 #define vtkFiberMacrocellGrid_h

@@ -24,8 +24,7 @@ vtkStandardNewMacro(vtkFiberPolygonSet);
 
 vtkFiberPolygonSet::vtkFiberPolygonSet()
   : Internals(new vtkInternals)
-{
-}
+{}
 
 vtkFiberPolygonSet::~vtkFiberPolygonSet()
 {
@@ -47,7 +46,8 @@ void vtkFiberPolygonSet::GetDefaultColor(int polygon, double rgba[4])
 {
   static const double palette[NumberOfDefaultColors][4] = { { 0.25, 0.55, 0.90, 1.0 },
     { 0.90, 0.45, 0.20, 1.0 }, { 0.35, 0.75, 0.35, 1.0 }, { 0.80, 0.30, 0.70, 1.0 } };
-  const int entry = ((polygon % NumberOfDefaultColors) + NumberOfDefaultColors) % NumberOfDefaultColors;
+  const int entry =
+    ((polygon % NumberOfDefaultColors) + NumberOfDefaultColors) % NumberOfDefaultColors;
   std::copy(palette[entry], palette[entry] + 4, rgba);
 }
 
@@ -460,7 +460,7 @@ const std::vector<Point2>& vtkFiberPolygonSet::GetVertices(int polygon) const
 {
   static const std::vector<Point2> empty;
   return this->CheckIndex(polygon, "GetVertices") ? this->Internals->Polygons[polygon].Vertices
-                                                   : empty;
+                                                  : empty;
 }
 
 std::vector<Point2> vtkFiberPolygonSet::GetCleanVertices(int polygon) const
@@ -527,9 +527,12 @@ bool vtkFiberPolygonSet::IsValid(int polygon, std::string* reason) const
   for (std::size_t i = 2; i < clean.size() && collinear; ++i)
   {
     // Orientation in box-relative units: scale-free and safe for huge values.
-    const Point2 a = { (clean[0][0] - lo[0]) / (w > 0 ? w : 1), (clean[0][1] - lo[1]) / (h > 0 ? h : 1) };
-    const Point2 b = { (clean[1][0] - lo[0]) / (w > 0 ? w : 1), (clean[1][1] - lo[1]) / (h > 0 ? h : 1) };
-    const Point2 c = { (clean[i][0] - lo[0]) / (w > 0 ? w : 1), (clean[i][1] - lo[1]) / (h > 0 ? h : 1) };
+    const Point2 a = { (clean[0][0] - lo[0]) / (w > 0 ? w : 1),
+      (clean[0][1] - lo[1]) / (h > 0 ? h : 1) };
+    const Point2 b = { (clean[1][0] - lo[0]) / (w > 0 ? w : 1),
+      (clean[1][1] - lo[1]) / (h > 0 ? h : 1) };
+    const Point2 c = { (clean[i][0] - lo[0]) / (w > 0 ? w : 1),
+      (clean[i][1] - lo[1]) / (h > 0 ? h : 1) };
     collinear = std::abs(fibersurfaces::Orient(a, b, c)) <= 1e-12;
   }
   if (!(w > 0.0) || !(h > 0.0) || collinear)
@@ -606,7 +609,8 @@ bool vtkFiberPolygonSet::IsSelfIntersecting(int polygon) const
       {
         continue; // adjacent through the closing vertex
       }
-      if (fibersurfaces::SegmentsProperlyCross(verts[i], verts[(i + 1) % n], verts[j], verts[(j + 1) % n]))
+      if (fibersurfaces::SegmentsProperlyCross(
+            verts[i], verts[(i + 1) % n], verts[j], verts[(j + 1) % n]))
       {
         return true;
       }

@@ -96,7 +96,10 @@ public:
 
   /// Is the polygon usable for a surface? `reason` (may be null) receives why not.
   bool IsValid(int polygon, std::string* reason) const;
-  bool IsValid(int polygon) const { return this->IsValid(polygon, nullptr); }
+  bool IsValid(int polygon) const
+  {
+    return this->IsValid(polygon, nullptr);
+  }
   /// Does the polygon's boundary (its clean vertices' segments) touch the box
   /// [range1[0], range1[1]] x [range2[0], range2[1]]? A polygon whose boundary misses the
   /// fields' ranges (one lying entirely outside them, or one enclosing them) draws nothing.

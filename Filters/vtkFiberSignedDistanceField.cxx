@@ -245,8 +245,8 @@ int vtkFiberSignedDistanceField::Update()
       {
         valid = false;
         std::ostringstream text;
-        text << "a vertex lies more than 1e9 range widths outside the data range (" << v[0]
-             << ", " << v[1] << ")";
+        text << "a vertex lies more than 1e9 range widths outside the data range (" << v[0] << ", "
+             << v[1] << ")";
         reason = text.str();
         break;
       }
@@ -369,7 +369,8 @@ vtkSmartPointer<vtkImageData> vtkFiberSignedDistanceField::ToImageData() const
     for (int p = 0; p < planes; ++p)
     {
       values->SetTypedComponent(t, p,
-        p < this->GetNumberOfPlanes() ? this->Planes[p][t] : static_cast<float>(this->MaximumDistance));
+        p < this->GetNumberOfPlanes() ? this->Planes[p][t]
+                                      : static_cast<float>(this->MaximumDistance));
     }
   }
   image->GetPointData()->SetScalars(values);

@@ -43,8 +43,8 @@ void vtkFiberFrameCompositor::UploadFrame(
   this->UseTextures(this->UploadedColor, this->UploadedDepth);
 }
 
-void vtkFiberFrameCompositor::Draw(vtkOpenGLRenderWindow* window, const int viewport[4], const float scale[2],
-  const float offset[2], const int region[4])
+void vtkFiberFrameCompositor::Draw(vtkOpenGLRenderWindow* window, const int viewport[4],
+  const float scale[2], const float offset[2], const int region[4])
 {
   if (!this->Color || !this->Depth)
   {
@@ -53,7 +53,8 @@ void vtkFiberFrameCompositor::Draw(vtkOpenGLRenderWindow* window, const int view
   if (!this->Quad)
   {
     this->Quad.reset(new vtkOpenGLQuadHelper(window,
-      vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), FiberSurfaceFrameComposite, ""));
+      vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), FiberSurfaceFrameComposite,
+      ""));
   }
   else
   {

@@ -41,14 +41,15 @@ public:
 
   /// The frame is these arrays, width x height pixels, rows from the bottom: premultiplied
   /// RGBA floats and window depths (1 where nothing was hit). Uploaded to textures it owns.
-  void UploadFrame(vtkOpenGLRenderWindow* window, int width, int height, const float* rgba, const float* depth);
+  void UploadFrame(
+    vtkOpenGLRenderWindow* window, int width, int height, const float* rgba, const float* depth);
 
   /// Draws the frame over the viewport (x, y, width, height in window pixels) of the
   /// currently bound draw framebuffer; only inside `region` (x, y, width, height in window
   /// pixels) when given: where the frame has hits, so that a software rasteriser shades no
   /// fragment elsewhere.
-  void Draw(vtkOpenGLRenderWindow* window, const int viewport[4], const float scale[2], const float offset[2],
-    const int region[4] = nullptr);
+  void Draw(vtkOpenGLRenderWindow* window, const int viewport[4], const float scale[2],
+    const float offset[2], const int region[4] = nullptr);
 
   void ReleaseGraphicsResources(vtkWindow* window);
 

@@ -118,7 +118,8 @@ int ReadFramebufferDepthFormat()
 
 /// A depth texture of `format` (ReadFramebufferDepthFormat's value), so that the scene's
 /// depth can be blitted into it.
-vtkSmartPointer<vtkTextureObject> NewDepthTexture(vtkOpenGLRenderWindow* window, int format, int width, int height)
+vtkSmartPointer<vtkTextureObject> NewDepthTexture(
+  vtkOpenGLRenderWindow* window, int format, int width, int height)
 {
   auto texture = vtkSmartPointer<vtkTextureObject>::New();
   texture->SetContext(window);
@@ -135,7 +136,8 @@ vtkSmartPointer<vtkTextureObject> NewDepthTexture(vtkOpenGLRenderWindow* window,
 
 double MillisecondsSince(std::chrono::steady_clock::time_point start)
 {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+    .count();
 }
 
 static_assert(vtkFiberSurfaceVolumeMapper::MaximumNumberOfLights ==
@@ -168,10 +170,12 @@ fibersurfaces::FiberRayCaster::Material CollectMaterial(vtkRenderer* ren, vtkVol
     double position[3], focal[3];
     light->GetTransformedPosition(position);
     light->GetTransformedFocalPoint(focal);
-    const double world[4] = { position[0] - focal[0], position[1] - focal[1], position[2] - focal[2], 0.0 };
+    const double world[4] = { position[0] - focal[0], position[1] - focal[1],
+      position[2] - focal[2], 0.0 };
     double dataset[4];
     worldToDataset->MultiplyPoint(world, dataset);
-    const double length = std::sqrt(dataset[0] * dataset[0] + dataset[1] * dataset[1] + dataset[2] * dataset[2]);
+    const double length =
+      std::sqrt(dataset[0] * dataset[0] + dataset[1] * dataset[1] + dataset[2] * dataset[2]);
     if (!(length > 0.0))
     {
       continue;
@@ -219,8 +223,8 @@ struct vtkFiberSurfaceVolumeMapper::vtkInternals
   int InstalledVariant = -1; // the compiled-in choices of the installed shader
   int Dims[3] = { 1, 1, 1 };
   int RefusedDims[3] = { 0, 0, 0 }; // input size last refused for the 3D texture limit
-  std::string Renderer;                // GL_RENDERER, read once
-  double LoopWarningSegment = 0.0;     // segment and size of the last loop-limit check
+  std::string Renderer;             // GL_RENDERER, read once
+  double LoopWarningSegment = 0.0;  // segment and size of the last loop-limit check
   int LoopWarningDims[3] = { 0, 0, 0 };
   int LoopWarningPolygons = 0;
   vtkMTimeType WarnedPolygonsTime = 0;
@@ -239,11 +243,11 @@ struct vtkFiberSurfaceVolumeMapper::vtkInternals
   std::string ColorArray;
   vtkSmartPointer<vtkScalarsToColors> ColorTable;
   std::vector<float> ColorValues;
-  bool ColorByActive = false;    // this render colours by an array
+  bool ColorByActive = false;       // this render colours by an array
   vtkMTimeType ColorValuesTime = 0; // MTime of the array the values came from
   std::string ColorValuesName;
-  int ColorValuesMode = -1;      // the table's vector mode and component they were made with
-  std::string WarnedColorArray;  // the missing array last warned about
+  int ColorValuesMode = -1;     // the table's vector mode and component they were made with
+  std::string WarnedColorArray; // the missing array last warned about
   bool ColorFieldUploaded = false;
   vtkMTimeType ColorTableUploadTime = 0;
   std::vector<float> ColorTableRGBA; // ColorTableSize RGBA entries over the table's range
@@ -331,7 +335,8 @@ vtkFiberPolygonSet* vtkFiberSurfaceVolumeMapper::GetPolygons()
 bool vtkFiberSurfaceVolumeMapper::GetAllPolygonsOpaque()
 {
   vtkFiberPolygonSet* polygons = this->Internals->Polygons;
-  const int count = polygons ? std::min(polygons->GetNumberOfPolygons(), MaximumNumberOfPolygons) : 0;
+  const int count =
+    polygons ? std::min(polygons->GetNumberOfPolygons(), MaximumNumberOfPolygons) : 0;
   for (int p = 0; p < count; ++p)
   {
     double rgba[4];
@@ -445,7 +450,8 @@ void vtkFiberSurfaceVolumeMapper::PrepareColorField()
     if (in.WarnedColorArray != in.ColorArray)
     {
       in.WarnedColorArray = in.ColorArray;
-      vtkWarningMacro(<< "Colour by '" << in.ColorArray << "': the input has no point array of that "
+      vtkWarningMacro(<< "Colour by '" << in.ColorArray
+                      << "': the input has no point array of that "
                       << "name; the surfaces keep their polygons' colours.");
     }
     return;
@@ -466,10 +472,13 @@ void vtkFiberSurfaceVolumeMapper::PrepareColorField()
   }
   in.WarnedColorArray.clear();
   const int components = array->GetNumberOfComponents();
-  const bool magnitude = components > 1 && in.ColorTable->GetVectorMode() == vtkScalarsToColors::MAGNITUDE;
-  const int component = magnitude ? -1 : std::min(std::max(0, in.ColorTable->GetVectorComponent()), components - 1);
+  const bool magnitude =
+    components > 1 && in.ColorTable->GetVectorMode() == vtkScalarsToColors::MAGNITUDE;
+  const int component =
+    magnitude ? -1 : std::min(std::max(0, in.ColorTable->GetVectorComponent()), components - 1);
   if (array->GetMTime() != in.ColorValuesTime || in.ColorValuesName != in.ColorArray ||
-    component != in.ColorValuesMode || in.ColorValues.size() != static_cast<std::size_t>(array->GetNumberOfTuples()))
+    component != in.ColorValuesMode ||
+    in.ColorValues.size() != static_cast<std::size_t>(array->GetNumberOfTuples()))
   {
     const vtkIdType n = array->GetNumberOfTuples();
     in.ColorValues.resize(static_cast<std::size_t>(n));
@@ -621,8 +630,8 @@ bool vtkFiberSurfaceVolumeMapper::PrepareInput()
     }
     // The rule and the words the representation and the filters use (FiberFieldArrays.h).
     std::string why;
-    arrays[c] = fibersurfaces::FindFieldArray(
-      image, names[c], vtkDataObject::FIELD_ASSOCIATION_POINTS, why);
+    arrays[c] =
+      fibersurfaces::FindFieldArray(image, names[c], vtkDataObject::FIELD_ASSOCIATION_POINTS, why);
     if (!arrays[c])
     {
       this->ReportInputError("FiberArray" + std::to_string(c + 1) + ": " + why + ".");
@@ -634,8 +643,8 @@ bool vtkFiberSurfaceVolumeMapper::PrepareInput()
   if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
   {
     this->ReportInputError("Fiber surfaces need at least 2 points along each axis; the input is " +
-      std::to_string(dims[0]) + " x " + std::to_string(dims[1]) + " x " +
-      std::to_string(dims[2]) + ".");
+      std::to_string(dims[0]) + " x " + std::to_string(dims[1]) + " x " + std::to_string(dims[2]) +
+      ".");
     return false;
   }
   vtkFiberFieldPair* pair = this->Internals->Pair;
@@ -727,9 +736,10 @@ void vtkFiberSurfaceVolumeMapper::InstallShaderReplacements(vtkVolume* vol)
   }
   const bool bspline = this->Interpolation == CUBIC_BSPLINE;
   const bool colorBy = this->Internals->ColorByActive;
-  const int variant =
-    (colorBy ? 8 : 0) + (bspline ? 4 : 0) + (this->ManualTrilinear ? 2 : 0) + (openPolylines ? 1 : 0);
-  if (this->Internals->InstalledOn == shaderProperty && this->Internals->InstalledVariant == variant)
+  const int variant = (colorBy ? 8 : 0) + (bspline ? 4 : 0) + (this->ManualTrilinear ? 2 : 0) +
+    (openPolylines ? 1 : 0);
+  if (this->Internals->InstalledOn == shaderProperty &&
+    this->Internals->InstalledVariant == variant)
   {
     return; // re-adding would change the shader MTime and force a rebuild
   }
@@ -747,7 +757,8 @@ void vtkFiberSurfaceVolumeMapper::InstallShaderReplacements(vtkVolume* vol)
     shaderProperty->AddFragmentShaderReplacement("//VTK::Shading::Dec", true, functions, false);
     shaderProperty->AddFragmentShaderReplacement(
       "//VTK::Shading::Init", true, FiberSurfaceRayCast, false);
-    shaderProperty->AddFragmentShaderReplacement("//VTK::Base::Exit", true, FiberSurfaceExit, false);
+    shaderProperty->AddFragmentShaderReplacement(
+      "//VTK::Base::Exit", true, FiberSurfaceExit, false);
   }
   // The shader's array sizes come from the constants the uniforms are filled from.
   const std::string declarations = "#define FIBER_MAX_POLYGONS " +
@@ -755,10 +766,10 @@ void vtkFiberSurfaceVolumeMapper::InstallShaderReplacements(vtkVolume* vol)
     std::to_string(MaximumNumberOfExactVertices) + "\n#define FIBER_MAX_LIGHTS " +
     std::to_string(MaximumNumberOfLights) + "\n#define FIBER_BSPLINE " + (bspline ? "1" : "0") +
     "\n#define FIBER_MANUAL_TRILINEAR " + (this->ManualTrilinear ? "1" : "0") +
-    "\n#define FIBER_OPEN_POLYLINES " + (openPolylines ? "1" : "0") +
-    "\n#define FIBER_COLOR_BY " + (colorBy ? "1" : "0") + "\n#define FIBER_FLOOR_RUN_LIMIT " +
-    std::to_string(fibersurfaces::MarchPolicy<float>::FloorRunLimit) +
-    "\n" + FiberSurfaceDeclarations;
+    "\n#define FIBER_OPEN_POLYLINES " + (openPolylines ? "1" : "0") + "\n#define FIBER_COLOR_BY " +
+    (colorBy ? "1" : "0") + "\n#define FIBER_FLOOR_RUN_LIMIT " +
+    std::to_string(fibersurfaces::MarchPolicy<float>::FloorRunLimit) + "\n" +
+    FiberSurfaceDeclarations;
   shaderProperty->AddFragmentShaderReplacement(
     "//VTK::CustomUniforms::Dec", true, declarations, false);
   this->Internals->InstalledOn = shaderProperty;
@@ -780,10 +791,12 @@ void vtkFiberSurfaceVolumeMapper::UpdateSharedData()
     this->UpdateProgress(0.0);
     in.Layout = fibersurfaces::MacrocellLayout::Make(in.Dims, this->MacrocellSize, halo);
     in.MacrocellRanges.assign(4 * in.Layout.NumberOfMacrocells(), 0.0f);
-    fibersurfaces::ComputeMacrocellRanges(packed->GetPointer(0), in.Layout, in.MacrocellRanges.data());
+    fibersurfaces::ComputeMacrocellRanges(
+      packed->GetPointer(0), in.Layout, in.MacrocellRanges.data());
     this->UpdateProgress(0.5);
     in.MacrocellSpeeds.assign(in.Layout.NumberOfMacrocells(), 0.0f);
-    fibersurfaces::ComputeMacrocellSpeedBounds(packed->GetPointer(0), in.Layout, in.MacrocellSpeeds.data());
+    fibersurfaces::ComputeMacrocellSpeedBounds(
+      packed->GetPointer(0), in.Layout, in.MacrocellSpeeds.data());
     this->UpdateProgress(1.0);
     in.MacrocellPairTime = packed->GetMTime();
     in.MacrocellSizeBuilt = this->MacrocellSize;
@@ -826,8 +839,8 @@ void vtkFiberSurfaceVolumeMapper::UploadTextures(vtkRenderer* ren)
       texture->SetWrapS(vtkTextureObject::ClampToEdge);
       texture->SetWrapT(vtkTextureObject::ClampToEdge);
       texture->SetWrapR(vtkTextureObject::ClampToEdge);
-      texture->Create3DFromRaw(in.Layout.Cells[0], in.Layout.Cells[1], in.Layout.Cells[2],
-        components, VTK_FLOAT, data);
+      texture->Create3DFromRaw(
+        in.Layout.Cells[0], in.Layout.Cells[1], in.Layout.Cells[2], components, VTK_FLOAT, data);
     };
     upload(in.MacrocellTexture, 4, in.MacrocellRanges.data());
     upload(in.SpeedTexture, 1, in.MacrocellSpeeds.data());
@@ -944,7 +957,8 @@ void vtkFiberSurfaceVolumeMapper::PreparePolygons()
   {
     const std::string leftOut = total - 1 == MaximumNumberOfPolygons
       ? "polygon " + std::to_string(MaximumNumberOfPolygons) + " is"
-      : "polygons " + std::to_string(MaximumNumberOfPolygons) + " to " + std::to_string(total - 1) + " are";
+      : "polygons " + std::to_string(MaximumNumberOfPolygons) + " to " + std::to_string(total - 1) +
+        " are";
     vtkWarningMacro(<< total << " control polygons given; this mapper draws at most "
                     << MaximumNumberOfPolygons << " (0 to " << MaximumNumberOfPolygons - 1 << "), "
                     << leftOut << " not drawn.");
@@ -952,8 +966,8 @@ void vtkFiberSurfaceVolumeMapper::PreparePolygons()
   in.PolygonCount = std::min(total, MaximumNumberOfPolygons);
   // Vertices of every drawn polygon, normalised: open polylines need them for the chord
   // test, closed polygons for exact distances. Invalid polygons get none (never hit).
-  const auto map = fibersurfaces::FiberRangeMap::FromDataRange(
-    in.Pair->GetUsedRange1(), in.Pair->GetUsedRange2());
+  const auto map =
+    fibersurfaces::FiberRangeMap::FromDataRange(in.Pair->GetUsedRange1(), in.Pair->GetUsedRange2());
   bool fits = true;
   std::vector<int> dropped;
   in.Drawn = fibersurfaces::FiberRayCaster::DrawnPolygons(
@@ -1044,7 +1058,8 @@ void vtkFiberSurfaceVolumeMapper::UpdateUniforms(vtkRenderer* ren, vtkVolume* vo
   uniforms->SetUniform1iv("fiber_vertexCount", MaximumNumberOfPolygons, in.VertexCount);
   uniforms->SetUniformf("fiber_sdfResolution", static_cast<float>(in.Distance->GetResolution()));
   const fibersurfaces::FiberRayCaster::Material shading = CollectMaterial(ren, vol);
-  const float material[4] = { shading.Ambient, shading.Diffuse, shading.Specular, shading.SpecularPower };
+  const float material[4] = { shading.Ambient, shading.Diffuse, shading.Specular,
+    shading.SpecularPower };
   uniforms->SetUniform4f("fiber_material", material);
   uniforms->SetUniformi("fiber_lightCount", shading.NumberOfLights);
   uniforms->SetUniform3fv("fiber_lightDirection", MaximumNumberOfLights, shading.LightDirection);
@@ -1072,7 +1087,8 @@ bool vtkFiberSurfaceVolumeMapper::IsSoftwareRenderer(const char* glRenderer)
   // Mesa's gallium software drivers (llvmpipe, softpipe, and OSMesa, which reports one of
   // them), OpenSWR, Mesa's classic swrast, and the software fallbacks of other platforms.
   std::string text = glRenderer ? glRenderer : "";
-  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(
+    text.begin(), text.end(), text.begin(), [](unsigned char c) { return std::tolower(c); });
   for (const char* name : { "llvmpipe", "softpipe", "swr", "software rasterizer", "osmesa",
          "gdi generic", "microsoft basic render" })
   {
@@ -1106,7 +1122,8 @@ void vtkFiberSurfaceVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   this->PreparePolygons();
   // Picking goes through the base class's selection passes, which only the GPU path has.
   const bool cpu = !ren->GetSelector() &&
-    (this->Backend == BACKEND_CPU || (this->Backend == BACKEND_AUTO && IsSoftwareRenderer(in.Renderer.c_str())));
+    (this->Backend == BACKEND_CPU ||
+      (this->Backend == BACKEND_AUTO && IsSoftwareRenderer(in.Renderer.c_str())));
   const int backend = cpu ? BACKEND_CPU : BACKEND_GPU;
   if (backend != this->LastBackend)
   {
@@ -1189,7 +1206,8 @@ void vtkFiberSurfaceVolumeMapper::RenderOnGPU(vtkRenderer* ren, vtkVolume* vol)
     state->vtkglCullFace(GL_BACK);
     const int factor = this->SubsamplingFactorFor(ren, vol, true);
     const auto start = std::chrono::steady_clock::now();
-    this->LastSubsamplingFactor = factor > 1 && this->RenderSubsampled(ren, vol, factor) ? factor : 1;
+    this->LastSubsamplingFactor =
+      factor > 1 && this->RenderSubsampled(ren, vol, factor) ? factor : 1;
     if (this->LastSubsamplingFactor == 1)
     {
       this->Superclass::GPURender(ren, vol); // ends with glFinish: the time is the frame's
@@ -1217,11 +1235,12 @@ void vtkFiberSurfaceVolumeMapper::RenderOnGPU(vtkRenderer* ren, vtkVolume* vol)
   this->Internals->DistanceTexture->Deactivate();
 }
 
-int vtkFiberSurfaceVolumeMapper::SubsamplingFactorFor(vtkRenderer* ren, vtkVolume* vol, bool blitsDepth)
+int vtkFiberSurfaceVolumeMapper::SubsamplingFactorFor(
+  vtkRenderer* ren, vtkVolume* vol, bool blitsDepth)
 {
   const double allocated = vol->GetAllocatedRenderTime();
-  if (!this->InteractiveSubsampling || this->InteractiveSubsamplingFactor == 1 || !(allocated < 1.0) ||
-    ren->GetSelector())
+  if (!this->InteractiveSubsampling || this->InteractiveSubsamplingFactor == 1 ||
+    !(allocated < 1.0) || ren->GetSelector())
   {
     return 1;
   }
@@ -1233,8 +1252,9 @@ int vtkFiberSurfaceVolumeMapper::SubsamplingFactorFor(vtkRenderer* ren, vtkVolum
   int tileScale[2];
   window->GetTileScale(tileScale);
   vtkCamera* camera = ren->GetActiveCamera();
-  if (tileScale[0] != 1 || tileScale[1] != 1 || tile[0] != 0.0 || tile[1] != 0.0 || tile[2] != 1.0 ||
-    tile[3] != 1.0 || window->GetStereoRender() || camera->GetUseOffAxisProjection())
+  if (tileScale[0] != 1 || tileScale[1] != 1 || tile[0] != 0.0 || tile[1] != 0.0 ||
+    tile[2] != 1.0 || tile[3] != 1.0 || window->GetStereoRender() ||
+    camera->GetUseOffAxisProjection())
   {
     return 1;
   }
@@ -1261,7 +1281,8 @@ int vtkFiberSurfaceVolumeMapper::SubsamplingFactorFor(vtkRenderer* ren, vtkVolum
     {
       for (int known : { factor - d, factor + d })
       {
-        if (estimate <= 0.0 && known >= 1 && known <= MaximumAdaptiveSubsamplingFactor && seconds[known] > 0.0)
+        if (estimate <= 0.0 && known >= 1 && known <= MaximumAdaptiveSubsamplingFactor &&
+          seconds[known] > 0.0)
         {
           estimate = seconds[known] * known * known / (factor * factor);
         }
@@ -1338,8 +1359,8 @@ bool vtkFiberSurfaceVolumeMapper::RenderSubsampled(vtkRenderer* ren, vtkVolume* 
   {
     state->PushFramebufferBindings();
     in.SubsampleFramebuffer->Bind(GL_DRAW_FRAMEBUFFER);
-    state->vtkglBlitFramebuffer(origin[0], origin[1], origin[0] + full[0], origin[1] + full[1], 0, 0,
-      size[0], size[1], GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    state->vtkglBlitFramebuffer(origin[0], origin[1], origin[0] + full[0], origin[1] + full[1], 0,
+      0, size[0], size[1], GL_DEPTH_BUFFER_BIT, GL_NEAREST);
     in.SubsampleFramebuffer->Bind(GL_FRAMEBUFFER);
     in.SubsampleFramebuffer->ActivateDrawBuffer(0);
     vtkOpenGLState::ScopedglViewport viewportSaver(state);
@@ -1414,7 +1435,8 @@ void vtkFiberSurfaceVolumeMapper::RenderOnCPU(vtkRenderer* ren, vtkVolume* vol)
     in.CasterPairTime = packed->GetMTime();
     in.CasterMacrocellVersion = in.MacrocellVersion;
   }
-  if (in.CasterDistanceVersion != in.DistanceVersion || in.CasterPolygonsTime != in.Polygons->GetMTime())
+  if (in.CasterDistanceVersion != in.DistanceVersion ||
+    in.CasterPolygonsTime != in.Polygons->GetMTime())
   {
     const auto edit = std::chrono::steady_clock::now();
     caster.SetPolygons(in.Drawn);
@@ -1469,8 +1491,8 @@ void vtkFiberSurfaceVolumeMapper::RenderOnCPU(vtkRenderer* ren, vtkVolume* vol)
     indexToClip->SetElement(r, 3, first[r]);
   }
   vtkMatrix4x4::Multiply4x4(vol->GetMatrix(), indexToClip, indexToClip);
-  vtkMatrix4x4::Multiply4x4(
-    ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1),
+  vtkMatrix4x4::Multiply4x4(ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
+                              ren->GetTiledAspectRatio(), -1, 1),
     indexToClip, indexToClip);
   for (int r = 0; r < 4; ++r)
   {
@@ -1508,17 +1530,19 @@ void vtkFiberSurfaceVolumeMapper::RenderOnCPU(vtkRenderer* ren, vtkVolume* vol)
   {
     in.WarnedAlongBoundaries[0] = scene[0];
     in.WarnedAlongBoundaries[1] = scene[1];
-    vtkWarningMacro(<< "Guaranteed hits: " << in.Frame.RaysAlongBoundaries
-                    << " rays ran along a polygon boundary (the data lie on an edge or a polyline "
-                       "over a region); their steps grew to the segment size there, so that stretch "
-                       "is sampled as with GuaranteedHits off.");
+    vtkWarningMacro(
+      << "Guaranteed hits: " << in.Frame.RaysAlongBoundaries
+      << " rays ran along a polygon boundary (the data lie on an edge or a polyline "
+         "over a region); their steps grew to the segment size there, so that stretch "
+         "is sampled as with GuaranteedHits off.");
   }
 
   // Only the rectangle with hits is drawn (none: nothing is); the upload stays whole.
   const int* hits = in.Frame.HitRegion;
   if (hits[2] > 0 && hits[3] > 0)
   {
-    in.Compositor->UploadFrame(window, size[0], size[1], in.Frame.Color.data(), in.Frame.Depth.data());
+    in.Compositor->UploadFrame(
+      window, size[0], size[1], in.Frame.Color.data(), in.Frame.Depth.data());
     const int target[4] = { origin[0], origin[1], size[0], size[1] };
     const int region[4] = { origin[0] + hits[0], origin[1] + hits[1], hits[2], hits[3] };
     const float scale[2] = { 1.0f, 1.0f };
@@ -1571,8 +1595,8 @@ bool vtkFiberSurfaceVolumeMapper::ReadViewportDepth(
     }
     state->PushDrawFramebufferBinding();
     in.ResolveFramebuffer->Bind(GL_DRAW_FRAMEBUFFER);
-    state->vtkglBlitFramebuffer(origin[0], origin[1], origin[0] + size[0], origin[1] + size[1], 0, 0,
-      size[0], size[1], GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    state->vtkglBlitFramebuffer(origin[0], origin[1], origin[0] + size[0], origin[1] + size[1], 0,
+      0, size[0], size[1], GL_DEPTH_BUFFER_BIT, GL_NEAREST);
     state->PopDrawFramebufferBinding();
     in.ResolveFramebuffer->Bind(GL_READ_FRAMEBUFFER);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -1641,17 +1665,21 @@ void vtkFiberSurfaceVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GuaranteedHits: " << this->GuaranteedHits << "\n";
   os << indent << "ExactDistance: " << this->ExactDistance << "\n";
   os << indent << "ManualTrilinear: " << this->ManualTrilinear << "\n";
-  os << indent << "Interpolation: " << (this->Interpolation == CUBIC_BSPLINE ? "Cubic B-Spline" : "Linear") << "\n";
+  os << indent
+     << "Interpolation: " << (this->Interpolation == CUBIC_BSPLINE ? "Cubic B-Spline" : "Linear")
+     << "\n";
   os << indent << "MinimumStep: " << this->MinimumStep << "\n";
   os << indent << "MacrocellSize: " << this->MacrocellSize << "\n";
   os << indent << "InteractiveSubsampling: " << this->InteractiveSubsampling << " (factor "
-     << (this->InteractiveSubsamplingFactor ? std::to_string(this->InteractiveSubsamplingFactor) : "adaptive")
+     << (this->InteractiveSubsamplingFactor ? std::to_string(this->InteractiveSubsamplingFactor)
+                                            : "adaptive")
      << ")\n";
   const char* backends[] = { "Auto", "GPU", "CPU" };
   os << indent << "Backend: " << backends[this->Backend] << "\n";
   os << indent << "LastBackend: " << backends[this->LastBackend] << "\n";
   os << indent << "LastSubsamplingFactor: " << this->LastSubsamplingFactor << "\n";
-  os << indent << "ColorArray: " << (this->Internals->ColorArray.empty() ? "(none)" : this->Internals->ColorArray)
+  os << indent << "ColorArray: "
+     << (this->Internals->ColorArray.empty() ? "(none)" : this->Internals->ColorArray)
      << (this->Internals->ColorByActive ? " (colouring)" : "") << "\n";
   os << indent << "DistanceFieldResolution: " << this->Internals->Distance->GetResolution() << "\n";
   os << indent << "LastDistanceFieldMilliseconds: " << this->LastDistanceFieldMilliseconds << "\n";

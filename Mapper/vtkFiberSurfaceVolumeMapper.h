@@ -17,9 +17,9 @@
  * range-space chord crossing an open polyline) is refined on real samples with
  * RefinementIterations secant/bisection steps. Hits are shaded with the chain-rule normal
  * dd/du1 grad u1 + dd/du2 grad u2 (Blinn-Phong with the volume property's ambient, diffuse,
- * specular and specular power and up to four of the renderer's lights, two-sided) and composited front to back in the polygons' RGBA; the first opaque
- * hit ends the ray and writes gl_FragDepth, so fiber surfaces and polygonal actors occlude
- * each other in both directions.
+ * specular and specular power and up to four of the renderer's lights, two-sided) and composited
+ * front to back in the polygons' RGBA; the first opaque hit ends the ray and writes gl_FragDepth,
+ * so fiber surfaces and polygonal actors occlude each other in both directions.
  *
  * What a change costs (the "model only what the scene needs" rule):
  * - a polygon edit or colour change rebuilds the SDF (vtkFiberSignedDistanceField, a few ms at
@@ -57,7 +57,8 @@ class vtkOpenGLRenderWindow;
 class vtkScalarsToColors;
 class vtkTextureObject;
 
-class FIBERSURFACESMAPPER_EXPORT vtkFiberSurfaceVolumeMapper : public vtkOpenGLGPUVolumeRayCastMapper
+class FIBERSURFACESMAPPER_EXPORT vtkFiberSurfaceVolumeMapper
+  : public vtkOpenGLGPUVolumeRayCastMapper
 {
 public:
   static vtkFiberSurfaceVolumeMapper* New();
@@ -326,7 +327,8 @@ protected:
   int SubsamplingFactorFor(vtkRenderer* ren, vtkVolume* vol, bool blitsDepth);
   /// Reads the window depth of the viewport from the bound read framebuffer (resolving a
   /// multisampled one), rows from the bottom; false when it has no depth buffer.
-  bool ReadViewportDepth(vtkOpenGLRenderWindow* window, const int origin[2], const int size[2], float* depth);
+  bool ReadViewportDepth(
+    vtkOpenGLRenderWindow* window, const int origin[2], const int size[2], float* depth);
   /// Ray casts the frame at 1/factor resolution into an off-screen framebuffer that holds the
   /// scene's depth, downsampled, and draws it into the viewport with its depth. False (and
   /// nothing drawn) when the framebuffer cannot be made.

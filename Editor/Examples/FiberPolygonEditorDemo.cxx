@@ -216,7 +216,8 @@ int main(int argc, char* argv[])
   rerender->SetCallback([](vtkObject*, unsigned long, void* window, void*) {
     static_cast<vtkRenderWindow*>(window)->Render();
   });
-  demo.Chart->GetPolygonEditor()->AddObserver(vtkFiberPolygonEditorItem::PolygonsModifiedEvent, rerender);
+  demo.Chart->GetPolygonEditor()->AddObserver(
+    vtkFiberPolygonEditorItem::PolygonsModifiedEvent, rerender);
 
   if (!smoke.empty())
   {
@@ -240,7 +241,8 @@ int main(int argc, char* argv[])
       std::cerr << "Error: polygon 0's first vertex is not on the chart.\n";
       return 1;
     }
-    const int x = static_cast<int>(std::lround(screen[0])), y = static_cast<int>(std::lround(screen[1]));
+    const int x = static_cast<int>(std::lround(screen[0])),
+              y = static_cast<int>(std::lround(screen[1]));
     interactor->SetEventInformation(x, y);
     interactor->InvokeEvent(vtkCommand::LeftButtonPressEvent);
     interactor->SetEventInformation(x + 40, y + 30);
@@ -248,8 +250,9 @@ int main(int argc, char* argv[])
     interactor->InvokeEvent(vtkCommand::LeftButtonReleaseEvent);
     demo.ChartView->Render();
     demo.Polygons->GetVertex(0, 0, vertex);
-    std::cout << "Polygon 0 vertex 0 is now (" << vertex[0] << ", " << vertex[1] << "); distance field builds "
-              << builds << " -> " << demo.Mapper->GetDistanceFieldBuildCount() << "\n";
+    std::cout << "Polygon 0 vertex 0 is now (" << vertex[0] << ", " << vertex[1]
+              << "); distance field builds " << builds << " -> "
+              << demo.Mapper->GetDistanceFieldBuildCount() << "\n";
     WritePNG(chartWindow, smoke + "-chart.png");
     WritePNG(demo.SurfaceWindow, smoke + "-surface.png");
     return demo.Mapper->GetDistanceFieldBuildCount() == builds + 1 ? 0 : 1;

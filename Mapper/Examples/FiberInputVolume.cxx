@@ -188,7 +188,8 @@ std::string ArrayList(vtkImageData* image)
 bool CheckFieldArray(vtkImageData* image, const std::string& path, const std::string& name,
   int field, std::string* error)
 {
-  const std::string which = "field " + std::to_string(field + 1) + " ('" + name + "' in '" + path + "')";
+  const std::string which =
+    "field " + std::to_string(field + 1) + " ('" + name + "' in '" + path + "')";
   vtkAbstractArray* array = image->GetPointData()->GetAbstractArray(name.c_str());
   if (!array)
   {
@@ -200,8 +201,8 @@ bool CheckFieldArray(vtkImageData* image, const std::string& path, const std::st
     }
     else
     {
-      *error = which + ": there is no point array '" + name + "'; its point arrays: " +
-        ArrayList(image);
+      *error =
+        which + ": there is no point array '" + name + "'; its point arrays: " + ArrayList(image);
     }
     return false;
   }
@@ -317,8 +318,8 @@ vtkSmartPointer<vtkImageData> ReadImage(const std::string& path, std::string* er
     reader->SetFileName(path.c_str());
     return Run(reader, capture, path, "NRRD", error);
   }
-  *error = "'" + path + "': unknown file type '" + extension + "'; readable image formats: " +
-    SupportedFormats();
+  *error = "'" + path + "': unknown file type '" + extension +
+    "'; readable image formats: " + SupportedFormats();
   return nullptr;
 }
 

@@ -66,8 +66,8 @@ bool MakeFieldPair(const std::vector<vtkSmartPointer<vtkImageData>>& images,
  * "x,y;x,y;x,y[;...]" (data units of the two fields, at least 3 vertices, optional spaces)
  * to vertices. False with a message naming the bad vertex otherwise.
  */
-bool ParsePolygon(const std::string& text, std::vector<fibersurfaces::Point2>* vertices,
-  std::string* error);
+bool ParsePolygon(
+  const std::string& text, std::vector<fibersurfaces::Point2>* vertices, std::string* error);
 
 /// The inverse of ParsePolygon, with every value written so that it reads back exactly.
 std::string FormatPolygon(const std::vector<fibersurfaces::Point2>& vertices);

@@ -79,7 +79,7 @@ struct Options
   std::string Arrays[2]; // empty: chosen as the representation does
   std::string PolygonFile;
   std::vector<std::vector<fibersurfaces::Point2>> Polygons; // --polygon, in order
-  double SegmentSize = 0.25; // voxels
+  double SegmentSize = 0.25;                                // voxels
   bool Guaranteed = false;
   std::string Backend = "auto"; // the mapper's backend: auto, gpu or cpu
   fibersurfaces::TestPreset Preset = fibersurfaces::TestPreset::MolecularOrbital;
@@ -88,8 +88,8 @@ struct Options
   int Width = 800;
   int Height = 700;
   std::string Output = "fibersurface.png";
-  std::string Baseline; // --compare: empty means no comparison
-  double Threshold = 10.0; // vtkTesting's ImageError; see Mapper/Examples/CMakeLists.txt
+  std::string Baseline;             // --compare: empty means no comparison
+  double Threshold = 10.0;          // vtkTesting's ImageError; see Mapper/Examples/CMakeLists.txt
   double MaxChangedPercent = 100.0; // --changed-pixels: share of pixels allowed to change
 };
 
@@ -141,7 +141,8 @@ bool ParseArguments(int argc, char* argv[], Options* options, int* exitCode)
   cli.Section("Test volume (without --input)");
   cli.Option("--preset", "NAME",
     "analytic test volume, with its own polygons (default \"Molecular Orbital\"; case, spaces and "
-    "dashes are ignored): " + PresetList(),
+    "dashes are ignored): " +
+      PresetList(),
     [&presetName](const std::string& text) {
       presetName = text;
       return std::string();
@@ -172,8 +173,8 @@ bool ParseArguments(int argc, char* argv[], Options* options, int* exitCode)
     &histogram);
   cli.Int("--bins", "N", "histogram bins per axis", &options->Bins, 1, 4096);
   cli.Double("--segment", "S", "march segment in voxels", &options->SegmentSize, 1e-3, 64.0);
-  cli.Flag("--guaranteed", "guaranteed-hit marching (range-space sphere tracing)",
-    &options->Guaranteed);
+  cli.Flag(
+    "--guaranteed", "guaranteed-hit marching (range-space sphere tracing)", &options->Guaranteed);
   cli.Choice("--backend", "NAME",
     "where the frame is ray cast: the GLSL (gpu), the C++ ray caster (cpu), or auto (the CPU on a "
     "software rasteriser such as llvmpipe)",
@@ -182,7 +183,8 @@ bool ParseArguments(int argc, char* argv[], Options* options, int* exitCode)
     "image size in pixels, each " + std::to_string(MinSize) + ".." + std::to_string(MaxSize) +
       " (default 800x700)",
     [options](const std::string& text) {
-      const auto wh = fibersurfaces::CommandLine::Split(text, text.find('x') != std::string::npos ? 'x' : 'X');
+      const auto wh =
+        fibersurfaces::CommandLine::Split(text, text.find('x') != std::string::npos ? 'x' : 'X');
       if (wh.size() != 2 ||
         !fibersurfaces::CommandLine::ParseInt(wh[0], MinSize, MaxSize, &options->Width).empty() ||
         !fibersurfaces::CommandLine::ParseInt(wh[1], MinSize, MaxSize, &options->Height).empty())
@@ -250,8 +252,8 @@ bool ParseArguments(int argc, char* argv[], Options* options, int* exitCode)
 /// Checks what can be checked before any work: the output folder and the baseline exist.
 bool ValidateOptions(const Options& options)
 {
-  const std::string folder = vtksys::SystemTools::GetFilenamePath(
-    vtksys::SystemTools::CollapseFullPath(options.Output));
+  const std::string folder =
+    vtksys::SystemTools::GetFilenamePath(vtksys::SystemTools::CollapseFullPath(options.Output));
   if (!folder.empty() && !vtksys::SystemTools::FileIsDirectory(folder))
   {
     std::cerr << "Error: the folder of --output '" << options.Output << "' does not exist.\n";
@@ -286,7 +288,8 @@ std::string ImageSize(vtkImageData* image)
 {
   int dims[3];
   image->GetDimensions(dims);
-  return std::to_string(dims[0]) + " x " + std::to_string(dims[1]) + " x " + std::to_string(dims[2]);
+  return std::to_string(dims[0]) + " x " + std::to_string(dims[1]) + " x " +
+    std::to_string(dims[2]);
 }
 
 /// The --polygons file, or the --polygon texts, into `polygons`; false with a message.
@@ -537,14 +540,15 @@ double ChangedPixelPercent(const std::string& image, const std::string& baseline
               << "' are not PNG images of the same size.\n";
     return -1.0;
   }
-  const int channels = std::min(3, std::min(pixels[0]->GetNumberOfComponents(),
-    pixels[1]->GetNumberOfComponents()));
+  const int channels =
+    std::min(3, std::min(pixels[0]->GetNumberOfComponents(), pixels[1]->GetNumberOfComponents()));
   vtkIdType changed = 0;
   for (vtkIdType p = 0; p < pixels[0]->GetNumberOfTuples(); ++p)
   {
     for (int c = 0; c < channels; ++c)
     {
-      if (std::abs(pixels[0]->GetComponent(p, c) - pixels[1]->GetComponent(p, c)) > ChangedPixelLevels)
+      if (std::abs(pixels[0]->GetComponent(p, c) - pixels[1]->GetComponent(p, c)) >
+        ChangedPixelLevels)
       {
         ++changed;
         break;
@@ -698,8 +702,8 @@ int RenderSurface(const Options& options, Scene& scene)
   mapper->SetSegmentSize(options.SegmentSize);
   mapper->SetGuaranteedHits(options.Guaranteed);
   mapper->SetBackend(options.Backend == "gpu" ? vtkFiberSurfaceVolumeMapper::BACKEND_GPU
-      : options.Backend == "cpu"             ? vtkFiberSurfaceVolumeMapper::BACKEND_CPU
-                                             : vtkFiberSurfaceVolumeMapper::BACKEND_AUTO);
+      : options.Backend == "cpu"              ? vtkFiberSurfaceVolumeMapper::BACKEND_CPU
+                                              : vtkFiberSurfaceVolumeMapper::BACKEND_AUTO);
   vtkNew<vtkVolumeProperty> property;
   property->SetAmbient(0.25);
   property->SetDiffuse(0.75);
@@ -737,7 +741,8 @@ int RenderSurface(const Options& options, Scene& scene)
   const auto firstStart = std::chrono::steady_clock::now();
   window->Render();
   const double first =
-    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - firstStart).count();
+    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - firstStart)
+      .count();
   if (!mapper->GetLastInputValid())
   {
     std::cerr << "Error: the mapper refused its input (see the messages above).\n";
@@ -749,7 +754,8 @@ int RenderSurface(const Options& options, Scene& scene)
   const auto secondStart = std::chrono::steady_clock::now();
   window->Render();
   const double second =
-    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - secondStart).count();
+    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - secondStart)
+      .count();
   camera->Azimuth(-1.0);
   window->Render();
   if (!WritePNG(window, options.Output))
@@ -763,10 +769,11 @@ int RenderSurface(const Options& options, Scene& scene)
             << (scene.Polygons->GetNumberOfPolygons() == 1 ? " polygon" : " polygons")
             << ", segment " << options.SegmentSize << " voxel"
             << (options.Guaranteed ? ", guaranteed hits" : "") << ")\n"
-            << "  first frame " << first << " ms (set-up: macrocells, SDF, shader or caster), next frame "
-            << second << " ms, "
-            << (mapper->GetLastBackend() == vtkFiberSurfaceVolumeMapper::BACKEND_CPU ? "CPU backend"
-                                                                                   : "GPU backend")
+            << "  first frame " << first
+            << " ms (set-up: macrocells, SDF, shader or caster), next frame " << second << " ms, "
+            << (mapper->GetLastBackend() == vtkFiberSurfaceVolumeMapper::BACKEND_CPU
+                   ? "CPU backend"
+                   : "GPU backend")
             << " on " << mapper->GetOpenGLRenderer() << "; SDF build "
             << mapper->GetLastDistanceFieldMilliseconds() << " ms, macrocells "
             << mapper->GetLastMacrocellMilliseconds() << " ms; total " << seconds << " s\n";

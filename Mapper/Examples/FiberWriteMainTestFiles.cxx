@@ -61,8 +61,8 @@ bool WriteXML(vtkImageData* image, const std::string& name)
 }
 
 /// An image with the structure of `grid` and the given point arrays (shallow, renamed).
-vtkSmartPointer<vtkImageData> WithArrays(vtkImageData* grid, vtkDataArray* a1, const char* n1,
-  vtkDataArray* a2, const char* n2)
+vtkSmartPointer<vtkImageData> WithArrays(
+  vtkImageData* grid, vtkDataArray* a1, const char* n1, vtkDataArray* a2, const char* n2)
 {
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->CopyStructure(grid);

@@ -44,14 +44,14 @@ pqFiberHistogramView::pqFiberHistogramView(const QString& group, const QString& 
   , Connections(vtkEventQtSlotConnect::New())
 {
   pqActiveObjects& active = pqActiveObjects::instance();
-  QObject::connect(&active, SIGNAL(sourceChanged(pqPipelineSource*)), this,
-    SLOT(updateFiberDisplay()));
+  QObject::connect(
+    &active, SIGNAL(sourceChanged(pqPipelineSource*)), this, SLOT(updateFiberDisplay()));
   QObject::connect(&active, SIGNAL(viewChanged(pqView*)), this, SLOT(updateFiberDisplay()));
   pqServerManagerModel* model = pqApplicationCore::instance()->getServerManagerModel();
-  QObject::connect(model, SIGNAL(representationAdded(pqRepresentation*)), this,
-    SLOT(updateFiberDisplay()));
-  QObject::connect(model, SIGNAL(representationRemoved(pqRepresentation*)), this,
-    SLOT(updateFiberDisplay()));
+  QObject::connect(
+    model, SIGNAL(representationAdded(pqRepresentation*)), this, SLOT(updateFiberDisplay()));
+  QObject::connect(
+    model, SIGNAL(representationRemoved(pqRepresentation*)), this, SLOT(updateFiberDisplay()));
 }
 
 pqFiberHistogramView::~pqFiberHistogramView()
@@ -115,12 +115,13 @@ void pqFiberHistogramView::updateFiberDisplay()
   {
     for (int port = 0; port < source->getNumberOfOutputPorts(); ++port)
     {
-      for (pqDataRepresentation* representation : source->getOutputPort(port)->getRepresentations(nullptr))
+      for (pqDataRepresentation* representation :
+        source->getOutputPort(port)->getRepresentations(nullptr))
       {
         if (vtkSMProperty* type = representation->getProxy()->GetProperty("Representation"))
         {
-          this->Connections->Connect(
-            type, vtkCommand::ModifiedEvent, this, SLOT(updateFiberDisplay()), nullptr, 0.0, Qt::QueuedConnection);
+          this->Connections->Connect(type, vtkCommand::ModifiedEvent, this,
+            SLOT(updateFiberDisplay()), nullptr, 0.0, Qt::QueuedConnection);
         }
       }
     }

@@ -186,7 +186,8 @@ pqFiberPolygonChart::pqFiberPolygonChart(QWidget* host, QObject* parentObject)
     button->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
     return button;
   };
-  internals.Add = makeButton("AddPolygon", tr("Add"), tr("Add a triangle in the middle of the view"));
+  internals.Add =
+    makeButton("AddPolygon", tr("Add"), tr("Add a triangle in the middle of the view"));
   internals.Remove =
     makeButton("RemovePolygon", tr("Remove"), tr("Remove the selected polygon (or the last one)"));
   internals.Color =
@@ -196,8 +197,8 @@ pqFiberPolygonChart::pqFiberPolygonChart(QWidget* host, QObject* parentObject)
   internals.Closed->setToolTip(tr("Closed polygon (checked) or open polyline"));
   internals.Reset =
     makeButton("ResetView", tr("Fit"), tr("Fit the axes to the histogram and the polygons (r)"));
-  internals.Refresh =
-    makeButton("RefreshHistogram", tr("Refresh"), tr("Recompute the joint histogram on the server"));
+  internals.Refresh = makeButton(
+    "RefreshHistogram", tr("Refresh"), tr("Recompute the joint histogram on the server"));
   buttons->addWidget(internals.Add, 0, 0);
   buttons->addWidget(internals.Remove, 0, 1);
   buttons->addWidget(internals.Color, 0, 2);
@@ -223,11 +224,13 @@ pqFiberPolygonChart::pqFiberPolygonChart(QWidget* host, QObject* parentObject)
   QObject::connect(internals.Reset, &QToolButton::clicked, this, &pqFiberPolygonChart::resetView);
   QObject::connect(
     internals.Refresh, &QToolButton::clicked, this, &pqFiberPolygonChart::updateHistogram);
-  QObject::connect(this, &pqFiberPolygonChart::polygonsChanged, this, &pqFiberPolygonChart::updateButtons);
+  QObject::connect(
+    this, &pqFiberPolygonChart::polygonsChanged, this, &pqFiberPolygonChart::updateButtons);
 
   // Coalescing timers: several property changes in a row (Python sets the three one by
   // one) give one chart update; several data updates give one histogram.
-  for (QTimer* timer : { &internals.HistogramTimer, &internals.PropertiesTimer, &internals.RenderTimer })
+  for (QTimer* timer :
+    { &internals.HistogramTimer, &internals.PropertiesTimer, &internals.RenderTimer })
   {
     timer->setSingleShot(true);
     timer->setInterval(0);
@@ -576,8 +579,8 @@ void pqFiberPolygonChart::choosePolygonColor()
   double rgba[4];
   editor->GetPolygons()->GetColor(target, rgba);
   const QColor initial = QColor::fromRgbF(rgba[0], rgba[1], rgba[2], rgba[3]);
-  const QColor color = QColorDialog::getColor(initial, this->Internals->View, tr("Fiber Polygon Colour"),
-    QColorDialog::ShowAlphaChannel | QColorDialog::DontUseNativeDialog);
+  const QColor color = QColorDialog::getColor(initial, this->Internals->View,
+    tr("Fiber Polygon Colour"), QColorDialog::ShowAlphaChannel | QColorDialog::DontUseNativeDialog);
   if (color.isValid())
   {
     editor->SetPolygonColor(target, color.redF(), color.greenF(), color.blueF(), color.alphaF());
@@ -597,4 +600,3 @@ void pqFiberPolygonChart::setPolygonClosed(bool closed)
     this->scheduleRender();
   }
 }
-

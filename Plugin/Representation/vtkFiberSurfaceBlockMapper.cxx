@@ -60,7 +60,8 @@ vtkSmartPointer<vtkImageData> MergeIntoOneImage(
     block->GetExtent(extent);
     for (int a = 0; a < 3; ++a)
     {
-      if (std::abs(block->GetSpacing()[a] - spacing[a]) > 1e-9 * std::abs(spacing[a]) || spacing[a] == 0.0)
+      if (std::abs(block->GetSpacing()[a] - spacing[a]) > 1e-9 * std::abs(spacing[a]) ||
+        spacing[a] == 0.0)
       {
         return nullptr;
       }
@@ -94,7 +95,8 @@ vtkSmartPointer<vtkImageData> MergeIntoOneImage(
       }
     }
   }
-  const vtkIdType nx = whole[1] - whole[0] + 1, ny = whole[3] - whole[2] + 1, nz = whole[5] - whole[4] + 1;
+  const vtkIdType nx = whole[1] - whole[0] + 1, ny = whole[3] - whole[2] + 1,
+                  nz = whole[5] - whole[4] + 1;
   const vtkIdType points = nx * ny * nz;
   // Covered cell for cell? Blocks that meet without a shared plane (points 24 and 25 in two
   // blocks) leave the cells between them out of every block: those have no data, and the
@@ -112,7 +114,8 @@ vtkSmartPointer<vtkImageData> MergeIntoOneImage(
       for (int j = e[2]; j < e[3]; ++j)
       {
         const vtkIdType row = ((k - whole[4]) * cy + (j - whole[2])) * cx;
-        std::fill(covered.begin() + row + (e[0] - whole[0]), covered.begin() + row + (e[1] - whole[0]), true);
+        std::fill(covered.begin() + row + (e[0] - whole[0]),
+          covered.begin() + row + (e[1] - whole[0]), true);
       }
     }
   }
@@ -172,7 +175,7 @@ vtkFiberSurfaceVolumeMapper* vtkFiberSurfaceBlockMapper::GetPrototype()
 vtkFiberSurfaceVolumeMapper* vtkFiberSurfaceBlockMapper::GetBlockMapper(int block)
 {
   return block >= 0 && block < this->GetNumberOfBlockMappers() ? this->Mappers[block].Get()
-                                                                : nullptr;
+                                                               : nullptr;
 }
 
 void vtkFiberSurfaceBlockMapper::UpdateBlockMappers()

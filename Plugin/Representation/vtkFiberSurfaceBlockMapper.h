@@ -40,7 +40,8 @@
 class vtkFiberSurfaceVolumeMapper;
 class vtkImageData;
 
-class FIBERSURFACESREPRESENTATION_EXPORT vtkFiberSurfaceBlockMapper : public vtkMultiBlockVolumeMapper
+class FIBERSURFACESREPRESENTATION_EXPORT vtkFiberSurfaceBlockMapper
+  : public vtkMultiBlockVolumeMapper
 {
 public:
   static vtkFiberSurfaceBlockMapper* New();

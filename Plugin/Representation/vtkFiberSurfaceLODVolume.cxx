@@ -20,7 +20,8 @@ bool vtkFiberSurfaceLODVolume::DrawsWithOpaqueGeometry(vtkViewport* viewport)
   auto* renderer = vtkRenderer::SafeDownCast(viewport);
   return renderer && this->FiberMapper && this->GetVisibility() && renderer->GetUseFXAA() &&
     !renderer->GetSelector() && !renderer->GetUseSSAO() && !renderer->GetUseShadows() &&
-    !renderer->GetUseHiddenLineRemoval() && (!this->EnableLOD || this->SelectLOD() == this->HighLODId) &&
+    !renderer->GetUseHiddenLineRemoval() &&
+    (!this->EnableLOD || this->SelectLOD() == this->HighLODId) &&
     this->FiberMapper->GetAllPolygonsOpaque();
 }
 

@@ -168,7 +168,8 @@ void vtkFiberSurfaceRepresentation::SetFiberMergeBlocks(int merge)
 
 void vtkFiberSurfaceRepresentation::SetFiberBackend(int backend)
 {
-  if (backend < vtkFiberSurfaceVolumeMapper::BACKEND_AUTO || backend > vtkFiberSurfaceVolumeMapper::BACKEND_CPU)
+  if (backend < vtkFiberSurfaceVolumeMapper::BACKEND_AUTO ||
+    backend > vtkFiberSurfaceVolumeMapper::BACKEND_CPU)
   {
     vtkErrorMacro(<< "FiberBackend must be 0 (Auto), 1 (GPU) or 2 (CPU), not " << backend << ".");
     return;
@@ -300,7 +301,8 @@ int vtkFiberSurfaceRepresentation::RequestData(
     auto image = vtkImageData::SafeDownCast(block.Data);
     if (!image)
     {
-      skipped.emplace_back(block.Name, std::string("not image data but ") + block.Data->GetClassName());
+      skipped.emplace_back(
+        block.Name, std::string("not image data but ") + block.Data->GetClassName());
     }
     else if (image->GetNumberOfPoints() > 0)
     {
@@ -448,8 +450,9 @@ void vtkFiberSurfaceRepresentation::WarnAboutTheSameArray(
     vtkWarningMacro(<< "FiberArray1 and FiberArray2 both use '" << names[0]
                     << "': the fiber surfaces of one field against itself are its "
                        "isosurfaces. "
-                    << (oneField ? "Add a second field, e.g. with the Calculator or Gradient filter."
-                                 : "Choose another FiberArray2 for a second field."));
+                    << (oneField
+                           ? "Add a second field, e.g. with the Calculator or Gradient filter."
+                           : "Choose another FiberArray2 for a second field."));
   }
   this->SameArrayWarned = names[0];
 }
@@ -511,8 +514,8 @@ void vtkFiberSurfaceRepresentation::PlaceDefaultPolygon(
   if (vtkMultiProcessController* controller = ParallelController())
   {
     std::vector<double> total(counts.size(), 0.0);
-    controller->AllReduce(counts.data(), total.data(), static_cast<vtkIdType>(counts.size()),
-      vtkCommunicator::SUM_OP);
+    controller->AllReduce(
+      counts.data(), total.data(), static_cast<vtkIdType>(counts.size()), vtkCommunicator::SUM_OP);
     counts.swap(total);
   }
   this->Analysis.DefaultTriplets.clear();
@@ -524,7 +527,8 @@ void vtkFiberSurfaceRepresentation::PlaceDefaultPolygon(
     counts.data(), DefaultPolygonBins, DefaultPolygonBins, ranges.Range[0], ranges.Range[1], 3);
   for (const auto& v : box)
   {
-    this->Analysis.DefaultTriplets.insert(this->Analysis.DefaultTriplets.end(), { 0.0, v[0], v[1] });
+    this->Analysis.DefaultTriplets.insert(
+      this->Analysis.DefaultTriplets.end(), { 0.0, v[0], v[1] });
   }
 }
 
@@ -574,7 +578,8 @@ void vtkFiberSurfaceRepresentation::WarnAboutPolygonsOutsideTheRanges()
     const bool encloses = this->Polygons->GetClosed(p) &&
       fibersurfaces::IsInside(vertices, { ranges.Range[0][0], ranges.Range[1][0] });
     vtkWarningMacro(<< "FiberPolygons: polygon " << p
-                    << (encloses ? " encloses the fields' whole ranges" : " lies entirely outside the fields' ranges")
+                    << (encloses ? " encloses the fields' whole ranges"
+                                 : " lies entirely outside the fields' ranges")
                     << " (" << this->Analysis.Arrays[0] << " in [" << ranges.Range[0][0] << ", "
                     << ranges.Range[0][1] << "], " << this->Analysis.Arrays[1] << " in ["
                     << ranges.Range[1][0] << ", " << ranges.Range[1][1]
@@ -752,10 +757,10 @@ void vtkFiberSurfaceRepresentation::UpdateMapperParameters()
 void vtkFiberSurfaceRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "FiberArray1: " << this->ArrayNames[0] << " (using "
-     << this->Analysis.Arrays[0] << ")\n";
-  os << indent << "FiberArray2: " << this->ArrayNames[1] << " (using "
-     << this->Analysis.Arrays[1] << ")\n";
+  os << indent << "FiberArray1: " << this->ArrayNames[0] << " (using " << this->Analysis.Arrays[0]
+     << ")\n";
+  os << indent << "FiberArray2: " << this->ArrayNames[1] << " (using " << this->Analysis.Arrays[1]
+     << ")\n";
   os << indent << "Opacity: " << this->Opacity << "\n";
   os << indent << "Staged vertices: " << this->Triplets.size() / 3
      << ", colours: " << this->Colors.size() / 4 << ", closed flags: " << this->Closed.size()

@@ -208,11 +208,11 @@ private:
   /// without data).
   struct DataAnalysis
   {
-    bool Composite = false;     // the input is composite data, drawn block by block
-    bool HasData = false;       // this rank holds points
-    bool Usable = false;        // ... and the arrays are usable (on at least one block)
-    std::string InputError;     // why not (empty without data)
-    std::string Arrays[2];      // the arrays drawn
+    bool Composite = false;                 // the input is composite data, drawn block by block
+    bool HasData = false;                   // this rank holds points
+    bool Usable = false;                    // ... and the arrays are usable (on at least one block)
+    std::string InputError;                 // why not (empty without data)
+    std::string Arrays[2];                  // the arrays drawn
     fibersurfaces::FiberFieldRanges Ranges; // global over ranks
     std::vector<double> DefaultTriplets;    // the default box, (0, value1, value2) x 4
     unsigned long Generation = 0;           // counts RequestData runs

@@ -103,7 +103,8 @@ std::vector<unsigned char> ColourBuffer(FiberScene& scene)
 {
   const vtkSmartPointer<vtkDataArray> buffer = scene.CurrentBuffer(VTK_RGB); // keeps it alive
   vtkUnsignedCharArray* rgb = vtkUnsignedCharArray::SafeDownCast(buffer);
-  return std::vector<unsigned char>(rgb->GetPointer(0), rgb->GetPointer(0) + 3 * rgb->GetNumberOfTuples());
+  return std::vector<unsigned char>(
+    rgb->GetPointer(0), rgb->GetPointer(0) + 3 * rgb->GetNumberOfTuples());
 }
 
 struct Agreement
@@ -115,8 +116,9 @@ struct Agreement
 };
 
 /// The GLSL frame against the CPU frame of the same camera, both as the window holds them.
-Agreement Compare(FiberScene& scene, const std::vector<double>& gpu, const std::vector<unsigned char>& gpuRgb,
-  const std::vector<double>& cpu, const std::vector<unsigned char>& cpuRgb, double voxel, bool details)
+Agreement Compare(FiberScene& scene, const std::vector<double>& gpu,
+  const std::vector<unsigned char>& gpuRgb, const std::vector<double>& cpu,
+  const std::vector<unsigned char>& cpuRgb, double voxel, bool details)
 {
   Agreement a;
   std::vector<double> errors;
@@ -133,8 +135,8 @@ Agreement Compare(FiberScene& scene, const std::vector<double>& gpu, const std::
     if (details && (g != c || (g && std::abs(gpu[i] - cpu[i]) > 1e-3 * voxel)))
     {
       const int width = scene.Window->GetSize()[0];
-      std::printf("    pixel (%d, %d): GLSL %.6f, CPU %.6f (world units)\n", static_cast<int>(i % width),
-        static_cast<int>(i / width), gpu[i], cpu[i]);
+      std::printf("    pixel (%d, %d): GLSL %.6f, CPU %.6f (world units)\n",
+        static_cast<int>(i % width), static_cast<int>(i / width), gpu[i], cpu[i]);
     }
   }
   double sum = 0.0;
@@ -146,12 +148,14 @@ Agreement Compare(FiberScene& scene, const std::vector<double>& gpu, const std::
   std::sort(errors.begin(), errors.end());
   a.RmsVoxels = errors.empty() ? 0.0 : std::sqrt(sum / errors.size());
   a.P99Voxels = errors.empty() ? 0.0 : errors[static_cast<std::size_t>(0.99 * (errors.size() - 1))];
-  for (std::size_t i = 0; i < gpu.size() && 3 * i + 2 < cpuRgb.size() && 3 * i + 2 < gpuRgb.size(); ++i)
+  for (std::size_t i = 0; i < gpu.size() && 3 * i + 2 < cpuRgb.size() && 3 * i + 2 < gpuRgb.size();
+       ++i)
   {
     int worst = 0;
     for (int k = 0; k < 3; ++k)
     {
-      worst = std::max(worst, std::abs(static_cast<int>(cpuRgb[3 * i + k]) - static_cast<int>(gpuRgb[3 * i + k])));
+      worst = std::max(
+        worst, std::abs(static_cast<int>(cpuRgb[3 * i + k]) - static_cast<int>(gpuRgb[3 * i + k])));
     }
     a.ColourMax = std::max(a.ColourMax, worst);
     a.ColourOff += worst > 2;
@@ -213,7 +217,8 @@ int main(int argc, char* argv[])
     }
     else
     {
-      std::cerr << "usage: FiberCasterBenchmark [--quick] [--frames N] [--image N] [--no-gpu] [--scene TEXT] "
+      std::cerr << "usage: FiberCasterBenchmark [--quick] [--frames N] [--image N] [--no-gpu] "
+                   "[--scene TEXT] "
                    "[--minimum-step VOXELS] [--details]"
                 << std::endl;
       return 2;
@@ -229,11 +234,14 @@ int main(int argc, char* argv[])
     bool MatchNothing;
   };
   const std::vector<SceneSpec> specs = opt.Quick
-    ? std::vector<SceneSpec>{ { "Molecular Orbital 32^3", vtkFiberTestVolume::MOLECULAR_ORBITAL, 32, false },
+    ? std::vector<SceneSpec>{ { "Molecular Orbital 32^3", vtkFiberTestVolume::MOLECULAR_ORBITAL, 32,
+                                false },
         { "Revolution 48^3", vtkFiberTestVolume::REVOLUTION, 48, false } }
-    : std::vector<SceneSpec>{ { "Molecular Orbital 64^3", vtkFiberTestVolume::MOLECULAR_ORBITAL, 64, false },
+    : std::vector<SceneSpec>{ { "Molecular Orbital 64^3", vtkFiberTestVolume::MOLECULAR_ORBITAL, 64,
+                                false },
         { "Revolution 128^3", vtkFiberTestVolume::REVOLUTION, 128, false },
-        { "Molecular Orbital 64^3, a polygon matching nothing", vtkFiberTestVolume::MOLECULAR_ORBITAL, 64, true } };
+        { "Molecular Orbital 64^3, a polygon matching nothing",
+          vtkFiberTestVolume::MOLECULAR_ORBITAL, 64, true } };
 
   std::string renderer = "none";
   std::vector<Row> rows;
@@ -259,9 +267,11 @@ int main(int argc, char* argv[])
       scene.Mapper->SetManualTrilinear(true);
       if (opt.Gpu)
       {
-        RenderOn(scene, vtkFiberSurfaceVolumeMapper::BACKEND_GPU); // warm-up: input, textures, shader
+        RenderOn(
+          scene, vtkFiberSurfaceVolumeMapper::BACKEND_GPU); // warm-up: input, textures, shader
       }
-      RenderOn(scene, vtkFiberSurfaceVolumeMapper::BACKEND_CPU); // warm-up: caster inputs, live flags
+      RenderOn(
+        scene, vtkFiberSurfaceVolumeMapper::BACKEND_CPU); // warm-up: caster inputs, live flags
       if (renderer == "none")
       {
         renderer = scene.Mapper->GetOpenGLRenderer();
@@ -280,7 +290,8 @@ int main(int argc, char* argv[])
         }
         for (int threads : { 1, 2 })
         {
-          const TimedFrame frame = RenderOn(scene, vtkFiberSurfaceVolumeMapper::BACKEND_CPU, threads);
+          const TimedFrame frame =
+            RenderOn(scene, vtkFiberSurfaceVolumeMapper::BACKEND_CPU, threads);
           (threads == 1 ? cpu1Ms : cpu2Ms).push_back(frame.Milliseconds);
           (threads == 1 ? cpu1Process : cpu2Process).push_back(frame.ProcessMilliseconds);
           row.Samples = frame.Samples;
@@ -310,43 +321,52 @@ int main(int argc, char* argv[])
           RenderOn(scene, vtkFiberSurfaceVolumeMapper::BACKEND_CPU);
           const std::vector<double> cpu = scene.CurrentDistances();
           const std::vector<unsigned char> cpuRgb = ColourBuffer(scene);
-          const std::string name =
-            std::string(spec.Name) + ", " + row.Mode + (manual ? ", manual trilinear" : ", hardware trilinear");
+          const std::string name = std::string(spec.Name) + ", " + row.Mode +
+            (manual ? ", manual trilinear" : ", hardware trilinear");
           if (opt.Details)
           {
             std::printf("  %s:\n", name.c_str());
           }
-          agreements.push_back({ name, Compare(scene, gpu, gpuRgb, cpu, cpuRgb, 2.0 / (spec.Dims - 1), opt.Details) });
+          agreements.push_back(
+            { name, Compare(scene, gpu, gpuRgb, cpu, cpuRgb, 2.0 / (spec.Dims - 1), opt.Details) });
         }
       }
     }
   }
 
-  std::printf("\nFrame time at %dx%d, medians of %d interleaved frames of vtkFiberSurfaceVolumeMapper (GLSL on %s; "
+  std::printf("\nFrame time at %dx%d, medians of %d interleaved frames of "
+              "vtkFiberSurfaceVolumeMapper (GLSL on %s; "
               "CPU backend: FiberRayCaster, vtkSMPTools STDThread, %d hardware threads)\n\n",
-    opt.Image, opt.Image, opt.Frames, renderer.c_str(), static_cast<int>(std::thread::hardware_concurrency()));
-  std::printf("| scene | steps | GLSL ms | CPU 1 thread ms | CPU 2 threads ms | 1->2 threads | GLSL / CPU 2 | "
-              "CPU time 1 thread ms | CPU time 2 threads ms | samples | CPU subsampling | ns/sample (1 thread CPU "
+    opt.Image, opt.Image, opt.Frames, renderer.c_str(),
+    static_cast<int>(std::thread::hardware_concurrency()));
+  std::printf("| scene | steps | GLSL ms | CPU 1 thread ms | CPU 2 threads ms | 1->2 threads | "
+              "GLSL / CPU 2 | "
+              "CPU time 1 thread ms | CPU time 2 threads ms | samples | CPU subsampling | "
+              "ns/sample (1 thread CPU "
               "time) |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Row& r : rows)
   {
-    std::printf("| %s | %s | %.1f | %.1f | %.1f | %.2fx | %.1fx | %.1f | %.1f | %llu | %d | %.1f |\n",
-      r.Scene.c_str(), r.Mode.c_str(), r.Gpu, r.Cpu1, r.Cpu2, r.Cpu1 / r.Cpu2, r.Gpu / r.Cpu2, r.Cpu1Process,
-      r.Cpu2Process, static_cast<unsigned long long>(r.Samples), r.Subsampling,
+    std::printf(
+      "| %s | %s | %.1f | %.1f | %.1f | %.2fx | %.1fx | %.1f | %.1f | %llu | %d | %.1f |\n",
+      r.Scene.c_str(), r.Mode.c_str(), r.Gpu, r.Cpu1, r.Cpu2, r.Cpu1 / r.Cpu2, r.Gpu / r.Cpu2,
+      r.Cpu1Process, r.Cpu2Process, static_cast<unsigned long long>(r.Samples), r.Subsampling,
       r.Samples ? 1e6 * r.Cpu1Process / r.Samples : NAN);
   }
   if (!agreements.empty())
   {
-    std::printf("\nCPU backend's frame vs GLSL frame, same camera, both read back from the window (depths in "
-                "voxels along the ray; colour: pixels more than 2 of 255 levels apart)\n\n");
-    std::printf("| scene | GLSL only px | CPU only px | both px | rms depth diff | p99 | max | colour off px | "
+    std::printf(
+      "\nCPU backend's frame vs GLSL frame, same camera, both read back from the window (depths in "
+      "voxels along the ray; colour: pixels more than 2 of 255 levels apart)\n\n");
+    std::printf("| scene | GLSL only px | CPU only px | both px | rms depth diff | p99 | max | "
+                "colour off px | "
                 "colour max diff |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|\n");
     for (const auto& [name, a] : agreements)
     {
-      std::printf("| %s | %zu | %zu | %zu | %.2e | %.2e | %.2e | %zu | %d |\n", name.c_str(), a.OnlyGpu, a.OnlyCpu,
-        a.Both, a.RmsVoxels, a.P99Voxels, a.MaxVoxels, a.ColourOff, a.ColourMax);
+      std::printf("| %s | %zu | %zu | %zu | %.2e | %.2e | %.2e | %zu | %d |\n", name.c_str(),
+        a.OnlyGpu, a.OnlyCpu, a.Both, a.RmsVoxels, a.P99Voxels, a.MaxVoxels, a.ColourOff,
+        a.ColourMax);
     }
   }
   std::printf("\nFiberCasterBenchmark: done\n");

@@ -46,8 +46,7 @@ struct Random
   std::uint64_t State;
   explicit Random(std::uint64_t seed)
     : State(seed)
-  {
-  }
+  {}
   double Next()
   {
     std::uint64_t z = (this->State += 0x9E3779B97F4A7C15ull);
@@ -187,10 +186,12 @@ bool BenchmarkSdf(int polygons, int vertices, int resolution, int repetitions, S
 
 bool RunSdfTable(bool quick)
 {
-  const std::vector<int> polygonCounts = quick ? std::vector<int>{ 1, 4 } : std::vector<int>{ 1, 2, 3, 4 };
+  const std::vector<int> polygonCounts =
+    quick ? std::vector<int>{ 1, 4 } : std::vector<int>{ 1, 2, 3, 4 };
   const std::vector<int> vertexCounts =
     quick ? std::vector<int>{ 8, 64 } : std::vector<int>{ 4, 8, 16, 32, 64 };
-  const std::vector<int> resolutions = quick ? std::vector<int>{ 64, 256 } : std::vector<int>{ 64, 256, 1024 };
+  const std::vector<int> resolutions =
+    quick ? std::vector<int>{ 64, 256 } : std::vector<int>{ 64, 256, 1024 };
 
   std::printf("### SDF rebuild: vtkFiberSignedDistanceField::Update() after SetVertex\n\n");
   std::printf("Concave star polygons (deterministic seed), one plane per polygon. Target: 4 "
@@ -296,8 +297,10 @@ bool CheckMacrocells(const std::vector<float>& pair, const std::vector<float>& o
 
 bool RunMacrocellTable(bool quick)
 {
-  const std::vector<int> dims = quick ? std::vector<int>{ 64, 128 } : std::vector<int>{ 64, 128, 256, 512 };
-  const std::vector<int> cellSizes = quick ? std::vector<int>{ 2, 8 } : std::vector<int>{ 1, 2, 4, 8 };
+  const std::vector<int> dims =
+    quick ? std::vector<int>{ 64, 128 } : std::vector<int>{ 64, 128, 256, 512 };
+  const std::vector<int> cellSizes =
+    quick ? std::vector<int>{ 2, 8 } : std::vector<int>{ 1, 2, 4, 8 };
 
   std::printf("### Macrocell grid: fibersurfaces::ComputeMacrocellRanges (float pair)\n\n");
   std::printf("Input read rate = 8 bytes per point (interleaved float pair) / median time. Target: "
@@ -313,10 +316,12 @@ bool RunMacrocellTable(bool quick)
     FillPair(pair, dim);
     const int pointDims[3] = { dim, dim, dim };
     const double bytes = 8.0 * dim * dim * static_cast<double>(dim);
-    const int repetitions = quick ? 3 : (dim <= 64 ? 51 : (dim <= 128 ? 21 : (dim <= 256 ? 11 : 5)));
+    const int repetitions =
+      quick ? 3 : (dim <= 64 ? 51 : (dim <= 128 ? 21 : (dim <= 256 ? 11 : 5)));
     for (int n : cellSizes)
     {
-      const fibersurfaces::MacrocellLayout layout = fibersurfaces::MacrocellLayout::Make(pointDims, n);
+      const fibersurfaces::MacrocellLayout layout =
+        fibersurfaces::MacrocellLayout::Make(pointDims, n);
       out.assign(4 * layout.NumberOfMacrocells(), 0.0f);
       fibersurfaces::ComputeMacrocellRanges(pair.data(), layout, out.data()); // warm-up
       if (!CheckMacrocells(pair, out))

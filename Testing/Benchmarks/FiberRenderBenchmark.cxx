@@ -73,9 +73,10 @@ struct Options
   int Frames = 3;               // timed frames per measurement (quick: 1 unless given)
   int FrameDims = 0;            // the frame section's preset size (0: per preset)
   double ReferenceStep = 0.01;  // the reference tracer's step in voxels (quick: 0.05 unless given)
-  std::vector<double> MinimumSteps; // guaranteed rows: the mapper's minimum steps (none: its default)
-  bool GuaranteedOnly = false;  // fiber section: only guaranteed mode at the default macrocell size
-  bool StillOnly = false;       // frame section: no interactive frames (for older mappers)
+  std::vector<double>
+    MinimumSteps;              // guaranteed rows: the mapper's minimum steps (none: its default)
+  bool GuaranteedOnly = false; // fiber section: only guaranteed mode at the default macrocell size
+  bool StillOnly = false;      // frame section: no interactive frames (for older mappers)
   std::vector<std::string> BackendNames = { "gpu", "cpu" }; // --backend
   bool WantsDataset(const std::string& name) const
   {
@@ -88,8 +89,7 @@ struct Options
     {
       return std::strcmp(section, "frame") != 0; // opt-in: it is for before/after runs
     }
-    return
-      std::find(this->Sections.begin(), this->Sections.end(), section) != this->Sections.end();
+    return std::find(this->Sections.begin(), this->Sections.end(), section) != this->Sections.end();
   }
 };
 
@@ -119,13 +119,13 @@ struct Record
   int Dims[3] = { 0, 0, 0 };
   int Image = 0;
   int Polygons = 0;
-  double Segment = NaN;        // voxels (fiber mapper)
-  int Macrocell = -1;          // voxels per macrocell edge (fiber mapper)
-  int Refine = -1;             // bool: secant/bisection refinement on (fiber mapper)
-  int Guaranteed = -1;         // bool (fiber mapper)
-  int Interactive = -1;        // bool: rendered as an interactive frame (frame section)
-  int Threads = -1;            // SMP threads, where a row sets them (frame section)
-  double MemoryMiB = NaN;      // resident memory the backend's first frame added (edit section)
+  double Segment = NaN;   // voxels (fiber mapper)
+  int Macrocell = -1;     // voxels per macrocell edge (fiber mapper)
+  int Refine = -1;        // bool: secant/bisection refinement on (fiber mapper)
+  int Guaranteed = -1;    // bool (fiber mapper)
+  int Interactive = -1;   // bool: rendered as an interactive frame (frame section)
+  int Threads = -1;       // SMP threads, where a row sets them (frame section)
+  double MemoryMiB = NaN; // resident memory the backend's first frame added (edit section)
   std::string Interp = "linear";
   double Band = NaN;           // 2D TF band width, normalised range units (stock)
   double SampleDistance = NaN; // voxels (stock)
@@ -222,8 +222,8 @@ public:
     std::ostringstream os;
     os.precision(6);
     os << "{\"section\":" << JsonString(r.Section) << ",\"method\":" << JsonString(r.Method)
-       << ",\"dataset\":" << JsonString(r.Dataset) << ",\"dims\":[" << r.Dims[0] << ","
-       << r.Dims[1] << "," << r.Dims[2] << "]";
+       << ",\"dataset\":" << JsonString(r.Dataset) << ",\"dims\":[" << r.Dims[0] << "," << r.Dims[1]
+       << "," << r.Dims[2] << "]";
     PutInt(os, "image", r.Image, true);
     PutInt(os, "polygons", r.Polygons, true);
     Put(os, "segment", r.Segment);
@@ -282,8 +282,9 @@ Timing TimeFrames(FiberScene& scene, int frames, double slowMs)
     const std::string text = report ? report : "";
     const std::string key = "OpenGL renderer string: ";
     const std::size_t at = text.find(key);
-    GLRenderer = at == std::string::npos ? "unknown"
-                                         : text.substr(at + key.size(), text.find('\n', at) - at - key.size());
+    GLRenderer = at == std::string::npos
+      ? "unknown"
+      : text.substr(at + key.size(), text.find('\n', at) - at - key.size());
     GLRenderer.erase(0, GLRenderer.find_first_not_of(' '));
   }
   if (MillisecondsSince(warm) > slowMs)
@@ -356,7 +357,8 @@ std::vector<Timing> TimeBackendsInterleaved(
   {
     std::sort(ms[b].begin(), ms[b].end());
     std::sort(cpu[b].begin(), cpu[b].end());
-    timings.push_back({ ms[b][ms[b].size() / 2], ms[b].front(), ms[b].back(), frames, cpu[b][cpu[b].size() / 2] });
+    timings.push_back(
+      { ms[b][ms[b].size() / 2], ms[b].front(), ms[b].back(), frames, cpu[b][cpu[b].size() / 2] });
   }
   return timings;
 }
@@ -405,7 +407,8 @@ bool FileExists(const std::string& path)
   return std::ifstream(path).good();
 }
 
-vtkSmartPointer<vtkDataArray> ReadField(const std::string& path, const char* array, int dims[3], double spacing[3])
+vtkSmartPointer<vtkDataArray> ReadField(
+  const std::string& path, const char* array, int dims[3], double spacing[3])
 {
   vtkNew<vtkXMLImageDataReader> reader;
   reader->SetFileName(path.c_str());
@@ -424,14 +427,17 @@ vtkSmartPointer<vtkDataArray> ReadField(const std::string& path, const char* arr
 /// Pairs two single-field files into one float volume with point arrays name_suffixA/B,
 /// scaled (uniformly, so the aspect of a non-unit spacing stays) and centred into [-1, 1]^3,
 /// the box every scene's camera frames. Null with a message when a file is missing.
-bool LoadPair(Dataset& d, const std::string& directory, const std::string& fileA, const std::string& fileB,
-  const char* array, const std::string& suffixA, const std::string& suffixB, const std::string& polygonFile)
+bool LoadPair(Dataset& d, const std::string& directory, const std::string& fileA,
+  const std::string& fileB, const char* array, const std::string& suffixA,
+  const std::string& suffixB, const std::string& polygonFile)
 {
   const std::string pathA = directory + "/" + fileA, pathB = directory + "/" + fileB;
   int dimsA[3], dimsB[3];
   double spacing[3], spacingB[3];
-  vtkSmartPointer<vtkDataArray> a = FileExists(pathA) ? ReadField(pathA, array, dimsA, spacing) : nullptr;
-  vtkSmartPointer<vtkDataArray> b = FileExists(pathB) ? ReadField(pathB, array, dimsB, spacingB) : nullptr;
+  vtkSmartPointer<vtkDataArray> a =
+    FileExists(pathA) ? ReadField(pathA, array, dimsA, spacing) : nullptr;
+  vtkSmartPointer<vtkDataArray> b =
+    FileExists(pathB) ? ReadField(pathB, array, dimsB, spacingB) : nullptr;
   if (!a || !b)
   {
     std::printf("> skipping %s: %s or %s (array %s) not found; the real data sets are not part of "
@@ -441,13 +447,15 @@ bool LoadPair(Dataset& d, const std::string& directory, const std::string& fileA
   }
   if (!std::equal(dimsA, dimsA + 3, dimsB))
   {
-    std::printf("> skipping %s: %s and %s have different grids\n\n", d.Name.c_str(), pathA.c_str(), pathB.c_str());
+    std::printf("> skipping %s: %s and %s have different grids\n\n", d.Name.c_str(), pathA.c_str(),
+      pathB.c_str());
     return false;
   }
   d.PolygonText = ReadText(polygonFile);
   if (d.PolygonText.empty())
   {
-    std::printf("> skipping %s: polygon preset %s not found\n\n", d.Name.c_str(), polygonFile.c_str());
+    std::printf(
+      "> skipping %s: polygon preset %s not found\n\n", d.Name.c_str(), polygonFile.c_str());
     return false;
   }
   double extent = 0.0;
@@ -459,8 +467,8 @@ bool LoadPair(Dataset& d, const std::string& directory, const std::string& fileA
   d.Volume = vtkSmartPointer<vtkImageData>::New();
   d.Volume->SetDimensions(dimsA);
   d.Volume->SetSpacing(spacing[0] * scale, spacing[1] * scale, spacing[2] * scale);
-  d.Volume->SetOrigin(-0.5 * (dimsA[0] - 1) * spacing[0] * scale, -0.5 * (dimsA[1] - 1) * spacing[1] * scale,
-    -0.5 * (dimsA[2] - 1) * spacing[2] * scale);
+  d.Volume->SetOrigin(-0.5 * (dimsA[0] - 1) * spacing[0] * scale,
+    -0.5 * (dimsA[1] - 1) * spacing[1] * scale, -0.5 * (dimsA[2] - 1) * spacing[2] * scale);
   d.Array1 = std::string(array) + suffixA;
   d.Array2 = std::string(array) + suffixB;
   for (const auto& pair : { std::make_pair(a, d.Array1), std::make_pair(b, d.Array2) })
@@ -487,7 +495,8 @@ struct BenchScene
   vtkImageData* Volume = nullptr;
   const Dataset& Data;
   BenchScene(const Dataset& d, int dims, int image, bool opaque = true)
-    : Scene(d.Preset >= 0 ? d.Preset : static_cast<int>(vtkFiberTestVolume::PRISM), d.Preset >= 0 ? dims : 2, image, image)
+    : Scene(d.Preset >= 0 ? d.Preset : static_cast<int>(vtkFiberTestVolume::PRISM),
+        d.Preset >= 0 ? dims : 2, image, image)
     , Data(d)
   {
     if (d.Preset >= 0)
@@ -504,7 +513,8 @@ struct BenchScene
       std::string error;
       if (!this->Scene.Polygons->ReadFromString(d.PolygonText, &error))
       {
-        std::cerr << "FiberRenderBenchmark: bad polygon preset for " << d.Name << ": " << error << std::endl;
+        std::cerr << "FiberRenderBenchmark: bad polygon preset for " << d.Name << ": " << error
+                  << std::endl;
         std::exit(1);
       }
     }
@@ -528,7 +538,8 @@ struct BenchScene
 
   /// The CPU reference tracer on this volume with this filter (as fibertest::TracerReference,
   /// for any array names).
-  std::vector<double> Reference(double stepVoxels, fibersurfaces::ImageSampler::Interpolation interpolation)
+  std::vector<double> Reference(
+    double stepVoxels, fibersurfaces::ImageSampler::Interpolation interpolation)
   {
     vtkDataArray* a1 = this->Volume->GetPointData()->GetArray(this->Data.Array1.c_str());
     vtkDataArray* a2 = this->Volume->GetPointData()->GetArray(this->Data.Array2.c_str());
@@ -637,7 +648,8 @@ struct StockVolume
           std::fill(texel, texel + 4, 0.0f);
           for (const Boundary& boundary : boundaries)
           {
-            if (fibersurfaces::BoundaryDistance(boundary.Vertices, boundary.Closed, u) < 0.5 * width)
+            if (fibersurfaces::BoundaryDistance(boundary.Vertices, boundary.Closed, u) <
+              0.5 * width)
             {
               for (int c = 0; c < 3; ++c)
               {
@@ -673,7 +685,8 @@ struct StockVolume
       "  vec4 depthValue = in_projectionMatrix * in_modelViewMatrix * in_volumeMatrix[0] *\n"
       "    in_textureDatasetMatrix[0] * inverse(in_cellToPoint[0]) * vec4(l_opaqueFragPos, 1.0);\n"
       "  depthValue /= depthValue.w;\n"
-      "  gl_FragData[1] = vec4(vec3(0.5 * (gl_DepthRange.far - gl_DepthRange.near) * depthValue.z +\n"
+      "  gl_FragData[1] = vec4(vec3(0.5 * (gl_DepthRange.far - gl_DepthRange.near) * depthValue.z "
+      "+\n"
       "    0.5 * (gl_DepthRange.far + gl_DepthRange.near)), 1.0);\n"
       "  }\n",
       false);
@@ -709,9 +722,10 @@ void PrintErrorHeader(const char* settings, const char* dashes)
 
 void PrintErrorRow(const Record& r, const std::string& settings)
 {
-  std::printf("| %s | %s | %.1f | %.1f | %.1f | %.2e | %.2e | %.5f | %.5f | %.5f |\n", r.Dataset.c_str(),
-    settings.c_str(), r.MsMedian, r.MsMin, r.MsMax, r.Errors.RmsVoxels, r.Errors.P99Voxels,
-    r.Errors.MissedFraction, r.Errors.WrongSurfaceFraction, r.Errors.FalseFraction);
+  std::printf("| %s | %s | %.1f | %.1f | %.1f | %.2e | %.2e | %.5f | %.5f | %.5f |\n",
+    r.Dataset.c_str(), settings.c_str(), r.MsMedian, r.MsMin, r.MsMax, r.Errors.RmsVoxels,
+    r.Errors.P99Voxels, r.Errors.MissedFraction, r.Errors.WrongSurfaceFraction,
+    r.Errors.FalseFraction);
 }
 
 std::string Format(const char* format, double a, double b = 0.0, double c = 0.0)
@@ -735,7 +749,8 @@ struct Suite
     std::vector<int> backends;
     for (const std::string& name : this->Opt.BackendNames)
     {
-      backends.push_back(name == "cpu" ? vtkFiberSurfaceVolumeMapper::BACKEND_CPU : vtkFiberSurfaceVolumeMapper::BACKEND_GPU);
+      backends.push_back(name == "cpu" ? vtkFiberSurfaceVolumeMapper::BACKEND_CPU
+                                       : vtkFiberSurfaceVolumeMapper::BACKEND_GPU);
     }
     return backends;
   }
@@ -748,24 +763,28 @@ struct Suite
 
   // Fixed-segment sweeps, guaranteed mode, refinement off, macrocell sizes, and the B-spline
   // against its own reference, on one data set.
-  void FiberRows(BenchScene& b, const std::vector<double>& segments, bool macrocells, bool bspline, double step)
+  void FiberRows(
+    BenchScene& b, const std::vector<double>& segments, bool macrocells, bool bspline, double step)
   {
     vtkFiberSurfaceVolumeMapper* mapper = b.Scene.Mapper;
     const int defaultRefinement = mapper->GetRefinementIterations();
     const int defaultMacrocell = mapper->GetMacrocellSize();
     const double voxel = b.Voxel();
-    const std::vector<double> linear = b.Reference(step, fibersurfaces::ImageSampler::Interpolation::Linear);
+    const std::vector<double> linear =
+      b.Reference(step, fibersurfaces::ImageSampler::Interpolation::Linear);
     auto measure = [&](const std::vector<double>& reference, const char* interp, double segment,
                      bool guaranteed, bool refine, int macrocell) {
-      mapper->SetInterpolation(std::strcmp(interp, "bspline") == 0 ? vtkFiberSurfaceVolumeMapper::CUBIC_BSPLINE
-                                                                   : vtkFiberSurfaceVolumeMapper::LINEAR);
+      mapper->SetInterpolation(std::strcmp(interp, "bspline") == 0
+          ? vtkFiberSurfaceVolumeMapper::CUBIC_BSPLINE
+          : vtkFiberSurfaceVolumeMapper::LINEAR);
       mapper->SetSegmentSize(segment);
       mapper->SetGuaranteedHits(guaranteed);
       mapper->SetRefinementIterations(refine ? defaultRefinement : 0);
       mapper->SetMacrocellSize(macrocell);
       // Both backends, their frames interleaved; each one's errors from its own frame.
       const std::vector<int> backends = this->Backends();
-      const std::vector<Timing> timings = TimeBackendsInterleaved(b.Scene, backends, this->Frames, this->SlowMs);
+      const std::vector<Timing> timings =
+        TimeBackendsInterleaved(b.Scene, backends, this->Frames, this->SlowMs);
       for (std::size_t k = 0; k < backends.size(); ++k)
       {
         Record r;
@@ -788,16 +807,18 @@ struct Suite
         this->Emit(r);
         PrintErrorRow(r,
           std::string(r.Method) + " | " +
-            (guaranteed ? (this->Opt.MinimumSteps.empty() ? std::string("guaranteed")
-                                                           : "guaranteed, minimum step " + Format("%g", r.MinimumStep))
+            (guaranteed ? (this->Opt.MinimumSteps.empty()
+                              ? std::string("guaranteed")
+                              : "guaranteed, minimum step " + Format("%g", r.MinimumStep))
                         : std::string("fixed")) +
-            " | " + interp + " | " +
-            Format("%g", segment) + " | " + (refine ? "on" : "off") + " | " + std::to_string(macrocell));
+            " | " + interp + " | " + Format("%g", segment) + " | " + (refine ? "on" : "off") +
+            " | " + std::to_string(macrocell));
       }
     };
     const double defaultMinimumStep = mapper->GetMinimumStep();
-    const std::vector<double> minimumSteps =
-      this->Opt.MinimumSteps.empty() ? std::vector<double>{ defaultMinimumStep } : this->Opt.MinimumSteps;
+    const std::vector<double> minimumSteps = this->Opt.MinimumSteps.empty()
+      ? std::vector<double>{ defaultMinimumStep }
+      : this->Opt.MinimumSteps;
     if (this->Opt.GuaranteedOnly)
     {
       // The guaranteed mode's accuracy at the default macrocell size, per minimum step, all
@@ -856,11 +877,13 @@ struct Suite
     mapper->SetMacrocellSize(defaultMacrocell);
   }
 
-  void StockRows(BenchScene& b, const std::vector<double>& bands, const std::vector<double>& samples, double step)
+  void StockRows(BenchScene& b, const std::vector<double>& bands,
+    const std::vector<double>& samples, double step)
   {
     StockVolume stock(b);
     const double voxel = b.Voxel();
-    const std::vector<double> reference = b.Reference(step, fibersurfaces::ImageSampler::Interpolation::Linear);
+    const std::vector<double> reference =
+      b.Reference(step, fibersurfaces::ImageSampler::Interpolation::Linear);
     b.Scene.Volume->VisibilityOff();
     stock.Volume->VisibilityOn();
     for (double band : bands)
@@ -894,10 +917,13 @@ struct Suite
   // and the real pairs).
   void FrameRows(const std::vector<Dataset>& datasets, int dims)
   {
-    std::printf("## Frame time, default settings (segment 0.25, macrocell 8), %dx%d, the presets' own polygons\n\n",
+    std::printf("## Frame time, default settings (segment 0.25, macrocell 8), %dx%d, the presets' "
+                "own polygons\n\n",
       this->Opt.Image, this->Opt.Image);
-    std::printf("| data | volume | polygons | method | mode | ms median | ms min | ms max | frames | CPU ms median (all "
-                "threads) | subsampling factors |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+    std::printf(
+      "| data | volume | polygons | method | mode | ms median | ms min | ms max | frames | CPU ms "
+      "median (all "
+      "threads) | subsampling factors |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const Dataset& d : datasets)
     {
       const bool standard = d.Preset == vtkFiberTestVolume::MOLECULAR_ORBITAL ||
@@ -908,8 +934,8 @@ struct Suite
       }
       const int size = dims > 0 ? dims : (d.Preset == vtkFiberTestVolume::REVOLUTION ? 128 : 64);
       BenchScene b(d, size, this->Opt.Image, /*opaque=*/false);
-      auto emit = [&](const char* method, const char* mode, bool guaranteed, bool interactive, int threads,
-                    const Timing& t, const std::string& factors) {
+      auto emit = [&](const char* method, const char* mode, bool guaranteed, bool interactive,
+                    int threads, const Timing& t, const std::string& factors) {
         Record r;
         r.Section = "frame";
         r.Method = method;
@@ -922,9 +948,9 @@ struct Suite
         r.Threads = threads;
         r.SetTiming(t);
         this->Emit(r);
-        std::printf("| %s | %dx%dx%d | %d | %s | %s | %.1f | %.1f | %.1f | %d | %.1f | %s |\n", r.Dataset.c_str(),
-          r.Dims[0], r.Dims[1], r.Dims[2], r.Polygons, method, mode, r.MsMedian, r.MsMin, r.MsMax, r.Frames,
-          t.CpuMedian, factors.c_str());
+        std::printf("| %s | %dx%dx%d | %d | %s | %s | %.1f | %.1f | %.1f | %d | %.1f | %s |\n",
+          r.Dataset.c_str(), r.Dims[0], r.Dims[1], r.Dims[2], r.Polygons, method, mode, r.MsMedian,
+          r.MsMin, r.MsMax, r.Frames, t.CpuMedian, factors.c_str());
       };
       if (this->Opt.StillOnly)
       {
@@ -945,7 +971,8 @@ struct Suite
         const std::vector<Timing> t = TimeBackendsInterleaved(b.Scene, backends, this->Frames, 1e9);
         for (std::size_t k = 0; k < backends.size(); ++k)
         {
-          emit(MethodOf(backends[k]), guaranteed ? "guaranteed" : "fixed", guaranteed, false, -1, t[k], "1");
+          emit(MethodOf(backends[k]), guaranteed ? "guaranteed" : "fixed", guaranteed, false, -1,
+            t[k], "1");
         }
       }
       b.Scene.Mapper->SetGuaranteedHits(false);
@@ -971,7 +998,8 @@ struct Suite
             cpu[interactive].push_back(ProcessCpuMilliseconds() - cpuStart);
             if (interactive)
             {
-              factors += (factors.empty() ? "" : ",") + std::to_string(b.Scene.Mapper->GetLastSubsamplingFactor());
+              factors += (factors.empty() ? "" : ",") +
+                std::to_string(b.Scene.Mapper->GetLastSubsamplingFactor());
             }
           }
         }
@@ -980,14 +1008,17 @@ struct Suite
         {
           std::sort(ms[interactive].begin(), ms[interactive].end());
           std::sort(cpu[interactive].begin(), cpu[interactive].end());
-          const Timing t{ ms[interactive][ms[interactive].size() / 2], ms[interactive].front(), ms[interactive].back(),
-            static_cast<int>(ms[interactive].size()), cpu[interactive][cpu[interactive].size() / 2] };
-          emit(MethodOf(backend), interactive ? "fixed, interactive (interleaved)" : "fixed, still (interleaved)",
-            false, interactive, -1, t, interactive ? factors : "1");
+          const Timing t{ ms[interactive][ms[interactive].size() / 2], ms[interactive].front(),
+            ms[interactive].back(), static_cast<int>(ms[interactive].size()),
+            cpu[interactive][cpu[interactive].size() / 2] };
+          emit(MethodOf(backend),
+            interactive ? "fixed, interactive (interleaved)" : "fixed, still (interleaved)", false,
+            interactive, -1, t, interactive ? factors : "1");
         }
       }
       // The CPU backend on 1 and 2 threads, interleaved (vtkSMPTools::Initialize).
-      if (std::find(backends.begin(), backends.end(), vtkFiberSurfaceVolumeMapper::BACKEND_CPU) != backends.end())
+      if (std::find(backends.begin(), backends.end(), vtkFiberSurfaceVolumeMapper::BACKEND_CPU) !=
+        backends.end())
       {
         b.Scene.Mapper->SetBackendToCPU();
         std::vector<double> ms[2], cpu[2];
@@ -1012,8 +1043,11 @@ struct Suite
           auto& c = cpu[threads - 1];
           std::sort(m.begin(), m.end());
           std::sort(c.begin(), c.end());
-          emit("fiber_cpu", threads == 1 ? "fixed, 1 thread (interleaved)" : "fixed, 2 threads (interleaved)", false,
-            false, threads, { m[m.size() / 2], m.front(), m.back(), static_cast<int>(m.size()), c[c.size() / 2] }, "1");
+          emit("fiber_cpu",
+            threads == 1 ? "fixed, 1 thread (interleaved)" : "fixed, 2 threads (interleaved)",
+            false, false, threads,
+            { m[m.size() / 2], m.front(), m.back(), static_cast<int>(m.size()), c[c.size() / 2] },
+            "1");
         }
       }
     }
@@ -1023,17 +1057,25 @@ struct Suite
   // Edit latency and frame time against volume size (Molecular Orbital, fixed image).
   void EditRows(const std::vector<int>& sizes)
   {
-    std::printf("## Molecular Orbital, segment 0.25, %dx%d: polygon-edit latency, frame time and memory against volume size\n\n",
+    std::printf("## Molecular Orbital, segment 0.25, %dx%d: polygon-edit latency, frame time and "
+                "memory against volume size\n\n",
       this->Opt.Image, this->Opt.Image);
-    std::printf("Edit: one vertex moves (vtkFiberPolygonSet::SetVertex), then one frame renders. \"edit CPU ms\" is the "
+    std::printf("Edit: one vertex moves (vtkFiberPolygonSet::SetVertex), then one frame renders. "
+                "\"edit CPU ms\" is the "
                 "work the edit triggers (SDF rebuild + upload, or + the CPU caster's live flags: "
-                "vtkFiberSurfaceVolumeMapper::GetLastDistanceFieldMilliseconds), the quantity of Wu et al.'s Table 1; "
-                "\"edit to frame end\" is the wall time from the change to the end of the next frame; \"macrocell "
-                "rebuilds\" counts macrocell grid builds during the edits (0: no per-voxel work). \"memory\" is the "
-                "resident memory the first frame added (the packed float pair, 8 bytes per voxel, on both backends; "
-                "llvmpipe's copy of the 3D texture on the GPU backend; the macrocells; the CPU caster's live flags and "
+                "vtkFiberSurfaceVolumeMapper::GetLastDistanceFieldMilliseconds), the quantity of "
+                "Wu et al.'s Table 1; "
+                "\"edit to frame end\" is the wall time from the change to the end of the next "
+                "frame; \"macrocell "
+                "rebuilds\" counts macrocell grid builds during the edits (0: no per-voxel work). "
+                "\"memory\" is the "
+                "resident memory the first frame added (the packed float pair, 8 bytes per voxel, "
+                "on both backends; "
+                "llvmpipe's copy of the 3D texture on the GPU backend; the macrocells; the CPU "
+                "caster's live flags and "
                 "frame buffers).\n\n");
-    std::printf("| method | volume | voxels | ms median | ms min | ms max | first load: macrocell build ms | edit CPU ms (median) | "
+    std::printf("| method | volume | voxels | ms median | ms min | ms max | first load: macrocell "
+                "build ms | edit CPU ms (median) | "
                 "edit to frame end ms (median) | macrocell rebuilds | first frame added MiB |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
     Dataset orbital{ "Molecular Orbital", vtkFiberTestVolume::MOLECULAR_ORBITAL };
@@ -1078,9 +1120,10 @@ struct Suite
         r.EditFrameMs = frame[frame.size() / 2];
         r.EditMacrocellBuilds = mapper->GetMacrocellBuildCount() - macrocellBuilds;
         this->Emit(r);
-        std::printf("| %s | %d^3 | %.1fM | %.1f | %.1f | %.1f | %.1f | %.2f | %.1f | %d | %.0f |\n", r.Method.c_str(), dims,
-          dims * static_cast<double>(dims) * dims / 1e6, r.MsMedian, r.MsMin, r.MsMax, r.MacrocellBuildMs, r.EditMs,
-          r.EditFrameMs, r.EditMacrocellBuilds, r.MemoryMiB);
+        std::printf("| %s | %d^3 | %.1fM | %.1f | %.1f | %.1f | %.1f | %.2f | %.1f | %d | %.0f |\n",
+          r.Method.c_str(), dims, dims * static_cast<double>(dims) * dims / 1e6, r.MsMedian,
+          r.MsMin, r.MsMax, r.MacrocellBuildMs, r.EditMs, r.EditFrameMs, r.EditMacrocellBuilds,
+          r.MemoryMiB);
       }
     }
     std::printf("\n");
@@ -1089,8 +1132,10 @@ struct Suite
   // Frame time of the CPU backend against volume size and image size (Molecular Orbital).
   void ScalingRows(const std::vector<int>& sizes, const std::vector<int>& images)
   {
-    std::printf("## CPU backend: frame time against volume size and image size (Molecular Orbital, 3 polygons, segment "
-                "0.25, median of %d frames)\n\n| volume |", this->Frames);
+    std::printf("## CPU backend: frame time against volume size and image size (Molecular Orbital, "
+                "3 polygons, segment "
+                "0.25, median of %d frames)\n\n| volume |",
+      this->Frames);
     for (int image : images)
     {
       std::printf(" %dx%d ms |", image, image);
@@ -1131,17 +1176,23 @@ struct Suite
   void PrintGoals()
   {
     std::printf("## Goals (reported, not asserted)\n\n");
-    std::printf("Equal error: per data set, the fastest setting of each method with missed_px_frac + false_px_frac <= 0.5 %%. "
-                "\"lenient\" counts the stock mapper's wrong-surface pixels (hit more than 1 voxel from the reference, "
-                "i.e. the band's early hit) as hits with a large depth error instead of misses. The last column is the "
+    std::printf("Equal error: per data set, the fastest setting of each method with missed_px_frac "
+                "+ false_px_frac <= 0.5 %%. "
+                "\"lenient\" counts the stock mapper's wrong-surface pixels (hit more than 1 voxel "
+                "from the reference, "
+                "i.e. the band's early hit) as hits with a large depth error instead of misses. "
+                "The last column is the "
                 "stock mapper's smallest missed + false fraction over all its settings.\n\n");
-    std::printf("| data | fiber mapper: fastest ms | its setting | stock 2D TF: fastest ms | its setting | speed-up (goal >= 4) "
-                "| stock, lenient: fastest ms | its setting | stock: least missed + false (ms) |\n");
+    std::printf(
+      "| data | fiber mapper: fastest ms | its setting | stock 2D TF: fastest ms | its setting | "
+      "speed-up (goal >= 4) "
+      "| stock, lenient: fastest ms | its setting | stock: least missed + false (ms) |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|\n");
     std::vector<std::string> datasets;
     for (const Record& r : this->Records)
     {
-      if (r.Section == "stock" && std::find(datasets.begin(), datasets.end(), r.Dataset) == datasets.end())
+      if (r.Section == "stock" &&
+        std::find(datasets.begin(), datasets.end(), r.Dataset) == datasets.end())
       {
         datasets.push_back(r.Dataset);
       }
@@ -1156,7 +1207,8 @@ struct Suite
         return Format("band %g, sample %g vox", r->Band, r->SampleDistance);
       }
       return std::string(r->Guaranteed ? "guaranteed" : "fixed") +
-        Format(", segment %g, macrocell %g", r->Segment, r->Macrocell) + (r->Refine ? "" : ", no refinement");
+        Format(", segment %g, macrocell %g", r->Segment, r->Macrocell) +
+        (r->Refine ? "" : ", no refinement");
     };
     auto ms = [](const Record* r) { return r ? Format("%.1f", r->MsMedian) : std::string("-"); };
     for (const std::string& name : datasets)
@@ -1165,11 +1217,13 @@ struct Suite
       const Record* best[3] = { nullptr, nullptr, nullptr };
       const Record* leastError = nullptr;
       auto error = [](const Record& r, bool lenient) {
-        return r.Errors.MissedFraction - (lenient ? r.Errors.WrongSurfaceFraction : 0.0) + r.Errors.FalseFraction;
+        return r.Errors.MissedFraction - (lenient ? r.Errors.WrongSurfaceFraction : 0.0) +
+          r.Errors.FalseFraction;
       };
       for (const Record& r : this->Records)
       {
-        if (r.Dataset != name || !(r.Section == "stock" || (r.Section == "fiber" && r.Interp == "linear")))
+        if (r.Dataset != name ||
+          !(r.Section == "stock" || (r.Section == "fiber" && r.Interp == "linear")))
         {
           continue;
         }
@@ -1199,18 +1253,23 @@ struct Suite
       {
         ratio = "stock never reaches it";
       }
-      const std::string least =
-        leastError ? Format("%.2f %% (%.1f ms)", 100.0 * error(*leastError, false), leastError->MsMedian) : "-";
-      std::printf("| %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", name.c_str(), ms(best[0]).c_str(),
-        setting(best[0]).c_str(), ms(best[1]).c_str(), setting(best[1]).c_str(), ratio.c_str(), ms(best[2]).c_str(),
-        setting(best[2]).c_str(), least.c_str());
+      const std::string least = leastError
+        ? Format("%.2f %% (%.1f ms)", 100.0 * error(*leastError, false), leastError->MsMedian)
+        : "-";
+      std::printf("| %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", name.c_str(),
+        ms(best[0]).c_str(), setting(best[0]).c_str(), ms(best[1]).c_str(),
+        setting(best[1]).c_str(), ratio.c_str(), ms(best[2]).c_str(), setting(best[2]).c_str(),
+        least.c_str());
     }
     // Issues 11 and 14: at the least error the stock caster reaches on a data set, how much
     // faster is each fiber method's fastest setting that reaches it too?
-    std::printf("\nAt the stock mapper's least error: per data set, the stock mapper's setting with the least missed + "
-                "false (wrong-surface pixels count as missed), and the fastest setting of each fiber method (trilinear) "
+    std::printf("\nAt the stock mapper's least error: per data set, the stock mapper's setting "
+                "with the least missed + "
+                "false (wrong-surface pixels count as missed), and the fastest setting of each "
+                "fiber method (trilinear) "
                 "with no more error. Goal: speed-up >= 4.\n\n");
-    std::printf("| data | stock: least missed + false | stock ms | method | fastest ms at that error | its setting | "
+    std::printf("| data | stock: least missed + false | stock ms | method | fastest ms at that "
+                "error | its setting | "
                 "speed-up |\n|---|---|---|---|---|---|---|\n");
     for (const std::string& name : datasets)
     {
@@ -1227,7 +1286,8 @@ struct Suite
         {
           stock = &r;
         }
-        if (r.Section == "fiber" && std::find(methods.begin(), methods.end(), r.Method) == methods.end())
+        if (r.Section == "fiber" &&
+          std::find(methods.begin(), methods.end(), r.Method) == methods.end())
         {
           methods.push_back(r.Method);
         }
@@ -1237,15 +1297,16 @@ struct Suite
         const Record* best = nullptr;
         for (const Record& r : this->Records)
         {
-          if (stock && r.Dataset == name && r.Section == "fiber" && r.Method == method && r.Interp == "linear" &&
-            error(r) <= error(*stock) && (!best || r.MsMedian < best->MsMedian))
+          if (stock && r.Dataset == name && r.Section == "fiber" && r.Method == method &&
+            r.Interp == "linear" && error(r) <= error(*stock) &&
+            (!best || r.MsMedian < best->MsMedian))
           {
             best = &r;
           }
         }
         std::printf("| %s | %s | %s | %s | %s | %s | %s |\n", name.c_str(),
-          stock ? Format("%.2f %%", 100.0 * error(*stock)).c_str() : "-", ms(stock).c_str(), method.c_str(),
-          ms(best).c_str(), best ? setting(best).c_str() : "none reaches it",
+          stock ? Format("%.2f %%", 100.0 * error(*stock)).c_str() : "-", ms(stock).c_str(),
+          method.c_str(), ms(best).c_str(), best ? setting(best).c_str() : "none reaches it",
           best && stock ? Format("%.1f", stock->MsMedian / best->MsMedian).c_str() : "-");
       }
     }
@@ -1268,7 +1329,8 @@ struct Suite
       }
       previous[r.Method] = &r;
     }
-    std::printf("\n| scaling goal | method | frame time ratio at 8x voxels | <= 1.5x |\n|---|---|---|---|\n");
+    std::printf(
+      "\n| scaling goal | method | frame time ratio at 8x voxels | <= 1.5x |\n|---|---|---|---|\n");
     for (const std::string& row : scaling)
     {
       std::printf("%s\n", row.c_str());
@@ -1283,17 +1345,22 @@ int main(int argc, char* argv[])
   Suite suite;
   Options& opt = suite.Opt;
   fibersurfaces::CommandLine cli("FiberRenderBenchmark",
-    "Frame time against error for the fiber mapper (GLSL and CPU backends) and VTK's stock 2D-transfer-function "
-    "ray caster, edit latency, memory and scaling. Markdown tables on stdout; --json adds one JSON object per "
+    "Frame time against error for the fiber mapper (GLSL and CPU backends) and VTK's stock "
+    "2D-transfer-function "
+    "ray caster, edit latency, memory and scaling. Markdown tables on stdout; --json adds one JSON "
+    "object per "
     "measurement. Needs a display (xvfb-run).");
   std::string backend = "both";
   cli.Flag("--quick", "small sizes, one frame per measurement (what ctest runs)", &opt.Quick);
   cli.String("--json", "FILE", "write one JSON record per measurement", &opt.JsonPath);
   cli.Int("--image", "N", "image width and height in pixels", &opt.Image, 16, 8192);
-  cli.Option("--section", "NAME",
-    "measure only this section (fiber, stock, edit, scaling, frame; repeatable; default all but frame)",
+  cli.Option(
+    "--section", "NAME",
+    "measure only this section (fiber, stock, edit, scaling, frame; repeatable; default all but "
+    "frame)",
     [&opt](const std::string& text) {
-      static const std::vector<std::string> known = { "fiber", "stock", "edit", "scaling", "frame" };
+      static const std::vector<std::string> known = { "fiber", "stock", "edit", "scaling",
+        "frame" };
       if (std::find(known.begin(), known.end(), text) == known.end())
       {
         return "expected fiber, stock, edit, scaling or frame, got '" + text + "'";
@@ -1302,25 +1369,33 @@ int main(int argc, char* argv[])
       return std::string();
     },
     true);
-  cli.Strings("--dataset", "NAME", "only this data set (e.g. \"Molecular Orbital\", \"Isabel speed t30/t31\")",
-    &opt.Datasets);
-  cli.Doubles("--segments", "S1,S2,...", "the fiber section's segment sizes in voxels", &opt.Segments, 1e-3, 64.0);
-  cli.Int("--frames", "N", "timed frames per measurement (quick: 1 unless given)", &opt.Frames, 1, 1000);
-  cli.Int("--dims", "N", "the frame section's preset size (0: 64, Revolution 128)", &opt.FrameDims, 0, 2048);
+  cli.Strings("--dataset", "NAME",
+    "only this data set (e.g. \"Molecular Orbital\", \"Isabel speed t30/t31\")", &opt.Datasets);
+  cli.Doubles("--segments", "S1,S2,...", "the fiber section's segment sizes in voxels",
+    &opt.Segments, 1e-3, 64.0);
+  cli.Int(
+    "--frames", "N", "timed frames per measurement (quick: 1 unless given)", &opt.Frames, 1, 1000);
+  cli.Int("--dims", "N", "the frame section's preset size (0: 64, Revolution 128)", &opt.FrameDims,
+    0, 2048);
   cli.Double("--reference-step", "VOXELS",
-    "fixed step of the reference tracer that the fiber and stock sections' errors are measured against "
+    "fixed step of the reference tracer that the fiber and stock sections' errors are measured "
+    "against "
     "(quick: 0.05 unless given)",
     &opt.ReferenceStep, 1e-5, 1.0);
   cli.Doubles("--minimum-step", "M1,M2,...",
-    "the fiber section's guaranteed-mode minimum step in voxels (vtkFiberSurfaceVolumeMapper::SetMinimumStep; "
+    "the fiber section's guaranteed-mode minimum step in voxels "
+    "(vtkFiberSurfaceVolumeMapper::SetMinimumStep; "
     "default: the mapper's); with --guaranteed-only each one is measured, else the first",
     &opt.MinimumSteps, 1e-6, 1.0);
   cli.Flag("--guaranteed-only",
-    "fiber section: only guaranteed mode at the default macrocell size (with a fine --reference-step)",
+    "fiber section: only guaranteed mode at the default macrocell size (with a fine "
+    "--reference-step)",
     &opt.GuaranteedOnly);
-  cli.Choice("--backend", "NAME", "the fiber mapper's backends to measure", &backend, { "gpu", "cpu", "both" });
+  cli.Choice("--backend", "NAME", "the fiber mapper's backends to measure", &backend,
+    { "gpu", "cpu", "both" });
   cli.Flag("--still-only",
-    "frame section: still frames with the mapper's default backend only (for mapper libraries older than "
+    "frame section: still frames with the mapper's default backend only (for mapper libraries "
+    "older than "
     "SetBackend, see compare_frame_times.sh)",
     &opt.StillOnly);
   int exitCode = 0;
@@ -1328,7 +1403,8 @@ int main(int argc, char* argv[])
   {
     return exitCode;
   }
-  opt.BackendNames = backend == "both" ? std::vector<std::string>{ "gpu", "cpu" } : std::vector<std::string>{ backend };
+  opt.BackendNames = backend == "both" ? std::vector<std::string>{ "gpu", "cpu" }
+                                       : std::vector<std::string>{ backend };
   const bool imageGiven = cli.Given("--image");
   if (opt.Quick && !imageGiven)
   {
@@ -1345,10 +1421,11 @@ int main(int argc, char* argv[])
   suite.Frames = opt.Quick && !cli.Given("--frames") ? 1 : opt.Frames;
   suite.SlowMs = opt.Quick ? 1000.0 : 4000.0;
   std::setvbuf(stdout, nullptr, _IOLBF, 0); // rows appear as they are measured
-  std::printf("# FiberRenderBenchmark%s: %dx%d images, median/min/max of %d frames (1 when a frame takes > %g s), "
+  std::printf("# FiberRenderBenchmark%s: %dx%d images, median/min/max of %d frames (1 when a frame "
+              "takes > %g s), "
               "SMP %s x %d\n\n",
-    opt.Quick ? " (quick)" : "", opt.Image, opt.Image, suite.Frames, suite.SlowMs / 1000.0, vtkSMPTools::GetBackend(),
-    vtkSMPTools::GetEstimatedNumberOfThreads());
+    opt.Quick ? " (quick)" : "", opt.Image, opt.Image, suite.Frames, suite.SlowMs / 1000.0,
+    vtkSMPTools::GetBackend(), vtkSMPTools::GetEstimatedNumberOfThreads());
   std::printf("load average at start (/proc/loadavg): %s\n", ReadText("/proc/loadavg").c_str());
 
   // The data sets.
@@ -1370,14 +1447,15 @@ int main(int argc, char* argv[])
       datasets.push_back(isabel);
     }
     Dataset fingers{ "Viscous fingers t40/t60" };
-    if (LoadPair(fingers, sharedDir, "viscous_fingers_t40.vti", "viscous_fingers_t60.vti", "ImageFile", "_t40",
-          "_t60", presetDir + "/ViscousFingersChange.fsp"))
+    if (LoadPair(fingers, sharedDir, "viscous_fingers_t40.vti", "viscous_fingers_t60.vti",
+          "ImageFile", "_t40", "_t60", presetDir + "/ViscousFingersChange.fsp"))
     {
       datasets.push_back(fingers);
     }
   }
   auto isHard = [](const Dataset& d) {
-    return d.Preset == vtkFiberTestVolume::MARSCHNER_LOBB || d.Preset == vtkFiberTestVolume::MOLECULAR_ORBITAL;
+    return d.Preset == vtkFiberTestVolume::MARSCHNER_LOBB ||
+      d.Preset == vtkFiberTestVolume::MOLECULAR_ORBITAL;
   };
   const int presetDims = opt.Quick ? 24 : 64;
   const double step = opt.ReferenceStep;
@@ -1385,9 +1463,11 @@ int main(int argc, char* argv[])
   // 1. This mapper.
   if (opt.Wants("fiber"))
   {
-    std::printf("## Fiber surface mapper: speed against error (reference: CPU tracer, step %g voxel; test presets %d^3)\n\n",
+    std::printf("## Fiber surface mapper: speed against error (reference: CPU tracer, step %g "
+                "voxel; test presets %d^3)\n\n",
       step, presetDims);
-    PrintErrorHeader("method | mode | filter | segment (voxel) | refinement | macrocell", "---|---|---|---|---|---|");
+    PrintErrorHeader("method | mode | filter | segment (voxel) | refinement | macrocell",
+      "---|---|---|---|---|---|");
     for (const Dataset& d : datasets)
     {
       if (!opt.WantsDataset(d.Name))
@@ -1416,9 +1496,11 @@ int main(int argc, char* argv[])
       {
         segments = opt.Segments;
       }
-      const bool macrocells = !opt.Quick ? (isHard(d) || d.Preset == vtkFiberTestVolume::TURBULENCE || d.Preset < 0)
-                                         : d.Preset == vtkFiberTestVolume::MOLECULAR_ORBITAL;
-      const bool bspline = opt.Quick ? d.Preset == vtkFiberTestVolume::MOLECULAR_ORBITAL : d.Preset >= 0;
+      const bool macrocells = !opt.Quick
+        ? (isHard(d) || d.Preset == vtkFiberTestVolume::TURBULENCE || d.Preset < 0)
+        : d.Preset == vtkFiberTestVolume::MOLECULAR_ORBITAL;
+      const bool bspline =
+        opt.Quick ? d.Preset == vtkFiberTestVolume::MOLECULAR_ORBITAL : d.Preset >= 0;
       suite.FiberRows(b, segments, macrocells, bspline, step);
     }
     std::printf("\n");
@@ -1427,8 +1509,10 @@ int main(int argc, char* argv[])
   // 2. The stock ray caster with a 2D transfer function.
   if (opt.Wants("stock"))
   {
-    std::printf("## Stock vtkOpenGLGPUVolumeRayCastMapper, 2D transfer function: band of width w (normalised range units) "
-                "opaque around each polygon boundary; hit = accumulated opacity >= 0.5 (reference as above)\n\n");
+    std::printf("## Stock vtkOpenGLGPUVolumeRayCastMapper, 2D transfer function: band of width w "
+                "(normalised range units) "
+                "opaque around each polygon boundary; hit = accumulated opacity >= 0.5 (reference "
+                "as above)\n\n");
     PrintErrorHeader("band w | sample distance (voxel)", "---|---|");
     for (const Dataset& d : datasets)
     {
@@ -1442,10 +1526,12 @@ int main(int argc, char* argv[])
         continue;
       }
       BenchScene b(d, presetDims, opt.Image);
-      const std::vector<double> bands =
-        opt.Quick ? std::vector<double>{ 0.01 } : std::vector<double>{ 0.04, 0.02, 0.01, 0.005, 0.0025 };
-      const std::vector<double> samples =
-        opt.Quick ? std::vector<double>{ 0.5, 0.1 } : std::vector<double>{ 1.0, 0.5, 0.25, 0.1, 0.05 };
+      const std::vector<double> bands = opt.Quick
+        ? std::vector<double>{ 0.01 }
+        : std::vector<double>{ 0.04, 0.02, 0.01, 0.005, 0.0025 };
+      const std::vector<double> samples = opt.Quick
+        ? std::vector<double>{ 0.5, 0.1 }
+        : std::vector<double>{ 1.0, 0.5, 0.25, 0.1, 0.05 };
       suite.StockRows(b, bands, samples, step);
     }
     std::printf("\n");
@@ -1464,9 +1550,11 @@ int main(int argc, char* argv[])
   {
     suite.EditRows(opt.Quick ? std::vector<int>{ 16, 32 } : std::vector<int>{ 64, 128, 256, 512 });
   }
-  if (opt.Wants("scaling") && std::find(opt.BackendNames.begin(), opt.BackendNames.end(), "cpu") != opt.BackendNames.end())
+  if (opt.Wants("scaling") &&
+    std::find(opt.BackendNames.begin(), opt.BackendNames.end(), "cpu") != opt.BackendNames.end())
   {
-    suite.ScalingRows(opt.Quick ? std::vector<int>{ 16, 32 } : std::vector<int>{ 64, 128, 256, 512 },
+    suite.ScalingRows(
+      opt.Quick ? std::vector<int>{ 16, 32 } : std::vector<int>{ 64, 128, 256, 512 },
       opt.Quick ? std::vector<int>{ 32, 64 } : std::vector<int>{ 192, 400, 800 });
   }
   suite.PrintGoals();

@@ -98,15 +98,16 @@ struct CasterScene
 
   fibersurfaces::FiberRangeMap RangeMap() const
   {
-    return fibersurfaces::FiberRangeMap::FromDataRange(this->Pair->GetUsedRange1(), this->Pair->GetUsedRange2());
+    return fibersurfaces::FiberRangeMap::FromDataRange(
+      this->Pair->GetUsedRange1(), this->Pair->GetUsedRange2());
   }
 
   double Voxel() const { return this->Grid.MinimumSpacing(); }
 
   RayCaster::View View() const
   {
-    RayCaster::View view = RayCaster::View::FromCamera(
-      this->Camera, this->Grid, this->Width, this->Height, this->ClippingRange[0], this->ClippingRange[1]);
+    RayCaster::View view = RayCaster::View::FromCamera(this->Camera, this->Grid, this->Width,
+      this->Height, this->ClippingRange[0], this->ClippingRange[1]);
     view.OpaqueDepth = this->OpaqueDepth;
     return view;
   }
@@ -123,8 +124,8 @@ struct CasterScene
   /// nothing).
   std::vector<double> Distances(const RayCaster::Image& image) const
   {
-    std::vector<double> distances(
-      static_cast<std::size_t>(image.Width) * image.Height, std::numeric_limits<double>::infinity());
+    std::vector<double> distances(static_cast<std::size_t>(image.Width) * image.Height,
+      std::numeric_limits<double>::infinity());
     for (int j = 0; j < image.Height; ++j)
     {
       for (int i = 0; i < image.Width; ++i)
@@ -138,8 +139,8 @@ struct CasterScene
         fibersurfaces::Vec3 world, origin, direction;
         this->Grid.IndexToWorld({ q[0], q[1], q[2] }, world);
         this->Camera.Ray(i + 0.5, j + 0.5, image.Width, image.Height, origin, direction);
-        distances[pixel] = (world[0] - origin[0]) * direction[0] + (world[1] - origin[1]) * direction[1] +
-          (world[2] - origin[2]) * direction[2];
+        distances[pixel] = (world[0] - origin[0]) * direction[0] +
+          (world[1] - origin[1]) * direction[1] + (world[2] - origin[2]) * direction[2];
       }
     }
     return distances;
@@ -148,10 +149,12 @@ struct CasterScene
   /// The double-precision reference tracer on the same image and polygons (first hit of any
   /// polygon: make them opaque to compare depths).
   std::vector<double> TracerReference(double stepVoxels,
-    fibersurfaces::ImageSampler::Interpolation interpolation = fibersurfaces::ImageSampler::Interpolation::Linear) const
+    fibersurfaces::ImageSampler::Interpolation interpolation =
+      fibersurfaces::ImageSampler::Interpolation::Linear) const
   {
-    const fibersurfaces::ImageSampler field(this->Image, this->Image->GetPointData()->GetArray("f1"),
-      this->Image->GetPointData()->GetArray("f2"), interpolation);
+    const fibersurfaces::ImageSampler field(this->Image,
+      this->Image->GetPointData()->GetArray("f1"), this->Image->GetPointData()->GetArray("f2"),
+      interpolation);
     fibersurfaces::ReferenceTracer tracer;
     tracer.Camera = this->Camera;
     tracer.Width = this->Width;
@@ -169,8 +172,8 @@ struct CasterScene
   {
     const int dims[3] = { 2, 2, 2 };
     const auto box = fibersurfaces::TracerGrid::ForTestVolume(dims);
-    std::vector<double> reference(
-      static_cast<std::size_t>(this->Width) * this->Height, std::numeric_limits<double>::infinity());
+    std::vector<double> reference(static_cast<std::size_t>(this->Width) * this->Height,
+      std::numeric_limits<double>::infinity());
     for (int j = 0; j < this->Height; ++j)
     {
       for (int i = 0; i < this->Width; ++i)

@@ -25,7 +25,8 @@ struct ClosedFormHit
 };
 
 /// Prism: the polygon's segments extruded over z in [-1, 1], first hit in [t0, t1].
-inline ClosedFormHit PrismHit(const std::vector<Point2>& verts, bool closed, const Vec3& o, const Vec3& d, double t0, double t1)
+inline ClosedFormHit PrismHit(
+  const std::vector<Point2>& verts, bool closed, const Vec3& o, const Vec3& d, double t0, double t1)
 {
   ClosedFormHit hit;
   const std::size_t n = verts.size();
@@ -53,7 +54,8 @@ inline ClosedFormHit PrismHit(const std::vector<Point2>& verts, bool closed, con
 }
 
 /// Revolution: each segment (r0, z0)-(r1, z1) revolved about z is a cone, cylinder or disk.
-inline double RevolutionHit(const std::vector<Point2>& verts, const Vec3& o, const Vec3& d, double t0, double t1)
+inline double RevolutionHit(
+  const std::vector<Point2>& verts, const Vec3& o, const Vec3& d, double t0, double t1)
 {
   double best = Inf;
   auto consider = [&](double t) {

@@ -26,7 +26,7 @@ struct DepthErrors
 {
   double RmsVoxels = 0.0;
   double P99Voxels = 0.0;
-  double MissedFraction = 0.0;      // includes WrongSurfaceFraction
+  double MissedFraction = 0.0; // includes WrongSurfaceFraction
   double FalseFraction = 0.0;
   double WrongSurfaceFraction = 0.0;
   std::size_t ReferenceHits = 0;
@@ -36,11 +36,13 @@ constexpr double WrongSurfaceVoxels = 1.0;
 inline void Report(const std::string& what, const DepthErrors& e)
 {
   std::cout << what << ": rms_depth_err_vox " << e.RmsVoxels << " p99_depth_err_vox " << e.P99Voxels
-            << " missed_px_frac " << e.MissedFraction << " (wrong surface " << e.WrongSurfaceFraction
-            << ") false_px_frac " << e.FalseFraction << " reference_hits " << e.ReferenceHits << std::endl;
+            << " missed_px_frac " << e.MissedFraction << " (wrong surface "
+            << e.WrongSurfaceFraction << ") false_px_frac " << e.FalseFraction << " reference_hits "
+            << e.ReferenceHits << std::endl;
 }
 
-inline DepthErrors CompareDepths(const std::vector<double>& rendered, const std::vector<double>& reference, double voxel)
+inline DepthErrors CompareDepths(
+  const std::vector<double>& rendered, const std::vector<double>& reference, double voxel)
 {
   DepthErrors e;
   std::vector<double> errors;

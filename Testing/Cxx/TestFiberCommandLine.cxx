@@ -55,8 +55,9 @@ TEST(CommandLine, ParsesEveryKindOfValue)
 {
   Values v;
   CommandLine cli = MakeParser(v);
-  ASSERT_EQ(Parse(cli, { "--quick", "--dims", "32", "--segment=0.5", "-o", "a.png", "--table",
-                         "sdf", "--input", "x.vti", "--input=y.vti", "--size", "20x30" }),
+  ASSERT_EQ(Parse(cli,
+              { "--quick", "--dims", "32", "--segment=0.5", "-o", "a.png", "--table", "sdf",
+                "--input", "x.vti", "--input=y.vti", "--size", "20x30" }),
     CommandLine::Status::Run)
     << cli.GetError();
   EXPECT_TRUE(v.Quick);
@@ -175,13 +176,13 @@ TEST(CommandLine, HelpIsGeneratedFromTheDeclarations)
   cli.PrintHelp(help);
   const std::string text = help.str();
   EXPECT_EQ(text.rfind("Usage: Program [options]\n\nDoes things.\n\nInput:\n", 0), 0u) << text;
-  for (const char* expected :
-    { "  --input FILE          a file (may be repeated)\n", "\nOutput:\n",
-      "  --quick               fast\n", "  --dims N              points per axis (2..1024; default 64)\n",
-      "  --segment S           segment ([0.001, 64]; default 0.25)\n",
-      "  -o, --output FILE     where (default out.png)\n",
-      "  --table NAME          which table (one of sdf, macrocell)\n",
-      "  -h, --help            show this help and exit\n" })
+  for (const char* expected : { "  --input FILE          a file (may be repeated)\n", "\nOutput:\n",
+         "  --quick               fast\n",
+         "  --dims N              points per axis (2..1024; default 64)\n",
+         "  --segment S           segment ([0.001, 64]; default 0.25)\n",
+         "  -o, --output FILE     where (default out.png)\n",
+         "  --table NAME          which table (one of sdf, macrocell)\n",
+         "  -h, --help            show this help and exit\n" })
   {
     EXPECT_NE(text.find(expected), std::string::npos) << "missing: " << expected << "in:\n" << text;
   }

@@ -153,7 +153,8 @@ TEST(CompositeFilters, MacrocellGridKeepsTheBlockStructure)
   }
   ASSERT_EQ(messages->Warnings.size(), 1u);
   EXPECT_TRUE(messages->WarningContains("'sphere' (not image data but vtkPolyData)"));
-  EXPECT_TRUE(messages->WarningContains("'bare' (Array 1 for the macrocells: the input has no point arrays at all"));
+  EXPECT_TRUE(messages->WarningContains(
+    "'bare' (Array 1 for the macrocells: the input has no point arrays at all"));
 
   // A partitioned dataset stays one.
   vtkNew<vtkPartitionedDataSet> partitions;

@@ -112,7 +112,8 @@ TEST(FieldArrays, CheckFieldArraySaysWhyInParaViewsWords)
               .find("point array 'velocity' has 3 components; fiber surfaces need "
                     "single-component point arrays"),
     std::string::npos);
-  EXPECT_EQ(fibersurfaces::CheckFieldArray(info, "labels", points), "point array 'labels' is not numeric");
+  EXPECT_EQ(
+    fibersurfaces::CheckFieldArray(info, "labels", points), "point array 'labels' is not numeric");
   EXPECT_NE(fibersurfaces::CheckFieldArray(info, "", points).find("no (further) single-component"),
     std::string::npos);
   EXPECT_NE(fibersurfaces::CheckFieldArray({}, "f1", points).find("no point arrays at all"),
@@ -136,8 +137,10 @@ TEST(FieldArrays, CheckFieldArraySaysWhyInParaViewsWords)
   const vtkIdType n = image->GetNumberOfPoints();
   f1->SetNumberOfTuples(n - 1);
   EXPECT_EQ(fibersurfaces::FindFieldArray(image, "f1", points, why), nullptr);
-  EXPECT_NE(why.find("holds " + std::to_string(n - 1) + " values but the dataset has " + std::to_string(n) + " points"),
-    std::string::npos) << why;
+  EXPECT_NE(why.find("holds " + std::to_string(n - 1) + " values but the dataset has " +
+              std::to_string(n) + " points"),
+    std::string::npos)
+    << why;
   f1->SetNumberOfTuples(n);
 }
 

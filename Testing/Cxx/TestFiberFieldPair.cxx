@@ -56,7 +56,7 @@ TEST(FieldPair, KeepsPrecisionOfLargeOffsets)
   {
     v = 1e6 + 1e-3 * noise(rng);
   }
-  raw[0] = 1e6;         // pin the range to [1e6, 1e6 + 1e-3]
+  raw[0] = 1e6; // pin the range to [1e6, 1e6 + 1e-3]
   raw[1] = 1e6 + 1e-3;
   vtkNew<vtkFiberFieldPair> pair;
   pair->SetField1(Make<vtkDoubleArray>(raw));

@@ -23,7 +23,8 @@
 
 namespace
 {
-vtkSmartPointer<vtkImageData> TwoFieldImage(const std::vector<double>& a, const std::vector<double>& b)
+vtkSmartPointer<vtkImageData> TwoFieldImage(
+  const std::vector<double>& a, const std::vector<double>& b)
 {
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->SetDimensions(static_cast<int>(a.size()), 1, 1);
@@ -103,8 +104,8 @@ TEST(JointHistogram, NonFiniteSamplesAreSkippedAndConstantFieldsBinned)
 {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   vtkNew<vtkFiberJointHistogram> histogram;
-  histogram->SetInputData(TwoFieldImage({ 0.0, 1.0, nan, 0.5, std::numeric_limits<double>::infinity() },
-    { 2.0, 2.0, 2.0, 2.0, 2.0 }));
+  histogram->SetInputData(TwoFieldImage(
+    { 0.0, 1.0, nan, 0.5, std::numeric_limits<double>::infinity() }, { 2.0, 2.0, 2.0, 2.0, 2.0 }));
   histogram->SetNumberOfBins(4, 4);
   histogram->LogScaleOff();
   histogram->Update();
@@ -155,7 +156,8 @@ TEST(JointHistogram, MissingArraysAreReported)
   histogram->SetInputData(TwoFieldImage({ 0.0, 1.0 }, { 0.0, 1.0 }));
   histogram->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "nope");
   histogram->Update();
-  EXPECT_TRUE(messages->ErrorContains("Array 2 for the joint histogram: the input has no point array named 'nope'"));
+  EXPECT_TRUE(messages->ErrorContains(
+    "Array 2 for the joint histogram: the input has no point array named 'nope'"));
 }
 
 TEST(JointHistogram, ArraysShorterThanTheGridAreRefusedByBothFilters)
@@ -165,13 +167,15 @@ TEST(JointHistogram, ArraysShorterThanTheGridAreRefusedByBothFilters)
   image->SetDimensions(4, 4, 4);
   vtkNew<vtkFiberJointHistogram> histogram;
   vtkNew<vtkFiberMacrocellGrid> grid;
-  for (vtkAlgorithm* filter : { static_cast<vtkAlgorithm*>(histogram), static_cast<vtkAlgorithm*>(grid) })
+  for (vtkAlgorithm* filter :
+    { static_cast<vtkAlgorithm*>(histogram), static_cast<vtkAlgorithm*>(grid) })
   {
     vtkNew<fibertest::MessageCollector> messages;
     messages->Attach(filter);
     filter->SetInputDataObject(image);
     filter->Update();
-    EXPECT_TRUE(messages->ErrorContains("point array 'f1' holds 10 values but the dataset has 64 points"))
+    EXPECT_TRUE(
+      messages->ErrorContains("point array 'f1' holds 10 values but the dataset has 64 points"))
       << filter->GetClassName();
   }
 }
@@ -189,14 +193,15 @@ TEST(JointHistogram, BothFiltersReportProgressFromZeroToOne)
   }
   vtkSmartPointer<vtkImageData> image = TwoFieldImage(a, b);
   image->SetDimensions(3, 3, 3);
-  for (vtkAlgorithm* filter : { static_cast<vtkAlgorithm*>(histogram), static_cast<vtkAlgorithm*>(grid) })
+  for (vtkAlgorithm* filter :
+    { static_cast<vtkAlgorithm*>(histogram), static_cast<vtkAlgorithm*>(grid) })
   {
     std::vector<double> seen;
     vtkNew<vtkCallbackCommand> progress;
     progress->SetClientData(&seen);
     progress->SetCallback([](vtkObject* caller, unsigned long, void* clientData, void*) {
-      static_cast<std::vector<double>*>(clientData)->push_back(
-        static_cast<vtkAlgorithm*>(caller)->GetProgress());
+      static_cast<std::vector<double>*>(clientData)
+        ->push_back(static_cast<vtkAlgorithm*>(caller)->GetProgress());
     });
     filter->AddObserver(vtkCommand::ProgressEvent, progress);
     filter->SetInputDataObject(image);

@@ -35,7 +35,8 @@ std::vector<float> RandomPair(const int dims[3], unsigned seed)
 }
 
 /// Brute force: every point that a trilinear sample inside the macrocell can read.
-void BruteForce(const std::vector<float>& pair, const int dims[3], int n, const int m[3], float out[4], int halo = 0)
+void BruteForce(const std::vector<float>& pair, const int dims[3], int n, const int m[3],
+  float out[4], int halo = 0)
 {
   const float inf = std::numeric_limits<float>::infinity();
   out[0] = out[2] = inf;
@@ -83,12 +84,13 @@ void CheckAgainstBruteForce(const std::vector<float>& pair, const int dims[3], i
         const int m[3] = { mx, my, mz };
         float expected[4];
         BruteForce(pair, dims, n, m, expected, halo);
-        const float* got = &out[4 * ((static_cast<std::size_t>(mz) * layout.Cells[1] + my) * layout.Cells[0] + mx)];
+        const float* got =
+          &out[4 * ((static_cast<std::size_t>(mz) * layout.Cells[1] + my) * layout.Cells[0] + mx)];
         for (int c = 0; c < 4; ++c)
         {
-          ASSERT_EQ(got[c], expected[c]) << "dims " << dims[0] << "x" << dims[1] << "x" << dims[2]
-                                         << " n " << n << " macrocell " << mx << "," << my << "," << mz
-                                         << " component " << c;
+          ASSERT_EQ(got[c], expected[c])
+            << "dims " << dims[0] << "x" << dims[1] << "x" << dims[2] << " n " << n << " macrocell "
+            << mx << "," << my << "," << mz << " component " << c;
         }
       }
 }
@@ -109,8 +111,8 @@ TEST(MacrocellGrid, LayoutCounts)
 
 TEST(MacrocellGrid, MatchesBruteForceForAnyDimsAndSize)
 {
-  const int cases[][3] = { { 8, 8, 8 }, { 9, 7, 5 }, { 1, 6, 7 }, { 5, 1, 1 }, { 1, 1, 1 }, { 2, 2, 2 },
-    { 17, 3, 4 } };
+  const int cases[][3] = { { 8, 8, 8 }, { 9, 7, 5 }, { 1, 6, 7 }, { 5, 1, 1 }, { 1, 1, 1 },
+    { 2, 2, 2 }, { 17, 3, 4 } };
   unsigned seed = 1;
   for (const auto& dims : cases)
   {
@@ -238,7 +240,8 @@ TEST(MacrocellGrid, FilterRefusesBadArrays)
   EXPECT_TRUE(messages->ErrorContains("has 3 components"));
   grid->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "missing");
   grid->Update();
-  EXPECT_TRUE(messages->ErrorContains("Array 1 for the macrocells: the input has no point array named 'missing'"));
+  EXPECT_TRUE(messages->ErrorContains(
+    "Array 1 for the macrocells: the input has no point array named 'missing'"));
 }
 
 namespace
@@ -263,7 +266,8 @@ double Trilinear(const std::vector<float>& pair, const int dims[3], const double
       weight *= d[a] ? w[a] : 1.0 - w[a];
     }
     const std::size_t id =
-      (static_cast<std::size_t>(base[2] + d[2]) * dims[1] + base[1] + d[1]) * dims[0] + base[0] + d[0];
+      (static_cast<std::size_t>(base[2] + d[2]) * dims[1] + base[1] + d[1]) * dims[0] + base[0] +
+      d[0];
     sum += weight * pair[2 * id + c];
   }
   return sum;
@@ -279,47 +283,49 @@ TEST(MacrocellGrid, SpeedBoundHoldsForTrilinearMotionInAnyDirection)
   std::normal_distribution<double> gauss(0.0, 1.0);
   // The halo (the cubic B-spline's layout) bounds over more cells, so the trilinear motion too.
   for (const int halo : { 0, 1 })
-  for (int n : { 1, 2, 3 })
-  {
-    const auto layout = fs::MacrocellLayout::Make(dims, n, halo);
-    std::vector<float> bound(layout.NumberOfMacrocells());
-    fs::ComputeMacrocellSpeedBounds(pair.data(), layout, bound.data());
-    double tightest = 0.0;
-    for (int trial = 0; trial < 4000; ++trial)
+    for (int n : { 1, 2, 3 })
     {
-      const int m[3] = { static_cast<int>(unit(rng) * layout.Cells[0]),
-        static_cast<int>(unit(rng) * layout.Cells[1]), static_cast<int>(unit(rng) * layout.Cells[2]) };
-      int lo[3], hi[3];
-      double p[3], q[3], s[3];
-      double norm = 0.0;
-      for (int a = 0; a < 3; ++a)
+      const auto layout = fs::MacrocellLayout::Make(dims, n, halo);
+      std::vector<float> bound(layout.NumberOfMacrocells());
+      fs::ComputeMacrocellSpeedBounds(pair.data(), layout, bound.data());
+      double tightest = 0.0;
+      for (int trial = 0; trial < 4000; ++trial)
       {
-        layout.PointRange(a, m[a], &lo[a], &hi[a]);
-        s[a] = gauss(rng);
-        norm += s[a] * s[a];
+        const int m[3] = { static_cast<int>(unit(rng) * layout.Cells[0]),
+          static_cast<int>(unit(rng) * layout.Cells[1]),
+          static_cast<int>(unit(rng) * layout.Cells[2]) };
+        int lo[3], hi[3];
+        double p[3], q[3], s[3];
+        double norm = 0.0;
+        for (int a = 0; a < 3; ++a)
+        {
+          layout.PointRange(a, m[a], &lo[a], &hi[a]);
+          s[a] = gauss(rng);
+          norm += s[a] * s[a];
+        }
+        norm = std::sqrt(norm);
+        const double step = 1e-4;
+        bool inside = true;
+        for (int a = 0; a < 3; ++a)
+        {
+          s[a] /= norm;
+          p[a] = lo[a] + unit(rng) * (hi[a] - lo[a]);
+          q[a] = p[a] + step * s[a];
+          inside = inside && q[a] >= lo[a] && q[a] <= hi[a];
+        }
+        if (!inside)
+          continue;
+        const double du1 = Trilinear(pair, dims, q, 0) - Trilinear(pair, dims, p, 0);
+        const double du2 = Trilinear(pair, dims, q, 1) - Trilinear(pair, dims, p, 1);
+        const double speed = std::hypot(du1, du2) / step;
+        const float g =
+          bound[(static_cast<std::size_t>(m[2]) * layout.Cells[1] + m[1]) * layout.Cells[0] + m[0]];
+        ASSERT_LE(speed, g * (1 + 1e-6)) << "macrocell size " << n << ", halo " << halo;
+        tightest = std::max(tightest, speed / g);
       }
-      norm = std::sqrt(norm);
-      const double step = 1e-4;
-      bool inside = true;
-      for (int a = 0; a < 3; ++a)
-      {
-        s[a] /= norm;
-        p[a] = lo[a] + unit(rng) * (hi[a] - lo[a]);
-        q[a] = p[a] + step * s[a];
-        inside = inside && q[a] >= lo[a] && q[a] <= hi[a];
-      }
-      if (!inside)
-        continue;
-      const double du1 = Trilinear(pair, dims, q, 0) - Trilinear(pair, dims, p, 0);
-      const double du2 = Trilinear(pair, dims, q, 1) - Trilinear(pair, dims, p, 1);
-      const double speed = std::hypot(du1, du2) / step;
-      const float g = bound[(static_cast<std::size_t>(m[2]) * layout.Cells[1] + m[1]) * layout.Cells[0] + m[0]];
-      ASSERT_LE(speed, g * (1 + 1e-6)) << "macrocell size " << n << ", halo " << halo;
-      tightest = std::max(tightest, speed / g);
+      // The bound is not vacuous: some motion comes within a factor 3 of it.
+      EXPECT_GT(tightest, 0.33) << "macrocell size " << n << ", halo " << halo;
     }
-    // The bound is not vacuous: some motion comes within a factor 3 of it.
-    EXPECT_GT(tightest, 0.33) << "macrocell size " << n << ", halo " << halo;
-  }
 }
 
 // u = (x, y) moves at hypot(s_x, s_y) <= 1 along a unit direction s, 1 in the xy plane; a sum
@@ -337,17 +343,17 @@ TEST(MacrocellGrid, SpeedBoundIsExactForOrthogonalLinearFields)
         pair[2 * id + 1] = static_cast<float>(j);
       }
   for (const int halo : { 0, 1 })
-  for (int n : { 1, 2, 4 })
-  {
-    const auto layout = fs::MacrocellLayout::Make(dims, n, halo);
-    std::vector<float> bound(layout.NumberOfMacrocells());
-    fs::ComputeMacrocellSpeedBounds(pair.data(), layout, bound.data());
-    for (float g : bound)
+    for (int n : { 1, 2, 4 })
     {
-      EXPECT_GE(g, 1.0f);
-      EXPECT_LE(g, 1.0f + 1e-6f) << "macrocell size " << n << ", halo " << halo;
+      const auto layout = fs::MacrocellLayout::Make(dims, n, halo);
+      std::vector<float> bound(layout.NumberOfMacrocells());
+      fs::ComputeMacrocellSpeedBounds(pair.data(), layout, bound.data());
+      for (float g : bound)
+      {
+        EXPECT_GE(g, 1.0f);
+        EXPECT_LE(g, 1.0f + 1e-6f) << "macrocell size " << n << ", halo " << halo;
+      }
     }
-  }
 }
 
 // One macrocell of three cells in a row (a flat z axis): f1 rises by 1 across the first cell

@@ -34,10 +34,12 @@ TEST(PolygonSet, ValidationRules)
   EXPECT_NE(Reason(set, Add(set, { 0, 0 })).find("at least 3"), std::string::npos);
   EXPECT_NE(Reason(set, Add(set, { 0, 0, 1, 1 })).find("at least 3"), std::string::npos);
   // Repeated vertices do not count as distinct.
-  EXPECT_NE(Reason(set, Add(set, { 0, 0, 0, 0, 1, 1, 1, 1 })).find("at least 3"), std::string::npos);
+  EXPECT_NE(
+    Reason(set, Add(set, { 0, 0, 0, 0, 1, 1, 1, 1 })).find("at least 3"), std::string::npos);
   EXPECT_NE(Reason(set, Add(set, { 0, 0, 1, 1, 2, 2, 3, 3 })).find("zero area"), std::string::npos);
   EXPECT_NE(Reason(set, Add(set, { 0, 0, 1, 0, NAN, 1 })).find("NaN"), std::string::npos);
-  EXPECT_NE(Reason(set, Add(set, { 0, 0, 1, 0, std::numeric_limits<double>::infinity(), 1 })).find("infinite"),
+  EXPECT_NE(Reason(set, Add(set, { 0, 0, 1, 0, std::numeric_limits<double>::infinity(), 1 }))
+              .find("infinite"),
     std::string::npos);
   // Open polylines need two distinct vertices.
   EXPECT_TRUE(set->IsValid(Add(set, { 0, 0, 1, 1 }, false)));
@@ -213,8 +215,13 @@ TEST(PolygonSet, PropertiesCodecRoundTripsAndFillsDefaults)
   EXPECT_EQ(std::vector<double>(rgba, rgba + 4), std::vector<double>(expected, expected + 4));
   ASSERT_TRUE(set->SetFromProperties(triplets, { 1, 0, 0, 1 }, { 0 }, &error, &notes));
   ASSERT_EQ(notes.size(), 2u);
-  EXPECT_NE(notes[0].find("FiberPolygonColors holds 1 colour for 2 polygons; the others use default colours"), std::string::npos) << notes[0];
-  EXPECT_NE(notes[1].find("FiberPolygonClosed holds 1 flag for 2 polygons; the others are closed"), std::string::npos) << notes[1];
+  EXPECT_NE(notes[0].find(
+              "FiberPolygonColors holds 1 colour for 2 polygons; the others use default colours"),
+    std::string::npos)
+    << notes[0];
+  EXPECT_NE(notes[1].find("FiberPolygonClosed holds 1 flag for 2 polygons; the others are closed"),
+    std::string::npos)
+    << notes[1];
   EXPECT_FALSE(set->GetClosed(0));
   EXPECT_TRUE(set->GetClosed(1));
   set->GetColor(1, rgba);
@@ -228,7 +235,8 @@ TEST(PolygonSet, PropertiesCodecRoundTripsAndFillsDefaults)
   EXPECT_NE(notes[0].find("holds 9 numbers, not RGBA"), std::string::npos) << notes[0];
   EXPECT_NE(notes[1].find("colour 1 has the component 2"), std::string::npos) << notes[1];
   notes.clear();
-  ASSERT_TRUE(set->SetFromProperties({ 0, 0, 0, 0, 1, 0, 0, 0, 1, 2, 0, 0, 2, 1, 0, 2, 0, 1 }, {}, {}, &error, &notes));
+  ASSERT_TRUE(set->SetFromProperties(
+    { 0, 0, 0, 0, 1, 0, 0, 0, 1, 2, 0, 0, 2, 1, 0, 2, 0, 1 }, {}, {}, &error, &notes));
   EXPECT_EQ(set->GetNumberOfPolygons(), 2);
   ASSERT_EQ(notes.size(), 1u);
   EXPECT_NE(notes[0].find("no vertex with polygon index 1"), std::string::npos) << notes[0];
@@ -255,7 +263,8 @@ TEST(PolygonSet, PropertiesCodecRefusesEachMalformedListWithItsOwnMessage)
   };
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const Case cases[] = {
-    { { 0, 0.2 }, "FiberPolygons holds 2 numbers, which are not (polygon index, value1, value2) triplets" },
+    { { 0, 0.2 },
+      "FiberPolygons holds 2 numbers, which are not (polygon index, value1, value2) triplets" },
     { { 0, 0, 0, 0, 1 }, "holds 5 numbers" },
     { { -1, 0, 0 }, "vertex 0 has polygon index -1; an index is a whole number from 0 to 1e6" },
     { { 0.5, 0, 0 }, "polygon index 0.5; an index is a whole number" },
@@ -283,11 +292,11 @@ TEST(PolygonSet, BoundaryMeetsBoxTellsPolygonsThatCannotDrawAnything)
   vtkNew<vtkFiberPolygonSet> set;
   const double r1[2] = { 0.0, 1.0 }, r2[2] = { -1.0, 1.0 };
   const int inside = Add(set, { 0.2, -0.5, 0.8, -0.5, 0.5, 0.5 });
-  const int across = Add(set, { 0.5, 0.0, 3.0, 0.0, 3.0, 2.0 });      // one edge enters the box
-  const int outside = Add(set, { 2.0, 2.0, 3.0, 2.0, 3.0, 3.0 });     // the case
+  const int across = Add(set, { 0.5, 0.0, 3.0, 0.0, 3.0, 2.0 });  // one edge enters the box
+  const int outside = Add(set, { 2.0, 2.0, 3.0, 2.0, 3.0, 3.0 }); // the case
   const int around = Add(set, { -5.0, -5.0, 5.0, -5.0, 5.0, 5.0, -5.0, 5.0 }); // encloses it
-  const int corner = Add(set, { 1.0, 1.0, 2.0, 1.0, 2.0, 2.0 });      // touches the corner
-  const int openLine = Add(set, { -1.0, 0.5, 2.0, 0.5 }, false);      // an open line through it
+  const int corner = Add(set, { 1.0, 1.0, 2.0, 1.0, 2.0, 2.0 });               // touches the corner
+  const int openLine = Add(set, { -1.0, 0.5, 2.0, 0.5 }, false); // an open line through it
   EXPECT_TRUE(set->BoundaryMeetsBox(inside, r1, r2));
   EXPECT_TRUE(set->BoundaryMeetsBox(across, r1, r2));
   EXPECT_FALSE(set->BoundaryMeetsBox(outside, r1, r2));

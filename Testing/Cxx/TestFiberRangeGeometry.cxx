@@ -50,7 +50,8 @@ TEST(RangeGeometry, OrientationDoesNotChangeSign)
   std::vector<Point2> reversed(UnitSquare.rbegin(), UnitSquare.rend());
   for (const Point2& p : { Point2{ 0.3, 0.6 }, Point2{ 1.5, 0.2 }, Point2{ -0.1, -0.1 } })
   {
-    EXPECT_DOUBLE_EQ(fs::SignedDistance(UnitSquare, true, p), fs::SignedDistance(reversed, true, p));
+    EXPECT_DOUBLE_EQ(
+      fs::SignedDistance(UnitSquare, true, p), fs::SignedDistance(reversed, true, p));
   }
   EXPECT_GT(fs::TwiceSignedArea(UnitSquare), 0.0);
   EXPECT_LT(fs::TwiceSignedArea(reversed), 0.0);

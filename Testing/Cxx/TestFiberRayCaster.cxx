@@ -51,13 +51,11 @@ std::vector<double> RevolutionReference(const CasterScene& scene)
   });
 }
 
-
 std::size_t HitCount(const Caster::Image& image)
 {
-  return static_cast<std::size_t>(std::count_if(image.Depth.begin(), image.Depth.end(), [](float z) { return z < 1.0f; }));
+  return static_cast<std::size_t>(
+    std::count_if(image.Depth.begin(), image.Depth.end(), [](float z) { return z < 1.0f; }));
 }
-
-
 
 /// Pixels where exactly one of two frames has a hit, and the largest depth difference (in
 /// voxels along the ray) where both have one.
@@ -82,7 +80,8 @@ FrameDifference Difference(const CasterScene& scene, const Caster::Image& a, con
     else if (std::isfinite(da[i]))
     {
       ++d.BothHit;
-      d.BitIdentical += std::memcmp(&a.Color[4 * i], &b.Color[4 * i], 4 * sizeof(float)) == 0 && a.Depth[i] == b.Depth[i];
+      d.BitIdentical += std::memcmp(&a.Color[4 * i], &b.Color[4 * i], 4 * sizeof(float)) == 0 &&
+        a.Depth[i] == b.Depth[i];
       d.MaximumVoxels = std::max(d.MaximumVoxels, std::abs(da[i] - db[i]) / scene.Voxel());
     }
   }
@@ -101,7 +100,9 @@ TEST(FiberRayCaster, PrismMatchesClosedForm)
   {
     scene.Settings.GuaranteedHits = guaranteed;
     const DepthErrors e = CompareDepths(scene.Distances(scene.Render()), reference, scene.Voxel());
-    Report(std::string("Prism 48^3 arrow vs closed form, ") + (guaranteed ? "guaranteed" : "fixed 0.25"), e);
+    Report(
+      std::string("Prism 48^3 arrow vs closed form, ") + (guaranteed ? "guaranteed" : "fixed 0.25"),
+      e);
     EXPECT_GT(e.ReferenceHits, 8000u);
     EXPECT_LE(e.RmsVoxels, 2e-4);
     EXPECT_LE(e.P99Voxels, 5e-5);
@@ -114,14 +115,17 @@ TEST(FiberRayCaster, OpenPolylineMatchesClosedForm)
   // The arrow as an open polyline: its fiber surface is the extruded polyline, found by the
   // chord test and refined on the crossed segment's side function; perspective and parallel.
   CasterScene scene(vtkFiberTestVolume::PRISM, 48, 160, 160);
-  scene.SetSinglePolygon({ -0.6, -0.5, 0.6, -0.5, 0.2, 0.0, 0.6, 0.5, -0.6, 0.5 }, /*closed=*/false);
+  scene.SetSinglePolygon(
+    { -0.6, -0.5, 0.6, -0.5, 0.2, 0.0, 0.6, 0.5, -0.6, 0.5 }, /*closed=*/false);
   for (bool parallel : { false, true })
   {
     scene.Camera.Parallel = parallel;
     scene.Camera.ParallelScale = 1.3;
     const std::vector<double> reference = PrismReference(scene);
     const DepthErrors e = CompareDepths(scene.Distances(scene.Render()), reference, scene.Voxel());
-    Report(std::string("Prism 48^3 open arrow vs closed form, ") + (parallel ? "parallel" : "perspective"), e);
+    Report(std::string("Prism 48^3 open arrow vs closed form, ") +
+        (parallel ? "parallel" : "perspective"),
+      e);
     EXPECT_GT(e.ReferenceHits, 6000u);
     EXPECT_LE(e.RmsVoxels, 2e-4);
     EXPECT_LE(e.MissedFraction + e.FalseFraction, 0.005);
@@ -158,15 +162,17 @@ TEST(FiberRayCaster, GuaranteedOpenPolylinesMatchTheClosedForm)
     for (int guaranteed = 0; guaranteed < 2; ++guaranteed)
     {
       scene.Settings.GuaranteedHits = guaranteed == 1;
-      const DepthErrors e = CompareDepths(scene.Distances(scene.Render()), reference, scene.Voxel());
+      const DepthErrors e =
+        CompareDepths(scene.Distances(scene.Render()), reference, scene.Voxel());
       const double missed = e.MissedFraction + e.FalseFraction;
       worst[guaranteed] = std::max(worst[guaranteed], missed);
       failing[guaranteed] += missed > 0.0005 ? 1 : 0;
     }
   }
   scene.Settings.GuaranteedHits = false;
-  std::cout << cases << " random open polylines: fixed steps worst " << worst[0] << " (" << failing[0]
-            << " cases over 0.05 %), guaranteed worst " << worst[1] << " (" << failing[1] << " cases)" << std::endl;
+  std::cout << cases << " random open polylines: fixed steps worst " << worst[0] << " ("
+            << failing[0] << " cases over 0.05 %), guaranteed worst " << worst[1] << " ("
+            << failing[1] << " cases)" << std::endl;
   EXPECT_EQ(failing[1], 0);
   EXPECT_LE(worst[1], 0.0005);
 }
@@ -181,7 +187,9 @@ TEST(FiberRayCaster, RevolutionMatchesClosedForm)
   {
     scene.Settings.GuaranteedHits = guaranteed;
     const DepthErrors e = CompareDepths(scene.Distances(scene.Render()), reference, scene.Voxel());
-    Report(std::string("Revolution 128^3 @256^2 vs closed form, ") + (guaranteed ? "guaranteed" : "fixed 0.25"), e);
+    Report(std::string("Revolution 128^3 @256^2 vs closed form, ") +
+        (guaranteed ? "guaranteed" : "fixed 0.25"),
+      e);
     EXPECT_GT(e.ReferenceHits, 12000u);
     EXPECT_LE(e.RmsVoxels, 0.02);
     if (guaranteed)
@@ -207,7 +215,9 @@ TEST(FiberRayCaster, MolecularOrbitalMatchesReferenceTracer)
   {
     scene.Settings.GuaranteedHits = guaranteed;
     const DepthErrors e = CompareDepths(scene.Distances(scene.Render()), reference, scene.Voxel());
-    Report(std::string("Molecular Orbital 48^3 @160^2 vs tracer, ") + (guaranteed ? "guaranteed" : "fixed 0.25"), e);
+    Report(std::string("Molecular Orbital 48^3 @160^2 vs tracer, ") +
+        (guaranteed ? "guaranteed" : "fixed 0.25"),
+      e);
     EXPECT_GT(e.ReferenceHits, 3000u);
     EXPECT_LE(e.RmsVoxels, 0.02);
     EXPECT_LE(e.P99Voxels, 1e-4);
@@ -223,7 +233,8 @@ TEST(FiberRayCaster, CubicBSplineMatchesReferenceTracer)
   scene.Settings.Filter = Caster::Interpolation::CubicBSpline;
   scene.MakeOpaque();
   const std::vector<double> rendered = scene.Distances(scene.Render());
-  const DepthErrors e = CompareDepths(rendered, scene.TracerReference(0.02, Linear::CubicBSpline), scene.Voxel());
+  const DepthErrors e =
+    CompareDepths(rendered, scene.TracerReference(0.02, Linear::CubicBSpline), scene.Voxel());
   Report("Molecular Orbital 24^3 @160^2 B-spline vs B-spline tracer", e);
   EXPECT_GT(e.ReferenceHits, 3000u);
   EXPECT_LE(e.RmsVoxels, 0.02);
@@ -254,8 +265,11 @@ TEST(FiberRayCaster, OrientedAnisotropicGridPerspectiveAndParallel)
   for (bool parallel : { false, true })
   {
     scene.Camera.Parallel = parallel;
-    const DepthErrors e = CompareDepths(scene.Distances(scene.Render()), scene.TracerReference(0.02), scene.Voxel());
-    Report(parallel ? "Oriented anisotropic grid, parallel" : "Oriented anisotropic grid, perspective", e);
+    const DepthErrors e =
+      CompareDepths(scene.Distances(scene.Render()), scene.TracerReference(0.02), scene.Voxel());
+    Report(
+      parallel ? "Oriented anisotropic grid, parallel" : "Oriented anisotropic grid, perspective",
+      e);
     EXPECT_GT(e.ReferenceHits, 2000u);
     // The rms holds the odd pixel where a fixed segment stepped over a clip thinner than
     // itself onto a crossing less than a voxel behind (the GPU tests' bound); p99 is float's.
@@ -274,7 +288,8 @@ TEST(FiberRayCaster, CameraInsideTheVolume)
   scene.Camera.ViewAngle = 70.0;
   scene.ClippingRange[0] = 0.01;
   scene.ClippingRange[1] = 5.0;
-  const DepthErrors e = CompareDepths(scene.Distances(scene.Render()), scene.TracerReference(0.02), scene.Voxel());
+  const DepthErrors e =
+    CompareDepths(scene.Distances(scene.Render()), scene.TracerReference(0.02), scene.Voxel());
   Report("Camera inside the volume", e);
   EXPECT_GT(e.ReferenceHits, 3000u);
   EXPECT_LE(e.RmsVoxels, 0.02);
@@ -321,7 +336,8 @@ TEST(FiberRayCaster, HeadlightShadingFollowsTheSurfaceNormal)
       fs::Vec3 o, d;
       scene.Camera.Ray(i + 0.5, j + 0.5, scene.Width, scene.Height, o, d);
       double t0, t1;
-      if (!fs::ReferenceTracer::ClipToGrid(scene.Grid, o, d, &t0, &t1) || !(frame.Depth[pixel] < 1.0f))
+      if (!fs::ReferenceTracer::ClipToGrid(scene.Grid, o, d, &t0, &t1) ||
+        !(frame.Depth[pixel] < 1.0f))
       {
         continue;
       }
@@ -334,13 +350,15 @@ TEST(FiberRayCaster, HeadlightShadingFollowsTheSurfaceNormal)
       {
         continue;
       }
-      const double cosine = std::abs(hit.Normal[0] * d[0] + hit.Normal[1] * d[1] + hit.Normal[2] * d[2]);
+      const double cosine =
+        std::abs(hit.Normal[0] * d[0] + hit.Normal[1] * d[1] + hit.Normal[2] * d[2]);
       const double expected = 0.3 * (0.2 + 0.8 * cosine); // red channel of (0.3, 0.6, 0.9)
       worst = std::max(worst, std::abs(frame.Color[4 * pixel] - expected));
       ++checked;
     }
   }
-  std::cout << "headlight shading: " << checked << " pixels, worst red error " << worst << std::endl;
+  std::cout << "headlight shading: " << checked << " pixels, worst red error " << worst
+            << std::endl;
   EXPECT_GT(checked, 2000);
   EXPECT_LT(worst, 1e-4);
 }
@@ -369,34 +387,36 @@ TEST(FiberRayCaster, TranslucentPolygonsCompositeFrontToBack)
   const std::vector<fs::Point2> innerPolygon(scene.Polygons->GetCleanVertices(0));
   const std::vector<fs::Point2> outerPolygon(scene.Polygons->GetCleanVertices(1));
   const double longChord = 5.0 * scene.Voxel(); // longer than a segment: seen by fixed steps
-  auto check = [&](const char* what, double expected[4], std::function<bool(const fs::Vec3&, const fs::Vec3&,
-                                                           double, double, double*)> select) {
-    const Caster::Image frame = scene.Render();
-    const std::vector<double> distances = scene.Distances(frame);
-    int selected = 0, right = 0;
-    for (int j = 0; j < scene.Height; ++j)
-    {
-      for (int i = 0; i < scene.Width; ++i)
+  auto check =
+    [&](const char* what, double expected[4],
+      std::function<bool(const fs::Vec3&, const fs::Vec3&, double, double, double*)> select) {
+      const Caster::Image frame = scene.Render();
+      const std::vector<double> distances = scene.Distances(frame);
+      int selected = 0, right = 0;
+      for (int j = 0; j < scene.Height; ++j)
       {
-        const std::size_t pixel = static_cast<std::size_t>(j) * scene.Width + i;
-        fs::Vec3 o, d;
-        scene.Camera.Ray(i + 0.5, j + 0.5, scene.Width, scene.Height, o, d);
-        double t0, t1, depth;
-        if (!fs::ReferenceTracer::ClipToGrid(scene.Grid, o, d, &t0, &t1) || !select(o, d, t0, t1, &depth))
+        for (int i = 0; i < scene.Width; ++i)
         {
-          continue;
+          const std::size_t pixel = static_cast<std::size_t>(j) * scene.Width + i;
+          fs::Vec3 o, d;
+          scene.Camera.Ray(i + 0.5, j + 0.5, scene.Width, scene.Height, o, d);
+          double t0, t1, depth;
+          if (!fs::ReferenceTracer::ClipToGrid(scene.Grid, o, d, &t0, &t1) ||
+            !select(o, d, t0, t1, &depth))
+          {
+            continue;
+          }
+          ++selected;
+          const float* c = &frame.Color[4 * pixel];
+          right += std::abs(c[0] - expected[0]) < 1e-5 && std::abs(c[1] - expected[1]) < 1e-5 &&
+            std::abs(c[2] - expected[2]) < 1e-5 && std::abs(c[3] - expected[3]) < 1e-5 &&
+            std::abs(distances[pixel] - depth) < 0.02 * scene.Voxel();
         }
-        ++selected;
-        const float* c = &frame.Color[4 * pixel];
-        right += std::abs(c[0] - expected[0]) < 1e-5 && std::abs(c[1] - expected[1]) < 1e-5 &&
-          std::abs(c[2] - expected[2]) < 1e-5 && std::abs(c[3] - expected[3]) < 1e-5 &&
-          std::abs(distances[pixel] - depth) < 0.02 * scene.Voxel();
       }
-    }
-    std::cout << what << ": " << right << " of " << selected << " pixels right" << std::endl;
-    EXPECT_GT(selected, 4000) << what;
-    EXPECT_GE(right, 0.998 * selected) << what;
-  };
+      std::cout << what << ": " << right << " of " << selected << " pixels right" << std::endl;
+      EXPECT_GT(selected, 4000) << what;
+      EXPECT_GE(right, 0.998 * selected) << what;
+    };
   double mixed[4] = { 0.4, 0.0, 0.6, 1.0 };
   check("translucent red in front of opaque blue", mixed,
     [&](const fs::Vec3& o, const fs::Vec3& d, double t0, double t1, double* depth) {
@@ -404,7 +424,8 @@ TEST(FiberRayCaster, TranslucentPolygonsCompositeFrontToBack)
       const double tInner = fibertest::PrismHit(innerPolygon, true, o, d, t0, t1).T;
       const double tInnerExit = fibertest::PrismHit(innerPolygon, true, o, d, tInner + 1e-9, t1).T;
       *depth = tInner;
-      return std::isfinite(tInner) && tOuter < tInner - 0.1 * scene.Voxel() && !(tInnerExit - tInner < longChord);
+      return std::isfinite(tInner) && tOuter < tInner - 0.1 * scene.Voxel() &&
+        !(tInnerExit - tInner < longChord);
     });
 
   // One translucent square alone, fine segments: a ray through two of its walls shows both
@@ -434,7 +455,8 @@ TEST(FiberRayCaster, NoDataIsNeverCrossed)
   CasterScene scene(image, 160, 160);
   scene.SetSinglePolygon({ -0.5, -0.5, 0.5, -0.5, 0.5, 0.5, -0.5, 0.5 });
   const Caster::Image frame = scene.Render();
-  const DepthErrors e = CompareDepths(scene.Distances(frame), scene.TracerReference(0.02), scene.Voxel());
+  const DepthErrors e =
+    CompareDepths(scene.Distances(frame), scene.TracerReference(0.02), scene.Voxel());
   Report("square across a no-data border vs tracer", e);
   EXPECT_GT(e.ReferenceHits, 3000u);
   EXPECT_LE(e.RmsVoxels, 2e-4);
@@ -447,7 +469,9 @@ TEST(FiberRayCaster, NoDataIsNeverCrossed)
     if (frame.Depth[pixel] < 1.0f)
     {
       fs::Vec3 world;
-      scene.Grid.IndexToWorld({ frame.HitPoint[3 * pixel], frame.HitPoint[3 * pixel + 1], frame.HitPoint[3 * pixel + 2] }, world);
+      scene.Grid.IndexToWorld(
+        { frame.HitPoint[3 * pixel], frame.HitPoint[3 * pixel + 1], frame.HitPoint[3 * pixel + 2] },
+        world);
       largestX = std::max(largestX, world[0]);
     }
   }
@@ -465,10 +489,12 @@ TEST(FiberRayCaster, GuaranteedHitsFindASliverThatFixedSegmentsMiss)
   CasterScene scene(vtkFiberTestVolume::PRISM, 48, 160, 160);
   scene.SetSinglePolygon({ 0.2, -0.6, 0.201, -0.6, 0.201, 0.6, 0.2, 0.6 });
   const std::vector<double> reference = PrismReference(scene);
-  const DepthErrors fixed = CompareDepths(scene.Distances(scene.Render()), reference, scene.Voxel());
+  const DepthErrors fixed =
+    CompareDepths(scene.Distances(scene.Render()), reference, scene.Voxel());
   Report("sliver, fixed segments 0.25", fixed);
   scene.Settings.GuaranteedHits = true;
-  const DepthErrors guaranteed = CompareDepths(scene.Distances(scene.Render()), reference, scene.Voxel());
+  const DepthErrors guaranteed =
+    CompareDepths(scene.Distances(scene.Render()), reference, scene.Voxel());
   Report("sliver, guaranteed", guaranteed);
   EXPECT_GT(guaranteed.ReferenceHits, 2000u);
   EXPECT_GT(fixed.MissedFraction, 0.2);
@@ -482,10 +508,12 @@ TEST(FiberRayCaster, MarschnerLobbGuaranteedFindsWhatFixedSegmentsMiss)
   scene.MakeOpaque();
   scene.Settings.SegmentSize = 1.0;
   const std::vector<double> reference = scene.TracerReference(0.02);
-  const DepthErrors fixed = CompareDepths(scene.Distances(scene.Render()), reference, scene.Voxel());
+  const DepthErrors fixed =
+    CompareDepths(scene.Distances(scene.Render()), reference, scene.Voxel());
   Report("Marschner-Lobb 40^3, fixed segments 1 voxel", fixed);
   scene.Settings.GuaranteedHits = true;
-  const DepthErrors guaranteed = CompareDepths(scene.Distances(scene.Render()), reference, scene.Voxel());
+  const DepthErrors guaranteed =
+    CompareDepths(scene.Distances(scene.Render()), reference, scene.Voxel());
   Report("Marschner-Lobb 40^3, guaranteed", guaranteed);
   EXPECT_GT(guaranteed.ReferenceHits, 2500u);
   EXPECT_GT(fixed.MissedFraction, 0.1);
@@ -498,7 +526,8 @@ TEST(FiberRayCaster, PlateauExactlyOnAPolygonEdge)
   // f1 = min(x, 0.2): every sample of the plateau x >= 0.2 has d = 0 for the polygon's right
   // edge; the sign rule must put it on one side consistently (no speckle), as the tracer.
   auto image = fibertest::SampledBox(
-    40, [](double x, double, double) { return std::min(x, 0.2); }, [](double, double y, double) { return y; });
+    40, [](double x, double, double) { return std::min(x, 0.2); },
+    [](double, double y, double) { return y; });
   CasterScene scene(image, 160, 160);
   scene.SetSinglePolygon({ -0.5, -0.5, 0.2, -0.5, 0.2, 0.5, -0.5, 0.5 });
   const std::vector<double> reference = scene.TracerReference(0.02);
@@ -532,7 +561,8 @@ TEST(FiberRayCaster, DataOnABoundaryOverARegionAreDrawnAtABoundedCost)
     bool Closed;
   };
   const Case cases[] = { { "open polyline on the data", { -0.5, 0.7, 0.5, 0.7 }, false },
-    { "closed polygon with an edge on the data", { -0.5, 0.7, 0.5, 0.7, 0.5, 0.9, -0.5, 0.9 }, true } };
+    { "closed polygon with an edge on the data", { -0.5, 0.7, 0.5, 0.7, 0.5, 0.9, -0.5, 0.9 },
+      true } };
   for (const Case& c : cases)
   {
     scene.SetSinglePolygon(c.Vertices, c.Closed);
@@ -541,8 +571,9 @@ TEST(FiberRayCaster, DataOnABoundaryOverARegionAreDrawnAtABoundedCost)
     const Caster::Image fixed = scene.Render();
     scene.Settings.GuaranteedHits = true;
     const Caster::Image guaranteed = scene.Render();
-    std::cout << c.Name << ": fixed " << fixed.Samples << " samples, guaranteed " << guaranteed.Samples
-              << " samples, " << guaranteed.RaysAlongBoundaries << " rays along the boundary" << std::endl;
+    std::cout << c.Name << ": fixed " << fixed.Samples << " samples, guaranteed "
+              << guaranteed.Samples << " samples, " << guaranteed.RaysAlongBoundaries
+              << " rays along the boundary" << std::endl;
     EXPECT_LE(guaranteed.Samples, 8 * fixed.Samples + 64 * 64 * 400) << c.Name;
     // The opaque overlap ends its rays at once; the closed polygon's rays run along the edge.
     EXPECT_EQ(guaranteed.RaysAlongBoundaries > 0, c.Closed) << c.Name;
@@ -624,7 +655,8 @@ TEST(FiberRayCaster, RaysThroughVerticesAndAlongTheWalls)
   scene.Camera.ViewUp = { 0.0, 1.0, 0.0 };
   scene.Camera.ViewAngle = 20.0;
   reference = PrismReference(scene);
-  const DepthErrors grazing = CompareDepths(scene.Distances(scene.Render()), reference, scene.Voxel());
+  const DepthErrors grazing =
+    CompareDepths(scene.Distances(scene.Render()), reference, scene.Voxel());
   Report("square prism seen along its walls (grazing)", grazing);
   EXPECT_GT(grazing.ReferenceHits, 1000u);
   EXPECT_LE(grazing.RmsVoxels, 0.01);
@@ -645,7 +677,8 @@ TEST(FiberRayCaster, SegmentSizeExtremesAndTheSmallestVolume)
   EXPECT_LE(fine.RmsVoxels, 2e-4);
   EXPECT_LE(fine.MissedFraction + fine.FalseFraction, 0.002);
   scene.Settings.SegmentSize = 16.0;
-  const DepthErrors coarse = CompareDepths(scene.Distances(scene.Render()), reference, scene.Voxel());
+  const DepthErrors coarse =
+    CompareDepths(scene.Distances(scene.Render()), reference, scene.Voxel());
   Report("segment 16 voxels", coarse);
   EXPECT_LE(coarse.FalseFraction, 0.002);
   EXPECT_LE(coarse.RmsVoxels, 0.05);
@@ -654,7 +687,8 @@ TEST(FiberRayCaster, SegmentSizeExtremesAndTheSmallestVolume)
   CasterScene tiny(vtkFiberTestVolume::PRISM, 2, 96, 96);
   tiny.SetSinglePolygon({ -0.5, -0.4, 0.6, -0.3, 0.1, 0.7 });
   tiny.Settings.SegmentSize = 0.002;
-  const DepthErrors one = CompareDepths(tiny.Distances(tiny.Render()), PrismReference(tiny), 2.0 / 47);
+  const DepthErrors one =
+    CompareDepths(tiny.Distances(tiny.Render()), PrismReference(tiny), 2.0 / 47);
   Report("2x2x2 volume vs closed form (in 1/47 of the box)", one);
   EXPECT_GT(one.ReferenceHits, 2000u);
   EXPECT_LE(one.RmsVoxels, 2e-3);
@@ -675,7 +709,8 @@ TEST(FiberRayCaster, TenThousandVertexPolygonUsesTheDistanceField)
   }
   scene.SetSinglePolygon(circle);
   EXPECT_FALSE(scene.ExactFits);
-  const DepthErrors e = CompareDepths(scene.Distances(scene.Render()), PrismReference(scene), scene.Voxel());
+  const DepthErrors e =
+    CompareDepths(scene.Distances(scene.Render()), PrismReference(scene), scene.Voxel());
   Report("10000-vertex circle vs closed form (distance field only)", e);
   EXPECT_GT(e.ReferenceHits, 6000u);
   EXPECT_LE(e.RmsVoxels, 0.05);
@@ -741,9 +776,10 @@ TEST(FiberRayCaster, SkippingEmptySpaceDoesNotChangeTheFrame)
     scene.Settings.SkipEmptySpace = false;
     const Caster::Image marching = scene.Render();
     const FrameDifference d = Difference(scene, skipping, marching);
-    std::cout << (guaranteed ? "guaranteed" : "fixed") << ": skipping " << skipping.Samples << " samples, without "
-              << marching.Samples << "; " << d.DifferentPixels << " pixels differ in coverage, " << d.BitIdentical
-              << " of " << d.BothHit << " bit-identical, largest depth difference " << d.MaximumVoxels << " voxel"
+    std::cout << (guaranteed ? "guaranteed" : "fixed") << ": skipping " << skipping.Samples
+              << " samples, without " << marching.Samples << "; " << d.DifferentPixels
+              << " pixels differ in coverage, " << d.BitIdentical << " of " << d.BothHit
+              << " bit-identical, largest depth difference " << d.MaximumVoxels << " voxel"
               << std::endl;
     EXPECT_GT(d.BothHit, 3000u);
     EXPECT_LE(d.DifferentPixels, d.BothHit / 1000);
@@ -763,11 +799,18 @@ TEST(FiberRayCaster, LeapingOverDeadMacrocellsKeepsTheFrame)
     scene.Settings.LeapOverEmptySpace = false;
     const Caster::Image stepping = scene.Render();
     scene.Settings.LeapOverEmptySpace = true;
-    std::cout << name << ": " << HitCount(stepping) << " pixels hit, " << stepping.Samples << " samples" << std::endl;
+    std::cout << name << ": " << HitCount(stepping) << " pixels hit, " << stepping.Samples
+              << " samples" << std::endl;
     EXPECT_GT(HitCount(stepping), 300u) << name;
     EXPECT_EQ(leaping.Samples, stepping.Samples) << name;
-    EXPECT_EQ(0, std::memcmp(leaping.Color.data(), stepping.Color.data(), stepping.Color.size() * sizeof(float))) << name;
-    EXPECT_EQ(0, std::memcmp(leaping.Depth.data(), stepping.Depth.data(), stepping.Depth.size() * sizeof(float))) << name;
+    EXPECT_EQ(0,
+      std::memcmp(
+        leaping.Color.data(), stepping.Color.data(), stepping.Color.size() * sizeof(float)))
+      << name;
+    EXPECT_EQ(0,
+      std::memcmp(
+        leaping.Depth.data(), stepping.Depth.data(), stepping.Depth.size() * sizeof(float)))
+      << name;
   };
   CasterScene orbital(vtkFiberTestVolume::MOLECULAR_ORBITAL, 64, 160, 160);
   expectSameFrame(orbital, "Molecular Orbital, macrocell 8");
@@ -819,7 +862,8 @@ TEST(FiberRayCaster, HitRegionIsTheSmallestRectangleOfTheHits)
     EXPECT_EQ(lo[1], image.HitRegion[1]) << "stride " << stride;
     EXPECT_EQ(hi[0] - lo[0], image.HitRegion[2]) << "stride " << stride;
     EXPECT_EQ(hi[1] - lo[1], image.HitRegion[3]) << "stride " << stride;
-    EXPECT_LT(image.HitRegion[2] * image.HitRegion[3], image.Width * image.Height) << "stride " << stride;
+    EXPECT_LT(image.HitRegion[2] * image.HitRegion[3], image.Width * image.Height)
+      << "stride " << stride;
   }
   scene.SetSinglePolygon({ 5, 5, 6, 5, 6, 6, 5, 6 }); // matches nothing
   const Caster::Image empty = scene.Render();
@@ -828,20 +872,30 @@ TEST(FiberRayCaster, HitRegionIsTheSmallestRectangleOfTheHits)
 
 /// Renders the scene with and without skipping inside the live macrocells (subcells and
 /// distance jumps, fixed steps): the frames must be the same bits, with fewer samples.
-void ExpectSkippingWithinMacrocellsKeepsTheFrame(CasterScene& scene, const std::string& name, double maximumRatio)
+void ExpectSkippingWithinMacrocellsKeepsTheFrame(
+  CasterScene& scene, const std::string& name, double maximumRatio)
 {
   scene.Settings.SkipWithinMacrocells = true;
   const Caster::Image skipping = scene.Render();
   scene.Settings.SkipWithinMacrocells = false;
   const Caster::Image plain = scene.Render();
   scene.Settings.SkipWithinMacrocells = true;
-  std::cout << name << ": " << skipping.Samples << " samples, " << plain.Samples << " without skipping inside "
+  std::cout << name << ": " << skipping.Samples << " samples, " << plain.Samples
+            << " without skipping inside "
             << "macrocells; " << HitCount(plain) << " pixels hit" << std::endl;
   EXPECT_GT(HitCount(plain), 500u) << name;
-  EXPECT_LE(static_cast<double>(skipping.Samples), maximumRatio * static_cast<double>(plain.Samples)) << name;
-  EXPECT_EQ(0, std::memcmp(skipping.Color.data(), plain.Color.data(), plain.Color.size() * sizeof(float))) << name;
-  EXPECT_EQ(0, std::memcmp(skipping.Depth.data(), plain.Depth.data(), plain.Depth.size() * sizeof(float))) << name;
-  EXPECT_EQ(0, std::memcmp(skipping.HitPoint.data(), plain.HitPoint.data(), plain.HitPoint.size() * sizeof(float)))
+  EXPECT_LE(
+    static_cast<double>(skipping.Samples), maximumRatio * static_cast<double>(plain.Samples))
+    << name;
+  EXPECT_EQ(
+    0, std::memcmp(skipping.Color.data(), plain.Color.data(), plain.Color.size() * sizeof(float)))
+    << name;
+  EXPECT_EQ(
+    0, std::memcmp(skipping.Depth.data(), plain.Depth.data(), plain.Depth.size() * sizeof(float)))
+    << name;
+  EXPECT_EQ(0,
+    std::memcmp(
+      skipping.HitPoint.data(), plain.HitPoint.data(), plain.HitPoint.size() * sizeof(float)))
     << name;
 }
 
@@ -856,7 +910,8 @@ TEST(FiberRayCaster, SkippingWithinMacrocellsKeepsTheFrame)
   {
     scene.MacrocellSize = size;
     scene.Prepare();
-    ExpectSkippingWithinMacrocellsKeepsTheFrame(scene, "Molecular Orbital, macrocell " + std::to_string(size), 0.8);
+    ExpectSkippingWithinMacrocellsKeepsTheFrame(
+      scene, "Molecular Orbital, macrocell " + std::to_string(size), 0.8);
   }
   scene.MacrocellSize = 8;
   scene.Settings.Filter = Caster::Interpolation::CubicBSpline; // subcells with a halo
@@ -879,7 +934,8 @@ TEST(FiberRayCaster, SkippingWithinMacrocellsKeepsOpenPolylinesAndNoData)
   // skipped no-data sample would join brackets across the no-data border (a false wall
   // there): both keep their samples.
   CasterScene prism(vtkFiberTestVolume::PRISM, 48, 160, 160);
-  prism.SetSinglePolygon({ -0.6, -0.5, 0.6, -0.5, 0.2, 0.0, 0.6, 0.5, -0.6, 0.5 }, /*closed=*/false);
+  prism.SetSinglePolygon(
+    { -0.6, -0.5, 0.6, -0.5, 0.2, 0.0, 0.6, 0.5, -0.6, 0.5 }, /*closed=*/false);
   ExpectSkippingWithinMacrocellsKeepsTheFrame(prism, "Prism, open arrow", 0.95);
   CasterScene orbital(vtkFiberTestVolume::MOLECULAR_ORBITAL, 48, 160, 160);
   for (int p = 0; p < orbital.Polygons->GetNumberOfPolygons(); ++p)
@@ -900,7 +956,10 @@ TEST(FiberRayCaster, SkippingWithinMacrocellsKeepsOpenPolylinesAndNoData)
   // f1 steps from -0.5 to 0.5 across a no-data plane x = 0: the speed bound, blind to the
   // step, would let a distance jump cross it from far inside to far outside.
   auto step = fibertest::SampledBox(
-    41, [](double x, double, double) { return std::abs(x) < 1e-9 ? std::nan("") : (x < 0 ? -0.5 : 0.5) + 0.05 * x; },
+    41,
+    [](double x, double, double) {
+      return std::abs(x) < 1e-9 ? std::nan("") : (x < 0 ? -0.5 : 0.5) + 0.05 * x;
+    },
     [](double, double y, double) { return y; });
   CasterScene stepScene(step, 160, 160);
   stepScene.SetSinglePolygon({ -0.7, -0.5, 0.0, -0.5, 0.0, 0.5, -0.7, 0.5 });
@@ -918,10 +977,16 @@ TEST(FiberRayCaster, OneAndTwoThreadsGiveIdenticalFrames)
   }
   EXPECT_GT(HitCount(frames[0]), 1500u);
   EXPECT_EQ(frames[0].Samples, frames[1].Samples);
-  EXPECT_EQ(0, std::memcmp(frames[0].Color.data(), frames[1].Color.data(), frames[0].Color.size() * sizeof(float)));
-  EXPECT_EQ(0, std::memcmp(frames[0].Depth.data(), frames[1].Depth.data(), frames[0].Depth.size() * sizeof(float)));
+  EXPECT_EQ(0,
+    std::memcmp(
+      frames[0].Color.data(), frames[1].Color.data(), frames[0].Color.size() * sizeof(float)));
+  EXPECT_EQ(0,
+    std::memcmp(
+      frames[0].Depth.data(), frames[1].Depth.data(), frames[0].Depth.size() * sizeof(float)));
   // NaN != NaN: compare the hit points bit for bit as well.
-  EXPECT_EQ(0, std::memcmp(frames[0].HitPoint.data(), frames[1].HitPoint.data(), frames[0].HitPoint.size() * sizeof(float)));
+  EXPECT_EQ(0,
+    std::memcmp(frames[0].HitPoint.data(), frames[1].HitPoint.data(),
+      frames[0].HitPoint.size() * sizeof(float)));
 }
 
 TEST(FiberRayCaster, PixelStrideReplicatesEveryNthPixel)
@@ -938,7 +1003,8 @@ TEST(FiberRayCaster, PixelStrideReplicatesEveryNthPixel)
     {
       const std::size_t pixel = static_cast<std::size_t>(j) * scene.Width + i;
       const std::size_t traced = static_cast<std::size_t>(j - j % 3) * scene.Width + (i - i % 3);
-      mismatches += std::memcmp(&coarse.Color[4 * pixel], &full.Color[4 * traced], 4 * sizeof(float)) != 0 ||
+      mismatches +=
+        std::memcmp(&coarse.Color[4 * pixel], &full.Color[4 * traced], 4 * sizeof(float)) != 0 ||
         coarse.Depth[pixel] != full.Depth[traced];
     }
   }
@@ -982,7 +1048,8 @@ TEST(FiberRayCaster, OpaqueGeometryDepthStopsTheRays)
     }
     wrong += blocked.Depth[pixel] < 1.0f && blocked.Depth[pixel] > plane + 1e-6f;
   }
-  std::cout << kept << " hits in front of the plane, " << behind << " behind, " << wrong << " wrong" << std::endl;
+  std::cout << kept << " hits in front of the plane, " << behind << " behind, " << wrong << " wrong"
+            << std::endl;
   EXPECT_GT(kept, 700u);
   EXPECT_GT(behind, 700u);
   EXPECT_EQ(wrong, 0u);
@@ -1017,8 +1084,8 @@ TEST(FiberRayMarch, FloorIsStdFloor)
 {
   // The march's float Floor (no library call) gives std::floor's value: integers, halves,
   // values just off integers, tiny and huge magnitudes, infinities and NaN.
-  std::vector<float> values = { 0.0f, -0.0f, 0.5f, -0.5f, 1.0f, -1.0f, 1e-30f, -1e-30f, 2.999999f, -2.000001f,
-    8388607.5f, -8388607.5f, 8388608.0f, -8388608.0f, 16777217.0f, -3e9f, 3e38f,
+  std::vector<float> values = { 0.0f, -0.0f, 0.5f, -0.5f, 1.0f, -1.0f, 1e-30f, -1e-30f, 2.999999f,
+    -2.000001f, 8388607.5f, -8388607.5f, 8388608.0f, -8388608.0f, 16777217.0f, -3e9f, 3e38f,
     std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity() };
   for (int i = -2000; i <= 2000; ++i)
   {

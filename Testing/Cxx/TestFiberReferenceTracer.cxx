@@ -60,12 +60,13 @@ struct Scene
   }
 };
 
-const std::vector<Point2> Arrow = { { -0.6, -0.5 }, { 0.6, -0.5 }, { 0.2, 0.0 }, { 0.6, 0.5 }, { -0.6, 0.5 } };
+const std::vector<Point2> Arrow = { { -0.6, -0.5 }, { 0.6, -0.5 }, { 0.2, 0.0 }, { 0.6, 0.5 },
+  { -0.6, 0.5 } };
 
 /// Compares a trace with a closed form per pixel; returns the number of disagreeing pixels.
 template <typename ClosedForm>
-int Compare(const Scene& scene, const fs::TraceResult& result, ClosedForm closedForm, double tolerance,
-  double* worst, int* hits, bool (*keep)(const Vec3&) = nullptr)
+int Compare(const Scene& scene, const fs::TraceResult& result, ClosedForm closedForm,
+  double tolerance, double* worst, int* hits, bool (*keep)(const Vec3&) = nullptr)
 {
   int disagree = 0;
   *worst = 0.0;
@@ -130,8 +131,11 @@ TEST(ReferenceTracer, PrismAnalyticMatchesClosedForm)
   const fs::TraceResult result = scene.Tracer.Trace(field, scene.Grid);
   double worst;
   int hits;
-  const int disagree = Compare(scene, result,
-    [&](const Vec3& o, const Vec3& d, double t0, double t1) { return PrismHit(scene.Polygon, true, o, d, t0, t1).T; },
+  const int disagree = Compare(
+    scene, result,
+    [&](const Vec3& o, const Vec3& d, double t0, double t1) {
+      return PrismHit(scene.Polygon, true, o, d, t0, t1).T;
+    },
     1e-9, &worst, &hits);
   EXPECT_GT(hits, 500);
   EXPECT_LE(disagree, 2) << "worst " << worst; // a grazing double crossing inside one step
@@ -171,8 +175,11 @@ TEST(ReferenceTracer, PrismParallelCameraAndOpenPolyline)
   const fs::TraceResult result = scene.Tracer.Trace(field, scene.Grid);
   double worst;
   int hits;
-  const int disagree = Compare(scene, result,
-    [&](const Vec3& o, const Vec3& d, double t0, double t1) { return PrismHit(scene.Polygon, false, o, d, t0, t1).T; },
+  const int disagree = Compare(
+    scene, result,
+    [&](const Vec3& o, const Vec3& d, double t0, double t1) {
+      return PrismHit(scene.Polygon, false, o, d, t0, t1).T;
+    },
     1e-9, &worst, &hits);
   EXPECT_GT(hits, 500);
   EXPECT_LE(disagree, 2) << "worst " << worst;
@@ -192,8 +199,10 @@ TEST(ReferenceTracer, PrismSampledTrilinearAndBSplineMatchClosedForm)
   };
   double worst;
   int hits;
-  const fs::ImageSampler linear(image, image->GetPointData()->GetArray("f1"), image->GetPointData()->GetArray("f2"));
-  EXPECT_LE(Compare(scene, scene.Tracer.Trace(linear, scene.Grid), closedForm, 1e-9, &worst, &hits), 2);
+  const fs::ImageSampler linear(
+    image, image->GetPointData()->GetArray("f1"), image->GetPointData()->GetArray("f2"));
+  EXPECT_LE(
+    Compare(scene, scene.Tracer.Trace(linear, scene.Grid), closedForm, 1e-9, &worst, &hits), 2);
   EXPECT_GT(hits, 500);
 
   // A cubic B-spline reproduces linear functions wherever its 4^3 support is inside the
@@ -215,8 +224,11 @@ TEST(ReferenceTracer, RevolutionAnalyticMatchesClosedForm)
   const fs::TraceResult result = scene.Tracer.Trace(field, scene.Grid);
   double worst;
   int hits;
-  const int disagree = Compare(scene, result,
-    [&](const Vec3& o, const Vec3& d, double t0, double t1) { return RevolutionHit(scene.Polygon, o, d, t0, t1); },
+  const int disagree = Compare(
+    scene, result,
+    [&](const Vec3& o, const Vec3& d, double t0, double t1) {
+      return RevolutionHit(scene.Polygon, o, d, t0, t1);
+    },
     1e-8, &worst, &hits);
   EXPECT_GT(hits, 500);
   EXPECT_LE(disagree, 2) << "worst " << worst;

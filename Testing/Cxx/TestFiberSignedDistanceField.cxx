@@ -43,7 +43,8 @@ struct Fixture
   double MaxErrorAgainstExact(int p) const
   {
     const int r = this->Field->GetResolution();
-    const auto map = fibersurfaces::FiberRangeMap::FromDataRange(this->Field->GetRange1(), this->Field->GetRange2());
+    const auto map = fibersurfaces::FiberRangeMap::FromDataRange(
+      this->Field->GetRange1(), this->Field->GetRange2());
     std::vector<Point2> verts;
     for (const Point2& v : this->Polygons->GetCleanVertices(p))
     {
@@ -57,7 +58,8 @@ struct Fixture
       {
         // The same float texel centre the builder uses.
         const Point2 u = { (i + 0.5f) / r, (j + 0.5f) / r };
-        const double exact = std::max(-2.0, std::min(2.0, fibersurfaces::SignedDistance(verts, closed, u)));
+        const double exact =
+          std::max(-2.0, std::min(2.0, fibersurfaces::SignedDistance(verts, closed, u)));
         worst = std::max(worst, std::abs(exact - this->Texel(p, i, j)));
       }
     }
@@ -74,7 +76,7 @@ TEST(SignedDistanceField, HandComputedValuesOnASquare)
   ASSERT_EQ(f.Field->Update(), 1);
   EXPECT_NEAR(f.Texel(p, 1, 1), -0.125, 1e-7); // (0.375, 0.375): 0.125 inside from two edges
   EXPECT_NEAR(f.Texel(p, 2, 1), -0.125, 1e-7);
-  EXPECT_NEAR(f.Texel(p, 0, 1), 0.125, 1e-7);  // (0.125, 0.375): left of the left edge
+  EXPECT_NEAR(f.Texel(p, 0, 1), 0.125, 1e-7); // (0.125, 0.375): left of the left edge
   EXPECT_NEAR(f.Texel(p, 0, 0), std::hypot(0.125, 0.125), 1e-7); // diagonal to the corner
   EXPECT_NEAR(f.Texel(p, 3, 3), std::hypot(0.125, 0.125), 1e-7);
   EXPECT_TRUE(f.Field->GetPolygonValid(p));
@@ -126,7 +128,8 @@ TEST(SignedDistanceField, PolygonPartlyAndFarOutsideTheRange)
   EXPECT_LT(f.MaxErrorAgainstExact(half), 2e-6);
   EXPECT_LT(f.MaxErrorAgainstExact(far), 2e-6);
   EXPECT_FALSE(f.Field->GetPolygonValid(tooFar));
-  EXPECT_TRUE(f.Messages->WarningContains("polygon 3 is ignored: a vertex lies more than 1e9 range widths"));
+  EXPECT_TRUE(
+    f.Messages->WarningContains("polygon 3 is ignored: a vertex lies more than 1e9 range widths"));
   // The whole range is deep inside the huge square: clamped at -MaximumDistance everywhere.
   for (int t = 0; t < 64 * 64; ++t)
   {
@@ -211,5 +214,6 @@ TEST(SignedDistanceField, BilinearSampleMatchesTexelsAndClampsAtBorders)
   int dims[3];
   image->GetDimensions(dims);
   EXPECT_EQ(dims[0], 4);
-  EXPECT_EQ(image->GetPointData()->GetArray("SignedDistance")->GetComponent(1 * 4 + 2, 0), f.Texel(p, 2, 1));
+  EXPECT_EQ(image->GetPointData()->GetArray("SignedDistance")->GetComponent(1 * 4 + 2, 0),
+    f.Texel(p, 2, 1));
 }

@@ -129,7 +129,8 @@ struct EditorScene
   double UnitsPerPixel(int c)
   {
     vtkAxis* axis = this->Axis(c);
-    return (axis->GetMaximum() - axis->GetMinimum()) / (axis->GetPoint2()[c] - axis->GetPoint1()[c]);
+    return (axis->GetMaximum() - axis->GetMinimum()) /
+      (axis->GetPoint2()[c] - axis->GetPoint1()[c]);
   }
   vtkAxis* Axis(int c) { return this->Chart->GetAxis(c == 0 ? vtkAxis::BOTTOM : vtkAxis::LEFT); }
   /// The nearest whole pixel of data point (v1, v2).
@@ -144,7 +145,8 @@ struct EditorScene
     return axis->GetMinimum() + (screen - axis->GetPoint1()[c]) * this->UnitsPerPixel(c);
   }
 
-  void Send(unsigned long event, int x, int y, bool ctrl = false, bool shift = false, int repeat = 0)
+  void Send(
+    unsigned long event, int x, int y, bool ctrl = false, bool shift = false, int repeat = 0)
   {
     this->Interactor->SetEventInformation(x, y, ctrl ? 1 : 0, shift ? 1 : 0, 0, repeat, nullptr);
     this->Interactor->InvokeEvent(event);
@@ -154,7 +156,8 @@ struct EditorScene
     this->Send(vtkCommand::LeftButtonPressEvent, x0, y0, false, shift);
     for (int s = 1; s <= steps; ++s)
     {
-      this->Send(vtkCommand::MouseMoveEvent, x0 + (x1 - x0) * s / steps, y0 + (y1 - y0) * s / steps, false, shift);
+      this->Send(vtkCommand::MouseMoveEvent, x0 + (x1 - x0) * s / steps, y0 + (y1 - y0) * s / steps,
+        false, shift);
     }
     this->Send(vtkCommand::LeftButtonReleaseEvent, x1, y1, false, shift);
     this->Render();
@@ -179,7 +182,8 @@ struct EditorScene
   }
   void Wheel(int x, int y, bool forward, bool ctrl = false)
   {
-    this->Send(forward ? vtkCommand::MouseWheelForwardEvent : vtkCommand::MouseWheelBackwardEvent, x, y, ctrl);
+    this->Send(forward ? vtkCommand::MouseWheelForwardEvent : vtkCommand::MouseWheelBackwardEvent,
+      x, y, ctrl);
     this->Render();
   }
   void Vertex(int p, int v, double xy[2]) { this->Editor->GetPolygons()->GetVertex(p, v, xy); }
@@ -392,7 +396,7 @@ TEST(FiberPolygonEditor, WheelZoomsAboutTheCursorAndDragsFollowTheZoom)
   const int cx = 150, cy = 250; // somewhere inside the plot, off centre
   const double before[2] = { scene.ToData(0, cx), scene.ToData(1, cy) };
   const double upp[2] = { scene.UnitsPerPixel(0), scene.UnitsPerPixel(1) };
-  scene.Wheel(cx, cy, true); // one notch in: ZoomStep 1.25
+  scene.Wheel(cx, cy, true);                         // one notch in: ZoomStep 1.25
   EXPECT_NEAR(scene.ToData(0, cx), before[0], 1e-9); // the point under the cursor stays
   EXPECT_NEAR(scene.ToData(1, cy), before[1], 1e-9);
   EXPECT_NEAR(scene.UnitsPerPixel(0), upp[0] / 1.25, 1e-12);
@@ -444,7 +448,7 @@ TEST(FiberPolygonEditor, ScaleAboutTheCentroidByCtrlWheelAndKeys)
   int x, y;
   scene.Pixel(c[0], c[1], x, y); // inside the triangle
   const double lo = scene.Axis(0)->GetMinimum();
-  scene.Wheel(x, y, true, /*ctrl=*/true); // grow by ScaleStep 1.1
+  scene.Wheel(x, y, true, /*ctrl=*/true);            // grow by ScaleStep 1.1
   EXPECT_DOUBLE_EQ(scene.Axis(0)->GetMinimum(), lo); // no zoom
   for (int v = 0; v < 3; ++v)
   {
@@ -645,7 +649,8 @@ TEST(FiberPolygonEditor, LogAxisPlacesDecadesEvenlyAndResamplesTheHistogram)
   int x, y;
   scene.Pixel(1.0, 0.2, x, y); // the y pixel of the box's bottom edge
   x = static_cast<int>(std::lround(s10[0]));
-  const double duPerPixel = (axis->GetMaximum() - axis->GetMinimum()) / (axis->GetPoint2()[0] - axis->GetPoint1()[0]);
+  const double duPerPixel =
+    (axis->GetMaximum() - axis->GetMinimum()) / (axis->GetPoint2()[0] - axis->GetPoint1()[0]);
   const double startScene = s10[0];
   scene.Drag(x, y, x + 25, y);
   double v[2];
@@ -673,7 +678,8 @@ TEST(FiberPolygonEditor, LogAxisPlacesDecadesEvenlyAndResamplesTheHistogram)
     const double value = std::pow(10.0, drawn->GetOrigin()[0] + (i + 0.5) * drawn->GetSpacing()[0]);
     const int bin = std::min(63, static_cast<int>((value - 1.0) / width));
     const double expected = std::log10(1.0 + counts->GetTuple1(3 * 64 + bin)); // row j = 3
-    ASSERT_NEAR(drawn->GetPointData()->GetScalars()->GetTuple1(3 * dims[0] + i), expected, 1e-12) << "column " << i;
+    ASSERT_NEAR(drawn->GetPointData()->GetScalars()->GetTuple1(3 * dims[0] + i), expected, 1e-12)
+      << "column " << i;
   }
   scene.SavePNG(std::string(FIBERSURFACES_TEMPORARY_DIR) + "/EditorLogAxis-rendered.png");
   // A range that includes 0 cannot be logarithmic: a warning, the axis stays linear.
@@ -763,7 +769,8 @@ TEST(FiberPolygonEditor, ClosedPolygonsAreTintedOpenOnesAreNot)
   auto expectBlend = [&](const std::array<double, 3>& got, double a) {
     for (int c = 0; c < 3; ++c)
     {
-      EXPECT_NEAR(got[c], (1.0 - a) * histogram[c] + a * 255.0 * Orange[c], 2.5) << "channel " << c << ", alpha " << a;
+      EXPECT_NEAR(got[c], (1.0 - a) * histogram[c] + a * 255.0 * Orange[c], 2.5)
+        << "channel " << c << ", alpha " << a;
     }
   };
   expectBlend(tinted, 0.25);
@@ -797,8 +804,8 @@ void ShowSelectedScene(EditorScene& scene)
 {
   scene.Volume->SetPresetToRevolution();
   scene.Histogram->Update();
-  const std::vector<double> triplets = { 0, 0.25, -0.7, 0, 0.6, -0.7, 0, 0.8, 0.1, 0, 0.35, 0.7,
-    1, 0.9, 0.3, 1, 1.3, 0.4, 1, 1.1, 0.8 };
+  const std::vector<double> triplets = { 0, 0.25, -0.7, 0, 0.6, -0.7, 0, 0.8, 0.1, 0, 0.35, 0.7, 1,
+    0.9, 0.3, 1, 1.3, 0.4, 1, 1.1, 0.8 };
   const std::vector<double> colors = { 0.25, 0.55, 0.9, 1.0, 0.95, 0.45, 0.1, 1.0 };
   ASSERT_TRUE(scene.Editor->SetFromFiberPolygonProperties(triplets, colors, { 1, 1 }));
   scene.Chart->SetHistogram(scene.Histogram->GetOutput());

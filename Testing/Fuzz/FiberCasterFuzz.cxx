@@ -47,7 +47,8 @@ int main(int argc, char* argv[])
     }
     else if (positional < 2)
     {
-      (positional++ == 0 ? first : last) = static_cast<std::uint32_t>(std::strtoul(argv[i], nullptr, 10));
+      (positional++ == 0 ? first : last) =
+        static_cast<std::uint32_t>(std::strtoul(argv[i], nullptr, 10));
     }
     else
     {
@@ -57,7 +58,8 @@ int main(int argc, char* argv[])
   }
   const std::vector<fiberfuzz::Mode>& modes = fiberfuzz::Modes();
   int cases = 0, crashes = 0, hangs = 0, broken = 0, closedForms = 0;
-  std::vector<int> missing(modes.size(), 0), falsePositive(modes.size(), 0), compared(modes.size(), 0);
+  std::vector<int> missing(modes.size(), 0), falsePositive(modes.size(), 0),
+    compared(modes.size(), 0);
   std::vector<double> worstMissed(modes.size(), 0.0), worstFalse(modes.size(), 0.0);
   std::vector<double> sumMissed(modes.size(), 0.0);
   for (std::uint32_t seed = first; seed <= last; ++seed)
@@ -112,7 +114,8 @@ int main(int argc, char* argv[])
     if (WIFSIGNALED(status) && WTERMSIG(status) == SIGALRM)
     {
       ++hangs;
-      std::cout << fiberfuzz::Draw(seed).Describe() << ": HANG (over " << limit << " s)" << std::endl;
+      std::cout << fiberfuzz::Draw(seed).Describe() << ": HANG (over " << limit << " s)"
+                << std::endl;
       continue;
     }
     if (WIFSIGNALED(status) || got != static_cast<ssize_t>(sizeof(summary)))
@@ -138,16 +141,18 @@ int main(int argc, char* argv[])
       sumMissed[m] += summary.Missed[m];
     }
   }
-  std::cout << "\n" << cases << " cases (seeds " << first << " to " << last << "), " << closedForms
-            << " against the closed form: " << crashes << " crashes, " << hangs << " hangs (over " << limit
-            << " s), " << broken << " with broken invariants\n\n";
-  std::cout << "| mode | compared | cases > 0.1 % missed | worst missed | mean missed | cases > 0.1 % false | worst false |\n";
+  std::cout << "\n"
+            << cases << " cases (seeds " << first << " to " << last << "), " << closedForms
+            << " against the closed form: " << crashes << " crashes, " << hangs << " hangs (over "
+            << limit << " s), " << broken << " with broken invariants\n\n";
+  std::cout << "| mode | compared | cases > 0.1 % missed | worst missed | mean missed | cases > "
+               "0.1 % false | worst false |\n";
   std::cout << "|---|---|---|---|---|---|---|\n";
   for (std::size_t m = 0; m < modes.size(); ++m)
   {
-    std::cout << "| " << modes[m].Name << " | " << compared[m] << " | " << missing[m] << " | " << worstMissed[m] << " | "
-              << (compared[m] ? sumMissed[m] / compared[m] : 0.0) << " | " << falsePositive[m] << " | " << worstFalse[m]
-              << " |\n";
+    std::cout << "| " << modes[m].Name << " | " << compared[m] << " | " << missing[m] << " | "
+              << worstMissed[m] << " | " << (compared[m] ? sumMissed[m] / compared[m] : 0.0)
+              << " | " << falsePositive[m] << " | " << worstFalse[m] << " |\n";
   }
   return crashes + hangs + broken > 0 ? 1 : 0;
 }

@@ -67,7 +67,10 @@ public:
   }
   double Uniform() { return (this->Next() >> 8) * (1.0 / 16777216.0); }
   double Uniform(double a, double b) { return a + (b - a) * this->Uniform(); }
-  int Integer(int a, int b) { return a + static_cast<int>(this->Next() % static_cast<std::uint32_t>(b - a + 1)); }
+  int Integer(int a, int b)
+  {
+    return a + static_cast<int>(this->Next() % static_cast<std::uint32_t>(b - a + 1));
+  }
   bool Chance(double p) { return this->Uniform() < p; }
 
 private:
@@ -112,7 +115,8 @@ inline const char* Name(CameraKind k)
 }
 inline const char* Name(PolygonKind k)
 {
-  const char* names[] = { "convex", "self-intersecting", "repeated", "zero-area", "1000-vertex", "open" };
+  const char* names[] = { "convex", "self-intersecting", "repeated", "zero-area", "1000-vertex",
+    "open" };
   return names[static_cast<int>(k)];
 }
 
@@ -145,15 +149,19 @@ struct Case
   /// Is the closed form the reference? Affine fields without NaN, stored exactly enough:
   /// float arrays round 1e6 + x to 1/16, so those data are no longer the affine field (the
   /// tracer, which reads the stored values, is their reference).
-  bool ClosedForm() const { return this->Field == FieldKind::Affine && (this->DoubleArrays || this->Offset == 0.0); }
+  bool ClosedForm() const
+  {
+    return this->Field == FieldKind::Affine && (this->DoubleArrays || this->Offset == 0.0);
+  }
 
   std::string Describe() const
   {
     std::ostringstream text;
-    text << "seed " << this->Seed << ": " << this->Dims[0] << "x" << this->Dims[1] << "x" << this->Dims[2]
-         << " spacing " << this->Spacing[0] << "," << this->Spacing[1] << "," << this->Spacing[2] << ", "
-         << Name(this->Field) << (this->DoubleArrays ? " double" : " float") << " offset " << this->Offset
-         << " scale " << this->Scale << ", camera " << Name(this->Camera) << ", polygons";
+    text << "seed " << this->Seed << ": " << this->Dims[0] << "x" << this->Dims[1] << "x"
+         << this->Dims[2] << " spacing " << this->Spacing[0] << "," << this->Spacing[1] << ","
+         << this->Spacing[2] << ", " << Name(this->Field)
+         << (this->DoubleArrays ? " double" : " float") << " offset " << this->Offset << " scale "
+         << this->Scale << ", camera " << Name(this->Camera) << ", polygons";
     for (const Polygon& p : this->Polygons)
     {
       text << " " << Name(p.Kind) << "(" << p.XY.size() / 2 << ")";
@@ -167,7 +175,8 @@ inline void Fields(const Case& c, const double x[3], double f[2])
 {
   for (int k = 0; k < 2; ++k)
   {
-    f[k] = c.Constant[k] + c.Jacobian[k][0] * x[0] + c.Jacobian[k][1] * x[1] + c.Jacobian[k][2] * x[2];
+    f[k] =
+      c.Constant[k] + c.Jacobian[k][0] * x[0] + c.Jacobian[k][1] * x[1] + c.Jacobian[k][2] * x[2];
   }
   if (c.Field == FieldKind::Smooth)
   {
@@ -234,7 +243,10 @@ inline Case Draw(std::uint32_t seed)
   }
   // Fields.
   const int field = r.Integer(0, 9);
-  c.Field = field < 5 ? FieldKind::Affine : field < 7 ? FieldKind::Smooth : field < 9 ? FieldKind::AffineWithNaN : FieldKind::Constant;
+  c.Field = field < 5 ? FieldKind::Affine
+    : field < 7       ? FieldKind::Smooth
+    : field < 9       ? FieldKind::AffineWithNaN
+                      : FieldKind::Constant;
   for (int k = 0; k < 2; ++k)
   {
     for (int a = 0; a < 3; ++a)
@@ -254,7 +266,8 @@ inline Case Draw(std::uint32_t seed)
   double lo[2] = { HUGE_VAL, HUGE_VAL }, hi[2] = { -HUGE_VAL, -HUGE_VAL };
   for (int corner = 0; corner < 8; ++corner)
   {
-    const double x[3] = { (corner & 1 ? 1 : -1) * half[0], (corner & 2 ? 1 : -1) * half[1], (corner & 4 ? 1 : -1) * half[2] };
+    const double x[3] = { (corner & 1 ? 1 : -1) * half[0], (corner & 2 ? 1 : -1) * half[1],
+      (corner & 4 ? 1 : -1) * half[2] };
     double f[2];
     Fields(c, x, f);
     for (int k = 0; k < 2; ++k)
@@ -360,8 +373,9 @@ inline vtkSmartPointer<vtkImageData> MakeImage(const Case& c)
   vtkSmartPointer<vtkDataArray> arrays[2];
   for (int k = 0; k < 2; ++k)
   {
-    arrays[k] = c.DoubleArrays ? vtkSmartPointer<vtkDataArray>(vtkSmartPointer<vtkDoubleArray>::New())
-                               : vtkSmartPointer<vtkDataArray>(vtkSmartPointer<vtkFloatArray>::New());
+    arrays[k] = c.DoubleArrays
+      ? vtkSmartPointer<vtkDataArray>(vtkSmartPointer<vtkDoubleArray>::New())
+      : vtkSmartPointer<vtkDataArray>(vtkSmartPointer<vtkFloatArray>::New());
     arrays[k]->SetName(k == 0 ? "f1" : "f2");
     arrays[k]->SetNumberOfTuples(image->GetNumberOfPoints());
   }
@@ -401,7 +415,8 @@ inline void PlaceCamera(const Case& c, fibersurfaces::TracerCamera& camera)
   camera.Parallel = c.Camera == CameraKind::Parallel;
   camera.ViewAngle = 30.0;
   camera.ParallelScale = 1.1 * radius;
-  camera.FocalPoint = { r.Uniform(-0.2, 0.2) * half[0], r.Uniform(-0.2, 0.2) * half[1], r.Uniform(-0.2, 0.2) * half[2] };
+  camera.FocalPoint = { r.Uniform(-0.2, 0.2) * half[0], r.Uniform(-0.2, 0.2) * half[1],
+    r.Uniform(-0.2, 0.2) * half[2] };
   double dir[3];
   double norm = 0.0;
   for (double& d : dir)
@@ -422,7 +437,8 @@ inline void PlaceCamera(const Case& c, fibersurfaces::TracerCamera& camera)
   }
   if (c.Camera == CameraKind::Inside)
   {
-    camera.FocalPoint = { camera.Position[0] - dir[0], camera.Position[1] - dir[1], camera.Position[2] - dir[2] };
+    camera.FocalPoint = { camera.Position[0] - dir[0], camera.Position[1] - dir[1],
+      camera.Position[2] - dir[2] };
   }
   if (c.Camera == CameraKind::Grazing)
   {
@@ -431,10 +447,12 @@ inline void PlaceCamera(const Case& c, fibersurfaces::TracerCamera& camera)
     camera.Position = { 3.0 * radius * std::cos(a), 3.0 * radius * std::sin(a), half[2] };
     camera.FocalPoint = { 0.0, 0.0, half[2] };
   }
-  const bool upAlongView = std::abs(camera.Position[2] - camera.FocalPoint[2]) >
-    0.95 * std::sqrt(std::pow(camera.Position[0] - camera.FocalPoint[0], 2) +
-      std::pow(camera.Position[1] - camera.FocalPoint[1], 2) + std::pow(camera.Position[2] - camera.FocalPoint[2], 2));
-  camera.ViewUp = upAlongView ? fibersurfaces::Vec3{ 0.0, 1.0, 0.0 } : fibersurfaces::Vec3{ 0.0, 0.0, 1.0 };
+  const bool upAlongView = std::abs(camera.Position[2] - camera.FocalPoint[2]) > 0.95 *
+      std::sqrt(std::pow(camera.Position[0] - camera.FocalPoint[0], 2) +
+        std::pow(camera.Position[1] - camera.FocalPoint[1], 2) +
+        std::pow(camera.Position[2] - camera.FocalPoint[2], 2));
+  camera.ViewUp =
+    upAlongView ? fibersurfaces::Vec3{ 0.0, 1.0, 0.0 } : fibersurfaces::Vec3{ 0.0, 0.0, 1.0 };
 }
 
 /// One caster mode.
@@ -447,8 +465,9 @@ struct Mode
 };
 inline const std::vector<Mode>& Modes()
 {
-  static const std::vector<Mode> modes = { { "fixed", false, true, false }, { "guaranteed", true, true, false },
-    { "fixed-sdf", false, false, false }, { "guaranteed-sdf", true, false, false }, { "bspline", false, true, true } };
+  static const std::vector<Mode> modes = { { "fixed", false, true, false },
+    { "guaranteed", true, true, false }, { "fixed-sdf", false, false, false },
+    { "guaranteed-sdf", true, false, false }, { "bspline", false, true, true } };
   return modes;
 }
 
@@ -494,7 +513,8 @@ inline Result Run(const Case& c)
   for (std::size_t p = 0; p < c.Polygons.size() && p < 4; ++p)
   {
     result.SubStepSliver = result.SubStepSliver ||
-      (c.Polygons[p].Kind == PolygonKind::ZeroArea && scene.Distance->GetPolygonValid(static_cast<int>(p)));
+      (c.Polygons[p].Kind == PolygonKind::ZeroArea &&
+        scene.Distance->GetPolygonValid(static_cast<int>(p)));
   }
 
   // The references: the closed form (affine fields; the polygons as the set cleaned them,
@@ -516,7 +536,8 @@ inline Result Run(const Case& c)
         polygons.push_back(v);
       }
       const fibersurfaces::TracerGrid grid = fibersurfaces::TracerGrid::FromImage(image);
-      reference.assign(static_cast<std::size_t>(c.Width) * c.Height, std::numeric_limits<double>::infinity());
+      reference.assign(
+        static_cast<std::size_t>(c.Width) * c.Height, std::numeric_limits<double>::infinity());
       for (int j = 0; j < c.Height; ++j)
       {
         for (int i = 0; i < c.Width; ++i)
@@ -533,15 +554,19 @@ inline Result Run(const Case& c)
           const double x[3] = { o[0], o[1], o[2] };
           Fields(c, x, fo);
           const fibersurfaces::Vec3 ro = { fo[0], fo[1], 0.0 };
-          const fibersurfaces::Vec3 rd = { c.Jacobian[0][0] * d[0] + c.Jacobian[0][1] * d[1] + c.Jacobian[0][2] * d[2],
+          const fibersurfaces::Vec3 rd = { c.Jacobian[0][0] * d[0] + c.Jacobian[0][1] * d[1] +
+              c.Jacobian[0][2] * d[2],
             c.Jacobian[1][0] * d[0] + c.Jacobian[1][1] * d[1] + c.Jacobian[1][2] * d[2], 0.0 };
           double best = std::numeric_limits<double>::infinity();
-          for (int p = 0; p < static_cast<int>(polygons.size()) && p < fibersurfaces::FiberRayCaster::MaximumNumberOfPolygons; ++p)
+          for (int p = 0; p < static_cast<int>(polygons.size()) &&
+               p < fibersurfaces::FiberRayCaster::MaximumNumberOfPolygons;
+               ++p)
           {
             const bool valid = scene.Distance->GetPolygonValid(p);
             if (valid)
             {
-              best = std::min(best, fibertest::PrismHit(polygons[p], c.Polygons[p].Closed, ro, rd, t0, t1).T);
+              best = std::min(
+                best, fibertest::PrismHit(polygons[p], c.Polygons[p].Closed, ro, rd, t0, t1).T);
             }
           }
           reference[static_cast<std::size_t>(j) * c.Width + i] = best;
@@ -552,21 +577,24 @@ inline Result Run(const Case& c)
     {
       reference = scene.TracerReference(0.01);
     }
-    bsplineReference = scene.TracerReference(0.01, fibersurfaces::ImageSampler::Interpolation::CubicBSpline);
+    bsplineReference =
+      scene.TracerReference(0.01, fibersurfaces::ImageSampler::Interpolation::CubicBSpline);
   }
   // A tracer step of 1/100 voxel still steps over slivers that guaranteed steps find: where a
   // frame disagrees with the tracer, the tracer looks again at 1/2000 voxel (RefineReference).
   const fibersurfaces::ImageSampler linearField(
     image, image->GetPointData()->GetArray("f1"), image->GetPointData()->GetArray("f2"));
   const fibersurfaces::ImageSampler bsplineField(image, image->GetPointData()->GetArray("f1"),
-    image->GetPointData()->GetArray("f2"), fibersurfaces::ImageSampler::Interpolation::CubicBSpline);
+    image->GetPointData()->GetArray("f2"),
+    fibersurfaces::ImageSampler::Interpolation::CubicBSpline);
   fibersurfaces::ReferenceTracer tracer;
   tracer.Camera = scene.Camera;
   tracer.Width = c.Width;
   tracer.Height = c.Height;
   tracer.RangeMap = scene.RangeMap();
   tracer.SetPolygons(scene.Polygons);
-  std::vector<bool> refined(static_cast<std::size_t>(c.Width) * c.Height, false), refinedBSpline(refined);
+  std::vector<bool> refined(static_cast<std::size_t>(c.Width) * c.Height, false),
+    refinedBSpline(refined);
   const double voxelSize = fibersurfaces::TracerGrid::FromImage(image).MinimumSpacing();
   auto refineReference = [&](const std::vector<double>& rendered, bool bspline) {
     std::vector<double>& ref = bspline ? bsplineReference : reference;
@@ -576,15 +604,16 @@ inline Result Run(const Case& c)
     for (std::size_t i = 0; i < ref.size(); ++i)
     {
       const bool differ = std::isfinite(ref[i]) != std::isfinite(rendered[i]) ||
-        (std::isfinite(ref[i]) && std::abs(ref[i] - rendered[i]) > fibertest::WrongSurfaceVoxels * voxelSize);
+        (std::isfinite(ref[i]) &&
+          std::abs(ref[i] - rendered[i]) > fibertest::WrongSurfaceVoxels * voxelSize);
       if (!differ || done[i])
       {
         continue;
       }
       done[i] = true;
       fibersurfaces::Vec3 o, d;
-      scene.Camera.Ray(static_cast<double>(i % c.Width) + 0.5, static_cast<double>(i / c.Width) + 0.5, c.Width,
-        c.Height, o, d);
+      scene.Camera.Ray(static_cast<double>(i % c.Width) + 0.5,
+        static_cast<double>(i / c.Width) + 0.5, c.Width, c.Height, o, d);
       double t0, t1, t;
       int polygon;
       ref[i] = fibersurfaces::ReferenceTracer::ClipToGrid(grid, o, d, &t0, &t1) &&
@@ -599,8 +628,9 @@ inline Result Run(const Case& c)
   {
     scene.Settings.GuaranteedHits = mode.Guaranteed;
     scene.Settings.ExactDistance = mode.Exact;
-    const auto filter = mode.BSpline ? fibertest::CasterScene::RayCaster::Interpolation::CubicBSpline
-                                     : fibertest::CasterScene::RayCaster::Interpolation::Linear;
+    const auto filter = mode.BSpline
+      ? fibertest::CasterScene::RayCaster::Interpolation::CubicBSpline
+      : fibertest::CasterScene::RayCaster::Interpolation::Linear;
     if (scene.Settings.Filter != filter)
     {
       scene.Settings.Filter = filter;
@@ -609,7 +639,8 @@ inline Result Run(const Case& c)
     const auto start = std::chrono::steady_clock::now();
     const auto frame = scene.Render();
     ModeResult m;
-    m.Milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    m.Milliseconds =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     m.Samples = frame.Samples;
     if (c.Drawable())
     {
@@ -681,7 +712,8 @@ inline void Check(Result& result)
     if (missed > 0.002 + slack)
     {
       result.Violations.push_back("guaranteed misses " + std::to_string(missed) +
-        " against the closed form (fixed steps " + std::to_string(fixed.Errors.MissedFraction) + ")");
+        " against the closed form (fixed steps " + std::to_string(fixed.Errors.MissedFraction) +
+        ")");
     }
     if (missed + guaranteed.Errors.FalseFraction > 0.01 + slack)
     {
@@ -694,12 +726,13 @@ inline void Check(Result& result)
   // "Conventions"), so NaN scenes have no bound on misses.
   if (c.Field != FieldKind::AffineWithNaN && missed > 0.05 + slack)
   {
-    result.Violations.push_back("guaranteed misses " + std::to_string(missed) + " against the tracer");
+    result.Violations.push_back(
+      "guaranteed misses " + std::to_string(missed) + " against the tracer");
   }
   if (guaranteed.Errors.FalseFraction > 0.02 + slack)
   {
-    result.Violations.push_back(
-      "guaranteed false hits " + std::to_string(guaranteed.Errors.FalseFraction) + " against the tracer");
+    result.Violations.push_back("guaranteed false hits " +
+      std::to_string(guaranteed.Errors.FalseFraction) + " against the tracer");
   }
 }
 } // namespace fiberfuzz

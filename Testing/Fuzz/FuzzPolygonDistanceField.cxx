@@ -58,7 +58,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   field->GlobalWarningDisplayOff();
   field->Update();
   const float maxD = static_cast<float>(field->GetMaximumDistance());
-  const auto map = fibersurfaces::FiberRangeMap::FromDataRange(field->GetRange1(), field->GetRange2());
+  const auto map =
+    fibersurfaces::FiberRangeMap::FromDataRange(field->GetRange1(), field->GetRange2());
   for (int p = 0; p < field->GetNumberOfPlanes(); ++p)
   {
     const float* plane = field->GetPlane(p);

@@ -26,7 +26,8 @@ TEST(CasterFuzz, QuickSeedRange)
   // FIBERSURFACES_FUZZ_SEEDS=N runs seeds 1..N instead (the long run: the program
   // FiberCasterFuzz, which also survives crashes and hangs).
   const char* seeds = std::getenv("FIBERSURFACES_FUZZ_SEEDS");
-  const std::uint32_t last = seeds ? static_cast<std::uint32_t>(std::strtoul(seeds, nullptr, 10)) : 100u;
+  const std::uint32_t last =
+    seeds ? static_cast<std::uint32_t>(std::strtoul(seeds, nullptr, 10)) : 100u;
   for (std::uint32_t seed = 1; seed <= last; ++seed)
   {
     ExpectClean(seed);

@@ -112,7 +112,10 @@ struct FiberScene
   }
 
   /// The same distances from the depth buffer as it is, without rendering again.
-  std::vector<double> CurrentDistances() { return this->DistancesFromDepth(this->CurrentBuffer(VTK_ZBUFFER)); }
+  std::vector<double> CurrentDistances()
+  {
+    return this->DistancesFromDepth(this->CurrentBuffer(VTK_ZBUFFER));
+  }
 
   /// The window's buffer as it is, without rendering again (vtkWindowToImageFilter renders
   /// first by default): VTK_RGB (unsigned char, 3 per pixel) or VTK_ZBUFFER (window depths),
@@ -134,8 +137,8 @@ struct FiberScene
   {
     int* size = this->Window->GetSize();
     const fibersurfaces::TracerCamera camera = this->TracerCamera();
-    std::vector<double> distances(static_cast<std::size_t>(size[0]) * size[1],
-      std::numeric_limits<double>::infinity());
+    std::vector<double> distances(
+      static_cast<std::size_t>(size[0]) * size[1], std::numeric_limits<double>::infinity());
     for (int j = 0; j < size[1]; ++j)
     {
       for (int i = 0; i < size[0]; ++i)
@@ -205,7 +208,8 @@ inline void MakeOpaque(FiberScene& scene)
 /// `input`), in double precision with the same reconstruction filter, per pixel of the
 /// scene's window and camera.
 inline std::vector<double> TracerReference(FiberScene& scene, double stepVoxels,
-  fibersurfaces::ImageSampler::Interpolation interpolation = fibersurfaces::ImageSampler::Interpolation::Linear,
+  fibersurfaces::ImageSampler::Interpolation interpolation =
+    fibersurfaces::ImageSampler::Interpolation::Linear,
   vtkImageData* input = nullptr)
 {
   vtkImageData* image = input ? input : scene.Source->GetOutput();

@@ -13,12 +13,12 @@
 #include <cmath>
 
 using fibertest::CompareDepths;
-using fibertest::ExpectDepthAccuracy;
 using fibertest::DepthErrors;
+using fibertest::ExpectDepthAccuracy;
 using fibertest::FiberScene;
 using fibertest::MakeOpaque;
-using fibertest::TracerReference;
 using fibertest::Report;
+using fibertest::TracerReference;
 
 namespace
 {
@@ -26,8 +26,8 @@ namespace
 std::vector<double> RevolutionReference(FiberScene& scene)
 {
   const std::vector<fibersurfaces::Point2> polygon(scene.Polygons->GetCleanVertices(0));
-  return fibertest::ClosedFormReference(scene,
-    [&](const fibersurfaces::Vec3& o, const fibersurfaces::Vec3& d, double t0, double t1) {
+  return fibertest::ClosedFormReference(
+    scene, [&](const fibersurfaces::Vec3& o, const fibersurfaces::Vec3& d, double t0, double t1) {
       return fibertest::RevolutionHit(polygon, o, d, t0, t1);
     });
 }
@@ -96,7 +96,8 @@ TEST(FiberSurfaceAccuracy, CubicBSplineAgainstReferenceTracer)
     TracerReference(scene, 0.02, fibersurfaces::ImageSampler::Interpolation::CubicBSpline),
     2.0 / (dims - 1), 0.02, 0.005, 3000u);
   // And it is really a different surface from the trilinear one.
-  const DepthErrors againstLinear = CompareDepths(rendered, TracerReference(scene, 0.02), 2.0 / (dims - 1));
+  const DepthErrors againstLinear =
+    CompareDepths(rendered, TracerReference(scene, 0.02), 2.0 / (dims - 1));
   Report("  same render vs the trilinear tracer", againstLinear);
   EXPECT_GT(againstLinear.RmsVoxels, 0.05);
 }

@@ -40,7 +40,8 @@ Frame Draw(FiberScene& scene, int backend)
 
 struct Difference
 {
-  double ChangedPixels = 0.0; // fraction of the pixels either frame hits whose colour differs by > 8 levels
+  double ChangedPixels =
+    0.0; // fraction of the pixels either frame hits whose colour differs by > 8 levels
   double CoverageDifference = 0.0; // fraction hit by one frame only
   double DepthRmsVoxels = 0.0;     // over the pixels both hit
 };
@@ -80,8 +81,9 @@ Difference Compare(const Frame& a, const Frame& b, double voxel)
 
 void Report(const char* what, const Difference& d)
 {
-  std::printf("%s: %.4f %% of the hit pixels differ in colour by more than 8 levels, %.4f %% are hit "
-              "by one backend only, depth rms %.2e voxel\n",
+  std::printf(
+    "%s: %.4f %% of the hit pixels differ in colour by more than 8 levels, %.4f %% are hit "
+    "by one backend only, depth rms %.2e voxel\n",
     what, 100.0 * d.ChangedPixels, 100.0 * d.CoverageDifference, d.DepthRmsVoxels);
 }
 }
@@ -144,7 +146,8 @@ TEST(FiberSurfaceBackends, BothBackendsDrawTheSameFrame)
   double v[2];
   moved.Polygons->GetVertex(0, 2, v);
   moved.Polygons->SetVertex(0, 2, v[0] + 0.1, v[1]);
-  const Difference dMoved = Compare(reference, Draw(moved, vtkFiberSurfaceVolumeMapper::BACKEND_CPU), voxel);
+  const Difference dMoved =
+    Compare(reference, Draw(moved, vtkFiberSurfaceVolumeMapper::BACKEND_CPU), voxel);
   Report("Prism, CPU with a vertex moved by 0.05 of the range", dMoved);
   EXPECT_GT(std::max(dMoved.ChangedPixels, dMoved.CoverageDifference), 0.01);
 }
@@ -156,14 +159,16 @@ TEST(FiberSurfaceBackends, AutoPicksTheCPUOnASoftwareRasteriser)
   EXPECT_TRUE(vtkFiberSurfaceVolumeMapper::IsSoftwareRenderer("Gallium 0.4 on SWR"));
   EXPECT_TRUE(vtkFiberSurfaceVolumeMapper::IsSoftwareRenderer("Mesa X11 Software Rasterizer"));
   EXPECT_FALSE(vtkFiberSurfaceVolumeMapper::IsSoftwareRenderer("NVIDIA H100 80GB HBM3/PCIe/SSE2"));
-  EXPECT_FALSE(vtkFiberSurfaceVolumeMapper::IsSoftwareRenderer("AMD Radeon Pro W6800 (radeonsi, navi21)"));
+  EXPECT_FALSE(
+    vtkFiberSurfaceVolumeMapper::IsSoftwareRenderer("AMD Radeon Pro W6800 (radeonsi, navi21)"));
   EXPECT_FALSE(vtkFiberSurfaceVolumeMapper::IsSoftwareRenderer(nullptr));
 
   FiberScene scene(vtkFiberTestVolume::PRISM, 24, 64, 64);
   scene.Mapper->SetBackendToAuto();
   EXPECT_EQ(scene.Mapper->GetLastBackend(), vtkFiberSurfaceVolumeMapper::BACKEND_AUTO);
   scene.Render();
-  const bool software = vtkFiberSurfaceVolumeMapper::IsSoftwareRenderer(scene.Mapper->GetOpenGLRenderer());
+  const bool software =
+    vtkFiberSurfaceVolumeMapper::IsSoftwareRenderer(scene.Mapper->GetOpenGLRenderer());
   EXPECT_EQ(scene.Mapper->GetLastBackend(),
     software ? vtkFiberSurfaceVolumeMapper::BACKEND_CPU : vtkFiberSurfaceVolumeMapper::BACKEND_GPU)
     << scene.Mapper->GetOpenGLRenderer();

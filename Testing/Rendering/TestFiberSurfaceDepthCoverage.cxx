@@ -22,7 +22,7 @@ namespace
 {
 struct Coverage
 {
-  std::size_t Coloured = 0;          // pixels that differ from the background
+  std::size_t Coloured = 0;           // pixels that differ from the background
   std::size_t ColourWithoutDepth = 0; // coloured, depth 1
   std::size_t DepthWithoutColour = 0; // depth < 1, background colour
 };

@@ -20,8 +20,8 @@
 #include <cmath>
 
 using fibertest::CompareDepths;
-using fibertest::ExpectDepthAccuracy;
 using fibertest::DepthErrors;
+using fibertest::ExpectDepthAccuracy;
 using fibertest::FiberScene;
 using fibertest::MakeOpaque;
 using fibertest::Report;
@@ -35,8 +35,8 @@ std::vector<double> PrismReference(FiberScene& scene, int p = 0)
 {
   const std::vector<fibersurfaces::Point2> polygon(scene.Polygons->GetCleanVertices(p));
   const bool closed = scene.Polygons->GetClosed(p);
-  return fibertest::ClosedFormReference(scene,
-    [&](const fibersurfaces::Vec3& o, const fibersurfaces::Vec3& d, double t0, double t1) {
+  return fibertest::ClosedFormReference(
+    scene, [&](const fibersurfaces::Vec3& o, const fibersurfaces::Vec3& d, double t0, double t1) {
       return fibertest::PrismHit(polygon, closed, o, d, t0, t1).T;
     });
 }
@@ -92,8 +92,8 @@ TEST(FiberSurfaceHardCases, SliverThinnerThanATexelIsFoundByGuaranteedHits)
   Report("sliver, fixed segments 0.25", fixed);
   scene.Mapper->SetGuaranteedHits(true);
   scene.Render();
-  ExpectDepthAccuracy("sliver, guaranteed", scene.RenderedDistances(), reference,
-    2.0 / (dims - 1), 0.05, 0.01, 2000u);
+  ExpectDepthAccuracy("sliver, guaranteed", scene.RenderedDistances(), reference, 2.0 / (dims - 1),
+    0.05, 0.01, 2000u);
   EXPECT_GT(fixed.MissedFraction, 0.2); // the failure mode this case exists for
 }
 
@@ -211,7 +211,8 @@ TEST(FiberSurfaceHardCases, SegmentSizeExtremes)
   Report("segment 16 voxels", coarse);
   EXPECT_LE(coarse.FalseFraction, 0.005);
   EXPECT_LE(coarse.RmsVoxels, 0.05);
-  EXPECT_GT(coarse.ReferenceHits - coarse.MissedFraction * coarse.ReferenceHits, 0.1 * coarse.ReferenceHits);
+  EXPECT_GT(coarse.ReferenceHits - coarse.MissedFraction * coarse.ReferenceHits,
+    0.1 * coarse.ReferenceHits);
 }
 
 TEST(FiberSurfaceHardCases, MarschnerLobbGuaranteedFindsWhatFixedSegmentsMiss)
@@ -228,7 +229,8 @@ TEST(FiberSurfaceHardCases, MarschnerLobbGuaranteedFindsWhatFixedSegmentsMiss)
   Report("Marschner-Lobb 40^3, fixed segments 1 voxel", fixed);
   scene.Mapper->SetGuaranteedHits(true);
   scene.Render();
-  const DepthErrors guaranteed = CompareDepths(scene.RenderedDistances(), reference, 2.0 / (dims - 1));
+  const DepthErrors guaranteed =
+    CompareDepths(scene.RenderedDistances(), reference, 2.0 / (dims - 1));
   Report("Marschner-Lobb 40^3, guaranteed", guaranteed);
   EXPECT_GT(guaranteed.ReferenceHits, 2500u);
   EXPECT_GT(fixed.MissedFraction, 0.1);
@@ -249,8 +251,8 @@ TEST(FiberSurfaceHardCases, SmallestVolumes)
   scene.Mapper->SetSegmentSize(0.002);
   scene.Render();
   const std::vector<double> reference = PrismReference(scene);
-  ExpectDepthAccuracy("2x2x2 volume vs closed form (in 1/47 of the box)",
-    scene.RenderedDistances(), reference, 2.0 / 47, 0.02, 0.005, 2000u);
+  ExpectDepthAccuracy("2x2x2 volume vs closed form (in 1/47 of the box)", scene.RenderedDistances(),
+    reference, 2.0 / 47, 0.02, 0.005, 2000u);
 
   for (const auto& dims : { std::array<int, 3>{ 1, 1, 1 }, std::array<int, 3>{ 1, 5, 7 } })
   {
@@ -259,7 +261,8 @@ TEST(FiberSurfaceHardCases, SmallestVolumes)
     EXPECT_FALSE(scene.Mapper->GetLastInputValid());
     EXPECT_TRUE(messages->ErrorContains("at least 2 points along each axis"));
     const std::vector<double> nothing = scene.RenderedDistances();
-    EXPECT_EQ(std::count_if(nothing.begin(), nothing.end(), [](double t) { return std::isfinite(t); }), 0);
+    EXPECT_EQ(
+      std::count_if(nothing.begin(), nothing.end(), [](double t) { return std::isfinite(t); }), 0);
   }
   scene.Source->SetDimensions(2, 2, 2);
   scene.Render();
@@ -297,9 +300,9 @@ TEST(FiberSurfaceHardCases, VolumeBeyondTheTextureLimitIsRefused)
   EXPECT_FALSE(scene.Mapper->GetLastInputValid());
   EXPECT_TRUE(messages->ErrorContains("3D texture limit of " + std::to_string(maximum)));
   const std::vector<double> nothing = scene.RenderedDistances();
-  EXPECT_EQ(std::count_if(nothing.begin(), nothing.end(), [](double t) { return std::isfinite(t); }), 0);
+  EXPECT_EQ(
+    std::count_if(nothing.begin(), nothing.end(), [](double t) { return std::isfinite(t); }), 0);
   scene.Source->SetDimensions(16, 16, 16);
   scene.Render();
   EXPECT_TRUE(scene.Mapper->GetLastInputValid());
 }
-

@@ -122,7 +122,8 @@ TEST(FiberSurfaceInteractive, ReducedResolutionKeepsDepth)
       misplaced += hits == 0 || hits == 9;
     }
   }
-  std::printf("coverage: %zu pixels differ from the full frame, %zu of them away from a silhouette\n",
+  std::printf(
+    "coverage: %zu pixels differ from the full frame, %zu of them away from a silhouette\n",
     differing, misplaced);
   EXPECT_EQ(misplaced, 0u);
 

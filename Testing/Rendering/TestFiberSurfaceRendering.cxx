@@ -123,7 +123,8 @@ TEST(FiberSurfaceRendering, SceneLightsShadeTheSurface)
       {
         const vtkIdType id = j * 160 + i;
         // Light above the background's level (its RGB sum is 89).
-        const double sum = rgb->GetComponent(id, 0) + rgb->GetComponent(id, 1) + rgb->GetComponent(id, 2);
+        const double sum =
+          rgb->GetComponent(id, 0) + rgb->GetComponent(id, 1) + rgb->GetComponent(id, 2);
         sums[i < 80 ? 0 : 1] += std::max(0.0, sum - 100.0);
       }
     *left = sums[0];
@@ -255,7 +256,8 @@ TEST(FiberSurfaceRendering, DepthCompositesWithPolygonalGeometryBothWays)
     {
       (sphere[i] < surface[i] ? sphereInFront : surfaceInFront) += 1;
     }
-    const bool ok = std::isfinite(nearer) ? std::abs(combined[i] - nearer) < 1e-3 : !std::isfinite(combined[i]);
+    const bool ok =
+      std::isfinite(nearer) ? std::abs(combined[i] - nearer) < 1e-3 : !std::isfinite(combined[i]);
     wrong += !ok;
   }
   EXPECT_GT(sphereInFront, 200u);
@@ -330,8 +332,8 @@ TEST(FiberSurfaceRendering, BadInputIsReportedAndNothingIsDrawn)
     scene.Mapper->SetInputData(broken);
     scene.Render();
     EXPECT_FALSE(scene.Mapper->GetLastInputValid());
-    EXPECT_TRUE(messages->ErrorContains(
-      "point array 'f1' holds " + std::to_string(length) + " values but the dataset has 4096 points"))
+    EXPECT_TRUE(messages->ErrorContains("point array 'f1' holds " + std::to_string(length) +
+      " values but the dataset has 4096 points"))
       << length;
   }
   // A grid whose point count overflows 32 bits, with 8-value arrays.
@@ -349,7 +351,8 @@ TEST(FiberSurfaceRendering, BadInputIsReportedAndNothingIsDrawn)
   scene.Mapper->SetInputData(huge);
   scene.Render();
   EXPECT_FALSE(scene.Mapper->GetLastInputValid());
-  EXPECT_TRUE(messages->ErrorContains("point array 'f1' holds 8 values but the dataset has 8589934592 points"));
+  EXPECT_TRUE(messages->ErrorContains(
+    "point array 'f1' holds 8 values but the dataset has 8589934592 points"));
 
   // A flat (1 x N x M) volume.
   vtkNew<vtkFiberTestVolume> flat;
@@ -373,8 +376,9 @@ TEST(FiberSurfaceRendering, BadInputIsReportedAndNothingIsDrawn)
   // One too many: the one left out is named alone.
   scene.Polygons->RemovePolygon(5);
   scene.Render();
-  EXPECT_TRUE(messages->WarningContains("5 control polygons given; this mapper draws at most 4 (0 to 3), "
-                                        "polygon 4 is not drawn"));
+  EXPECT_TRUE(
+    messages->WarningContains("5 control polygons given; this mapper draws at most 4 (0 to 3), "
+                              "polygon 4 is not drawn"));
 
   // An invalid polygon is reported (through the mapper) and simply not drawn.
   const double line[] = { -0.5, 0.0, 0.0, 0.0, 0.5, 0.0 };
@@ -426,7 +430,8 @@ TEST(FiberSurfaceRendering, ColorByAPointArrayThroughTheLookupTable)
       agreeing += (redMinusBlue > 0.0) == (z > 0.0);
     }
   }
-  std::printf("colour by f2: %zu pixels checked, %zu with the table's side of the range\n", checked, agreeing);
+  std::printf("colour by f2: %zu pixels checked, %zu with the table's side of the range\n", checked,
+    agreeing);
   EXPECT_GT(checked, 5000u);
   EXPECT_GE(agreeing, 0.995 * checked);
 

@@ -3,6 +3,7 @@ set(classes
   vtkFiberJointHistogram
   vtkFiberMacrocellGrid
   vtkFiberPolygonSet
+  vtkFiberRangeDistance
   vtkFiberSignedDistanceField
   vtkFiberTestVolume)
 

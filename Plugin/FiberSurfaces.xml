@@ -80,6 +80,51 @@
         default_values="0 1" panel_visibility="advanced"/>
     </SourceProxy>
 
+    <SourceProxy name="FiberRangeDistance" class="vtkFiberRangeDistance" label="Fiber Range Distance">
+      <Documentation short_help="The range-space distance of two arrays to each control polygon.">
+        Adds one array per polygon, FiberDistance0, FiberDistance1, ...: the distance of
+        (Array 1, Array 2) to that polygon's boundary in the normalised range space the Fiber
+        Surface representation uses (each field over its finite range on every block and
+        rank), negative inside closed polygons, signed by the nearest segment's side for open
+        polylines, NaN where a field has no value. Contour at 0 extracts the fiber surface;
+        Threshold at or below 0 keeps the region inside a closed polygon. Any dataset, point
+        or cell arrays, composite data.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataSet"/>
+          <DataType value="vtkCompositeDataSet"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="any" number_of_components="1"/>
+      </InputProperty>
+      <StringVectorProperty name="FiberArray1" label="Fiber Array 1" command="SetInputArrayToProcess"
+        number_of_elements="5" element_types="0 0 0 0 2" default_values_delimiter=";" default_values="0;0;0;0;">
+        <FiberArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array" fiber_array="1">
+          <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
+        </FiberArrayListDomain>
+      </StringVectorProperty>
+      <StringVectorProperty name="FiberArray2" label="Fiber Array 2" command="SetInputArrayToProcess"
+        number_of_elements="5" element_types="0 0 0 0 2" default_values_delimiter=";" default_values="1;0;0;0;">
+        <FiberArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array" fiber_array="2">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+            <Property name="FiberArray1" function="FirstArray"/>
+          </RequiredProperties>
+        </FiberArrayListDomain>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="FiberPolygons" command="AddPolygonValue" clean_command="ClearPolygonValues"
+        repeat_command="1" number_of_elements_per_command="1" number_of_elements="0">
+        <Documentation>As the Fiber Surface representation's FiberPolygons: (polygon index,
+          value1, value2) per vertex, in data units.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="FiberPolygonClosed" command="AddPolygonClosed"
+        clean_command="ClearPolygonClosed" repeat_command="1"
+        number_of_elements_per_command="1" number_of_elements="0">
+        <Documentation>1 (closed polygon) or 0 (open polyline) per polygon; missing: closed.</Documentation>
+      </IntVectorProperty>
+    </SourceProxy>
+
     <SourceProxy name="FiberHistogramChartImage" class="vtkFiberHistogramChartImage"
       label="Fiber Histogram Chart Image">
       <Documentation short_help="The polygon editor's chart (joint histogram and polygons) as an image.">

@@ -11,6 +11,7 @@ add_executable(FiberFiltersTests
   Cxx/TestFiberJointHistogram.cxx
   Cxx/TestFiberMacrocellGrid.cxx
   Cxx/TestFiberPolygonSet.cxx
+  Cxx/TestFiberRangeDistance.cxx
   Cxx/TestFiberRangeGeometry.cxx
   Cxx/TestFiberRayCaster.cxx
   Cxx/TestFiberReferenceTracer.cxx

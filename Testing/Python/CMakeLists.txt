@@ -96,6 +96,17 @@ set_tests_properties(Python.FiberSurfaceFXAA PROPERTIES
   TIMEOUT 240
   LABELS "python")
 
+# The Fiber Range Distance filter: Contour and Threshold of its arrays give the fiber surface
+# and the region inside.
+add_test(NAME Python.FiberRangeDistance
+  COMMAND ParaView::pvpython --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestFiberRangeDistance.py" "${_fibersurfaces_plugin}"
+    "${CMAKE_CURRENT_BINARY_DIR}/FiberRangeDistance")
+set_tests_properties(Python.FiberRangeDistance PROPERTIES
+  PASS_REGULAR_EXPRESSION "TestFiberRangeDistance: ok"
+  TIMEOUT 240
+  LABELS "python")
+
 # Bad and awkward input to the representation: messages and what is drawn, case by case.
 add_test(NAME Python.FiberSurfaceBadInput
   COMMAND ParaView::pvpython --force-offscreen-rendering

@@ -5,6 +5,7 @@ set(classes
   vtkFiberPolygonSet
   vtkFiberRangeDistance
   vtkFiberSignedDistanceField
+  vtkFiberSurfaceExtract
   vtkFiberTestVolume)
 
 # Plain C++ cores (no VTK object model) that the VTK classes wrap and the tests drive directly.

@@ -125,6 +125,51 @@
       </IntVectorProperty>
     </SourceProxy>
 
+    <SourceProxy name="ExtractFiberSurface" class="vtkFiberSurfaceExtract" label="Extract Fiber Surface">
+      <Documentation short_help="The fiber surfaces as a mesh, with areas and enclosed volumes.">
+        The zero set of each polygon's Fiber Range Distance as triangles (flying edges on
+        images), with a PolygonId cell array, normals and the two fields at the vertices; field
+        data SurfaceArea per polygon and EnclosedVolume per closed polygon (the region where
+        the distance is at most 0), summed over blocks and ranks. Any dataset, point or cell
+        arrays, composite data.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataSet"/>
+          <DataType value="vtkCompositeDataSet"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="any" number_of_components="1"/>
+      </InputProperty>
+      <StringVectorProperty name="FiberArray1" label="Fiber Array 1" command="SetInputArrayToProcess"
+        number_of_elements="5" element_types="0 0 0 0 2" default_values_delimiter=";" default_values="0;0;0;0;">
+        <FiberArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array" fiber_array="1">
+          <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
+        </FiberArrayListDomain>
+      </StringVectorProperty>
+      <StringVectorProperty name="FiberArray2" label="Fiber Array 2" command="SetInputArrayToProcess"
+        number_of_elements="5" element_types="0 0 0 0 2" default_values_delimiter=";" default_values="1;0;0;0;">
+        <FiberArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array" fiber_array="2">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+            <Property name="FiberArray1" function="FirstArray"/>
+          </RequiredProperties>
+        </FiberArrayListDomain>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="FiberPolygons" command="AddPolygonValue" clean_command="ClearPolygonValues"
+        repeat_command="1" number_of_elements_per_command="1" number_of_elements="0">
+        <Documentation>As the Fiber Surface representation's FiberPolygons.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="FiberPolygonClosed" command="AddPolygonClosed"
+        clean_command="ClearPolygonClosed" repeat_command="1"
+        number_of_elements_per_command="1" number_of_elements="0"/>
+      <IntVectorProperty name="ComputeVolumes" command="SetComputeVolumes" number_of_elements="1"
+        default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Compute EnclosedVolume (one clip per closed polygon and block).</Documentation>
+      </IntVectorProperty>
+    </SourceProxy>
+
     <SourceProxy name="FiberHistogramChartImage" class="vtkFiberHistogramChartImage"
       label="Fiber Histogram Chart Image">
       <Documentation short_help="The polygon editor's chart (joint histogram and polygons) as an image.">

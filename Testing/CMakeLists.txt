@@ -16,6 +16,7 @@ add_executable(FiberFiltersTests
   Cxx/TestFiberRayCaster.cxx
   Cxx/TestFiberReferenceTracer.cxx
   Cxx/TestFiberSignedDistanceField.cxx
+  Cxx/TestFiberSurfaceExtract.cxx
   Cxx/TestFiberTestVolume.cxx)
 target_link_libraries(FiberFiltersTests PRIVATE
   FiberSurfaces::Filters

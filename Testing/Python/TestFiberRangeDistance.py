@@ -3,6 +3,8 @@
 polygon; ParaView's own Contour at 0 extracts the fiber surface (the Revolution vase: every
 mesh vertex's (r, z) lies on the vase's boundary to interpolation accuracy), and Threshold at or
 below 0 keeps the region inside; the array names follow the representation's properties.
+Extract Fiber Surface gives the same vase as one mesh with PolygonId and its area and enclosed
+volume within 3 % and 1 % of Pappus' closed forms.
 Run as: pvpython TestFiberRangeDistance.py PLUGIN.so OUTPUT_DIR"""
 import math
 import os
@@ -76,6 +78,24 @@ centres = numpy_support.vtk_to_numpy(region.GetPoints().GetData())
 rr = numpy.hypot(centres[:, 0], centres[:, 1])
 check(rr.min() >= 0.24 and rr.max() <= 0.81, 'its points lie within the vase: r in [%.2f, %.2f]'
       % (rr.min(), rr.max()))
+
+# Extract Fiber Surface: the same vase as a mesh with its measures (Pappus: the area of the
+# boundary revolved, the volume of the inside revolved).
+extract = ExtractFiberSurface(Input=volume, FiberArray1=['POINTS', 'f1'], FiberArray2=['POINTS', 'f2'],
+                              FiberPolygons=VASE)
+surface = servermanager.Fetch(extract)
+area = surface.GetFieldData().GetArray('SurfaceArea').GetValue(0)
+enclosed = surface.GetFieldData().GetArray('EnclosedVolume').GetValue(0)
+true_area = sum(math.pi * (vase[k][0] + vase[(k + 1) % 4][0]) *
+                math.hypot(vase[(k + 1) % 4][0] - vase[k][0], vase[(k + 1) % 4][1] - vase[k][1])
+                for k in range(4))
+true_volume = 2 * math.pi * abs(sum((vase[k][0] * vase[(k + 1) % 4][1] - vase[(k + 1) % 4][0] * vase[k][1]) *
+                                    (vase[k][0] + vase[(k + 1) % 4][0]) / 6.0 for k in range(4)))
+check(surface.GetCellData().GetArray('PolygonId') is not None and surface.GetNumberOfCells() > 5000,
+      'Extract Fiber Surface: %d triangles with PolygonId' % surface.GetNumberOfCells())
+check(abs(area / true_area - 1) < 0.03 and abs(enclosed / true_volume - 1) < 0.01,
+      'its SurfaceArea %.4f (closed form %.4f) and EnclosedVolume %.4f (%.4f)'
+      % (area, true_area, enclosed, true_volume))
 
 check(not any('rror' in m for m in messages), 'no error: %s' % messages)
 print('TestFiberRangeDistance: ok')

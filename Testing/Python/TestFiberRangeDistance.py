@@ -16,17 +16,10 @@ import numpy
 from vtkmodules.util import numpy_support
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
-from fibertesting import VASE, collect_messages
+from fibertesting import VASE, start_test
 
-plugin, outdir = sys.argv[1:3]
-os.makedirs(outdir, exist_ok=True)
-LoadPlugin(plugin, remote=False, ns=globals())
-messages = collect_messages()
+outdir, messages, check = start_test('TestFiberRangeDistance', globals())
 
-
-def check(condition, what):
-    assert condition, what
-    print('TestFiberRangeDistance: ' + what)
 
 
 volume = FiberTestVolume(Preset='Revolution', Dimensions=[48, 48, 48])

@@ -15,24 +15,15 @@ import sys
 from paraview.simple import *
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
-from fibertesting import collect_messages, pixels, style_view
+from fibertesting import pixels, start_test, style_view
 
-plugin, outdir = sys.argv[1:3]
 shared = sys.argv[3] if len(sys.argv) > 3 else ''
-os.makedirs(outdir, exist_ok=True)
-LoadPlugin(plugin, remote=False, ns=globals())
-
-messages = collect_messages()
+outdir, messages, check = start_test('TestFiberSurfaceBlocks', globals())
 SIZE = [300, 300]
 BOUND = 0.0001 * SIZE[0] * SIZE[1]  # 0.01 % of the pixels
 
 view = CreateRenderView()
 style_view(view, SIZE[0])
-
-
-def check(condition, what):
-    assert condition, what
-    print('TestFiberSurfaceBlocks: ' + what)
 
 
 def off_pixels(png, reference):

@@ -15,20 +15,13 @@ import sys
 from paraview.simple import *
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
-from fibertesting import VASE, collect_messages, pixels, place_camera, seam_pixels, style_view
+from fibertesting import VASE, pixels, place_camera, seam_pixels, start_test, style_view
 
-plugin, outdir = sys.argv[1:3]
-os.makedirs(outdir, exist_ok=True)
-LoadPlugin(plugin, remote=False, ns=globals())
-messages = collect_messages()
+outdir, messages, check = start_test('TestFiberSurfaceFXAA', globals())
 
 view = CreateRenderView()
 style_view(view, 300)
 
-
-def check(condition, what):
-    assert condition, what
-    print('TestFiberSurfaceFXAA: ' + what)
 
 
 def shoot(name, fxaa):

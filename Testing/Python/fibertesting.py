@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """Helpers shared by the pvpython/pvbatch tests (imported from the tests' own folder)."""
 import os
+import sys
 
 import numpy
 from vtkmodules.util import numpy_support
@@ -129,3 +130,21 @@ def seam_pixels(path, reference):
         for dx in (-1, 0, 1):
             near_edge |= numpy.roll(numpy.roll(edge, dy, 0), dx, 1)
     return int((~near_edge & (numpy.abs(a - b).max(axis=2) > 8)).sum())
+
+
+def start_test(name, namespace):
+    """The shared start of a test run as `pvpython TEST.py PLUGIN.so OUTPUT_DIR [...]`: loads
+    the plugin into `namespace` (the test's globals(), where its proxies become names), makes
+    OUTPUT_DIR and starts collecting messages. Returns (output dir, messages, check), where
+    check(condition, what) asserts and prints 'name: what'."""
+    from paraview.simple import LoadPlugin
+    plugin, outdir = sys.argv[1:3]
+    os.makedirs(outdir, exist_ok=True)
+    LoadPlugin(plugin, remote=False, ns=namespace)
+    messages = collect_messages()
+
+    def check(condition, what):
+        assert condition, what
+        print(name + ': ' + what)
+
+    return outdir, messages, check

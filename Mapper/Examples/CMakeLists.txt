@@ -188,6 +188,20 @@ if (FIBERSURFACES_BUILD_TESTING)
     -- --input "${_main_files}/pairA.vti" --input "${_main_files}/pairB.vti"
        --polygons "${_main_data}/MolecularOrbital.fsp"
        --size 240x240 --output "${_main_out}/InputTwoFileDefaultArrays.png" ${_main_same_image})
+  # Polygons that miss the fields' ranges: a warning for each and one for the blank image
+  # (the program used to exit 0 with a blank image and no word).
+  _fibersurfaces_main_test(PolygonsOutsideTheRanges MainTestFiles
+    "--expect-text=Warning: polygon 1 lies entirely outside the fields' ranges (field 1 in"
+    "--expect-text=Warning: no polygon meets the fields' ranges: the image shows no fiber surface."
+    -- --input "${_main_files}/volume.vti" --polygon "50,50%3B60,50%3B60,60"
+       --size 64x64 --output "${_main_out}/PolygonsOutsideTheRanges.png")
+  # A baseline of another size: both sizes named (it used to print 'difference 1e+299 ...
+  # changed pixels -1 %').
+  _fibersurfaces_main_test(CompareOtherSize "MainTestFiles;MainVtiImage" --expect-exit 1
+    "--expect-text=the image is 64x64 but the baseline"
+    "--expect-text=is 240x240 (render with --size 240x240)"
+    -- --input "${_main_files}/volume.vti" --polygons "${_main_data}/MolecularOrbital.fsp"
+       --size 64x64 --output "${_main_out}/CompareOtherSize.png" --compare "${_main_out}/InputVti.png")
   # A file with one field: it is used for both, with a warning (as the representation does).
   _fibersurfaces_main_test(InputOneField MainTestFiles
     "--expect-text=Warning: both fields are 'MetaImage' ('${_main_files}/f1.mha' has no other"

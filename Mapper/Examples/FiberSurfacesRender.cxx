@@ -24,6 +24,7 @@
 #include "FiberTestFunctions.h"
 #include "vtkFiberHistogramChart.h"
 #include "vtkFiberJointHistogram.h"
+#include "FiberFieldArrays.h"
 #include "vtkFiberPolygonSet.h"
 #include "vtkFiberSurfaceVolumeMapper.h"
 #include "vtkFiberTestVolume.h"
@@ -359,6 +360,43 @@ bool ReadGivenPolygons(const Options& options, vtkFiberPolygonSet* polygons)
   return true;
 }
 
+/// A polygon whose boundary misses the fields' finite ranges (it lies outside them, or
+/// encloses them) draws nothing: say so for each, and once more when none is left to draw, so
+/// that a blank image does not come without a word.
+void WarnAboutPolygonsOutsideTheRanges(const Scene& scene)
+{
+  fibersurfaces::FiberFieldRanges ranges;
+  ranges.Include(scene.Image->GetPointData()->GetArray(scene.ArrayNames[0].c_str()),
+    scene.Image->GetPointData()->GetArray(scene.ArrayNames[1].c_str()));
+  if (!ranges.HasValues())
+  {
+    return; // the mapper reports fields without finite values
+  }
+  int drawn = 0, valid = 0;
+  for (int p = 0; p < scene.Polygons->GetNumberOfPolygons(); ++p)
+  {
+    if (!scene.Polygons->IsValid(p))
+    {
+      continue; // reported where the polygons were read
+    }
+    ++valid;
+    if (scene.Polygons->BoundaryMeetsBox(p, ranges.Range[0], ranges.Range[1]))
+    {
+      ++drawn;
+      continue;
+    }
+    std::cerr << "Warning: polygon " << p + 1
+              << " lies entirely outside the fields' ranges (field 1 in [" << ranges.Range[0][0]
+              << ", " << ranges.Range[0][1] << "], field 2 in [" << ranges.Range[1][0] << ", "
+              << ranges.Range[1][1] << "]) or encloses them: it draws nothing.\n";
+  }
+  if (valid > 0 && drawn == 0)
+  {
+    std::cerr
+      << "Warning: no polygon meets the fields' ranges: the image shows no fiber surface.\n";
+  }
+}
+
 /// Reads the input files (or makes the test volume) and sets up the polygons.
 bool LoadScene(const Options& options, Scene* scene)
 {
@@ -591,6 +629,23 @@ int CompareWithBaseline(
       return 1;
     }
   }
+  // Images of different sizes cannot be compared: say so with both sizes, not with the
+  // sentinel numbers vtkTesting and the pixel count give then (1e+299, -1 %).
+  int sizes[2][3] = { { 0, 0, 0 }, { 0, 0, 0 } };
+  for (int i = 0; i < 2; ++i)
+  {
+    vtkNew<vtkPNGReader> reader;
+    reader->SetFileName((i == 0 ? imagePath : baselinePath).c_str());
+    reader->Update();
+    reader->GetOutput()->GetDimensions(sizes[i]);
+  }
+  if (sizes[0][0] != sizes[1][0] || sizes[0][1] != sizes[1][1])
+  {
+    std::cerr << "Image comparison FAILED: the image is " << sizes[0][0] << "x" << sizes[0][1]
+              << " but the baseline '" << baseline << "' is " << sizes[1][0] << "x" << sizes[1][1]
+              << " (render with --size " << sizes[1][0] << "x" << sizes[1][1] << ").\n";
+    return 1;
+  }
   vtkNew<vtkTesting> testing;
   testing->AddArgument("-V");
   testing->AddArgument(baselinePath.c_str());
@@ -807,6 +862,7 @@ int main(int argc, char* argv[])
   {
     return 2;
   }
+  WarnAboutPolygonsOutsideTheRanges(scene);
   switch (options.RenderMode)
   {
     case Mode::Histogram:

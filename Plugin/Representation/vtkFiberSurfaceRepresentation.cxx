@@ -550,7 +550,7 @@ bool vtkFiberSurfaceRepresentation::UpdatePolygons(std::string& error)
   this->BuiltOpacity = this->Opacity;
   this->Polygons->RemoveAllPolygons();
   this->BuiltError =
-    this->BuildPolygons(useDefault ? this->Analysis.DefaultTriplets : this->Triplets);
+    this->BuildPolygons(useDefault ? this->Analysis.DefaultTriplets : this->Triplets, !useDefault);
   error = this->BuiltError;
   if (error.empty() && !useDefault)
   {
@@ -587,7 +587,8 @@ void vtkFiberSurfaceRepresentation::WarnAboutPolygonsOutsideTheRanges()
   }
 }
 
-std::string vtkFiberSurfaceRepresentation::BuildPolygons(const std::vector<double>& triplets)
+std::string vtkFiberSurfaceRepresentation::BuildPolygons(
+  const std::vector<double>& triplets, bool listNotes)
 {
   // The one codec of the three properties, shared with the editor and the panel.
   std::string error;
@@ -598,7 +599,10 @@ std::string vtkFiberSurfaceRepresentation::BuildPolygons(const std::vector<doubl
   }
   for (const std::string& note : notes)
   {
-    vtkWarningMacro(<< note);
+    if (listNotes)
+    {
+      vtkWarningMacro(<< note);
+    }
   }
   // The display's Opacity scales every polygon's own alpha.
   for (int p = 0; p < this->Polygons->GetNumberOfPolygons() && this->Opacity != 1.0; ++p)
@@ -691,6 +695,10 @@ const char* vtkFiberSurfaceRepresentation::GetFiberPolygonsProblems()
     this->PolygonsProblems = error;
     return this->PolygonsProblems.c_str();
   }
+  if (this->Triplets.empty())
+  {
+    notes.clear(); // the default polygon is drawn: leftover colours and flags are no problem
+  }
   for (int p = 0; p < polygons->GetNumberOfPolygons(); ++p)
   {
     std::string reason;
@@ -698,6 +706,17 @@ const char* vtkFiberSurfaceRepresentation::GetFiberPolygonsProblems()
     {
       notes.push_back("polygon " + std::to_string(p) + ": " + reason + ".");
     }
+  }
+  const int drawable = vtkFiberSurfaceVolumeMapper::MaximumNumberOfPolygons;
+  if (polygons->GetNumberOfPolygons() > drawable)
+  {
+    const int total = polygons->GetNumberOfPolygons();
+    notes.push_back("FiberPolygons holds " + std::to_string(total) +
+      " polygons; a Fiber Surface display draws at most " + std::to_string(drawable) + ": " +
+      (total - 1 == drawable
+          ? "polygon " + std::to_string(drawable) + " is"
+          : "polygons " + std::to_string(drawable) + " to " + std::to_string(total - 1) + " are") +
+      " not drawn.");
   }
   for (const std::string& note : notes)
   {

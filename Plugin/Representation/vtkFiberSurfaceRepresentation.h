@@ -150,13 +150,18 @@ public:
   /// What is drawn, published for the panel, the view and pvpython (information-only
   /// properties FiberArray1Drawn, FiberArray2Drawn, FiberRanges, FiberDefaultPolygon), as
   /// worked out at the last data update:
-  /// - the two arrays (after the defaults were applied); empty if none;
+  /// - the two arrays (after the defaults were applied); empty if none, and empty when the
+  ///   data has points but the arrays were refused (a 3-component array is not drawn);
   /// - the global finite ranges (min1, max1, min2, max2; NaN without data);
   /// - the default polygon, drawn while FiberPolygons is empty: the four vertices of the box
   ///   as (polygon index 0, value1, value2) triplets (NaN without data).
-  const char* GetResolvedFiberArray1() const { return this->Analysis.Arrays[0].c_str(); }
-  const char* GetResolvedFiberArray2() const { return this->Analysis.Arrays[1].c_str(); }
+  const char* GetResolvedFiberArray1() const { return this->DrawnArray(0); }
+  const char* GetResolvedFiberArray2() const { return this->DrawnArray(1); }
   double* GetFiberRanges() VTK_SIZEHINT(4);
+  const char* DrawnArray(int c) const
+  {
+    return this->Analysis.HasData && !this->Analysis.Usable ? "" : this->Analysis.Arrays[c].c_str();
+  }
   double* GetFiberDefaultPolygon() VTK_SIZEHINT(12);
   ///@}
 
@@ -195,7 +200,9 @@ private:
   /// Warns about each polygon whose boundary misses the fields' global ranges (it draws nothing).
   void WarnAboutPolygonsOutsideTheRanges();
   /// Fills the polygon set from `triplets` and the staged colours/flags; the error, or empty.
-  std::string BuildPolygons(const std::vector<double>& triplets);
+  /// `listNotes`: warn about colour and flag lists that do not match the polygons (not for the
+  /// default polygon, which FiberPolygonColors left from earlier polygons need not fit).
+  std::string BuildPolygons(const std::vector<double>& triplets, bool listNotes);
   void ReportError(const std::string& error);
 
   vtkNew<vtkFiberPolygonSet> Polygons;

@@ -258,6 +258,9 @@ image.GetPointData().AddArray(vectors)
 source, shown, png = fresh('a 3-component array: refused', image, arrays=('velocity', 'f2'))
 assert said("'velocity' has 3 components"), messages
 assert surface_pixels(png) == 0
+import fibersurfaces
+drawn = fibersurfaces.get_arrays(shown)
+assert drawn == ('', ''), ('get_arrays reports nothing drawn', drawn)
 Hide(source, view)
 
 source, shown, png = fresh('an array that does not exist: refused', revolution_image(),

@@ -12,7 +12,7 @@ from paraview.simple import *
 from vtkmodules.util import numpy_support
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
-from fibertesting import VASE, THRESHOLD, image_error, pixels
+from fibertesting import VASE, THRESHOLD, collect_messages, image_error, pixels
 
 plugin, baseline, outdir = sys.argv[1:4]
 os.makedirs(outdir, exist_ok=True)
@@ -110,6 +110,27 @@ error = image_error(default_png, explicit_png)
 differing = int((abs(pixels(default_png) - pixels(explicit_png)).max(axis=2) > 2).sum())
 check(differing == 0, 'with no polygon it draws the default polygon (%d pixels differ from the '
       'published box given explicitly)' % differing)
+
+# More polygons than a display draws: set_polygons refuses them with the reason (it used to
+# leave only a VTK warning), and polygon_problems names them.
+rings = [[(0.1 + 0.12 * p, -0.8), (0.16 + 0.12 * p, -0.8), (0.16 + 0.12 * p, 0.8), (0.1 + 0.12 * p, 0.8)]
+         for p in range(5)]
+check(raises(lambda: fibersurfaces.set_polygons(display, rings), 'draws at most 4: polygon 4 is not drawn'),
+      'five polygons are refused by set_polygons')
+display.FiberPolygons = [c for p, ring in enumerate(rings) for v in ring for c in (p, v[0], v[1])]
+check(any('FiberPolygons holds 5 polygons' in line for line in fibersurfaces.polygon_problems(display)),
+      'polygon_problems names the polygon left out: %s' % fibersurfaces.polygon_problems(display))
+
+# Clearing FiberPolygons draws the default polygon: the colours left from two polygons are no
+# reason for a warning (there used to be one: '2 colours for 1 polygon').
+fibersurfaces.set_polygons(display, rings[:2], colors=[(1, 0, 0), (0, 0, 1)])
+Render(view)
+messages = collect_messages()
+display.FiberPolygons = []
+Render(view)
+check(not any('FiberPolygonColors holds' in m for m in messages),
+      'clearing FiberPolygons gives no colour warning: %s' % messages)
+check(fibersurfaces.polygon_problems(display) == [], 'nor a polygon problem')
 
 for v in GetViews():
     Delete(v)

@@ -275,3 +275,48 @@ def save_histogram(display, path, size=(400, 400), bins=256):
     writer.Write()
     return path
 
+
+
+def pair_sources(first, second, array1=None, array2=None):
+    """Two sources on the same grid (two files, two time steps of one reader, two filters)
+    paired for a Fiber Surface display: field 1 is `array1` of `first`, field 2 `array2` of
+    `second` (default: the first point array of each). Returns (paired source, (name1, name2)),
+    the names under which the pair holds the two arrays: Append Attributes, which makes the
+    pair, renames an array of the second input that the first input has too to
+    '<name>_input_1'. Use them as FiberArray1 and FiberArray2. Raises ValueError when an array
+    is missing or the grids differ in size."""
+    from paraview import simple
+    names = []
+    for source, wanted, which in ((first, array1, 'first'), (second, array2, 'second')):
+        source.UpdatePipeline()
+        keys = list(source.PointData.keys())
+        if not keys:
+            raise ValueError('the %s source has no point arrays' % which)
+        if wanted is not None and wanted not in keys:
+            raise ValueError('the %s source has no point array %r (its point arrays: %s)'
+                             % (which, wanted, ', '.join(repr(k) for k in keys)))
+        names.append((wanted if wanted is not None else keys[0], keys))
+    points = [source.GetDataInformation().GetNumberOfPoints() for source in (first, second)]
+    if points[0] != points[1]:
+        raise ValueError('the two sources have %d and %d points: a pair needs the same grid'
+                         % (points[0], points[1]))
+    paired = simple.AppendAttributes(Input=[first, second])
+    paired.UpdatePipeline()
+    name2 = names[1][0] if names[1][0] not in names[0][1] else names[1][0] + '_input_1'
+    if name2 not in paired.PointData.keys():
+        raise ValueError('Append Attributes did not keep %r as %r (its arrays: %s)'
+                         % (names[1][0], name2, ', '.join(paired.PointData.keys())))
+    return paired, (names[0][0], name2)
+
+
+def pair_files(path1, path2, array1=None, array2=None):
+    """pair_sources of two files opened with ParaView's readers (e.g. two time steps saved
+    apart): field 1 from `path1`, field 2 from `path2`."""
+    from paraview import simple
+    readers = []
+    for path in (path1, path2):
+        reader = simple.OpenDataFile(str(path))
+        if reader is None:
+            raise ValueError('ParaView cannot open %r' % str(path))
+        readers.append(reader)
+    return pair_sources(readers[0], readers[1], array1, array2)

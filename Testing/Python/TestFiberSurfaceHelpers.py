@@ -132,6 +132,27 @@ check(not any('FiberPolygonColors holds' in m for m in messages),
       'clearing FiberPolygons gives no colour warning: %s' % messages)
 check(fibersurfaces.polygon_problems(display) == [], 'nor a polygon problem')
 
+# Pairing two files: the same volume saved twice, f1 of the first file against f1 of the
+# second (Append Attributes renames the second to 'f1_input_1'), drawn as a Fiber Surface.
+paths = [os.path.join(outdir, 'pair-%d.vti' % i) for i in (1, 2)]
+for path in paths:
+    SaveData(path, proxy=volume, PointDataArrays=['f1', 'f2'])
+paired, names = fibersurfaces.pair_files(paths[0], paths[1], 'f1', 'f1')
+check(names == ('f1', 'f1_input_1'), 'pair_files names the paired arrays: %s' % (names,))
+shown = Show(paired, view)
+shown.Representation = 'Fiber Surface'
+shown.FiberArray1 = ['POINTS', names[0]]
+shown.FiberArray2 = ['POINTS', names[1]]
+Render(view)
+check(fibersurfaces.get_arrays(shown) == names, 'the paired arrays are drawn: %s'
+      % (fibersurfaces.get_arrays(shown),))
+check(raises(lambda: fibersurfaces.pair_files(paths[0], paths[1], 'f1', 'nope'), "no point array 'nope'"),
+      'a missing array is refused with the arrays there are')
+small = FiberTestVolume(Preset='Revolution', Dimensions=[8, 8, 8])
+check(raises(lambda: fibersurfaces.pair_sources(volume, small), 'a pair needs the same grid'),
+      'grids of different sizes are refused')
+Hide(paired, view)
+
 for v in GetViews():
     Delete(v)
 print('TestFiberSurfaceHelpers: ok')

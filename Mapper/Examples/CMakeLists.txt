@@ -195,6 +195,19 @@ if (FIBERSURFACES_BUILD_TESTING)
     "--expect-text=Warning: no polygon meets the fields' ranges: the image shows no fiber surface."
     -- --input "${_main_files}/volume.vti" --polygon "50,50%3B60,50%3B60,60"
        --size 64x64 --output "${_main_out}/PolygonsOutsideTheRanges.png")
+  # The camera options take effect: a turned camera no longer matches the default view's
+  # baseline, an explicit camera gives an image, and a malformed vector is refused.
+  _fibersurfaces_main_test(CameraTurnedFailsTheBaseline "MainTestFiles;MainVtiImage" --expect-exit 1
+    "--expect-text=Image comparison FAILED"
+    -- --input "${_main_files}/volume.vti" --polygons "${_main_data}/MolecularOrbital.fsp"
+       --size 240x240 --azimuth 30 --elevation 10 --zoom 1.2
+       --output "${_main_out}/CameraTurned.png" --compare "${_main_out}/InputVti.png" ${_main_surface_compare})
+  _fibersurfaces_main_test(CameraPlaced MainTestFiles "--expect-text=Wrote"
+    -- --input "${_main_files}/volume.vti" --polygons "${_main_data}/MolecularOrbital.fsp"
+       --size 240x240 --camera-position 0,-5,0 --camera-focal-point 0,0,0 --camera-view-up 0,0,1
+       --output "${_main_out}/CameraPlaced.png")
+  _fibersurfaces_main_refusal(CameraVector "--camera-position takes three numbers X,Y,Z, got 2"
+    --input "${_main_files}/volume.vti" --camera-position 1,2)
   # A baseline of another size: both sizes named (it used to print 'difference 1e+299 ...
   # changed pixels -1 %').
   _fibersurfaces_main_test(CompareOtherSize "MainTestFiles;MainVtiImage" --expect-exit 1

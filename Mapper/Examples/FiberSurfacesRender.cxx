@@ -92,6 +92,10 @@ struct Options
   std::string Baseline;             // --compare: empty means no comparison
   double Threshold = 10.0;          // vtkTesting's ImageError; see Mapper/Examples/CMakeLists.txt
   double MaxChangedPercent = 100.0; // --changed-pixels: share of pixels allowed to change
+  // --camera-position, --camera-focal-point, --camera-view-up (3 values each when given), and
+  // turns and a zoom about the framing.
+  std::vector<double> CameraPosition, CameraFocalPoint, CameraViewUp;
+  double Azimuth = 0.0, Elevation = 0.0, Zoom = 1.0;
 };
 
 constexpr int MinSize = 64, MaxSize = 8192;
@@ -196,6 +200,18 @@ bool ParseArguments(int argc, char* argv[], Options* options, int* exitCode)
       return std::string();
     });
   cli.String("-o,--output", "FILE.png", "the PNG to write", &options->Output);
+  cli.Section("Camera (default: from the front, right and above, framing the whole volume)");
+  cli.Doubles("--camera-position", "X,Y,Z", "the camera position, world coordinates",
+    &options->CameraPosition, -1e9, 1e9);
+  cli.Doubles("--camera-focal-point", "X,Y,Z", "the point looked at (default: the volume's centre)",
+    &options->CameraFocalPoint, -1e9, 1e9);
+  cli.Doubles("--camera-view-up", "X,Y,Z", "the up direction (default: +z)", &options->CameraViewUp,
+    -1e9, 1e9);
+  cli.Double("--azimuth", "DEG", "turn the camera about the view up by DEG degrees",
+    &options->Azimuth, -360.0, 360.0);
+  cli.Double(
+    "--elevation", "DEG", "then tilt it up by DEG degrees", &options->Elevation, -89.0, 89.0);
+  cli.Double("--zoom", "F", "then zoom by F (> 1: closer)", &options->Zoom, 0.01, 100.0);
   cli.Section("Testing");
   cli.String("--compare", "BASELINE.png",
     "compare the written PNG with this baseline (vtkTesting); exit status 1 when the "
@@ -222,6 +238,21 @@ bool ParseArguments(int argc, char* argv[], Options* options, int* exitCode)
     return false;
   };
   options->RenderMode = histogram ? Mode::Histogram : Mode::Surface;
+  for (const auto& given : { std::make_pair("--camera-position", &options->CameraPosition),
+         std::make_pair("--camera-focal-point", &options->CameraFocalPoint),
+         std::make_pair("--camera-view-up", &options->CameraViewUp) })
+  {
+    if (!given.second->empty() && given.second->size() != 3)
+    {
+      return refuse(std::string(given.first) + " takes three numbers X,Y,Z, got " +
+        std::to_string(given.second->size()));
+    }
+  }
+  if (options->CameraViewUp.size() == 3 &&
+    std::hypot(options->CameraViewUp[0], options->CameraViewUp[1], options->CameraViewUp[2]) == 0.0)
+  {
+    return refuse("--camera-view-up must not be 0,0,0");
+  }
   if (!presetName.empty() && !fibersurfaces::TestPresetFromName(presetName, &options->Preset))
   {
     return refuse("unknown preset '" + presetName + "'; known presets: " + PresetList());
@@ -674,6 +705,65 @@ int CompareWithBaseline(
   return 1;
 }
 
+/**
+ * The camera: --camera-position/--camera-focal-point/--camera-view-up where given; else from
+ * the front, right and above, the whole volume framed (its box's corners fill 90 % of the
+ * image's smaller side). Then --azimuth, --elevation and --zoom about that.
+ */
+void PlaceCamera(const Options& options, vtkImageData* image, vtkRenderer* renderer)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  double bounds[6];
+  image->GetBounds(bounds);
+  const double centre[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
+    0.5 * (bounds[4] + bounds[5]) };
+  const bool placed = options.CameraPosition.size() == 3;
+  const double* focal =
+    options.CameraFocalPoint.size() == 3 ? options.CameraFocalPoint.data() : centre;
+  camera->SetFocalPoint(focal[0], focal[1], focal[2]);
+  if (placed)
+  {
+    camera->SetPosition(options.CameraPosition.data());
+  }
+  else
+  {
+    camera->SetPosition(focal[0] + 3.2, focal[1] - 4.0, focal[2] + 2.6);
+  }
+  if (options.CameraViewUp.size() == 3)
+  {
+    camera->SetViewUp(options.CameraViewUp.data());
+  }
+  else
+  {
+    camera->SetViewUp(0.0, 0.0, 1.0);
+  }
+  camera->OrthogonalizeViewUp();
+  if (!placed)
+  {
+    // ResetCamera fits the box's bounding sphere, with room to spare for a flat volume; zoom
+    // in until the box's projected corners fill 90 % of the image (never cut it).
+    renderer->ResetCamera(bounds);
+    double reach = 0.0;
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      renderer->SetWorldPoint(
+        bounds[corner & 1 ? 1 : 0], bounds[corner & 2 ? 3 : 2], bounds[corner & 4 ? 5 : 4], 1.0);
+      renderer->WorldToView();
+      const double* view = renderer->GetViewPoint();
+      reach = std::max({ reach, std::abs(view[0]), std::abs(view[1]) });
+    }
+    if (reach > 0.0)
+    {
+      camera->Zoom(0.9 / reach);
+    }
+  }
+  camera->Azimuth(options.Azimuth);
+  camera->Elevation(options.Elevation);
+  camera->OrthogonalizeViewUp();
+  camera->Zoom(options.Zoom);
+  renderer->ResetCameraClippingRange(bounds);
+}
+
 /// The joint histogram with the polygons over it, drawn by the polygon editor's chart.
 int RenderHistogram(const Options& options, Scene& scene)
 {
@@ -785,13 +875,8 @@ int RenderSurface(const Options& options, Scene& scene)
   renderer->GradientBackgroundOn();
   renderer->AddVolume(actor);
   window->AddRenderer(renderer);
-  // From the front, right and above; ResetCamera frames the volume's bounds wherever it is.
+  PlaceCamera(options, scene.Image, renderer);
   vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetPosition(3.2, -4.0, 2.6);
-  camera->SetFocalPoint(0.0, 0.0, 0.0);
-  camera->SetViewUp(0.0, 0.0, 1.0);
-  renderer->ResetCamera();
-  camera->Zoom(1.3);
 
   const auto firstStart = std::chrono::steady_clock::now();
   window->Render();

@@ -320,3 +320,21 @@ def pair_files(path1, path2, array1=None, array2=None):
             raise ValueError('ParaView cannot open %r' % str(path))
         readers.append(reader)
     return pair_sources(readers[0], readers[1], array1, array2)
+
+
+def extract(display, compute_volumes=True):
+    """An Extract Fiber Surface filter of what a Fiber Surface display draws: the same input,
+    arrays and polygons (the default polygon while FiberPolygons is empty). Its output is the
+    meshes, with PolygonId, normals and the fields, and SurfaceArea and EnclosedVolume per
+    polygon as field data. Returns the filter proxy."""
+    from paraview import servermanager, simple
+    names = get_arrays(display)
+    polygons = get_polygons(display)
+    flat = [c for p, polygon in enumerate(polygons) for v in polygon for c in (p, v[0], v[1])]
+    closed = list(display.FiberPolygonClosed) if display.FiberPolygons else [1]
+    # As paraview.simple makes its filters (registered, so that the GUI's pipeline shows it):
+    # the plugin's filters are in the namespace LoadPlugin was given, not in simple itself.
+    make = simple._create_func('ExtractFiberSurface', servermanager.filters)
+    return make(Input=display.Input, FiberArray1=['POINTS', names[0]],
+                FiberArray2=['POINTS', names[1]], FiberPolygons=flat, FiberPolygonClosed=closed,
+                ComputeVolumes=int(compute_volumes))

@@ -208,6 +208,12 @@ if (FIBERSURFACES_BUILD_TESTING)
        --output "${_main_out}/CameraPlaced.png")
   _fibersurfaces_main_refusal(CameraVector "--camera-position takes three numbers X,Y,Z, got 2"
     --input "${_main_files}/volume.vti" --camera-position 1,2)
+  # --extract writes the meshes and prints the measures: the Revolution vase at 48^3, whose
+  # closed forms are area 9.917 and volume 1.4954 (Filters.SurfaceExtract.* has the accuracy).
+  _fibersurfaces_main_test(ExtractMesh "" "--expect-text=triangles)"
+    "--expect-text=polygon 1: area 9.74" "--expect-text=enclosed volume 1.49"
+    -- --preset Revolution --dims 48 --size 64x64 --output "${_main_out}/ExtractMesh.png"
+       --extract "${_main_out}/ExtractMesh.vtp")
   # A baseline of another size: both sizes named (it used to print 'difference 1e+299 ...
   # changed pixels -1 %').
   _fibersurfaces_main_test(CompareOtherSize "MainTestFiles;MainVtiImage" --expect-exit 1

@@ -26,6 +26,9 @@
 #include "vtkFiberJointHistogram.h"
 #include "FiberFieldArrays.h"
 #include "vtkFiberPolygonSet.h"
+#include "vtkFiberSurfaceExtract.h"
+#include "vtkFieldData.h"
+#include "vtkXMLPolyDataWriter.h"
 #include "vtkFiberSurfaceVolumeMapper.h"
 #include "vtkFiberTestVolume.h"
 
@@ -96,6 +99,7 @@ struct Options
   // turns and a zoom about the framing.
   std::vector<double> CameraPosition, CameraFocalPoint, CameraViewUp;
   double Azimuth = 0.0, Elevation = 0.0, Zoom = 1.0;
+  std::string Extract; // --extract FILE.vtp: the meshes too (vtkFiberSurfaceExtract)
 };
 
 constexpr int MinSize = 64, MaxSize = 8192;
@@ -200,6 +204,10 @@ bool ParseArguments(int argc, char* argv[], Options* options, int* exitCode)
       return std::string();
     });
   cli.String("-o,--output", "FILE.png", "the PNG to write", &options->Output);
+  cli.String("--extract", "FILE.vtp",
+    "also write the fiber surfaces as a mesh (VTK XML polydata: triangles with PolygonId, "
+    "normals and the fields; SurfaceArea and EnclosedVolume per polygon as field data)",
+    &options->Extract);
   cli.Section("Camera (default: from the front, right and above, framing the whole volume)");
   cli.Doubles("--camera-position", "X,Y,Z", "the camera position, world coordinates",
     &options->CameraPosition, -1e9, 1e9);
@@ -705,6 +713,42 @@ int CompareWithBaseline(
   return 1;
 }
 
+/// --extract: the polygons' fiber surfaces as one mesh, with their measures printed.
+bool ExtractMeshes(const Options& options, const Scene& scene)
+{
+  vtkNew<vtkFiberSurfaceExtract> extract;
+  extract->SetInputData(scene.Image);
+  for (int c = 0; c < 2; ++c)
+  {
+    extract->SetInputArrayToProcess(
+      c, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, scene.ArrayNames[c].c_str());
+  }
+  extract->SetPolygons(scene.Polygons);
+  extract->Update();
+  vtkPolyData* mesh = extract->GetOutput();
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetFileName(options.Extract.c_str());
+  writer->SetInputData(mesh);
+  if (!writer->Write())
+  {
+    std::cerr << "Error: cannot write the mesh to '" << options.Extract << "'.\n";
+    return false;
+  }
+  std::cout << "Wrote " << options.Extract << " (" << mesh->GetNumberOfCells() << " triangles)\n";
+  vtkDataArray* areas = mesh->GetFieldData()->GetArray("SurfaceArea");
+  vtkDataArray* volumes = mesh->GetFieldData()->GetArray("EnclosedVolume");
+  for (vtkIdType p = 0; areas && volumes && p < areas->GetNumberOfTuples(); ++p)
+  {
+    std::cout << "  polygon " << p + 1 << ": area " << areas->GetComponent(p, 0);
+    if (std::isfinite(volumes->GetComponent(p, 0)))
+    {
+      std::cout << ", enclosed volume " << volumes->GetComponent(p, 0);
+    }
+    std::cout << "\n";
+  }
+  return true;
+}
+
 /**
  * The camera: --camera-position/--camera-focal-point/--camera-view-up where given; else from
  * the front, right and above, the whole volume framed (its box's corners fill 90 % of the
@@ -948,6 +992,10 @@ int main(int argc, char* argv[])
     return 2;
   }
   WarnAboutPolygonsOutsideTheRanges(scene);
+  if (!options.Extract.empty() && !ExtractMeshes(options, scene))
+  {
+    return 1;
+  }
   switch (options.RenderMode)
   {
     case Mode::Histogram:

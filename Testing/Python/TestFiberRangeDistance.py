@@ -90,5 +90,19 @@ check(abs(area / true_area - 1) < 0.03 and abs(enclosed / true_volume - 1) < 0.0
       'its SurfaceArea %.4f (closed form %.4f) and EnclosedVolume %.4f (%.4f)'
       % (area, true_area, enclosed, true_volume))
 
+# One call from a display to its meshes: fibersurfaces.extract takes the display's input,
+# arrays and polygons (here the default polygon, as nothing is set).
+import fibersurfaces
+view = CreateRenderView()
+display = Show(volume, view)
+display.Representation = 'Fiber Surface'
+Render(view)
+from_display = servermanager.Fetch(fibersurfaces.extract(display))
+check(from_display.GetNumberOfCells() > 1000 and
+      from_display.GetFieldData().GetArray('SurfaceArea').GetNumberOfTuples() == 1,
+      'fibersurfaces.extract(display) meshes the default polygon: %d triangles'
+      % from_display.GetNumberOfCells())
+Delete(view)
+
 check(not any('rror' in m for m in messages), 'no error: %s' % messages)
 print('TestFiberRangeDistance: ok')

@@ -122,6 +122,29 @@ set_tests_properties(Python.FiberSurfaceBadInput PROPERTIES
 # the test starts pvserver on a free localhost port and connects to it. Both on each backend
 # of the mapper (FiberBackend, from FIBERSURFACES_TEST_BACKEND).
 find_program(FIBERSURFACES_MPIEXEC NAMES mpiexec mpirun)
+# The filters on 2 ranks against one process: the same mesh and measures.
+set(_fibersurfaces_filters_parallel_dir "${CMAKE_CURRENT_BINARY_DIR}/FiberFiltersParallel")
+add_test(NAME Python.FiberFiltersParallelSerialReference
+  COMMAND ParaView::pvbatch --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestFiberFiltersParallel.py" "${_fibersurfaces_plugin}"
+    "${_fibersurfaces_filters_parallel_dir}" reference)
+set_tests_properties(Python.FiberFiltersParallelSerialReference PROPERTIES
+  PASS_REGULAR_EXPRESSION "TestFiberFiltersParallel: ok"
+  FIXTURES_SETUP FiberFiltersParallelSerial
+  TIMEOUT 180
+  LABELS "python;mpi")
+if (FIBERSURFACES_MPIEXEC)
+  add_test(NAME Python.FiberFiltersParallelTwoRanks
+    COMMAND "${FIBERSURFACES_MPIEXEC}" --allow-run-as-root --oversubscribe -np 2
+      $<TARGET_FILE:ParaView::pvbatch> --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/TestFiberFiltersParallel.py" "${_fibersurfaces_plugin}"
+      "${_fibersurfaces_filters_parallel_dir}" compare)
+  set_tests_properties(Python.FiberFiltersParallelTwoRanks PROPERTIES
+    PASS_REGULAR_EXPRESSION "TestFiberFiltersParallel: ok"
+    FIXTURES_REQUIRED FiberFiltersParallelSerial
+    TIMEOUT 180
+    LABELS "python;mpi")
+endif ()
 foreach (_backend IN ITEMS GPU CPU)
   string(TOLOWER "${_backend}" _backend_lower)
   set(_fibersurfaces_parallel_dir "${CMAKE_CURRENT_BINARY_DIR}/FiberSurfaceParallel${_backend}")

@@ -345,10 +345,6 @@ struct Frame
     {
       return;
     }
-    // Polygons over the vertex budget keep their plain lookups (restored below).
-    const unsigned plain = ~this->ExactMask & ((1u << this->PolygonCount) - 1u);
-    float lookups[MaxPolygons];
-    std::copy(d, d + MaxPolygons, lookups);
 #if defined(__SSE2__)
     // Refined() on the 4 lanes at once: the lookup less 1.5 texels with its sign (the same
     // bits as Sign(l) * (|l| - 1.5 texel)), and exact distances only in the lanes within 2
@@ -358,6 +354,17 @@ struct Frame
     const __m128 magnitude = _mm_andnot_ps(signBit, l);
     const __m128 offset = _mm_sub_ps(magnitude, _mm_set1_ps(1.5f * this->Texel));
     _mm_storeu_ps(d, _mm_or_ps(offset, _mm_and_ps(l, signBit)));
+    // Polygons over the vertex budget keep their plain lookups.
+    const unsigned plain = ~this->ExactMask & ((1u << this->PolygonCount) - 1u);
+    if (plain != 0)
+    {
+      float lookups[4];
+      _mm_storeu_ps(lookups, l);
+      for (unsigned rest = plain; rest != 0; rest &= rest - 1)
+      {
+        d[__builtin_ctz(rest)] = lookups[__builtin_ctz(rest)];
+      }
+    }
     unsigned near = static_cast<unsigned>(
                       _mm_movemask_ps(_mm_cmplt_ps(magnitude, _mm_set1_ps(2.0f * this->Texel)))) &
       this->ExactMask;
@@ -373,11 +380,6 @@ struct Frame
       d[p] = this->IsExact(p) ? this->Refined(p, d[p], u) : d[p];
     }
 #endif
-    for (unsigned rest = plain; rest != 0; rest &= rest - 1)
-    {
-      const int p = __builtin_ctz(rest);
-      d[p] = lookups[p];
-    }
   }
 
   bool IsExact(int p) const

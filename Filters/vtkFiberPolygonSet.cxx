@@ -595,6 +595,23 @@ bool vtkFiberPolygonSet::BoundaryMeetsBox(
   return false;
 }
 
+std::string vtkFiberPolygonSet::DescribeMissedRanges(int polygon, const double range1[2],
+  const double range2[2], const std::string& name1, const std::string& name2) const
+{
+  if (this->BoundaryMeetsBox(polygon, range1, range2))
+  {
+    return std::string();
+  }
+  const bool encloses = this->GetClosed(polygon) &&
+    fibersurfaces::IsInside(this->GetCleanVertices(polygon), { range1[0], range2[0] });
+  std::ostringstream text;
+  text << (encloses ? "encloses the fields' whole ranges"
+                    : "lies entirely outside the fields' ranges")
+       << " (" << name1 << " in [" << range1[0] << ", " << range1[1] << "], " << name2 << " in ["
+       << range2[0] << ", " << range2[1] << "])";
+  return text.str();
+}
+
 bool vtkFiberPolygonSet::IsSelfIntersecting(int polygon) const
 {
   const std::vector<Point2> verts = this->GetCleanVertices(polygon);

@@ -104,6 +104,14 @@ public:
   /// [range1[0], range1[1]] x [range2[0], range2[1]]? A polygon whose boundary misses the
   /// fields' ranges (one lying entirely outside them, or one enclosing them) draws nothing.
   bool BoundaryMeetsBox(int polygon, const double range1[2], const double range2[2]) const;
+#ifndef __VTK_WRAP__
+  /// Why a polygon draws nothing on fields of these ranges, as a phrase to put after
+  /// "polygon N ": "lies entirely outside the fields' ranges (NAME1 in [a, b], NAME2 in
+  /// [c, d])" or "encloses the fields' whole ranges (...)"; empty when its boundary meets the
+  /// box (BoundaryMeetsBox). The representation and the main program warn with it.
+  std::string DescribeMissedRanges(int polygon, const double range1[2], const double range2[2],
+    const std::string& name1, const std::string& name2) const;
+#endif
   /// Does any pair of non-adjacent boundary segments cross? O(n^2); for diagnostics and tests.
   bool IsSelfIntersecting(int polygon) const;
 

@@ -327,6 +327,18 @@ void vtkFiberSurfaceVolumeMapper::SetPolygons(vtkFiberPolygonSet* polygons)
   }
 }
 
+std::string vtkFiberSurfaceVolumeMapper::DescribePolygonsLeftOut(int total)
+{
+  if (total <= MaximumNumberOfPolygons)
+  {
+    return std::string();
+  }
+  return total - 1 == MaximumNumberOfPolygons
+    ? "polygon " + std::to_string(MaximumNumberOfPolygons) + " is"
+    : "polygons " + std::to_string(MaximumNumberOfPolygons) + " to " + std::to_string(total - 1) +
+      " are";
+}
+
 vtkFiberPolygonSet* vtkFiberSurfaceVolumeMapper::GetPolygons()
 {
   return this->Internals->Polygons;
@@ -955,13 +967,9 @@ void vtkFiberSurfaceVolumeMapper::PreparePolygons()
   in.WarnedPolygonsTime = polygons->GetMTime();
   if (total > MaximumNumberOfPolygons && warn)
   {
-    const std::string leftOut = total - 1 == MaximumNumberOfPolygons
-      ? "polygon " + std::to_string(MaximumNumberOfPolygons) + " is"
-      : "polygons " + std::to_string(MaximumNumberOfPolygons) + " to " + std::to_string(total - 1) +
-        " are";
     vtkWarningMacro(<< total << " control polygons given; this mapper draws at most "
                     << MaximumNumberOfPolygons << " (0 to " << MaximumNumberOfPolygons - 1 << "), "
-                    << leftOut << " not drawn.");
+                    << DescribePolygonsLeftOut(total) << " not drawn.");
   }
   in.PolygonCount = std::min(total, MaximumNumberOfPolygons);
   // Vertices of every drawn polygon, normalised: open polylines need them for the chord

@@ -103,6 +103,9 @@ public:
   /// (alpha 1): the frame is then a plain opaque surface (vtkFiberSurfaceLODVolume draws it
   /// with the opaque geometry, before FXAA). True when there are no polygons.
   bool GetAllPolygonsOpaque();
+  /// The polygons of a set of `total` that are not drawn, as "polygon 4 is" or "polygons 4 to 5
+  /// are" (for the warnings of the mapper and the representation); empty when all are drawn.
+  static std::string DescribePolygonsLeftOut(int total);
   ///@}
 
   ///@{

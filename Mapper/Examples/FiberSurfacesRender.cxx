@@ -419,15 +419,14 @@ void WarnAboutPolygonsOutsideTheRanges(const Scene& scene)
       continue; // reported where the polygons were read
     }
     ++valid;
-    if (scene.Polygons->BoundaryMeetsBox(p, ranges.Range[0], ranges.Range[1]))
+    const std::string why = scene.Polygons->DescribeMissedRanges(
+      p, ranges.Range[0], ranges.Range[1], "field 1", "field 2");
+    if (why.empty())
     {
       ++drawn;
       continue;
     }
-    std::cerr << "Warning: polygon " << p + 1
-              << " lies entirely outside the fields' ranges (field 1 in [" << ranges.Range[0][0]
-              << ", " << ranges.Range[0][1] << "], field 2 in [" << ranges.Range[1][0] << ", "
-              << ranges.Range[1][1] << "]) or encloses them: it draws nothing.\n";
+    std::cerr << "Warning: polygon " << p + 1 << " " << why << ": it draws nothing.\n";
   }
   if (valid > 0 && drawn == 0)
   {

@@ -568,22 +568,16 @@ void vtkFiberSurfaceRepresentation::WarnAboutPolygonsOutsideTheRanges()
   }
   for (int p = 0; p < this->Polygons->GetNumberOfPolygons(); ++p)
   {
-    if (!this->Polygons->IsValid(p) ||
-      this->Polygons->BoundaryMeetsBox(p, ranges.Range[0], ranges.Range[1]))
-    {
-      continue;
-    }
     // Its boundary never meets a value pair the data has: an empty image otherwise unexplained.
-    const std::vector<fibersurfaces::Point2> vertices = this->Polygons->GetCleanVertices(p);
-    const bool encloses = this->Polygons->GetClosed(p) &&
-      fibersurfaces::IsInside(vertices, { ranges.Range[0][0], ranges.Range[1][0] });
-    vtkWarningMacro(<< "FiberPolygons: polygon " << p
-                    << (encloses ? " encloses the fields' whole ranges"
-                                 : " lies entirely outside the fields' ranges")
-                    << " (" << this->Analysis.Arrays[0] << " in [" << ranges.Range[0][0] << ", "
-                    << ranges.Range[0][1] << "], " << this->Analysis.Arrays[1] << " in ["
-                    << ranges.Range[1][0] << ", " << ranges.Range[1][1]
-                    << "]): its boundary meets no value pair of the data, so it draws nothing.");
+    const std::string why = this->Polygons->IsValid(p)
+      ? this->Polygons->DescribeMissedRanges(
+          p, ranges.Range[0], ranges.Range[1], this->Analysis.Arrays[0], this->Analysis.Arrays[1])
+      : std::string();
+    if (!why.empty())
+    {
+      vtkWarningMacro(<< "FiberPolygons: polygon " << p << " " << why
+                      << ": its boundary meets no value pair of the data, so it draws nothing.");
+    }
   }
 }
 
@@ -713,10 +707,7 @@ const char* vtkFiberSurfaceRepresentation::GetFiberPolygonsProblems()
     const int total = polygons->GetNumberOfPolygons();
     notes.push_back("FiberPolygons holds " + std::to_string(total) +
       " polygons; a Fiber Surface display draws at most " + std::to_string(drawable) + ": " +
-      (total - 1 == drawable
-          ? "polygon " + std::to_string(drawable) + " is"
-          : "polygons " + std::to_string(drawable) + " to " + std::to_string(total - 1) + " are") +
-      " not drawn.");
+      vtkFiberSurfaceVolumeMapper::DescribePolygonsLeftOut(total) + " not drawn.");
   }
   for (const std::string& note : notes)
   {

@@ -517,6 +517,22 @@ inline Result Run(const Case& c)
         scene.Distance->GetPolygonValid(static_cast<int>(p)));
   }
 
+  // One tracer for both interpolants, at 1/100 voxel. That step still steps over slivers that
+  // guaranteed steps find: where a frame disagrees with it, the tracer looks again at 1/2000
+  // voxel (refineReference below).
+  const fibersurfaces::ImageSampler linearField(
+    image, image->GetPointData()->GetArray("f1"), image->GetPointData()->GetArray("f2"));
+  const fibersurfaces::ImageSampler bsplineField(image, image->GetPointData()->GetArray("f1"),
+    image->GetPointData()->GetArray("f2"),
+    fibersurfaces::ImageSampler::Interpolation::CubicBSpline);
+  fibersurfaces::ReferenceTracer tracer;
+  tracer.Camera = scene.Camera;
+  tracer.Width = c.Width;
+  tracer.Height = c.Height;
+  tracer.StepVoxels = 0.01;
+  tracer.RangeMap = scene.RangeMap();
+  tracer.SetPolygons(scene.Polygons);
+
   // The references: the closed form (affine fields; the polygons as the set cleaned them,
   // in data units before Offset and Scale), else the tracer.
   std::vector<double> reference;
@@ -575,24 +591,10 @@ inline Result Run(const Case& c)
     }
     else
     {
-      reference = scene.TracerReference(0.01);
+      reference = tracer.Trace(linearField, linearField.GetGrid()).Distance;
     }
-    bsplineReference =
-      scene.TracerReference(0.01, fibersurfaces::ImageSampler::Interpolation::CubicBSpline);
+    bsplineReference = tracer.Trace(bsplineField, bsplineField.GetGrid()).Distance;
   }
-  // A tracer step of 1/100 voxel still steps over slivers that guaranteed steps find: where a
-  // frame disagrees with the tracer, the tracer looks again at 1/2000 voxel (RefineReference).
-  const fibersurfaces::ImageSampler linearField(
-    image, image->GetPointData()->GetArray("f1"), image->GetPointData()->GetArray("f2"));
-  const fibersurfaces::ImageSampler bsplineField(image, image->GetPointData()->GetArray("f1"),
-    image->GetPointData()->GetArray("f2"),
-    fibersurfaces::ImageSampler::Interpolation::CubicBSpline);
-  fibersurfaces::ReferenceTracer tracer;
-  tracer.Camera = scene.Camera;
-  tracer.Width = c.Width;
-  tracer.Height = c.Height;
-  tracer.RangeMap = scene.RangeMap();
-  tracer.SetPolygons(scene.Polygons);
   std::vector<bool> refined(static_cast<std::size_t>(c.Width) * c.Height, false),
     refinedBSpline(refined);
   const double voxelSize = fibersurfaces::TracerGrid::FromImage(image).MinimumSpacing();

@@ -5,6 +5,7 @@
 #include "vtkFiberPolygonSet.h"
 #include "vtkFiberRangeDistance.h"
 
+#include "vtkAppendFilter.h"
 #include "vtkAppendPolyData.h"
 #include "vtkCellData.h"
 #include "vtkCellDataToPointData.h"
@@ -35,7 +36,10 @@
 
 vtkStandardNewMacro(vtkFiberSurfaceExtract);
 
-vtkFiberSurfaceExtract::vtkFiberSurfaceExtract() = default;
+vtkFiberSurfaceExtract::vtkFiberSurfaceExtract()
+{
+  this->SetNumberOfOutputPorts(2);
+}
 vtkFiberSurfaceExtract::~vtkFiberSurfaceExtract() = default;
 
 void vtkFiberSurfaceExtract::SetPolygons(vtkFiberPolygonSet* polygons)
@@ -83,12 +87,28 @@ int vtkFiberSurfaceExtract::FillInputPortInformation(int, vtkInformation* info)
   return 1;
 }
 
+int vtkFiberSurfaceExtract::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 1)
+  {
+    info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkUnstructuredGrid");
+    return 1;
+  }
+  return this->Superclass::FillOutputPortInformation(port, info);
+}
+
+vtkUnstructuredGrid* vtkFiberSurfaceExtract::GetRegions()
+{
+  return vtkUnstructuredGrid::SafeDownCast(this->GetOutputDataObject(1));
+}
+
 int vtkFiberSurfaceExtract::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkDataObject* input = vtkDataObject::GetData(inputVector[0]);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  if (!input || !output)
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkUnstructuredGrid* regions = vtkUnstructuredGrid::GetData(outputVector, 1);
+  if (!input || !output || !regions)
   {
     return 0;
   }
@@ -110,7 +130,8 @@ int vtkFiberSurfaceExtract::RequestData(
   const int count = this->Distance->GetPolygons()->GetNumberOfPolygons();
   std::vector<double> area(count, 0.0), volume(count, 0.0);
   vtkNew<vtkAppendPolyData> append;
-  int pieces = 0;
+  vtkNew<vtkAppendFilter> appendRegions;
+  int pieces = 0, regionPieces = 0;
   for (const fibersurfaces::FieldBlock& block : fibersurfaces::CollectFieldBlocks(distances))
   {
     auto data = vtkDataSet::SafeDownCast(block.Data);
@@ -180,7 +201,8 @@ int vtkFiberSurfaceExtract::RequestData(
         append->AddInputData(copy);
         ++pieces;
       }
-      if (this->ComputeVolumes && this->Distance->GetPolygons()->GetClosed(p))
+      if ((this->ComputeVolumes || this->ExtractRegions) &&
+        this->Distance->GetPolygons()->GetClosed(p))
       {
         vtkNew<vtkTableBasedClipDataSet> clip;
         clip->SetInputData(points);
@@ -196,7 +218,8 @@ int vtkFiberSurfaceExtract::RequestData(
         sizes->ComputeVolumeOn();
         sizes->ComputeSumOff();
         sizes->Update();
-        if (auto region = vtkDataSet::SafeDownCast(sizes->GetOutput()))
+        auto region = vtkDataSet::SafeDownCast(sizes->GetOutput());
+        if (region && region->GetNumberOfCells() > 0)
         {
           if (vtkDataArray* cellVolumes = region->GetCellData()->GetArray("Volume"))
           {
@@ -204,6 +227,19 @@ int vtkFiberSurfaceExtract::RequestData(
             {
               volume[p] += std::max(0.0, cellVolumes->GetComponent(i, 0));
             }
+          }
+          if (this->ExtractRegions)
+          {
+            vtkNew<vtkIntArray> id;
+            id->SetName("PolygonId");
+            id->SetNumberOfTuples(region->GetNumberOfCells());
+            id->FillValue(p);
+            vtkSmartPointer<vtkDataSet> copy;
+            copy.TakeReference(region->NewInstance());
+            copy->ShallowCopy(region);
+            copy->GetCellData()->AddArray(id);
+            appendRegions->AddInputData(copy);
+            ++regionPieces;
           }
         }
       }
@@ -213,6 +249,11 @@ int vtkFiberSurfaceExtract::RequestData(
   {
     append->Update();
     output->ShallowCopy(append->GetOutput());
+  }
+  if (regionPieces > 0)
+  {
+    appendRegions->Update();
+    regions->ShallowCopy(appendRegions->GetOutput());
   }
   // Sums over the ranks (on every rank, data or not).
   if (vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController())
@@ -246,5 +287,6 @@ void vtkFiberSurfaceExtract::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "ComputeVolumes: " << this->ComputeVolumes << "\n";
+  os << indent << "ExtractRegions: " << this->ExtractRegions << "\n";
   os << indent << "Polygons: " << this->Distance->GetPolygons()->GetNumberOfPolygons() << "\n";
 }

@@ -15,6 +15,10 @@
  *   (per polygon: the volume of the region where the distance is at most 0, from a clip of
  *   the same interpolant; NaN for open polylines), each summed over blocks and MPI ranks.
  *
+ * Output port 1 (with ExtractRegions on): the region inside each closed polygon, the cells of
+ * that clip (where the distance is at most 0) as one vtkUnstructuredGrid with the PolygonId
+ * cell array; its cells' volumes add up to EnclosedVolume. Empty otherwise.
+ *
  * An open polyline's mesh is the zero set of its signed side function, which includes a wall
  * where the sign jumps (vtkFiberRangeDistance says where); it is kept, as the filter has no
  * way to tell it from the fiber.
@@ -28,6 +32,7 @@
 
 class vtkFiberPolygonSet;
 class vtkFiberRangeDistance;
+class vtkUnstructuredGrid;
 
 class FIBERSURFACESFILTERS_EXPORT vtkFiberSurfaceExtract : public vtkPolyDataAlgorithm
 {
@@ -54,11 +59,23 @@ public:
   vtkBooleanMacro(ComputeVolumes, bool);
   ///@}
 
+  ///@{
+  /// Put the region inside each closed polygon on output port 1 (default off: the clip's
+  /// cells can outnumber the mesh's by far).
+  vtkSetMacro(ExtractRegions, bool);
+  vtkGetMacro(ExtractRegions, bool);
+  vtkBooleanMacro(ExtractRegions, bool);
+  ///@}
+
+  /// Output port 1: the regions (see ExtractRegions).
+  vtkUnstructuredGrid* GetRegions();
+
 protected:
   vtkFiberSurfaceExtract();
   ~vtkFiberSurfaceExtract() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   vtkMTimeType GetMTime() override;
 
@@ -68,6 +85,7 @@ private:
 
   vtkNew<vtkFiberRangeDistance> Distance;
   bool ComputeVolumes = true;
+  bool ExtractRegions = false;
 };
 
 #endif

@@ -168,6 +168,18 @@
         <BooleanDomain name="bool"/>
         <Documentation>Compute EnclosedVolume (one clip per closed polygon and block).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="ExtractRegions" command="SetExtractRegions" number_of_elements="1"
+        default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Also output the region inside each closed polygon (the cells where its
+          distance is at most 0, with PolygonId) on the second output port.</Documentation>
+      </IntVectorProperty>
+      <OutputPort name="Fiber Surfaces" index="0"/>
+      <OutputPort name="Regions" index="1"/>
+      <Hints>
+        <!-- The mesh lies on the ray-cast surface: keep the input's display, to compare. -->
+        <Visibility replace_input="0"/>
+      </Hints>
     </SourceProxy>
 
     <SourceProxy name="FiberHistogramChartImage" class="vtkFiberHistogramChartImage"

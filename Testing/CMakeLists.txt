@@ -22,6 +22,7 @@ target_link_libraries(FiberFiltersTests PRIVATE
   FiberSurfaces::Filters
   VTK::CommonCore
   VTK::CommonDataModel
+  VTK::FiltersGeneral
   GTest::gtest_main)
 target_include_directories(FiberFiltersTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Cxx")
 gtest_discover_tests(FiberFiltersTests

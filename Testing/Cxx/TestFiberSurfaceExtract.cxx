@@ -2,7 +2,11 @@
 // vtkFiberSurfaceExtract: the mesh of the Revolution vase (f = (r, z)) against the closed form
 // (vertex distances to the true surface, surface area, enclosed volume) at 32^3, 64^3 and
 // 128^3; two polygons with their ids; an open polyline; a point set (vtkContourFilter path);
-// composite input summing to the whole volume's measures; bad input.
+// composite input summing to the whole volume's measures; the regions inside closed polygons;
+// a tetrahedral mesh; the mesh's depth against the ray caster's in the same camera; bad input.
+#include "FiberCasterScene.h"
+#include "FiberClosedForms.h"
+#include "FiberDepthErrors.h"
 #include "FiberRangeGeometry.h"
 #include "FiberTestHelpers.h"
 #include "vtkFiberPolygonSet.h"
@@ -10,6 +14,8 @@
 #include "vtkFiberTestVolume.h"
 
 #include "vtkCellData.h"
+#include "vtkCellLocator.h"
+#include "vtkDataSetTriangleFilter.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
@@ -19,6 +25,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkStructuredGrid.h"
+#include "vtkUnstructuredGrid.h"
 
 #include <gtest/gtest.h>
 
@@ -192,6 +199,161 @@ TEST(SurfaceExtract, SeveralPolygonsOpenPolylinesPointSetsAndBlocks)
     Field(whole->GetOutput()->GetFieldData(), "SurfaceArea", 0), 1e-9);
   EXPECT_NEAR(Field(blocks->GetOutput()->GetFieldData(), "EnclosedVolume", 0),
     Field(whole->GetOutput()->GetFieldData(), "EnclosedVolume", 0), 1e-9);
+}
+
+TEST(SurfaceExtract, RegionsHoldTheInsideOfClosedPolygons)
+{
+  auto image = Revolution(40);
+  vtkNew<vtkFiberSurfaceExtract> extract;
+  extract->SetInputData(image);
+  extract->GetPolygons()->AddPolygon(Vase, 4, true);
+  const double open[] = { 0.9, -1.5, 0.9, 1.5 };
+  extract->GetPolygons()->AddPolygon(open, 2, false);
+  extract->Update();
+  EXPECT_EQ(extract->GetRegions()->GetNumberOfCells(), 0) << "off by default";
+  extract->ExtractRegionsOn();
+  extract->Update();
+  vtkUnstructuredGrid* regions = extract->GetRegions();
+  ASSERT_GT(regions->GetNumberOfCells(), 1000);
+  vtkDataArray* ids = regions->GetCellData()->GetArray("PolygonId");
+  ASSERT_NE(ids, nullptr);
+  EXPECT_EQ(ids->GetRange()[0], 0.0);
+  EXPECT_EQ(ids->GetRange()[1], 0.0) << "an open polyline has no inside";
+  // Every point of the region lies where the distance is at most 0, and its cells' volumes
+  // add up to EnclosedVolume.
+  vtkDataArray* distance = regions->GetPointData()->GetArray("FiberDistance0");
+  ASSERT_NE(distance, nullptr);
+  EXPECT_LE(distance->GetRange()[1], 1e-12);
+  vtkDataArray* volumes = regions->GetCellData()->GetArray("Volume");
+  ASSERT_NE(volumes, nullptr);
+  double sum = 0.0;
+  for (vtkIdType c = 0; c < volumes->GetNumberOfTuples(); ++c)
+  {
+    sum += volumes->GetComponent(c, 0);
+  }
+  EXPECT_NEAR(sum / Field(extract->GetOutput()->GetFieldData(), "EnclosedVolume", 0), 1.0, 1e-9);
+}
+
+TEST(SurfaceExtract, TetrahedralMeshMatchesTheClosedForm)
+{
+  // The Revolution volume cut into tetrahedra (5 or 6 per voxel): vtkContourFilter's path on
+  // linear cells, against the same closed forms as the image.
+  double trueArea, trueVolume;
+  VaseMeasures(&trueArea, &trueVolume);
+  std::vector<fs::Point2> vase;
+  for (int i = 0; i < 4; ++i)
+  {
+    vase.push_back({ Vase[2 * i], Vase[2 * i + 1] });
+  }
+  for (int n : { 32, 64 })
+  {
+    vtkNew<vtkDataSetTriangleFilter> tetrahedra;
+    tetrahedra->SetInputData(Revolution(n));
+    tetrahedra->Update();
+    vtkUnstructuredGrid* grid = tetrahedra->GetOutput();
+    ASSERT_GT(grid->GetNumberOfCells(), 5 * (n - 1) * (n - 1) * (n - 1) - 1);
+    vtkNew<vtkFiberSurfaceExtract> extract;
+    extract->SetInputData(grid);
+    extract->GetPolygons()->AddPolygon(Vase, 4, true);
+    extract->Update();
+    vtkPolyData* mesh = extract->GetOutput();
+    ASSERT_GT(mesh->GetNumberOfCells(), 1000);
+    const double voxel = 2.0 / (n - 1);
+    double sum = 0.0, worst = 0.0;
+    for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+    {
+      double x[3];
+      mesh->GetPoint(i, x);
+      const double d = fs::BoundaryDistance(vase, true, { std::hypot(x[0], x[1]), x[2] }) / voxel;
+      sum += d * d;
+      worst = std::max(worst, d);
+    }
+    const double rms = std::sqrt(sum / mesh->GetNumberOfPoints());
+    const double area = Field(mesh->GetFieldData(), "SurfaceArea", 0);
+    const double volume = Field(mesh->GetFieldData(), "EnclosedVolume", 0);
+    std::cout << "tetrahedra " << n << "^3: " << grid->GetNumberOfCells() << " cells, "
+              << mesh->GetNumberOfCells() << " triangles, vertex distance rms " << rms << " max "
+              << worst << " voxel; area " << 100.0 * (area / trueArea - 1.0) << " %, volume "
+              << 100.0 * (volume / trueVolume - 1.0) << " %" << std::endl;
+    // Measured: rms 0.035, 0.021 voxel, worst 0.37, 0.56 (a corner of the vase: linear
+    // interpolation on a tetrahedron's edge across the distance's kink); area -2.1, -1.3 %,
+    // volume -0.57, -0.17 %.
+    EXPECT_LT(rms, 0.05);
+    EXPECT_LT(worst, 0.75);
+    EXPECT_NEAR(area / trueArea, 1.0, n == 32 ? 0.04 : 0.02);
+    EXPECT_NEAR(volume / trueVolume, 1.0, n == 32 ? 0.01 : 0.005);
+    EXPECT_NE(mesh->GetPointData()->GetNormals(), nullptr);
+  }
+}
+
+TEST(SurfaceExtract, MeshDepthMatchesTheRayCast)
+{
+  // The extracted mesh and the CPU ray caster seen through the same camera: per pixel, the
+  // distance along the pixel's ray to the mesh (the first triangle hit) against the caster's
+  // depth, and both against the closed form (the cones and cylinders of the revolved vase).
+  for (int n : { 64, 128 })
+  {
+    fibertest::CasterScene scene(vtkFiberTestVolume::REVOLUTION, n, 192, 192);
+    scene.Settings.GuaranteedHits = true;
+    vtkNew<vtkFiberSurfaceExtract> extract;
+    extract->SetInputData(scene.Image);
+    extract->SetPolygons(scene.Polygons);
+    extract->ComputeVolumesOff();
+    extract->Update();
+    vtkNew<vtkCellLocator> locator;
+    locator->SetDataSet(extract->GetOutput());
+    locator->BuildLocator();
+    std::vector<double> mesh(static_cast<std::size_t>(scene.Width) * scene.Height,
+      std::numeric_limits<double>::infinity());
+    for (int j = 0; j < scene.Height; ++j)
+    {
+      for (int i = 0; i < scene.Width; ++i)
+      {
+        fs::Vec3 origin, direction;
+        scene.Camera.Ray(i + 0.5, j + 0.5, scene.Width, scene.Height, origin, direction);
+        double end[3], t, x[3], pcoords[3];
+        int subId;
+        for (int k = 0; k < 3; ++k)
+        {
+          end[k] = origin[k] + 100.0 * direction[k];
+        }
+        double start[3] = { origin[0], origin[1], origin[2] };
+        if (locator->IntersectWithLine(start, end, 1e-9, t, x, pcoords, subId))
+        {
+          mesh[static_cast<std::size_t>(j) * scene.Width + i] = 100.0 * t;
+        }
+      }
+    }
+    const std::vector<fs::Point2> polygon(scene.Polygons->GetCleanVertices(0));
+    const std::vector<double> closedForm =
+      scene.ClosedFormReference([&](const fs::Vec3& o, const fs::Vec3& d, double t0, double t1) {
+        return fibertest::RevolutionHit(polygon, o, d, t0, t1);
+      });
+    const std::vector<double> rayCast = scene.Distances(scene.Render());
+    const std::string size = std::to_string(n) + "^3";
+    const fibertest::DepthErrors meshVsCast =
+      fibertest::CompareDepths(mesh, rayCast, scene.Voxel());
+    const fibertest::DepthErrors meshVsTruth =
+      fibertest::CompareDepths(mesh, closedForm, scene.Voxel());
+    const fibertest::DepthErrors castVsTruth =
+      fibertest::CompareDepths(rayCast, closedForm, scene.Voxel());
+    fibertest::Report("mesh vs ray cast " + size, meshVsCast);
+    fibertest::Report("mesh vs closed form " + size, meshVsTruth);
+    fibertest::Report("ray cast vs closed form " + size, castVsTruth);
+    // Measured at 64^3 / 128^3: the mesh against the ray cast, rms 0.080 / 0.045 voxel, p99
+    // 0.41 / 0.13, and 2.9 % / 1.7 % of the pixels on another surface or none (grazing rays
+    // past the vase's corner circles, which the mesh cuts: a first-order error, halving with
+    // the voxel); the same against the closed form. The ray cast against the closed form:
+    // rms 0.011 / 0.006, p99 0.034 / 0.016, 0.05 % / 0.03 % missed.
+    EXPECT_GT(meshVsCast.ReferenceHits, 7500u);
+    EXPECT_LT(meshVsCast.RmsVoxels, n == 64 ? 0.1 : 0.06);
+    EXPECT_LT(meshVsCast.P99Voxels, n == 64 ? 0.5 : 0.2);
+    EXPECT_LT(meshVsCast.MissedFraction, n == 64 ? 0.04 : 0.025);
+    EXPECT_LT(meshVsCast.FalseFraction, 0.002);
+    EXPECT_LT(meshVsTruth.RmsVoxels, n == 64 ? 0.1 : 0.06);
+    EXPECT_LT(castVsTruth.RmsVoxels, meshVsTruth.RmsVoxels / 4.0)
+      << "direct ray casting locates the surface more exactly than its mesh";
+  }
 }
 
 TEST(SurfaceExtract, BadInputIsReported)

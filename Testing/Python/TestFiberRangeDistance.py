@@ -104,5 +104,33 @@ check(from_display.GetNumberOfCells() > 1000 and
       % from_display.GetNumberOfCells())
 Delete(view)
 
+# The regions inside closed polygons on the second port, on request.
+extract.ExtractRegions = 1
+regions = servermanager.Fetch(extract, idx=1)
+region_volume = sum(regions.GetCellData().GetArray('Volume').GetValue(c) for c in range(regions.GetNumberOfCells()))
+check(regions.GetNumberOfCells() > 1000 and abs(region_volume / enclosed - 1) < 1e-9,
+      'ExtractRegions: %d cells on port 1 whose volumes add up to EnclosedVolume (%.6f, %.6f)'
+      % (regions.GetNumberOfCells(), region_volume, enclosed))
+
+# State files keep both filters, their polygons and their outputs.
+state = os.path.join(outdir, 'FiberFilters.pvsm')
+RenameSource('VaseDistance', distance)
+RenameSource('VaseMesh', extract)
+SaveState(state)
+ResetSession()
+LoadState(state)
+distance, extract = FindSource('VaseDistance'), FindSource('VaseMesh')
+check(distance is not None and extract is not None, 'LoadState restores both filters: %s' % GetSources())
+check(list(extract.FiberPolygons) == VASE and list(distance.FiberPolygons) == VASE and
+      extract.ExtractRegions == 1 and list(extract.FiberArray2) == ['POINTS', 'f2'],
+      'with their properties: %s, %s' % (list(extract.FiberPolygons), list(extract.FiberArray2)))
+reloaded = servermanager.Fetch(extract)
+check(reloaded.GetNumberOfCells() == surface.GetNumberOfCells() and
+      reloaded.GetFieldData().GetArray('SurfaceArea').GetValue(0) == area,
+      'and the same mesh: %d triangles, area %.6f' % (reloaded.GetNumberOfCells(),
+                                                        reloaded.GetFieldData().GetArray('SurfaceArea').GetValue(0)))
+check(servermanager.Fetch(distance).GetPointData().GetArray('FiberDistance0') is not None,
+      'the reloaded Fiber Range Distance adds its array')
+
 check(not any('rror' in m for m in messages), 'no error: %s' % messages)
 print('TestFiberRangeDistance: ok')

@@ -239,6 +239,13 @@ int vtkFiberRangeDistance::RequestData(
     }
   }
   const auto map = fibersurfaces::FiberRangeMap::FromDataRange(ranges.Range[0], ranges.Range[1]);
+  for (int c = 0; c < 2; ++c)
+  {
+    this->UsedRanges[c][0] = ranges.Range[c][0];
+    this->UsedRanges[c][1] = ranges.Range[c][1];
+    const char* name = usable.empty() ? nullptr : usable.front().Fields[c]->GetName();
+    this->UsedArrayNames[c] = name ? name : "";
+  }
 
   // The polygons, normalised; invalid ones give NaN.
   const int count = this->Polygons->GetNumberOfPolygons();

@@ -60,6 +60,13 @@ public:
   /// The name of polygon p's output array.
   static std::string ArrayName(int polygon);
 
+  ///@{
+  /// What the last update used: the two arrays' names and their finite ranges over every
+  /// block and rank (the normalisation of the distances).
+  const std::string& GetUsedArrayName(int field) const { return this->UsedArrayNames[field & 1]; }
+  const double* GetUsedRange(int field) const { return this->UsedRanges[field & 1]; }
+  ///@}
+
 protected:
   vtkFiberRangeDistance();
   ~vtkFiberRangeDistance() override;
@@ -76,6 +83,8 @@ private:
   std::vector<double> Triplets;
   std::vector<int> Closed;
   std::string WarnedPolygons; // the invalid-polygon message last given
+  std::string UsedArrayNames[2];
+  double UsedRanges[2][2] = { { 0.0, 0.0 }, { 0.0, 0.0 } };
 };
 
 #endif

@@ -2,11 +2,13 @@
 #include "vtkFiberSurfaceExtract.h"
 
 #include "FiberFieldArrays.h"
+#include "FiberRangeGeometry.h"
 #include "vtkFiberPolygonSet.h"
 #include "vtkFiberRangeDistance.h"
 
 #include "vtkAppendFilter.h"
 #include "vtkAppendPolyData.h"
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCellDataToPointData.h"
 #include "vtkCellSizeFilter.h"
@@ -35,6 +37,70 @@
 #include <limits>
 
 vtkStandardNewMacro(vtkFiberSurfaceExtract);
+
+namespace
+{
+/**
+ * Removes from an open polyline's mesh the wall where its side function jumps sign (see
+ * vtkFiberRangeDistance). A vertex of the true fiber maps, through the fields interpolated
+ * there, onto the polyline (its range distance u is 0 up to the interpolation's error, which
+ * is below the range-space size of the triangle it belongs to); a vertex of the wall maps to
+ * the distance of the jump, which grows away from the end points' fibers. A triangle is
+ * dropped when a vertex lies farther from the polyline than half the triangle's own
+ * range-space extent. The wall goes, and with it the triangles that straddle an end point's
+ * fiber: the mesh stops under a voxel short of it (a first-order loss of area, as at the
+ * corners of closed polygons).
+ */
+void TrimOpenPolylineWall(vtkPolyData* mesh, const std::string& name1, const std::string& name2,
+  const fibersurfaces::FiberRangeMap& map, const std::vector<fibersurfaces::Point2>& polyline)
+{
+  vtkDataArray* f1 = mesh->GetPointData()->GetArray(name1.c_str());
+  vtkDataArray* f2 = mesh->GetPointData()->GetArray(name2.c_str());
+  if (!f1 || !f2 || polyline.size() < 2)
+  {
+    return;
+  }
+  const vtkIdType points = mesh->GetNumberOfPoints();
+  std::vector<fibersurfaces::Point2> u(points);
+  std::vector<double> distance(points);
+  for (vtkIdType i = 0; i < points; ++i)
+  {
+    u[i] = map.Normalise({ f1->GetComponent(i, 0), f2->GetComponent(i, 0) });
+    distance[i] = fibersurfaces::BoundaryDistance(polyline, false, u[i]);
+  }
+  // Only triangles (flying edges, or the triangle filter on vtkContourFilter's output).
+  vtkCellArray* triangles = mesh->GetPolys();
+  vtkNew<vtkCellArray> kept;
+  vtkNew<vtkCellData> keptData;
+  keptData->CopyAllocate(mesh->GetCellData());
+  const vtkIdType cells = triangles->GetNumberOfCells();
+  for (vtkIdType c = 0; c < cells; ++c)
+  {
+    vtkIdType count;
+    const vtkIdType* ids;
+    triangles->GetCellAtId(c, count, ids);
+    double extent = 0.0, farthest = 0.0;
+    for (vtkIdType a = 0; a < count; ++a)
+    {
+      farthest = std::max(farthest, distance[ids[a]]);
+      for (vtkIdType b = a + 1; b < count; ++b)
+      {
+        extent =
+          std::max(extent, std::hypot(u[ids[a]][0] - u[ids[b]][0], u[ids[a]][1] - u[ids[b]][1]));
+      }
+    }
+    if (farthest <= 0.5 * extent)
+    {
+      keptData->CopyData(mesh->GetCellData(), c, kept->InsertNextCell(count, ids));
+    }
+  }
+  if (kept->GetNumberOfCells() < cells)
+  {
+    mesh->SetPolys(kept);
+    mesh->GetCellData()->ShallowCopy(keptData);
+  }
+}
+}
 
 vtkFiberSurfaceExtract::vtkFiberSurfaceExtract()
 {
@@ -129,6 +195,19 @@ int vtkFiberSurfaceExtract::RequestData(
   vtkDataObject* distances = this->Distance->GetOutputDataObject(0);
   const int count = this->Distance->GetPolygons()->GetNumberOfPolygons();
   std::vector<double> area(count, 0.0), volume(count, 0.0);
+  const auto map = fibersurfaces::FiberRangeMap::FromDataRange(
+    this->Distance->GetUsedRange(0), this->Distance->GetUsedRange(1));
+  std::vector<std::vector<fibersurfaces::Point2>> polylines(count);
+  for (int p = 0; p < count; ++p)
+  {
+    if (!this->Distance->GetPolygons()->GetClosed(p))
+    {
+      for (const fibersurfaces::Point2& v : this->Distance->GetPolygons()->GetCleanVertices(p))
+      {
+        polylines[p].push_back(map.Normalise(v));
+      }
+    }
+  }
   vtkNew<vtkAppendPolyData> append;
   vtkNew<vtkAppendFilter> appendRegions;
   int pieces = 0, regionPieces = 0;
@@ -184,6 +263,14 @@ int vtkFiberSurfaceExtract::RequestData(
         normals->ConsistencyOn();
         normals->Update();
         mesh = normals->GetOutput();
+      }
+      if (!this->Distance->GetPolygons()->GetClosed(p) && mesh->GetNumberOfCells() > 0)
+      {
+        vtkNew<vtkPolyData> trimmed;
+        trimmed->DeepCopy(mesh);
+        TrimOpenPolylineWall(trimmed, this->Distance->GetUsedArrayName(0),
+          this->Distance->GetUsedArrayName(1), map, polylines[p]);
+        mesh = trimmed;
       }
       if (mesh->GetNumberOfCells() > 0)
       {

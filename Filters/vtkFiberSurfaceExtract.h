@@ -19,9 +19,11 @@
  * that clip (where the distance is at most 0) as one vtkUnstructuredGrid with the PolygonId
  * cell array; its cells' volumes add up to EnclosedVolume. Empty otherwise.
  *
- * An open polyline's mesh is the zero set of its signed side function, which includes a wall
- * where the sign jumps (vtkFiberRangeDistance says where); it is kept, as the filter has no
- * way to tell it from the fiber.
+ * An open polyline's mesh is the zero set of its signed side function less the wall where
+ * that function jumps sign (vtkFiberRangeDistance says where): triangles whose vertices all
+ * map, through the fields interpolated there, farther from the polyline in range space than
+ * the triangle's own range-space extent are dropped. What remains is the polyline's fiber,
+ * as the ray caster draws it, ending at the end points' fibers.
  */
 #ifndef vtkFiberSurfaceExtract_h
 #define vtkFiberSurfaceExtract_h

@@ -176,10 +176,6 @@
       </IntVectorProperty>
       <OutputPort name="Fiber Surfaces" index="0"/>
       <OutputPort name="Regions" index="1"/>
-      <Hints>
-        <!-- The mesh lies on the ray-cast surface: keep the input's display, to compare. -->
-        <Visibility replace_input="0"/>
-      </Hints>
     </SourceProxy>
 
     <SourceProxy name="FiberHistogramChartImage" class="vtkFiberHistogramChartImage"

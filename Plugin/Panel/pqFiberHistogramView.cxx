@@ -65,6 +65,7 @@ QWidget* pqFiberHistogramView::createWidget()
   auto host = new QWidget();
   host->setObjectName("FiberHistogramViewWidget");
   this->Chart = new pqFiberPolygonChart(host, host);
+  this->Chart->setExtractButtonVisible(false);
   this->updateFiberDisplay();
   return host;
 }

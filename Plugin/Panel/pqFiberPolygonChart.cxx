@@ -5,6 +5,9 @@
 
 #include "pqApplicationCore.h"
 #include "pqDataRepresentation.h"
+#include "vtkDataObject.h"
+#include "pqObjectBuilder.h"
+#include "pqOutputPort.h"
 #include "pqPipelineSource.h"
 #include "pqServerManagerModel.h"
 
@@ -129,6 +132,9 @@ public:
   QPointer<QCheckBox> Closed;
   QPointer<QToolButton> Reset;
   QPointer<QToolButton> Refresh;
+  QPointer<QToolButton> Extract;
+  /// The two arrays the last histogram was made of: the arrays the display draws.
+  std::string ArrayNames[2];
 
   QTimer HistogramTimer;
   QTimer PropertiesTimer;
@@ -205,6 +211,10 @@ pqFiberPolygonChart::pqFiberPolygonChart(QWidget* host, QObject* parentObject)
   buttons->addWidget(internals.Closed, 1, 0);
   buttons->addWidget(internals.Reset, 1, 1);
   buttons->addWidget(internals.Refresh, 1, 2);
+  internals.Extract = makeButton("ExtractFiberSurface", tr("Extract Mesh"),
+    tr("Add an Extract Fiber Surface filter of this display's input with the polygons shown "
+       "(press Apply): the surfaces as triangles, with their areas and enclosed volumes"));
+  buttons->addWidget(internals.Extract, 2, 0, 1, 3);
   for (int column = 0; column < 3; ++column)
   {
     buttons->setColumnStretch(column, 1);
@@ -224,6 +234,8 @@ pqFiberPolygonChart::pqFiberPolygonChart(QWidget* host, QObject* parentObject)
   QObject::connect(internals.Reset, &QToolButton::clicked, this, &pqFiberPolygonChart::resetView);
   QObject::connect(
     internals.Refresh, &QToolButton::clicked, this, &pqFiberPolygonChart::updateHistogram);
+  QObject::connect(
+    internals.Extract, &QToolButton::clicked, this, &pqFiberPolygonChart::extractSurfaces);
   QObject::connect(
     this, &pqFiberPolygonChart::polygonsChanged, this, &pqFiberPolygonChart::updateButtons);
 
@@ -254,6 +266,11 @@ pqFiberPolygonChart::~pqFiberPolygonChart()
 {
   this->Internals->EditorConnections->Disconnect();
   this->Internals->PropertyConnections->Disconnect();
+}
+
+void pqFiberPolygonChart::setExtractButtonVisible(bool visible)
+{
+  this->Internals->Extract->setVisible(visible);
 }
 
 QVTKRenderWidget* pqFiberPolygonChart::widget() const
@@ -414,6 +431,8 @@ void pqFiberPolygonChart::updateHistogram()
   }
   internals.Histogram = histogram;
   internals.Chart->SetHistogram(histogram);
+  internals.ArrayNames[0] = histogram ? names[0] : std::string();
+  internals.ArrayNames[1] = histogram ? names[1] : std::string();
   if (histogram)
   {
     internals.Chart->SetFieldNames(names[0], names[1]);
@@ -527,6 +546,44 @@ void pqFiberPolygonChart::updateButtons()
   const int target = selected >= 0 ? selected : (count == 1 ? 0 : -1);
   internals.Closed->setEnabled(target >= 0);
   internals.Closed->setChecked(target >= 0 ? editor->GetPolygonClosed(target) : true);
+  internals.Extract->setEnabled(count > 0 && internals.Display && internals.Histogram);
+}
+
+void pqFiberPolygonChart::extractSurfaces()
+{
+  auto& internals = *this->Internals;
+  pqOutputPort* input = internals.Display ? internals.Display->getOutputPortFromInput() : nullptr;
+  std::vector<double> triplets, colors;
+  std::vector<int> closed;
+  internals.Chart->GetPolygonEditor()->GetFiberPolygonProperties(triplets, colors, closed);
+  if (!input || internals.ArrayNames[0].empty() || triplets.empty())
+  {
+    this->setStatus(
+      tr("Extract Mesh needs a Fiber Surface display with a histogram and a polygon."));
+    return;
+  }
+  // What fibersurfaces.extract(display) makes in pvpython: the display's input, the arrays
+  // it draws and the polygons the chart shows (the published default while FiberPolygons is
+  // empty). Like any new filter it waits for Apply.
+  pqObjectBuilder* builder = pqApplicationCore::instance()->getObjectBuilder();
+  pqPipelineSource* filter = builder->createFilter(
+    "filters", "ExtractFiberSurface", input->getSource(), input->getPortNumber());
+  if (!filter)
+  {
+    this->setStatus(
+      tr("Extract Mesh: the plugin's Extract Fiber Surface filter is not available."));
+    return;
+  }
+  vtkSMProxy* proxy = filter->getProxy();
+  vtkSMPropertyHelper(proxy, "FiberArray1")
+    .SetInputArrayToProcess(
+      vtkDataObject::FIELD_ASSOCIATION_POINTS, internals.ArrayNames[0].c_str());
+  vtkSMPropertyHelper(proxy, "FiberArray2")
+    .SetInputArrayToProcess(
+      vtkDataObject::FIELD_ASSOCIATION_POINTS, internals.ArrayNames[1].c_str());
+  SetDoubleElements(proxy->GetProperty("FiberPolygons"), triplets);
+  SetIntElements(proxy->GetProperty("FiberPolygonClosed"), closed);
+  proxy->UpdateVTKObjects();
 }
 
 void pqFiberPolygonChart::addPolygon()

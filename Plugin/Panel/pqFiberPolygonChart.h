@@ -64,6 +64,10 @@ public:
   /// The status line: what the chart shows, or why it shows nothing.
   QString status() const;
 
+  /// Shows or hides the Extract Mesh button (shown by default; the Fiber Histogram View,
+  /// whose chart fills its frame, leaves it to the properties panel).
+  void setExtractButtonVisible(bool visible);
+
 public Q_SLOTS:
   /// Recomputes the histogram on the server now.
   void updateHistogram();
@@ -81,6 +85,9 @@ public Q_SLOTS:
   void choosePolygonColor();
   /// Opens / closes the selected polygon.
   void setPolygonClosed(bool closed);
+  /// Adds an Extract Fiber Surface filter of the display's input with the arrays drawn and
+  /// the polygons shown (pending Apply, as a filter from the Filters menu).
+  void extractSurfaces();
 
 Q_SIGNALS:
   /// The status line changed.

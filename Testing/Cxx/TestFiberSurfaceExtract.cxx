@@ -201,6 +201,70 @@ TEST(SurfaceExtract, SeveralPolygonsOpenPolylinesPointSetsAndBlocks)
     Field(whole->GetOutput()->GetFieldData(), "EnclosedVolume", 0), 1e-9);
 }
 
+TEST(SurfaceExtract, OpenPolylinesEndAtTheirEndPointsFibers)
+{
+  // The open polyline r = 0.9, |z| <= 0.5 inside the volume: its side function jumps sign on
+  // the disks z = +-0.5 on one side of the cylinder (a wall of about 2 pi 0.81 = 5.1 beside
+  // the cylinder's 2 pi 0.9 = 5.65), which the filter removes. Both orientations.
+  for (bool reversed : { false, true })
+  {
+    vtkNew<vtkFiberSurfaceExtract> extract;
+    extract->SetInputData(Revolution(48));
+    const double up[] = { 0.9, -0.5, 0.9, 0.5 };
+    const double down[] = { 0.9, 0.5, 0.9, -0.5 };
+    extract->GetPolygons()->AddPolygon(reversed ? down : up, 2, false);
+    extract->Update();
+    vtkPolyData* mesh = extract->GetOutput();
+    const double area = Field(mesh->GetFieldData(), "SurfaceArea", 0);
+    // Over the triangles' vertices (the trimmed wall's points stay in the point list).
+    double worst = 0.0, zMin = HUGE_VAL, zMax = -HUGE_VAL;
+    for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+    {
+      vtkIdType count;
+      const vtkIdType* ids;
+      mesh->GetCellPoints(c, count, ids);
+      for (vtkIdType k = 0; k < count; ++k)
+      {
+        double x[3];
+        mesh->GetPoint(ids[k], x);
+        worst = std::max(worst, std::abs(std::hypot(x[0], x[1]) - 0.9));
+        zMin = std::min(zMin, x[2]);
+        zMax = std::max(zMax, x[2]);
+      }
+    }
+    std::cout << (reversed ? "downwards" : "upwards") << ": area " << area << " (cylinder "
+              << 2.0 * M_PI * 0.9 << "), z " << zMin << " to " << zMax << ", off r = 0.9 by "
+              << worst << std::endl;
+    // Measured: area -2.1 % (triangles across the end points' fibers go with the wall: the
+    // mesh stops under a voxel short of z = +-0.5), z -0.489 to 0.489. Untrimmed (Contour at 0 of
+    // the distance), the walls make the area 8.52, +51 %.
+    EXPECT_NEAR(area / (2.0 * M_PI * 0.9), 1.0, 0.03);
+    EXPECT_LT(worst, 0.01) << "every vertex on the cylinder r = 0.9";
+    EXPECT_NEAR(zMin, -0.5, 2.0 / 47);
+    EXPECT_NEAR(zMax, 0.5, 2.0 / 47);
+  }
+}
+
+TEST(SurfaceExtract, BentOpenPolylinesKeepTheirCorners)
+{
+  // An L, (0.9, -0.5) - (0.9, 0.3) - (0.5, 0.3): the cylinder r = 0.9 over z in [-0.5, 0.3]
+  // and the annulus z = 0.3 between r = 0.5 and 0.9; nothing of the walls beyond its ends.
+  const double el[] = { 0.9, -0.5, 0.9, 0.3, 0.5, 0.3 };
+  const double trueArea = 2.0 * M_PI * 0.9 * 0.8 + M_PI * (0.81 - 0.25);
+  for (int n : { 48, 96 })
+  {
+    vtkNew<vtkFiberSurfaceExtract> extract;
+    extract->SetInputData(Revolution(n));
+    extract->GetPolygons()->AddPolygon(el, 3, false);
+    extract->Update();
+    const double area = Field(extract->GetOutput()->GetFieldData(), "SurfaceArea", 0);
+    std::cout << "L " << n << "^3: area " << area << " (closed form " << trueArea << ")"
+              << std::endl;
+    // Measured: -2.0 %, -1.1 % (the ends, first order; the corner is kept).
+    EXPECT_NEAR(area / trueArea, 1.0, n == 48 ? 0.03 : 0.015);
+  }
+}
+
 TEST(SurfaceExtract, RegionsHoldTheInsideOfClosedPolygons)
 {
   auto image = Revolution(40);

@@ -48,3 +48,17 @@ set_tests_properties(Benchmarks.CasterQuick PROPERTIES
   TIMEOUT 300
   RUN_SERIAL TRUE
   LABELS "benchmark;rendering")
+
+# Extraction against ray casting on one scene (Revolution, the vase): extraction, the
+# enclosed volume, re-extraction after an edit, and the CPU caster's set-up, frame and edit.
+add_executable(FiberExtractBenchmark FiberExtractBenchmark.cxx)
+target_include_directories(FiberExtractBenchmark PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
+target_link_libraries(FiberExtractBenchmark PRIVATE
+  FiberSurfaces::Filters
+  VTK::CommonCore
+  VTK::CommonDataModel)
+add_test(NAME Benchmarks.ExtractQuick COMMAND FiberExtractBenchmark --quick --repetitions 1)
+set_tests_properties(Benchmarks.ExtractQuick PROPERTIES
+  PASS_REGULAR_EXPRESSION "\\| volume \\| triangles \\| extract ms \\|.*\\| 64\\^3 \\| [1-9][0-9]* \\|.*FiberExtractBenchmark: done"
+  TIMEOUT 120
+  LABELS "benchmark")

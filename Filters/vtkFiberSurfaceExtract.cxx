@@ -26,6 +26,7 @@
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataNormals.h"
 #include "vtkTableBasedClipDataSet.h"
@@ -40,6 +41,128 @@ vtkStandardNewMacro(vtkFiberSurfaceExtract);
 
 namespace
 {
+/// Drops the triangles with a vertex at a non-finite position: the contour of an edge with a
+/// NaN end (no data) interpolates to NaN. No surface passes where a field has no value, as
+/// in the renderer.
+void DropTrianglesWithoutData(vtkPolyData* mesh)
+{
+  vtkCellArray* triangles = mesh->GetPolys();
+  vtkNew<vtkCellArray> kept;
+  vtkNew<vtkCellData> keptData;
+  keptData->CopyAllocate(mesh->GetCellData());
+  const vtkIdType cells = triangles->GetNumberOfCells();
+  for (vtkIdType c = 0; c < cells; ++c)
+  {
+    vtkIdType count;
+    const vtkIdType* ids;
+    triangles->GetCellAtId(c, count, ids);
+    bool finite = true;
+    for (vtkIdType a = 0; a < count && finite; ++a)
+    {
+      double x[3];
+      mesh->GetPoint(ids[a], x);
+      finite = std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]);
+    }
+    if (finite)
+    {
+      keptData->CopyData(mesh->GetCellData(), c, kept->InsertNextCell(count, ids));
+    }
+  }
+  if (kept->GetNumberOfCells() < cells)
+  {
+    mesh->SetPolys(kept);
+    mesh->GetCellData()->ShallowCopy(keptData);
+  }
+}
+
+/// Removes the points no triangle uses (left by the two trims above), keeping the order of
+/// the others.
+void RemoveUnusedPoints(vtkPolyData* mesh)
+{
+  const vtkIdType points = mesh->GetNumberOfPoints();
+  std::vector<vtkIdType> map(points, -1);
+  vtkCellArray* triangles = mesh->GetPolys();
+  vtkIdType count;
+  const vtkIdType* ids;
+  for (vtkIdType c = 0; c < triangles->GetNumberOfCells(); ++c)
+  {
+    triangles->GetCellAtId(c, count, ids);
+    for (vtkIdType a = 0; a < count; ++a)
+    {
+      map[ids[a]] = 0;
+    }
+  }
+  vtkIdType used = 0;
+  for (vtkIdType& m : map)
+  {
+    m = m < 0 ? -1 : used++;
+  }
+  if (used == points)
+  {
+    return;
+  }
+  vtkNew<vtkPoints> kept;
+  kept->SetDataType(mesh->GetPoints()->GetDataType());
+  kept->SetNumberOfPoints(used);
+  vtkNew<vtkPointData> keptData;
+  keptData->CopyAllocate(mesh->GetPointData(), used);
+  for (vtkIdType i = 0; i < points; ++i)
+  {
+    if (map[i] >= 0)
+    {
+      kept->SetPoint(map[i], mesh->GetPoint(i));
+      keptData->CopyData(mesh->GetPointData(), i, map[i]);
+    }
+  }
+  vtkNew<vtkCellArray> remapped;
+  std::vector<vtkIdType> cell;
+  for (vtkIdType c = 0; c < triangles->GetNumberOfCells(); ++c)
+  {
+    triangles->GetCellAtId(c, count, ids);
+    cell.assign(ids, ids + count);
+    for (vtkIdType& id : cell)
+    {
+      id = map[id];
+    }
+    remapped->InsertNextCell(count, cell.data());
+  }
+  mesh->SetPoints(kept);
+  mesh->GetPointData()->ShallowCopy(keptData);
+  mesh->SetPolys(remapped);
+}
+
+/// `data` with its point array `name` copied and NaN replaced by 1 (outside every polygon:
+/// normalised distances are below sqrt(2)), for the clip behind the enclosed volume, which
+/// would interpolate NaN positions; the data itself when it has no NaN.
+vtkSmartPointer<vtkDataSet> NaNAsOutside(vtkDataSet* data, const std::string& name)
+{
+  vtkDataArray* distance = data->GetPointData()->GetArray(name.c_str());
+  bool any = false;
+  for (vtkIdType i = 0; distance && i < distance->GetNumberOfTuples() && !any; ++i)
+  {
+    any = std::isnan(distance->GetComponent(i, 0));
+  }
+  if (!any)
+  {
+    return data;
+  }
+  vtkNew<vtkDoubleArray> clean;
+  clean->DeepCopy(distance);
+  clean->SetName(name.c_str());
+  for (vtkIdType i = 0; i < clean->GetNumberOfTuples(); ++i)
+  {
+    if (std::isnan(clean->GetValue(i)))
+    {
+      clean->SetValue(i, 1.0);
+    }
+  }
+  vtkSmartPointer<vtkDataSet> copy;
+  copy.TakeReference(data->NewInstance());
+  copy->ShallowCopy(data);
+  copy->GetPointData()->AddArray(clean);
+  return copy;
+}
+
 /**
  * Removes from an open polyline's mesh the wall where its side function jumps sign (see
  * vtkFiberRangeDistance). A vertex of the true fiber maps, through the fields interpolated
@@ -264,12 +387,17 @@ int vtkFiberSurfaceExtract::RequestData(
         normals->Update();
         mesh = normals->GetOutput();
       }
-      if (!this->Distance->GetPolygons()->GetClosed(p) && mesh->GetNumberOfCells() > 0)
+      if (mesh->GetNumberOfCells() > 0)
       {
         vtkNew<vtkPolyData> trimmed;
         trimmed->DeepCopy(mesh);
-        TrimOpenPolylineWall(trimmed, this->Distance->GetUsedArrayName(0),
-          this->Distance->GetUsedArrayName(1), map, polylines[p]);
+        DropTrianglesWithoutData(trimmed);
+        if (!this->Distance->GetPolygons()->GetClosed(p))
+        {
+          TrimOpenPolylineWall(trimmed, this->Distance->GetUsedArrayName(0),
+            this->Distance->GetUsedArrayName(1), map, polylines[p]);
+        }
+        RemoveUnusedPoints(trimmed);
         mesh = trimmed;
       }
       if (mesh->GetNumberOfCells() > 0)
@@ -292,7 +420,7 @@ int vtkFiberSurfaceExtract::RequestData(
         this->Distance->GetPolygons()->GetClosed(p))
       {
         vtkNew<vtkTableBasedClipDataSet> clip;
-        clip->SetInputData(points);
+        clip->SetInputData(NaNAsOutside(points, name));
         clip->SetInputArrayToProcess(
           0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, name.c_str());
         clip->SetValue(0.0);

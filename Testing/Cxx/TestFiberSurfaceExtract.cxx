@@ -216,7 +216,7 @@ TEST(SurfaceExtract, OpenPolylinesEndAtTheirEndPointsFibers)
     extract->Update();
     vtkPolyData* mesh = extract->GetOutput();
     const double area = Field(mesh->GetFieldData(), "SurfaceArea", 0);
-    // Over the triangles' vertices (the trimmed wall's points stay in the point list).
+    // Over the triangles' vertices.
     double worst = 0.0, zMin = HUGE_VAL, zMax = -HUGE_VAL;
     for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
     {
@@ -418,6 +418,46 @@ TEST(SurfaceExtract, MeshDepthMatchesTheRayCast)
     EXPECT_LT(castVsTruth.RmsVoxels, meshVsTruth.RmsVoxels / 4.0)
       << "direct ray casting locates the surface more exactly than its mesh";
   }
+}
+
+TEST(SurfaceExtract, NaNIsNoData)
+{
+  // A slab of NaN in f1 (no data): no vertex there and none with a NaN coordinate or field; the
+  // rest of the vase is kept.
+  auto image = Revolution(40);
+  vtkDataArray* f1 = image->GetPointData()->GetArray("f1");
+  vtkIdType blanked = 0;
+  for (vtkIdType i = 0; i < image->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    image->GetPoint(i, x);
+    if (x[0] > 0.3)
+    {
+      f1->SetComponent(i, 0, std::numeric_limits<double>::quiet_NaN());
+      ++blanked;
+    }
+  }
+  ASSERT_GT(blanked, 1000);
+  vtkNew<vtkFiberSurfaceExtract> extract;
+  extract->SetInputData(image);
+  extract->GetPolygons()->AddPolygon(Vase, 4, true);
+  extract->Update();
+  vtkPolyData* mesh = extract->GetOutput();
+  ASSERT_GT(mesh->GetNumberOfCells(), 500);
+  double bounds[6];
+  mesh->GetBounds(bounds);
+  EXPECT_LE(bounds[1], 0.3) << "nothing where f1 has no value";
+  vtkDataArray* values = mesh->GetPointData()->GetArray("f1");
+  ASSERT_NE(values, nullptr);
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    mesh->GetPoint(i, x);
+    ASSERT_TRUE(std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]));
+    ASSERT_TRUE(std::isfinite(values->GetComponent(i, 0)));
+  }
+  EXPECT_TRUE(std::isfinite(Field(mesh->GetFieldData(), "SurfaceArea", 0)));
+  EXPECT_TRUE(std::isfinite(Field(mesh->GetFieldData(), "EnclosedVolume", 0)));
 }
 
 TEST(SurfaceExtract, BadInputIsReported)

@@ -25,6 +25,7 @@ set(headers
   FiberRangeGeometry.h
   FiberRayCaster.h
   FiberRayMarch.h
+  FiberRenderSettings.h
   FiberReferenceTracer.h
   FiberTestFunctions.h)
 

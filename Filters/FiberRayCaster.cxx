@@ -1599,10 +1599,11 @@ void FiberRayCaster::Render(
   }
   f.SkipEmpty = settings.SkipEmptySpace;
   f.Leap = settings.LeapOverEmptySpace;
-  f.Policy.Segment = static_cast<float>(std::min(64.0, std::max(1e-3, settings.SegmentSize)));
-  f.Policy.Guaranteed = settings.GuaranteedHits;
-  f.Policy.MinimumStep = static_cast<float>(std::min(1.0, std::max(1e-6, settings.MinimumStep)));
-  f.Policy.RefinementIterations = std::min(32, std::max(0, settings.RefinementIterations));
+  const FiberRenderSettings limited = settings.Clamped();
+  f.Policy.Segment = static_cast<float>(limited.SegmentSize);
+  f.Policy.Guaranteed = limited.GuaranteedHits;
+  f.Policy.MinimumStep = static_cast<float>(limited.MinimumStep);
+  f.Policy.RefinementIterations = limited.RefinementIterations;
   f.Policy.Secant = true;
   // Fixed steps leave out samples that no crossing can be near (same brackets, same frame).
   f.Policy.SkipByDistance = !f.Policy.Guaranteed && settings.SkipWithinMacrocells;
@@ -1658,7 +1659,7 @@ void FiberRayCaster::Render(
   const int tracedHeight = (height + stride - 1) / stride;
   const int tilesX = (tracedWidth + TileSize - 1) / TileSize;
   const int tilesY = (tracedHeight + TileSize - 1) / TileSize;
-  const bool bspline = settings.Filter == Interpolation::CubicBSpline;
+  const bool bspline = settings.Interpolation == FiberInterpolation::CubicBSpline;
   std::atomic<std::uint64_t> samples(0);
   std::atomic<std::uint64_t> alongBoundaries(0);
   std::mutex regionMutex;

@@ -34,6 +34,7 @@
 
 #include "FiberMacrocellGrid.h"
 #include "FiberRangeGeometry.h"
+#include "FiberRenderSettings.h"
 #include "FiberSurfacesFiltersModule.h" // for export macro
 
 #include <array>
@@ -54,21 +55,12 @@ public:
   static constexpr int MaximumNumberOfPolygons = 4;
   static constexpr int MaximumNumberOfLights = 4;
 
-  enum class Interpolation
+  /// What the mapper's properties say (FiberRenderSettings: the same names, limits and
+  /// defaults), and three switches of this backend alone. ManualTrilinear, MacrocellSize,
+  /// Backend and the subsampling settings are not read here (the macrocells come with
+  /// SetMacrocells, the stride with PixelStride).
+  struct Settings : FiberRenderSettings
   {
-    Linear,      ///< trilinear, clamped at the border (the shader's manual trilinear)
-    CubicBSpline ///< uniform cubic B-spline with clamped indices
-  };
-
-  /// What the mapper's properties say (the same names, ranges and defaults).
-  struct Settings
-  {
-    double SegmentSize = 0.25;    // voxels, [1e-3, 64]
-    int RefinementIterations = 6; // [0, 32]
-    bool GuaranteedHits = false;
-    double MinimumStep = 1e-4; // voxels, [1e-6, 1]
-    bool ExactDistance = true; // false: distances from the SDF planes only
-    bool SkipEmptySpace = true;
     /// Fixed steps: leave out the samples of live macrocells that no crossing can be near
     /// (subcells no polygon can cross, distances farther than the field can move), keeping
     /// every bracket in which a boundary is crossed. The same frame; false samples every
@@ -79,7 +71,6 @@ public:
     /// by the first frame after each edit). The same frame; false steps through every dead
     /// macrocell, as the shader.
     bool LeapOverEmptySpace = true;
-    Interpolation Filter = Interpolation::Linear;
     /// Interactive subsampling: trace every n-th pixel in each direction and replicate its
     /// colour and depth to its n x n block (1: every pixel).
     int PixelStride = 1;

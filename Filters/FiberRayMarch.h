@@ -63,6 +63,8 @@
 #ifndef FiberRayMarch_h
 #define FiberRayMarch_h
 
+#include "FiberRenderSettings.h" // for the defaults of MarchPolicy
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -87,10 +89,12 @@ struct MarchHit
 template <typename Real>
 struct MarchPolicy
 {
-  Real Segment = Real(0.25);     // fixed step, and the first guaranteed step without a sample
-  bool Guaranteed = false;       // range-space sphere tracing instead of fixed steps
-  Real MinimumStep = Real(1e-4); // the floor of a guaranteed step
-  int RefinementIterations = 6;
+  // fixed step, and the first guaranteed step without a sample
+  Real Segment = Real(FiberRenderSettings::DefaultSegmentSize);
+  bool Guaranteed = false; // range-space sphere tracing instead of fixed steps
+  // the floor of a guaranteed step
+  Real MinimumStep = Real(FiberRenderSettings::DefaultMinimumStep);
+  int RefinementIterations = FiberRenderSettings::DefaultRefinementIterations;
   bool Secant = true; // secant/bisection + final secant; false: bisection, first point past
   /// Fixed steps: leave out the grid samples that no crossing can be near (RayMarch::March).
   /// Needs a model whose d[] are, for every polygon, lower bounds on the distance to its

@@ -181,7 +181,7 @@ bool AnalyticSampler::Evaluate(const Vec3& world, double f[2]) const
 }
 
 ImageSampler::ImageSampler(
-  vtkImageData* image, vtkDataArray* field1, vtkDataArray* field2, Interpolation interpolation)
+  vtkImageData* image, vtkDataArray* field1, vtkDataArray* field2, FiberInterpolation interpolation)
   : Grid(TracerGrid::FromImage(image))
   , Mode(interpolation)
 {
@@ -223,7 +223,7 @@ bool ImageSampler::Evaluate(const Vec3& world, double f[2]) const
   for (int comp = 0; comp < 2; ++comp)
   {
     double sum = 0.0;
-    if (this->Mode == Interpolation::Linear)
+    if (this->Mode == FiberInterpolation::Linear)
     {
       for (int corner = 0; corner < 8; ++corner)
       {

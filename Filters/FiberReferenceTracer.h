@@ -24,6 +24,7 @@
 #define FiberReferenceTracer_h
 
 #include "FiberRangeGeometry.h"
+#include "FiberRenderSettings.h"
 #include "FiberSurfacesFiltersModule.h" // for export macro
 #include "FiberTestFunctions.h"
 
@@ -100,13 +101,8 @@ private:
 class FIBERSURFACESFILTERS_EXPORT ImageSampler : public FieldSampler
 {
 public:
-  enum class Interpolation
-  {
-    Linear,
-    CubicBSpline
-  };
   ImageSampler(vtkImageData* image, vtkDataArray* field1, vtkDataArray* field2,
-    Interpolation interpolation = Interpolation::Linear);
+    FiberInterpolation interpolation = FiberInterpolation::Linear);
   bool Evaluate(const Vec3& world, double f[2]) const override;
   const TracerGrid& GetGrid() const { return this->Grid; }
 
@@ -114,7 +110,7 @@ private:
   double Value(int component, int i, int j, int k) const;
   TracerGrid Grid;
   std::vector<double> Values[2];
-  Interpolation Mode;
+  FiberInterpolation Mode;
 };
 
 struct FIBERSURFACESFILTERS_EXPORT TracerPolygon

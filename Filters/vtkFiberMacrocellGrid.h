@@ -18,6 +18,7 @@
 #ifndef vtkFiberMacrocellGrid_h
 #define vtkFiberMacrocellGrid_h
 
+#include "FiberRenderSettings.h"        // for the macrocell size limit
 #include "FiberSurfacesFiltersModule.h" // for export macro
 #include "vtkImageAlgorithm.h"
 
@@ -32,9 +33,9 @@ public:
 
   ///@{
   /// Voxels per macrocell edge (default 8, the Fiber Surface representation's and the
-  /// mapper's default, so that the filter shows the cells the renderer skips; clamped to
-  /// [1, 256]).
-  vtkSetClampMacro(MacrocellSize, int, 1, 256);
+  /// mapper's default, so that the filter shows the cells the renderer skips; clamped to the
+  /// mapper's [1, FiberRenderSettings::MaximumMacrocellSize], 64).
+  vtkSetClampMacro(MacrocellSize, int, 1, fibersurfaces::FiberRenderSettings::MaximumMacrocellSize);
   vtkGetMacro(MacrocellSize, int);
   ///@}
 

@@ -289,6 +289,19 @@ struct vtkFiberSurfaceVolumeMapper::vtkInternals
 
 vtkStandardNewMacro(vtkFiberSurfaceVolumeMapper);
 
+// The VTK-style int enums of the mapper's API are the shared enums' values.
+static_assert(vtkFiberSurfaceVolumeMapper::LINEAR ==
+      static_cast<int>(fibersurfaces::FiberInterpolation::Linear) &&
+    vtkFiberSurfaceVolumeMapper::CUBIC_BSPLINE ==
+      static_cast<int>(fibersurfaces::FiberInterpolation::CubicBSpline),
+  "one interpolation enum");
+static_assert(vtkFiberSurfaceVolumeMapper::BACKEND_AUTO ==
+      static_cast<int>(fibersurfaces::FiberBackend::Auto) &&
+    vtkFiberSurfaceVolumeMapper::BACKEND_GPU ==
+      static_cast<int>(fibersurfaces::FiberBackend::GPU) &&
+    vtkFiberSurfaceVolumeMapper::BACKEND_CPU == static_cast<int>(fibersurfaces::FiberBackend::CPU),
+  "one backend enum");
+
 vtkFiberSurfaceVolumeMapper::vtkFiberSurfaceVolumeMapper()
   : Internals(new vtkInternals)
 {
@@ -383,42 +396,47 @@ void vtkFiberSurfaceVolumeMapper::SetRange2(double lo, double hi)
 
 void vtkFiberSurfaceVolumeMapper::SetSegmentSize(double voxels)
 {
-  this->SegmentSize = std::min(64.0, std::max(1e-3, voxels));
+  this->Settings.SegmentSize = voxels;
+  this->Settings = this->Settings.Clamped();
 }
 
 void vtkFiberSurfaceVolumeMapper::SetRefinementIterations(int iterations)
 {
-  this->RefinementIterations = std::min(32, std::max(0, iterations));
+  this->Settings.RefinementIterations = iterations;
+  this->Settings = this->Settings.Clamped();
 }
 
 void vtkFiberSurfaceVolumeMapper::SetSkipEmptySpace(bool skip)
 {
-  this->SkipEmptySpace = skip;
+  this->Settings.SkipEmptySpace = skip;
 }
 
 void vtkFiberSurfaceVolumeMapper::SetGuaranteedHits(bool guaranteed)
 {
-  this->GuaranteedHits = guaranteed;
+  this->Settings.GuaranteedHits = guaranteed;
 }
 
 void vtkFiberSurfaceVolumeMapper::SetMinimumStep(double voxels)
 {
-  this->MinimumStep = std::min(1.0, std::max(1e-6, voxels));
+  this->Settings.MinimumStep = voxels;
+  this->Settings = this->Settings.Clamped();
 }
 
 void vtkFiberSurfaceVolumeMapper::SetInterpolation(int interpolation)
 {
-  this->Interpolation = interpolation == CUBIC_BSPLINE ? CUBIC_BSPLINE : LINEAR;
+  this->Settings.Interpolation = interpolation == CUBIC_BSPLINE
+    ? fibersurfaces::FiberInterpolation::CubicBSpline
+    : fibersurfaces::FiberInterpolation::Linear;
 }
 
 void vtkFiberSurfaceVolumeMapper::SetManualTrilinear(bool manual)
 {
-  this->ManualTrilinear = manual;
+  this->Settings.ManualTrilinear = manual;
 }
 
 void vtkFiberSurfaceVolumeMapper::SetExactDistance(bool exact)
 {
-  this->ExactDistance = exact;
+  this->Settings.ExactDistance = exact;
 }
 
 void vtkFiberSurfaceVolumeMapper::SetColorArray(const char* name)
@@ -595,12 +613,14 @@ bool vtkFiberSurfaceVolumeMapper::UpdateColorTextures(vtkRenderer* ren)
 
 void vtkFiberSurfaceVolumeMapper::SetInteractiveSubsamplingFactor(int factor)
 {
-  this->InteractiveSubsamplingFactor = std::min(8, std::max(0, factor));
+  this->Settings.InteractiveSubsamplingFactor = factor;
+  this->Settings = this->Settings.Clamped();
 }
 
 void vtkFiberSurfaceVolumeMapper::SetMacrocellSize(int voxels)
 {
-  this->MacrocellSize = std::min(64, std::max(1, voxels));
+  this->Settings.MacrocellSize = voxels;
+  this->Settings = this->Settings.Clamped();
 }
 
 void vtkFiberSurfaceVolumeMapper::SetDistanceFieldResolution(int texels)
@@ -746,10 +766,11 @@ void vtkFiberSurfaceVolumeMapper::InstallShaderReplacements(vtkVolume* vol)
   {
     openPolylines = openPolylines || !polygons->GetClosed(p);
   }
-  const bool bspline = this->Interpolation == CUBIC_BSPLINE;
+  const bool bspline =
+    this->Settings.Interpolation == fibersurfaces::FiberInterpolation::CubicBSpline;
   const bool colorBy = this->Internals->ColorByActive;
-  const int variant = (colorBy ? 8 : 0) + (bspline ? 4 : 0) + (this->ManualTrilinear ? 2 : 0) +
-    (openPolylines ? 1 : 0);
+  const int variant = (colorBy ? 8 : 0) + (bspline ? 4 : 0) +
+    (this->Settings.ManualTrilinear ? 2 : 0) + (openPolylines ? 1 : 0);
   if (this->Internals->InstalledOn == shaderProperty &&
     this->Internals->InstalledVariant == variant)
   {
@@ -777,7 +798,7 @@ void vtkFiberSurfaceVolumeMapper::InstallShaderReplacements(vtkVolume* vol)
     std::to_string(MaximumNumberOfPolygons) + "\n#define FIBER_MAX_VERTICES " +
     std::to_string(MaximumNumberOfExactVertices) + "\n#define FIBER_MAX_LIGHTS " +
     std::to_string(MaximumNumberOfLights) + "\n#define FIBER_BSPLINE " + (bspline ? "1" : "0") +
-    "\n#define FIBER_MANUAL_TRILINEAR " + (this->ManualTrilinear ? "1" : "0") +
+    "\n#define FIBER_MANUAL_TRILINEAR " + (this->Settings.ManualTrilinear ? "1" : "0") +
     "\n#define FIBER_OPEN_POLYLINES " + (openPolylines ? "1" : "0") + "\n#define FIBER_COLOR_BY " +
     (colorBy ? "1" : "0") + "\n#define FIBER_FLOOR_RUN_LIMIT " +
     std::to_string(fibersurfaces::MarchPolicy<float>::FloorRunLimit) + "\n" +
@@ -793,15 +814,16 @@ void vtkFiberSurfaceVolumeMapper::UpdateSharedData()
   vtkInternals& in = *this->Internals;
   // Macrocells: from the packed pair, only when the data or the cell size changed.
   vtkFloatArray* packed = in.Pair->GetOutput();
-  const int halo = this->Interpolation == CUBIC_BSPLINE ? 1 : 0;
+  const int halo =
+    this->Settings.Interpolation == fibersurfaces::FiberInterpolation::CubicBSpline ? 1 : 0;
   if (in.MacrocellRanges.empty() || packed->GetMTime() != in.MacrocellPairTime ||
-    in.MacrocellSizeBuilt != this->MacrocellSize || in.Layout.Halo != halo)
+    in.MacrocellSizeBuilt != this->Settings.MacrocellSize || in.Layout.Halo != halo)
   {
     // Seconds for large volumes: the mapper is a vtkAlgorithm, so progress observers (a
     // representation, a progress bar) see it.
     const auto start = std::chrono::steady_clock::now();
     this->UpdateProgress(0.0);
-    in.Layout = fibersurfaces::MacrocellLayout::Make(in.Dims, this->MacrocellSize, halo);
+    in.Layout = fibersurfaces::MacrocellLayout::Make(in.Dims, this->Settings.MacrocellSize, halo);
     in.MacrocellRanges.assign(4 * in.Layout.NumberOfMacrocells(), 0.0f);
     fibersurfaces::ComputeMacrocellRanges(
       packed->GetPointer(0), in.Layout, in.MacrocellRanges.data());
@@ -811,7 +833,7 @@ void vtkFiberSurfaceVolumeMapper::UpdateSharedData()
       packed->GetPointer(0), in.Layout, in.MacrocellSpeeds.data());
     this->UpdateProgress(1.0);
     in.MacrocellPairTime = packed->GetMTime();
-    in.MacrocellSizeBuilt = this->MacrocellSize;
+    in.MacrocellSizeBuilt = this->Settings.MacrocellSize;
     ++in.MacrocellVersion;
     this->LastMacrocellMilliseconds = MillisecondsSince(start);
     ++this->MacrocellBuildCount;
@@ -927,7 +949,7 @@ void vtkFiberSurfaceVolumeMapper::WarnAboutLoopLimits()
   // all its loops, reaches LlvmpipeLoopIterations for a group of pixels; each fixed-step
   // sample costs a few iterations (see LlvmpipeSampleBudget). Rays would silently lose the
   // surfaces far along them, so say so. GPUs have no such limit.
-  if (this->GuaranteedHits || in.Renderer.find("llvmpipe") == std::string::npos)
+  if (this->Settings.GuaranteedHits || in.Renderer.find("llvmpipe") == std::string::npos)
   {
     return;
   }
@@ -935,12 +957,12 @@ void vtkFiberSurfaceVolumeMapper::WarnAboutLoopLimits()
   const int budget = LlvmpipeSampleBudget(polygons);
   const double diagonal = std::sqrt(double(in.Dims[0] - 1) * (in.Dims[0] - 1) +
     double(in.Dims[1] - 1) * (in.Dims[1] - 1) + double(in.Dims[2] - 1) * (in.Dims[2] - 1));
-  const double samples = diagonal / this->SegmentSize;
-  const bool changed = this->SegmentSize != in.LoopWarningSegment ||
+  const double samples = diagonal / this->Settings.SegmentSize;
+  const bool changed = this->Settings.SegmentSize != in.LoopWarningSegment ||
     !std::equal(in.Dims, in.Dims + 3, in.LoopWarningDims) || polygons != in.LoopWarningPolygons;
   if (samples > budget && changed)
   {
-    vtkWarningMacro(<< "SegmentSize " << this->SegmentSize << " voxels gives up to "
+    vtkWarningMacro(<< "SegmentSize " << this->Settings.SegmentSize << " voxels gives up to "
                     << static_cast<long long>(samples) << " samples along the "
                     << static_cast<long long>(diagonal)
                     << "-voxel diagonal; llvmpipe (software OpenGL) stops shader loops after "
@@ -953,7 +975,7 @@ void vtkFiberSurfaceVolumeMapper::WarnAboutLoopLimits()
   if (changed)
   {
     in.LoopWarningPolygons = polygons;
-    in.LoopWarningSegment = this->SegmentSize;
+    in.LoopWarningSegment = this->Settings.SegmentSize;
     std::copy(in.Dims, in.Dims + 3, in.LoopWarningDims);
   }
 }
@@ -1038,7 +1060,7 @@ void vtkFiberSurfaceVolumeMapper::UpdateUniforms(vtkRenderer* ren, vtkVolume* vo
     in.VertexCount[p] = static_cast<int>(polygon.Vertices.size());
   }
   in.ExactMask = 0;
-  for (int p = 0; p < static_cast<int>(in.Drawn.size()) && this->ExactDistance; ++p)
+  for (int p = 0; p < static_cast<int>(in.Drawn.size()) && this->Settings.ExactDistance; ++p)
   {
     in.ExactMask |= in.Drawn[p].Exact ? 1 << p : 0;
   }
@@ -1051,12 +1073,12 @@ void vtkFiberSurfaceVolumeMapper::UpdateUniforms(vtkRenderer* ren, vtkVolume* vo
   uniforms->SetUniform3f("fiber_dims", dims);
   uniforms->SetUniform3f("fiber_macrocellCount", cells);
   uniforms->SetUniformf("fiber_macrocellSize", static_cast<float>(in.Layout.CellSize));
-  uniforms->SetUniformf("fiber_segment", static_cast<float>(this->SegmentSize));
-  uniforms->SetUniformi("fiber_refineSteps", this->RefinementIterations);
-  uniforms->SetUniformi("fiber_skipEmpty", this->SkipEmptySpace ? 1 : 0);
-  uniforms->SetUniformi("fiber_guaranteed", this->GuaranteedHits ? 1 : 0);
+  uniforms->SetUniformf("fiber_segment", static_cast<float>(this->Settings.SegmentSize));
+  uniforms->SetUniformi("fiber_refineSteps", this->Settings.RefinementIterations);
+  uniforms->SetUniformi("fiber_skipEmpty", this->Settings.SkipEmptySpace ? 1 : 0);
+  uniforms->SetUniformi("fiber_guaranteed", this->Settings.GuaranteedHits ? 1 : 0);
   uniforms->SetUniformi("fiber_exact", in.ExactMask);
-  uniforms->SetUniformf("fiber_minimumStep", static_cast<float>(this->MinimumStep));
+  uniforms->SetUniformf("fiber_minimumStep", static_cast<float>(this->Settings.MinimumStep));
   uniforms->SetUniformi("fiber_polygonCount", in.PolygonCount);
   uniforms->SetUniform4f("fiber_closed", in.Closed);
   uniforms->SetUniform4fv("fiber_colors", MaximumNumberOfPolygons, in.Colors);
@@ -1087,7 +1109,9 @@ void vtkFiberSurfaceVolumeMapper::UpdateUniforms(vtkRenderer* ren, vtkVolume* vo
 
 void vtkFiberSurfaceVolumeMapper::SetBackend(int backend)
 {
-  this->Backend = backend == BACKEND_GPU || backend == BACKEND_CPU ? backend : BACKEND_AUTO;
+  this->Settings.Backend = backend == BACKEND_GPU || backend == BACKEND_CPU
+    ? static_cast<fibersurfaces::FiberBackend>(backend)
+    : fibersurfaces::FiberBackend::Auto;
 }
 
 bool vtkFiberSurfaceVolumeMapper::IsSoftwareRenderer(const char* glRenderer)
@@ -1130,8 +1154,9 @@ void vtkFiberSurfaceVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   this->PreparePolygons();
   // Picking goes through the base class's selection passes, which only the GPU path has.
   const bool cpu = !ren->GetSelector() &&
-    (this->Backend == BACKEND_CPU ||
-      (this->Backend == BACKEND_AUTO && IsSoftwareRenderer(in.Renderer.c_str())));
+    (this->Settings.Backend == fibersurfaces::FiberBackend::CPU ||
+      (this->Settings.Backend == fibersurfaces::FiberBackend::Auto &&
+        IsSoftwareRenderer(in.Renderer.c_str())));
   const int backend = cpu ? BACKEND_CPU : BACKEND_GPU;
   if (backend != this->LastBackend)
   {
@@ -1247,7 +1272,7 @@ int vtkFiberSurfaceVolumeMapper::SubsamplingFactorFor(
   vtkRenderer* ren, vtkVolume* vol, bool blitsDepth)
 {
   const double allocated = vol->GetAllocatedRenderTime();
-  if (!this->InteractiveSubsampling || this->InteractiveSubsamplingFactor == 1 ||
+  if (!this->Settings.InteractiveSubsampling || this->Settings.InteractiveSubsamplingFactor == 1 ||
     !(allocated < 1.0) || ren->GetSelector())
   {
     return 1;
@@ -1274,9 +1299,9 @@ int vtkFiberSurfaceVolumeMapper::SubsamplingFactorFor(
   {
     return 1;
   }
-  if (this->InteractiveSubsamplingFactor > 0)
+  if (this->Settings.InteractiveSubsamplingFactor > 0)
   {
-    return this->InteractiveSubsamplingFactor;
+    return this->Settings.InteractiveSubsamplingFactor;
   }
   // Adaptive: the smallest factor whose frame fits the allocated time. A factor not measured
   // yet is estimated from the nearest measured one, frame time being about proportional to
@@ -1517,15 +1542,8 @@ void vtkFiberSurfaceVolumeMapper::RenderOnCPU(vtkRenderer* ren, vtkVolume* vol)
   }
 
   fibersurfaces::FiberRayCaster::Settings settings;
-  settings.SegmentSize = this->SegmentSize;
-  settings.RefinementIterations = this->RefinementIterations;
-  settings.GuaranteedHits = this->GuaranteedHits;
-  settings.MinimumStep = this->MinimumStep;
-  settings.ExactDistance = this->ExactDistance; // per polygon: FiberRayCaster::Polygon::Exact
-  settings.SkipEmptySpace = this->SkipEmptySpace;
-  settings.Filter = this->Interpolation == CUBIC_BSPLINE
-    ? fibersurfaces::FiberRayCaster::Interpolation::CubicBSpline
-    : fibersurfaces::FiberRayCaster::Interpolation::Linear;
+  // ExactDistance applies per polygon too: FiberRayCaster::Polygon::Exact.
+  static_cast<fibersurfaces::FiberRenderSettings&>(settings) = this->Settings;
   const int factor = this->SubsamplingFactorFor(ren, vol, false);
   settings.PixelStride = factor;
   caster.Render(view, settings, CollectMaterial(ren, vol), in.Frame);
@@ -1667,24 +1685,11 @@ void vtkFiberSurfaceVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FiberArray1: " << (this->FiberArray1 ? this->FiberArray1 : "(none)") << "\n";
   os << indent << "FiberArray2: " << (this->FiberArray2 ? this->FiberArray2 : "(none)") << "\n";
   os << indent << "NumberOfPolygons: " << this->Internals->Polygons->GetNumberOfPolygons() << "\n";
-  os << indent << "SegmentSize: " << this->SegmentSize << "\n";
-  os << indent << "RefinementIterations: " << this->RefinementIterations << "\n";
-  os << indent << "SkipEmptySpace: " << this->SkipEmptySpace << "\n";
-  os << indent << "GuaranteedHits: " << this->GuaranteedHits << "\n";
-  os << indent << "ExactDistance: " << this->ExactDistance << "\n";
-  os << indent << "ManualTrilinear: " << this->ManualTrilinear << "\n";
-  os << indent
-     << "Interpolation: " << (this->Interpolation == CUBIC_BSPLINE ? "Cubic B-Spline" : "Linear")
+  this->Settings.Print(os, indent);
+  os << indent << "LastBackend: "
+     << fibersurfaces::FiberRenderSettings::Name(
+          static_cast<fibersurfaces::FiberBackend>(this->LastBackend))
      << "\n";
-  os << indent << "MinimumStep: " << this->MinimumStep << "\n";
-  os << indent << "MacrocellSize: " << this->MacrocellSize << "\n";
-  os << indent << "InteractiveSubsampling: " << this->InteractiveSubsampling << " (factor "
-     << (this->InteractiveSubsamplingFactor ? std::to_string(this->InteractiveSubsamplingFactor)
-                                            : "adaptive")
-     << ")\n";
-  const char* backends[] = { "Auto", "GPU", "CPU" };
-  os << indent << "Backend: " << backends[this->Backend] << "\n";
-  os << indent << "LastBackend: " << backends[this->LastBackend] << "\n";
   os << indent << "LastSubsamplingFactor: " << this->LastSubsamplingFactor << "\n";
   os << indent << "ColorArray: "
      << (this->Internals->ColorArray.empty() ? "(none)" : this->Internals->ColorArray)

@@ -43,6 +43,7 @@
 #ifndef vtkFiberSurfaceVolumeMapper_h
 #define vtkFiberSurfaceVolumeMapper_h
 
+#include "FiberRenderSettings.h"       // for fibersurfaces::FiberRenderSettings
 #include "FiberSurfacesMapperModule.h" // for export macro
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
 #include "vtkSmartPointer.h" // for vtkSmartPointer
@@ -120,22 +121,32 @@ public:
   ///@}
 
   ///@{
+  /// All the settings below in one struct (FiberRenderSettings.h: defaults and limits), as
+  /// the block mapper copies them and both backends read them; set clamped.
+  void SetRenderSettings(const fibersurfaces::FiberRenderSettings& settings)
+  {
+    this->Settings = settings.Clamped();
+  }
+  const fibersurfaces::FiberRenderSettings& GetRenderSettings() const { return this->Settings; }
+  ///@}
+
+  ///@{
   /// March segment in voxels (default 0.25; clamped to [1e-3, 64]). A uniform: no shader rebuild.
   void SetSegmentSize(double voxels);
-  double GetSegmentSize() const { return this->SegmentSize; }
+  double GetSegmentSize() const { return this->Settings.SegmentSize; }
   ///@}
 
   ///@{
   /// Secant/bisection steps per bracket (default 6, [0, 32]). A uniform.
   void SetRefinementIterations(int iterations);
-  int GetRefinementIterations() const { return this->RefinementIterations; }
+  int GetRefinementIterations() const { return this->Settings.RefinementIterations; }
   ///@}
 
   ///@{
   /// Skip macrocells no boundary can cross (default on). Off still walks the same cells and
   /// samples the same points, so on/off differ only by the skipping. A uniform.
   void SetSkipEmptySpace(bool skip);
-  bool GetSkipEmptySpace() const { return this->SkipEmptySpace; }
+  bool GetSkipEmptySpace() const { return this->Settings.SkipEmptySpace; }
   ///@}
 
   ///@{
@@ -149,9 +160,9 @@ public:
   /// over a region), the floor doubles up to SegmentSize: the cost per ray stays bounded, that
   /// stretch is sampled as fixed segments would, and the CPU backend warns once. Uniforms.
   void SetGuaranteedHits(bool guaranteed);
-  bool GetGuaranteedHits() const { return this->GuaranteedHits; }
+  bool GetGuaranteedHits() const { return this->Settings.GuaranteedHits; }
   void SetMinimumStep(double voxels);
-  double GetMinimumStep() const { return this->MinimumStep; }
+  double GetMinimumStep() const { return this->Settings.MinimumStep; }
   ///@}
 
   enum Interpolations
@@ -165,7 +176,7 @@ public:
   /// more voxel on each side (its support). The filter is compiled into the shader: switching
   /// rebuilds the shader and the macrocells.
   void SetInterpolation(int interpolation);
-  int GetInterpolation() const { return this->Interpolation; }
+  int GetInterpolation() const { return static_cast<int>(this->Settings.Interpolation); }
   void SetInterpolationToLinear() { this->SetInterpolation(LINEAR); }
   void SetInterpolationToCubicBSpline() { this->SetInterpolation(CUBIC_BSPLINE); }
   ///@}
@@ -176,7 +187,7 @@ public:
   /// quantised to 1/256 voxel; this mode measures and removes that error (also inside the
   /// B-spline, whose 8 lookups are trilinear). Compiled in, like the filter.
   void SetManualTrilinear(bool manual);
-  bool GetManualTrilinear() const { return this->ManualTrilinear; }
+  bool GetManualTrilinear() const { return this->Settings.ManualTrilinear; }
   ///@}
 
   ///@{
@@ -187,7 +198,7 @@ public:
   /// texture, with a warning, when the polygons have more than MaximumNumberOfExactVertices
   /// vertices. A uniform.
   void SetExactDistance(bool exact);
-  bool GetExactDistance() const { return this->ExactDistance; }
+  bool GetExactDistance() const { return this->Settings.ExactDistance; }
   ///@}
 
   ///@{
@@ -195,7 +206,7 @@ public:
   /// entropic data in both marching modes in FiberRenderBenchmark (Xvfb + llvmpipe; the
   /// reference paper found 2 best on its GPU).
   void SetMacrocellSize(int voxels);
-  int GetMacrocellSize() const { return this->MacrocellSize; }
+  int GetMacrocellSize() const { return this->Settings.MacrocellSize; }
   ///@}
 
   ///@{
@@ -222,7 +233,7 @@ public:
   /// chosen no vtkSMPTools backend (no VTK_SMP_BACKEND_IN_USE) and it is Sequential, the
   /// first CPU frame switches it to STDThread.
   void SetBackend(int backend);
-  int GetBackend() const { return this->Backend; }
+  int GetBackend() const { return static_cast<int>(this->Settings.Backend); }
   void SetBackendToAuto() { this->SetBackend(BACKEND_AUTO); }
   void SetBackendToGPU() { this->SetBackend(BACKEND_GPU); }
   void SetBackendToCPU() { this->SetBackend(BACKEND_CPU); }
@@ -261,10 +272,16 @@ public:
   /// 1 to MaximumAdaptiveSubsamplingFactor whose frame time, as last measured (or estimated
   /// from another factor's, as the pixel count), fits the allocated render time. A fast GPU
   /// thus stays at full resolution. 1 to 8 fix the factor. Neither is a shader change.
-  void SetInteractiveSubsampling(bool subsample) { this->InteractiveSubsampling = subsample; }
-  bool GetInteractiveSubsampling() const { return this->InteractiveSubsampling; }
+  void SetInteractiveSubsampling(bool subsample)
+  {
+    this->Settings.InteractiveSubsampling = subsample;
+  }
+  bool GetInteractiveSubsampling() const { return this->Settings.InteractiveSubsampling; }
   void SetInteractiveSubsamplingFactor(int factor);
-  int GetInteractiveSubsamplingFactor() const { return this->InteractiveSubsamplingFactor; }
+  int GetInteractiveSubsamplingFactor() const
+  {
+    return this->Settings.InteractiveSubsamplingFactor;
+  }
   static constexpr int MaximumAdaptiveSubsamplingFactor = 4;
   /// The rays' march samples of the last CPU frame (0 for GPU frames): for benchmarks.
   unsigned long long GetLastSamples() const { return this->LastSamples; }
@@ -344,24 +361,13 @@ protected:
 
   char* FiberArray1 = nullptr;
   char* FiberArray2 = nullptr;
-  double SegmentSize = 0.25;
-  int RefinementIterations = 6;
-  bool SkipEmptySpace = true;
-  bool GuaranteedHits = false;
-  bool ExactDistance = true;
-  int Interpolation = LINEAR;
-  bool ManualTrilinear = false;
-  double MinimumStep = 1e-4;
-  int MacrocellSize = 8;
+  fibersurfaces::FiberRenderSettings Settings;
   double LastDistanceFieldMilliseconds = 0.0;
   double LastMacrocellMilliseconds = 0.0;
   int DistanceFieldBuildCount = 0;
   int MacrocellBuildCount = 0;
   bool LastInputValid = false;
-  int Backend = BACKEND_AUTO;
   int LastBackend = BACKEND_AUTO;
-  bool InteractiveSubsampling = true;
-  int InteractiveSubsamplingFactor = 0;
   int LastSubsamplingFactor = 1;
   unsigned long long LastSamples = 0;
   unsigned long long LastRaysAlongBoundaries = 0;

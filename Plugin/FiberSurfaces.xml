@@ -232,7 +232,7 @@
         </FiberArrayListDomain>
       </StringVectorProperty>
       <IntVectorProperty name="MacrocellSize" command="SetMacrocellSize" number_of_elements="1" default_values="8">
-        <IntRangeDomain name="range" min="1" max="256"/>
+        <IntRangeDomain name="range" min="1" max="64"/>
       </IntVectorProperty>
     </SourceProxy>
   </ProxyGroup>

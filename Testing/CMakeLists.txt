@@ -15,6 +15,7 @@ add_executable(FiberFiltersTests
   Cxx/TestFiberRangeGeometry.cxx
   Cxx/TestFiberRayCaster.cxx
   Cxx/TestFiberReferenceTracer.cxx
+  Cxx/TestFiberRenderSettings.cxx
   Cxx/TestFiberSignedDistanceField.cxx
   Cxx/TestFiberSurfaceExtract.cxx
   Cxx/TestFiberTestVolume.cxx)
@@ -25,6 +26,8 @@ target_link_libraries(FiberFiltersTests PRIVATE
   VTK::FiltersGeneral
   GTest::gtest_main)
 target_include_directories(FiberFiltersTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Cxx")
+target_compile_definitions(FiberFiltersTests PRIVATE
+  "FIBERSURFACES_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 gtest_discover_tests(FiberFiltersTests
   TEST_PREFIX "Filters."
   DISCOVERY_TIMEOUT 60

@@ -260,18 +260,7 @@ void vtkFiberSurfaceBlockMapper::CopySettings(vtkFiberSurfaceVolumeMapper* mappe
   from->GetRange2(range);
   mapper->SetRange2(range[0], range[1]);
   mapper->SetPolygons(from->GetPolygons());
-  mapper->SetSegmentSize(from->GetSegmentSize());
-  mapper->SetRefinementIterations(from->GetRefinementIterations());
-  mapper->SetSkipEmptySpace(from->GetSkipEmptySpace());
-  mapper->SetGuaranteedHits(from->GetGuaranteedHits());
-  mapper->SetMinimumStep(from->GetMinimumStep());
-  mapper->SetInterpolation(from->GetInterpolation());
-  mapper->SetManualTrilinear(from->GetManualTrilinear());
-  mapper->SetExactDistance(from->GetExactDistance());
-  mapper->SetMacrocellSize(from->GetMacrocellSize());
-  mapper->SetBackend(from->GetBackend());
-  mapper->SetInteractiveSubsampling(from->GetInteractiveSubsampling());
-  mapper->SetInteractiveSubsamplingFactor(from->GetInteractiveSubsamplingFactor());
+  mapper->SetRenderSettings(from->GetRenderSettings());
   if (std::string(mapper->GetColorArray()) != from->GetColorArray())
   {
     mapper->SetColorArray(from->GetColorArray());

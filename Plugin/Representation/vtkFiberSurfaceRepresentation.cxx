@@ -151,7 +151,10 @@ void vtkFiberSurfaceRepresentation::SetFiberSegmentSize(double voxels)
   mapper->SetSegmentSize(voxels); // a uniform: no Modified
   if (mapper->GetSegmentSize() != voxels)
   {
-    vtkWarningMacro(<< "FiberSegmentSize " << voxels << " is outside [0.001, 64] voxels: "
+    using Limits = fibersurfaces::FiberRenderSettings;
+    vtkWarningMacro(<< "FiberSegmentSize " << voxels << " is outside ["
+                    << Limits::MinimumSegmentSize << ", " << Limits::MaximumSegmentSize
+                    << "] voxels: "
                     << "the segment is clamped to " << mapper->GetSegmentSize() << " voxels.");
   }
 }
@@ -183,7 +186,8 @@ void vtkFiberSurfaceRepresentation::SetFiberMacrocellSize(int voxels)
   mapper->SetMacrocellSize(voxels);
   if (mapper->GetMacrocellSize() != voxels)
   {
-    vtkWarningMacro(<< "FiberMacrocellSize " << voxels << " is outside [1, 64] voxels: "
+    vtkWarningMacro(<< "FiberMacrocellSize " << voxels << " is outside [1, "
+                    << fibersurfaces::FiberRenderSettings::MaximumMacrocellSize << "] voxels: "
                     << "the macrocells are " << mapper->GetMacrocellSize() << " voxels wide.");
   }
 }

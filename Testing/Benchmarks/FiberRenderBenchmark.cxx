@@ -538,8 +538,7 @@ struct BenchScene
 
   /// The CPU reference tracer on this volume with this filter (as fibertest::TracerReference,
   /// for any array names).
-  std::vector<double> Reference(
-    double stepVoxels, fibersurfaces::ImageSampler::Interpolation interpolation)
+  std::vector<double> Reference(double stepVoxels, fibersurfaces::FiberInterpolation interpolation)
   {
     vtkDataArray* a1 = this->Volume->GetPointData()->GetArray(this->Data.Array1.c_str());
     vtkDataArray* a2 = this->Volume->GetPointData()->GetArray(this->Data.Array2.c_str());
@@ -770,8 +769,7 @@ struct Suite
     const int defaultRefinement = mapper->GetRefinementIterations();
     const int defaultMacrocell = mapper->GetMacrocellSize();
     const double voxel = b.Voxel();
-    const std::vector<double> linear =
-      b.Reference(step, fibersurfaces::ImageSampler::Interpolation::Linear);
+    const std::vector<double> linear = b.Reference(step, fibersurfaces::FiberInterpolation::Linear);
     auto measure = [&](const std::vector<double>& reference, const char* interp, double segment,
                      bool guaranteed, bool refine, int macrocell) {
       mapper->SetInterpolation(std::strcmp(interp, "bspline") == 0
@@ -857,7 +855,7 @@ struct Suite
       if (bspline)
       {
         const std::vector<double> reference =
-          b.Reference(step, fibersurfaces::ImageSampler::Interpolation::CubicBSpline);
+          b.Reference(step, fibersurfaces::FiberInterpolation::CubicBSpline);
         for (double segment : segments)
         {
           if (segment >= 0.02)
@@ -883,7 +881,7 @@ struct Suite
     StockVolume stock(b);
     const double voxel = b.Voxel();
     const std::vector<double> reference =
-      b.Reference(step, fibersurfaces::ImageSampler::Interpolation::Linear);
+      b.Reference(step, fibersurfaces::FiberInterpolation::Linear);
     b.Scene.Volume->VisibilityOff();
     stock.Volume->VisibilityOn();
     for (double band : bands)

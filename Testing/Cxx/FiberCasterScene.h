@@ -91,8 +91,8 @@ struct CasterScene
     this->Distance->SetRange2(this->Pair->GetUsedRange2());
     this->Distance->Update();
     this->Caster.SetVolume(this->Pair->GetOutput()->GetPointer(0), this->Grid.Dims);
-    this->Caster.BuildMacrocells(
-      this->MacrocellSize, this->Settings.Filter == RayCaster::Interpolation::CubicBSpline ? 1 : 0);
+    this->Caster.BuildMacrocells(this->MacrocellSize,
+      this->Settings.Interpolation == fibersurfaces::FiberInterpolation::CubicBSpline ? 1 : 0);
     this->ExactFits = this->Caster.SetPolygons(this->Polygons, this->Distance, this->RangeMap());
   }
 
@@ -149,8 +149,8 @@ struct CasterScene
   /// The double-precision reference tracer on the same image and polygons (first hit of any
   /// polygon: make them opaque to compare depths).
   std::vector<double> TracerReference(double stepVoxels,
-    fibersurfaces::ImageSampler::Interpolation interpolation =
-      fibersurfaces::ImageSampler::Interpolation::Linear) const
+    fibersurfaces::FiberInterpolation interpolation =
+      fibersurfaces::FiberInterpolation::Linear) const
   {
     const fibersurfaces::ImageSampler field(this->Image,
       this->Image->GetPointData()->GetArray("f1"), this->Image->GetPointData()->GetArray("f2"),

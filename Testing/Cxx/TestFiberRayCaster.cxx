@@ -29,7 +29,7 @@ using fibertest::CompareDepths;
 using fibertest::DepthErrors;
 using fibertest::Report;
 using Caster = fs::FiberRayCaster;
-using Linear = fs::ImageSampler::Interpolation;
+using Linear = fs::FiberInterpolation;
 
 namespace
 {
@@ -230,7 +230,7 @@ TEST(FiberRayCaster, CubicBSplineMatchesReferenceTracer)
   // The B-spline caster against the tracer with the same B-spline, on coarse data where the
   // two filters differ visibly.
   CasterScene scene(vtkFiberTestVolume::MOLECULAR_ORBITAL, 24, 160, 160);
-  scene.Settings.Filter = Caster::Interpolation::CubicBSpline;
+  scene.Settings.Interpolation = fs::FiberInterpolation::CubicBSpline;
   scene.MakeOpaque();
   const std::vector<double> rendered = scene.Distances(scene.Render());
   const DepthErrors e =
@@ -914,10 +914,10 @@ TEST(FiberRayCaster, SkippingWithinMacrocellsKeepsTheFrame)
       scene, "Molecular Orbital, macrocell " + std::to_string(size), 0.8);
   }
   scene.MacrocellSize = 8;
-  scene.Settings.Filter = Caster::Interpolation::CubicBSpline; // subcells with a halo
+  scene.Settings.Interpolation = fs::FiberInterpolation::CubicBSpline; // subcells with a halo
   scene.Prepare();
   ExpectSkippingWithinMacrocellsKeepsTheFrame(scene, "Molecular Orbital, cubic B-spline", 0.8);
-  scene.Settings.Filter = Caster::Interpolation::Linear;
+  scene.Settings.Interpolation = fs::FiberInterpolation::Linear;
   scene.Settings.ExactDistance = false; // distances from the planes only
   ExpectSkippingWithinMacrocellsKeepsTheFrame(scene, "Molecular Orbital, distance field only", 0.8);
   scene.Settings.ExactDistance = true;

@@ -208,7 +208,7 @@ TEST(ReferenceTracer, PrismSampledTrilinearAndBSplineMatchClosedForm)
   // A cubic B-spline reproduces linear functions wherever its 4^3 support is inside the
   // data (2 voxels from the faces; the polygon keeps x and y away from them).
   const fs::ImageSampler bspline(image, image->GetPointData()->GetArray("f1"),
-    image->GetPointData()->GetArray("f2"), fs::ImageSampler::Interpolation::CubicBSpline);
+    image->GetPointData()->GetArray("f2"), fs::FiberInterpolation::CubicBSpline);
   EXPECT_LE(Compare(scene, scene.Tracer.Trace(bspline, scene.Grid), closedForm, 1e-9, &worst, &hits,
               [](const Vec3& p) { return std::abs(p[2]) < 0.7; }),
     2);

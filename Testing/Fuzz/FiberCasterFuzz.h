@@ -523,8 +523,7 @@ inline Result Run(const Case& c)
   const fibersurfaces::ImageSampler linearField(
     image, image->GetPointData()->GetArray("f1"), image->GetPointData()->GetArray("f2"));
   const fibersurfaces::ImageSampler bsplineField(image, image->GetPointData()->GetArray("f1"),
-    image->GetPointData()->GetArray("f2"),
-    fibersurfaces::ImageSampler::Interpolation::CubicBSpline);
+    image->GetPointData()->GetArray("f2"), fibersurfaces::FiberInterpolation::CubicBSpline);
   fibersurfaces::ReferenceTracer tracer;
   tracer.Camera = scene.Camera;
   tracer.Width = c.Width;
@@ -630,12 +629,11 @@ inline Result Run(const Case& c)
   {
     scene.Settings.GuaranteedHits = mode.Guaranteed;
     scene.Settings.ExactDistance = mode.Exact;
-    const auto filter = mode.BSpline
-      ? fibertest::CasterScene::RayCaster::Interpolation::CubicBSpline
-      : fibertest::CasterScene::RayCaster::Interpolation::Linear;
-    if (scene.Settings.Filter != filter)
+    const auto filter = mode.BSpline ? fibersurfaces::FiberInterpolation::CubicBSpline
+                                     : fibersurfaces::FiberInterpolation::Linear;
+    if (scene.Settings.Interpolation != filter)
     {
-      scene.Settings.Filter = filter;
+      scene.Settings.Interpolation = filter;
       scene.Prepare();
     }
     const auto start = std::chrono::steady_clock::now();

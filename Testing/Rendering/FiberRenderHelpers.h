@@ -208,8 +208,7 @@ inline void MakeOpaque(FiberScene& scene)
 /// `input`), in double precision with the same reconstruction filter, per pixel of the
 /// scene's window and camera.
 inline std::vector<double> TracerReference(FiberScene& scene, double stepVoxels,
-  fibersurfaces::ImageSampler::Interpolation interpolation =
-    fibersurfaces::ImageSampler::Interpolation::Linear,
+  fibersurfaces::FiberInterpolation interpolation = fibersurfaces::FiberInterpolation::Linear,
   vtkImageData* input = nullptr)
 {
   vtkImageData* image = input ? input : scene.Source->GetOutput();

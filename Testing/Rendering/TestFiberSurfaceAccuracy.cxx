@@ -93,8 +93,8 @@ TEST(FiberSurfaceAccuracy, CubicBSplineAgainstReferenceTracer)
   scene.Render();
   const std::vector<double> rendered = scene.RenderedDistances();
   ExpectDepthAccuracy("Molecular Orbital 24^3 @160^2 B-spline vs B-spline tracer", rendered,
-    TracerReference(scene, 0.02, fibersurfaces::ImageSampler::Interpolation::CubicBSpline),
-    2.0 / (dims - 1), 0.02, 0.005, 3000u);
+    TracerReference(scene, 0.02, fibersurfaces::FiberInterpolation::CubicBSpline), 2.0 / (dims - 1),
+    0.02, 0.005, 3000u);
   // And it is really a different surface from the trilinear one.
   const DepthErrors againstLinear =
     CompareDepths(rendered, TracerReference(scene, 0.02), 2.0 / (dims - 1));
@@ -138,8 +138,8 @@ TEST(FiberSurfaceAccuracy, OrientedAnisotropicGridPerspectiveAndParallel)
     ExpectDepthAccuracy(
       parallel ? "Oriented anisotropic grid, parallel" : "Oriented anisotropic grid, perspective",
       scene.RenderedDistances(),
-      TracerReference(scene, 0.02, fibersurfaces::ImageSampler::Interpolation::Linear, image),
-      voxel, 0.02, 0.005, 2000u);
+      TracerReference(scene, 0.02, fibersurfaces::FiberInterpolation::Linear, image), voxel, 0.02,
+      0.005, 2000u);
   }
 }
 

@@ -163,7 +163,7 @@ TEST(FiberSurfaceHardCases, PlateauExactlyOnAPolygonEdge)
     scene.Render();
     ExpectDepthAccuracy(guaranteed ? "plateau on an edge, guaranteed" : "plateau on an edge, fixed",
       scene.RenderedDistances(),
-      TracerReference(scene, 0.02, fibersurfaces::ImageSampler::Interpolation::Linear, image),
+      TracerReference(scene, 0.02, fibersurfaces::FiberInterpolation::Linear, image),
       2.0 / (dims - 1), 0.05, 0.01, 2000u);
   }
 }

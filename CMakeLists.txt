@@ -43,6 +43,7 @@ find_package(VTK REQUIRED
   PATHS "${ParaView_DIR}/vtk"
   COMPONENTS
     ChartsCore
+    cli11
     CommonCore
     CommonDataModel
     CommonExecutionModel

@@ -18,6 +18,7 @@ set(sources
   FiberReferenceTracer.cxx
   FiberTestFunctions.cxx)
 set(headers
+  FiberCLI.h
   FiberCommandLine.h
   FiberDefaultPolygon.h
   FiberFieldArrays.h

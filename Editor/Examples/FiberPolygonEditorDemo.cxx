@@ -18,7 +18,7 @@
  * then writes PREFIX-chart.png and PREFIX-surface.png and exits non-zero unless the edit
  * reached the mapper (one more distance-field build). Run it under an X server (xvfb-run).
  */
-#include "FiberCommandLine.h"
+#include "FiberCLI.h"
 #include "FiberTestFunctions.h"
 #include "vtkFiberHistogramChart.h"
 #include "vtkFiberJointHistogram.h"
@@ -141,26 +141,33 @@ int main(int argc, char* argv[])
 {
   std::string preset = "Molecular Orbital", smoke;
   int dims = 64, bins = 256;
-  fibersurfaces::CommandLine cli("FiberPolygonEditorDemo",
+  CLI::App app(
     "Opens the joint histogram of a Fiber Test Volume with its control polygons (drag, "
     "double-click, right-click, Ctrl+wheel; 'a' adds a triangle, 'x' removes the selected "
     "polygon, 'l' toggles the count scale, 'p' prints the polygons for pvpython) beside the "
-    "fiber surfaces, which follow every edit.");
+    "fiber surfaces, which follow every edit.",
+    "FiberPolygonEditorDemo");
+  fibersurfaces::cli::Configure(app);
   std::string presets;
   for (int i = 0; i < fibersurfaces::NumberOfTestPresets; ++i)
   {
     presets += std::string(i ? ", " : "") + '"' +
       fibersurfaces::TestPresetName(static_cast<fibersurfaces::TestPreset>(i)) + '"';
   }
-  cli.String("--preset", "NAME", "test volume preset: " + presets, &preset);
-  cli.Int("--dims", "N", "grid points per axis", &dims, 2, 512);
-  cli.Int("--bins", "N", "histogram bins per axis", &bins, 1, 4096);
-  cli.String("--smoke", "PREFIX",
-    "offscreen: drag a vertex through the interactor, write PREFIX-chart.png and "
-    "PREFIX-surface.png, and exit non-zero unless the edit reached the mapper",
-    &smoke);
+  app.add_option("--preset", preset, "test volume preset: " + presets)->type_name("NAME");
+  app.add_option("--dims", dims, "grid points per axis")
+    ->type_name("N")
+    ->check(fibersurfaces::cli::WholeNumbers(2, 512));
+  app.add_option("--bins", bins, "histogram bins per axis")
+    ->type_name("N")
+    ->check(fibersurfaces::cli::WholeNumbers(1, 4096));
+  app
+    .add_option("--smoke", smoke,
+      "offscreen: drag a vertex through the interactor, write PREFIX-chart.png and "
+      "PREFIX-surface.png, and exit non-zero unless the edit reached the mapper")
+    ->type_name("PREFIX");
   int exitCode = 0;
-  if (!cli.ParseOrReport(argc, argv, &exitCode))
+  if (!fibersurfaces::cli::ParseOrReport(app, argc, argv, &exitCode))
   {
     return exitCode;
   }

@@ -2,7 +2,7 @@
 #include "FiberInputVolume.h"
 
 #include "FiberFieldArrays.h"
-#include "FiberCommandLine.h"
+#include "FiberCLI.h"
 #include "FiberDefaultPolygon.h"
 #include "vtkFiberJointHistogram.h"
 
@@ -251,7 +251,7 @@ bool ReadNumber(std::string text, double* value)
   text.erase(text.begin(), std::find_if(text.begin(), text.end(), notSpace));
   text.erase(std::find_if(text.rbegin(), text.rend(), notSpace).base(), text.end());
   const double big = std::numeric_limits<double>::max();
-  return fibersurfaces::CommandLine::ParseDouble(text, -big, big, value).empty();
+  return fibersurfaces::cli::ReadNumber(text, -big, big, value);
 }
 } // namespace
 
@@ -533,7 +533,7 @@ bool ParsePolygon(
     *error = "the polygon is empty; write it \"x,y;x,y;x,y\" in data units";
     return false;
   }
-  std::vector<std::string> pieces = fibersurfaces::CommandLine::Split(text, ';');
+  std::vector<std::string> pieces = fibersurfaces::cli::Split(text, ';');
   // A trailing ';' is harmless.
   if (pieces.size() > 1 && pieces.back().find_first_not_of(" \t") == std::string::npos)
   {
@@ -541,7 +541,7 @@ bool ParsePolygon(
   }
   for (std::size_t v = 0; v < pieces.size(); ++v)
   {
-    const std::vector<std::string> xy = fibersurfaces::CommandLine::Split(pieces[v], ',');
+    const std::vector<std::string> xy = fibersurfaces::cli::Split(pieces[v], ',');
     fibersurfaces::Point2 point;
     if (xy.size() != 2 || !ReadNumber(xy[0], &point[0]) || !ReadNumber(xy[1], &point[1]))
     {

@@ -19,7 +19,7 @@
  * command line or bad input (with a message).
  */
 
-#include "FiberCommandLine.h"
+#include "FiberCLI.h"
 #include "FiberInputVolume.h"
 #include "FiberTestFunctions.h"
 #include "vtkFiberHistogramChart.h"
@@ -54,6 +54,7 @@
 #include "vtksys/SystemTools.hxx"
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -62,6 +63,7 @@
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #ifdef FIBERSURFACES_RENDER_HAVE_X11
@@ -117,126 +119,202 @@ std::string PresetList()
   return list;
 }
 
+/// One side of --size: a whole number of pixels in MinSize..MaxSize.
+bool ReadPixels(const std::string& text, int* value)
+{
+  int pixels = 0;
+  const char* end = text.data() + text.size();
+  const auto read = std::from_chars(text.data(), end, pixels);
+  if (read.ec != std::errc() || read.ptr != end || pixels < MinSize || pixels > MaxSize)
+  {
+    return false;
+  }
+  *value = pixels;
+  return true;
+}
+
 /// True to go on; else the program exits with *exitCode (0 after --help, 2 after a message).
 bool ParseArguments(int argc, char* argv[], Options* options, int* exitCode)
 {
+  namespace cli = fibersurfaces::cli;
   bool histogram = false;
   std::string presetName;
-  fibersurfaces::CommandLine cli("FiberSurfacesRender",
+  CLI::App app(
     "Renders the fiber surfaces of two scalar fields, ray cast by vtkFiberSurfaceVolumeMapper, "
     "into a PNG and prints the frame times; with --histogram, their joint histogram with the "
     "control polygons instead. The fields come from one or two image files (--input), or from "
     "an analytic test volume (--preset, the default). Polygons are in data units of the two "
-    "fields.");
-  cli.Section("Input files");
-  cli.Strings("--input", "FILE",
-    std::string("an image volume: ") + fiberinput::SupportedFormats() +
-      ". Give two files for field 1 from the first and field 2 from the second, e.g. two time "
-      "steps on one grid",
-    &options->Inputs);
-  cli.Option("--arrays", "NAME1,NAME2",
-    "the two point arrays (with two inputs, NAME1 from the first and NAME2 from the second). "
-    "Default: f1 and f2, else the first single-component point arrays",
-    [options](const std::string& text) {
-      const auto names = fibersurfaces::CommandLine::Split(text, ',');
-      if (names.size() != 2 || names[0].empty() || names[1].empty())
-      {
-        return "expected two array names NAME1,NAME2, got '" + text + "'";
-      }
-      options->Arrays[0] = names[0];
-      options->Arrays[1] = names[1];
-      return std::string();
-    });
-  cli.Section("Test volume (without --input)");
-  cli.Option("--preset", "NAME",
-    "analytic test volume, with its own polygons (default \"Molecular Orbital\"; case, spaces and "
-    "dashes are ignored): " +
-      PresetList(),
-    [&presetName](const std::string& text) {
-      presetName = text;
-      return std::string();
-    });
-  cli.Int("--dims", "N", "grid points per axis of the test volume", &options->Dimensions, 2, 1024);
-  cli.Section("Control polygons");
-  cli.String("--polygons", "FILE.fsp",
-    "polygons in vtkFiberPolygonSet's text form, as the presets in Data/*.fsp. Default: the "
-    "preset's polygons, or for files a box around the densest region of the joint histogram, "
-    "which is printed",
-    &options->PolygonFile);
-  cli.Option(
-    "--polygon", "\"x,y;x,y;...\"",
-    "one closed polygon, vertices in data units (field 1, field 2); may be repeated",
-    [options](const std::string& text) {
-      std::vector<fibersurfaces::Point2> vertices;
-      std::string error;
-      if (!fiberinput::ParsePolygon(text, &vertices, &error))
-      {
-        return error;
-      }
-      options->Polygons.push_back(vertices);
-      return std::string();
-    },
-    true);
-  cli.Section("Rendering");
-  cli.Flag("--histogram", "draw the joint histogram with the polygons instead of the surfaces",
-    &histogram);
-  cli.Int("--bins", "N", "histogram bins per axis", &options->Bins, 1, 4096);
-  cli.Double("--segment", "S", "march segment in voxels", &options->SegmentSize, 1e-3, 64.0);
-  cli.Flag(
-    "--guaranteed", "guaranteed-hit marching (range-space sphere tracing)", &options->Guaranteed);
-  cli.Choice("--backend", "NAME",
-    "where the frame is ray cast: the GLSL (gpu), the C++ ray caster (cpu), or auto (the CPU on a "
-    "software rasteriser such as llvmpipe)",
-    &options->Backend, { "auto", "gpu", "cpu" });
-  cli.Option("--size", "WxH",
-    "image size in pixels, each " + std::to_string(MinSize) + ".." + std::to_string(MaxSize) +
-      " (default 800x700)",
-    [options](const std::string& text) {
-      const auto wh =
-        fibersurfaces::CommandLine::Split(text, text.find('x') != std::string::npos ? 'x' : 'X');
-      if (wh.size() != 2 ||
-        !fibersurfaces::CommandLine::ParseInt(wh[0], MinSize, MaxSize, &options->Width).empty() ||
-        !fibersurfaces::CommandLine::ParseInt(wh[1], MinSize, MaxSize, &options->Height).empty())
-      {
-        return "expected WxH with each in " + std::to_string(MinSize) + ".." +
-          std::to_string(MaxSize) + ", got '" + text + "'";
-      }
-      return std::string();
-    });
-  cli.String("-o,--output", "FILE.png", "the PNG to write", &options->Output);
-  cli.String("--extract", "FILE.vtp",
-    "also write the fiber surfaces as a mesh (VTK XML polydata: triangles with PolygonId, "
-    "normals and the fields; SurfaceArea and EnclosedVolume per polygon as field data)",
-    &options->Extract);
-  cli.Section("Camera (default: from the front, right and above, framing the whole volume)");
-  cli.Doubles("--camera-position", "X,Y,Z", "the camera position, world coordinates",
-    &options->CameraPosition, -1e9, 1e9);
-  cli.Doubles("--camera-focal-point", "X,Y,Z", "the point looked at (default: the volume's centre)",
-    &options->CameraFocalPoint, -1e9, 1e9);
-  cli.Doubles("--camera-view-up", "X,Y,Z", "the up direction (default: +z)", &options->CameraViewUp,
-    -1e9, 1e9);
-  cli.Double("--azimuth", "DEG", "turn the camera about the view up by DEG degrees",
-    &options->Azimuth, -360.0, 360.0);
-  cli.Double(
-    "--elevation", "DEG", "then tilt it up by DEG degrees", &options->Elevation, -89.0, 89.0);
-  cli.Double("--zoom", "F", "then zoom by F (> 1: closer)", &options->Zoom, 0.01, 100.0);
-  cli.Section("Testing");
-  cli.String("--compare", "BASELINE.png",
-    "compare the written PNG with this baseline (vtkTesting); exit status 1 when the "
-    "difference exceeds the threshold",
-    &options->Baseline);
-  cli.Double("--threshold", "T",
-    "allowed vtkTesting image difference (its ImageError; 10 fails when a polygon vertex moves "
-    "by 0.1 of the range)",
-    &options->Threshold, 0.0, std::numeric_limits<double>::max());
-  cli.Double("--changed-pixels", "P",
-    "also fail when more than P % of the pixels differ from the baseline by more than " +
-      std::to_string(ChangedPixelLevels) +
-      " levels in a channel, without vtkTesting's allowance for shifted and blurred pixels, "
-      "which forgives a smoothly shaded surface that moves by a few pixels",
-    &options->MaxChangedPercent, 0.0, 100.0);
+    "fields.",
+    "FiberSurfacesRender");
+  cli::Configure(app);
+  // Each --input takes one file: CLI11 would otherwise read "--input a b" as two.
+  app
+    .add_option("--input", options->Inputs,
+      std::string("an image volume: ") + fiberinput::SupportedFormats() +
+        ". Give two files for field 1 from the first and field 2 from the second, e.g. two "
+        "time steps on one grid")
+    ->type_name("FILE")
+    ->allow_extra_args(false)
+    ->group("Input files");
+  std::string arrays;
+  app
+    .add_option("--arrays", arrays,
+      "the two point arrays (with two inputs, NAME1 from the first and NAME2 from the second). "
+      "Default: f1 and f2, else the first single-component point arrays")
+    ->type_name("NAME1,NAME2")
+    ->check(
+      [options](const std::string& text) {
+        const auto names = cli::Split(text, ',');
+        if (names.size() != 2 || names[0].empty() || names[1].empty())
+        {
+          return "expected two array names NAME1,NAME2, got '" + text + "'";
+        }
+        options->Arrays[0] = names[0];
+        options->Arrays[1] = names[1];
+        return std::string();
+      },
+      "")
+    ->group("Input files");
+  app
+    .add_option("--preset", presetName,
+      "analytic test volume, with its own polygons (default \"Molecular Orbital\"; case, spaces "
+      "and dashes are ignored): " +
+        PresetList())
+    ->type_name("NAME")
+    ->group("Test volume (without --input)");
+  app.add_option("--dims", options->Dimensions, "grid points per axis of the test volume")
+    ->type_name("N")
+    ->check(cli::WholeNumbers(2, 1024))
+    ->group("Test volume (without --input)");
+  app
+    .add_option("--polygons", options->PolygonFile,
+      "polygons in vtkFiberPolygonSet's text form, as the presets in Data/*.fsp. Default: the "
+      "preset's polygons, or for files a box around the densest region of the joint histogram, "
+      "which is printed")
+    ->type_name("FILE.fsp")
+    ->group("Control polygons");
+  std::vector<std::string> polygonTexts;
+  app
+    .add_option(
+      "--polygon", polygonTexts, "one closed polygon, vertices in data units (field 1, field 2)")
+    ->type_name("\"x,y;x,y;...\"")
+    ->allow_extra_args(false)
+    ->check(
+      [options](const std::string& text) {
+        std::vector<fibersurfaces::Point2> vertices;
+        std::string error;
+        if (!fiberinput::ParsePolygon(text, &vertices, &error))
+        {
+          return error;
+        }
+        options->Polygons.push_back(vertices);
+        return std::string();
+      },
+      "")
+    ->group("Control polygons");
+  app
+    .add_flag("--histogram", histogram,
+      "draw the joint histogram with the polygons instead of the surfaces")
+    ->group("Rendering");
+  app.add_option("--bins", options->Bins, "histogram bins per axis")
+    ->type_name("N")
+    ->check(cli::WholeNumbers(1, 4096))
+    ->group("Rendering");
+  app.add_option("--segment", options->SegmentSize, "march segment in voxels")
+    ->type_name("S")
+    ->check(cli::Numbers(1e-3, 64.0))
+    ->group("Rendering");
+  app
+    .add_flag(
+      "--guaranteed", options->Guaranteed, "guaranteed-hit marching (range-space sphere tracing)")
+    ->group("Rendering");
+  app
+    .add_option("--backend", options->Backend,
+      "where the frame is ray cast: the GLSL (gpu), the C++ ray caster (cpu), or auto (the CPU "
+      "on a software rasteriser such as llvmpipe)")
+    ->type_name("NAME")
+    ->check(cli::OneOf({ "auto", "gpu", "cpu" }))
+    ->group("Rendering");
+  std::string size;
+  app
+    .add_option("--size", size,
+      "image size in pixels, each " + std::to_string(MinSize) + ".." + std::to_string(MaxSize) +
+        " (default 800x700)")
+    ->type_name("WxH")
+    ->check(
+      [options](const std::string& text) {
+        const auto wh = cli::Split(text, text.find('x') != std::string::npos ? 'x' : 'X');
+        if (wh.size() != 2 || !ReadPixels(wh[0], &options->Width) ||
+          !ReadPixels(wh[1], &options->Height))
+        {
+          return "expected WxH with each in " + std::to_string(MinSize) + ".." +
+            std::to_string(MaxSize) + ", got '" + text + "'";
+        }
+        return std::string();
+      },
+      "")
+    ->group("Rendering");
+  app.add_option("-o,--output", options->Output, "the PNG to write")
+    ->type_name("FILE.png")
+    ->group("Rendering");
+  app
+    .add_option("--extract", options->Extract,
+      "also write the fiber surfaces as a mesh (VTK XML polydata: triangles with PolygonId, "
+      "normals and the fields; SurfaceArea and EnclosedVolume per polygon as field data)")
+    ->type_name("FILE.vtp")
+    ->group("Rendering");
+  const std::string camera =
+    "Camera (default: from the front, right and above, framing the whole volume)";
+  for (const auto& vector : { std::make_tuple("--camera-position",
+                                "the camera position, world coordinates", &options->CameraPosition),
+         std::make_tuple("--camera-focal-point",
+           "the point looked at (default: the volume's centre)", &options->CameraFocalPoint),
+         std::make_tuple(
+           "--camera-view-up", "the up direction (default: +z)", &options->CameraViewUp) })
+  {
+    app.add_option(std::get<0>(vector), *std::get<2>(vector), std::get<1>(vector))
+      ->type_name("X,Y,Z")
+      ->delimiter(',')
+      ->allow_extra_args(false)
+      ->check(cli::Numbers(-1e9, 1e9))
+      ->group(camera);
+  }
+  app.add_option("--azimuth", options->Azimuth, "turn the camera about the view up by DEG degrees")
+    ->type_name("DEG")
+    ->check(cli::Numbers(-360.0, 360.0))
+    ->group(camera);
+  app.add_option("--elevation", options->Elevation, "then tilt it up by DEG degrees")
+    ->type_name("DEG")
+    ->check(cli::Numbers(-89.0, 89.0))
+    ->group(camera);
+  app.add_option("--zoom", options->Zoom, "then zoom by F (> 1: closer)")
+    ->type_name("F")
+    ->check(cli::Numbers(0.01, 100.0))
+    ->group(camera);
+  app
+    .add_option("--compare", options->Baseline,
+      "compare the written PNG with this baseline (vtkTesting); exit status 1 when the "
+      "difference exceeds the threshold")
+    ->type_name("BASELINE.png")
+    ->group("Testing");
+  app
+    .add_option("--threshold", options->Threshold,
+      "allowed vtkTesting image difference (its ImageError; 10 fails when a polygon vertex "
+      "moves by 0.1 of the range)")
+    ->type_name("T")
+    ->check(cli::Numbers(0.0, std::numeric_limits<double>::max()))
+    ->group("Testing");
+  app
+    .add_option("--changed-pixels", options->MaxChangedPercent,
+      "also fail when more than P % of the pixels differ from the baseline by more than " +
+        std::to_string(ChangedPixelLevels) +
+        " levels in a channel, without vtkTesting's allowance for shifted and blurred pixels, "
+        "which forgives a smoothly shaded surface that moves by a few pixels")
+    ->type_name("P")
+    ->check(cli::Numbers(0.0, 100.0))
+    ->group("Testing");
 
-  if (!cli.ParseOrReport(argc, argv, exitCode))
+  if (!cli::ParseOrReport(app, argc, argv, exitCode))
   {
     return false;
   }
@@ -270,19 +348,19 @@ bool ParseArguments(int argc, char* argv[], Options* options, int* exitCode)
     return refuse("--input is given " + std::to_string(options->Inputs.size()) +
       " times; give one file (both fields) or two (one field each)");
   }
-  if (!options->Inputs.empty() && (cli.Given("--preset") || cli.Given("--dims")))
+  if (!options->Inputs.empty() && (app.count("--preset") || app.count("--dims")))
   {
     return refuse("--preset and --dims make a test volume; they do not go with --input");
   }
-  if (options->Inputs.empty() && cli.Given("--arrays"))
+  if (options->Inputs.empty() && app.count("--arrays"))
   {
     return refuse("--arrays names arrays of the --input files (the test volume has f1 and f2)");
   }
-  if (cli.Given("--polygons") && cli.Given("--polygon"))
+  if (app.count("--polygons") && app.count("--polygon"))
   {
     return refuse("give the polygons either as --polygons FILE or as --polygon, not both");
   }
-  if ((cli.Given("--threshold") || cli.Given("--changed-pixels")) && !cli.Given("--compare"))
+  if ((app.count("--threshold") || app.count("--changed-pixels")) && !app.count("--compare"))
   {
     return refuse("--threshold and --changed-pixels go with --compare BASELINE.png");
   }

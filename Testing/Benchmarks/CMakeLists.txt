@@ -1,10 +1,13 @@
 # Benchmark programs: they print markdown tables (see BENCHMARKS.md) and assert nothing on time.
+# FiberBenchmarkHarness.h (timing, statistics, memory) needs vtkTimerLog and vtksys.
+set(_fibersurfaces_benchmark_harness VTK::CommonSystem VTK::vtksys)
 
 add_executable(FiberFiltersBenchmark FiberFiltersBenchmark.cxx)
 target_link_libraries(FiberFiltersBenchmark PRIVATE
   FiberSurfaces::Filters
   VTK::CommonCore
-  VTK::CommonDataModel)
+  VTK::CommonDataModel
+  ${_fibersurfaces_benchmark_harness})
 
 # Smoke test only: small sizes, checks that the program runs to the end and prints its tables.
 # PASS_REGULAR_EXPRESSION makes ctest ignore the exit code, so the regex also requires the
@@ -21,7 +24,9 @@ set_tests_properties(Benchmarks.FiltersQuick PROPERTIES
 # real data sets are read from ../shared/data next to the project (never committed); their
 # rows are skipped with a message when the files are absent.
 fibersurfaces_add_rendering_program(FiberRenderBenchmark FiberRenderBenchmark.cxx)
-target_link_libraries(FiberRenderBenchmark PRIVATE VTK::IOXML)
+target_link_libraries(FiberRenderBenchmark PRIVATE
+  VTK::IOXML
+  ${_fibersurfaces_benchmark_harness})
 target_compile_definitions(FiberRenderBenchmark PRIVATE
   "FIBERSURFACES_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\""
   "FIBERSURFACES_SHARED_DATA_DIR=\"${PROJECT_SOURCE_DIR}/../shared/data\"")
@@ -42,6 +47,7 @@ set_tests_properties(Benchmarks.RenderQuick PROPERTIES
 # interleaved with the GLSL mapper on the same scenes, and the agreement of the two frames.
 # Needs a display for its GLSL part (--no-gpu: CPU only).
 fibersurfaces_add_rendering_program(FiberCasterBenchmark FiberCasterBenchmark.cxx)
+target_link_libraries(FiberCasterBenchmark PRIVATE ${_fibersurfaces_benchmark_harness})
 add_test(NAME Benchmarks.CasterQuick COMMAND FiberCasterBenchmark --quick)
 set_tests_properties(Benchmarks.CasterQuick PROPERTIES
   PASS_REGULAR_EXPRESSION "\\| scene \\| steps \\| GLSL ms \\|.*\\| scene \\| GLSL only px \\|.*FiberCasterBenchmark: done"

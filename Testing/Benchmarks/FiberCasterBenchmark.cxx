@@ -18,14 +18,13 @@
 // Scenes (issue 14): Molecular Orbital 64^3 with its 3 default polygons, Revolution 128^3, and
 // a polygon that matches nothing, at 400^2, camera (3.2, -4, 2.6) looking at the origin,
 // 30 degree view angle, segment 0.25 voxel, fixed steps (and guaranteed steps).
+#include "FiberBenchmarkHarness.h"
 #include "FiberRenderHelpers.h"
 
 #include "vtkSMPTools.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
-#include <chrono>
-#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -34,22 +33,14 @@
 #include <thread>
 #include <vector>
 
+using fiberbench::Clock;
+using fiberbench::Median;
+using fiberbench::MillisecondsSince;
+using fiberbench::ProcessCpuMilliseconds;
 using fibertest::FiberScene;
-using Clock = std::chrono::steady_clock;
 
 namespace
 {
-double MillisecondsSince(Clock::time_point start)
-{
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-double Median(std::vector<double> v)
-{
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
-
 struct Options
 {
   bool Quick = false;
@@ -60,11 +51,6 @@ struct Options
   double MinimumStep = 1e-3;
   std::string Scene;
 };
-
-double ProcessMilliseconds()
-{
-  return 1000.0 * static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
-}
 
 /// One frame of the scene's mapper on a backend (the CPU one on `threads` threads), timed.
 struct TimedFrame
@@ -79,12 +65,12 @@ TimedFrame RenderOn(FiberScene& scene, int backend, int threads = 2)
   TimedFrame frame;
   scene.Mapper->SetBackend(backend);
   auto render = [&]() {
-    const double process = ProcessMilliseconds();
+    const double process = ProcessCpuMilliseconds();
     const auto start = Clock::now();
     scene.Render();
     scene.Window->WaitForCompletion();
     frame.Milliseconds = MillisecondsSince(start);
-    frame.ProcessMilliseconds = ProcessMilliseconds() - process;
+    frame.ProcessMilliseconds = ProcessCpuMilliseconds() - process;
   };
   if (backend == vtkFiberSurfaceVolumeMapper::BACKEND_CPU)
   {

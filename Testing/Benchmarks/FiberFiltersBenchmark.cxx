@@ -14,6 +14,7 @@
  * Usage: FiberFiltersBenchmark [--quick] [--table sdf|macrocell] [--backend NAME] [--threads N]
  * (--help describes them).
  */
+#include "FiberBenchmarkHarness.h"
 #include "FiberCommandLine.h"
 #include "FiberMacrocellGrid.h"
 #include "vtkFiberPolygonSet.h"
@@ -24,19 +25,20 @@
 #include "vtkVersion.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <limits>
 #include <string>
 #include <vector>
 
 namespace
 {
-using Clock = std::chrono::steady_clock;
+using fiberbench::Clock;
+using fiberbench::MillisecondsSince;
+using fiberbench::Stats;
+using fiberbench::Summarise;
 
 constexpr double Pi = 3.14159265358979323846;
 
@@ -57,33 +59,6 @@ struct Random
   }
   double Uniform(double lo, double hi) { return lo + (hi - lo) * this->Next(); }
 };
-
-struct Stats
-{
-  double Median = 0.0, Min = 0.0, Max = 0.0;
-  int Repetitions = 0;
-};
-
-Stats Summarise(std::vector<double> ms)
-{
-  Stats s;
-  s.Repetitions = static_cast<int>(ms.size());
-  if (ms.empty())
-  {
-    return s;
-  }
-  std::sort(ms.begin(), ms.end());
-  const std::size_t n = ms.size();
-  s.Median = n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
-  s.Min = ms.front();
-  s.Max = ms.back();
-  return s;
-}
-
-double MillisecondsSince(Clock::time_point start)
-{
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 // ------------------------------------------------------------------------------------------
 // a. Signed distance field rebuild
@@ -218,8 +193,8 @@ bool RunSdfTable(bool quick)
           note = row.Time.Median <= 2.0 ? "**target <= 2 ms: met**" : "**target <= 2 ms: MISSED**";
         }
         std::printf("| %d | %d | %d^2 | %d | %.3f | %.3f | %.3f | %.3f | %s |\n", row.Polygons,
-          row.Vertices, row.Resolution, row.Time.Repetitions, row.Time.Median, row.Time.Min,
-          row.Time.Max, row.ReportedMs, note.c_str());
+          row.Vertices, row.Resolution, row.Time.Count, row.Time.Median, row.Time.Min, row.Time.Max,
+          row.ReportedMs, note.c_str());
         std::fflush(stdout);
       }
     }
@@ -343,8 +318,8 @@ bool RunMacrocellTable(bool quick)
         note = s.Median <= 60.0 ? "**target <= 60 ms: met**" : "**target <= 60 ms: MISSED**";
       }
       std::printf("| %d^3 | %d | %d x %d x %d | %.0f | %d | %.3f | %.3f | %.3f | %.2f | %s |\n",
-        dim, n, layout.Cells[0], layout.Cells[1], layout.Cells[2], bytes / 1e6, s.Repetitions,
-        s.Median, s.Min, s.Max, bytes / (s.Median * 1e-3) / 1e9, note.c_str());
+        dim, n, layout.Cells[0], layout.Cells[1], layout.Cells[2], bytes / 1e6, s.Count, s.Median,
+        s.Min, s.Max, bytes / (s.Median * 1e-3) / 1e9, note.c_str());
       std::fflush(stdout);
     }
   }
@@ -392,15 +367,10 @@ int main(int argc, char* argv[])
   std::printf("- VTK %s, vtkSMPTools backend: %s, threads: %d\n", vtkVersion::GetVTKVersion(),
     vtkSMPTools::GetBackend(), vtkSMPTools::GetEstimatedNumberOfThreads());
   // Other processes skew the numbers: say how busy the machine was (Linux only).
-  if (std::FILE* load = std::fopen("/proc/loadavg", "r"))
+  const std::string load = fiberbench::LoadAverage();
+  if (!load.empty())
   {
-    char line[128] = { 0 };
-    if (std::fgets(line, sizeof(line), load))
-    {
-      line[std::strcspn(line, "\n")] = '\0';
-      std::printf("- load average at start (/proc/loadavg): %s\n", line);
-    }
-    std::fclose(load);
+    std::printf("- load average at start (/proc/loadavg): %s\n", load.c_str());
   }
   std::printf("- times: std::chrono::steady_clock wall time per call, median / min / max over "
               "`reps` repetitions after one warm-up call\n\n");

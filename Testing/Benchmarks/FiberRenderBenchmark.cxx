@@ -23,6 +23,7 @@
 //       methods fiber_mapper, the GLSL, and fiber_cpu)
 //     --segments S1,S2,...: the fiber section's segment sizes (voxels)
 //     --dataset NAME (e.g. "Marschner-Lobb", "Isabel speed t30/t31"): only those data sets
+#include "FiberBenchmarkHarness.h"
 #include "FiberCommandLine.h"
 #include "FiberRenderHelpers.h"
 
@@ -33,8 +34,6 @@
 #include "vtkXMLImageDataReader.h"
 
 #include <algorithm>
-#include <chrono>
-#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -55,12 +54,11 @@ using fibertest::MakeOpaque;
 namespace
 {
 constexpr double NaN = std::numeric_limits<double>::quiet_NaN();
-using Clock = std::chrono::steady_clock;
-
-double MillisecondsSince(Clock::time_point start)
-{
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
+using fiberbench::Clock;
+using fiberbench::Median;
+using fiberbench::MillisecondsSince;
+using fiberbench::ProcessCpuMilliseconds;
+using fiberbench::ResidentMiB;
 
 struct Options
 {
@@ -102,13 +100,11 @@ struct Timing
   double CpuMedian = 0; // process CPU time per frame, all threads (llvmpipe's included)
 };
 
-/// CPU time of this process so far, all threads, in milliseconds: the work a frame costs,
-/// less sensitive than wall time to other processes on a shared machine.
-double ProcessCpuMilliseconds()
+/// The timing of frames: wall times `ms`, and the process CPU times `cpu` (their median).
+Timing Summarise(const std::vector<double>& ms, const std::vector<double>& cpu)
 {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return 1e3 * t.tv_sec + 1e-6 * t.tv_nsec;
+  const fiberbench::Stats s = fiberbench::Summarise(ms);
+  return { s.Median, s.Min, s.Max, s.Count, Median(cpu) };
 }
 
 struct Record
@@ -307,9 +303,7 @@ Timing TimeFrames(FiberScene& scene, int frames, double slowMs)
     ms.push_back(MillisecondsSince(start));
     cpu.push_back(ProcessCpuMilliseconds() - cpuStart);
   }
-  std::sort(ms.begin(), ms.end());
-  std::sort(cpu.begin(), cpu.end());
-  return { ms[ms.size() / 2], ms.front(), ms.back(), frames, cpu[cpu.size() / 2] };
+  return Summarise(ms, cpu);
 }
 
 /// TimeFrames for each of the mapper's backends, their frames interleaved (A B A B ...): one
@@ -355,10 +349,7 @@ std::vector<Timing> TimeBackendsInterleaved(
   std::vector<Timing> timings;
   for (std::size_t b = 0; b < backends.size(); ++b)
   {
-    std::sort(ms[b].begin(), ms[b].end());
-    std::sort(cpu[b].begin(), cpu[b].end());
-    timings.push_back(
-      { ms[b][ms[b].size() / 2], ms[b].front(), ms[b].back(), frames, cpu[b][cpu[b].size() / 2] });
+    timings.push_back(Summarise(ms[b], cpu[b]));
   }
   return timings;
 }
@@ -366,21 +357,6 @@ std::vector<Timing> TimeBackendsInterleaved(
 const char* MethodOf(int backend)
 {
   return backend == vtkFiberSurfaceVolumeMapper::BACKEND_CPU ? "fiber_cpu" : "fiber_mapper";
-}
-
-/// Resident memory of this process in MiB (VmRSS of /proc/self/status).
-double ResidentMiB()
-{
-  std::ifstream status("/proc/self/status");
-  std::string line;
-  while (std::getline(status, line))
-  {
-    if (line.compare(0, 6, "VmRSS:") == 0)
-    {
-      return std::atof(line.c_str() + 6) / 1024.0;
-    }
-  }
-  return NaN;
 }
 
 //------------------------------------------------------------------------------------------
@@ -1006,11 +982,7 @@ struct Suite
         b.Scene.Window->SetDesiredUpdateRate(0.0001);
         for (int interactive : { 0, 1 })
         {
-          std::sort(ms[interactive].begin(), ms[interactive].end());
-          std::sort(cpu[interactive].begin(), cpu[interactive].end());
-          const Timing t{ ms[interactive][ms[interactive].size() / 2], ms[interactive].front(),
-            ms[interactive].back(), static_cast<int>(ms[interactive].size()),
-            cpu[interactive][cpu[interactive].size() / 2] };
+          const Timing t = Summarise(ms[interactive], cpu[interactive]);
           emit(MethodOf(backend),
             interactive ? "fixed, interactive (interleaved)" : "fixed, still (interleaved)", false,
             interactive, -1, t, interactive ? factors : "1");
@@ -1039,15 +1011,9 @@ struct Suite
         vtkSMPTools::Initialize(0);
         for (int threads : { 1, 2 })
         {
-          auto& m = ms[threads - 1];
-          auto& c = cpu[threads - 1];
-          std::sort(m.begin(), m.end());
-          std::sort(c.begin(), c.end());
           emit("fiber_cpu",
             threads == 1 ? "fixed, 1 thread (interleaved)" : "fixed, 2 threads (interleaved)",
-            false, false, threads,
-            { m[m.size() / 2], m.front(), m.back(), static_cast<int>(m.size()), c[c.size() / 2] },
-            "1");
+            false, false, threads, Summarise(ms[threads - 1], cpu[threads - 1]), "1");
         }
       }
     }
@@ -1114,10 +1080,8 @@ struct Suite
           frame.push_back(MillisecondsSince(start));
           cpu.push_back(mapper->GetLastDistanceFieldMilliseconds());
         }
-        std::sort(cpu.begin(), cpu.end());
-        std::sort(frame.begin(), frame.end());
-        r.EditMs = cpu[cpu.size() / 2];
-        r.EditFrameMs = frame[frame.size() / 2];
+        r.EditMs = Median(cpu);
+        r.EditFrameMs = Median(frame);
         r.EditMacrocellBuilds = mapper->GetMacrocellBuildCount() - macrocellBuilds;
         this->Emit(r);
         std::printf("| %s | %d^3 | %.1fM | %.1f | %.1f | %.1f | %.1f | %.2f | %.1f | %d | %.0f |\n",
@@ -1426,7 +1390,7 @@ int main(int argc, char* argv[])
               "SMP %s x %d\n\n",
     opt.Quick ? " (quick)" : "", opt.Image, opt.Image, suite.Frames, suite.SlowMs / 1000.0,
     vtkSMPTools::GetBackend(), vtkSMPTools::GetEstimatedNumberOfThreads());
-  std::printf("load average at start (/proc/loadavg): %s\n", ReadText("/proc/loadavg").c_str());
+  std::printf("load average at start (/proc/loadavg): %s\n\n", fiberbench::LoadAverage().c_str());
 
   // The data sets.
   const char* shared = std::getenv("FIBERSURFACES_SHARED_DATA");

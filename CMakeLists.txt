@@ -51,6 +51,7 @@ find_package(VTK REQUIRED
     IOImage
     ImagingCore
     InteractionStyle
+    nlohmannjson
     RenderingContext2D
     RenderingContextOpenGL2
     RenderingCore

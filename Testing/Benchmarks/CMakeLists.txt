@@ -26,6 +26,7 @@ set_tests_properties(Benchmarks.FiltersQuick PROPERTIES
 fibersurfaces_add_rendering_program(FiberRenderBenchmark FiberRenderBenchmark.cxx)
 target_link_libraries(FiberRenderBenchmark PRIVATE
   VTK::IOXML
+  VTK::nlohmannjson
   ${_fibersurfaces_benchmark_harness})
 target_compile_definitions(FiberRenderBenchmark PRIVATE
   "FIBERSURFACES_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\""

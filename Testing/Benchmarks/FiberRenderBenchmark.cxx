@@ -32,6 +32,8 @@
 #include "vtkSMPTools.h"
 #include "vtkShaderProperty.h"
 #include "vtkXMLImageDataReader.h"
+#include "vtk_nlohmannjson.h"
+#include VTK_NLOHMANN_JSON(json.hpp)
 
 #include <algorithm>
 #include <cmath>
@@ -148,51 +150,34 @@ struct Record
 /// GL_RENDERER of the first scene (e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"), for the records.
 std::string GLRenderer;
 
-void Put(std::ostream& os, const char* key, double value)
+using Json = nlohmann::ordered_json; // keeps the keys in the order written
+
+/// A measurement: null where it does not apply (NaN), else rounded to 6 significant digits,
+/// the precision the records have always had (the committed results/*.jsonl).
+Json Number(double value)
 {
-  os << ",\"" << key << "\":";
-  if (std::isfinite(value))
+  if (!std::isfinite(value))
   {
-    os << value;
+    return nullptr;
   }
-  else
-  {
-    os << "null";
-  }
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.6g", value);
+  return std::strtod(text, nullptr);
 }
 
-void PutInt(std::ostream& os, const char* key, int value, bool present)
+/// An int, or null where it does not apply.
+Json Int(int value, bool present)
 {
-  os << ",\"" << key << "\":";
-  if (present)
-  {
-    os << value;
-  }
-  else
-  {
-    os << "null";
-  }
+  return present ? Json(value) : Json(nullptr);
 }
 
-void PutBool(std::ostream& os, const char* key, int value)
+/// A bool stored as an int: -1 does not apply (null), else false or true.
+Json Bool(int value)
 {
-  os << ",\"" << key << "\":" << (value < 0 ? "null" : (value ? "true" : "false"));
+  return value < 0 ? Json(nullptr) : Json(value != 0);
 }
 
-std::string JsonString(const std::string& s)
-{
-  std::string out = "\"";
-  for (char c : s)
-  {
-    if (c == '"' || c == '\\')
-    {
-      out += '\\';
-    }
-    out += c;
-  }
-  return out + "\"";
-}
-
+/// One record per measurement, one JSON object per line (BENCHMARKS.md lists the keys).
 class JsonSink
 {
 public:
@@ -206,7 +191,6 @@ public:
         std::cerr << "FiberRenderBenchmark: cannot write " << path << std::endl;
         std::exit(1);
       }
-      this->File.precision(6);
     }
   }
   void Write(const Record& r)
@@ -215,42 +199,42 @@ public:
     {
       return;
     }
-    std::ostringstream os;
-    os.precision(6);
-    os << "{\"section\":" << JsonString(r.Section) << ",\"method\":" << JsonString(r.Method)
-       << ",\"dataset\":" << JsonString(r.Dataset) << ",\"dims\":[" << r.Dims[0] << "," << r.Dims[1]
-       << "," << r.Dims[2] << "]";
-    PutInt(os, "image", r.Image, true);
-    PutInt(os, "polygons", r.Polygons, true);
-    Put(os, "segment", r.Segment);
-    PutInt(os, "macrocell", r.Macrocell, r.Macrocell > 0);
-    PutBool(os, "refine", r.Refine);
-    PutBool(os, "guaranteed", r.Guaranteed);
-    PutBool(os, "interactive", r.Interactive);
-    PutInt(os, "threads", r.Threads, r.Threads > 0);
-    Put(os, "memory_added_mib", r.MemoryMiB);
-    os << ",\"interp\":" << JsonString(r.Interp);
-    Put(os, "band", r.Band);
-    Put(os, "sample_distance", r.SampleDistance);
-    PutInt(os, "frames", r.Frames, true);
-    Put(os, "ms_median", r.MsMedian);
-    Put(os, "ms_min", r.MsMin);
-    Put(os, "ms_max", r.MsMax);
-    Put(os, "rms_depth_err_vox", r.HasErrors ? r.Errors.RmsVoxels : NaN);
-    Put(os, "p99_depth_err_vox", r.HasErrors ? r.Errors.P99Voxels : NaN);
-    Put(os, "missed_px_frac", r.HasErrors ? r.Errors.MissedFraction : NaN);
-    Put(os, "false_px_frac", r.HasErrors ? r.Errors.FalseFraction : NaN);
-    Put(os, "wrong_surface_px_frac", r.HasErrors ? r.Errors.WrongSurfaceFraction : NaN);
-    PutInt(os, "reference_hits", static_cast<int>(r.Errors.ReferenceHits), r.HasErrors);
-    Put(os, "reference_step_vox", r.ReferenceStep);
-    Put(os, "minimum_step_vox", r.MinimumStep);
-    Put(os, "edit_ms", r.EditMs);
-    Put(os, "edit_frame_ms", r.EditFrameMs);
-    PutInt(os, "edit_macrocell_builds", r.EditMacrocellBuilds, r.EditMacrocellBuilds >= 0);
-    Put(os, "macrocell_build_ms", r.MacrocellBuildMs);
-    os << ",\"gl_renderer\":" << JsonString(GLRenderer);
-    os << "}\n";
-    this->File << os.str();
+    Json j;
+    j["section"] = r.Section;
+    j["method"] = r.Method;
+    j["dataset"] = r.Dataset;
+    j["dims"] = { r.Dims[0], r.Dims[1], r.Dims[2] };
+    j["image"] = r.Image;
+    j["polygons"] = r.Polygons;
+    j["segment"] = Number(r.Segment);
+    j["macrocell"] = Int(r.Macrocell, r.Macrocell > 0);
+    j["refine"] = Bool(r.Refine);
+    j["guaranteed"] = Bool(r.Guaranteed);
+    j["interactive"] = Bool(r.Interactive);
+    j["threads"] = Int(r.Threads, r.Threads > 0);
+    j["memory_added_mib"] = Number(r.MemoryMiB);
+    j["interp"] = r.Interp;
+    j["band"] = Number(r.Band);
+    j["sample_distance"] = Number(r.SampleDistance);
+    j["frames"] = r.Frames;
+    j["ms_median"] = Number(r.MsMedian);
+    j["ms_min"] = Number(r.MsMin);
+    j["ms_max"] = Number(r.MsMax);
+    j["rms_depth_err_vox"] = Number(r.HasErrors ? r.Errors.RmsVoxels : NaN);
+    j["p99_depth_err_vox"] = Number(r.HasErrors ? r.Errors.P99Voxels : NaN);
+    j["missed_px_frac"] = Number(r.HasErrors ? r.Errors.MissedFraction : NaN);
+    j["false_px_frac"] = Number(r.HasErrors ? r.Errors.FalseFraction : NaN);
+    j["wrong_surface_px_frac"] = Number(r.HasErrors ? r.Errors.WrongSurfaceFraction : NaN);
+    j["reference_hits"] = Int(static_cast<int>(r.Errors.ReferenceHits), r.HasErrors);
+    j["reference_step_vox"] = Number(r.ReferenceStep);
+    j["minimum_step_vox"] = Number(r.MinimumStep);
+    j["edit_ms"] = Number(r.EditMs);
+    j["edit_frame_ms"] = Number(r.EditFrameMs);
+    j["edit_macrocell_builds"] = Int(r.EditMacrocellBuilds, r.EditMacrocellBuilds >= 0);
+    j["macrocell_build_ms"] = Number(r.MacrocellBuildMs);
+    j["gl_renderer"] = GLRenderer;
+    // A driver string that is not UTF-8 must not end the run: replace such bytes.
+    this->File << j.dump(-1, ' ', false, Json::error_handler_t::replace) << "\n";
     this->File.flush();
   }
 

@@ -8,8 +8,7 @@
 //
 //   FiberCasterBenchmark [--quick] [--frames N] [--image N] [--no-gpu] [--scene TEXT]
 //                        [--minimum-step VOXELS] [--details]
-//     --scene: only the scenes whose name contains TEXT; --minimum-step: of guaranteed steps;
-//     --details: list the pixels where the two frames disagree by more than 1e-3 voxel.
+//     (--help describes them)
 //
 // Times: wall time of the mapper's render (the CPU backend's: the caster, the depth read-back
 // and the frame's upload and draw), and the process CPU time it took (less sensitive to other
@@ -19,6 +18,7 @@
 // a polygon that matches nothing, at 400^2, camera (3.2, -4, 2.6) looking at the origin,
 // 30 degree view angle, segment 0.25 voxel, fixed steps (and guaranteed steps).
 #include "FiberBenchmarkHarness.h"
+#include "FiberCLI.h"
 #include "FiberRenderHelpers.h"
 
 #include "vtkSMPTools.h"
@@ -27,8 +27,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <iostream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -168,47 +166,42 @@ void NudgeCamera(FiberScene& scene, int frame)
 int main(int argc, char* argv[])
 {
   Options opt;
-  for (int i = 1; i < argc; ++i)
+  CLI::App app(
+    "The CPU backend's frames (FiberRayCaster, 1 and 2 threads) interleaved with the GLSL "
+    "frames on the same scenes: frame time, CPU time per march sample, thread scaling and the "
+    "agreement of the two frames. Markdown on stdout; nothing is asserted on time. Needs a "
+    "display (xvfb-run) for the GLSL part.",
+    "FiberCasterBenchmark");
+  fibersurfaces::cli::Configure(app);
+  app.add_flag("--quick", opt.Quick,
+    "small scenes, 1 frame at 96x96 unless --frames or --image say otherwise (what ctest runs)");
+  app.add_option("--frames", opt.Frames, "timed frames per measurement (their median is shown)")
+    ->type_name("N")
+    ->check(fibersurfaces::cli::WholeNumbers(1, 1000));
+  app.add_option("--image", opt.Image, "image width and height in pixels")
+    ->type_name("N")
+    ->check(fibersurfaces::cli::WholeNumbers(16, 8192));
+  bool noGpu = false;
+  app.add_flag("--no-gpu", noGpu, "the CPU backend only (no GLSL frames, no agreement table)");
+  app.add_option("--scene", opt.Scene, "only the scenes whose name contains TEXT")
+    ->type_name("TEXT");
+  app
+    .add_option("--minimum-step", opt.MinimumStep,
+      "the guaranteed steps' minimum step in voxels (vtkFiberSurfaceVolumeMapper::SetMinimumStep)")
+    ->type_name("VOXELS")
+    ->check(fibersurfaces::cli::Numbers(1e-6, 1.0));
+  app.add_flag("--details", opt.Details,
+    "list the pixels where the two frames disagree by more than 1e-3 voxel");
+  int exitCode = 0;
+  if (!fibersurfaces::cli::ParseOrReport(app, argc, argv, &exitCode))
   {
-    const std::string a = argv[i];
-    if (a == "--quick")
-    {
-      opt.Quick = true;
-      opt.Frames = 1;
-      opt.Image = 96;
-    }
-    else if (a == "--no-gpu")
-    {
-      opt.Gpu = false;
-    }
-    else if (a == "--details")
-    {
-      opt.Details = true;
-    }
-    else if (a == "--scene" && i + 1 < argc)
-    {
-      opt.Scene = argv[++i];
-    }
-    else if (a == "--minimum-step" && i + 1 < argc)
-    {
-      opt.MinimumStep = std::atof(argv[++i]);
-    }
-    else if (a == "--frames" && i + 1 < argc)
-    {
-      opt.Frames = std::max(1, std::atoi(argv[++i]));
-    }
-    else if (a == "--image" && i + 1 < argc)
-    {
-      opt.Image = std::max(16, std::atoi(argv[++i]));
-    }
-    else
-    {
-      std::cerr << "usage: FiberCasterBenchmark [--quick] [--frames N] [--image N] [--no-gpu] "
-                   "[--scene TEXT] "
-                   "[--minimum-step VOXELS] [--details]"
-                << std::endl;
-      return 2;
-    }
+    return exitCode;
+  }
+  opt.Gpu = !noGpu;
+  if (opt.Quick)
+  {
+    opt.Frames = app.count("--frames") ? opt.Frames : 1;
+    opt.Image = app.count("--image") ? opt.Image : 96;
   }
   vtkSMPTools::SetBackend("STDThread");
 

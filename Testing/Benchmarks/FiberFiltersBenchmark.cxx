@@ -15,7 +15,7 @@
  * (--help describes them).
  */
 #include "FiberBenchmarkHarness.h"
-#include "FiberCommandLine.h"
+#include "FiberCLI.h"
 #include "FiberMacrocellGrid.h"
 #include "vtkFiberPolygonSet.h"
 #include "vtkFiberSignedDistanceField.h"
@@ -334,20 +334,27 @@ int main(int argc, char* argv[])
   std::string table;
   std::string backend;
   int threads = 0;
-  fibersurfaces::CommandLine cli("FiberFiltersBenchmark",
+  CLI::App app(
     "Wall-clock tables of the two CPU builders the renderer waits on: the signed distance "
     "field after a one-vertex polygon edit, and the macrocell ranges. Markdown on stdout; "
-    "nothing is asserted on time.");
-  cli.Flag("--quick", "small sizes and few repetitions (the ctest smoke test)", &quick);
-  cli.Choice("--table", "NAME", "print only one of the two tables", &table, { "sdf", "macrocell" });
-  cli.String("--backend", "NAME",
-    "vtkSMPTools backend (Sequential, STDThread, ...); default: VTK_SMP_BACKEND_IN_USE when "
-    "set, else STDThread (the library's compiled-in default may be Sequential, which would "
-    "measure one thread)",
-    &backend);
-  cli.Int("--threads", "N", "vtkSMPTools::Initialize(N); 0: all cores", &threads, 0, 4096);
+    "nothing is asserted on time.",
+    "FiberFiltersBenchmark");
+  fibersurfaces::cli::Configure(app);
+  app.add_flag("--quick", quick, "small sizes and few repetitions (the ctest smoke test)");
+  app.add_option("--table", table, "print only one of the two tables")
+    ->type_name("NAME")
+    ->check(fibersurfaces::cli::OneOf({ "sdf", "macrocell" }));
+  app
+    .add_option("--backend", backend,
+      "vtkSMPTools backend (Sequential, STDThread, ...); default: VTK_SMP_BACKEND_IN_USE when "
+      "set, else STDThread (the library's compiled-in default may be Sequential, which would "
+      "measure one thread)")
+    ->type_name("NAME");
+  app.add_option("--threads", threads, "vtkSMPTools::Initialize(N); 0: all cores")
+    ->type_name("N")
+    ->check(fibersurfaces::cli::WholeNumbers(0, 4096));
   int exitCode = 0;
-  if (!cli.ParseOrReport(argc, argv, &exitCode))
+  if (!fibersurfaces::cli::ParseOrReport(app, argc, argv, &exitCode))
   {
     return exitCode;
   }

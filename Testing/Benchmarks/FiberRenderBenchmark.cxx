@@ -24,7 +24,7 @@
 //     --segments S1,S2,...: the fiber section's segment sizes (voxels)
 //     --dataset NAME (e.g. "Marschner-Lobb", "Isabel speed t30/t31"): only those data sets
 #include "FiberBenchmarkHarness.h"
-#include "FiberCommandLine.h"
+#include "FiberCLI.h"
 #include "FiberRenderHelpers.h"
 
 #include "vtkFloatArray.h"
@@ -1292,73 +1292,78 @@ int main(int argc, char* argv[])
 {
   Suite suite;
   Options& opt = suite.Opt;
-  fibersurfaces::CommandLine cli("FiberRenderBenchmark",
+  CLI::App app(
     "Frame time against error for the fiber mapper (GLSL and CPU backends) and VTK's stock "
-    "2D-transfer-function "
-    "ray caster, edit latency, memory and scaling. Markdown tables on stdout; --json adds one JSON "
-    "object per "
-    "measurement. Needs a display (xvfb-run).");
+    "2D-transfer-function ray caster, edit latency, memory and scaling. Markdown tables on "
+    "stdout; --json adds one JSON object per measurement. Needs a display (xvfb-run).",
+    "FiberRenderBenchmark");
+  namespace cli = fibersurfaces::cli;
+  cli::Configure(app);
   std::string backend = "both";
-  cli.Flag("--quick", "small sizes, one frame per measurement (what ctest runs)", &opt.Quick);
-  cli.String("--json", "FILE", "write one JSON record per measurement", &opt.JsonPath);
-  cli.Int("--image", "N", "image width and height in pixels", &opt.Image, 16, 8192);
-  cli.Option(
-    "--section", "NAME",
-    "measure only this section (fiber, stock, edit, scaling, frame; repeatable; default all but "
-    "frame)",
-    [&opt](const std::string& text) {
-      static const std::vector<std::string> known = { "fiber", "stock", "edit", "scaling",
-        "frame" };
-      if (std::find(known.begin(), known.end(), text) == known.end())
-      {
-        return "expected fiber, stock, edit, scaling or frame, got '" + text + "'";
-      }
-      opt.Sections.push_back(text);
-      return std::string();
-    },
-    true);
-  cli.Strings("--dataset", "NAME",
-    "only this data set (e.g. \"Molecular Orbital\", \"Isabel speed t30/t31\")", &opt.Datasets);
-  cli.Doubles("--segments", "S1,S2,...", "the fiber section's segment sizes in voxels",
-    &opt.Segments, 1e-3, 64.0);
-  cli.Int(
-    "--frames", "N", "timed frames per measurement (quick: 1 unless given)", &opt.Frames, 1, 1000);
-  cli.Int("--dims", "N", "the frame section's preset size (0: 64, Revolution 128)", &opt.FrameDims,
-    0, 2048);
-  cli.Double("--reference-step", "VOXELS",
-    "fixed step of the reference tracer that the fiber and stock sections' errors are measured "
-    "against "
-    "(quick: 0.05 unless given)",
-    &opt.ReferenceStep, 1e-5, 1.0);
-  cli.Doubles("--minimum-step", "M1,M2,...",
-    "the fiber section's guaranteed-mode minimum step in voxels "
-    "(vtkFiberSurfaceVolumeMapper::SetMinimumStep; "
-    "default: the mapper's); with --guaranteed-only each one is measured, else the first",
-    &opt.MinimumSteps, 1e-6, 1.0);
-  cli.Flag("--guaranteed-only",
+  app.add_flag("--quick", opt.Quick, "small sizes, one frame per measurement (what ctest runs)");
+  app.add_option("--json", opt.JsonPath, "write one JSON record per measurement")
+    ->type_name("FILE");
+  app.add_option("--image", opt.Image, "image width and height in pixels (quick: 64 unless given)")
+    ->type_name("N")
+    ->check(cli::WholeNumbers(16, 8192));
+  app.add_option("--section", opt.Sections, "measure only this section (default all but frame)")
+    ->type_name("NAME")
+    ->allow_extra_args(false)
+    ->check(cli::OneOf({ "fiber", "stock", "edit", "scaling", "frame" }));
+  app
+    .add_option("--dataset", opt.Datasets,
+      "only this data set (e.g. \"Molecular Orbital\", \"Isabel speed t30/t31\")")
+    ->type_name("NAME")
+    ->allow_extra_args(false);
+  app.add_option("--segments", opt.Segments, "the fiber section's segment sizes in voxels")
+    ->type_name("S1,S2,...")
+    ->delimiter(',')
+    ->allow_extra_args(false)
+    ->check(cli::Numbers(1e-3, 64.0));
+  app.add_option("--frames", opt.Frames, "timed frames per measurement (quick: 1 unless given)")
+    ->type_name("N")
+    ->check(cli::WholeNumbers(1, 1000));
+  app
+    .add_option("--dims", opt.FrameDims, "the frame section's preset size (0: 64, Revolution 128)")
+    ->type_name("N")
+    ->check(cli::WholeNumbers(0, 2048));
+  app
+    .add_option("--reference-step", opt.ReferenceStep,
+      "fixed step of the reference tracer that the fiber and stock sections' errors are "
+      "measured against (quick: 0.05 unless given)")
+    ->type_name("VOXELS")
+    ->check(cli::Numbers(1e-5, 1.0));
+  app
+    .add_option("--minimum-step", opt.MinimumSteps,
+      "the fiber section's guaranteed-mode minimum step in voxels "
+      "(vtkFiberSurfaceVolumeMapper::SetMinimumStep; default: the mapper's); with "
+      "--guaranteed-only each one is measured, else the first")
+    ->type_name("M1,M2,...")
+    ->delimiter(',')
+    ->allow_extra_args(false)
+    ->check(cli::Numbers(1e-6, 1.0));
+  app.add_flag("--guaranteed-only", opt.GuaranteedOnly,
     "fiber section: only guaranteed mode at the default macrocell size (with a fine "
-    "--reference-step)",
-    &opt.GuaranteedOnly);
-  cli.Choice("--backend", "NAME", "the fiber mapper's backends to measure", &backend,
-    { "gpu", "cpu", "both" });
-  cli.Flag("--still-only",
+    "--reference-step)");
+  app.add_option("--backend", backend, "the fiber mapper's backends to measure")
+    ->type_name("NAME")
+    ->check(cli::OneOf({ "gpu", "cpu", "both" }));
+  app.add_flag("--still-only", opt.StillOnly,
     "frame section: still frames with the mapper's default backend only (for mapper libraries "
-    "older than "
-    "SetBackend, see compare_frame_times.sh)",
-    &opt.StillOnly);
+    "older than SetBackend, see compare_frame_times.sh)");
   int exitCode = 0;
-  if (!cli.ParseOrReport(argc, argv, &exitCode))
+  if (!cli::ParseOrReport(app, argc, argv, &exitCode))
   {
     return exitCode;
   }
   opt.BackendNames = backend == "both" ? std::vector<std::string>{ "gpu", "cpu" }
                                        : std::vector<std::string>{ backend };
-  const bool imageGiven = cli.Given("--image");
+  const bool imageGiven = app.count("--image");
   if (opt.Quick && !imageGiven)
   {
     opt.Image = 64;
   }
-  if (opt.Quick && !cli.Given("--reference-step"))
+  if (opt.Quick && !app.count("--reference-step"))
   {
     opt.ReferenceStep = 0.05;
   }
@@ -1366,7 +1371,7 @@ int main(int argc, char* argv[])
   const char* smpBackend = std::getenv("VTK_SMP_BACKEND_IN_USE");
   vtkSMPTools::SetBackend(smpBackend && *smpBackend ? smpBackend : "STDThread");
   suite.Json.Open(opt.JsonPath);
-  suite.Frames = opt.Quick && !cli.Given("--frames") ? 1 : opt.Frames;
+  suite.Frames = opt.Quick && !app.count("--frames") ? 1 : opt.Frames;
   suite.SlowMs = opt.Quick ? 1000.0 : 4000.0;
   std::setvbuf(stdout, nullptr, _IOLBF, 0); // rows appear as they are measured
   std::printf("# FiberRenderBenchmark%s: %dx%d images, median/min/max of %d frames (1 when a frame "

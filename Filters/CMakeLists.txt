@@ -19,7 +19,6 @@ set(sources
   FiberTestFunctions.cxx)
 set(headers
   FiberCLI.h
-  FiberCommandLine.h
   FiberDefaultPolygon.h
   FiberFieldArrays.h
   FiberMacrocellGrid.h

@@ -4,7 +4,6 @@ include(GoogleTest)
 # Unit tests of the range-space math: no OpenGL, no render window.
 add_executable(FiberFiltersTests
   Cxx/TestFiberCLI.cxx
-  Cxx/TestFiberCommandLine.cxx
   Cxx/TestFiberFieldArrays.cxx
   Cxx/TestFiberCompositeFilters.cxx
   Cxx/TestFiberDefaultPolygon.cxx

@@ -1148,22 +1148,6 @@ std::uint64_t TracePixel(const Frame& f, const PixelRay& ray, PixelResult& out)
   return march.NumberOfSamples();
 }
 
-void Multiply4(const double a[16], const double b[16], double out[16])
-{
-  for (int r = 0; r < 4; ++r)
-  {
-    for (int c = 0; c < 4; ++c)
-    {
-      double sum = 0.0;
-      for (int k = 0; k < 4; ++k)
-      {
-        sum += a[4 * r + k] * b[4 * k + c];
-      }
-      out[4 * r + c] = sum;
-    }
-  }
-}
-
 /// Per macrocell, the max-norm distance (in macrocells, capped at 255) to the nearest live
 /// one: a forward and a backward raster pass over a grid padded with one dead layer, each
 /// taking the minimum over the 13 neighbours already visited plus one, which is exact for the
@@ -1805,8 +1789,8 @@ FiberRayCaster::View FiberRayCaster::View::FromCamera(const TracerCamera& camera
   const double indexToWorld[16] = { m[0], m[1], m[2], grid.Origin[0], m[3], m[4], m[5],
     grid.Origin[1], m[6], m[7], m[8], grid.Origin[2], 0, 0, 0, 1 };
   double indexToView[16];
-  Multiply4(worldToView, indexToWorld, indexToView);
-  Multiply4(projection, indexToView, view.IndexToClip);
+  vtkMatrix4x4::Multiply4x4(worldToView, indexToWorld, indexToView);
+  vtkMatrix4x4::Multiply4x4(projection, indexToView, view.IndexToClip);
   std::copy(m, m + 9, view.IndexToDataset);
   return view;
 }

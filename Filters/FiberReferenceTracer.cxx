@@ -7,6 +7,7 @@
 #include "vtkDataArray.h"
 #include "vtkDataArrayRange.h"
 #include "vtkImageData.h"
+#include "vtkMath.h"
 #include "vtkMatrix3x3.h"
 #include "vtkSMPTools.h"
 
@@ -20,29 +21,16 @@ namespace
 {
 constexpr double Pi = 3.14159265358979323846;
 
-double Dot(const Vec3& a, const Vec3& b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-Vec3 Cross(const Vec3& a, const Vec3& b)
-{
-  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
-}
+/// `a` over its length; the zero vector for a vector of length 0 (vtkMath::Normalize would
+/// leave a vector whose squared length underflows as it is).
 Vec3 Normalized(const Vec3& a)
 {
-  const double n = std::sqrt(Dot(a, a));
+  const double n = vtkMath::Norm(a.data());
   return n > 0 ? Vec3{ a[0] / n, a[1] / n, a[2] / n } : Vec3{ 0.0, 0.0, 0.0 };
 }
 Vec3 Along(const Vec3& o, const Vec3& d, double t)
 {
   return { o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2] };
-}
-void MultiplyMatrix(const double m[9], const Vec3& v, Vec3& out)
-{
-  for (int r = 0; r < 3; ++r)
-  {
-    out[r] = m[3 * r] * v[0] + m[3 * r + 1] * v[1] + m[3 * r + 2] * v[2];
-  }
 }
 
 /// Uniform cubic B-spline weights for fraction t of the interval [1, 2] of 4 samples.
@@ -61,10 +49,11 @@ void TracerCamera::Ray(
 {
   const Vec3 forward = Normalized({ this->FocalPoint[0] - this->Position[0],
     this->FocalPoint[1] - this->Position[1], this->FocalPoint[2] - this->Position[2] });
-  const double upDot = Dot(this->ViewUp, forward);
+  const double upDot = vtkMath::Dot(this->ViewUp, forward);
   const Vec3 up = Normalized({ this->ViewUp[0] - upDot * forward[0],
     this->ViewUp[1] - upDot * forward[1], this->ViewUp[2] - upDot * forward[2] });
-  const Vec3 right = Cross(forward, up);
+  Vec3 right;
+  vtkMath::Cross(forward.data(), up.data(), right.data());
   const double aspect = static_cast<double>(width) / height;
   const double nx = 2.0 * x / width - 1.0;
   const double ny = 2.0 * y / height - 1.0;
@@ -151,17 +140,17 @@ void TracerGrid::WorldToIndex(const Vec3& world, Vec3& index) const
 {
   const Vec3 d = { world[0] - this->Origin[0], world[1] - this->Origin[1],
     world[2] - this->Origin[2] };
-  MultiplyMatrix(this->WorldToIndexMatrix, d, index);
+  vtkMatrix3x3::MultiplyPoint(this->WorldToIndexMatrix, d.data(), index.data());
 }
 
 void TracerGrid::WorldToIndexVector(const Vec3& world, Vec3& index) const
 {
-  MultiplyMatrix(this->WorldToIndexMatrix, world, index);
+  vtkMatrix3x3::MultiplyPoint(this->WorldToIndexMatrix, world.data(), index.data());
 }
 
 void TracerGrid::IndexToWorld(const Vec3& index, Vec3& world) const
 {
-  MultiplyMatrix(this->IndexToWorldMatrix, index, world);
+  vtkMatrix3x3::MultiplyPoint(this->IndexToWorldMatrix, index.data(), world.data());
   for (int c = 0; c < 3; ++c)
   {
     world[c] += this->Origin[c];
@@ -563,7 +552,7 @@ TraceResult ReferenceTracer::Trace(const FieldSampler& field, const TracerGrid& 
         result.Distance[pixel] = t;
         result.Polygon[pixel] = polygon;
         Vec3 n = this->Normal(field, polygon, Along(origin, direction, t), h);
-        if (Dot(n, direction) > 0.0)
+        if (vtkMath::Dot(n, direction) > 0.0)
         {
           n = { -n[0], -n[1], -n[2] };
         }

@@ -43,6 +43,7 @@ find_package(VTK REQUIRED
   PATHS "${ParaView_DIR}/vtk"
   COMPONENTS
     ChartsCore
+    cli11
     CommonCore
     CommonDataModel
     CommonExecutionModel
@@ -50,6 +51,7 @@ find_package(VTK REQUIRED
     IOImage
     ImagingCore
     InteractionStyle
+    nlohmannjson
     RenderingContext2D
     RenderingContextOpenGL2
     RenderingCore

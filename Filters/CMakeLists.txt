@@ -18,7 +18,7 @@ set(sources
   FiberReferenceTracer.cxx
   FiberTestFunctions.cxx)
 set(headers
-  FiberCommandLine.h
+  FiberCLI.h
   FiberDefaultPolygon.h
   FiberFieldArrays.h
   FiberMacrocellGrid.h

@@ -3,7 +3,7 @@ include(GoogleTest)
 
 # Unit tests of the range-space math: no OpenGL, no render window.
 add_executable(FiberFiltersTests
-  Cxx/TestFiberCommandLine.cxx
+  Cxx/TestFiberCLI.cxx
   Cxx/TestFiberFieldArrays.cxx
   Cxx/TestFiberCompositeFilters.cxx
   Cxx/TestFiberDefaultPolygon.cxx

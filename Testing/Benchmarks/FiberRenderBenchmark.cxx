@@ -23,7 +23,8 @@
 //       methods fiber_mapper, the GLSL, and fiber_cpu)
 //     --segments S1,S2,...: the fiber section's segment sizes (voxels)
 //     --dataset NAME (e.g. "Marschner-Lobb", "Isabel speed t30/t31"): only those data sets
-#include "FiberCommandLine.h"
+#include "FiberBenchmarkHarness.h"
+#include "FiberCLI.h"
 #include "FiberRenderHelpers.h"
 
 #include "vtkFloatArray.h"
@@ -31,10 +32,10 @@
 #include "vtkSMPTools.h"
 #include "vtkShaderProperty.h"
 #include "vtkXMLImageDataReader.h"
+#include "vtk_nlohmannjson.h"
+#include VTK_NLOHMANN_JSON(json.hpp)
 
 #include <algorithm>
-#include <chrono>
-#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -55,12 +56,11 @@ using fibertest::MakeOpaque;
 namespace
 {
 constexpr double NaN = std::numeric_limits<double>::quiet_NaN();
-using Clock = std::chrono::steady_clock;
-
-double MillisecondsSince(Clock::time_point start)
-{
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
+using fiberbench::Clock;
+using fiberbench::Median;
+using fiberbench::MillisecondsSince;
+using fiberbench::ProcessCpuMilliseconds;
+using fiberbench::ResidentMiB;
 
 struct Options
 {
@@ -102,13 +102,11 @@ struct Timing
   double CpuMedian = 0; // process CPU time per frame, all threads (llvmpipe's included)
 };
 
-/// CPU time of this process so far, all threads, in milliseconds: the work a frame costs,
-/// less sensitive than wall time to other processes on a shared machine.
-double ProcessCpuMilliseconds()
+/// The timing of frames: wall times `ms`, and the process CPU times `cpu` (their median).
+Timing Summarise(const std::vector<double>& ms, const std::vector<double>& cpu)
 {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return 1e3 * t.tv_sec + 1e-6 * t.tv_nsec;
+  const fiberbench::Stats s = fiberbench::Summarise(ms);
+  return { s.Median, s.Min, s.Max, s.Count, Median(cpu) };
 }
 
 struct Record
@@ -152,51 +150,34 @@ struct Record
 /// GL_RENDERER of the first scene (e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"), for the records.
 std::string GLRenderer;
 
-void Put(std::ostream& os, const char* key, double value)
+using Json = nlohmann::ordered_json; // keeps the keys in the order written
+
+/// A measurement: null where it does not apply (NaN), else rounded to 6 significant digits,
+/// the precision the records have always had (the committed results/*.jsonl).
+Json Number(double value)
 {
-  os << ",\"" << key << "\":";
-  if (std::isfinite(value))
+  if (!std::isfinite(value))
   {
-    os << value;
+    return nullptr;
   }
-  else
-  {
-    os << "null";
-  }
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.6g", value);
+  return std::strtod(text, nullptr);
 }
 
-void PutInt(std::ostream& os, const char* key, int value, bool present)
+/// An int, or null where it does not apply.
+Json Int(int value, bool present)
 {
-  os << ",\"" << key << "\":";
-  if (present)
-  {
-    os << value;
-  }
-  else
-  {
-    os << "null";
-  }
+  return present ? Json(value) : Json(nullptr);
 }
 
-void PutBool(std::ostream& os, const char* key, int value)
+/// A bool stored as an int: -1 does not apply (null), else false or true.
+Json Bool(int value)
 {
-  os << ",\"" << key << "\":" << (value < 0 ? "null" : (value ? "true" : "false"));
+  return value < 0 ? Json(nullptr) : Json(value != 0);
 }
 
-std::string JsonString(const std::string& s)
-{
-  std::string out = "\"";
-  for (char c : s)
-  {
-    if (c == '"' || c == '\\')
-    {
-      out += '\\';
-    }
-    out += c;
-  }
-  return out + "\"";
-}
-
+/// One record per measurement, one JSON object per line (BENCHMARKS.md lists the keys).
 class JsonSink
 {
 public:
@@ -210,7 +191,6 @@ public:
         std::cerr << "FiberRenderBenchmark: cannot write " << path << std::endl;
         std::exit(1);
       }
-      this->File.precision(6);
     }
   }
   void Write(const Record& r)
@@ -219,42 +199,42 @@ public:
     {
       return;
     }
-    std::ostringstream os;
-    os.precision(6);
-    os << "{\"section\":" << JsonString(r.Section) << ",\"method\":" << JsonString(r.Method)
-       << ",\"dataset\":" << JsonString(r.Dataset) << ",\"dims\":[" << r.Dims[0] << "," << r.Dims[1]
-       << "," << r.Dims[2] << "]";
-    PutInt(os, "image", r.Image, true);
-    PutInt(os, "polygons", r.Polygons, true);
-    Put(os, "segment", r.Segment);
-    PutInt(os, "macrocell", r.Macrocell, r.Macrocell > 0);
-    PutBool(os, "refine", r.Refine);
-    PutBool(os, "guaranteed", r.Guaranteed);
-    PutBool(os, "interactive", r.Interactive);
-    PutInt(os, "threads", r.Threads, r.Threads > 0);
-    Put(os, "memory_added_mib", r.MemoryMiB);
-    os << ",\"interp\":" << JsonString(r.Interp);
-    Put(os, "band", r.Band);
-    Put(os, "sample_distance", r.SampleDistance);
-    PutInt(os, "frames", r.Frames, true);
-    Put(os, "ms_median", r.MsMedian);
-    Put(os, "ms_min", r.MsMin);
-    Put(os, "ms_max", r.MsMax);
-    Put(os, "rms_depth_err_vox", r.HasErrors ? r.Errors.RmsVoxels : NaN);
-    Put(os, "p99_depth_err_vox", r.HasErrors ? r.Errors.P99Voxels : NaN);
-    Put(os, "missed_px_frac", r.HasErrors ? r.Errors.MissedFraction : NaN);
-    Put(os, "false_px_frac", r.HasErrors ? r.Errors.FalseFraction : NaN);
-    Put(os, "wrong_surface_px_frac", r.HasErrors ? r.Errors.WrongSurfaceFraction : NaN);
-    PutInt(os, "reference_hits", static_cast<int>(r.Errors.ReferenceHits), r.HasErrors);
-    Put(os, "reference_step_vox", r.ReferenceStep);
-    Put(os, "minimum_step_vox", r.MinimumStep);
-    Put(os, "edit_ms", r.EditMs);
-    Put(os, "edit_frame_ms", r.EditFrameMs);
-    PutInt(os, "edit_macrocell_builds", r.EditMacrocellBuilds, r.EditMacrocellBuilds >= 0);
-    Put(os, "macrocell_build_ms", r.MacrocellBuildMs);
-    os << ",\"gl_renderer\":" << JsonString(GLRenderer);
-    os << "}\n";
-    this->File << os.str();
+    Json j;
+    j["section"] = r.Section;
+    j["method"] = r.Method;
+    j["dataset"] = r.Dataset;
+    j["dims"] = { r.Dims[0], r.Dims[1], r.Dims[2] };
+    j["image"] = r.Image;
+    j["polygons"] = r.Polygons;
+    j["segment"] = Number(r.Segment);
+    j["macrocell"] = Int(r.Macrocell, r.Macrocell > 0);
+    j["refine"] = Bool(r.Refine);
+    j["guaranteed"] = Bool(r.Guaranteed);
+    j["interactive"] = Bool(r.Interactive);
+    j["threads"] = Int(r.Threads, r.Threads > 0);
+    j["memory_added_mib"] = Number(r.MemoryMiB);
+    j["interp"] = r.Interp;
+    j["band"] = Number(r.Band);
+    j["sample_distance"] = Number(r.SampleDistance);
+    j["frames"] = r.Frames;
+    j["ms_median"] = Number(r.MsMedian);
+    j["ms_min"] = Number(r.MsMin);
+    j["ms_max"] = Number(r.MsMax);
+    j["rms_depth_err_vox"] = Number(r.HasErrors ? r.Errors.RmsVoxels : NaN);
+    j["p99_depth_err_vox"] = Number(r.HasErrors ? r.Errors.P99Voxels : NaN);
+    j["missed_px_frac"] = Number(r.HasErrors ? r.Errors.MissedFraction : NaN);
+    j["false_px_frac"] = Number(r.HasErrors ? r.Errors.FalseFraction : NaN);
+    j["wrong_surface_px_frac"] = Number(r.HasErrors ? r.Errors.WrongSurfaceFraction : NaN);
+    j["reference_hits"] = Int(static_cast<int>(r.Errors.ReferenceHits), r.HasErrors);
+    j["reference_step_vox"] = Number(r.ReferenceStep);
+    j["minimum_step_vox"] = Number(r.MinimumStep);
+    j["edit_ms"] = Number(r.EditMs);
+    j["edit_frame_ms"] = Number(r.EditFrameMs);
+    j["edit_macrocell_builds"] = Int(r.EditMacrocellBuilds, r.EditMacrocellBuilds >= 0);
+    j["macrocell_build_ms"] = Number(r.MacrocellBuildMs);
+    j["gl_renderer"] = GLRenderer;
+    // A driver string that is not UTF-8 must not end the run: replace such bytes.
+    this->File << j.dump(-1, ' ', false, Json::error_handler_t::replace) << "\n";
     this->File.flush();
   }
 
@@ -307,9 +287,7 @@ Timing TimeFrames(FiberScene& scene, int frames, double slowMs)
     ms.push_back(MillisecondsSince(start));
     cpu.push_back(ProcessCpuMilliseconds() - cpuStart);
   }
-  std::sort(ms.begin(), ms.end());
-  std::sort(cpu.begin(), cpu.end());
-  return { ms[ms.size() / 2], ms.front(), ms.back(), frames, cpu[cpu.size() / 2] };
+  return Summarise(ms, cpu);
 }
 
 /// TimeFrames for each of the mapper's backends, their frames interleaved (A B A B ...): one
@@ -355,10 +333,7 @@ std::vector<Timing> TimeBackendsInterleaved(
   std::vector<Timing> timings;
   for (std::size_t b = 0; b < backends.size(); ++b)
   {
-    std::sort(ms[b].begin(), ms[b].end());
-    std::sort(cpu[b].begin(), cpu[b].end());
-    timings.push_back(
-      { ms[b][ms[b].size() / 2], ms[b].front(), ms[b].back(), frames, cpu[b][cpu[b].size() / 2] });
+    timings.push_back(Summarise(ms[b], cpu[b]));
   }
   return timings;
 }
@@ -366,21 +341,6 @@ std::vector<Timing> TimeBackendsInterleaved(
 const char* MethodOf(int backend)
 {
   return backend == vtkFiberSurfaceVolumeMapper::BACKEND_CPU ? "fiber_cpu" : "fiber_mapper";
-}
-
-/// Resident memory of this process in MiB (VmRSS of /proc/self/status).
-double ResidentMiB()
-{
-  std::ifstream status("/proc/self/status");
-  std::string line;
-  while (std::getline(status, line))
-  {
-    if (line.compare(0, 6, "VmRSS:") == 0)
-    {
-      return std::atof(line.c_str() + 6) / 1024.0;
-    }
-  }
-  return NaN;
 }
 
 //------------------------------------------------------------------------------------------
@@ -1004,11 +964,7 @@ struct Suite
         b.Scene.Window->SetDesiredUpdateRate(0.0001);
         for (int interactive : { 0, 1 })
         {
-          std::sort(ms[interactive].begin(), ms[interactive].end());
-          std::sort(cpu[interactive].begin(), cpu[interactive].end());
-          const Timing t{ ms[interactive][ms[interactive].size() / 2], ms[interactive].front(),
-            ms[interactive].back(), static_cast<int>(ms[interactive].size()),
-            cpu[interactive][cpu[interactive].size() / 2] };
+          const Timing t = Summarise(ms[interactive], cpu[interactive]);
           emit(MethodOf(backend),
             interactive ? "fixed, interactive (interleaved)" : "fixed, still (interleaved)", false,
             interactive, -1, t, interactive ? factors : "1");
@@ -1037,15 +993,9 @@ struct Suite
         vtkSMPTools::Initialize(0);
         for (int threads : { 1, 2 })
         {
-          auto& m = ms[threads - 1];
-          auto& c = cpu[threads - 1];
-          std::sort(m.begin(), m.end());
-          std::sort(c.begin(), c.end());
           emit("fiber_cpu",
             threads == 1 ? "fixed, 1 thread (interleaved)" : "fixed, 2 threads (interleaved)",
-            false, false, threads,
-            { m[m.size() / 2], m.front(), m.back(), static_cast<int>(m.size()), c[c.size() / 2] },
-            "1");
+            false, false, threads, Summarise(ms[threads - 1], cpu[threads - 1]), "1");
         }
       }
     }
@@ -1112,10 +1062,8 @@ struct Suite
           frame.push_back(MillisecondsSince(start));
           cpu.push_back(mapper->GetLastDistanceFieldMilliseconds());
         }
-        std::sort(cpu.begin(), cpu.end());
-        std::sort(frame.begin(), frame.end());
-        r.EditMs = cpu[cpu.size() / 2];
-        r.EditFrameMs = frame[frame.size() / 2];
+        r.EditMs = Median(cpu);
+        r.EditFrameMs = Median(frame);
         r.EditMacrocellBuilds = mapper->GetMacrocellBuildCount() - macrocellBuilds;
         this->Emit(r);
         std::printf("| %s | %d^3 | %.1fM | %.1f | %.1f | %.1f | %.1f | %.2f | %.1f | %d | %.0f |\n",
@@ -1342,73 +1290,78 @@ int main(int argc, char* argv[])
 {
   Suite suite;
   Options& opt = suite.Opt;
-  fibersurfaces::CommandLine cli("FiberRenderBenchmark",
+  CLI::App app(
     "Frame time against error for the fiber mapper (GLSL and CPU backends) and VTK's stock "
-    "2D-transfer-function "
-    "ray caster, edit latency, memory and scaling. Markdown tables on stdout; --json adds one JSON "
-    "object per "
-    "measurement. Needs a display (xvfb-run).");
+    "2D-transfer-function ray caster, edit latency, memory and scaling. Markdown tables on "
+    "stdout; --json adds one JSON object per measurement. Needs a display (xvfb-run).",
+    "FiberRenderBenchmark");
+  namespace cli = fibersurfaces::cli;
+  cli::Configure(app);
   std::string backend = "both";
-  cli.Flag("--quick", "small sizes, one frame per measurement (what ctest runs)", &opt.Quick);
-  cli.String("--json", "FILE", "write one JSON record per measurement", &opt.JsonPath);
-  cli.Int("--image", "N", "image width and height in pixels", &opt.Image, 16, 8192);
-  cli.Option(
-    "--section", "NAME",
-    "measure only this section (fiber, stock, edit, scaling, frame; repeatable; default all but "
-    "frame)",
-    [&opt](const std::string& text) {
-      static const std::vector<std::string> known = { "fiber", "stock", "edit", "scaling",
-        "frame" };
-      if (std::find(known.begin(), known.end(), text) == known.end())
-      {
-        return "expected fiber, stock, edit, scaling or frame, got '" + text + "'";
-      }
-      opt.Sections.push_back(text);
-      return std::string();
-    },
-    true);
-  cli.Strings("--dataset", "NAME",
-    "only this data set (e.g. \"Molecular Orbital\", \"Isabel speed t30/t31\")", &opt.Datasets);
-  cli.Doubles("--segments", "S1,S2,...", "the fiber section's segment sizes in voxels",
-    &opt.Segments, 1e-3, 64.0);
-  cli.Int(
-    "--frames", "N", "timed frames per measurement (quick: 1 unless given)", &opt.Frames, 1, 1000);
-  cli.Int("--dims", "N", "the frame section's preset size (0: 64, Revolution 128)", &opt.FrameDims,
-    0, 2048);
-  cli.Double("--reference-step", "VOXELS",
-    "fixed step of the reference tracer that the fiber and stock sections' errors are measured "
-    "against "
-    "(quick: 0.05 unless given)",
-    &opt.ReferenceStep, 1e-5, 1.0);
-  cli.Doubles("--minimum-step", "M1,M2,...",
-    "the fiber section's guaranteed-mode minimum step in voxels "
-    "(vtkFiberSurfaceVolumeMapper::SetMinimumStep; "
-    "default: the mapper's); with --guaranteed-only each one is measured, else the first",
-    &opt.MinimumSteps, 1e-6, 1.0);
-  cli.Flag("--guaranteed-only",
+  app.add_flag("--quick", opt.Quick, "small sizes, one frame per measurement (what ctest runs)");
+  app.add_option("--json", opt.JsonPath, "write one JSON record per measurement")
+    ->type_name("FILE");
+  app.add_option("--image", opt.Image, "image width and height in pixels (quick: 64 unless given)")
+    ->type_name("N")
+    ->check(cli::WholeNumbers(16, 8192));
+  app.add_option("--section", opt.Sections, "measure only this section (default all but frame)")
+    ->type_name("NAME")
+    ->allow_extra_args(false)
+    ->check(cli::OneOf({ "fiber", "stock", "edit", "scaling", "frame" }));
+  app
+    .add_option("--dataset", opt.Datasets,
+      "only this data set (e.g. \"Molecular Orbital\", \"Isabel speed t30/t31\")")
+    ->type_name("NAME")
+    ->allow_extra_args(false);
+  app.add_option("--segments", opt.Segments, "the fiber section's segment sizes in voxels")
+    ->type_name("S1,S2,...")
+    ->delimiter(',')
+    ->allow_extra_args(false)
+    ->check(cli::Numbers(1e-3, 64.0));
+  app.add_option("--frames", opt.Frames, "timed frames per measurement (quick: 1 unless given)")
+    ->type_name("N")
+    ->check(cli::WholeNumbers(1, 1000));
+  app
+    .add_option("--dims", opt.FrameDims, "the frame section's preset size (0: 64, Revolution 128)")
+    ->type_name("N")
+    ->check(cli::WholeNumbers(0, 2048));
+  app
+    .add_option("--reference-step", opt.ReferenceStep,
+      "fixed step of the reference tracer that the fiber and stock sections' errors are "
+      "measured against (quick: 0.05 unless given)")
+    ->type_name("VOXELS")
+    ->check(cli::Numbers(1e-5, 1.0));
+  app
+    .add_option("--minimum-step", opt.MinimumSteps,
+      "the fiber section's guaranteed-mode minimum step in voxels "
+      "(vtkFiberSurfaceVolumeMapper::SetMinimumStep; default: the mapper's); with "
+      "--guaranteed-only each one is measured, else the first")
+    ->type_name("M1,M2,...")
+    ->delimiter(',')
+    ->allow_extra_args(false)
+    ->check(cli::Numbers(1e-6, 1.0));
+  app.add_flag("--guaranteed-only", opt.GuaranteedOnly,
     "fiber section: only guaranteed mode at the default macrocell size (with a fine "
-    "--reference-step)",
-    &opt.GuaranteedOnly);
-  cli.Choice("--backend", "NAME", "the fiber mapper's backends to measure", &backend,
-    { "gpu", "cpu", "both" });
-  cli.Flag("--still-only",
+    "--reference-step)");
+  app.add_option("--backend", backend, "the fiber mapper's backends to measure")
+    ->type_name("NAME")
+    ->check(cli::OneOf({ "gpu", "cpu", "both" }));
+  app.add_flag("--still-only", opt.StillOnly,
     "frame section: still frames with the mapper's default backend only (for mapper libraries "
-    "older than "
-    "SetBackend, see compare_frame_times.sh)",
-    &opt.StillOnly);
+    "older than SetBackend, see compare_frame_times.sh)");
   int exitCode = 0;
-  if (!cli.ParseOrReport(argc, argv, &exitCode))
+  if (!cli::ParseOrReport(app, argc, argv, &exitCode))
   {
     return exitCode;
   }
   opt.BackendNames = backend == "both" ? std::vector<std::string>{ "gpu", "cpu" }
                                        : std::vector<std::string>{ backend };
-  const bool imageGiven = cli.Given("--image");
+  const bool imageGiven = app.count("--image");
   if (opt.Quick && !imageGiven)
   {
     opt.Image = 64;
   }
-  if (opt.Quick && !cli.Given("--reference-step"))
+  if (opt.Quick && !app.count("--reference-step"))
   {
     opt.ReferenceStep = 0.05;
   }
@@ -1416,7 +1369,7 @@ int main(int argc, char* argv[])
   const char* smpBackend = std::getenv("VTK_SMP_BACKEND_IN_USE");
   vtkSMPTools::SetBackend(smpBackend && *smpBackend ? smpBackend : "STDThread");
   suite.Json.Open(opt.JsonPath);
-  suite.Frames = opt.Quick && !cli.Given("--frames") ? 1 : opt.Frames;
+  suite.Frames = opt.Quick && !app.count("--frames") ? 1 : opt.Frames;
   suite.SlowMs = opt.Quick ? 1000.0 : 4000.0;
   std::setvbuf(stdout, nullptr, _IOLBF, 0); // rows appear as they are measured
   std::printf("# FiberRenderBenchmark%s: %dx%d images, median/min/max of %d frames (1 when a frame "
@@ -1424,7 +1377,7 @@ int main(int argc, char* argv[])
               "SMP %s x %d\n\n",
     opt.Quick ? " (quick)" : "", opt.Image, opt.Image, suite.Frames, suite.SlowMs / 1000.0,
     vtkSMPTools::GetBackend(), vtkSMPTools::GetEstimatedNumberOfThreads());
-  std::printf("load average at start (/proc/loadavg): %s\n", ReadText("/proc/loadavg").c_str());
+  std::printf("load average at start (/proc/loadavg): %s\n\n", fiberbench::LoadAverage().c_str());
 
   // The data sets.
   const char* shared = std::getenv("FIBERSURFACES_SHARED_DATA");

@@ -26,6 +26,7 @@ set(headers
   FiberRayCaster.h
   FiberRayMarch.h
   FiberRenderSettings.h
+  FiberThreads.h
   FiberReferenceTracer.h
   FiberTestFunctions.h)
 

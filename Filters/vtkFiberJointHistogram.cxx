@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFiberJointHistogram.h"
 
+#include "FiberThreads.h"
+
 #include "FiberRangeGeometry.h"
 #include "FiberFieldArrays.h"
 
@@ -64,6 +66,14 @@ int vtkFiberJointHistogram::RequestUpdateExtent(
 }
 
 int vtkFiberJointHistogram::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // Threads for this pass without changing the process's vtkSMPTools backend.
+  return fibersurfaces::OnPreferredSMPBackend(
+    [&] { return this->RequestDataOnPreferredBackend(request, inputVector, outputVector); });
+}
+
+int vtkFiberJointHistogram::RequestDataOnPreferredBackend(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkImageData* output = vtkImageData::GetData(outputVector);

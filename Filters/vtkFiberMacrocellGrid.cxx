@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFiberMacrocellGrid.h"
 
+#include "FiberThreads.h"
+
 #include "FiberFieldArrays.h"
 #include "FiberMacrocellGrid.h"
 
@@ -112,6 +114,14 @@ int vtkFiberMacrocellGrid::RequestUpdateExtent(
 }
 
 int vtkFiberMacrocellGrid::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // Threads for this pass without changing the process's vtkSMPTools backend.
+  return fibersurfaces::OnPreferredSMPBackend(
+    [&] { return this->RequestDataOnPreferredBackend(request, inputVector, outputVector); });
+}
+
+int vtkFiberMacrocellGrid::RequestDataOnPreferredBackend(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkDataObject* input = vtkDataObject::GetData(inputVector[0]);

@@ -53,6 +53,9 @@ protected:
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// RequestData's work, on the preferred vtkSMPTools backend (FiberThreads.h).
+  int RequestDataOnPreferredBackend(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector);
 
 private:
   vtkFiberMacrocellGrid(const vtkFiberMacrocellGrid&) = delete;

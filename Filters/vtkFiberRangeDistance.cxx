@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFiberRangeDistance.h"
 
+#include "FiberThreads.h"
+
 #include "FiberFieldArrays.h"
 #include "FiberRangeGeometry.h"
 #include "vtkFiberPolygonSet.h"
@@ -123,6 +125,14 @@ int vtkFiberRangeDistance::FillInputPortInformation(int, vtkInformation* info)
 }
 
 int vtkFiberRangeDistance::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // Threads for this pass without changing the process's vtkSMPTools backend.
+  return fibersurfaces::OnPreferredSMPBackend(
+    [&] { return this->RequestDataOnPreferredBackend(request, inputVector, outputVector); });
+}
+
+int vtkFiberRangeDistance::RequestDataOnPreferredBackend(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkDataObject* input = vtkDataObject::GetData(inputVector[0]);

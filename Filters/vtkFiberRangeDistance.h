@@ -73,6 +73,9 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// RequestData's work, on the preferred vtkSMPTools backend (FiberThreads.h).
+  int RequestDataOnPreferredBackend(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector);
 
 private:
   vtkFiberRangeDistance(const vtkFiberRangeDistance&) = delete;

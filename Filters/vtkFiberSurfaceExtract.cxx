@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFiberSurfaceExtract.h"
 
+#include "FiberThreads.h"
+
 #include "FiberFieldArrays.h"
 #include "FiberRangeGeometry.h"
 #include "vtkFiberPolygonSet.h"
@@ -292,6 +294,14 @@ vtkUnstructuredGrid* vtkFiberSurfaceExtract::GetRegions()
 }
 
 int vtkFiberSurfaceExtract::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // Threads for this pass without changing the process's vtkSMPTools backend.
+  return fibersurfaces::OnPreferredSMPBackend(
+    [&] { return this->RequestDataOnPreferredBackend(request, inputVector, outputVector); });
+}
+
+int vtkFiberSurfaceExtract::RequestDataOnPreferredBackend(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkDataObject* input = vtkDataObject::GetData(inputVector[0]);

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFiberTestVolume.h"
 
+#include "FiberThreads.h"
+
 #include "FiberTestFunctions.h"
 #include "vtkFiberPolygonSet.h"
 
@@ -127,6 +129,14 @@ void AddFields(vtkImageData* image, fibersurfaces::TestPreset preset)
 }
 
 int vtkFiberTestVolume::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // Threads for this pass without changing the process's vtkSMPTools backend.
+  return fibersurfaces::OnPreferredSMPBackend(
+    [&] { return this->RequestDataOnPreferredBackend(request, inputVector, outputVector); });
+}
+
+int vtkFiberTestVolume::RequestDataOnPreferredBackend(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);

@@ -5,6 +5,7 @@
 #include "FiberMacrocellGrid.h"
 #include "FiberRangeGeometry.h"
 #include "FiberRayCaster.h"
+#include "FiberThreads.h"
 #include "FiberRayMarch.h" // for MarchPolicy::FloorRunLimit, which the shader shares
 #include "vtkFiberFieldPair.h"
 #include "vtkFiberFrameCompositor.h"
@@ -738,6 +739,13 @@ void vtkFiberSurfaceVolumeMapper::GetRange2(double range[2])
 
 void vtkFiberSurfaceVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
+  // Threads for this frame's work (packing, distance planes, macrocells, the CPU caster)
+  // without changing the process's vtkSMPTools backend (FiberThreads.h).
+  fibersurfaces::OnPreferredSMPBackend([&] { this->RenderFrame(ren, vol); });
+}
+
+void vtkFiberSurfaceVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
+{
   if (!this->PrepareInput())
   {
     return;
@@ -1442,18 +1450,6 @@ void vtkFiberSurfaceVolumeMapper::RenderOnCPU(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
   const auto start = std::chrono::steady_clock::now();
-  // Debian's VTK defaults to the Sequential SMP backend: use threads unless the process
-  // chose a backend itself.
-  static bool threadsChosen = false;
-  if (!threadsChosen)
-  {
-    threadsChosen = true;
-    const char* chosen = std::getenv("VTK_SMP_BACKEND_IN_USE");
-    if ((!chosen || !*chosen) && std::string(vtkSMPTools::GetBackend()) == "Sequential")
-    {
-      vtkSMPTools::SetBackend("STDThread");
-    }
-  }
 
   // The caster's inputs, each when it changed.
   fibersurfaces::FiberRayCaster& caster = in.Caster;

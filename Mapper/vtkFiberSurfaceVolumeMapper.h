@@ -229,9 +229,10 @@ public:
   /// so surfaces occlude and are occluded by geometry as on the GPU. Where OpenGL is a
   /// software rasteriser (llvmpipe, softpipe, SWR, OSMesa: see IsSoftwareRenderer), that is
   /// an order of magnitude faster than the GLSL; BACKEND_AUTO picks it there. Hardware
-  /// selection (picking) always uses the GPU path. Not a shader change. When the process has
-  /// chosen no vtkSMPTools backend (no VTK_SMP_BACKEND_IN_USE) and it is Sequential, the
-  /// first CPU frame switches it to STDThread.
+  /// selection (picking) always uses the GPU path. Not a shader change. Each frame's work runs
+  /// on threads (STDThread where the process runs VTK's default Sequential backend without
+  /// having chosen it) for that frame only: the process's backend is left as it is
+  /// (FiberThreads.h).
   void SetBackend(int backend);
   int GetBackend() const { return static_cast<int>(this->Settings.Backend); }
   void SetBackendToAuto() { this->SetBackend(BACKEND_AUTO); }
@@ -315,6 +316,8 @@ public:
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
 protected:
+  /// Render's work, on the preferred vtkSMPTools backend.
+  void RenderFrame(vtkRenderer* ren, vtkVolume* vol);
   vtkFiberSurfaceVolumeMapper();
   ~vtkFiberSurfaceVolumeMapper() override;
 

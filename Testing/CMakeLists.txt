@@ -18,7 +18,8 @@ add_executable(FiberFiltersTests
   Cxx/TestFiberRenderSettings.cxx
   Cxx/TestFiberSignedDistanceField.cxx
   Cxx/TestFiberSurfaceExtract.cxx
-  Cxx/TestFiberTestVolume.cxx)
+  Cxx/TestFiberTestVolume.cxx
+  Cxx/TestFiberThreads.cxx)
 target_link_libraries(FiberFiltersTests PRIVATE
   FiberSurfaces::Filters
   VTK::CommonCore

@@ -19,6 +19,7 @@
  * command line or bad input (with a message).
  */
 
+#include "FiberThreads.h"
 #include "FiberCLI.h"
 #include "FiberInputVolume.h"
 #include "FiberTestFunctions.h"
@@ -1049,10 +1050,9 @@ int RenderSurface(const Options& options, Scene& scene)
 
 int main(int argc, char* argv[])
 {
-  // Debian's VTK defaults to the Sequential vtkSMPTools backend; use threads unless told
-  // otherwise (VTK_SMP_BACKEND_IN_USE).
-  const char* backend = std::getenv("VTK_SMP_BACKEND_IN_USE");
-  vtkSMPTools::SetBackend(backend && *backend ? backend : "STDThread");
+  // A program chooses its process's vtkSMPTools backend (FiberThreads.h: threads unless
+  // VTK_SMP_BACKEND_IN_USE says otherwise).
+  fibersurfaces::SetProcessSMPBackend();
   Options options;
   int exitCode = 0;
   if (!ParseArguments(argc, argv, &options, &exitCode))

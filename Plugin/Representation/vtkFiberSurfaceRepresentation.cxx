@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFiberSurfaceRepresentation.h"
 
+#include "FiberThreads.h"
+
 #include "FiberDefaultPolygon.h"
 #include "FiberFieldArrays.h"
 #include "vtkCommunicator.h"
@@ -238,6 +240,14 @@ int vtkFiberSurfaceRepresentation::ProcessViewRequest(
 }
 
 int vtkFiberSurfaceRepresentation::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // Threads for this pass without changing the process's vtkSMPTools backend.
+  return fibersurfaces::OnPreferredSMPBackend(
+    [&] { return this->RequestDataOnPreferredBackend(request, inputVector, outputVector); });
+}
+
+int vtkFiberSurfaceRepresentation::RequestDataOnPreferredBackend(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkDataObject* given = inputVector[0]->GetNumberOfInformationObjects() == 1

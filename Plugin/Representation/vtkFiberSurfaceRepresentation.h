@@ -172,6 +172,9 @@ protected:
   /// The base class's caching and delivery, then the data work: arrays, global ranges, the
   /// default polygon (collectives on every rank).
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// RequestData's work, on the preferred vtkSMPTools backend (FiberThreads.h).
+  int RequestDataOnPreferredBackend(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector);
 
   /// Replaces the base class's version: no scalar array selection, no transfer-function mode
   /// changes; pushes the cached arrays and ranges, applies staged polygons, hides the surface

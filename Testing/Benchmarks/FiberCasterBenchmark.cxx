@@ -17,6 +17,7 @@
 // Scenes (issue 14): Molecular Orbital 64^3 with its 3 default polygons, Revolution 128^3, and
 // a polygon that matches nothing, at 400^2, camera (3.2, -4, 2.6) looking at the origin,
 // 30 degree view angle, segment 0.25 voxel, fixed steps (and guaranteed steps).
+#include "FiberThreads.h"
 #include "FiberBenchmarkHarness.h"
 #include "FiberCLI.h"
 #include "FiberRenderHelpers.h"
@@ -203,7 +204,7 @@ int main(int argc, char* argv[])
     opt.Frames = app.count("--frames") ? opt.Frames : 1;
     opt.Image = app.count("--image") ? opt.Image : 96;
   }
-  vtkSMPTools::SetBackend("STDThread");
+  fibersurfaces::SetProcessSMPBackend(); // threads unless VTK_SMP_BACKEND_IN_USE says otherwise
 
   struct SceneSpec
   {

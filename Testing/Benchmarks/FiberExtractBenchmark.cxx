@@ -15,6 +15,7 @@
  *
  * Usage: FiberExtractBenchmark [--quick] [--repetitions N]
  */
+#include "FiberThreads.h"
 #include "FiberCasterScene.h"
 #include "vtkFiberPolygonSet.h"
 #include "vtkFiberSurfaceExtract.h"
@@ -79,6 +80,7 @@ int main(int argc, char* argv[])
       return !std::strcmp(argv[i], "--help") ? 0 : 1;
     }
   }
+  fibersurfaces::SetProcessSMPBackend(); // threads unless VTK_SMP_BACKEND_IN_USE says otherwise
   const std::vector<int> sizes =
     quick ? std::vector<int>{ 32, 64 } : std::vector<int>{ 128, 256, 512 };
   const int pixels = quick ? 256 : 1024;

@@ -14,6 +14,7 @@
  * Usage: FiberFiltersBenchmark [--quick] [--table sdf|macrocell] [--backend NAME] [--threads N]
  * (--help describes them).
  */
+#include "FiberThreads.h"
 #include "FiberBenchmarkHarness.h"
 #include "FiberCLI.h"
 #include "FiberMacrocellGrid.h"
@@ -358,12 +359,7 @@ int main(int argc, char* argv[])
   {
     return exitCode;
   }
-  if (backend.empty())
-  {
-    const char* env = std::getenv("VTK_SMP_BACKEND_IN_USE");
-    backend = (env && *env) ? env : "STDThread";
-  }
-  if (!vtkSMPTools::SetBackend(backend.c_str()))
+  if (!fibersurfaces::SetProcessSMPBackend(backend))
   {
     std::fprintf(stderr, "vtkSMPTools backend '%s' is not available\n", backend.c_str());
     return 2;

@@ -23,6 +23,7 @@
 //       methods fiber_mapper, the GLSL, and fiber_cpu)
 //     --segments S1,S2,...: the fiber section's segment sizes (voxels)
 //     --dataset NAME (e.g. "Marschner-Lobb", "Isabel speed t30/t31"): only those data sets
+#include "FiberThreads.h"
 #include "FiberBenchmarkHarness.h"
 #include "FiberCLI.h"
 #include "FiberRenderHelpers.h"
@@ -1366,8 +1367,7 @@ int main(int argc, char* argv[])
     opt.ReferenceStep = 0.05;
   }
   // Debian's VTK defaults to the Sequential backend; use threads unless told otherwise.
-  const char* smpBackend = std::getenv("VTK_SMP_BACKEND_IN_USE");
-  vtkSMPTools::SetBackend(smpBackend && *smpBackend ? smpBackend : "STDThread");
+  fibersurfaces::SetProcessSMPBackend(); // threads unless VTK_SMP_BACKEND_IN_USE says otherwise
   suite.Json.Open(opt.JsonPath);
   suite.Frames = opt.Quick && !app.count("--frames") ? 1 : opt.Frames;
   suite.SlowMs = opt.Quick ? 1000.0 : 4000.0;

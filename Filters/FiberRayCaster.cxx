@@ -2,7 +2,6 @@
 #include "FiberRayCaster.h"
 
 #include "FiberRayMarch.h"
-#include "FiberReferenceTracer.h"
 #include "vtkFiberPolygonSet.h"
 #include "vtkFiberSignedDistanceField.h"
 
@@ -1727,72 +1726,4 @@ void FiberRayCaster::Render(
     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-FiberRayCaster::View FiberRayCaster::View::FromCamera(const TracerCamera& camera,
-  const TracerGrid& grid, int width, int height, double nearPlane, double farPlane)
-{
-  View view;
-  view.Width = width;
-  view.Height = height;
-  auto normalized = [](Vec3 v) {
-    const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    return n > 0.0 ? Vec3{ v[0] / n, v[1] / n, v[2] / n } : v;
-  };
-  const Vec3 forward = normalized({ camera.FocalPoint[0] - camera.Position[0],
-    camera.FocalPoint[1] - camera.Position[1], camera.FocalPoint[2] - camera.Position[2] });
-  const double upDot =
-    camera.ViewUp[0] * forward[0] + camera.ViewUp[1] * forward[1] + camera.ViewUp[2] * forward[2];
-  const Vec3 up = normalized({ camera.ViewUp[0] - upDot * forward[0],
-    camera.ViewUp[1] - upDot * forward[1], camera.ViewUp[2] - upDot * forward[2] });
-  const Vec3 right = { forward[1] * up[2] - forward[2] * up[1],
-    forward[2] * up[0] - forward[0] * up[2], forward[0] * up[1] - forward[1] * up[0] };
-  // World -> view (camera at the origin looking down -z), as vtkCamera's view transform.
-  const Vec3& e = camera.Position;
-  const double worldToView[16] = { right[0], right[1], right[2],
-    -(right[0] * e[0] + right[1] * e[1] + right[2] * e[2]), up[0], up[1], up[2],
-    -(up[0] * e[0] + up[1] * e[1] + up[2] * e[2]), -forward[0], -forward[1], -forward[2],
-    forward[0] * e[0] + forward[1] * e[1] + forward[2] * e[2], 0, 0, 0, 1 };
-  // Clipping planes around the grid's bounding sphere (a small near plane from inside it).
-  Vec3 centre, corner;
-  const Vec3 middle = { 0.5 * (grid.Dims[0] - 1), 0.5 * (grid.Dims[1] - 1),
-    0.5 * (grid.Dims[2] - 1) };
-  grid.IndexToWorld(middle, centre);
-  grid.IndexToWorld({ 0.0, 0.0, 0.0 }, corner);
-  const double radius = std::sqrt((corner[0] - centre[0]) * (corner[0] - centre[0]) +
-    (corner[1] - centre[1]) * (corner[1] - centre[1]) +
-    (corner[2] - centre[2]) * (corner[2] - centre[2]));
-  const double distance = (centre[0] - e[0]) * forward[0] + (centre[1] - e[1]) * forward[1] +
-    (centre[2] - e[2]) * forward[2];
-  if (!(nearPlane < farPlane) || !(nearPlane > 0.0 || camera.Parallel))
-  {
-    farPlane = std::max(distance + 1.01 * radius, 1e-3);
-    nearPlane = std::max(distance - 1.01 * radius, 1e-4 * farPlane);
-  }
-  const double aspect = static_cast<double>(width) / std::max(1, height);
-  double projection[16] = {};
-  if (camera.Parallel)
-  {
-    projection[0] = 1.0 / (aspect * camera.ParallelScale);
-    projection[5] = 1.0 / camera.ParallelScale;
-    projection[10] = -2.0 / (farPlane - nearPlane);
-    projection[11] = -(farPlane + nearPlane) / (farPlane - nearPlane);
-    projection[15] = 1.0;
-  }
-  else
-  {
-    const double f = 1.0 / std::tan(camera.ViewAngle * 3.14159265358979323846 / 360.0);
-    projection[0] = f / aspect;
-    projection[5] = f;
-    projection[10] = -(farPlane + nearPlane) / (farPlane - nearPlane);
-    projection[11] = -2.0 * farPlane * nearPlane / (farPlane - nearPlane);
-    projection[14] = -1.0;
-  }
-  const double* m = grid.IndexToWorldMatrix;
-  const double indexToWorld[16] = { m[0], m[1], m[2], grid.Origin[0], m[3], m[4], m[5],
-    grid.Origin[1], m[6], m[7], m[8], grid.Origin[2], 0, 0, 0, 1 };
-  double indexToView[16];
-  vtkMatrix4x4::Multiply4x4(worldToView, indexToWorld, indexToView);
-  vtkMatrix4x4::Multiply4x4(projection, indexToView, view.IndexToClip);
-  std::copy(m, m + 9, view.IndexToDataset);
-  return view;
-}
 } // namespace fibersurfaces

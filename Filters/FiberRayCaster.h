@@ -46,9 +46,6 @@ class vtkFiberSignedDistanceField;
 
 namespace fibersurfaces
 {
-struct TracerCamera;
-struct TracerGrid;
-
 class FIBERSURFACESFILTERS_EXPORT FiberRayCaster
 {
 public:
@@ -119,12 +116,6 @@ public:
     /// bottom; NDC z = 2 depth - 1, as VTK's ray caster reads its depth texture): the rays
     /// stop there. Null: nothing opaque (the far plane).
     const float* OpaqueDepth = nullptr;
-
-    /// The view of a TracerCamera (vtkCamera's conventions) on a TracerGrid, with the volume
-    /// matrix the identity. Without a clipping range (near >= far), near and far planes
-    /// enclose the grid's bounding sphere (a small near plane when the camera is inside it).
-    static View FromCamera(const TracerCamera& camera, const TracerGrid& grid, int width,
-      int height, double nearPlane = 0.0, double farPlane = 0.0);
   };
 
   /// One frame. Per pixel, rows from the bottom.

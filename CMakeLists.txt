@@ -114,8 +114,7 @@ if (FIBERSURFACES_BUILD_TESTING)
   add_subdirectory(Testing)
 endif ()
 
-add_subdirectory(Mapper/Examples)
-add_subdirectory(Editor/Examples)
+add_subdirectory(Programs)
 
 if (FIBERSURFACES_BUILD_FUZZERS AND NOT FIBERSURFACES_BUILD_TESTING)
   add_subdirectory(Testing/Fuzz) # the libFuzzer targets alone (Testing adds it otherwise)

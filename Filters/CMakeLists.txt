@@ -14,8 +14,6 @@ set(sources
   FiberFieldArrays.cxx
   FiberMacrocellGrid.cxx
   FiberMacrocellSpeed.cxx
-  FiberRayCaster.cxx
-  FiberReferenceTracer.cxx
   FiberTestFunctions.cxx)
 set(headers
   FiberCLI.h
@@ -23,11 +21,8 @@ set(headers
   FiberFieldArrays.h
   FiberMacrocellGrid.h
   FiberRangeGeometry.h
-  FiberRayCaster.h
-  FiberRayMarch.h
   FiberRenderSettings.h
   FiberThreads.h
-  FiberReferenceTracer.h
   FiberTestFunctions.h)
 
 # Each preset's default polygons live in Data/<Preset>.fsp and are compiled in, so the

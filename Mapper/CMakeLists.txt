@@ -1,5 +1,6 @@
 set(classes
   vtkFiberFrameCompositor
+  vtkFiberSurfaceBlockMapper
   vtkFiberSurfaceVolumeMapper)
 
 # GLSL lives in Shaders/*.glsl and is embedded as C strings at build time.

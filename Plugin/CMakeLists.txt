@@ -35,11 +35,13 @@ paraview_add_plugin(FiberSurfaces
   VERSION "${PROJECT_VERSION}"
   MODULES
     FiberSurfaces::Filters
+    FiberSurfaces::Caster
     FiberSurfaces::Mapper
     FiberSurfaces::Representation
     FiberSurfaces::Editor
   MODULE_FILES
     "${PROJECT_SOURCE_DIR}/Filters/vtk.module"
+    "${PROJECT_SOURCE_DIR}/Caster/vtk.module"
     "${PROJECT_SOURCE_DIR}/Mapper/vtk.module"
     "${CMAKE_CURRENT_SOURCE_DIR}/Representation/vtk.module"
     "${PROJECT_SOURCE_DIR}/Editor/vtk.module"

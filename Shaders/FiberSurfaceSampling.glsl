@@ -7,7 +7,7 @@
 /// Trilinear interpolation in float from the 8 surrounding texels. Hardware filtering on many
 /// GPUs uses 8-bit fixed-point weights (positions quantised to 1/256 voxel); this is the
 /// exact alternative, at 8 fetches instead of 1. Clamped at the border like clamp-to-edge.
-/// Mirrors fibersurfaces::ImageSampler (Filters/FiberReferenceTracer.cxx), Linear.
+/// Mirrors fibersurfaces::ImageSampler (Caster/FiberReferenceTracer.cxx), Linear.
 vec2 fiberTrilinearManual(vec3 q)
 {
   vec3 last = fiber_dims - vec3(1.0);
@@ -41,7 +41,7 @@ vec2 fiberTrilinear(vec3 q)
 /// reads (Sigg & Hadwiger, GPU Gems 2, ch. 20): per axis the 4 weights are folded into two
 /// linear lookups at offsets inside [i-1, i] and [i+1, i+2]. Clamp-to-edge repeats the border
 /// samples, as the CPU reference tracer's clamped indices do. Mirrors
-/// fibersurfaces::ImageSampler (Filters/FiberReferenceTracer.cxx), CubicBSpline.
+/// fibersurfaces::ImageSampler (Caster/FiberReferenceTracer.cxx), CubicBSpline.
 vec2 fiberBSpline(vec3 q)
 {
   vec3 i = floor(q);

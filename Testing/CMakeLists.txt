@@ -22,6 +22,7 @@ add_executable(FiberFiltersTests
   Cxx/TestFiberThreads.cxx)
 target_link_libraries(FiberFiltersTests PRIVATE
   FiberSurfaces::Filters
+  FiberSurfaces::Caster
   VTK::CommonCore
   VTK::CommonDataModel
   VTK::FiltersGeneral
@@ -49,6 +50,7 @@ function (fibersurfaces_add_rendering_program name)
     "FIBERSURFACES_TEMPORARY_DIR=\"${CMAKE_BINARY_DIR}/Testing/Temporary\"")
   target_link_libraries(${name} PRIVATE
     FiberSurfaces::Filters
+    FiberSurfaces::Caster
     FiberSurfaces::Mapper
     VTK::FiltersSources
     VTK::IOImage

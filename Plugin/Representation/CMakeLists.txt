@@ -3,7 +3,6 @@
 vtk_module_add_module(FiberSurfaces::Representation
   CLASSES
     vtkFiberHistogramView
-    vtkFiberSurfaceBlockMapper
     vtkFiberSurfaceLODVolume
     vtkFiberSurfacePublished
     vtkFiberSurfaceRepresentation

@@ -62,6 +62,7 @@ add_executable(FiberExtractBenchmark FiberExtractBenchmark.cxx)
 target_include_directories(FiberExtractBenchmark PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
 target_link_libraries(FiberExtractBenchmark PRIVATE
   FiberSurfaces::Filters
+  FiberSurfaces::Caster
   VTK::CommonCore
   VTK::CommonDataModel)
 add_test(NAME Benchmarks.ExtractQuick COMMAND FiberExtractBenchmark --quick --repetitions 1)

@@ -5,7 +5,8 @@ if (FIBERSURFACES_BUILD_TESTING)
   add_executable(FiberCasterFuzz FiberCasterFuzz.cxx)
   foreach (target IN ITEMS FiberFuzzTests FiberCasterFuzz)
     target_include_directories(${target} PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
-    target_link_libraries(${target} PRIVATE FiberSurfaces::Filters VTK::CommonCore VTK::CommonDataModel)
+    target_link_libraries(${target} PRIVATE
+      FiberSurfaces::Filters FiberSurfaces::Caster VTK::CommonCore VTK::CommonDataModel)
   endforeach ()
   target_link_libraries(FiberFuzzTests PRIVATE GTest::gtest_main)
   gtest_discover_tests(FiberFuzzTests

@@ -96,7 +96,7 @@ struct Options
   int Height = 700;
   std::string Output = "fibersurface.png";
   std::string Baseline;             // --compare: empty means no comparison
-  double Threshold = 10.0;          // vtkTesting's ImageError; see Mapper/Examples/CMakeLists.txt
+  double Threshold = 10.0;          // vtkTesting's ImageError; see Programs/CMakeLists.txt
   double MaxChangedPercent = 100.0; // --changed-pixels: share of pixels allowed to change
   // --camera-position, --camera-focal-point, --camera-view-up (3 values each when given), and
   // turns and a zoom about the framing.

@@ -35,7 +35,7 @@
 #include "FiberMacrocellGrid.h"
 #include "FiberRangeGeometry.h"
 #include "FiberRenderSettings.h"
-#include "FiberSurfacesFiltersModule.h" // for export macro
+#include "FiberSurfacesCasterModule.h" // for export macro
 
 #include <array>
 #include <cstdint>
@@ -46,7 +46,7 @@ class vtkFiberSignedDistanceField;
 
 namespace fibersurfaces
 {
-class FIBERSURFACESFILTERS_EXPORT FiberRayCaster
+class FIBERSURFACESCASTER_EXPORT FiberRayCaster
 {
 public:
   static constexpr int MaximumNumberOfPolygons = 4;

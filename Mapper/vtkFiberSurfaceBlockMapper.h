@@ -29,7 +29,7 @@
 #ifndef vtkFiberSurfaceBlockMapper_h
 #define vtkFiberSurfaceBlockMapper_h
 
-#include "FiberSurfacesRepresentationModule.h" // for export macro
+#include "FiberSurfacesMapperModule.h" // for export macro
 #include "vtkMultiBlockVolumeMapper.h"
 #include "vtkSmartPointer.h" // for vtkSmartPointer
 #include "vtkWeakPointer.h"  // for vtkWeakPointer
@@ -40,7 +40,7 @@
 class vtkFiberSurfaceVolumeMapper;
 class vtkImageData;
 
-class FIBERSURFACESREPRESENTATION_EXPORT vtkFiberSurfaceBlockMapper
+class FIBERSURFACESMAPPER_EXPORT vtkFiberSurfaceBlockMapper
   : public vtkMultiBlockVolumeMapper
 {
 public:

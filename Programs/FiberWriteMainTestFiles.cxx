@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * FiberWriteMainTestFiles FOLDER: writes the input files of the main program's tests
- * (Mapper/Examples/CMakeLists.txt) into FOLDER, all from one Molecular Orbital test volume of
+ * (Programs/CMakeLists.txt) into FOLDER, all from one Molecular Orbital test volume of
  * 33^3 points on [-1, 1]^3 (spacing 1/16 and origin -1 are exact in decimal text, so every
  * format stores the same grid):
  *

@@ -25,7 +25,7 @@
 
 #include "FiberRangeGeometry.h"
 #include "FiberRenderSettings.h"
-#include "FiberSurfacesFiltersModule.h" // for export macro
+#include "FiberSurfacesCasterModule.h" // for export macro
 #include "FiberTestFunctions.h"
 
 #include <array>
@@ -40,7 +40,7 @@ namespace fibersurfaces
 {
 using Vec3 = std::array<double, 3>;
 
-struct FIBERSURFACESFILTERS_EXPORT TracerCamera
+struct FIBERSURFACESCASTER_EXPORT TracerCamera
 {
   Vec3 Position = { 0.0, 0.0, 5.0 };
   Vec3 FocalPoint = { 0.0, 0.0, 0.0 };
@@ -54,7 +54,7 @@ struct FIBERSURFACESFILTERS_EXPORT TracerCamera
 };
 
 /// Grid geometry: index (i, j, k) -> world Origin + Direction * (Spacing .* ijk).
-struct FIBERSURFACESFILTERS_EXPORT TracerGrid
+struct FIBERSURFACESCASTER_EXPORT TracerGrid
 {
   int Dims[3] = { 1, 1, 1 };
   Vec3 Origin = { 0.0, 0.0, 0.0 };
@@ -77,7 +77,7 @@ struct FIBERSURFACESFILTERS_EXPORT TracerGrid
 };
 
 /// A bivariate field evaluated at world points (data units).
-class FIBERSURFACESFILTERS_EXPORT FieldSampler
+class FIBERSURFACESCASTER_EXPORT FieldSampler
 {
 public:
   virtual ~FieldSampler() = default;
@@ -85,7 +85,7 @@ public:
   virtual bool Evaluate(const Vec3& world, double f[2]) const = 0;
 };
 
-class FIBERSURFACESFILTERS_EXPORT AnalyticSampler : public FieldSampler
+class FIBERSURFACESCASTER_EXPORT AnalyticSampler : public FieldSampler
 {
 public:
   explicit AnalyticSampler(TestPreset preset)
@@ -98,7 +98,7 @@ private:
 };
 
 /// Samples two point arrays of an image in double precision.
-class FIBERSURFACESFILTERS_EXPORT ImageSampler : public FieldSampler
+class FIBERSURFACESCASTER_EXPORT ImageSampler : public FieldSampler
 {
 public:
   ImageSampler(vtkImageData* image, vtkDataArray* field1, vtkDataArray* field2,
@@ -113,13 +113,13 @@ private:
   FiberInterpolation Mode;
 };
 
-struct FIBERSURFACESFILTERS_EXPORT TracerPolygon
+struct FIBERSURFACESCASTER_EXPORT TracerPolygon
 {
   std::vector<Point2> Vertices; // normalised range space, clean
   bool Closed = true;
 };
 
-struct FIBERSURFACESFILTERS_EXPORT TraceResult
+struct FIBERSURFACESCASTER_EXPORT TraceResult
 {
   int Width = 0;
   int Height = 0;
@@ -129,7 +129,7 @@ struct FIBERSURFACESFILTERS_EXPORT TraceResult
   std::size_t HitCount() const;
 };
 
-class FIBERSURFACESFILTERS_EXPORT ReferenceTracer
+class FIBERSURFACESCASTER_EXPORT ReferenceTracer
 {
 public:
   /// Polygons beyond this many are not traced (the mapper draws 4).

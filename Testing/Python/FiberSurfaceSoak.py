@@ -17,11 +17,12 @@ from vtkmodules.util import numpy_support
 from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
-from fibertesting import fiber_mapper
+from fibertesting import fiber_mapper, load_plugin
 
-plugin = sys.argv[1]
+# load_plugin, not start_test: sys.argv[2] is a frame count, and no list of messages grows
+# while the resident memory is measured.
 frames = int(sys.argv[2]) if len(sys.argv) > 2 else 1000
-LoadPlugin(plugin, remote=False, ns=globals())
+load_plugin(globals())
 
 
 def rss_mib():

@@ -14,12 +14,13 @@ import sys
 from paraview.simple import *
 from paraview import servermanager
 
-plugin, outdir, mode = sys.argv[1:4]
-os.makedirs(outdir, exist_ok=True)
-LoadPlugin(plugin, remote=False, ns=globals())
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
+from fibertesting import VASE, start_test
+
+mode = sys.argv[3]
+outdir, _, _ = start_test('TestFiberFiltersParallel', globals())
 ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
 
-VASE = [0, 0.25, -0.7, 0, 0.6, -0.7, 0, 0.8, 0.1, 0, 0.35, 0.7]
 RING = [1, 0.1, -0.3, 1, 0.2, -0.3, 1, 0.2, 0.3, 1, 0.1, 0.3]
 volume = FiberTestVolume(Preset='Revolution', Dimensions=[40, 40, 40])
 extract = ExtractFiberSurface(Input=volume, FiberArray1=['POINTS', 'f1'], FiberArray2=['POINTS', 'f2'],

@@ -11,11 +11,9 @@ import numpy
 from paraview.simple import *
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
-from fibertesting import VASE, THRESHOLD, fiber_mapper, image_error, mapper_state, pixels, place_camera, style_view
+from fibertesting import VASE, THRESHOLD, fiber_mapper, image_error, mapper_state, pixels, place_camera, start_test, style_view
 
-plugin, outdir = sys.argv[1:3]
-os.makedirs(outdir, exist_ok=True)
-LoadPlugin(plugin, remote=False, ns=globals())
+outdir, _, _ = start_test('TestFiberSurfaceBackend', globals())
 
 volume = FiberTestVolume(Preset='Revolution', Dimensions=[48, 48, 48])
 view = CreateRenderView()

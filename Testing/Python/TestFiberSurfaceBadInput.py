@@ -9,25 +9,18 @@ import sys
 
 from paraview.simple import *
 from vtkmodules.util import numpy_support
-from vtkmodules.util.misc import calldata_type
-from vtkmodules.util.vtkConstants import VTK_STRING
-from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkCommand
 from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPolyData, vtkUnstructuredGrid
 import numpy
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
-from fibertesting import collect_messages, THRESHOLD, image_error, surface_pixels
+from fibertesting import THRESHOLD, image_error, place_camera, start_test, style_view, surface_pixels
 
-plugin, outdir = sys.argv[1:3]
-os.makedirs(outdir, exist_ok=True)
-LoadPlugin(plugin, remote=False, ns=globals())
+# messages: everything vtkOutputWindow shows (what the GUI's output window and pvpython print).
+outdir, messages, _ = start_test('TestFiberSurfaceBadInput', globals())
 
 # The Revolution vase of Data/Revolution.fsp (value1 = radius, value2 = z).
 VASE = [(0.25, -0.7), (0.6, -0.7), (0.8, 0.1), (0.35, 0.7)]
 SIZE = 32
-
-# Everything vtkOutputWindow shows (what the GUI's output window and pvpython print).
-messages = collect_messages()
 
 
 def said(fragment):
@@ -43,10 +36,7 @@ def triplets(polygons):
 
 
 view = CreateRenderView()
-view.ViewSize = [200, 200]
-view.OrientationAxesVisibility = 0
-view.UseColorPaletteForBackground = 0
-view.Background = [0.1, 0.1, 0.15]
+style_view(view, 200)
 shots = [0]
 
 
@@ -56,13 +46,6 @@ def shoot(name):
     Render(view)
     SaveScreenshot(path, view, ImageResolution=[200, 200])
     return path
-
-
-def place_camera():
-    view.CameraPosition = [3.2, -4.0, 2.6]
-    view.CameraFocalPoint = [0.0, 0.0, 0.0]
-    view.CameraViewUp = [0.0, 0.0, 1.0]
-    view.CameraViewAngle = 30.0
 
 
 def producer_of(data):
@@ -112,7 +95,7 @@ def case(title):
 clean = producer_of(revolution_image())
 display = show_fiber(clean, [VASE])
 Render(view)
-place_camera()
+place_camera(view)
 reference = shoot('reference')
 assert surface_pixels(reference) > 2000, surface_pixels(reference)
 assert not any('rror' in m for m in messages), messages

@@ -13,10 +13,12 @@ import time
 
 from paraview.simple import *
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
-from fibertesting import VASE, THRESHOLD, fiber_mapper, image_error, place_camera, style_view, use_test_backend
+from fibertesting import (VASE, THRESHOLD, fiber_mapper, image_error, load_plugin, output_dir, place_camera,
+                         style_view, use_test_backend)
 
-pvserver, plugin, baseline, outdir = sys.argv[1:5]
-os.makedirs(outdir, exist_ok=True)
+# Not start_test: pvserver comes first in argv, and the plugin loads after Connect, on both sides.
+pvserver, baseline = sys.argv[1], sys.argv[3]
+outdir = output_dir(4)
 
 
 def free_port():
@@ -39,8 +41,7 @@ try:
                 break
         time.sleep(0.2)
     Connect('localhost', port)
-    LoadPlugin(plugin, remote=True, ns=globals())
-    LoadPlugin(plugin, remote=False, ns=globals())
+    load_plugin(globals(), 2, remote=True)  # sys.argv[2], on the server and the client
 
     volume = FiberTestVolume(Preset='Revolution', Dimensions=[48, 48, 48])
     view = CreateRenderView()

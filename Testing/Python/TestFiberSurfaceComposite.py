@@ -15,30 +15,15 @@ import sys
 
 from paraview.simple import *
 from paraview import servermanager
-from vtkmodules.util.misc import calldata_type
-from vtkmodules.util.vtkConstants import VTK_STRING
-from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkCommand
 from vtkmodules.vtkCommonDataModel import (vtkImageData, vtkPartitionedDataSet,
                                            vtkPartitionedDataSetCollection)
 import numpy
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
-from fibertesting import collect_messages, VASE, THRESHOLD, image_error, pixels, place_camera, style_view, seam_pixels
+from fibertesting import VASE, THRESHOLD, image_error, pixels, place_camera, seam_pixels, start_test, style_view
 
-plugin, outdir = sys.argv[1:3]
-os.makedirs(outdir, exist_ok=True)
-LoadPlugin(plugin, remote=False, ns=globals())
+outdir, messages, check = start_test('TestFiberSurfaceComposite', globals())
 import fibersurfaces
-
-# Everything vtkOutputWindow shows (what the GUI's output window and pvpython print).
-messages = collect_messages()
-
-
-def check(condition, what):
-    assert condition, what
-    print('TestFiberSurfaceComposite: ' + what)
-
-
 
 view = CreateRenderView()
 style_view(view)

@@ -15,26 +15,13 @@ import sys
 
 from paraview.simple import *
 from paraview import servermanager
-from vtkmodules.util.misc import calldata_type
-from vtkmodules.util.vtkConstants import VTK_STRING
-from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkCommand
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
-from fibertesting import collect_messages, THRESHOLD, image_error, surface_pixels, style_view
+from fibertesting import THRESHOLD, image_error, start_test, surface_pixels, style_view
 
-plugin, outdir = sys.argv[1:3]
-os.makedirs(outdir, exist_ok=True)
-LoadPlugin(plugin, remote=False, ns=globals())
+# check prints each line up to its ':' (the values follow only in a failed assertion).
+outdir, messages, check = start_test('TestFiberSurfaceDefaults', globals(), brief=True)
 import fibersurfaces
-
-# Everything vtkOutputWindow shows (what the GUI's output window and pvpython print).
-messages = collect_messages()
-
-
-def check(condition, what):
-    assert condition, what
-    print('TestFiberSurfaceDefaults: ' + what.split(':')[0])
-
 
 extent = [-12, 12, -12, 12, -12, 12]
 first = Wavelet(WholeExtent=extent)

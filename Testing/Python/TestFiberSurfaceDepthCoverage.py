@@ -10,6 +10,7 @@ afterwards, hidden axes or not: a depth buffer read after the whole render shows
 without depth there for any representation, ParaView's own Surface included (checked
 below), which was the reported "block of pixels with colour but depth 1".
 Run as: pvpython TestFiberSurfaceDepthCoverage.py PLUGIN.so"""
+import os
 import sys
 
 import numpy as np
@@ -18,7 +19,10 @@ from vtkmodules.util import numpy_support
 from vtkmodules.vtkCommonCore import vtkFloatArray
 from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
 
-LoadPlugin(sys.argv[1], remote=False, ns=globals())
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
+from fibertesting import fiber_mapper, mapper_state, start_test, style_view
+
+start_test('TestFiberSurfaceDepthCoverage', globals(), outdir_arg=None)  # no output folder
 SIZE = 256
 BACKGROUND = np.array([0.1, 0.1, 0.15]) * 255.0
 CAMERAS = [(2.6, -1.8, 1.4), (1.3, 0.4, 2.9), (-2.2, 2.4, -1.1)]
@@ -26,10 +30,7 @@ CAMERAS = [(2.6, -1.8, 1.4), (1.3, 0.4, 2.9), (-2.2, 2.4, -1.1)]
 
 def make_view():
     view = CreateRenderView()
-    view.ViewSize = [SIZE, SIZE]
-    view.OrientationAxesVisibility = 0
-    view.UseColorPaletteForBackground = 0
-    view.Background = list(BACKGROUND / 255.0)
+    style_view(view, SIZE)  # its background is BACKGROUND
     view.LODThreshold = 1e9  # never the outline LOD: interactive renders draw the surface
     # FXAA blends an opaque surface's silhouette into background pixels, which then have
     # colour without depth, for fiber surfaces as for any surface (TestFiberSurfaceFXAA).
@@ -71,14 +72,6 @@ def final_depth(view):
     return window_buffer(view, 'ZBuffer').reshape(SIZE, SIZE)
 
 
-def subsampling_factor(mapper):
-    # The plugin's classes are not Python-wrapped; PrintSelf (str) reports the last factor.
-    for line in str(mapper).splitlines():
-        if 'LastSubsamplingFactor:' in line:
-            return int(line.split(':')[1])
-    raise AssertionError('no LastSubsamplingFactor in the mapper\'s PrintSelf')
-
-
 def place(view, position):
     view.CameraPosition = list(position)
     view.CameraFocalPoint = [0.0, 0.0, 0.0]
@@ -98,13 +91,7 @@ for preset, backend in [('Revolution', 'GPU'), ('Molecular Orbital', 'GPU'), ('P
     display.FiberBackend = backend
     scene = SceneDepth(view)
     Render(view)
-    mapper = None
-    volumes = view.GetRenderer().GetVolumes()
-    for i in range(volumes.GetNumberOfItems()):
-        m = volumes.GetItemAsObject(i).GetMapper()
-        if m is not None and m.GetClassName() == 'vtkFiberSurfaceVolumeMapper':
-            mapper = m
-    assert mapper is not None
+    mapper = fiber_mapper(view)
     renderer = view.GetRenderWindow().ReportCapabilities().lower()
     slow_backend = backend == 'GPU' and any(name in renderer for name in ('llvmpipe', 'softpipe', 'swr'))
     for position in CAMERAS:
@@ -118,7 +105,7 @@ for preset, backend in [('Revolution', 'GPU'), ('Molecular Orbital', 'GPU'), ('P
             deep = scene.depth < 1.0
             without_depth = int((coloured & ~deep).sum())
             without_colour = int((deep & ~coloured).sum())
-            factor = subsampling_factor(mapper)
+            factor = int(mapper_state(mapper, 'LastSubsamplingFactor'))
             print(f'{preset} {backend} {position} {"interactive" if interactive else "still"} (factor {factor}): '
                   f'{int(coloured.sum())} coloured, {without_depth} without depth, {without_colour} depth '
                   f'without colour', flush=True)

@@ -17,17 +17,9 @@ from paraview.simple import *
 import numpy
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
-from fibertesting import VASE, pixels, place_camera, style_view
+from fibertesting import VASE, pixels, place_camera, start_test, style_view
 
-plugin, outdir = sys.argv[1:3]
-os.makedirs(outdir, exist_ok=True)
-LoadPlugin(plugin, remote=False, ns=globals())
-
-
-def check(condition, what):
-    assert condition, what
-    print('TestFiberSurfaceDisplay: ' + what)
-
+outdir, _, check = start_test('TestFiberSurfaceDisplay', globals())
 
 volume = FiberTestVolume(Preset='Revolution', Dimensions=[48, 48, 48])
 view = CreateRenderView()

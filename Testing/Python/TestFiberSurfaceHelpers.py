@@ -12,17 +12,11 @@ from paraview.simple import *
 from vtkmodules.util import numpy_support
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
-from fibertesting import VASE, THRESHOLD, collect_messages, image_error, pixels
+from fibertesting import VASE, THRESHOLD, image_error, pixels, start_test
 
-plugin, baseline, outdir = sys.argv[1:4]
-os.makedirs(outdir, exist_ok=True)
-LoadPlugin(plugin, remote=False, ns=globals())
+baseline = sys.argv[2]
+outdir, messages, check = start_test('TestFiberSurfaceHelpers', globals(), outdir_arg=3)
 import fibersurfaces
-
-
-def check(condition, what):
-    assert condition, what
-    print('TestFiberSurfaceHelpers: ' + what)
 
 
 def raises(call, fragment):
@@ -125,7 +119,7 @@ check(any('FiberPolygons holds 5 polygons' in line for line in fibersurfaces.pol
 # reason for a warning (there used to be one: '2 colours for 1 polygon').
 fibersurfaces.set_polygons(display, rings[:2], colors=[(1, 0, 0), (0, 0, 1)])
 Render(view)
-messages = collect_messages()
+messages.clear()
 display.FiberPolygons = []
 Render(view)
 check(not any('FiberPolygonColors holds' in m for m in messages),

@@ -18,12 +18,12 @@ from paraview import servermanager
 import numpy
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
-from fibertesting import VASE, THRESHOLD, fiber_mapper, image_error, mapper_state, pixels, place_camera, style_view, use_test_backend, seam_pixels
+from fibertesting import (VASE, THRESHOLD, fiber_mapper, image_error, mapper_state, place_camera, seam_pixels,
+                         start_test, style_view, use_test_backend)
 
-plugin, outdir, mode = sys.argv[1:4]
+mode = sys.argv[3]
 baseline = sys.argv[4] if len(sys.argv) > 4 else None
-os.makedirs(outdir, exist_ok=True)
-LoadPlugin(plugin, remote=False, ns=globals())
+outdir, _, _ = start_test('TestFiberSurfaceParallel', globals())
 ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
 # Seams are counted with fibertesting.seam_pixels (vtkImageDifference forgives one).
 # Measured: 0-1 such pixels with correct gradients at piece borders, 172 with the clamped

@@ -12,12 +12,12 @@ from vtkmodules.util.misc import calldata_type
 from vtkmodules.util.vtkConstants import VTK_STRING
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
-from fibertesting import VASE, THRESHOLD, image_error, surface_pixels as non_background_pixels, fiber_mapper
+from fibertesting import (VASE, THRESHOLD, fiber_mapper, image_error, place_camera, start_test, style_view,
+                         surface_pixels as non_background_pixels)
 
-plugin, baseline, outdir = sys.argv[1:4]
+baseline = sys.argv[2]
 write_baseline = '--write-baseline' in sys.argv
-os.makedirs(outdir, exist_ok=True)
-LoadPlugin(plugin, remote=False, ns=globals())
+outdir, _, _ = start_test('TestFiberSurfaceRepresentation', globals(), outdir_arg=3)
 
 BLUE = [0.25, 0.55, 0.90, 1.0]
 
@@ -30,19 +30,13 @@ def shoot(view, name):
 
 volume = FiberTestVolume(Preset='Revolution', Dimensions=[48, 48, 48])
 view = CreateRenderView()
-view.ViewSize = [300, 300]
-view.OrientationAxesVisibility = 0
-view.UseColorPaletteForBackground = 0
-view.Background = [0.1, 0.1, 0.15]
+style_view(view, 300)
 
 display = Show(volume, view)
 assert 'Fiber Surface' in display.Representation.Available, display.Representation.Available
 display.Representation = 'Fiber Surface'
 Render(view)  # paraview.simple resets the camera at a view's first Render: set it afterwards
-view.CameraPosition = [3.2, -4.0, 2.6]
-view.CameraFocalPoint = [0.0, 0.0, 0.0]
-view.CameraViewUp = [0.0, 0.0, 1.0]
-view.CameraViewAngle = 30.0
+place_camera(view)
 view.CameraParallelProjection = 0
 
 # Defaults: f1/f2 and, with no polygon, a box over the middle of both ranges, so something shows.

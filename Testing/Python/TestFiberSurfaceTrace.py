@@ -9,11 +9,9 @@ import sys
 from paraview.simple import *
 from paraview import smtrace
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
-from fibertesting import THRESHOLD, image_error, place_camera
+from fibertesting import THRESHOLD, image_error, place_camera, start_test
 
-plugin, outdir = sys.argv[1:3]
-os.makedirs(outdir, exist_ok=True)
-LoadPlugin(plugin, remote=False, ns=globals())
+outdir, _, _ = start_test('TestFiberSurfaceTrace', globals())
 
 
 def shoot(name):

@@ -132,19 +132,39 @@ def seam_pixels(path, reference):
     return int((~near_edge & (numpy.abs(a - b).max(axis=2) > 8)).sum())
 
 
-def start_test(name, namespace):
-    """The shared start of a test run as `pvpython TEST.py PLUGIN.so OUTPUT_DIR [...]`: loads
-    the plugin into `namespace` (the test's globals(), where its proxies become names), makes
-    OUTPUT_DIR and starts collecting messages. Returns (output dir, messages, check), where
-    check(condition, what) asserts and prints 'name: what'."""
-    from paraview.simple import LoadPlugin
-    plugin, outdir = sys.argv[1:3]
+def output_dir(position=2):
+    """The test's output folder, sys.argv[position], made if it is not there."""
+    outdir = sys.argv[position]
     os.makedirs(outdir, exist_ok=True)
+    return outdir
+
+
+def load_plugin(namespace, position=1, remote=False):
+    """Loads the plugin sys.argv[position] into `namespace` (the test's globals(), where its
+    proxies become names). remote: connected to a pvserver, load it on the server first, then
+    on the client (a client-server session needs both)."""
+    from paraview.simple import LoadPlugin
+    plugin = sys.argv[position]
+    if remote:
+        LoadPlugin(plugin, remote=True, ns=namespace)
     LoadPlugin(plugin, remote=False, ns=namespace)
+
+
+def start_test(name, namespace, outdir_arg=2, brief=False):
+    """The shared start of a test run as `pvpython TEST.py PLUGIN.so OUTPUT_DIR [...]`: makes
+    OUTPUT_DIR, loads the plugin into `namespace` (the test's globals(), where its proxies
+    become names) and starts collecting messages. Returns (output dir, messages, check), where
+    check(condition, what) asserts and prints 'name: what'.
+    outdir_arg: where OUTPUT_DIR is in sys.argv (None: the test takes no output folder, and the
+    output dir returned is None).
+    brief: check prints `what` only up to its first ':' (the values after it go with a failed
+    assertion only)."""
+    outdir = output_dir(outdir_arg) if outdir_arg is not None else None
+    load_plugin(namespace)
     messages = collect_messages()
 
     def check(condition, what):
         assert condition, what
-        print(name + ': ' + what)
+        print(name + ': ' + (what.split(':')[0] if brief else what))
 
     return outdir, messages, check

@@ -337,7 +337,7 @@ if (FIBERSURFACES_BUILD_TESTING)
   _fibersurfaces_main_test(IsabelDefaultPolygon ""
     ${_main_skip_isabel}
     --round-trip
-    "--expect-text=--polygon \"0,0%3B17.206745775994886,0%3B17.206745775994886,16.74866682966191%3B0,16.74866682966191\""
+    "--expect-text=--polygon \"2.458106539427841,2.3926666899517017%3B17.206745775994886,2.3926666899517017%3B17.206745775994886,16.74866682966191%3B2.458106539427841,16.74866682966191\""
     -- ${_main_isabel} --size 160x128 --output "${_main_out}/IsabelDefault.png")
   # The histogram of the pair with the polygons, axes titled with the arrays and files.
   _fibersurfaces_main_test(IsabelHistogram ""

@@ -609,9 +609,18 @@ std::vector<fibersurfaces::Point2> DefaultPolygon(const FieldPair& pair)
       }
     }
   }
+  // Degenerate mass at the ranges' corners (FiberDefaultPolygon.h), as the representation
+  // counts it.
+  fibersurfaces::RangeCornerCounts corners;
+  vtkDataArray* a1 = pair.Image->GetPointData()->GetArray(pair.ArrayNames[0].c_str());
+  vtkDataArray* a2 = pair.Image->GetPointData()->GetArray(pair.ArrayNames[1].c_str());
+  for (vtkIdType i = 0; a1 && a2 && i < a1->GetNumberOfTuples(); ++i)
+  {
+    corners.Add(a1->GetComponent(i, 0), a2->GetComponent(i, 0), ranges[0], ranges[1]);
+  }
   const auto box = fibersurfaces::DensestRegionBox(values.empty() ? nullptr : values.data(),
     values.empty() ? 0 : DefaultPolygonBins, values.empty() ? 0 : DefaultPolygonBins, ranges[0],
-    ranges[1], DefaultPolygonHalfWidthBins);
+    ranges[1], DefaultPolygonHalfWidthBins, corners.Count);
   return std::vector<fibersurfaces::Point2>(box.begin(), box.end());
 }
 

@@ -480,6 +480,7 @@ void vtkFiberSurfaceRepresentation::PlaceDefaultPolygon(
   // flat histogram. Collective (the SUM below) on every rank, data or not.
   const fibersurfaces::FiberFieldRanges& ranges = this->Analysis.Ranges;
   std::vector<double> counts(DefaultPolygonBins * DefaultPolygonBins, 0.0);
+  fibersurfaces::RangeCornerCounts corners; // degenerate mass (FiberDefaultPolygon.h)
   for (std::size_t b = 0; b < images.size() && ranges.HasValues(); ++b)
   {
     vtkImageData* image = images[b];
@@ -517,6 +518,7 @@ void vtkFiberSurfaceRepresentation::PlaceDefaultPolygon(
           {
             continue;
           }
+          corners.Add(v1, v2, range1, range2);
           const int b1 = w1 > 0 ? static_cast<int>((v1 - range1[0]) / w1 * DefaultPolygonBins) : 0;
           const int b2 = w2 > 0 ? static_cast<int>((v2 - range2[0]) / w2 * DefaultPolygonBins) : 0;
           counts[std::min(std::max(b1, 0), DefaultPolygonBins - 1) +
@@ -527,9 +529,13 @@ void vtkFiberSurfaceRepresentation::PlaceDefaultPolygon(
   }
   if (vtkMultiProcessController* controller = ParallelController())
   {
+    // The corner counts travel with the bins, in one reduction.
+    counts.insert(counts.end(), corners.Count, corners.Count + 4);
     std::vector<double> total(counts.size(), 0.0);
     controller->AllReduce(
       counts.data(), total.data(), static_cast<vtkIdType>(counts.size()), vtkCommunicator::SUM_OP);
+    std::copy(total.end() - 4, total.end(), corners.Count);
+    total.resize(total.size() - 4);
     counts.swap(total);
   }
   this->Analysis.DefaultTriplets.clear();
@@ -537,8 +543,8 @@ void vtkFiberSurfaceRepresentation::PlaceDefaultPolygon(
   {
     return;
   }
-  const auto box = fibersurfaces::DensestRegionBox(
-    counts.data(), DefaultPolygonBins, DefaultPolygonBins, ranges.Range[0], ranges.Range[1], 3);
+  const auto box = fibersurfaces::DensestRegionBox(counts.data(), DefaultPolygonBins,
+    DefaultPolygonBins, ranges.Range[0], ranges.Range[1], 3, corners.Count);
   for (const auto& v : box)
   {
     this->Analysis.DefaultTriplets.insert(

@@ -67,3 +67,60 @@ TEST(DefaultPolygon, UniformHistogramPicksTheMiddle)
   EXPECT_GE(box[0][1], 2.0);
   EXPECT_LE(box[2][1], 6.0);
 }
+
+TEST(DefaultPolygon, DegenerateCornersAreLeftOut)
+{
+  // A mask: two thirds of the points exactly at (min1, min2), the rest a smooth bump around
+  // bin (6, 5) of 10 x 10.
+  std::vector<double> counts(100, 0.0);
+  for (int j = 0; j < 10; ++j)
+  {
+    for (int i = 0; i < 10; ++i)
+    {
+      counts[i + 10 * j] = 100.0 * std::exp(-0.5 * ((i - 6) * (i - 6) + (j - 5) * (j - 5)));
+    }
+  }
+  double total = 0.0;
+  for (double c : counts)
+  {
+    total += c;
+  }
+  const double mask = 2.0 * total;
+  counts[0] += mask;
+  const double r1[2] = { 0.0, 10.0 }, r2[2] = { 0.0, 10.0 };
+  // Without the corner counts the corner's spike wins, and the box has edges through (0, 0).
+  auto box = DensestRegionBox(counts.data(), 10, 10, r1, r2, 2);
+  EXPECT_DOUBLE_EQ(box[0][0], 0.0);
+  EXPECT_DOUBLE_EQ(box[0][1], 0.0);
+  // With them the box sits on the bump, centred on bin (6, 5).
+  const double corners[4] = { mask, 0.0, 0.0, 0.0 };
+  box = DensestRegionBox(counts.data(), 10, 10, r1, r2, 2, corners);
+  EXPECT_DOUBLE_EQ(box[0][0], 4.0);
+  EXPECT_DOUBLE_EQ(box[2][0], 9.0);
+  EXPECT_DOUBLE_EQ(box[0][1], 3.0);
+  EXPECT_DOUBLE_EQ(box[2][1], 8.0);
+
+  // A box that reaches the degenerate corner keeps its edges a bin off it; a corner under
+  // DegenerateCornerShare is ordinary data.
+  std::vector<double> nearCorner(100, 0.0);
+  nearCorner[1 + 10 * 1] = 1000.0;
+  nearCorner[0] = 50.0;
+  const double held[4] = { 50.0, 0.0, 0.0, 0.0 };
+  // (bins 0..2 blur alike; the tie goes to (2, 2), nearest the middle: the box [0, 5]².)
+  box = DensestRegionBox(nearCorner.data(), 10, 10, r1, r2, 2, held);
+  EXPECT_DOUBLE_EQ(box[0][0], 1.0);
+  EXPECT_DOUBLE_EQ(box[0][1], 1.0);
+  EXPECT_DOUBLE_EQ(box[2][0], 5.0);
+  const double few[4] = { 0.004 * 1050.0, 0.0, 0.0, 0.0 };
+  box = DensestRegionBox(nearCorner.data(), 10, 10, r1, r2, 2, few);
+  EXPECT_DOUBLE_EQ(box[0][0], 0.0);
+
+  // The counter.
+  fibersurfaces::RangeCornerCounts count;
+  count.Add(0.0, 0.0, r1, r2);
+  count.Add(10.0, 0.0, r1, r2);
+  count.Add(0.0, 10.0, r1, r2);
+  count.Add(10.0, 10.0, r1, r2);
+  count.Add(0.0, 5.0, r1, r2);
+  EXPECT_EQ(count.Count[0] + count.Count[1] + count.Count[2] + count.Count[3], 4.0);
+}

@@ -101,6 +101,30 @@ same_png = os.path.join(outdir, 'same.png')
 SaveScreenshot(same_png, view, ImageResolution=[200, 200])
 check(surface_pixels(same_png) > 100, 'the isosurfaces of (f, f) show: %d' % surface_pixels(same_png))
 
+# Real data with masks and empty regions (../shared/data, when present): the default box
+# keeps off the degenerate (0, 0) corner, where Isabel's land (1.1 % of the points) and the
+# viscous fingers' empty fluid (1.9 %) lie, and it is the main program's box
+# (Main.IsabelDefaultPolygon).
+shared = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', '..', 'shared', 'data')
+if os.path.exists(os.path.join(shared, 'isabel_30.vti')):
+    for first, second_file, expected in (
+            ('isabel_30.vti', 'isabel_31.vti', (2.458106539427841, 2.3926666899517017)),
+            ('viscous_fingers_t40.vti', 'viscous_fingers_t60.vti', (3.5496928691864014, 3.467424154281616))):
+        paired, names = fibersurfaces.pair_files(os.path.join(shared, first), os.path.join(shared, second_file))
+        real = Show(paired, view)
+        real.Representation = 'Fiber Surface'
+        real.FiberArray1 = ['POINTS', names[0]]
+        real.FiberArray2 = ['POINTS', names[1]]
+        Render(view)
+        box = fibersurfaces.get_polygons(real)[0]
+        low = (min(v[0] for v in box), min(v[1] for v in box))
+        check(all(abs(low[c] - expected[c]) < 1e-9 * (1 + expected[c]) for c in range(2)),
+              '%s + %s: the default box starts at %s, a bin off the masked (0, 0): %s'
+              % (first, second_file, low, box))
+        Hide(paired, view)
+else:
+    print('TestFiberSurfaceDefaults: ../shared/data is absent: the real-data default boxes are not checked')
+
 for v in GetViews():
     Delete(v)
 print('TestFiberSurfaceDefaults: ok')

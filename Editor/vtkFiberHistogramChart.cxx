@@ -10,6 +10,7 @@
 #include "vtkContext2D.h"
 #include "vtkContextKeyEvent.h"
 #include "vtkContextMouseEvent.h"
+#include "vtkCommand.h"
 #include "vtkContextScene.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -76,12 +77,30 @@ vtkFiberHistogramChart::vtkFiberHistogramChart()
   // Shift, plain wheel) bubbles up to the chart's pan and zoom. The tooltip stays on top.
   this->PolygonEditor->SetChart(this);
   this->AddItem(this->PolygonEditor);
+  // A drag in the editor takes the mouse from the chart, which would leave the tooltip of
+  // where the drag began on screen: hide it when a drag starts and ends.
+  this->PolygonEditor->AddObserver(
+    vtkCommand::StartInteractionEvent, this, &vtkFiberHistogramChart::HideTooltip);
+  this->PolygonEditor->AddObserver(
+    vtkCommand::EndInteractionEvent, this, &vtkFiberHistogramChart::HideTooltip);
   this->RemoveItem(this->Tooltip);
   this->AddItem(this->Tooltip);
   this->Histogram->SetVisible(false);
 }
 
 vtkFiberHistogramChart::~vtkFiberHistogramChart() = default;
+
+void vtkFiberHistogramChart::HideTooltip()
+{
+  if (this->Tooltip && this->Tooltip->GetVisible())
+  {
+    this->Tooltip->SetVisible(false);
+    if (this->Scene)
+    {
+      this->Scene->SetDirty(true);
+    }
+  }
+}
 
 vtkFiberPolygonEditorItem* vtkFiberHistogramChart::GetPolygonEditor()
 {

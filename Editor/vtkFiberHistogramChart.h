@@ -121,6 +121,9 @@ protected:
   vtkFiberHistogramChart();
   ~vtkFiberHistogramChart() override;
 
+  /// Hides the tooltip (at the start and end of an editor drag).
+  void HideTooltip();
+
   /// Rebuilds the image the histogram plot draws, the colour map and the axes' scales.
   void UpdateHistogramImage();
 

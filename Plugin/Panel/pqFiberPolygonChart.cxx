@@ -41,6 +41,7 @@
 #include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
+#include <QWheelEvent>
 
 #include <algorithm>
 #include <cmath>
@@ -385,6 +386,20 @@ bool pqFiberPolygonChart::eventFilter(QObject* watched, QEvent* event)
   {
     this->scheduleRender();
   }
+  // The wheel belongs to the chart once it has focus (a click on it) or with a modifier, as
+  // in ParaView's transfer function editors; otherwise it scrolls the properties panel that
+  // the chart sits in. An ignored wheel event goes on to the parent widgets.
+  if (watched == this->Internals->View && event->type() == QEvent::Wheel)
+  {
+    auto wheel = static_cast<QWheelEvent*>(event);
+    const Qt::KeyboardModifiers modifiers =
+      Qt::ControlModifier | Qt::ShiftModifier | Qt::AltModifier;
+    if (!this->Internals->View->hasFocus() && !(wheel->modifiers() & modifiers))
+    {
+      wheel->ignore();
+      return true;
+    }
+  }
   return this->Superclass::eventFilter(watched, event);
 }
 
@@ -438,7 +453,8 @@ void pqFiberPolygonChart::updateHistogram()
     internals.Chart->SetFieldNames(names[0], names[1]);
     this->setStatus(tr("Joint histogram of %1 and %2 (log10(1 + count)). Drag vertices or "
                        "polygons; double-click an edge to add a vertex, right-click a vertex "
-                       "to remove it, Ctrl+wheel to scale.")
+                       "to remove it, Ctrl+wheel to scale; click the chart to zoom with the "
+                       "wheel.")
                       .arg(QString::fromStdString(names[0]))
                       .arg(QString::fromStdString(names[1])));
   }

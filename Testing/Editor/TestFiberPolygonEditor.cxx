@@ -33,6 +33,8 @@
 #include "vtkWindowToImageFilter.h"
 #include "vtksys/SystemTools.hxx"
 
+#include "vtkTooltipItem.h"
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -836,4 +838,18 @@ TEST(FiberPolygonEditor, EditorImageToleranceCatchesAMovedVertex)
   EXPECT_FALSE(scene.MatchesBaseline("EditorChart", EditorImageThreshold))
     << "image error " << scene.LastImageError;
   std::cout << "moved-vertex image error " << scene.LastImageError << std::endl;
+}
+
+TEST(FiberPolygonEditor, ADragHidesTheTooltip)
+{
+  // The tooltip of where a drag began stayed on screen after the drag (the editor takes the
+  // mouse from the chart): the chart hides it when an editor drag starts and ends.
+  EditorScene scene;
+  vtkTooltipItem* tooltip = scene.Chart->GetTooltip();
+  ASSERT_NE(tooltip, nullptr);
+  tooltip->SetVisible(true);
+  int x, y;
+  scene.Pixel(0.0, -0.6, x, y); // square vertex 1
+  scene.Drag(x, y, x + 20, y + 10);
+  EXPECT_FALSE(tooltip->GetVisible());
 }

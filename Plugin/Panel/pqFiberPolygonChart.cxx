@@ -453,8 +453,7 @@ void pqFiberPolygonChart::updateHistogram()
     internals.Chart->SetFieldNames(names[0], names[1]);
     this->setStatus(tr("Joint histogram of %1 and %2 (log10(1 + count)). Drag vertices or "
                        "polygons; double-click an edge to add a vertex, right-click a vertex "
-                       "to remove it, Ctrl+wheel to scale; click the chart to zoom with the "
-                       "wheel.")
+                       "to remove it, Ctrl+wheel to scale.")
                       .arg(QString::fromStdString(names[0]))
                       .arg(QString::fromStdString(names[1])));
   }

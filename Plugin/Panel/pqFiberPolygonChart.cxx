@@ -9,6 +9,7 @@
 #include "pqObjectBuilder.h"
 #include "pqOutputPort.h"
 #include "pqPipelineSource.h"
+#include "pqView.h"
 #include "pqServerManagerModel.h"
 
 #include "QVTKRenderWidget.h"
@@ -28,6 +29,7 @@
 #include "vtkSMIntVectorProperty.h"
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMProxy.h"
+#include "vtkSMViewProxy.h"
 #include "vtkSMSessionProxyManager.h"
 #include "vtkSmartPointer.h"
 #include "vtkWeakPointer.h"
@@ -150,6 +152,9 @@ public:
   vtkSMProperty* Colors = nullptr;
   vtkSMProperty* ClosedFlags = nullptr;
 
+  /// True between an editor drag's start and end: the views render interactive frames.
+  bool Dragging = false;
+
   /// True while the chart is being set from the properties (its events are not echoed back)
   /// or the properties from the chart (their events are not echoed into the chart).
   bool SettingChart = false;
@@ -260,6 +265,10 @@ pqFiberPolygonChart::pqFiberPolygonChart(QWidget* host, QObject* parentObject)
     editor, vtkFiberPolygonEditorItem::PolygonsModifiedEvent, this, SLOT(onPolygonsModified()));
   internals.EditorConnections->Connect(
     editor, vtkCommand::SelectionChangedEvent, this, SIGNAL(polygonsChanged()));
+  internals.EditorConnections->Connect(
+    editor, vtkCommand::StartInteractionEvent, this, SLOT(onDragStarted()));
+  internals.EditorConnections->Connect(
+    editor, vtkCommand::EndInteractionEvent, this, SLOT(onDragEnded()));
   this->setStatus(tr("No Fiber Surface display."));
 }
 
@@ -540,13 +549,38 @@ void pqFiberPolygonChart::pushPropertiesFromChart()
     return;
   }
   // Representation properties take effect at once: push them and render the views the
-  // representation is in.
+  // representation is in. While a drag goes on, an interactive frame now (subsampled by the
+  // mapper to fit ParaView's interactive frame time, as a camera drag is); the still frame
+  // follows when the drag ends.
   internals.Representation->UpdateVTKObjects();
   if (internals.Display)
   {
-    internals.Display->renderViewEventually();
+    pqView* view = internals.Display->getView();
+    if (internals.Dragging && view && view->getViewProxy())
+    {
+      view->getViewProxy()->InteractiveRender();
+    }
+    else
+    {
+      internals.Display->renderViewEventually();
+    }
   }
   Q_EMIT this->polygonsEdited();
+}
+
+void pqFiberPolygonChart::onDragStarted()
+{
+  this->Internals->Dragging = true;
+}
+
+void pqFiberPolygonChart::onDragEnded()
+{
+  auto& internals = *this->Internals;
+  internals.Dragging = false;
+  if (internals.Display)
+  {
+    internals.Display->renderViewEventually(); // the full-resolution frame
+  }
 }
 
 void pqFiberPolygonChart::updateButtons()

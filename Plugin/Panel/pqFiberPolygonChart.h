@@ -105,6 +105,9 @@ private Q_SLOTS:
   void scheduleHistogramUpdate();
   void schedulePropertiesToChart();
   void onPolygonsModified();
+  /// An editor drag starts / ends: interactive frames while it lasts, a still one after.
+  void onDragStarted();
+  void onDragEnded();
   void renderNow();
 
 private:

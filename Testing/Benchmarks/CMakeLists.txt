@@ -70,3 +70,16 @@ set_tests_properties(Benchmarks.ExtractQuick PROPERTIES
   PASS_REGULAR_EXPRESSION "\\| volume \\| triangles \\| extract ms \\|.*\\| 64\\^3 \\| [1-9][0-9]* \\|.*FiberExtractBenchmark: done"
   TIMEOUT 120
   LABELS "benchmark")
+
+# What a polygon drag costs in a ParaView view, still against interactive frames (the panel's
+# frames while the mouse moves): pvpython, the Isabel pair of ../shared/data when present.
+add_test(NAME Benchmarks.DragQuick
+  COMMAND ParaView::pvpython --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/fiber_drag_benchmark.py"
+    "${CMAKE_BINARY_DIR}/lib/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/FiberSurfaces/FiberSurfaces.so"
+    2)
+set_tests_properties(Benchmarks.DragQuick PROPERTIES
+  PASS_REGULAR_EXPRESSION "\\| still frame \\+ edit ms \\|.*1024x1024 \\| 2 \\|.*fiber_drag_benchmark: done"
+  TIMEOUT 240
+  RUN_SERIAL TRUE
+  LABELS "benchmark;python")

@@ -308,6 +308,113 @@ vtkDataArray* FindFieldArray(
   return why.empty() ? data->GetPointData()->GetArray(name.c_str()) : nullptr;
 }
 
+namespace
+{
+struct JointCountsWorker
+{
+  const int* Extent;
+  const int* Owned;
+  const double* Range1;
+  const double* Range2;
+  int Bins;
+  std::vector<double> Counts;
+  double Corners[4] = { 0.0, 0.0, 0.0, 0.0 };
+
+  template <typename Array1, typename Array2>
+  void operator()(Array1* a1, Array2* a2)
+  {
+    const auto v1 = vtk::DataArrayValueRange<1>(a1);
+    const auto v2 = vtk::DataArrayValueRange<1>(a2);
+    const int* e = this->Extent;
+    const vtkIdType nx = e[1] - e[0] + 1, nxy = nx * (e[3] - e[2] + 1);
+    const double lo1 = this->Range1[0], lo2 = this->Range2[0];
+    const double hi1 = this->Range1[1], hi2 = this->Range2[1];
+    const double w1 = hi1 - lo1, w2 = hi2 - lo2;
+    const int bins = this->Bins;
+    struct Partial
+    {
+      std::vector<double> Counts;
+      double Corners[4] = { 0.0, 0.0, 0.0, 0.0 };
+    };
+    vtkSMPThreadLocal<Partial> partials;
+    const int* o = this->Owned;
+    vtkSMPTools::For(o[4], o[5] + 1, [&](vtkIdType kBegin, vtkIdType kEnd) {
+      Partial& p = partials.Local();
+      if (p.Counts.empty())
+      {
+        p.Counts.assign(static_cast<std::size_t>(bins) * bins, 0.0);
+      }
+      for (vtkIdType k = kBegin; k < kEnd; ++k)
+      {
+        for (int j = o[2]; j <= o[3]; ++j)
+        {
+          const vtkIdType row = (k - e[4]) * nxy + (j - e[2]) * nx - e[0];
+          for (int i = o[0]; i <= o[1]; ++i)
+          {
+            const double x = static_cast<double>(v1[row + i]);
+            const double y = static_cast<double>(v2[row + i]);
+            if (!std::isfinite(x) || !std::isfinite(y))
+            {
+              continue;
+            }
+            const bool atLo1 = x == lo1, atHi1 = x == hi1, atLo2 = y == lo2, atHi2 = y == hi2;
+            p.Corners[0] += atLo1 && atLo2;
+            p.Corners[1] += atHi1 && atLo2;
+            p.Corners[2] += atLo1 && atHi2;
+            p.Corners[3] += atHi1 && atHi2;
+            const int b1 = w1 > 0 ? static_cast<int>((x - lo1) / w1 * bins) : 0;
+            const int b2 = w2 > 0 ? static_cast<int>((y - lo2) / w2 * bins) : 0;
+            p.Counts[std::min(std::max(b1, 0), bins - 1) +
+              bins * std::min(std::max(b2, 0), bins - 1)] += 1.0;
+          }
+        }
+      }
+    });
+    this->Counts.assign(static_cast<std::size_t>(bins) * bins, 0.0);
+    for (const Partial& p : partials)
+    {
+      for (std::size_t b = 0; b < p.Counts.size(); ++b)
+      {
+        this->Counts[b] += p.Counts[b];
+      }
+      for (int c = 0; c < 4; ++c)
+      {
+        this->Corners[c] += p.Corners[c];
+      }
+    }
+  }
+};
+}
+
+void AddToJointCounts(vtkDataArray* f1, vtkDataArray* f2, const int extent[6], const int owned[6],
+  const double range1[2], const double range2[2], int bins, double* counts, double cornerCounts[4])
+{
+  const vtkIdType points = static_cast<vtkIdType>(extent[1] - extent[0] + 1) *
+    (extent[3] - extent[2] + 1) * (extent[5] - extent[4] + 1);
+  if (!f1 || !f2 || bins < 1 || f1->GetNumberOfTuples() < points ||
+    f2->GetNumberOfTuples() < points || owned[0] > owned[1] || owned[2] > owned[3] ||
+    owned[4] > owned[5])
+  {
+    return;
+  }
+  JointCountsWorker worker{ extent, owned, range1, range2, bins, {} };
+  // Typed loops for float and double (the usual fields); other types through vtkDataArray.
+  using Reals =
+    vtkArrayDispatch::Dispatch2ByValueType<vtkArrayDispatch::Reals, vtkArrayDispatch::Reals>;
+  if (!Reals::Execute(f1, f2, worker))
+  {
+    worker(f1, f2);
+  }
+  for (std::size_t b = 0; b < worker.Counts.size(); ++b)
+  {
+    counts[b] += worker.Counts[b];
+  }
+  for (int c = 0; c < 4; ++c)
+  {
+    cornerCounts[c] += worker.Corners[c];
+  }
+}
+
 vtkIdType ComputeFiniteRange(vtkDataArray* array, double range[2])
 {
   FiniteRangeWorker worker;

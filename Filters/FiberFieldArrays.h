@@ -117,6 +117,18 @@ FIBERSURFACESFILTERS_EXPORT vtkDataArray* FindFieldArray(
 /// infinite. The range is (+inf, -inf) when there is no finite value.
 FIBERSURFACESFILTERS_EXPORT vtkIdType ComputeFiniteRange(vtkDataArray* array, double range[2]);
 
+/**
+ * Adds the points of an image block with extent `extent` whose indices lie in `owned` (a
+ * sub-extent: pieces that share a border plane count it once) to a bins x bins joint
+ * histogram of (f1, f2) over the ranges (counts[b1 + bins * b2], values at a range's top in
+ * the last bin, non-finite pairs skipped), and to the points exactly at the ranges' corners
+ * (cornerCounts[4], as RangeCornerCounts of FiberDefaultPolygon.h). Threaded over the
+ * block's slices with typed access to the arrays: the default polygon's pass over the data.
+ */
+FIBERSURFACESFILTERS_EXPORT void AddToJointCounts(vtkDataArray* f1, vtkDataArray* f2,
+  const int extent[6], const int owned[6], const double range1[2], const double range2[2], int bins,
+  double* counts, double cornerCounts[4]);
+
 /// The finite ranges of the two fields over one or more datasets (blocks, ranks).
 struct FIBERSURFACESFILTERS_EXPORT FiberFieldRanges
 {

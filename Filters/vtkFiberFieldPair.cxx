@@ -9,34 +9,86 @@
 #include "vtkDataArrayRange.h"
 #include "vtkFloatArray.h"
 #include "vtkObjectFactory.h"
+#include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <limits>
+
+#if defined(__linux__)
+#include <sys/mman.h> // madvise
+#endif
 
 namespace
 {
+/**
+ * Asks Linux to back a large buffer that is about to be written with transparent huge pages
+ * (where the system leaves them to madvise, as Debian does): the first write of a 512^3 pair
+ * (1 GiB) otherwise takes a page fault every 4 KiB, most of its packing time in a virtual
+ * machine. A hint: nothing changes where it is refused or elsewhere.
+ */
+void AdviseHugePages(void* data, std::size_t bytes)
+{
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t huge = 2u << 20;
+  if (bytes < 4 * huge)
+  {
+    return;
+  }
+  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(data) + huge - 1) & ~(huge - 1);
+  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(huge - 1);
+  if (end > begin)
+  {
+    madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+  }
+#else
+  (void)data;
+  (void)bytes;
+#endif
+}
+
 struct PackWorker
 {
+  // Both components in one pass: the interleaved output is written once, cache line by cache
+  // line, and the values without data are counted on the way.
   float* Out = nullptr;
-  int Component = 0;
-  double Min = 0.0;
-  double HalfWidth = 0.5; // see FiberRangeMap::HalfWidth: no overflow for huge ranges
+  double Min[2] = { 0.0, 0.0 };
+  double HalfWidth[2] = { 0.5, 0.5 }; // see FiberRangeMap::HalfWidth: no overflow for huge ranges
   float NonFiniteValue = std::numeric_limits<float>::quiet_NaN();
+  vtkIdType NonFinite[2] = { 0, 0 };
 
-  template <typename ArrayT>
-  void operator()(ArrayT* array)
+  template <typename Array1, typename Array2>
+  void operator()(Array1* array1, Array2* array2)
   {
-    const auto values = vtk::DataArrayValueRange<1>(array);
-    vtkSMPTools::For(0, values.size(), [&](vtkIdType begin, vtkIdType end) {
+    const auto values1 = vtk::DataArrayValueRange<1>(array1);
+    const auto values2 = vtk::DataArrayValueRange<1>(array2);
+    struct Count
+    {
+      vtkIdType Bad[2] = { 0, 0 };
+    };
+    vtkSMPThreadLocal<Count> counts;
+    vtkSMPTools::For(0, values1.size(), [&](vtkIdType begin, vtkIdType end) {
+      Count& count = counts.Local();
       for (vtkIdType i = begin; i < end; ++i)
       {
-        const double v = static_cast<double>(values[i]);
-        this->Out[2 * i + this->Component] = std::isfinite(v)
-          ? static_cast<float>((0.5 * v - 0.5 * this->Min) / this->HalfWidth)
-          : this->NonFiniteValue;
+        const double v[2] = { static_cast<double>(values1[i]), static_cast<double>(values2[i]) };
+        for (int c = 0; c < 2; ++c)
+        {
+          const bool finite = std::isfinite(v[c]);
+          count.Bad[c] += !finite;
+          this->Out[2 * i + c] = finite
+            ? static_cast<float>((0.5 * v[c] - 0.5 * this->Min[c]) / this->HalfWidth[c])
+            : this->NonFiniteValue;
+        }
       }
     });
+    for (const Count& count : counts)
+    {
+      this->NonFinite[0] += count.Bad[0];
+      this->NonFinite[1] += count.Bad[1];
+    }
   }
 };
 }
@@ -118,17 +170,16 @@ bool vtkFiberFieldPair::Update()
   for (int c = 0; c < 2; ++c)
   {
     double range[2];
-    *nonFinite[c] = fibersurfaces::ComputeFiniteRange(fields[c], range);
-    if (*nonFinite[c] > 0)
-    {
-      vtkWarningMacro(<< "Field " << c + 1 << " has " << *nonFinite[c]
-                      << " NaN or infinite values; they are treated as 'no data' (packed as "
-                      << this->NonFiniteValue << ") and excluded from the range.");
-    }
     if (this->UseCustomRanges)
     {
+      // The caller's (global) ranges: no pass over the data for them; the values without
+      // data are counted while packing.
       range[0] = custom[c][0];
       range[1] = custom[c][1];
+    }
+    else
+    {
+      *nonFinite[c] = fibersurfaces::ComputeFiniteRange(fields[c], range);
     }
     if (!(range[0] <= range[1]))
     {
@@ -152,17 +203,30 @@ bool vtkFiberFieldPair::Update()
   output->SetName("FiberFieldPair");
   output->SetNumberOfComponents(2);
   output->SetNumberOfTuples(this->Field1->GetNumberOfTuples());
+  AdviseHugePages(output->GetPointer(0), sizeof(float) * 2 * output->GetNumberOfTuples());
+  PackWorker worker;
+  worker.Out = output->GetPointer(0);
   for (int c = 0; c < 2; ++c)
   {
-    PackWorker worker;
-    worker.Out = output->GetPointer(0);
-    worker.Component = c;
-    worker.Min = map.Min[c];
-    worker.HalfWidth = map.HalfWidth[c];
-    worker.NonFiniteValue = this->NonFiniteValue;
-    if (!vtkArrayDispatch::Dispatch::Execute(fields[c], worker))
+    worker.Min[c] = map.Min[c];
+    worker.HalfWidth[c] = map.HalfWidth[c];
+  }
+  worker.NonFiniteValue = this->NonFiniteValue;
+  // Typed loops for float and double (the usual fields); other types through vtkDataArray.
+  using Reals =
+    vtkArrayDispatch::Dispatch2ByValueType<vtkArrayDispatch::Reals, vtkArrayDispatch::Reals>;
+  if (!Reals::Execute(this->Field1, this->Field2, worker))
+  {
+    worker(this->Field1.GetPointer(), this->Field2.GetPointer());
+  }
+  for (int c = 0; c < 2; ++c)
+  {
+    *nonFinite[c] = worker.NonFinite[c];
+    if (*nonFinite[c] > 0)
     {
-      worker(fields[c]);
+      vtkWarningMacro(<< "Field " << c + 1 << " has " << *nonFinite[c]
+                      << " NaN or infinite values; they are treated as 'no data' (packed as "
+                      << this->NonFiniteValue << ") and excluded from the range.");
     }
   }
   this->Output = output;

@@ -497,35 +497,9 @@ void vtkFiberSurfaceRepresentation::PlaceDefaultPolygon(
         ? extent[2 * a + 1] - 1
         : extent[2 * a + 1];
     }
-    const double* range1 = ranges.Range[0];
-    const double* range2 = ranges.Range[1];
-    const double w1 = range1[1] - range1[0], w2 = range2[1] - range2[0];
-    for (int k = owned[4]; k <= owned[5]; ++k)
-    {
-      if ((k - owned[4]) % 16 == 15)
-      {
-        this->UpdateProgress(
-          0.5 + 0.5 * (b + (k - owned[4]) / (owned[5] - owned[4] + 1.0)) / images.size());
-      }
-      for (int j = owned[2]; j <= owned[3]; ++j)
-      {
-        for (int i = owned[0]; i <= owned[1]; ++i)
-        {
-          int ijk[3] = { i, j, k };
-          const vtkIdType id = image->ComputePointId(ijk);
-          const double v1 = a1->GetTuple1(id), v2 = a2->GetTuple1(id);
-          if (!std::isfinite(v1) || !std::isfinite(v2))
-          {
-            continue;
-          }
-          corners.Add(v1, v2, range1, range2);
-          const int b1 = w1 > 0 ? static_cast<int>((v1 - range1[0]) / w1 * DefaultPolygonBins) : 0;
-          const int b2 = w2 > 0 ? static_cast<int>((v2 - range2[0]) / w2 * DefaultPolygonBins) : 0;
-          counts[std::min(std::max(b1, 0), DefaultPolygonBins - 1) +
-            DefaultPolygonBins * std::min(std::max(b2, 0), DefaultPolygonBins - 1)] += 1.0;
-        }
-      }
-    }
+    fibersurfaces::AddToJointCounts(a1, a2, extent, owned, ranges.Range[0], ranges.Range[1],
+      DefaultPolygonBins, counts.data(), corners.Count);
+    this->UpdateProgress(0.5 + 0.5 * (b + 1.0) / images.size());
   }
   if (vtkMultiProcessController* controller = ParallelController())
   {

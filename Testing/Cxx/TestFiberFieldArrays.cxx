@@ -14,7 +14,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
+#include <vector>
 
 using fibersurfaces::ChooseFiberArrays;
 
@@ -196,4 +199,56 @@ TEST(FieldArrays, FiniteRangesSkipNonFiniteValuesAndCombineOverBlocks)
   back.SetFromMaximumReducible(values);
   back.NonFinite[0] = back.NonFinite[1] = 2.0;
   EXPECT_TRUE(back == total);
+}
+
+TEST(FieldArrays, JointCountsMatchAPlainCountOverTheOwnedPoints)
+{
+  // A 7 x 6 x 5 block at extent (2..8, 0..5, 1..5), float and double fields with NaN, values
+  // at the ranges' corners, and an owned sub-extent that leaves out the last i and k planes.
+  const int extent[6] = { 2, 8, 0, 5, 1, 5 };
+  const int owned[6] = { 2, 7, 0, 5, 1, 4 };
+  const int nx = 7, ny = 6, nz = 5;
+  vtkNew<vtkFloatArray> f1;
+  vtkNew<vtkDoubleArray> f2;
+  f1->SetNumberOfTuples(nx * ny * nz);
+  f2->SetNumberOfTuples(nx * ny * nz);
+  for (int id = 0; id < nx * ny * nz; ++id)
+  {
+    f1->SetValue(id, static_cast<float>((id * 7) % 11));
+    f2->SetValue(id, id % 13 == 5 ? std::numeric_limits<double>::quiet_NaN() : (id * 3) % 9);
+  }
+  const double range1[2] = { 0.0, 10.0 }, range2[2] = { 0.0, 8.0 };
+  const int bins = 4;
+  std::vector<double> counts(bins * bins, 0.0), expected(bins * bins, 0.0);
+  double corners[4] = { 0, 0, 0, 0 }, expectedCorners[4] = { 0, 0, 0, 0 };
+  fibersurfaces::AddToJointCounts(
+    f1, f2, extent, owned, range1, range2, bins, counts.data(), corners);
+  for (int k = owned[4]; k <= owned[5]; ++k)
+  {
+    for (int j = owned[2]; j <= owned[3]; ++j)
+    {
+      for (int i = owned[0]; i <= owned[1]; ++i)
+      {
+        const int id = (i - extent[0]) + nx * ((j - extent[2]) + ny * (k - extent[4]));
+        const double x = f1->GetValue(id), y = f2->GetValue(id);
+        if (!std::isfinite(y))
+        {
+          continue;
+        }
+        const int b1 = std::min(static_cast<int>(x / 10.0 * bins), bins - 1);
+        const int b2 = std::min(static_cast<int>(y / 8.0 * bins), bins - 1);
+        expected[b1 + bins * b2] += 1.0;
+        expectedCorners[0] += x == 0.0 && y == 0.0;
+        expectedCorners[1] += x == 10.0 && y == 0.0;
+        expectedCorners[2] += x == 0.0 && y == 8.0;
+        expectedCorners[3] += x == 10.0 && y == 8.0;
+      }
+    }
+  }
+  EXPECT_EQ(counts, expected);
+  for (int c = 0; c < 4; ++c)
+  {
+    EXPECT_EQ(corners[c], expectedCorners[c]) << "corner " << c;
+  }
+  EXPECT_GT(expectedCorners[0] + expectedCorners[1] + expectedCorners[2] + expectedCorners[3], 0.0);
 }

@@ -43,10 +43,10 @@ vtkStandardNewMacro(vtkFiberSurfaceExtract);
 
 namespace
 {
-/// Drops the triangles with a vertex at a non-finite position: the contour of an edge with a
-/// NaN end (no data) interpolates to NaN. No surface passes where a field has no value, as
-/// in the renderer.
-void DropTrianglesWithoutData(vtkPolyData* mesh)
+/// Keeps the triangles (mesh's polys: flying edges, or the triangle filter on vtkContourFilter's
+/// output) for which keep(count, ids) holds, with their cell data.
+template <typename Keep>
+void KeepTriangles(vtkPolyData* mesh, Keep keep)
 {
   vtkCellArray* triangles = mesh->GetPolys();
   vtkNew<vtkCellArray> kept;
@@ -58,14 +58,7 @@ void DropTrianglesWithoutData(vtkPolyData* mesh)
     vtkIdType count;
     const vtkIdType* ids;
     triangles->GetCellAtId(c, count, ids);
-    bool finite = true;
-    for (vtkIdType a = 0; a < count && finite; ++a)
-    {
-      double x[3];
-      mesh->GetPoint(ids[a], x);
-      finite = std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]);
-    }
-    if (finite)
+    if (keep(count, ids))
     {
       keptData->CopyData(mesh->GetCellData(), c, kept->InsertNextCell(count, ids));
     }
@@ -75,6 +68,25 @@ void DropTrianglesWithoutData(vtkPolyData* mesh)
     mesh->SetPolys(kept);
     mesh->GetCellData()->ShallowCopy(keptData);
   }
+}
+
+/// Drops the triangles with a vertex at a non-finite position: the contour of an edge with a
+/// NaN end (no data) interpolates to NaN. No surface passes where a field has no value, as
+/// in the renderer.
+void DropTrianglesWithoutData(vtkPolyData* mesh)
+{
+  KeepTriangles(mesh, [mesh](vtkIdType count, const vtkIdType* ids) {
+    for (vtkIdType a = 0; a < count; ++a)
+    {
+      double x[3];
+      mesh->GetPoint(ids[a], x);
+      if (!(std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2])))
+      {
+        return false;
+      }
+    }
+    return true;
+  });
 }
 
 /// Removes the points no triangle uses (left by the two trims above), keeping the order of
@@ -193,17 +205,7 @@ void TrimOpenPolylineWall(vtkPolyData* mesh, const std::string& name1, const std
     u[i] = map.Normalise({ f1->GetComponent(i, 0), f2->GetComponent(i, 0) });
     distance[i] = fibersurfaces::BoundaryDistance(polyline, false, u[i]);
   }
-  // Only triangles (flying edges, or the triangle filter on vtkContourFilter's output).
-  vtkCellArray* triangles = mesh->GetPolys();
-  vtkNew<vtkCellArray> kept;
-  vtkNew<vtkCellData> keptData;
-  keptData->CopyAllocate(mesh->GetCellData());
-  const vtkIdType cells = triangles->GetNumberOfCells();
-  for (vtkIdType c = 0; c < cells; ++c)
-  {
-    vtkIdType count;
-    const vtkIdType* ids;
-    triangles->GetCellAtId(c, count, ids);
+  KeepTriangles(mesh, [&](vtkIdType count, const vtkIdType* ids) {
     double extent = 0.0, farthest = 0.0;
     for (vtkIdType a = 0; a < count; ++a)
     {
@@ -214,16 +216,8 @@ void TrimOpenPolylineWall(vtkPolyData* mesh, const std::string& name1, const std
           std::max(extent, std::hypot(u[ids[a]][0] - u[ids[b]][0], u[ids[a]][1] - u[ids[b]][1]));
       }
     }
-    if (farthest <= 0.5 * extent)
-    {
-      keptData->CopyData(mesh->GetCellData(), c, kept->InsertNextCell(count, ids));
-    }
-  }
-  if (kept->GetNumberOfCells() < cells)
-  {
-    mesh->SetPolys(kept);
-    mesh->GetCellData()->ShallowCopy(keptData);
-  }
+    return farthest <= 0.5 * extent;
+  });
 }
 }
 

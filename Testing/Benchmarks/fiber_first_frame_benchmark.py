@@ -8,22 +8,18 @@ first frame happens once); a measuring script: it asserts nothing.
   pvpython --force-offscreen-rendering fiber_first_frame_benchmark.py PLUGIN.so [N ...]
 
 The Molecular Orbital test volume (float32 pair) at N^3 (default 128 256 512), 800x600."""
+import os
 import sys
 import time
 
 from paraview.simple import *
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'Python'))
+from fibertesting import resident_mib  # noqa: E402 (after the path)
+
 plugin = sys.argv[1]
 sizes = [int(a) for a in sys.argv[2:]] or [128, 256, 512]
 LoadPlugin(plugin, remote=False, ns=globals())
-
-
-def resident_mib():
-    with open('/proc/self/status') as status:
-        for line in status:
-            if line.startswith('VmRSS:'):
-                return int(line.split()[1]) / 1024.0
-    return float('nan')
 
 
 print('| volume | first frame s | next frame ms | B-spline switch s | memory added MiB | data MiB |')

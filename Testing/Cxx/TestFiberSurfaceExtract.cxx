@@ -31,6 +31,8 @@
 
 #include <cmath>
 #include <iostream>
+#include <utility>
+#include <vector>
 
 namespace fs = fibersurfaces;
 
@@ -65,6 +67,28 @@ void VaseMeasures(double* area, double* volume)
   *volume = 2.0 * M_PI * std::abs(moment);
 }
 
+/// rms and largest distance, in voxels of 2 / (n - 1), of the mesh's vertices to the vase's
+/// boundary, measured in (r, z) (f is the identity there).
+std::pair<double, double> VertexDistances(vtkPolyData* mesh, int n)
+{
+  std::vector<fs::Point2> vase;
+  for (int i = 0; i < 4; ++i)
+  {
+    vase.push_back({ Vase[2 * i], Vase[2 * i + 1] });
+  }
+  const double voxel = 2.0 / (n - 1);
+  double sum = 0.0, worst = 0.0;
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    mesh->GetPoint(i, x);
+    const double d = fs::BoundaryDistance(vase, true, { std::hypot(x[0], x[1]), x[2] }) / voxel;
+    sum += d * d;
+    worst = std::max(worst, d);
+  }
+  return { std::sqrt(sum / std::max<vtkIdType>(1, mesh->GetNumberOfPoints())), worst };
+}
+
 double Field(vtkFieldData* data, const char* name, int p)
 {
   vtkDataArray* array = data->GetArray(name);
@@ -76,11 +100,6 @@ TEST(SurfaceExtract, RevolutionVaseMatchesTheClosedForm)
 {
   double trueArea, trueVolume;
   VaseMeasures(&trueArea, &trueVolume);
-  std::vector<fs::Point2> vase;
-  for (int i = 0; i < 4; ++i)
-  {
-    vase.push_back({ Vase[2 * i], Vase[2 * i + 1] });
-  }
   for (int n : { 32, 64, 128 })
   {
     vtkNew<vtkFiberSurfaceExtract> extract;
@@ -89,18 +108,7 @@ TEST(SurfaceExtract, RevolutionVaseMatchesTheClosedForm)
     extract->Update();
     vtkPolyData* mesh = extract->GetOutput();
     ASSERT_GT(mesh->GetNumberOfCells(), 1000);
-    // Vertex distance to the surface, in voxels, measured in (r, z) (f is the identity there).
-    const double voxel = 2.0 / (n - 1);
-    double sum = 0.0, worst = 0.0;
-    for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
-    {
-      double x[3];
-      mesh->GetPoint(i, x);
-      const double d = fs::BoundaryDistance(vase, true, { std::hypot(x[0], x[1]), x[2] }) / voxel;
-      sum += d * d;
-      worst = std::max(worst, d);
-    }
-    const double rms = std::sqrt(sum / mesh->GetNumberOfPoints());
+    const auto [rms, worst] = VertexDistances(mesh, n);
     const double area = Field(mesh->GetFieldData(), "SurfaceArea", 0);
     const double volume = Field(mesh->GetFieldData(), "EnclosedVolume", 0);
     std::cout << n << "^3: " << mesh->GetNumberOfCells() << " triangles, vertex distance rms "
@@ -304,11 +312,6 @@ TEST(SurfaceExtract, TetrahedralMeshMatchesTheClosedForm)
   // linear cells, against the same closed forms as the image.
   double trueArea, trueVolume;
   VaseMeasures(&trueArea, &trueVolume);
-  std::vector<fs::Point2> vase;
-  for (int i = 0; i < 4; ++i)
-  {
-    vase.push_back({ Vase[2 * i], Vase[2 * i + 1] });
-  }
   for (int n : { 32, 64 })
   {
     vtkNew<vtkDataSetTriangleFilter> tetrahedra;
@@ -322,17 +325,7 @@ TEST(SurfaceExtract, TetrahedralMeshMatchesTheClosedForm)
     extract->Update();
     vtkPolyData* mesh = extract->GetOutput();
     ASSERT_GT(mesh->GetNumberOfCells(), 1000);
-    const double voxel = 2.0 / (n - 1);
-    double sum = 0.0, worst = 0.0;
-    for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
-    {
-      double x[3];
-      mesh->GetPoint(i, x);
-      const double d = fs::BoundaryDistance(vase, true, { std::hypot(x[0], x[1]), x[2] }) / voxel;
-      sum += d * d;
-      worst = std::max(worst, d);
-    }
-    const double rms = std::sqrt(sum / mesh->GetNumberOfPoints());
+    const auto [rms, worst] = VertexDistances(mesh, n);
     const double area = Field(mesh->GetFieldData(), "SurfaceArea", 0);
     const double volume = Field(mesh->GetFieldData(), "EnclosedVolume", 0);
     std::cout << "tetrahedra " << n << "^3: " << grid->GetNumberOfCells() << " cells, "

@@ -17,20 +17,12 @@ from vtkmodules.util import numpy_support
 from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
-from fibertesting import fiber_mapper, load_plugin
+from fibertesting import fiber_mapper, load_plugin, resident_mib as rss_mib
 
 # load_plugin, not start_test: sys.argv[2] is a frame count, and no list of messages grows
 # while the resident memory is measured.
 frames = int(sys.argv[2]) if len(sys.argv) > 2 else 1000
 load_plugin(globals())
-
-
-def rss_mib():
-    with open('/proc/self/status') as status:
-        for line in status:
-            if line.startswith('VmRSS:'):
-                return int(line.split()[1]) / 1024.0
-    return float('nan')
 
 
 volume = FiberTestVolume(Preset='Revolution', Dimensions=[64, 64, 64])

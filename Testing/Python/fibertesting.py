@@ -18,6 +18,19 @@ VASE = [0, 0.25, -0.7, 0, 0.6, -0.7, 0, 0.8, 0.1, 0, 0.35, 0.7]
 THRESHOLD = 0.5
 
 
+def resident_mib():
+    """Resident memory of this process in MiB (Linux: VmRSS of /proc/self/status); NaN
+    elsewhere."""
+    try:
+        with open('/proc/self/status') as status:
+            for line in status:
+                if line.startswith('VmRSS:'):
+                    return int(line.split()[1]) / 1024.0
+    except OSError:
+        pass
+    return float('nan')
+
+
 def read_png(path):
     reader = vtkPNGReader()
     reader.SetFileName(path)

@@ -67,7 +67,7 @@ target_link_libraries(FiberExtractBenchmark PRIVATE
   VTK::CommonDataModel)
 add_test(NAME Benchmarks.ExtractQuick COMMAND FiberExtractBenchmark --quick --repetitions 1)
 set_tests_properties(Benchmarks.ExtractQuick PROPERTIES
-  PASS_REGULAR_EXPRESSION "\\| volume \\| triangles \\| extract ms \\|.*\\| 64\\^3 \\| [1-9][0-9]* \\|.*FiberExtractBenchmark: done"
+  PASS_REGULAR_EXPRESSION "\\| volume \\| triangles \\| extract ms \\|.*\\| 64\\^3 \\| [1-9][0-9]* \\|.*vertex distance rms.*FiberExtractBenchmark: done"
   TIMEOUT 120
   LABELS "benchmark")
 

@@ -9,7 +9,9 @@
  *  - re-extraction after a one-vertex edit of the polygon (what a drag costs with a mesh);
  *  - ray casting the same scene with the CPU caster (FiberRayCaster, no window) at 1024^2:
  *    the set-up after a data change (packing, distance planes, macrocells), one frame, and
- *    the polygon edit (distance planes, hand-over) plus a frame.
+ *    the polygon edit (distance planes, hand-over) plus a frame;
+ *  - the mesh's accuracy against the closed form at 64^3 to 512^3 (vertex distances to the
+ *    revolved vase, area against Pappus).
  * Medians of N runs (std::chrono::steady_clock), the threads vtkSMPTools uses. A measuring
  * program: it asserts nothing on time.
  *
@@ -17,6 +19,7 @@
  */
 #include "FiberThreads.h"
 #include "FiberCasterScene.h"
+#include "FiberRangeGeometry.h"
 #include "vtkFiberPolygonSet.h"
 #include "vtkFiberSurfaceExtract.h"
 #include "vtkFiberTestVolume.h"
@@ -28,6 +31,7 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -151,6 +155,50 @@ int main(int argc, char* argv[])
     }
     std::printf("| %d^3 | %lld | %.0f | %s | %.0f | %.0f | %.0f | %.0f |\n", n,
       static_cast<long long>(triangles), extractMs, volume, editMs, setupMs, frameMs, castEditMs);
+    std::fflush(stdout);
+  }
+  // The mesh against the closed form (f = (r, z): the vase revolved about z), at sizes the
+  // unit tests do not reach; the area against Pappus' theorem.
+  std::printf(
+    "\n| volume | triangles | vertex distance rms, voxels | max, voxels | area error %% |\n");
+  std::printf("|---|---|---|---|---|\n");
+  std::vector<fibersurfaces::Point2> vase;
+  double trueArea = 0.0;
+  for (int i = 0; i < 4; ++i)
+  {
+    vase.push_back({ Vase[2 * i], Vase[2 * i + 1] });
+    const double r0 = Vase[2 * i], z0 = Vase[2 * i + 1];
+    const double r1 = Vase[(2 * i + 2) % 8], z1 = Vase[(2 * i + 3) % 8];
+    trueArea += 3.14159265358979323846 * (r0 + r1) * std::hypot(r1 - r0, z1 - z0);
+  }
+  for (int n : quick ? std::vector<int>{ 64 } : std::vector<int>{ 64, 128, 256, 512 })
+  {
+    vtkNew<vtkFiberTestVolume> source;
+    source->SetPreset(vtkFiberTestVolume::REVOLUTION);
+    source->SetDimensions(n, n, n);
+    source->SetOutputScalarType(VTK_FLOAT);
+    vtkNew<vtkFiberSurfaceExtract> extract;
+    extract->SetInputConnection(source->GetOutputPort());
+    extract->GetPolygons()->AddPolygon(Vase, 4, true);
+    extract->ComputeVolumesOff();
+    extract->Update();
+    vtkPolyData* mesh = extract->GetOutput();
+    const double voxel = 2.0 / (n - 1);
+    double sum = 0.0, worst = 0.0;
+    for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+    {
+      double x[3];
+      mesh->GetPoint(i, x);
+      const double d =
+        fibersurfaces::BoundaryDistance(vase, true, { std::hypot(x[0], x[1]), x[2] }) / voxel;
+      sum += d * d;
+      worst = std::max(worst, d);
+    }
+    const double area = mesh->GetFieldData()->GetArray("SurfaceArea")->GetComponent(0, 0);
+    std::printf("| %d^3 | %lld | %.4f | %.3f | %+.2f |\n", n,
+      static_cast<long long>(mesh->GetNumberOfCells()),
+      std::sqrt(sum / std::max<vtkIdType>(1, mesh->GetNumberOfPoints())), worst,
+      100.0 * (area / trueArea - 1.0));
     std::fflush(stdout);
   }
   std::printf("\nFiberExtractBenchmark: done\n");

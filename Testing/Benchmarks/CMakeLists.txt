@@ -64,7 +64,8 @@ target_link_libraries(FiberExtractBenchmark PRIVATE
   FiberSurfaces::Filters
   FiberSurfaces::Caster
   VTK::CommonCore
-  VTK::CommonDataModel)
+  VTK::CommonDataModel
+  ${_fibersurfaces_benchmark_harness})
 add_test(NAME Benchmarks.ExtractQuick COMMAND FiberExtractBenchmark --quick --repetitions 1)
 set_tests_properties(Benchmarks.ExtractQuick PROPERTIES
   PASS_REGULAR_EXPRESSION "\\| volume \\| triangles \\| extract ms \\|.*\\| 64\\^3 \\| [1-9][0-9]* \\|.*vertex distance rms.*FiberExtractBenchmark: done"

@@ -15,8 +15,10 @@
  * Medians of N runs (std::chrono::steady_clock), the threads vtkSMPTools uses. A measuring
  * program: it asserts nothing on time.
  *
- * Usage: FiberExtractBenchmark [--quick] [--repetitions N]
+ * Usage: FiberExtractBenchmark [--quick] [--repetitions N] (--help describes them)
  */
+#include "FiberBenchmarkHarness.h"
+#include "FiberCLI.h"
 #include "FiberThreads.h"
 #include "FiberCasterScene.h"
 #include "FiberRangeGeometry.h"
@@ -32,17 +34,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <chrono>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <functional>
 #include <vector>
 
 namespace
 {
-using Clock = std::chrono::steady_clock;
-
+/// The median wall time of `repetitions` calls of `measured`, each after `prepare` (not timed).
 double MedianMilliseconds(
   int repetitions, const std::function<void()>& prepare, const std::function<void()>& measured)
 {
@@ -50,13 +48,11 @@ double MedianMilliseconds(
   for (int r = 0; r < repetitions; ++r)
   {
     prepare();
-    const Clock::time_point start = Clock::now();
+    const fiberbench::Clock::time_point start = fiberbench::Clock::now();
     measured();
-    ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+    ms.push_back(fiberbench::MillisecondsSince(start));
   }
-  std::sort(ms.begin(), ms.end());
-  const std::size_t n = ms.size();
-  return n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
+  return fiberbench::Median(ms);
 }
 
 // The vase of Data/Revolution.fsp, and the same with its top vertex moved (a drag).
@@ -68,21 +64,20 @@ int main(int argc, char* argv[])
 {
   bool quick = false;
   int repetitions = 3;
-  for (int i = 1; i < argc; ++i)
+  CLI::App app("Extraction against ray casting on one scene (the Revolution vase): extraction, "
+               "the enclosed volume, re-extraction after an edit and the CPU caster's set-up, "
+               "frame and edit, then the mesh's accuracy against the closed form. Markdown on "
+               "stdout; nothing is asserted on time.",
+    "FiberExtractBenchmark");
+  fibersurfaces::cli::Configure(app);
+  app.add_flag("--quick", quick, "small sizes (the ctest smoke test)");
+  app.add_option("--repetitions", repetitions, "timed runs per measurement (their median)")
+    ->type_name("N")
+    ->check(fibersurfaces::cli::WholeNumbers(1, 1000));
+  int exitCode = 0;
+  if (!fibersurfaces::cli::ParseOrReport(app, argc, argv, &exitCode))
   {
-    if (!std::strcmp(argv[i], "--quick"))
-    {
-      quick = true;
-    }
-    else if (!std::strcmp(argv[i], "--repetitions") && i + 1 < argc)
-    {
-      repetitions = std::max(1, std::atoi(argv[++i]));
-    }
-    else
-    {
-      std::printf("Usage: %s [--quick] [--repetitions N]\n", argv[0]);
-      return !std::strcmp(argv[i], "--help") ? 0 : 1;
-    }
+    return exitCode;
   }
   fibersurfaces::SetProcessSMPBackend(); // threads unless VTK_SMP_BACKEND_IN_USE says otherwise
   const std::vector<int> sizes =

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "FiberFieldArrays.h"
 
+#include "FiberDefaultPolygon.h" // RangeCornerCounts
+
 #include "vtkArrayDispatch.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -334,7 +336,7 @@ struct JointCountsWorker
     struct Partial
     {
       std::vector<double> Counts;
-      double Corners[4] = { 0.0, 0.0, 0.0, 0.0 };
+      RangeCornerCounts Corners;
     };
     vtkSMPThreadLocal<Partial> partials;
     const int* o = this->Owned;
@@ -357,11 +359,7 @@ struct JointCountsWorker
             {
               continue;
             }
-            const bool atLo1 = x == lo1, atHi1 = x == hi1, atLo2 = y == lo2, atHi2 = y == hi2;
-            p.Corners[0] += atLo1 && atLo2;
-            p.Corners[1] += atHi1 && atLo2;
-            p.Corners[2] += atLo1 && atHi2;
-            p.Corners[3] += atHi1 && atHi2;
+            p.Corners.Add(x, y, this->Range1, this->Range2);
             const int b1 = w1 > 0 ? static_cast<int>((x - lo1) / w1 * bins) : 0;
             const int b2 = w2 > 0 ? static_cast<int>((y - lo2) / w2 * bins) : 0;
             p.Counts[std::min(std::max(b1, 0), bins - 1) +
@@ -379,7 +377,7 @@ struct JointCountsWorker
       }
       for (int c = 0; c < 4; ++c)
       {
-        this->Corners[c] += p.Corners[c];
+        this->Corners[c] += p.Corners.Count[c];
       }
     }
   }

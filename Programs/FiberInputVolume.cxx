@@ -4,7 +4,6 @@
 #include "FiberFieldArrays.h"
 #include "FiberCLI.h"
 #include "FiberDefaultPolygon.h"
-#include "vtkFiberJointHistogram.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkCellData.h"
@@ -579,48 +578,29 @@ std::string FormatPolygon(const std::vector<fibersurfaces::Point2>& vertices)
 
 std::vector<fibersurfaces::Point2> DefaultPolygon(const FieldPair& pair)
 {
-  vtkNew<vtkFiberJointHistogram> histogram;
-  histogram->SetInputData(pair.Image);
-  for (int c = 0; c < 2; ++c)
-  {
-    histogram->SetInputArrayToProcess(
-      c, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, pair.ArrayNames[c].c_str());
-  }
-  histogram->SetNumberOfBins(DefaultPolygonBins, DefaultPolygonBins);
-  histogram->Update();
-  vtkImageData* bins = histogram->GetOutput();
-  vtkDataArray* counts = bins->GetPointData()->GetArray("Count");
-  double ranges[2][2] = { { 0.0, 1.0 }, { 0.0, 1.0 } };
-  std::vector<double> values;
-  if (counts && counts->GetNumberOfTuples() == DefaultPolygonBins * DefaultPolygonBins)
-  {
-    values.resize(DefaultPolygonBins * DefaultPolygonBins);
-    for (vtkIdType i = 0; i < counts->GetNumberOfTuples(); ++i)
-    {
-      values[i] = counts->GetTuple1(i);
-    }
-    for (int c = 0; c < 2; ++c)
-    {
-      vtkDataArray* range = bins->GetFieldData()->GetArray(c == 0 ? "FiberRange1" : "FiberRange2");
-      if (range && range->GetNumberOfTuples() >= 2)
-      {
-        ranges[c][0] = range->GetTuple1(0);
-        ranges[c][1] = range->GetTuple1(1);
-      }
-    }
-  }
-  // Degenerate mass at the ranges' corners (FiberDefaultPolygon.h), as the representation
-  // counts it.
-  fibersurfaces::RangeCornerCounts corners;
+  // The representation's rule and passes (FiberDefaultPolygon.h, FiberFieldArrays.h): the
+  // finite ranges, then one threaded pass for the joint counts and the ranges' corners.
   vtkDataArray* a1 = pair.Image->GetPointData()->GetArray(pair.ArrayNames[0].c_str());
   vtkDataArray* a2 = pair.Image->GetPointData()->GetArray(pair.ArrayNames[1].c_str());
-  for (vtkIdType i = 0; a1 && a2 && i < a1->GetNumberOfTuples(); ++i)
+  fibersurfaces::FiberFieldRanges ranges;
+  std::vector<double> counts(DefaultPolygonBins * DefaultPolygonBins, 0.0);
+  fibersurfaces::RangeCornerCounts corners;
+  if (a1 && a2)
   {
-    corners.Add(a1->GetComponent(i, 0), a2->GetComponent(i, 0), ranges[0], ranges[1]);
+    ranges.Include(a1, a2);
   }
-  const auto box = fibersurfaces::DensestRegionBox(values.empty() ? nullptr : values.data(),
-    values.empty() ? 0 : DefaultPolygonBins, values.empty() ? 0 : DefaultPolygonBins, ranges[0],
-    ranges[1], DefaultPolygonHalfWidthBins, corners.Count);
+  if (ranges.HasValues())
+  {
+    int extent[6];
+    pair.Image->GetExtent(extent);
+    fibersurfaces::AddToJointCounts(a1, a2, extent, extent, ranges.Range[0], ranges.Range[1],
+      DefaultPolygonBins, counts.data(), corners.Count);
+  }
+  const bool known = ranges.HasValues();
+  const double unit[2] = { 0.0, 1.0 };
+  const auto box = fibersurfaces::DensestRegionBox(known ? counts.data() : nullptr,
+    known ? DefaultPolygonBins : 0, known ? DefaultPolygonBins : 0, known ? ranges.Range[0] : unit,
+    known ? ranges.Range[1] : unit, DefaultPolygonHalfWidthBins, corners.Count);
   return std::vector<fibersurfaces::Point2>(box.begin(), box.end());
 }
 

@@ -391,18 +391,17 @@ int vtkFiberSurfaceExtract::RequestDataOnPreferredBackend(
         normals->Update();
         mesh = normals->GetOutput();
       }
+      // The mesh is the output of a contour filter made for this polygon alone: trimmed in
+      // place.
       if (mesh->GetNumberOfCells() > 0)
       {
-        vtkNew<vtkPolyData> trimmed;
-        trimmed->DeepCopy(mesh);
-        DropTrianglesWithoutData(trimmed);
+        DropTrianglesWithoutData(mesh);
         if (!this->Distance->GetPolygons()->GetClosed(p))
         {
-          TrimOpenPolylineWall(trimmed, this->Distance->GetUsedArrayName(0),
+          TrimOpenPolylineWall(mesh, this->Distance->GetUsedArrayName(0),
             this->Distance->GetUsedArrayName(1), map, polylines[p]);
         }
-        RemoveUnusedPoints(trimmed);
-        mesh = trimmed;
+        RemoveUnusedPoints(mesh);
       }
       if (mesh->GetNumberOfCells() > 0)
       {

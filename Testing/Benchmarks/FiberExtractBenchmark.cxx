@@ -21,7 +21,7 @@
 #include "FiberCLI.h"
 #include "FiberThreads.h"
 #include "FiberCasterScene.h"
-#include "FiberRangeGeometry.h"
+#include "FiberClosedForms.h"
 #include "vtkFiberPolygonSet.h"
 #include "vtkFiberSurfaceExtract.h"
 #include "vtkFiberTestVolume.h"
@@ -158,14 +158,12 @@ int main(int argc, char* argv[])
     "\n| volume | triangles | vertex distance rms, voxels | max, voxels | area error %% |\n");
   std::printf("|---|---|---|---|---|\n");
   std::vector<fibersurfaces::Point2> vase;
-  double trueArea = 0.0;
   for (int i = 0; i < 4; ++i)
   {
     vase.push_back({ Vase[2 * i], Vase[2 * i + 1] });
-    const double r0 = Vase[2 * i], z0 = Vase[2 * i + 1];
-    const double r1 = Vase[(2 * i + 2) % 8], z1 = Vase[(2 * i + 3) % 8];
-    trueArea += 3.14159265358979323846 * (r0 + r1) * std::hypot(r1 - r0, z1 - z0);
   }
+  double trueArea, trueVolume;
+  fibertest::RevolvedMeasures(vase, &trueArea, &trueVolume);
   for (int n : quick ? std::vector<int>{ 64 } : std::vector<int>{ 64, 128, 256, 512 })
   {
     vtkNew<vtkFiberTestVolume> source;
@@ -178,21 +176,11 @@ int main(int argc, char* argv[])
     extract->ComputeVolumesOff();
     extract->Update();
     vtkPolyData* mesh = extract->GetOutput();
-    const double voxel = 2.0 / (n - 1);
-    double sum = 0.0, worst = 0.0;
-    for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
-    {
-      double x[3];
-      mesh->GetPoint(i, x);
-      const double d =
-        fibersurfaces::BoundaryDistance(vase, true, { std::hypot(x[0], x[1]), x[2] }) / voxel;
-      sum += d * d;
-      worst = std::max(worst, d);
-    }
+    const auto [rms, worst] =
+      fibertest::RevolutionVertexDistances(mesh->GetPoints(), vase, 2.0 / (n - 1));
     const double area = mesh->GetFieldData()->GetArray("SurfaceArea")->GetComponent(0, 0);
     std::printf("| %d^3 | %lld | %.4f | %.3f | %+.2f |\n", n,
-      static_cast<long long>(mesh->GetNumberOfCells()),
-      std::sqrt(sum / std::max<vtkIdType>(1, mesh->GetNumberOfPoints())), worst,
+      static_cast<long long>(mesh->GetNumberOfCells()), rms, worst,
       100.0 * (area / trueArea - 1.0));
     std::fflush(stdout);
   }

@@ -6,6 +6,7 @@
 #ifndef FiberCasterScene_h
 #define FiberCasterScene_h
 
+#include "FiberClosedForms.h"
 #include "FiberRayCaster.h"
 #include "FiberReferenceTracer.h"
 #include "vtkFiberFieldPair.h"
@@ -288,6 +289,16 @@ struct CasterScene
     this->Prepare();
   }
 };
+
+/// Per pixel, the closed-form hit of a Revolution scene's polygon 0 (FiberClosedForms.h).
+inline std::vector<double> RevolutionReference(const CasterScene& scene)
+{
+  const std::vector<fibersurfaces::Point2> polygon(scene.Polygons->GetCleanVertices(0));
+  return scene.ClosedFormReference(
+    [&](const fibersurfaces::Vec3& o, const fibersurfaces::Vec3& d, double t0, double t1) {
+      return RevolutionHit(polygon, o, d, t0, t1);
+    });
+}
 }
 
 #endif

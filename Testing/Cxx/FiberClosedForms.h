@@ -7,9 +7,12 @@
 #include "FiberRangeGeometry.h"
 #include "FiberReferenceTracer.h"
 
+#include "vtkPoints.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace fibertest
@@ -110,6 +113,42 @@ inline double RevolutionHit(
   return best;
 }
 
+/// Pappus: the area of a closed (r, z) polygon's boundary revolved about z, and the volume
+/// of its inside revolved.
+inline void RevolvedMeasures(const std::vector<Point2>& verts, double* area, double* volume)
+{
+  *area = 0.0;
+  double moment = 0.0; // integral of r over the polygon
+  const std::size_t n = verts.size();
+  for (std::size_t s = 0; s < n; ++s)
+  {
+    const double r0 = verts[s][0], z0 = verts[s][1];
+    const double r1 = verts[(s + 1) % n][0], z1 = verts[(s + 1) % n][1];
+    *area += 3.14159265358979323846 * (r0 + r1) * std::hypot(r1 - r0, z1 - z0);
+    moment += (r0 * z1 - r1 * z0) * (r0 + r1) / 6.0;
+  }
+  *volume = 2.0 * 3.14159265358979323846 * std::abs(moment);
+}
+
+/// rms and largest distance, in voxels, of points (x, y, z) to the surface of revolution of a
+/// closed (r, z) polygon's boundary, measured in (r, z) = (hypot(x, y), z): a mesh of the
+/// Revolution test volume against its closed form.
+inline std::pair<double, double> RevolutionVertexDistances(
+  vtkPoints* points, const std::vector<Point2>& verts, double voxel)
+{
+  double sum = 0.0, worst = 0.0;
+  const vtkIdType n = points ? points->GetNumberOfPoints() : 0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double x[3];
+    points->GetPoint(i, x);
+    const double d =
+      fibersurfaces::BoundaryDistance(verts, true, { std::hypot(x[0], x[1]), x[2] }) / voxel;
+    sum += d * d;
+    worst = std::max(worst, d);
+  }
+  return { std::sqrt(sum / std::max<vtkIdType>(1, n)), worst };
+}
 }
 
 #endif

@@ -28,6 +28,7 @@ using fibertest::CasterScene;
 using fibertest::CompareDepths;
 using fibertest::DepthErrors;
 using fibertest::Report;
+using fibertest::RevolutionReference;
 using Caster = fs::FiberRayCaster;
 using Linear = fs::FiberInterpolation;
 
@@ -40,14 +41,6 @@ std::vector<double> PrismReference(const CasterScene& scene, int p = 0)
   const bool closed = scene.Polygons->GetClosed(p);
   return scene.ClosedFormReference([&](const fs::Vec3& o, const fs::Vec3& d, double t0, double t1) {
     return fibertest::PrismHit(polygon, closed, o, d, t0, t1).T;
-  });
-}
-
-std::vector<double> RevolutionReference(const CasterScene& scene)
-{
-  const std::vector<fs::Point2> polygon(scene.Polygons->GetCleanVertices(0));
-  return scene.ClosedFormReference([&](const fs::Vec3& o, const fs::Vec3& d, double t0, double t1) {
-    return fibertest::RevolutionHit(polygon, o, d, t0, t1);
   });
 }
 

@@ -51,42 +51,27 @@ vtkSmartPointer<vtkImageData> Revolution(int n)
   return source->GetOutput();
 }
 
-/// Pappus: the surface of revolution of the polygon's boundary about z and the volume of
-/// revolution of its inside.
-void VaseMeasures(double* area, double* volume)
-{
-  *area = 0.0;
-  double moment = 0.0; // integral of r over the polygon
-  for (int i = 0; i < 4; ++i)
-  {
-    const double r0 = Vase[2 * i], z0 = Vase[2 * i + 1];
-    const double r1 = Vase[(2 * i + 2) % 8], z1 = Vase[(2 * i + 3) % 8];
-    *area += M_PI * (r0 + r1) * std::hypot(r1 - r0, z1 - z0);
-    moment += (r0 * z1 - r1 * z0) * (r0 + r1) / 6.0;
-  }
-  *volume = 2.0 * M_PI * std::abs(moment);
-}
-
-/// rms and largest distance, in voxels of 2 / (n - 1), of the mesh's vertices to the vase's
-/// boundary, measured in (r, z) (f is the identity there).
-std::pair<double, double> VertexDistances(vtkPolyData* mesh, int n)
+std::vector<fs::Point2> VaseVertices()
 {
   std::vector<fs::Point2> vase;
   for (int i = 0; i < 4; ++i)
   {
     vase.push_back({ Vase[2 * i], Vase[2 * i + 1] });
   }
-  const double voxel = 2.0 / (n - 1);
-  double sum = 0.0, worst = 0.0;
-  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
-  {
-    double x[3];
-    mesh->GetPoint(i, x);
-    const double d = fs::BoundaryDistance(vase, true, { std::hypot(x[0], x[1]), x[2] }) / voxel;
-    sum += d * d;
-    worst = std::max(worst, d);
-  }
-  return { std::sqrt(sum / std::max<vtkIdType>(1, mesh->GetNumberOfPoints())), worst };
+  return vase;
+}
+
+/// Pappus' area and volume of the vase revolved about z.
+void VaseMeasures(double* area, double* volume)
+{
+  fibertest::RevolvedMeasures(VaseVertices(), area, volume);
+}
+
+/// rms and largest distance, in voxels of 2 / (n - 1), of the mesh's vertices to the vase's
+/// surface.
+std::pair<double, double> VertexDistances(vtkPolyData* mesh, int n)
+{
+  return fibertest::RevolutionVertexDistances(mesh->GetPoints(), VaseVertices(), 2.0 / (n - 1));
 }
 
 double Field(vtkFieldData* data, const char* name, int p)
@@ -381,11 +366,7 @@ TEST(SurfaceExtract, MeshDepthMatchesTheRayCast)
         }
       }
     }
-    const std::vector<fs::Point2> polygon(scene.Polygons->GetCleanVertices(0));
-    const std::vector<double> closedForm =
-      scene.ClosedFormReference([&](const fs::Vec3& o, const fs::Vec3& d, double t0, double t1) {
-        return fibertest::RevolutionHit(polygon, o, d, t0, t1);
-      });
+    const std::vector<double> closedForm = fibertest::RevolutionReference(scene);
     const std::vector<double> rayCast = scene.Distances(scene.Render());
     const std::string size = std::to_string(n) + "^3";
     const fibertest::DepthErrors meshVsCast =

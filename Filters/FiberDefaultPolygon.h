@@ -38,6 +38,11 @@ FIBERSURFACESFILTERS_EXPORT std::array<Point2, 4> DensestRegionBox(const double*
   int bins2, const double range1[2], const double range2[2], int halfWidthBins,
   const double* cornerCounts = nullptr);
 
+/// The default polygon's histogram (bins per field) and its box's half width in bins, as the
+/// representation and the main program use them (they draw the same box).
+constexpr int DefaultPolygonBins = 32;
+constexpr int DefaultPolygonHalfWidthBins = 3;
+
 /// A value pair at a corner of the ranges held by more than this share of the points is
 /// degenerate mass (a mask, an empty region, a fill value).
 constexpr double DegenerateCornerShare = 0.005;

@@ -33,11 +33,6 @@ namespace fiberinput
 {
 namespace
 {
-/// Bins per axis of the histogram the default polygon is placed on, and the box's half width
-/// in bins: the Fiber Surface representation's values (vtkFiberSurfaceRepresentation.cxx).
-constexpr int DefaultPolygonBins = 32;
-constexpr int DefaultPolygonHalfWidthBins = 3;
-
 /// The representation's default polygon colours (vtkFiberSurfaceRepresentation.cxx), the
 /// first being the colour of its default box.
 const double DefaultColors[4][4] = { { 0.25, 0.55, 0.90, 1.0 }, { 0.90, 0.45, 0.20, 1.0 },
@@ -583,7 +578,8 @@ std::vector<fibersurfaces::Point2> DefaultPolygon(const FieldPair& pair)
   vtkDataArray* a1 = pair.Image->GetPointData()->GetArray(pair.ArrayNames[0].c_str());
   vtkDataArray* a2 = pair.Image->GetPointData()->GetArray(pair.ArrayNames[1].c_str());
   fibersurfaces::FiberFieldRanges ranges;
-  std::vector<double> counts(DefaultPolygonBins * DefaultPolygonBins, 0.0);
+  std::vector<double> counts(
+    fibersurfaces::DefaultPolygonBins * fibersurfaces::DefaultPolygonBins, 0.0);
   fibersurfaces::RangeCornerCounts corners;
   if (a1 && a2)
   {
@@ -594,13 +590,14 @@ std::vector<fibersurfaces::Point2> DefaultPolygon(const FieldPair& pair)
     int extent[6];
     pair.Image->GetExtent(extent);
     fibersurfaces::AddToJointCounts(a1, a2, extent, extent, ranges.Range[0], ranges.Range[1],
-      DefaultPolygonBins, counts.data(), corners.Count);
+      fibersurfaces::DefaultPolygonBins, counts.data(), corners.Count);
   }
   const bool known = ranges.HasValues();
   const double unit[2] = { 0.0, 1.0 };
   const auto box = fibersurfaces::DensestRegionBox(known ? counts.data() : nullptr,
-    known ? DefaultPolygonBins : 0, known ? DefaultPolygonBins : 0, known ? ranges.Range[0] : unit,
-    known ? ranges.Range[1] : unit, DefaultPolygonHalfWidthBins, corners.Count);
+    known ? fibersurfaces::DefaultPolygonBins : 0, known ? fibersurfaces::DefaultPolygonBins : 0,
+    known ? ranges.Range[0] : unit, known ? ranges.Range[1] : unit,
+    fibersurfaces::DefaultPolygonHalfWidthBins, corners.Count);
   return std::vector<fibersurfaces::Point2>(box.begin(), box.end());
 }
 

@@ -37,9 +37,6 @@
 
 namespace
 {
-/// Bins per axis of the histogram the default polygon is placed on.
-constexpr int DefaultPolygonBins = 32;
-
 /// The controller the data is split over, or null when there is one process.
 vtkMultiProcessController* ParallelController()
 {
@@ -479,7 +476,8 @@ void vtkFiberSurfaceRepresentation::PlaceDefaultPolygon(
   // share their border planes, and a plane counted twice can tip the densest bin of a nearly
   // flat histogram. Collective (the SUM below) on every rank, data or not.
   const fibersurfaces::FiberFieldRanges& ranges = this->Analysis.Ranges;
-  std::vector<double> counts(DefaultPolygonBins * DefaultPolygonBins, 0.0);
+  std::vector<double> counts(
+    fibersurfaces::DefaultPolygonBins * fibersurfaces::DefaultPolygonBins, 0.0);
   fibersurfaces::RangeCornerCounts corners; // degenerate mass (FiberDefaultPolygon.h)
   for (std::size_t b = 0; b < images.size() && ranges.HasValues(); ++b)
   {
@@ -498,7 +496,7 @@ void vtkFiberSurfaceRepresentation::PlaceDefaultPolygon(
         : extent[2 * a + 1];
     }
     fibersurfaces::AddToJointCounts(a1, a2, extent, owned, ranges.Range[0], ranges.Range[1],
-      DefaultPolygonBins, counts.data(), corners.Count);
+      fibersurfaces::DefaultPolygonBins, counts.data(), corners.Count);
     this->UpdateProgress(0.5 + 0.5 * (b + 1.0) / images.size());
   }
   if (vtkMultiProcessController* controller = ParallelController())
@@ -517,8 +515,9 @@ void vtkFiberSurfaceRepresentation::PlaceDefaultPolygon(
   {
     return;
   }
-  const auto box = fibersurfaces::DensestRegionBox(counts.data(), DefaultPolygonBins,
-    DefaultPolygonBins, ranges.Range[0], ranges.Range[1], 3, corners.Count);
+  const auto box = fibersurfaces::DensestRegionBox(counts.data(), fibersurfaces::DefaultPolygonBins,
+    fibersurfaces::DefaultPolygonBins, ranges.Range[0], ranges.Range[1],
+    fibersurfaces::DefaultPolygonHalfWidthBins, corners.Count);
   for (const auto& v : box)
   {
     this->Analysis.DefaultTriplets.insert(

@@ -211,7 +211,8 @@ int vtkFiberRangeDistance::RequestDataOnPreferredBackend(
     usable.push_back(entry);
   }
   const bool composite = vtkCompositeDataSet::SafeDownCast(input) != nullptr;
-  if (usable.empty() && !ParallelController())
+  vtkMultiProcessController* controller = this->ReduceOverRanks ? ParallelController() : nullptr;
+  if (usable.empty() && !controller)
   {
     vtkErrorMacro(<< "Fiber Range Distance: "
                   << (composite ? "no block has both arrays: " +
@@ -233,7 +234,7 @@ int vtkFiberRangeDistance::RequestDataOnPreferredBackend(
   {
     ranges.Include(block.Fields[0], block.Fields[1]);
   }
-  if (vtkMultiProcessController* controller = ParallelController())
+  if (controller)
   {
     double local[4], global[4];
     ranges.GetMaximumReducible(local);
@@ -330,4 +331,5 @@ void vtkFiberRangeDistance::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Polygons: " << this->Polygons->GetNumberOfPolygons() << "\n";
+  os << indent << "ReduceOverRanks: " << this->ReduceOverRanks << "\n";
 }

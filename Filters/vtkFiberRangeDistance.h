@@ -57,6 +57,15 @@ public:
   void AddPolygonClosed(int closed);
   ///@}
 
+  ///@{
+  /// Reduce the normalising ranges over the MPI ranks (default on, a collective on every
+  /// rank). Off: this rank's own ranges, and no collective, for a caller that runs the filter
+  /// on one rank alone (the representation's rendered data, gathered rank by rank).
+  vtkSetMacro(ReduceOverRanks, bool);
+  vtkGetMacro(ReduceOverRanks, bool);
+  vtkBooleanMacro(ReduceOverRanks, bool);
+  ///@}
+
   /// The name of polygon p's output array.
   static std::string ArrayName(int polygon);
 
@@ -83,6 +92,7 @@ private:
 
   vtkSmartPointer<vtkFiberPolygonSet> Polygons;
   bool UsePropertyValues = false; // FiberPolygons / FiberPolygonClosed were set
+  bool ReduceOverRanks = true;
   std::vector<double> Triplets;
   std::vector<int> Closed;
   std::string WarnedPolygons; // the invalid-polygon message last given

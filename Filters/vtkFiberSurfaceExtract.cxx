@@ -238,6 +238,16 @@ vtkFiberPolygonSet* vtkFiberSurfaceExtract::GetPolygons()
   return this->Distance->GetPolygons();
 }
 
+void vtkFiberSurfaceExtract::SetReduceOverRanks(bool reduce)
+{
+  this->Distance->SetReduceOverRanks(reduce);
+}
+
+bool vtkFiberSurfaceExtract::GetReduceOverRanks()
+{
+  return this->Distance->GetReduceOverRanks();
+}
+
 void vtkFiberSurfaceExtract::ClearPolygonValues()
 {
   this->Distance->ClearPolygonValues();
@@ -474,7 +484,9 @@ int vtkFiberSurfaceExtract::RequestDataOnPreferredBackend(
     regions->ShallowCopy(appendRegions->GetOutput());
   }
   // Sums over the ranks (on every rank, data or not).
-  if (vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController())
+  vtkMultiProcessController* controller =
+    this->GetReduceOverRanks() ? vtkMultiProcessController::GetGlobalController() : nullptr;
+  if (controller)
   {
     if (controller->GetNumberOfProcesses() > 1 && count > 0)
     {
@@ -506,5 +518,6 @@ void vtkFiberSurfaceExtract::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "ComputeVolumes: " << this->ComputeVolumes << "\n";
   os << indent << "ExtractRegions: " << this->ExtractRegions << "\n";
+  os << indent << "ReduceOverRanks: " << this->GetReduceOverRanks() << "\n";
   os << indent << "Polygons: " << this->Distance->GetPolygons()->GetNumberOfPolygons() << "\n";
 }

@@ -69,6 +69,13 @@ public:
   vtkBooleanMacro(ExtractRegions, bool);
   ///@}
 
+  ///@{
+  /// Reduce over the MPI ranks (default on): the distances' normalising ranges and the
+  /// measures, collectives on every rank. Off: this rank's data alone, with no collective.
+  void SetReduceOverRanks(bool reduce);
+  bool GetReduceOverRanks();
+  ///@}
+
   /// Output port 1: the regions (see ExtractRegions).
   vtkUnstructuredGrid* GetRegions();
 

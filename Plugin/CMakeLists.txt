@@ -28,7 +28,9 @@ if (FIBERSURFACES_WITH_PANEL)
     Panel/pqFiberPolygonChart.cxx
     Panel/pqFiberPolygonChart.h
     Panel/pqFiberPolygonEditorWidget.cxx
-    Panel/pqFiberPolygonEditorWidget.h)
+    Panel/pqFiberPolygonEditorWidget.h
+    Panel/pqFiberSurfaceColorRange.cxx
+    Panel/pqFiberSurfaceColorRange.h)
 endif ()
 
 paraview_add_plugin(FiberSurfaces

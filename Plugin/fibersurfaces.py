@@ -338,3 +338,47 @@ def extract(display, compute_volumes=True):
     return make(Input=display.Input, FiberArray1=['POINTS', names[0]],
                 FiberArray2=['POINTS', names[1]], FiberPolygons=flat, FiberPolygonClosed=closed,
                 ComputeVolumes=int(compute_volumes))
+
+
+def surface_color_range(display):
+    """The range (min, max) of the display's Color By array over the fiber surfaces it draws
+    (every drawn polygon, closed or open, with a non-zero alpha), summed over the MPI ranks:
+    the values at the vertices of the meshes Extract Fiber Surface makes of them. None when
+    the display is not coloured by a point array or draws no surface. ParaView's own Color By
+    (and Rescale to Data Range) uses the whole input's range; rescale_color_to_surfaces uses
+    this one."""
+    from paraview import servermanager
+    name = display.ColorArrayName[1] if display.ColorArrayName else ''
+    if not name or display.ColorArrayName[0] != 'POINTS':
+        return None
+    # A fresh gather: the display's cached represented-data information only follows data
+    # updates, not polygon edits.
+    info = servermanager.vtkPVRepresentedDataInformation()
+    display.SMProxy.GatherInformation(info)
+    array = info.GetArrayInformation(name, 0) if info.GetNumberOfPoints() > 0 else None
+    if array is None:
+        return None
+    low, high = array.GetComponentRange(0)
+    return (low, high) if low <= high else None
+
+
+def rescale_color_to_surfaces(display):
+    """Sets the display's colour map to surface_color_range(display) (what the GUI's Fiber
+    Polygons panel does on its own while the map rescales automatically). Returns the range,
+    or None (the map is left as it is) when there is none."""
+    span = surface_color_range(display)
+    if span is not None:
+        low, high = span
+        if high <= low:
+            high = low + max(abs(low), 1.0) * 1e-6  # one value: a colour map needs a span
+        display.LookupTable.RescaleTransferFunction(low, high)
+    return span
+
+
+def color_by(display, array):
+    """Colours the display by the point array `array` over the range of its values on the
+    drawn fiber surfaces (rescale_color_to_surfaces); ParaView's ColorBy would give the whole
+    volume's range. Returns that range (None: ParaView's range was kept)."""
+    from paraview import simple
+    simple.ColorBy(display, ('POINTS', array))
+    return rescale_color_to_surfaces(display)

@@ -2,6 +2,7 @@
 #include "pqFiberPolygonChart.h"
 
 #include "pqFiberJointHistogramFetcher.h"
+#include "pqFiberSurfaceColorRange.h"
 
 #include "pqApplicationCore.h"
 #include "pqDataRepresentation.h"
@@ -152,6 +153,10 @@ public:
   vtkSMProperty* Colors = nullptr;
   vtkSMProperty* ClosedFlags = nullptr;
 
+  /// Color By over the drawn surfaces, and the line that says which range the map has.
+  pqFiberSurfaceColorRange ColorRange;
+  QPointer<QLabel> ColorRangeLabel;
+
   /// True between an editor drag's start and end: the views render interactive frames.
   bool Dragging = false;
 
@@ -230,6 +235,16 @@ pqFiberPolygonChart::pqFiberPolygonChart(QWidget* host, QObject* parentObject)
   internals.StatusLabel->setObjectName("Status");
   internals.StatusLabel->setWordWrap(true);
   layout->addWidget(internals.StatusLabel);
+  internals.ColorRangeLabel = new QLabel(host);
+  internals.ColorRangeLabel->setObjectName("ColorRange");
+  internals.ColorRangeLabel->setWordWrap(true);
+  internals.ColorRangeLabel->setVisible(false);
+  layout->addWidget(internals.ColorRangeLabel);
+  QObject::connect(&internals.ColorRange, &pqFiberSurfaceColorRange::descriptionChanged, this,
+    [this](const QString& text) {
+      this->Internals->ColorRangeLabel->setText(text);
+      this->Internals->ColorRangeLabel->setVisible(!text.isEmpty());
+    });
   QObject::connect(internals.Add, &QToolButton::clicked, this, &pqFiberPolygonChart::addPolygon);
   QObject::connect(
     internals.Remove, &QToolButton::clicked, this, &pqFiberPolygonChart::removePolygon);
@@ -385,6 +400,7 @@ void pqFiberPolygonChart::setRepresentation(vtkSMProxy* smproxy)
       }
     }
   }
+  internals.ColorRange.setRepresentation(smproxy);
   this->updateChartFromProperties();
   this->scheduleHistogramUpdate();
 }
@@ -571,12 +587,14 @@ void pqFiberPolygonChart::pushPropertiesFromChart()
 void pqFiberPolygonChart::onDragStarted()
 {
   this->Internals->Dragging = true;
+  this->Internals->ColorRange.setSuspended(true);
 }
 
 void pqFiberPolygonChart::onDragEnded()
 {
   auto& internals = *this->Internals;
   internals.Dragging = false;
+  internals.ColorRange.setSuspended(false);
   if (internals.Display)
   {
     internals.Display->renderViewEventually(); // the full-resolution frame

@@ -12,6 +12,7 @@
 #include "vtkDataObjectTree.h"
 #include "vtkFiberPolygonSet.h"
 #include "vtkFiberSurfaceBlockMapper.h"
+#include "vtkFiberSurfaceExtract.h"
 #include "vtkFiberSurfaceLODVolume.h"
 #include "vtkFiberSurfaceVolumeMapper.h"
 #include "vtkImageData.h"
@@ -25,6 +26,7 @@
 #include "vtkPVLODVolume.h"
 #include "vtkPVRenderView.h"
 #include "vtkPointData.h"
+#include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkRenderer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
@@ -607,12 +609,11 @@ void vtkFiberSurfaceRepresentation::SetOpacity(double opacity)
   this->Opacity = std::min(1.0, std::max(0.0, std::isfinite(opacity) ? opacity : 1.0));
 }
 
-void vtkFiberSurfaceRepresentation::UpdateColorBy(vtkFiberSurfaceVolumeMapper* mapper)
+std::string vtkFiberSurfaceRepresentation::ColorByArray(int& association)
 {
-  // ParaView's Color By: ColorArrayName is input array 0 of this representation, the
-  // display's lookup table reaches the volume property as its colour function (SetColor).
+  // ParaView's Color By: ColorArrayName is input array 0 of this representation.
   std::string name;
-  int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
   vtkInformation* info = this->GetInputArrayInformation(0);
   if (info && info->Has(vtkDataObject::FIELD_NAME()) && info->Get(vtkDataObject::FIELD_NAME()))
   {
@@ -622,6 +623,14 @@ void vtkFiberSurfaceRepresentation::UpdateColorBy(vtkFiberSurfaceVolumeMapper* m
       association = info->Get(vtkDataObject::FIELD_ASSOCIATION());
     }
   }
+  return name;
+}
+
+void vtkFiberSurfaceRepresentation::UpdateColorBy(vtkFiberSurfaceVolumeMapper* mapper)
+{
+  // The display's lookup table reaches the volume property as its colour function (SetColor).
+  int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  std::string name = this->ColorByArray(association);
   if (!name.empty() && association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
   {
     if (this->ColorByWarned != name)
@@ -646,6 +655,64 @@ void vtkFiberSurfaceRepresentation::UpdateColorBy(vtkFiberSurfaceVolumeMapper* m
   {
     mapper->SetColorLookupTable(table);
   }
+}
+
+vtkDataObject* vtkFiberSurfaceRepresentation::GetRenderedDataObject(int port)
+{
+  int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  const std::string color = this->ColorByArray(association);
+  std::string polygonError;
+  if (color.empty() || association != vtkDataObject::FIELD_ASSOCIATION_POINTS ||
+    !this->Analysis.Usable || !this->Cache || !this->UpdatePolygons(polygonError))
+  {
+    return this->Superclass::GetRenderedDataObject(port);
+  }
+  if (this->SurfaceSamples && this->SamplesGeneration == this->Analysis.Generation &&
+    this->SamplesPolygonsTime == this->Polygons->GetMTime() && this->SamplesColorArray == color)
+  {
+    return this->SurfaceSamples;
+  }
+  // The drawn polygons: those that a zero alpha does not hide.
+  vtkNew<vtkFiberPolygonSet> drawn;
+  for (int p = 0; p < this->Polygons->GetNumberOfPolygons(); ++p)
+  {
+    double rgba[4];
+    this->Polygons->GetColor(p, rgba);
+    const auto& vertices = this->Polygons->GetVertices(p);
+    if (rgba[3] > 0.0 && this->Polygons->IsValid(p) && !vertices.empty())
+    {
+      drawn->AddPolygon(&vertices.front()[0], static_cast<int>(vertices.size()),
+        this->Polygons->GetClosed(p), rgba);
+    }
+  }
+  vtkNew<vtkPolyData> samples;
+  if (drawn->GetNumberOfPolygons() > 0)
+  {
+    // This rank's data alone: ParaView gathers the rendered data rank by rank and reduces
+    // the information itself, so no collective may run here.
+    vtkNew<vtkFiberSurfaceExtract> extract;
+    extract->SetInputDataObject(this->Cache);
+    for (int c = 0; c < 2; ++c)
+    {
+      extract->SetInputArrayToProcess(
+        c, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, this->Analysis.Arrays[c].c_str());
+    }
+    extract->SetPolygons(drawn);
+    extract->ComputeVolumesOff();
+    extract->SetReduceOverRanks(false);
+    extract->Update();
+    vtkPolyData* mesh = extract->GetOutput();
+    if (vtkDataArray* values = mesh->GetPointData()->GetArray(color.c_str()))
+    {
+      samples->SetPoints(mesh->GetPoints());
+      samples->GetPointData()->AddArray(values);
+    }
+  }
+  this->SurfaceSamples = samples;
+  this->SamplesGeneration = this->Analysis.Generation;
+  this->SamplesPolygonsTime = this->Polygons->GetMTime();
+  this->SamplesColorArray = color;
+  return this->SurfaceSamples;
 }
 
 double* vtkFiberSurfaceRepresentation::GetFiberRanges()

@@ -57,7 +57,8 @@
 #include "FiberFieldArrays.h"                  // for FiberFieldRanges
 #include "FiberSurfacesRepresentationModule.h" // for export macro
 #include "vtkImageVolumeRepresentation.h"
-#include "vtkNew.h" // for vtkNew
+#include "vtkNew.h"          // for vtkNew
+#include "vtkSmartPointer.h" // for vtkSmartPointer
 
 #include <string> // for std::string
 #include <vector> // for std::vector
@@ -66,6 +67,7 @@ class vtkFiberPolygonSet;
 class vtkFiberSurfaceBlockMapper;
 class vtkFiberSurfaceVolumeMapper;
 class vtkImageData;
+class vtkPolyData;
 
 class FIBERSURFACESREPRESENTATION_EXPORT vtkFiberSurfaceRepresentation
   : public vtkImageVolumeRepresentation
@@ -165,6 +167,15 @@ public:
   double* GetFiberDefaultPolygon() VTK_SIZEHINT(12);
   ///@}
 
+  /// What ParaView's represented data information (the display's data, gathered over the
+  /// ranks) reads. While the display is coloured by a point array: this rank's fiber surfaces
+  /// as Extract Fiber Surface meshes them (the drawn polygons with a non-zero alpha), as a
+  /// vtkPolyData of the mesh's vertices carrying only the colour array, so that the colour
+  /// range over what is drawn can be read (fibersurfaces.surface_color_range, the panel's
+  /// automatic Color By range). It is made when asked for, once per data, polygon or colour
+  /// array change. Otherwise, the input, as for any representation.
+  vtkDataObject* GetRenderedDataObject(int port) override;
+
 protected:
   vtkFiberSurfaceRepresentation();
   ~vtkFiberSurfaceRepresentation() override;
@@ -198,6 +209,9 @@ private:
   /// Rebuilds the polygon set from the staged lists when they (or, for the default polygon,
   /// the data) changed. False (with `error` set) when the staged list is malformed.
   bool UpdatePolygons(std::string& error);
+  /// ParaView's Color By array (ColorArrayName, input array 0) and its association; empty
+  /// when the display is not coloured by an array.
+  std::string ColorByArray(int& association);
   /// Pushes ParaView's Color By (ColorArrayName, the lookup table) to the mapper.
   void UpdateColorBy(vtkFiberSurfaceVolumeMapper* mapper);
   /// Warns about each polygon whose boundary misses the fields' global ranges (it draws nothing).
@@ -247,6 +261,13 @@ private:
   double BuiltOpacity = 1.0;
   double Opacity = 1.0;
   std::string ColorByWarned; // the cell array Color By last warned about
+
+  // The rendered data while coloured by an array (GetRenderedDataObject) and what it was
+  // made from.
+  vtkSmartPointer<vtkPolyData> SurfaceSamples;
+  unsigned long SamplesGeneration = 0;
+  vtkMTimeType SamplesPolygonsTime = 0;
+  std::string SamplesColorArray;
   std::string BuiltError;
 
   std::string LastError;

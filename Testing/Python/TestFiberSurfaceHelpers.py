@@ -147,6 +147,49 @@ check(raises(lambda: fibersurfaces.pair_sources(volume, small), 'a pair needs th
       'grids of different sizes are refused')
 Hide(paired, view)
 
+# Color By over the drawn surfaces (issue 23): the Revolution's f1 is the distance from the
+# axis, so on the fiber surfaces of a box with 0.3 <= f1 <= 0.6 (and |f2| <= 0.5) f1 spans
+# exactly 0.3 to 0.6, where ParaView's ColorBy takes the whole volume's range.
+display.FiberPolygons = [0, 0.3, -0.5, 0, 0.6, -0.5, 0, 0.6, 0.5, 0, 0.3, 0.5]
+display.FiberPolygonColors = [0.25, 0.55, 0.9, 1.0]
+display.FiberPolygonClosed = [1]
+Render(view)
+check(fibersurfaces.surface_color_range(display) is None, 'no Color By: no surface colour range')
+ColorBy(display, ('POINTS', 'f1'))
+lut = GetColorTransferFunction('f1')
+whole = (lut.RGBPoints[0], lut.RGBPoints[-4])
+check(abs(whole[0] - lo1) < 1e-6 and abs(whole[1] - hi1) < 1e-6,
+      "ParaView's ColorBy takes the whole volume's range: %s" % (whole,))
+span = fibersurfaces.color_by(display, 'f1')
+check(span is not None and abs(span[0] - 0.3) < 1e-4 and abs(span[1] - 0.6) < 1e-4 and
+      abs(lut.RGBPoints[0] - span[0]) < 1e-9 and abs(lut.RGBPoints[-4] - span[1]) < 1e-9,
+      'color_by sets the map to the range over the surfaces, 0.3 to 0.6: %s' % (span,))
+# It follows a polygon edit (no data update in between), and a hidden polygon draws nothing.
+display.FiberPolygons = [0, 0.2, -0.5, 0, 0.4, -0.5, 0, 0.4, 0.5, 0, 0.2, 0.5,
+                         1, 0.9, -0.5, 1, 1.1, -0.5, 1, 1.1, 0.5, 1, 0.9, 0.5]
+display.FiberPolygonColors = [0.25, 0.55, 0.9, 1.0, 0.9, 0.4, 0.2, 0.0]
+display.FiberPolygonClosed = [1, 1]
+span = fibersurfaces.rescale_color_to_surfaces(display)
+check(span is not None and abs(span[0] - 0.2) < 1e-4 and abs(span[1] - 0.4) < 1e-4,
+      'the range follows an edit and leaves out a polygon of alpha 0: %s' % (span,))
+display.FiberPolygonColors = [0.25, 0.55, 0.9, 1.0, 0.9, 0.4, 0.2, 1.0]
+span = fibersurfaces.surface_color_range(display)
+check(span is not None and abs(span[0] - 0.2) < 1e-4 and abs(span[1] - 1.1) < 1e-4,
+      'both polygons once both are shown: %s' % (span,))
+# An open polyline at f1 = 0.8 (from f2 = -0.9 to 0.9): its fiber's f1 is 0.8 throughout, but
+# for the mesh's last triangles beyond the end fibers (0.8012 measured; f1 changes by about
+# 0.06 per voxel here, so 0.005 is a twelfth of a voxel).
+display.FiberPolygons = [0, 0.8, -0.9, 0, 0.8, 0.9]
+display.FiberPolygonColors = [0.25, 0.55, 0.9, 1.0]
+display.FiberPolygonClosed = [0]
+span = fibersurfaces.surface_color_range(display)
+check(span is not None and abs(span[0] - 0.8) < 5e-3 and abs(span[1] - 0.8) < 5e-3,
+      'an open polyline: the values on its fiber alone: %s' % (span,))
+ColorBy(display, None)
+check(fibersurfaces.surface_color_range(display) is None, 'Solid Color: none again')
+display.FiberPolygons = []
+Render(view)
+
 for v in GetViews():
     Delete(v)
 print('TestFiberSurfaceHelpers: ok')

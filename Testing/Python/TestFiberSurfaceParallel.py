@@ -87,6 +87,20 @@ if mode == 'compare':
           % (ranks, total, 48 ** 3))
     if total != 48 ** 3:
         failures.append('histogram count')
+    # Color By over the drawn surfaces gathers every rank's part (issue 23): f2 is z, and the
+    # surfaces of the box 0.3 <= f1 <= 0.6, |f2| <= 0.5 span f2 = -0.5 to 0.5 over the whole
+    # volume, more than rank 0's piece holds.
+    display.FiberPolygons = [0, 0.3, -0.5, 0, 0.6, -0.5, 0, 0.6, 0.5, 0, 0.3, 0.5]
+    Render(view)
+    ColorBy(display, ('POINTS', 'f2'))
+    span = fibersurfaces.rescale_color_to_surfaces(display)
+    piece = fiber_mapper(view).GetDataSetInput().GetBounds()
+    print('TestFiberSurfaceParallel: surface colour range over %d ranks %s; rank 0 holds '
+          'z from %g to %g' % (ranks, span, piece[4], piece[5]))
+    if span is None or abs(span[0] + 0.5) > 1e-4 or abs(span[1] - 0.5) > 1e-4:
+        failures.append('surface colour range')
+    ColorBy(display, None)
+    display.FiberPolygons = VASE
     if baseline:
         chart = fibersurfaces.save_histogram(display, os.path.join(outdir, 'ranks-histogram.png'))
         error = image_error(chart, os.path.join(os.path.dirname(baseline), 'FiberSaveHistogram.png'))

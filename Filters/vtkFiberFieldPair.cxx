@@ -5,6 +5,7 @@
 #include "FiberRangeGeometry.h"
 
 #include "vtkArrayDispatch.h"
+#include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkDataArrayRange.h"
 #include "vtkFloatArray.h"
@@ -163,6 +164,8 @@ bool vtkFiberFieldPair::Update()
   {
     return true;
   }
+  // A pass over both arrays follows (seconds on large volumes): observers can say so.
+  this->InvokeEvent(vtkCommand::StartEvent);
 
   double* used[2] = { this->UsedRange1, this->UsedRange2 };
   const double* custom[2] = { this->Range1, this->Range2 };
@@ -231,6 +234,7 @@ bool vtkFiberFieldPair::Update()
   }
   this->Output = output;
   this->PackTime = inputTime;
+  this->InvokeEvent(vtkCommand::EndEvent);
   return true;
 }
 

@@ -64,7 +64,8 @@ public:
   vtkGetMacro(NonFiniteValue, float);
   ///@}
 
-  /// Packs the arrays if anything changed. Returns false (with an error) on bad input.
+  /// Packs the arrays if anything changed (between a StartEvent and an EndEvent, so that a
+  /// caller can report the pass). Returns false (with an error) on bad input.
   bool Update();
 
   /// The packed array, "FiberFieldPair", 2 components; null until a successful Update().

@@ -2,6 +2,7 @@
 #include "vtkFiberSurfaceBlockMapper.h"
 
 #include "vtkCamera.h"
+#include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkDataObjectTree.h"
 #include "vtkDataObjectTreeIterator.h"
@@ -178,6 +179,15 @@ vtkFiberSurfaceVolumeMapper* vtkFiberSurfaceBlockMapper::GetBlockMapper(int bloc
                                                                : nullptr;
 }
 
+void vtkFiberSurfaceBlockMapper::OnBlockProgress(vtkObject* caller, unsigned long, void*)
+{
+  if (auto* block = vtkAlgorithm::SafeDownCast(caller))
+  {
+    this->SetProgressText(block->GetProgressText());
+    this->UpdateProgress(block->GetProgress());
+  }
+}
+
 void vtkFiberSurfaceBlockMapper::UpdateBlockMappers()
 {
   std::vector<vtkImageData*> blocks;
@@ -236,6 +246,8 @@ void vtkFiberSurfaceBlockMapper::UpdateBlockMappers()
   while (this->Mappers.size() < blocks.size())
   {
     this->Mappers.push_back(vtkSmartPointer<vtkFiberSurfaceVolumeMapper>::New());
+    this->Mappers.back()->AddObserver(
+      vtkCommand::ProgressEvent, this, &vtkFiberSurfaceBlockMapper::OnBlockProgress);
   }
   for (std::size_t b = 0; b < blocks.size(); ++b)
   {

@@ -40,8 +40,7 @@
 class vtkFiberSurfaceVolumeMapper;
 class vtkImageData;
 
-class FIBERSURFACESMAPPER_EXPORT vtkFiberSurfaceBlockMapper
-  : public vtkMultiBlockVolumeMapper
+class FIBERSURFACESMAPPER_EXPORT vtkFiberSurfaceBlockMapper : public vtkMultiBlockVolumeMapper
 {
 public:
   static vtkFiberSurfaceBlockMapper* New();
@@ -80,6 +79,8 @@ private:
 
   /// One mapper per non-empty image block (reused while the blocks stay the same objects).
   void UpdateBlockMappers();
+  /// A block's mapper reported set-up progress: reported as this mapper's.
+  void OnBlockProgress(vtkObject* caller, unsigned long event, void* data);
   /// Copies the prototype's settings into `mapper` (setters that do not modify on no change).
   void CopySettings(vtkFiberSurfaceVolumeMapper* mapper);
 

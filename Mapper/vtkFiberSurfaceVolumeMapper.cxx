@@ -322,6 +322,25 @@ vtkFiberSurfaceVolumeMapper::vtkFiberSurfaceVolumeMapper()
     helper->AddObserver(vtkCommand::ErrorEvent, forward);
     helper->AddObserver(vtkCommand::WarningEvent, forward);
   }
+  this->Internals->Pair->AddObserver(
+    vtkCommand::StartEvent, this, &vtkFiberSurfaceVolumeMapper::OnPackingStarted);
+}
+
+void vtkFiberSurfaceVolumeMapper::OnPackingStarted()
+{
+  this->ReportSetUp(SetUpStage::Packing);
+}
+
+void vtkFiberSurfaceVolumeMapper::ReportSetUp(SetUpStage stage)
+{
+  // Progress observers (the representation, and through it ParaView's progress bar) see
+  // which pass runs; each is one pass over the volume, of similar cost.
+  static const char* const texts[] = { "Fiber Surface: packing the two fields",
+    "Fiber Surface: macrocell ranges (empty-space skipping)",
+    "Fiber Surface: macrocell speed bounds (guaranteed hits)", "Fiber Surface: ready" };
+  const int index = static_cast<int>(stage);
+  this->SetProgressText(texts[index]);
+  this->UpdateProgress(index / 3.0);
 }
 
 vtkFiberSurfaceVolumeMapper::~vtkFiberSurfaceVolumeMapper()
@@ -830,16 +849,16 @@ void vtkFiberSurfaceVolumeMapper::UpdateSharedData()
     // Seconds for large volumes: the mapper is a vtkAlgorithm, so progress observers (a
     // representation, a progress bar) see it.
     const auto start = std::chrono::steady_clock::now();
-    this->UpdateProgress(0.0);
+    this->ReportSetUp(SetUpStage::MacrocellRanges);
     in.Layout = fibersurfaces::MacrocellLayout::Make(in.Dims, this->Settings.MacrocellSize, halo);
     in.MacrocellRanges.assign(4 * in.Layout.NumberOfMacrocells(), 0.0f);
     fibersurfaces::ComputeMacrocellRanges(
       packed->GetPointer(0), in.Layout, in.MacrocellRanges.data());
-    this->UpdateProgress(0.5);
+    this->ReportSetUp(SetUpStage::MacrocellSpeeds);
     in.MacrocellSpeeds.assign(in.Layout.NumberOfMacrocells(), 0.0f);
     fibersurfaces::ComputeMacrocellSpeedBounds(
       packed->GetPointer(0), in.Layout, in.MacrocellSpeeds.data());
-    this->UpdateProgress(1.0);
+    this->ReportSetUp(SetUpStage::Done);
     in.MacrocellPairTime = packed->GetMTime();
     in.MacrocellSizeBuilt = this->Settings.MacrocellSize;
     ++in.MacrocellVersion;

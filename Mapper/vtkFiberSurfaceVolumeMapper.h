@@ -336,6 +336,17 @@ protected:
   /// Builds what both backends draw from when it changed: the macrocells (ranges and speed
   /// bounds) and the signed distance fields (counted by the build counters).
   void UpdateSharedData();
+  /// The passes over the volume after a data change, reported as progress with a text
+  /// (GetProgressText): packing, macrocell ranges, speed bounds, then done.
+  enum class SetUpStage
+  {
+    Packing = 0,
+    MacrocellRanges = 1,
+    MacrocellSpeeds = 2,
+    Done = 3
+  };
+  void ReportSetUp(SetUpStage stage);
+  void OnPackingStarted();
   /// The drawn polygons (both backends), with the warnings about what is not drawn.
   void PreparePolygons();
   /// GPU: uploads the macrocells and the distance fields when they changed.

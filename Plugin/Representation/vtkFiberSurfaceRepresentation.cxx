@@ -5,6 +5,7 @@
 
 #include "FiberDefaultPolygon.h"
 #include "FiberFieldArrays.h"
+#include "vtkCommand.h"
 #include "vtkCommunicator.h"
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
@@ -71,6 +72,21 @@ vtkFiberSurfaceRepresentation::vtkFiberSurfaceRepresentation()
   actor->SetFiberMapper(mapper);
   this->Actor = actor.Get();
   this->Actor->SetMapper(mapper);
+  for (vtkAlgorithm* drawing : { static_cast<vtkAlgorithm*>(mapper.Get()),
+         static_cast<vtkAlgorithm*>(this->BlockMapper.Get()) })
+  {
+    drawing->AddObserver(
+      vtkCommand::ProgressEvent, this, &vtkFiberSurfaceRepresentation::OnMapperProgress);
+  }
+}
+
+void vtkFiberSurfaceRepresentation::OnMapperProgress(vtkObject* caller, unsigned long, void*)
+{
+  if (auto* drawing = vtkAlgorithm::SafeDownCast(caller))
+  {
+    this->SetProgressText(drawing->GetProgressText());
+    this->UpdateProgress(drawing->GetProgress());
+  }
 }
 
 void vtkFiberSurfaceRepresentation::SetVisibility(bool visible)
@@ -290,6 +306,7 @@ int vtkFiberSurfaceRepresentation::RequestDataOnPreferredBackend(
   }
   // Progress at each pass over the data (ranges, then the default polygon's histogram), so
   // that ParaView's progress bar moves on large volumes.
+  this->SetProgressText("Fiber Surface: the two fields' ranges");
   this->UpdateProgress(0.0);
   DataAnalysis analysis;
   analysis.Generation = this->Analysis.Generation + 1;
@@ -411,6 +428,7 @@ int vtkFiberSurfaceRepresentation::RequestDataOnPreferredBackend(
     controller->AllReduce(counts, analysis.Ranges.NonFinite, 2, vtkCommunicator::SUM_OP);
   }
   this->Analysis = analysis;
+  this->SetProgressText("Fiber Surface: joint histogram for the default polygon");
   this->UpdateProgress(0.5);
   // A plain image may be one piece of a split dataset: its owned points end one plane short
   // of the whole extent's border. Composite blocks are counted whole.
@@ -665,7 +683,7 @@ vtkDataObject* vtkFiberSurfaceRepresentation::GetRenderedDataObject(int port)
   if (color.empty() || association != vtkDataObject::FIELD_ASSOCIATION_POINTS ||
     !this->Analysis.Usable || !this->Cache || !this->UpdatePolygons(polygonError))
   {
-    return this->Superclass::GetRenderedDataObject(port);
+    return this->GetRenderedGrid(port);
   }
   if (this->SurfaceSamples && this->SamplesGeneration == this->Analysis.Generation &&
     this->SamplesPolygonsTime == this->Polygons->GetMTime() && this->SamplesColorArray == color)
@@ -713,6 +731,53 @@ vtkDataObject* vtkFiberSurfaceRepresentation::GetRenderedDataObject(int port)
   this->SamplesPolygonsTime = this->Polygons->GetMTime();
   this->SamplesColorArray = color;
   return this->SurfaceSamples;
+}
+
+vtkDataObject* vtkFiberSurfaceRepresentation::GetRenderedGrid(int port)
+{
+  // ParaView computes the range of every array of the rendered data at each data update (the
+  // represented-data information, for the Color By list): 1.8 s of the first frame of a
+  // 512^3 pair. The grid's geometry is all that is drawn on it without Color By, and the
+  // Color By list takes the input's arrays anyway.
+  vtkDataObject* input = this->Cache ? this->Cache.Get() : nullptr;
+  if (!input)
+  {
+    return this->Superclass::GetRenderedDataObject(port);
+  }
+  if (this->RenderedGrid && this->RenderedGridSource == input &&
+    this->RenderedGridTime == input->GetMTime())
+  {
+    return this->RenderedGrid;
+  }
+  vtkSmartPointer<vtkDataObject> grid;
+  if (auto image = vtkImageData::SafeDownCast(input))
+  {
+    auto copy = vtkSmartPointer<vtkImageData>::New();
+    copy->CopyStructure(image);
+    grid = copy;
+  }
+  else if (auto blocks = vtkPartitionedDataSet::SafeDownCast(input))
+  {
+    auto copy = vtkSmartPointer<vtkPartitionedDataSet>::New();
+    for (unsigned int b = 0; b < blocks->GetNumberOfPartitions(); ++b)
+    {
+      if (auto block = vtkImageData::SafeDownCast(blocks->GetPartition(b)))
+      {
+        vtkNew<vtkImageData> structure;
+        structure->CopyStructure(block);
+        copy->SetPartition(b, structure);
+      }
+    }
+    grid = copy;
+  }
+  else
+  {
+    return this->Superclass::GetRenderedDataObject(port);
+  }
+  this->RenderedGrid = grid;
+  this->RenderedGridSource = input;
+  this->RenderedGridTime = input->GetMTime();
+  return this->RenderedGrid;
 }
 
 double* vtkFiberSurfaceRepresentation::GetFiberRanges()

@@ -173,7 +173,8 @@ public:
   /// vtkPolyData of the mesh's vertices carrying only the colour array, so that the colour
   /// range over what is drawn can be read (fibersurfaces.surface_color_range, the panel's
   /// automatic Color By range). It is made when asked for, once per data, polygon or colour
-  /// array change. Otherwise, the input, as for any representation.
+  /// array change. Otherwise, the grid that is drawn, without its arrays (ParaView would
+  /// compute the range of every array of a large volume at each data update, for nothing).
   vtkDataObject* GetRenderedDataObject(int port) override;
 
 protected:
@@ -212,6 +213,8 @@ private:
   /// ParaView's Color By array (ColorArrayName, input array 0) and its association; empty
   /// when the display is not coloured by an array.
   std::string ColorByArray(int& association);
+  /// The rendered data without Color By: the cached input's structure, without arrays.
+  vtkDataObject* GetRenderedGrid(int port);
   /// Pushes ParaView's Color By (ColorArrayName, the lookup table) to the mapper.
   void UpdateColorBy(vtkFiberSurfaceVolumeMapper* mapper);
   /// Warns about each polygon whose boundary misses the fields' global ranges (it draws nothing).
@@ -221,6 +224,9 @@ private:
   /// default polygon, which FiberPolygonColors left from earlier polygons need not fit).
   std::string BuildPolygons(const std::vector<double>& triplets, bool listNotes);
   void ReportError(const std::string& error);
+  /// The mapper's set-up after a data change (packing, macrocells), in this representation's
+  /// progress, which ParaView's progress bar shows with its text.
+  void OnMapperProgress(vtkObject* caller, unsigned long event, void* data);
 
   vtkNew<vtkFiberPolygonSet> Polygons;
   bool InputValid = false;
@@ -268,6 +274,9 @@ private:
   unsigned long SamplesGeneration = 0;
   vtkMTimeType SamplesPolygonsTime = 0;
   std::string SamplesColorArray;
+  vtkSmartPointer<vtkDataObject> RenderedGrid;
+  vtkDataObject* RenderedGridSource = nullptr; // what RenderedGrid copies (compared only)
+  vtkMTimeType RenderedGridTime = 0;
   std::string BuiltError;
 
   std::string LastError;

@@ -42,6 +42,19 @@ set_tests_properties(Python.FiberSurfaceDefaults PROPERTIES
   TIMEOUT 180
   LABELS "python")
 
+# Progress with a text for each pass over the data while a volume is set up (first frame,
+# B-spline switch), as ParaView's progress bar receives it; both backends.
+foreach (_backend IN ITEMS GPU CPU)
+  add_test(NAME Python.${_backend}.FiberSurfaceProgress
+    COMMAND ParaView::pvpython --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/TestFiberSurfaceProgress.py" "${_fibersurfaces_plugin}")
+  set_tests_properties(Python.${_backend}.FiberSurfaceProgress PROPERTIES
+    PASS_REGULAR_EXPRESSION "TestFiberSurfaceProgress: ok"
+    ENVIRONMENT "FIBERSURFACES_TEST_BACKEND=${_backend}"
+    TIMEOUT 180
+    LABELS "python")
+endforeach ()
+
 # The helpers that make polygons from the joint histogram and save it with the editor's chart.
 add_test(NAME Python.FiberSurfaceHelpers
   COMMAND ParaView::pvpython --force-offscreen-rendering

@@ -15,6 +15,10 @@
 
 #include "pqPropertyWidget.h"
 
+#include <QPointer>
+#include <QString>
+
+class QScrollArea;
 class pqFiberPolygonChart;
 class vtkFiberHistogramChart;
 class vtkImageData;
@@ -24,6 +28,9 @@ class pqFiberPolygonEditorWidget : public pqPropertyWidget
 {
   Q_OBJECT
   typedef pqPropertyWidget Superclass;
+  /// What a user would see cut at the dock's present width, one phrase per widget ("" when
+  /// nothing is): read by the GUI test at two dock widths.
+  Q_PROPERTY(QString layoutProblems READ layoutProblems)
 
 public:
   pqFiberPolygonEditorWidget(
@@ -35,10 +42,27 @@ public:
   /// The histogram last fetched from the server, or null.
   vtkImageData* histogram() const;
 
+  QString layoutProblems() const;
+
+protected:
+  void showEvent(QShowEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
+  /// Follows the properties dock's viewport (its width is the visible width).
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
 private:
   Q_DISABLE_COPY(pqFiberPolygonEditorWidget)
 
+  /// The properties panel's scroll area this widget sits in, or null.
+  QScrollArea* scrollArea() const;
+  /// The width of the dock's visible part available to this widget, or -1 outside one.
+  int visibleWidth() const;
+  /// Keeps Body within the visible part of the dock.
+  void fitToViewport();
+
+  QWidget* Body;
   pqFiberPolygonChart* Chart;
+  QPointer<QWidget> Viewport;
 };
 
 #endif

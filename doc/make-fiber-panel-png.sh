@@ -17,7 +17,9 @@ test_xml="$build/Testing/GUI/FiberPolygonPanel.xml"
 main='pqClientMainWindow'
 viewport='pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.0/CentralWidgetFrame/Viewport'
 # QMainWindow applies a separator move on a timer: let it run before the release.
-sed '/<\/pqevents>/d' "$test_xml" > "$work/doc.xml"
+# The test's events up to its open-polyline view (later ones colour the view, widen the dock
+# and extract a mesh), without its layout checks: this window is larger than the test's.
+sed -n '1,/FiberPolygonPanel-view-open.png/p' "$test_xml" | grep -v '<pqcheck' > "$work/doc.xml"
 cat >> "$work/doc.xml" <<XML
   <pqevent object="$main/pipelineBrowserDock/qt_dockwidget_closebutton" command="activate" arguments="" />
   <pqevent object="$main" command="mousePress" arguments="1,1,0,294,700" />

@@ -6,6 +6,7 @@
 #include "vtkArrayDispatch.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkDataArrayMeta.h"
 #include "vtkDataArrayRange.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataObject.h"
@@ -21,6 +22,8 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <limits>
 
 namespace fibersurfaces
 {
@@ -34,6 +37,7 @@ struct FiniteRangeWorker
   template <typename ArrayT>
   void operator()(ArrayT* array)
   {
+    using T = vtk::GetAPIType<ArrayT>;
     const auto values = vtk::DataArrayValueRange<1>(array);
     struct Partial
     {
@@ -43,16 +47,24 @@ struct FiniteRangeWorker
     vtkSMPThreadLocal<Partial> partials;
     vtkSMPTools::For(0, values.size(), [&](vtkIdType begin, vtkIdType end) {
       Partial& p = partials.Local();
+      // Branch-free in the array's own type, so that the compiler vectorises it: this is a
+      // pass over each field at every data change (0.6 s of a 512^3 first frame with a
+      // branch per value and the values converted to double).
+      T lo = std::numeric_limits<T>::max(), hi = std::numeric_limits<T>::lowest();
+      vtkIdType bad = 0;
       for (vtkIdType i = begin; i < end; ++i)
       {
-        const double v = static_cast<double>(values[i]);
-        if (!std::isfinite(v))
-        {
-          ++p.Bad;
-          continue;
-        }
-        p.Lo = std::min(p.Lo, v);
-        p.Hi = std::max(p.Hi, v);
+        const T v = values[i];
+        const bool finite = std::isfinite(static_cast<double>(v));
+        bad += !finite;
+        lo = finite && v < lo ? v : lo;
+        hi = finite && v > hi ? v : hi;
+      }
+      p.Bad += bad;
+      if (bad < end - begin)
+      {
+        p.Lo = std::min(p.Lo, static_cast<double>(lo));
+        p.Hi = std::max(p.Hi, static_cast<double>(hi));
       }
     });
     for (const Partial& p : partials)

@@ -201,12 +201,12 @@ TEST(FieldArrays, FiniteRangesSkipNonFiniteValuesAndCombineOverBlocks)
   EXPECT_TRUE(back == total);
 }
 
-TEST(FieldArrays, JointCountsMatchAPlainCountOverTheOwnedPoints)
+namespace
 {
-  // A 7 x 6 x 5 block at extent (2..8, 0..5, 1..5), float and double fields with NaN, values
-  // at the ranges' corners, and an owned sub-extent that leaves out the last i and k planes.
-  const int extent[6] = { 2, 8, 0, 5, 1, 5 };
-  const int owned[6] = { 2, 7, 0, 5, 1, 4 };
+/// AddToJointCounts on a 7 x 6 x 5 block at `extent` (float and double fields with NaN, values
+/// at the ranges' corners) over its `owned` sub-extent, against a plain count.
+void CheckJointCounts(const int extent[6], const int owned[6])
+{
   const int nx = 7, ny = 6, nz = 5;
   vtkNew<vtkFloatArray> f1;
   vtkNew<vtkDoubleArray> f2;
@@ -251,4 +251,18 @@ TEST(FieldArrays, JointCountsMatchAPlainCountOverTheOwnedPoints)
     EXPECT_EQ(corners[c], expectedCorners[c]) << "corner " << c;
   }
   EXPECT_GT(expectedCorners[0] + expectedCorners[1] + expectedCorners[2] + expectedCorners[3], 0.0);
+}
+}
+
+TEST(FieldArrays, JointCountsMatchAPlainCountOverTheOwnedPoints)
+{
+  // An owned sub-extent that leaves out the last i and k planes.
+  const int extent[6] = { 2, 8, 0, 5, 1, 5 };
+  const int owned[6] = { 2, 7, 0, 5, 1, 4 };
+  CheckJointCounts(extent, owned);
+  // Negative indices (a Wavelet's extent starts at -10): the worker spreads a row's points over
+  // interleaved copies of the counts by their place in the row, not by their index.
+  const int negative[6] = { -5, 1, -3, 2, -2, 2 };
+  const int ownedNegative[6] = { -5, 0, -3, 2, -2, 1 };
+  CheckJointCounts(negative, ownedNegative);
 }

@@ -117,8 +117,9 @@ set_tests_properties(Python.FiberSurfaceBadInput PROPERTIES
   TIMEOUT 300
   LABELS "python")
 
-# pvbatch on 2 MPI ranks against one process (the serial images are the fixture): no seams at
-# the piece borders, the default polygon from the whole dataset's histogram. And client-server:
+# pvbatch on 2 and 3 MPI ranks against one process (the serial images are the fixture): no
+# seams at the piece borders (the issue 21 scenes, and the Isabel pair of ../shared/data when
+# it is there), the default polygon from the whole dataset's histogram. And client-server:
 # the test starts pvserver on a free localhost port and connects to it. Both on each backend
 # of the mapper (FiberBackend, from FIBERSURFACES_TEST_BACKEND).
 find_program(FIBERSURFACES_MPIEXEC NAMES mpiexec mpirun)
@@ -151,7 +152,7 @@ foreach (_backend IN ITEMS GPU CPU)
   add_test(NAME Python.${_backend}.FiberSurfaceParallelSerialReference
     COMMAND ParaView::pvbatch --force-offscreen-rendering
       "${CMAKE_CURRENT_SOURCE_DIR}/TestFiberSurfaceParallel.py" "${_fibersurfaces_plugin}"
-      "${_fibersurfaces_parallel_dir}" reference)
+      "${_fibersurfaces_parallel_dir}" reference - "${PROJECT_SOURCE_DIR}/../shared/data")
   set_tests_properties(Python.${_backend}.FiberSurfaceParallelSerialReference PROPERTIES
     PASS_REGULAR_EXPRESSION "TestFiberSurfaceParallel: ok"
     FIXTURES_SETUP FiberSurfaceParallelSerial${_backend}
@@ -160,19 +161,29 @@ foreach (_backend IN ITEMS GPU CPU)
     LABELS "python;mpi")
   if (FIBERSURFACES_MPIEXEC)
     # --allow-run-as-root and --oversubscribe are Open MPI's: CI runs as root on 2 cores.
-    add_test(NAME Python.${_backend}.FiberSurfaceParallelTwoRanks
-      COMMAND "${FIBERSURFACES_MPIEXEC}" --allow-run-as-root --oversubscribe -np 2
-        -x FIBERSURFACES_TEST_BACKEND
-        $<TARGET_FILE:ParaView::pvbatch> --force-offscreen-rendering
-        "${CMAKE_CURRENT_SOURCE_DIR}/TestFiberSurfaceParallel.py" "${_fibersurfaces_plugin}"
-        "${_fibersurfaces_parallel_dir}" compare
-        "${PROJECT_SOURCE_DIR}/Testing/Baselines/FiberRepresentationRevolution.png")
-    set_tests_properties(Python.${_backend}.FiberSurfaceParallelTwoRanks PROPERTIES
-      PASS_REGULAR_EXPRESSION "TestFiberSurfaceParallel: ok"
-      FIXTURES_REQUIRED FiberSurfaceParallelSerial${_backend}
-      ENVIRONMENT "FIBERSURFACES_TEST_BACKEND=${_backend_lower}"
-      TIMEOUT 180
-      LABELS "python;mpi")
+    # 2 and 3 ranks (issue 21: the same image however the volume is cut, FXAA off and on).
+    foreach (_ranks IN ITEMS 2 3)
+      if (_ranks EQUAL 2)
+        set(_ranks_name TwoRanks)
+      else ()
+        set(_ranks_name ThreeRanks)
+      endif ()
+      add_test(NAME Python.${_backend}.FiberSurfaceParallel${_ranks_name}
+        COMMAND "${FIBERSURFACES_MPIEXEC}" --allow-run-as-root --oversubscribe -np ${_ranks}
+          -x FIBERSURFACES_TEST_BACKEND
+          $<TARGET_FILE:ParaView::pvbatch> --force-offscreen-rendering
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestFiberSurfaceParallel.py" "${_fibersurfaces_plugin}"
+          "${_fibersurfaces_parallel_dir}" compare
+          "${PROJECT_SOURCE_DIR}/Testing/Baselines/FiberRepresentationRevolution.png"
+          "${PROJECT_SOURCE_DIR}/../shared/data")
+      set_tests_properties(Python.${_backend}.FiberSurfaceParallel${_ranks_name} PROPERTIES
+        PASS_REGULAR_EXPRESSION "TestFiberSurfaceParallel: ok"
+        FIXTURES_REQUIRED FiberSurfaceParallelSerial${_backend}
+        ENVIRONMENT "FIBERSURFACES_TEST_BACKEND=${_backend_lower}"
+        TIMEOUT 240
+        RESOURCE_LOCK FiberSurfacesMPI # one MPI run at a time on 2 cores
+        LABELS "python;mpi")
+    endforeach ()
   endif ()
   add_test(NAME Python.${_backend}.FiberSurfaceClientServer
     COMMAND ParaView::pvpython

@@ -3,13 +3,21 @@
 
   pvbatch TestFiberSurfaceParallel.py PLUGIN.so OUTDIR reference
       renders the scenes in one process into OUTDIR/serial-*.png
-  mpirun -np 2 pvbatch TestFiberSurfaceParallel.py PLUGIN.so OUTDIR compare BASELINE.png
-      renders them again with the Fiber Test Volume split across the ranks and compares each
-      with the serial image (and the Revolution scene with the builtin-mode baseline).
+  mpirun -np N pvbatch TestFiberSurfaceParallel.py PLUGIN.so OUTDIR compare [BASELINE.png|- [DATA]]
+      renders them again with the Fiber Test Volume split across the N ranks (2 or 3) and
+      compares each with the serial image (and the Revolution scene with the builtin-mode
+      baseline).
+  DATA: ../shared/data; when it holds the Isabel pair, that scene is drawn too.
 
 The scenes: the Revolution vase as explicit polygons, and the default polygon (placed on the
 joint histogram of the whole dataset, which needs counts and ranges from every rank). No
-seams at the piece borders: the images must match within the usual tolerance."""
+seams at the piece borders: the images must match within the usual tolerance.
+
+One image however the volume is cut (issue 21, MPI): the scenes of TestFiberSurfaceBlocks (the
+Revolution volume with a translucent closed vase, an opaque ring and an open polyline; the
+Isabel pair with two boxes, one translucent), with an oblique camera and cameras grazing along
+the pieces' border planes, each with the view's FXAA off and on, drawn on N ranks differ from
+the one-process image in at most 0.01 % of the pixels by more than 8 levels."""
 import os
 import sys
 
@@ -18,17 +26,26 @@ from paraview import servermanager
 import numpy
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
-from fibertesting import (VASE, THRESHOLD, fiber_mapper, image_error, mapper_state, place_camera, seam_pixels,
-                         start_test, style_view, use_test_backend)
+from fibertesting import (VASE, THRESHOLD, fiber_mapper, image_error, mapper_state, pixels, place_camera,
+                         seam_pixels, start_test, style_view, use_test_backend)
 
 mode = sys.argv[3]
-baseline = sys.argv[4] if len(sys.argv) > 4 else None
+baseline = sys.argv[4] if len(sys.argv) > 4 and sys.argv[4] != '-' else None
+shared = sys.argv[5] if len(sys.argv) > 5 else ''
 outdir, _, _ = start_test('TestFiberSurfaceParallel', globals())
 ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
 # Seams are counted with fibertesting.seam_pixels (vtkImageDifference forgives one).
 # Measured: 0-1 such pixels with correct gradients at piece borders, 172 with the clamped
 # gradient that drew a dark line between the pieces.
 SEAM_PIXELS = 20
+SIZE = [300, 300]
+BOUND = 0.0001 * SIZE[0] * SIZE[1]  # issue 21: 0.01 % of the pixels off by more than 8 levels
+
+
+def off_pixels(png, reference):
+    """Pixels that differ from the reference by more than 8 levels in some channel."""
+    return int((abs(pixels(png) - pixels(reference)).max(axis=2) > 8).sum())
+
 
 volume = FiberTestVolume(Preset='Revolution', Dimensions=[48, 48, 48])
 view = CreateRenderView()
@@ -72,6 +89,89 @@ for name, polygons in (('vase', VASE), ('default', [])):
             print('TestFiberSurfaceParallel: vase on %d ranks vs builtin baseline: error %g' % (ranks, error))
             if error > THRESHOLD:
                 failures.append('vase vs baseline')
+
+
+# Issue 21 scenes. The pieces of the 48^3 volume are slabs along z: [0, 23], [23, 47] on 2
+# ranks, [0, 15], [15, 31], [31, 47] on 3, sharing their border planes; the grazing cameras
+# look along those planes (z index 23, 15 and 31).
+REVOLUTION_POLYGONS = [0, 0.25, -0.7, 0, 0.6, -0.7, 0, 0.8, 0.1, 0, 0.35, 0.7,
+                       1, 0.1, -0.4, 1, 0.3, -0.4, 1, 0.3, 0.4, 1, 0.1, 0.4,
+                       2, 0.9, -0.9, 2, 1.1, 0.0, 2, 0.9, 0.9]
+REVOLUTION_COLORS = [0.25, 0.55, 0.9, 0.5, 0.9, 0.4, 0.2, 1.0, 0.3, 0.8, 0.3, 1.0]
+
+
+def plane_z(index):
+    return -1.0 + 2.0 * index / 47.0
+
+
+CAMERAS = {'oblique': ([3.2, -4.0, 2.6], [0.0, 0.0, 0.0], [0.0, 0.0, 1.0])}
+for index in (23, 15, 31):
+    CAMERAS['grazing-z%d' % index] = ([-5.5, 0.3, plane_z(index)], [0.0, 0.0, plane_z(index)],
+                                      [0.0, 0.0, 1.0])
+
+
+def issue21_scene(tag, cameras):
+    """Shoots the scene on every camera with FXAA off and on; in compare mode counts the pixels
+    off against the serial images."""
+    for camera in cameras:
+        view.CameraPosition, view.CameraFocalPoint, view.CameraViewUp = CAMERAS[camera]
+        view.CameraViewAngle = 30.0
+        for fxaa in (0, 1):
+            view.UseFXAA = fxaa
+            name = '%s-%s-fxaa%d' % (tag, camera, fxaa)
+            path = os.path.join(outdir, '%s-%s.png' % ('serial' if mode == 'reference' else 'ranks%d' % ranks,
+                                                       name))
+            SaveScreenshot(path, view, ImageResolution=SIZE)
+            if mode == 'compare':
+                off = off_pixels(path, os.path.join(outdir, 'serial-%s.png' % name))
+                print('TestFiberSurfaceParallel: %s on %d ranks, %s backend: %d pixels off by more than 8 '
+                      'levels (bound %d)' % (name, ranks, backend, off, BOUND))
+                if off > BOUND:
+                    failures.append('%s (%d pixels off)' % (name, off))
+    view.UseFXAA = 0
+
+
+display.FiberPolygons = REVOLUTION_POLYGONS
+display.FiberPolygonColors = REVOLUTION_COLORS
+display.FiberPolygonClosed = [1, 1, 0]
+issue21_scene('revolution', ['oblique', 'grazing-z23', 'grazing-z15', 'grazing-z31'])
+display.FiberPolygonColors = REVOLUTION_COLORS[:3] + [1.0] + REVOLUTION_COLORS[4:]
+issue21_scene('revolution-opaque', ['oblique', 'grazing-z23'])
+display.FiberPolygonClosed = [1]
+display.FiberPolygons = VASE
+display.FiberPolygonColors = [0.25, 0.55, 0.9, 1.0]
+Hide(volume, view)
+
+# The Isabel pair (125 x 125 x 25 points), two time steps paired with Append Attributes.
+isabel = [os.path.join(shared, 'isabel_%d.vti' % step) for step in (30, 31)]
+if all(os.path.exists(p) for p in isabel):
+    readers = [XMLImageDataReader(FileName=[p]) for p in isabel]
+    pair = AppendAttributes(Input=readers)
+    shown = Show(pair, view)
+    shown.Representation = 'Fiber Surface'
+    use_test_backend(shown)
+    names = pair.PointData.keys()
+    arrays = [n for n in names if n.startswith('velocityMag')][:2]
+    shown.FiberArray1 = ['POINTS', arrays[0]]
+    shown.FiberArray2 = ['POINTS', arrays[1]]
+    shown.FiberPolygons = [0, 6, 10, 0, 50, 54, 0, 45, 70, 0, 2, 20, 1, 10, 6, 1, 54, 50, 1, 70, 45, 1, 20, 2]
+    shown.FiberPolygonColors = [0.9, 0.35, 0.25, 1.0, 0.25, 0.5, 0.9, 0.5]
+    Render(view)
+    volumes = view.GetRenderer().GetVolumes()
+    piece = [volumes.GetItemAsObject(i).GetMapper().GetDataSetInput() for i in range(volumes.GetNumberOfItems())
+             if volumes.GetItemAsObject(i).GetVisibility()][0]
+    print('TestFiberSurfaceParallel: Isabel, rank 0 holds extent %s' % (piece.GetExtent(),))
+    # On 2 and 3 ranks ParaView cuts the 125 x 125 x 25 points along y (rank 0 [0, 62] on 2
+    # ranks, [0, 41] on 3); the grazing cameras look along y = 62 and y = 41 (spacing 4.008).
+    CAMERAS['isabel'] = ([-150.0, -700.0, 450.0], [250.0, 250.0, 50.0], [0.0, 0.0, 1.0])
+    for index in (62, 41):
+        y = index * 4.0080321286
+        CAMERAS['isabel-grazing-y%d' % index] = ([-600.0, y, 60.0], [250.0, y, 50.0], [0.0, 0.0, 1.0])
+    issue21_scene('isabel', ['isabel', 'isabel-grazing-y62', 'isabel-grazing-y41'])
+    Hide(pair, view)
+else:
+    print('TestFiberSurfaceParallel: no Isabel pair in %r, that case is skipped' % shared)
+Show(volume, view)
 
 if mode == 'compare':
     if ranks < 2 or not local_points or local_points >= 48 ** 3:

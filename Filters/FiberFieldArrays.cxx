@@ -15,10 +15,12 @@
 #include "vtkSmartPointer.h"
 #include "vtkAlgorithm.h"
 #include "vtkDataSet.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkImageData.h"
 #include "vtkPointData.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
 
@@ -474,6 +476,61 @@ bool FiberFieldRanges::operator==(const FiberFieldRanges& other) const
     {
       return false;
     }
+  }
+  return true;
+}
+
+bool OwnedPointExtent(vtkImageData* image, int owned[6])
+{
+  image->GetExtent(owned);
+  auto ghosts = vtkUnsignedCharArray::SafeDownCast(
+    image->GetCellData()->GetArray(vtkDataSetAttributes::GhostArrayName()));
+  int cells[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    cells[a] = std::max(owned[2 * a + 1] - owned[2 * a], 1); // a flat axis has one cell layer
+  }
+  if (!ghosts ||
+    ghosts->GetNumberOfTuples() != static_cast<vtkIdType>(cells[0]) * cells[1] * cells[2])
+  {
+    return false;
+  }
+  // The bounding box of the cells that are not ghosts, in cell indices of the image.
+  int lo[3] = { cells[0], cells[1], cells[2] };
+  int hi[3] = { -1, -1, -1 };
+  const unsigned char* g = ghosts->GetPointer(0);
+  for (int k = 0; k < cells[2]; ++k)
+  {
+    for (int j = 0; j < cells[1]; ++j)
+    {
+      const unsigned char* row = g + (static_cast<vtkIdType>(k) * cells[1] + j) * cells[0];
+      for (int i = 0; i < cells[0]; ++i)
+      {
+        if ((row[i] & vtkDataSetAttributes::DUPLICATECELL) == 0)
+        {
+          const int ijk[3] = { i, j, k };
+          for (int a = 0; a < 3; ++a)
+          {
+            lo[a] = std::min(lo[a], ijk[a]);
+            hi[a] = std::max(hi[a], ijk[a]);
+          }
+        }
+      }
+    }
+  }
+  int extent[6];
+  image->GetExtent(extent);
+  for (int a = 0; a < 3; ++a)
+  {
+    if (hi[a] < lo[a])
+    {
+      owned[0] = owned[2] = owned[4] = 0;
+      owned[1] = owned[3] = owned[5] = -1;
+      return true;
+    }
+    owned[2 * a] = extent[2 * a] + lo[a];
+    // A cell's upper points belong to it too, except along a flat axis.
+    owned[2 * a + 1] = std::min(extent[2 * a] + hi[a] + 1, extent[2 * a + 1]);
   }
   return true;
 }

@@ -32,6 +32,7 @@
 
 class vtkAlgorithm;
 class vtkDataArray;
+class vtkImageData;
 class vtkDataObject;
 class vtkDataSet;
 
@@ -116,6 +117,15 @@ FIBERSURFACESFILTERS_EXPORT vtkDataArray* FindFieldArray(
 /// Finite min/max of component 0 of `array` (threads); returns how many values are NaN or
 /// infinite. The range is (+inf, -inf) when there is no finite value.
 FIBERSURFACESFILTERS_EXPORT vtkIdType ComputeFiniteRange(vtkDataArray* array, double range[2]);
+
+/**
+ * The point extent a piece of a split image owns: the points of its cells that are not ghost
+ * cells (vtkGhostType without DUPLICATECELL), which a ParaView pipeline adds around an MPI
+ * piece when ghost levels are requested. Pieces that share a border plane both own it. False
+ * (and `owned` = the image's extent) when the image has no ghost cells; an image whose cells
+ * are all ghosts owns nothing (`owned` empty, true).
+ */
+FIBERSURFACESFILTERS_EXPORT bool OwnedPointExtent(vtkImageData* image, int owned[6]);
 
 /**
  * Adds the points of an image block with extent `extent` whose indices lie in `owned` (a

@@ -194,9 +194,33 @@ int vtkFiberJointHistogram::RequestDataOnPreferredBackend(
   for (std::size_t b = 0; b < usable.size(); ++b)
   {
     vtkDataArray* const* fields = usable[b].Array;
+    const vtkIdType n = fields[0]->GetNumberOfTuples();
+    // A piece of an image split over MPI ranks shares its upper border planes with the next
+    // piece: count a point on one of them only in the piece that ends at the whole extent,
+    // so that the ranks' histograms sum to the whole image's; and the ghost points around a
+    // piece (OwnedPointExtent) are other pieces' points. `counted` is the box of points this
+    // block counts, in its own indices.
+    int dims[3] = { 1, 1, 1 };
+    int counted[6] = { 0, 0, 0, 0, 0, 0 };
+    const bool piece = usable[b].Image && wholeExtent[0] <= wholeExtent[1];
+    if (piece)
+    {
+      int extent[6], owned[6];
+      usable[b].Image->GetExtent(extent);
+      fibersurfaces::OwnedPointExtent(usable[b].Image, owned);
+      for (int a = 0; a < 3; ++a)
+      {
+        dims[a] = extent[2 * a + 1] - extent[2 * a] + 1;
+        counted[2 * a] = owned[2 * a] - extent[2 * a];
+        counted[2 * a + 1] = owned[2 * a + 1] - extent[2 * a];
+        if (owned[2 * a + 1] < wholeExtent[2 * a + 1] && owned[2 * a + 1] > owned[2 * a])
+        {
+          --counted[2 * a + 1];
+        }
+      }
+    }
     // Rows with a NaN/inf in either field are masked: vtkExtractHistogram2D would otherwise
     // turn them into an invalid bin index.
-    const vtkIdType n = fields[0]->GetNumberOfTuples();
     vtkNew<vtkUnsignedCharArray> mask;
     mask->SetNumberOfTuples(n);
     {
@@ -204,36 +228,25 @@ int vtkFiberJointHistogram::RequestDataOnPreferredBackend(
       const auto v2 = vtk::DataArrayValueRange<1>(fields[1]);
       for (vtkIdType i = 0; i < n; ++i)
       {
+        if (piece)
+        {
+          const vtkIdType index[3] = { i % dims[0], (i / dims[0]) % dims[1],
+            i / (static_cast<vtkIdType>(dims[0]) * dims[1]) };
+          bool inside = true;
+          for (int a = 0; a < 3; ++a)
+          {
+            inside = inside && index[a] >= counted[2 * a] && index[a] <= counted[2 * a + 1];
+          }
+          if (!inside)
+          {
+            mask->SetValue(i, 0);
+            continue;
+          }
+        }
         const bool finite =
           std::isfinite(static_cast<double>(v1[i])) && std::isfinite(static_cast<double>(v2[i]));
         mask->SetValue(i, finite ? 1 : 0);
         this->NumberOfNonFinite += finite ? 0 : 1;
-      }
-    }
-    // A piece of an image split over MPI ranks shares its upper border planes with the next
-    // piece: count a point on one of them only in the piece that ends at the whole extent,
-    // so that the ranks' histograms sum to the whole image's.
-    if (usable[b].Image && wholeExtent[0] <= wholeExtent[1])
-    {
-      int extent[6];
-      usable[b].Image->GetExtent(extent);
-      const int dims[3] = { extent[1] - extent[0] + 1, extent[3] - extent[2] + 1,
-        extent[5] - extent[4] + 1 };
-      for (int a = 0; a < 3; ++a)
-      {
-        if (extent[2 * a + 1] >= wholeExtent[2 * a + 1] || dims[a] < 2)
-        {
-          continue;
-        }
-        for (vtkIdType i = 0; i < n; ++i)
-        {
-          const vtkIdType index[3] = { i % dims[0], (i / dims[0]) % dims[1],
-            i / (dims[0] * dims[1]) };
-          if (index[a] == dims[a] - 1)
-          {
-            mask->SetValue(i, 0);
-          }
-        }
       }
     }
 

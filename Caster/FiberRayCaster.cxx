@@ -58,7 +58,16 @@ struct Frame
   // The field: interleaved (u1, u2) per point.
   const float* Pair = nullptr;
   int Dims[3] = { 0, 0, 0 };
-  float Last[3] = { 0, 0, 0 };         // dims - 1
+  float Last[3] = { 0, 0, 0 }; // dims - 1
+  /// The points this volume owns (SetOwnedBox): rays enter and leave there; samples,
+  /// gradients and the B-spline read the whole grid [0, Last] (ghost points beyond).
+  float OwnedLo[3] = { 0, 0, 0 };
+  float OwnedHi[3] = { 0, 0, 0 };
+  /// The whole volume's points (SetWholeBox) in this index space, and whether they differ
+  /// from the owned box: then the fixed-step grid starts at the whole volume's entry.
+  double WholeLo[3] = { 0, 0, 0 };
+  double WholeHi[3] = { 0, 0, 0 };
+  bool Piece = false;
   int BaseLimitIndex[3] = { 0, 0, 0 }; // max(dims - 2, 0): the last cell's base point
   std::size_t Stride[3] = { 2, 0, 0 };
 
@@ -856,8 +865,8 @@ void MarchSubcells(const Frame& f, March& march, std::size_t m, const float cell
 /// Only the first dead macrocell of a run does anything (it closes the open bracket), so the
 /// march sees the same calls with or without leaps.
 template <typename March>
-void TraverseMacrocells(
-  const Frame& f, March& march, const float q0[3], const float dir[3], float tStart, float tEnd)
+void TraverseMacrocells(const Frame& f, March& march, const float q0[3], const float dir[3],
+  float tStart, float tEnd, bool closeAtEnd = true)
 {
   const float n = f.CellSize;
   float inv[3], cell[3], face[3];
@@ -970,7 +979,10 @@ void TraverseMacrocells(
     }
     exits[axis] = exitTime(axis, index[axis]);
   }
-  march.Finish(tEnd);
+  if (closeAtEnd)
+  {
+    march.Finish(tEnd);
+  }
 }
 
 /// The index-space point of clip point h (before the perspective division); false when not
@@ -993,8 +1005,80 @@ struct PixelRay
   float Dir[3];
   float TStart;
   float TEnd;
+  float GridOrigin; // t0 of the fixed-step grid: TStart, or the whole volume's entry (pieces)
+  bool CloseAtEnd;  // a closing sample at TEnd: not where a piece's ray leaves into the next piece
   double Direction[3]; // Dir in double, for the view vector of the shading
 };
+
+/// The axis of the owned box's face that the ray crosses at t (entering, or leaving) when that
+/// face is inside the whole volume, a face shared with the next piece; -1 when it is not.
+int InteriorFace(const Frame& f, const PixelRay& ray, float t, bool entering)
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    if (ray.Dir[a] == 0.0f)
+    {
+      continue;
+    }
+    const bool lowFace = (ray.Dir[a] > 0.0f) == entering;
+    const float plane = lowFace ? f.OwnedLo[a] : f.OwnedHi[a];
+    const float whole = static_cast<float>(lowFace ? f.WholeLo[a] : f.WholeHi[a]);
+    const float tFace = (plane - ray.Q0[a]) / ray.Dir[a];
+    if (std::abs(tFace - t) <= 1e-5f * std::max(1.0f, std::abs(t)) && plane != whole)
+    {
+      return a;
+    }
+  }
+  return -1;
+}
+
+/// Fixed steps in a piece of a split volume: the brackets of the whole volume's grid are
+/// shared out by their end sample, so that the pieces march exactly the brackets one process
+/// marches, and none is searched twice or split at the shared plane (which would find thin
+/// pairs of crossings that one process steps over). A ray entering through a face shared with
+/// the previous piece starts at the last grid sample before it (in the ghost points), and
+/// one leaving through a face shared with the next piece takes no closing sample there: the
+/// bracket that straddles the face is the next piece's. Where the ghost points do not reach
+/// that grid sample (no ghosts, or segments longer than the ghost layers), the plane stays
+/// the border on both sides: a closing sample there, and an entry sample.
+void OwnGridBrackets(const Frame& f, PixelRay& ray, bool leavesThroughFace)
+{
+  const float s = f.Policy.Segment;
+  const int exitAxis = leavesThroughFace ? InteriorFace(f, ray, ray.TEnd, false) : -1;
+  if (exitAxis >= 0)
+  {
+    // The next piece starts at the last grid sample before the face if its ghost points (as
+    // many as this piece has beyond the face) reach back to it.
+    const int a = exitAxis;
+    const float ghosts = ray.Dir[a] > 0.0f ? f.Last[a] - f.OwnedHi[a] : f.OwnedLo[a];
+    const float plane = ray.Dir[a] > 0.0f ? f.OwnedHi[a] : f.OwnedLo[a];
+    const float t = ray.GridOrigin + std::floor((ray.TEnd - ray.GridOrigin) / s) * s;
+    ray.CloseAtEnd = !(ghosts > 0.0f && std::abs(ray.Q0[a] + t * ray.Dir[a] - plane) <= ghosts);
+  }
+  if (InteriorFace(f, ray, ray.TStart, true) >= 0)
+  {
+    const float k = std::floor((ray.TStart - ray.GridOrigin) / s);
+    const float t = ray.GridOrigin + k * s;
+    bool inside = t <= ray.TStart;
+    for (int a = 0; a < 3 && inside; ++a)
+    {
+      const float q = ray.Q0[a] + t * ray.Dir[a];
+      inside = q >= 0.0f && q <= f.Last[a];
+    }
+    if (inside && t < ray.TStart)
+    {
+      // Rebase the ray there, so that every t along it stays positive (a negative t is the
+      // march's "no hit"): the same points, t shifted by the start.
+      for (int a = 0; a < 3; ++a)
+      {
+        ray.Q0[a] = static_cast<float>(ray.Q0[a] + static_cast<double>(t) * ray.Direction[a]);
+      }
+      ray.TEnd -= t;
+      ray.GridOrigin -= t;
+      ray.TStart = 0.0f;
+    }
+  }
+}
 
 /// The ray through normalised device point (x, y), from the near plane to the far plane or
 /// the opaque geometry's depth; false when it misses the grid. Unprojection is affine in x
@@ -1040,7 +1124,8 @@ bool SetupRay(const Frame& f, double x, double y, float opaqueDepth, PixelRay& r
   {
     return false;
   }
-  // Entry into [0, dims - 1] in double: the ray starts there, as the GPU's starts on the
+  // Entry into the owned box (all of [0, dims - 1] unless SetOwnedBox said less) in double:
+  // the ray starts there, as the GPU's starts on the
   // volume's bounding box (or at the near plane inside it), so that float positions along it
   // keep their precision however far the camera is.
   const double inverseLength = 1.0 / length;
@@ -1050,15 +1135,15 @@ bool SetupRay(const Frame& f, double x, double y, float opaqueDepth, PixelRay& r
     dir[a] *= inverseLength;
     if (dir[a] == 0.0)
     {
-      if (nearPoint[a] < 0.0 || nearPoint[a] > f.Last[a])
+      if (nearPoint[a] < f.OwnedLo[a] || nearPoint[a] > f.OwnedHi[a])
       {
         return false;
       }
       continue;
     }
     const double inverse = 1.0 / dir[a];
-    double ta = -nearPoint[a] * inverse;
-    double tb = (f.Last[a] - nearPoint[a]) * inverse;
+    double ta = (f.OwnedLo[a] - nearPoint[a]) * inverse;
+    double tb = (f.OwnedHi[a] - nearPoint[a]) * inverse;
     if (ta > tb)
     {
       std::swap(ta, tb);
@@ -1090,14 +1175,37 @@ bool SetupRay(const Frame& f, double x, double y, float opaqueDepth, PixelRay& r
   for (int a = 0; a < 3; ++a)
   {
     const float safe = std::abs(ray.Dir[a]) > 1e-12f ? ray.Dir[a] : 1e-12f;
-    const float ta = (0.0f - ray.Q0[a]) / safe;
-    const float tb = (f.Last[a] - ray.Q0[a]) / safe;
+    const float ta = (f.OwnedLo[a] - ray.Q0[a]) / safe;
+    const float tb = (f.OwnedHi[a] - ray.Q0[a]) / safe;
     tStart = std::max(tStart, std::min(ta, tb));
     tExit = std::min(tExit, std::max(ta, tb));
   }
   ray.TStart = tStart;
   ray.TEnd = std::min(tExit, static_cast<float>(term));
+  ray.GridOrigin = tStart;
+  ray.CloseAtEnd = true;
   std::copy(dir, dir + 3, ray.Direction);
+  if (f.Piece)
+  {
+    // A piece of a split volume: its grid is the whole volume's, t0 + k * segment from
+    // where the ray enters the whole box (or the near plane inside it), as the whole volume
+    // is marched in one process; so pieces take the same samples as one process does.
+    double whole = 0.0;
+    for (int a = 0; a < 3; ++a)
+    {
+      if (dir[a] != 0.0)
+      {
+        const double ta = (f.WholeLo[a] - nearPoint[a]) / dir[a];
+        const double tb = (f.WholeHi[a] - nearPoint[a]) / dir[a];
+        whole = std::max(whole, std::min(ta, tb));
+      }
+    }
+    ray.GridOrigin = std::min(tStart, static_cast<float>(whole - lo));
+    if (!f.Policy.Guaranteed)
+    {
+      OwnGridBrackets(f, ray, tExit < static_cast<float>(term));
+    }
+  }
   return ray.TEnd > ray.TStart && f.PolygonCount > 0;
 }
 
@@ -1127,8 +1235,8 @@ std::uint64_t TracePixel(const Frame& f, const PixelRay& ray, PixelResult& out)
     { ray.Dir[0], ray.Dir[1], ray.Dir[2] } };
   FastCompositor<UseBSpline> compositor{ range, ray.Direction };
   RayMarch<FastRange<UseBSpline>, FastCompositor<UseBSpline>> march(
-    range, compositor, f.Policy, ray.TStart);
-  TraverseMacrocells(f, march, range.Q0, range.Dir, ray.TStart, ray.TEnd);
+    range, compositor, f.Policy, ray.GridOrigin);
+  TraverseMacrocells(f, march, range.Q0, range.Dir, ray.TStart, ray.TEnd, ray.CloseAtEnd);
   out.AlongBoundary = march.RanAlongBoundary();
   if (compositor.FirstHit < 0.0f)
   {
@@ -1229,6 +1337,10 @@ struct FiberRayCaster::Internals
 {
   const float* Pair = nullptr;
   int Dims[3] = { 0, 0, 0 };
+  int OwnedLo[3] = { 0, 0, 0 };
+  int OwnedHi[3] = { -1, -1, -1 }; // empty: the whole grid
+  int WholeLo[3] = { 0, 0, 0 };
+  int WholeHi[3] = { -1, -1, -1 }; // empty: the grid
   std::vector<float> Ranges;
   std::vector<float> Speeds;
   std::vector<std::uint8_t> LiveMask;
@@ -1277,6 +1389,20 @@ bool FiberRayCaster::SetVolume(const float* pair, const int dims[3])
   }
   in.SubcellsDirty = true;
   return ok;
+}
+
+void FiberRayCaster::SetOwnedBox(const int lo[3], const int hi[3])
+{
+  Internals& in = *this->Internal;
+  std::copy(lo, lo + 3, in.OwnedLo);
+  std::copy(hi, hi + 3, in.OwnedHi);
+}
+
+void FiberRayCaster::SetWholeBox(const int lo[3], const int hi[3])
+{
+  Internals& in = *this->Internal;
+  std::copy(lo, lo + 3, in.WholeLo);
+  std::copy(hi, hi + 3, in.WholeHi);
 }
 
 void FiberRayCaster::SetMacrocells(
@@ -1543,6 +1669,15 @@ void FiberRayCaster::Render(
   {
     f.Dims[a] = in.Dims[a];
     f.Last[a] = static_cast<float>(in.Dims[a] - 1);
+    // An owned box that is empty or not inside the grid means the whole grid.
+    const bool owned =
+      in.OwnedLo[a] >= 0 && in.OwnedLo[a] < in.OwnedHi[a] && in.OwnedHi[a] <= in.Dims[a] - 1;
+    f.OwnedLo[a] = owned ? static_cast<float>(in.OwnedLo[a]) : 0.0f;
+    f.OwnedHi[a] = owned ? static_cast<float>(in.OwnedHi[a]) : f.Last[a];
+    const bool whole = in.WholeLo[a] <= 0 && in.WholeHi[a] >= in.Dims[a] - 1;
+    f.WholeLo[a] = whole ? in.WholeLo[a] : 0.0;
+    f.WholeHi[a] = whole ? in.WholeHi[a] : f.Last[a];
+    f.Piece = f.Piece || f.WholeLo[a] != f.OwnedLo[a] || f.WholeHi[a] != f.OwnedHi[a];
     f.BaseLimitIndex[a] = std::max(in.Dims[a] - 2, 0);
     f.Cells[a] = this->Layout.Cells[a];
   }

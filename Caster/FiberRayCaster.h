@@ -145,6 +145,19 @@ public:
   /// kept by pointer, so it must outlive the renders. False (nothing is drawn) when an axis
   /// has fewer than 2 points or the pointer is null.
   bool SetVolume(const float* pair, const int dims[3]);
+  /**
+   * The points this volume owns, [lo, hi] per axis in its index space (a piece of a split
+   * image with ghost points around it, DESIGN.md section 8): rays enter and leave the owned
+   * box, while sampling, gradients and the B-spline read the whole grid, ghost points
+   * included, so that a piece draws what the whole volume draws there. An empty box (hi <=
+   * lo, the default) or one outside the grid: the whole grid. Kept across SetVolume.
+   */
+  void SetOwnedBox(const int lo[3], const int hi[3]);
+  /// The whole volume's points [lo, hi] in this volume's index space (a piece's whole extent,
+  /// beyond its grid): where it differs from the owned box, the fixed-step grid starts where
+  /// the ray enters the whole box, so that every piece takes the samples one process takes.
+  /// Empty (the default) or not containing the grid: the grid.
+  void SetWholeBox(const int lo[3], const int hi[3]);
   /// Copies macrocell ranges (4 per macrocell) and speed bounds (1 per macrocell), as the
   /// mapper computes them for its textures.
   void SetMacrocells(const MacrocellLayout& layout, const float* ranges, const float* speeds);

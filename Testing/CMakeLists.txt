@@ -26,6 +26,7 @@ target_link_libraries(FiberFiltersTests PRIVATE
   VTK::CommonCore
   VTK::CommonDataModel
   VTK::FiltersGeneral
+  VTK::ImagingCore
   GTest::gtest_main)
 target_include_directories(FiberFiltersTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Cxx")
 target_compile_definitions(FiberFiltersTests PRIVATE

@@ -12,6 +12,7 @@
 #include "FiberTestVolumes.h"
 
 #include "vtkDoubleArray.h"
+#include "vtkExtractVOI.h"
 #include "vtkSMPTools.h"
 
 #include <gtest/gtest.h>
@@ -1140,4 +1141,156 @@ TEST(FiberRayMarch, GuaranteedStepsSurviveAVanishingSpeedBound)
     ASSERT_TRUE(std::isfinite(t));
   }
   EXPECT_EQ(model.Times.back(), 1.0f);
+}
+
+namespace
+{
+/// A piece of `scene`'s image (point extent `owned`, grown by `ghosts` points within the whole
+/// extent, as ParaView delivers an MPI piece) drawn by a caster of its own, with the whole
+/// volume's ranges, owned box and whole box: its frame, and its pixels' hit distances.
+struct PieceFrame
+{
+  Caster::Image Image;
+  std::vector<double> Distances;
+};
+
+PieceFrame RenderPiece(CasterScene& scene, const int owned[6], int ghosts, bool tellTheBoxes)
+{
+  int whole[6], data[6];
+  scene.Image->GetExtent(whole);
+  for (int a = 0; a < 3; ++a)
+  {
+    data[2 * a] = std::max(whole[2 * a], owned[2 * a] - ghosts);
+    data[2 * a + 1] = std::min(whole[2 * a + 1], owned[2 * a + 1] + ghosts);
+  }
+  vtkNew<vtkExtractVOI> voi;
+  voi->SetInputData(scene.Image);
+  voi->SetVOI(data);
+  voi->Update();
+  CasterScene piece(voi->GetOutput(), scene.Width, scene.Height);
+  piece.Camera = scene.Camera;
+  piece.Settings = scene.Settings;
+  piece.Polygons->DeepCopy(scene.Polygons);
+  piece.Pair->UseCustomRangesOn();
+  piece.Pair->SetRange1(scene.Pair->GetUsedRange1());
+  piece.Pair->SetRange2(scene.Pair->GetUsedRange2());
+  piece.Prepare();
+  if (tellTheBoxes)
+  {
+    int lo[3], hi[3], wholeLo[3], wholeHi[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      lo[a] = owned[2 * a] - data[2 * a];
+      hi[a] = owned[2 * a + 1] - data[2 * a];
+      wholeLo[a] = whole[2 * a] - data[2 * a];
+      wholeHi[a] = whole[2 * a + 1] - data[2 * a];
+    }
+    piece.Caster.SetOwnedBox(lo, hi);
+    piece.Caster.SetWholeBox(wholeLo, wholeHi);
+  }
+  PieceFrame frame;
+  frame.Image = piece.Render();
+  frame.Distances = piece.Distances(frame.Image);
+  return frame;
+}
+}
+
+TEST(FiberRayCaster, PiecesWithGhostPointsDrawTheWholeVolume)
+{
+  // An MPI piece (DESIGN.md section 8): the points it owns, with ghost points around it, the
+  // owned and the whole box told to the caster. Opaque surfaces: per pixel the nearest hit
+  // of the pieces must be the whole volume's, with no pixel lost or added at the shared
+  // planes, and the shading there the whole volume's (ghost points for the gradient). Cut
+  // along z, the camera looking down through both cuts, and grazing along one of them.
+  for (const bool bspline : { false, true })
+  {
+    CasterScene scene(vtkFiberTestVolume::REVOLUTION, 48, 200, 200);
+    scene.Settings.Interpolation = bspline ? Linear::CubicBSpline : Linear::Linear;
+    scene.MakeOpaque();
+    for (const bool grazing : { false, true })
+    {
+      if (grazing)
+      {
+        const double z = -1.0 + 2.0 * 23.0 / 47.0; // the plane z index 23
+        scene.Camera.Position = { -5.5, 0.3, z };
+        scene.Camera.FocalPoint = { 0.0, 0.0, z };
+      }
+      const Caster::Image whole = scene.Render();
+      const std::vector<double> reference = scene.Distances(whole);
+      const int cuts[][2] = { { 0, 23 }, { 23, 31 }, { 31, 47 } };
+      // Ghosts and boxes (as ParaView delivers a piece now), the boxes without ghosts (a
+      // filter upstream that passes none), and pieces alone (as before: no boxes).
+      for (const int mode : { 0, 1, 2 })
+      {
+        const bool told = mode < 2;
+        std::vector<double> nearest(reference.size(), std::numeric_limits<double>::infinity());
+        std::vector<float> color(4 * reference.size(), 0.0f);
+        for (const auto& cut : cuts)
+        {
+          const int owned[6] = { 0, 47, 0, 47, cut[0], cut[1] };
+          const PieceFrame piece =
+            RenderPiece(scene, owned, mode == 0 ? (bspline ? 3 : 1) : 0, told);
+          for (std::size_t i = 0; i < nearest.size(); ++i)
+          {
+            if (piece.Distances[i] < nearest[i])
+            {
+              nearest[i] = piece.Distances[i];
+              std::copy(&piece.Image.Color[4 * i], &piece.Image.Color[4 * i] + 4, &color[4 * i]);
+            }
+          }
+        }
+        std::size_t coverage = 0, shading = 0, hits = 0; // hits: within a voxel
+        double worst = 0.0;
+        for (std::size_t i = 0; i < nearest.size(); ++i)
+        {
+          // A pixel lost or added, or a hit on another surface (more than a voxel away: a
+          // crossing lost at a shared plane, the ray going on to the next surface).
+          if (std::isfinite(reference[i]) != std::isfinite(nearest[i]) ||
+            std::abs(reference[i] - nearest[i]) > scene.Voxel())
+          {
+            ++coverage;
+            continue;
+          }
+          if (!std::isfinite(reference[i]))
+          {
+            continue;
+          }
+          ++hits;
+          worst = std::max(worst, std::abs(reference[i] - nearest[i]) / scene.Voxel());
+          float off = 0.0f;
+          for (int c = 0; c < 3; ++c)
+          {
+            off = std::max(off, std::abs(color[4 * i + c] - whole.Color[4 * i + c]));
+          }
+          shading += off > 8.0f / 255.0f ? 1 : 0;
+        }
+        std::cout << (bspline ? "B-spline" : "linear") << (grazing ? ", grazing" : ", oblique")
+                  << (mode == 0      ? ", ghosts and boxes"
+                         : mode == 1 ? ", boxes alone"
+                                     : ", pieces alone")
+                  << ": " << hits << " pixels hit, " << coverage << " lost or added, " << shading
+                  << " shaded more than 8 levels off, largest depth difference " << worst
+                  << " voxel" << std::endl;
+        EXPECT_GT(hits, 3000u);
+        if (mode == 0)
+        {
+          EXPECT_LE(coverage, 2u);
+          EXPECT_LE(shading, 2u);
+          EXPECT_LE(worst, 0.01);
+        }
+        else if (mode == 1 && !bspline)
+        {
+          // Without ghosts the planes are the borders (no crossing lost there); shading
+          // near them uses the cut gradient.
+          EXPECT_LE(coverage, 2u);
+        }
+        else if (mode == 2 && bspline)
+        {
+          // The seam this guards against: the B-spline clamped at a piece's border moves the
+          // surface there (54 lost or added and 116 shading pixels obliquely when written).
+          EXPECT_GT(coverage + shading, 10u);
+        }
+      }
+    }
+  }
 }

@@ -22,7 +22,9 @@
 
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
+#include "vtkCellData.h"
 #include "vtkCommand.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -223,6 +225,17 @@ struct vtkFiberSurfaceVolumeMapper::vtkInternals
   vtkWeakPointer<vtkShaderProperty> InstalledOn;
   int InstalledVariant = -1; // the compiled-in choices of the installed shader
   int Dims[3] = { 1, 1, 1 };
+  // The points the input owns (its non-ghost cells' points), in its index space: rays enter
+  // and leave there; the ghost points around it are sampled (DESIGN.md section 8).
+  int OwnedLo[3] = { 0, 0, 0 };
+  int OwnedHi[3] = { 0, 0, 0 };
+  int OwnedExtent[6] = { 0, -1, 0, -1, 0, -1 };     // ... as an extent, computed from:
+  vtkWeakPointer<vtkDataArray> OwnedFromGhosts;     // the ghost cell array (null: none)
+  vtkMTimeType OwnedFromTime = 0;                   // its MTime
+  int OwnedFromExtent[6] = { 0, -1, 0, -1, 0, -1 }; // and the input's extent
+  int WholeExtent[6] = { 0, -1, 0, -1, 0, -1 };     // SetWholeExtent
+  int WholeLo[3] = { 0, 0, 0 };                     // ... in the input's index space
+  int WholeHi[3] = { 0, 0, 0 };
   int RefusedDims[3] = { 0, 0, 0 }; // input size last refused for the 3D texture limit
   std::string Renderer;             // GL_RENDERER, read once
   double LoopWarningSegment = 0.0;  // segment and size of the last loop-limit check
@@ -629,6 +642,18 @@ void vtkFiberSurfaceVolumeMapper::SetDistanceFieldResolution(int texels)
   this->Internals->Distance->SetResolution(texels);
 }
 
+void vtkFiberSurfaceVolumeMapper::SetWholeExtent(const int extent[6])
+{
+  // Read by the next PrepareInput, which runs at every render: no Modified (no shader
+  // rebuild, since the uniforms carry it).
+  std::copy(extent, extent + 6, this->Internals->WholeExtent);
+}
+
+void vtkFiberSurfaceVolumeMapper::GetWholeExtent(int extent[6])
+{
+  std::copy(this->Internals->WholeExtent, this->Internals->WholeExtent + 6, extent);
+}
+
 int vtkFiberSurfaceVolumeMapper::GetDistanceFieldResolution()
 {
   return this->Internals->Distance->GetResolution();
@@ -689,6 +714,33 @@ bool vtkFiberSurfaceVolumeMapper::PrepareInput()
     return false;
   }
   std::copy(dims, dims + 3, this->Internals->Dims);
+  // The owned points, from the ghost cells: once per change of the input, not per frame.
+  int extent[6];
+  image->GetExtent(extent);
+  vtkDataArray* ghosts = image->GetCellData()->GetArray(vtkDataSetAttributes::GhostArrayName());
+  vtkInternals& cached = *this->Internals;
+  if (ghosts != cached.OwnedFromGhosts || (ghosts && ghosts->GetMTime() != cached.OwnedFromTime) ||
+    !std::equal(extent, extent + 6, cached.OwnedFromExtent))
+  {
+    fibersurfaces::OwnedPointExtent(image, cached.OwnedExtent);
+    cached.OwnedFromGhosts = ghosts;
+    cached.OwnedFromTime = ghosts ? ghosts->GetMTime() : 0;
+    std::copy(extent, extent + 6, cached.OwnedFromExtent);
+  }
+  const int* owned = cached.OwnedExtent;
+  const int* whole = this->Internals->WholeExtent;
+  bool inWhole = true;
+  for (int a = 0; a < 3; ++a)
+  {
+    this->Internals->OwnedLo[a] = owned[2 * a] - extent[2 * a];
+    this->Internals->OwnedHi[a] = owned[2 * a + 1] - extent[2 * a];
+    inWhole = inWhole && whole[2 * a] <= extent[2 * a] && extent[2 * a + 1] <= whole[2 * a + 1];
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    this->Internals->WholeLo[a] = inWhole ? whole[2 * a] - extent[2 * a] : 0;
+    this->Internals->WholeHi[a] = inWhole ? whole[2 * a + 1] - extent[2 * a] : dims[a] - 1;
+  }
 
   // Hand the packed pair to the base class as its scalars, on its private shallow copy of
   // the input so that the user's dataset is left alone. The pair takes FiberArray1's name
@@ -1079,6 +1131,25 @@ void vtkFiberSurfaceVolumeMapper::UpdateUniforms(vtkRenderer* ren, vtkVolume* vo
   const float cells[3] = { static_cast<float>(in.Layout.Cells[0]),
     static_cast<float>(in.Layout.Cells[1]), static_cast<float>(in.Layout.Cells[2]) };
   uniforms->SetUniform3f("fiber_dims", dims);
+  float ownedLo[3], ownedHi[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    ownedLo[a] = static_cast<float>(in.OwnedLo[a]);
+    ownedHi[a] = static_cast<float>(in.OwnedHi[a]);
+  }
+  uniforms->SetUniform3f("fiber_ownedLo", ownedLo);
+  uniforms->SetUniform3f("fiber_ownedHi", ownedHi);
+  float wholeLo[3], wholeHi[3];
+  int piece = 0;
+  for (int a = 0; a < 3; ++a)
+  {
+    wholeLo[a] = static_cast<float>(in.WholeLo[a]);
+    wholeHi[a] = static_cast<float>(in.WholeHi[a]);
+    piece |= in.WholeLo[a] != in.OwnedLo[a] || in.WholeHi[a] != in.OwnedHi[a] ? 1 : 0;
+  }
+  uniforms->SetUniform3f("fiber_wholeLo", wholeLo);
+  uniforms->SetUniform3f("fiber_wholeHi", wholeHi);
+  uniforms->SetUniformi("fiber_piece", piece);
   uniforms->SetUniform3f("fiber_macrocellCount", cells);
   uniforms->SetUniformf("fiber_macrocellSize", static_cast<float>(in.Layout.CellSize));
   uniforms->SetUniformf("fiber_segment", static_cast<float>(this->Settings.SegmentSize));
@@ -1453,6 +1524,8 @@ void vtkFiberSurfaceVolumeMapper::RenderOnCPU(vtkRenderer* ren, vtkVolume* vol)
 
   // The caster's inputs, each when it changed.
   fibersurfaces::FiberRayCaster& caster = in.Caster;
+  caster.SetOwnedBox(in.OwnedLo, in.OwnedHi);
+  caster.SetWholeBox(in.WholeLo, in.WholeHi);
   vtkFloatArray* packed = in.Pair->GetOutput();
   if (packed->GetPointer(0) != in.CasterPair || packed->GetMTime() != in.CasterPairTime ||
     !std::equal(in.Dims, in.Dims + 3, caster.GetMacrocellLayout().PointDims) ||

@@ -120,6 +120,17 @@ public:
   void GetRange2(double range[2]);
   ///@}
 
+  /**
+   * The extent of the whole volume the input is a piece of (an MPI piece; the representation
+   * passes the pipeline's WHOLE_EXTENT). Rays then march the whole volume's fixed-step grid
+   * through the piece, and enter and leave only the points the piece owns (its non-ghost
+   * cells, fibersurfaces::OwnedPointExtent), sampling its ghost points: pieces draw what one
+   * process draws (DESIGN.md section 8). Unset, or not containing the input's extent: the
+   * input is the whole volume.
+   */
+  void SetWholeExtent(const int extent[6]);
+  void GetWholeExtent(int extent[6]);
+
   ///@{
   /// All the settings below in one struct (FiberRenderSettings.h: defaults and limits), as
   /// the block mapper copies them and both backends read them; set clamped.

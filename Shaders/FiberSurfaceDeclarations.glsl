@@ -29,6 +29,11 @@ uniform sampler3D fiber_macrocellSpeed; // R32F, bound on |du/ds| per macrocell 
 uniform int fiber_guaranteed;         // 1: range-space sphere tracing, no missed crossings
 uniform float fiber_minimumStep;      // voxels, the floor of a guaranteed step
 uniform vec3 fiber_dims;              // point dimensions of the volume
+uniform vec3 fiber_ownedLo;           // the points it owns (rays enter and leave there);
+uniform vec3 fiber_ownedHi;           // ghost points beyond them are only sampled
+uniform vec3 fiber_wholeLo;           // the whole volume the input is a piece of, in its
+uniform vec3 fiber_wholeHi;           // index space
+uniform int fiber_piece;              // 1: a piece (the whole box is not the owned box)
 uniform vec3 fiber_macrocellCount;    // macrocells per axis
 uniform float fiber_macrocellSize;    // voxels per macrocell edge
 uniform float fiber_segment;          // march segment in voxels

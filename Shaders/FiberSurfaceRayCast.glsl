@@ -9,11 +9,12 @@
     g_fiberRayDirDs = computeRayDirection();
     fiberPolygonMasks();
 
-    // Where the ray leaves the grid [0, dims - 1] and where opaque geometry stops it.
+    // Where the ray enters and leaves the points this volume owns (the grid [0, dims - 1],
+    // less the ghost points around a piece of a split image) and where opaque geometry stops it.
     vec3 safeDir = vec3(abs(g_fiberDir.x) > 1e-12 ? g_fiberDir.x : 1e-12,
       abs(g_fiberDir.y) > 1e-12 ? g_fiberDir.y : 1e-12, abs(g_fiberDir.z) > 1e-12 ? g_fiberDir.z : 1e-12);
-    vec3 ta = (vec3(0.0) - g_fiberQ0) / safeDir;
-    vec3 tb = (fiber_dims - vec3(1.0) - g_fiberQ0) / safeDir;
+    vec3 ta = (fiber_ownedLo - g_fiberQ0) / safeDir;
+    vec3 tb = (fiber_ownedHi - g_fiberQ0) / safeDir;
     vec3 tFar = max(ta, tb);
     vec3 tNear = min(ta, tb);
     float tStart = max(0.0, max(max(tNear.x, tNear.y), tNear.z));
@@ -23,11 +24,73 @@
     float tEnd = min(tExit, tTerm);
 
     g_fragColor = vec4(0.0);
+    g_fiberCloseAtEnd = true;
     if (tEnd > tStart && fiber_polygonCount > 0)
     {
       // The sample loop stops at each bracket a boundary crosses; its crossings are located,
       // shaded and composited here, once, and the loop goes on behind translucent ones.
-      fiberBeginRay(tStart, tEnd);
+      // A piece of a split volume marches the whole volume's fixed-step grid, from where
+      // the ray enters the whole box, so that pieces take the samples one process takes.
+      float tGrid = tStart;
+      if (fiber_piece == 1)
+      {
+        vec3 wa = (fiber_wholeLo - g_fiberQ0) / safeDir;
+        vec3 wb = (fiber_wholeHi - g_fiberQ0) / safeDir;
+        vec3 wNear = min(wa, wb);
+        tGrid = min(tStart, max(max(wNear.x, wNear.y), wNear.z));
+        if (fiber_guaranteed == 0)
+        {
+          // The whole volume's brackets are shared out by their end sample (FiberRayCaster's
+          // OwnGridBrackets): through a face shared with the previous piece the ray starts at
+          // the last grid sample before it, in the ghost points, rebased so that t stays
+          // positive; through one shared with the next piece it leaves without a closing
+          // sample (that bracket is the next piece's).
+          vec3 entryPlane = mix(fiber_ownedHi, fiber_ownedLo, step(0.0, g_fiberDir));
+          vec3 entryWhole = mix(fiber_wholeHi, fiber_wholeLo, step(0.0, g_fiberDir));
+          vec3 exitPlane = mix(fiber_ownedLo, fiber_ownedHi, step(0.0, g_fiberDir));
+          vec3 exitWhole = mix(fiber_wholeLo, fiber_wholeHi, step(0.0, g_fiberDir));
+          float tol = 1e-5 * max(1.0, abs(tStart));
+          bool interiorEntry = false;
+          bool interiorExit = false;
+          for (int a = 0; a < 3; ++a)
+          {
+            interiorEntry = interiorEntry ||
+              (abs(tNear[a] - tStart) <= tol && entryPlane[a] != entryWhole[a]);
+            interiorExit = interiorExit ||
+              (abs(tFar[a] - tExit) <= 1e-5 * max(1.0, abs(tExit)) && exitPlane[a] != exitWhole[a]);
+          }
+          if (interiorExit && tExit < tTerm)
+          {
+            // Only if the next piece's ghost points (as many as this piece has beyond the
+            // face) reach back to the last grid sample before it.
+            float tLast = tGrid + floor((tExit - tGrid) / fiber_segment) * fiber_segment;
+            vec3 qLast = g_fiberQ0 + tLast * g_fiberDir;
+            vec3 ghosts = mix(fiber_ownedLo, fiber_dims - vec3(1.0) - fiber_ownedHi, step(0.0, g_fiberDir));
+            vec3 reach = abs(qLast - exitPlane);
+            bool reached = false;
+            for (int a = 0; a < 3; ++a)
+            {
+              reached = reached || (abs(tFar[a] - tExit) <= 1e-5 * max(1.0, abs(tExit)) &&
+                exitPlane[a] != exitWhole[a] && ghosts[a] > 0.0 && reach[a] <= ghosts[a]);
+            }
+            g_fiberCloseAtEnd = !reached;
+          }
+          if (interiorEntry)
+          {
+            float t = tGrid + floor((tStart - tGrid) / fiber_segment) * fiber_segment;
+            vec3 q = g_fiberQ0 + t * g_fiberDir;
+            if (t < tStart && all(greaterThanEqual(q, vec3(0.0))) &&
+              all(lessThanEqual(q, fiber_dims - vec3(1.0))))
+            {
+              g_fiberQ0 = q;
+              tEnd -= t;
+              tGrid -= t;
+              tStart = 0.0;
+            }
+          }
+        }
+      }
+      fiberBeginRay(tStart, tEnd, tGrid);
       for (int crossing = 0; crossing < FIBER_MAX_CROSSINGS && fiberFindCrossing(); ++crossing)
       {
         fiberResolveBracket();

@@ -21,7 +21,7 @@
 vec3 g_fiberQ0;       // ray start, index space
 vec3 g_fiberDir;      // unit ray direction, index space
 vec3 g_fiberRayDirDs; // ray direction, dataset space (for lighting)
-float g_fiberT0;      // ray entry: where the global sample grid starts
+float g_fiberT0;      // where the fixed-step grid starts: the ray's entry, or a piece's whole box entry
 float g_fiberTEnd;    // ray exit from the grid, or the opaque geometry in front of it
 
 // The macrocell walk.
@@ -40,6 +40,7 @@ float g_fiberCursor;      // guaranteed hits: where the last sample in this macr
 float g_fiberStepFloor;   // guaranteed hits: the step floor (grows along a boundary)
 int g_fiberFloorRun;      // guaranteed hits: steps in a row at the floor
 bool g_fiberFinalTaken;   // the closing sample at the end of the ray was taken
+bool g_fiberCloseAtEnd;   // take it: not where a piece's ray leaves into the next piece
 int g_fiberIterations;
 
 // The bracket: the previous and the current sample.
@@ -66,10 +67,11 @@ void fiberEnterCell()
   g_fiberCursor = g_fiberCellIn;
 }
 
-/// Sets up the walk of the ray q0 + t dir, t in [tStart, tEnd].
-void fiberBeginRay(float tStart, float tEnd)
+/// Sets up the walk of the ray q0 + t dir, t in [tStart, tEnd], with the fixed-step grid
+/// tGrid + k * segment (tGrid <= tStart).
+void fiberBeginRay(float tStart, float tEnd, float tGrid)
 {
-  g_fiberT0 = tStart;
+  g_fiberT0 = tGrid;
   g_fiberTEnd = tEnd;
   g_fiberHavePrev = false;
   g_fiberOverlapMask = 0;
@@ -195,7 +197,7 @@ int fiberNextSample(out float t, out bool forget)
   if (!fiberCellHasSample() && (g_fiberFinalTaken || !fiberStepCell()))
   {
     // The walk is over: close the last bracket at the end of the ray, once.
-    bool close = !g_fiberFinalTaken && g_fiberHavePrev;
+    bool close = !g_fiberFinalTaken && g_fiberHavePrev && g_fiberCloseAtEnd;
     g_fiberFinalTaken = true;
     return close ? FIBER_SAMPLE : FIBER_RAY_OVER;
   }

@@ -201,6 +201,14 @@ void vtkFiberSurfaceRepresentation::SetFiberInterpolation(int interpolation)
     return;
   }
   this->GetFiberMapper()->SetInterpolation(interpolation);
+  // Under MPI the B-spline needs more ghost points than linear interpolation: update again.
+  const bool moreGhosts =
+    ParallelController() && GhostLevelsFor(interpolation) != GhostLevelsFor(this->Interpolation);
+  this->Interpolation = interpolation;
+  if (moreGhosts)
+  {
+    this->MarkModified();
+  }
 }
 
 void vtkFiberSurfaceRepresentation::SetFiberGuaranteedHits(int guaranteed)
@@ -236,6 +244,77 @@ int vtkFiberSurfaceRepresentation::ProcessViewRequest(
   return 1;
 }
 
+int vtkFiberSurfaceRepresentation::GetGhostLevels() const
+{
+  // Shading's central differences reach one point past the owned box; the cubic B-spline's
+  // support (-1 .. +2) and its gradient reach three.
+  return this->GhostLevelsFor(this->Interpolation);
+}
+
+int vtkFiberSurfaceRepresentation::GhostLevelsFor(int interpolation)
+{
+  return interpolation == vtkFiberSurfaceVolumeMapper::CUBIC_BSPLINE ? 3 : 1;
+}
+
+int vtkFiberSurfaceRepresentation::RequestUpdateExtent(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // The base asks for this rank's piece with no ghost levels; a piece drawn alone would then
+  // shade and interpolate differently within a few voxels of its borders than the whole volume
+  // does. Ask for the ghost points the mapper samples (it draws only the owned points).
+  if (!this->Superclass::RequestUpdateExtent(request, inputVector, outputVector))
+  {
+    return 0;
+  }
+  if (ParallelController())
+  {
+    for (int i = 0; i < inputVector[0]->GetNumberOfInformationObjects(); ++i)
+    {
+      inputVector[0]->GetInformationObject(i)->Set(
+        vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), this->GetGhostLevels());
+    }
+  }
+  return 1;
+}
+
+void vtkFiberSurfaceRepresentation::CacheGhostedPiece(vtkInformation* request,
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector, vtkImageData* piece,
+  const int ownedExtent[6])
+{
+  // What vtkImageVolumeRepresentation::RequestData does for an image, without cropping the
+  // ghosts: the cache is the piece as it came, ghosts included; the bounds given to the view
+  // (and to IceT's ordered compositing, vtkPVRenderView::SetGeometryBounds) and the outline
+  // are those of the owned points, so that the ranks' boxes do not overlap.
+  this->vtkVolumeRepresentation::RequestData(request, inputVector, outputVector);
+  vtkNew<vtkImageData> cache;
+  cache->ShallowCopy(piece);
+  double lo[3], hi[3];
+  const int first[3] = { ownedExtent[0], ownedExtent[2], ownedExtent[4] };
+  const int last[3] = { ownedExtent[1], ownedExtent[3], ownedExtent[5] };
+  piece->TransformIndexToPhysicalPoint(first, lo);
+  piece->TransformIndexToPhysicalPoint(last, hi);
+  vtkBoundingBox box;
+  box.AddPoint(lo);
+  box.AddPoint(hi);
+  // Corners of the owned box for a direction matrix that is not diagonal.
+  for (int c = 1; c < 7; ++c)
+  {
+    const int corner[3] = { (c & 1) ? last[0] : first[0], (c & 2) ? last[1] : first[1],
+      (c & 4) ? last[2] : first[2] };
+    double p[3];
+    piece->TransformIndexToPhysicalPoint(corner, p);
+    box.AddPoint(p);
+  }
+  box.GetBounds(this->DataBounds);
+  this->OutlineSource->SetBounds(this->DataBounds);
+  this->OutlineSource->Update();
+  this->Actor->SetEnableLOD(0);
+  this->DataSize = cache->GetActualMemorySize();
+  vtkStreamingDemandDrivenPipeline::GetWholeExtent(
+    inputVector[0]->GetInformationObject(0), this->WholeExtent);
+  this->Cache = cache.Get();
+}
+
 int vtkFiberSurfaceRepresentation::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -250,7 +329,17 @@ int vtkFiberSurfaceRepresentation::RequestDataOnPreferredBackend(
   vtkDataObject* given = inputVector[0]->GetNumberOfInformationObjects() == 1
     ? vtkDataObject::GetData(inputVector[0], 0)
     : nullptr;
-  if (!vtkDataObjectTree::SafeDownCast(given))
+  // A piece of a split image with the ghost points RequestUpdateExtent asked for: the base
+  // class would crop them off (a copy of the piece); the mapper samples them and draws the
+  // owned points only (fibersurfaces::OwnedPointExtent).
+  int ownedExtent[6] = { 0, -1, 0, -1, 0, -1 };
+  auto ghosted = vtkImageData::SafeDownCast(given);
+  ghosted = ghosted && fibersurfaces::OwnedPointExtent(ghosted, ownedExtent) ? ghosted : nullptr;
+  if (ghosted)
+  {
+    this->CacheGhostedPiece(request, inputVector, outputVector, ghosted, ownedExtent);
+  }
+  else if (!vtkDataObjectTree::SafeDownCast(given))
   {
     // An image (or nothing, on the client): the base class caches and outlines it.
     if (!this->Superclass::RequestData(request, inputVector, outputVector))
@@ -300,6 +389,8 @@ int vtkFiberSurfaceRepresentation::RequestDataOnPreferredBackend(
       inputVector[0]->GetInformationObject(0), wholeExtent);
   }
   analysis.Composite = vtkDataObjectTree::SafeDownCast(input) != nullptr;
+  // An image may be one piece of a split volume: the mapper marches the whole volume's grid.
+  this->GetFiberMapper()->SetWholeExtent(wholeExtent);
 
   // This rank's image blocks (a plain image is one block). Empty ones are a rank without data,
   // or the client; blocks that are not images or lack the arrays are skipped and named.
@@ -396,6 +487,8 @@ int vtkFiberSurfaceRepresentation::RequestDataOnPreferredBackend(
   // data or not.
   for (vtkImageData* image : images)
   {
+    // (A ghosted piece's ghost points are other pieces' points: they leave the maxima
+    // alone, but its non-finite count includes them.)
     analysis.Ranges.Include(image->GetPointData()->GetArray(analysis.Arrays[0].c_str()),
       image->GetPointData()->GetArray(analysis.Arrays[1].c_str()));
   }
@@ -413,7 +506,8 @@ int vtkFiberSurfaceRepresentation::RequestDataOnPreferredBackend(
   // A plain image may be one piece of a split dataset: its owned points end one plane short
   // of the whole extent's border. Composite blocks are counted whole.
   const int noExtent[6] = { 0, -1, 0, -1, 0, -1 };
-  this->PlaceDefaultPolygon(images, analysis.Composite ? noExtent : wholeExtent);
+  this->PlaceDefaultPolygon(
+    images, analysis.Composite ? noExtent : wholeExtent, ghosted ? ownedExtent : nullptr);
   this->ReportError(this->Analysis.InputError);
   this->UpdateProgress(1.0);
   return 1;
@@ -469,7 +563,7 @@ void vtkFiberSurfaceRepresentation::WarnAboutTheSameArray(
 }
 
 void vtkFiberSurfaceRepresentation::PlaceDefaultPolygon(
-  const std::vector<vtkImageData*>& images, const int wholeExtent[6])
+  const std::vector<vtkImageData*>& images, const int wholeExtent[6], const int ownedExtent[6])
 {
   // A box around the densest region of a coarse joint histogram of the whole dataset (all
   // ranks), so that a surface shows at once. Each rank bins only the points it owns: pieces
@@ -486,14 +580,17 @@ void vtkFiberSurfaceRepresentation::PlaceDefaultPolygon(
     vtkDataArray* a2 = image->GetPointData()->GetArray(this->Analysis.Arrays[1].c_str());
     int extent[6];
     image->GetExtent(extent);
+    // Without ghosts, the piece's points; with them, the points of its non-ghost cells.
+    // Either way an upper border plane inside the whole extent is the next piece's.
     int owned[6];
+    const int* from = ownedExtent ? ownedExtent : extent;
     for (int a = 0; a < 3; ++a)
     {
       const bool knownWhole = wholeExtent[2 * a] <= wholeExtent[2 * a + 1];
-      owned[2 * a] = extent[2 * a];
-      owned[2 * a + 1] = knownWhole && extent[2 * a + 1] < wholeExtent[2 * a + 1]
-        ? extent[2 * a + 1] - 1
-        : extent[2 * a + 1];
+      owned[2 * a] = from[2 * a];
+      owned[2 * a + 1] = knownWhole && from[2 * a + 1] < wholeExtent[2 * a + 1]
+        ? from[2 * a + 1] - 1
+        : from[2 * a + 1];
     }
     fibersurfaces::AddToJointCounts(a1, a2, extent, owned, ranges.Range[0], ranges.Range[1],
       fibersurfaces::DefaultPolygonBins, counts.data(), corners.Count);

@@ -176,6 +176,10 @@ protected:
   int RequestDataOnPreferredBackend(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector);
 
+  /// The base's request, and under MPI the ghost levels the mapper samples around its piece
+  /// (GetGhostLevels): pieces then draw what the whole volume draws at their borders.
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
   /// Replaces the base class's version: no scalar array selection, no transfer-function mode
   /// changes; pushes the cached arrays and ranges, applies staged polygons, hides the surface
   /// on bad input. No data access and no collective.
@@ -194,7 +198,17 @@ private:
   void WarnAboutTheSameArray(vtkImageData* image, const std::string names[2]);
   /// The 32 x 32 joint histogram of this rank's owned points of `images` over the global
   /// ranges, summed over the ranks (collective), and the box around its densest region.
-  void PlaceDefaultPolygon(const std::vector<vtkImageData*>& images, const int wholeExtent[6]);
+  /// `ownedExtent`: the points of a ghosted piece's non-ghost cells (null without ghosts).
+  void PlaceDefaultPolygon(const std::vector<vtkImageData*>& images, const int wholeExtent[6],
+    const int ownedExtent[6] = nullptr);
+  /// Ghost points asked for around an MPI piece: 1 for linear interpolation, 3 for the
+  /// cubic B-spline (its support and its gradient).
+  int GetGhostLevels() const;
+  static int GhostLevelsFor(int interpolation);
+  /// The base class's caching for an image piece that has ghost cells, keeping them; the
+  /// bounds and outline are the owned points'.
+  void CacheGhostedPiece(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector, vtkImageData* piece, const int ownedExtent[6]);
   /// Rebuilds the polygon set from the staged lists when they (or, for the default polygon,
   /// the data) changed. False (with `error` set) when the staged list is malformed.
   bool UpdatePolygons(std::string& error);
@@ -210,6 +224,7 @@ private:
 
   vtkNew<vtkFiberPolygonSet> Polygons;
   bool InputValid = false;
+  int Interpolation = 0; // FiberInterpolation as last set (the ghost levels depend on it)
 
   std::string ArrayNames[2];
   int ArrayAssociations[2] = { 0, 0 };

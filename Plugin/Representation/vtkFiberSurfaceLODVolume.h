@@ -16,15 +16,27 @@
  * gain; under MPI ParaView smooths the composited image instead), while picking or selecting,
  * with SSAO, shadows or hidden-line removal (passes that re-render the opaque geometry or need
  * its G-buffer), and while the outline LOD is shown.
+ *
+ * Translucent frames: where the renderer would use FXAA but a polygon is translucent, this
+ * actor turns the renderer's FXAA off for the frame and runs it itself at the renderer's
+ * EndEvent, on the finished image (volumes included), with the renderer's FXAA options, and
+ * turns the renderer's FXAA back on. That is what ParaView does under MPI
+ * (vtkSynchronizedRenderers smooths the composited image once), so one process and N ranks
+ * smooth the same picture. Not while picking or selecting, nor with SSAO, shadows or
+ * hidden-line removal.
  */
 #ifndef vtkFiberSurfaceLODVolume_h
 #define vtkFiberSurfaceLODVolume_h
 
 #include "FiberSurfacesRepresentationModule.h" // for export macro
 #include "vtkPVLODVolume.h"
-#include "vtkWeakPointer.h" // for vtkWeakPointer
+#include "vtkCallbackCommand.h"  // for vtkNew<vtkCallbackCommand>
+#include "vtkNew.h"              // for vtkNew
+#include "vtkOpenGLFXAAFilter.h" // for vtkNew<vtkOpenGLFXAAFilter>
+#include "vtkWeakPointer.h"      // for vtkWeakPointer
 
 class vtkFiberSurfaceVolumeMapper;
+class vtkRenderer;
 
 class FIBERSURFACESREPRESENTATION_EXPORT vtkFiberSurfaceLODVolume : public vtkPVLODVolume
 {
@@ -42,6 +54,8 @@ public:
 
   /// Whether the last frame drew the fiber surfaces with the opaque geometry.
   bool GetLastDrawnWithOpaqueGeometry() const { return this->LastDrawnWithOpaqueGeometry; }
+  /// Whether the last frame's FXAA ran at the renderer's EndEvent (translucent polygons).
+  bool GetLastDeferredFXAA() const { return this->LastDeferredFXAA; }
 
 protected:
   vtkFiberSurfaceLODVolume();
@@ -52,11 +66,22 @@ private:
   void operator=(const vtkFiberSurfaceLODVolume&) = delete;
 
   /// Should this frame draw the surfaces in the opaque pass (see the class comment)?
+  /// May the frame be drawn, or FXAA deferred, in this renderer: FXAA on, no selection,
+  /// SSAO, shadows or hidden-line removal, the full-resolution mapper shown.
+  bool FXAAReaches(vtkViewport* viewport);
   bool DrawsWithOpaqueGeometry(vtkViewport* viewport);
+  /// Turns the renderer's FXAA off for this frame and runs it at the renderer's EndEvent.
+  void DeferFXAA(vtkRenderer* renderer);
+  static void RunDeferredFXAA(vtkObject* caller, unsigned long, void* self, void*);
 
   vtkWeakPointer<vtkFiberSurfaceVolumeMapper> FiberMapper;
   bool DrawnInOpaquePass = false; // this frame's, until its volume pass
   bool LastDrawnWithOpaqueGeometry = false;
+  bool LastDeferredFXAA = false;
+  vtkNew<vtkOpenGLFXAAFilter> FXAAFilter;
+  vtkNew<vtkCallbackCommand> FXAACallback;
+  vtkWeakPointer<vtkRenderer> FXAARenderer; // observed until its EndEvent
+  unsigned long FXAAObserver = 0;
 };
 
 #endif

@@ -7,7 +7,8 @@
 - with a stock sphere cutting through the surface, FXAA on and off differ only along edges:
   the surface and the sphere still occlude each other as before;
 - a translucent fiber surface stays in the volume pass (opaque geometry drawn after it would
-  cover its layers), so FXAA does not reach it; the test says how many pixels change.
+  cover its layers); the view's FXAA then runs on the finished frame instead (as under MPI), so
+  it changes about as many of its pixels too (it changed none before).
 Run as: pvpython TestFiberSurfaceFXAA.py PLUGIN.so OUTPUT_DIR"""
 import os
 import sys
@@ -37,12 +38,12 @@ def changed(name):
     return int((abs(pixels(on) - pixels(off)).max(axis=2) > 8).sum()), off, on
 
 
-def fiber_actor_state():
+def fiber_actor_state(key='LastDrawnWithOpaqueGeometry'):
     volumes = view.GetRenderer().GetVolumes()
     for i in range(volumes.GetNumberOfItems()):
         text = str(volumes.GetItemAsObject(i))
-        if 'LastDrawnWithOpaqueGeometry' in text:
-            return text.split('LastDrawnWithOpaqueGeometry:')[1].split()[0]
+        if key in text:
+            return text.split(key + ':')[1].split()[0]
     raise AssertionError('no vtkFiberSurfaceLODVolume in the view')
 
 
@@ -84,13 +85,19 @@ for backend in ('GPU', 'CPU'):
 
     fiber.FiberPolygonColors = [0.25, 0.55, 0.9, 0.5]
     translucent_changed, _, _ = changed('translucent-vase-' + backend)
-    check(fiber_actor_state() == '0', '%s backend: a translucent vase stays in the volume pass; '
-          'FXAA changes %d of its pixels' % (backend, translucent_changed))
+    check(fiber_actor_state() == '0', '%s backend: a translucent vase stays in the volume pass'
+          % backend)
+    # ... and FXAA runs on the finished frame instead (as ParaView's MPI compositing does), so
+    # it reaches the translucent surface too (it changed 0 pixels before).
+    check(fiber_actor_state('LastDeferredFXAA') == '1' and translucent_changed >= 0.3 * stock_changed,
+          '%s backend: FXAA changes %d pixels of the translucent fiber surface (%d of the sphere)'
+          % (backend, translucent_changed, stock_changed))
     fiber.FiberPolygonColors = [0.25, 0.55, 0.9, 1.0]
 
 view.UseFXAA = 0
 shoot('fxaa-off-again', 0)
 check(fiber_actor_state() == '0', 'without FXAA the surface is drawn in the volume pass, as before')
+check(fiber_actor_state('LastDeferredFXAA') == '0', 'without FXAA nothing runs it at the end either')
 check(not any('rror' in m for m in messages), 'no error: %s' % messages)
 
 for v in GetViews():

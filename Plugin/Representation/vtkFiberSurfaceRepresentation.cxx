@@ -219,14 +219,7 @@ void vtkFiberSurfaceRepresentation::SetFiberInterpolation(int interpolation)
     return;
   }
   this->GetFiberMapper()->SetInterpolation(interpolation);
-  // Under MPI the B-spline needs more ghost points than linear interpolation: update again.
-  const bool moreGhosts =
-    ParallelController() && GhostLevelsFor(interpolation) != GhostLevelsFor(this->Interpolation);
   this->Interpolation = interpolation;
-  if (moreGhosts)
-  {
-    this->MarkModified();
-  }
 }
 
 void vtkFiberSurfaceRepresentation::SetFiberGuaranteedHits(int guaranteed)
@@ -265,8 +258,11 @@ int vtkFiberSurfaceRepresentation::ProcessViewRequest(
 int vtkFiberSurfaceRepresentation::GetGhostLevels() const
 {
   // Shading's central differences reach one point past the owned box; the cubic B-spline's
-  // support (-1 .. +2) and its gradient reach three.
-  return this->GhostLevelsFor(this->Interpolation);
+  // support (-1 .. +2) and its gradient reach three. Always three: asking for more when the
+  // filter changed updated the servers' pieces without the client (only the servers know
+  // they are split), and a 2-rank pvserver then crashed at the next frame; two more layers of
+  // points per piece face cost little.
+  return GhostLevelsFor(vtkFiberSurfaceVolumeMapper::CUBIC_BSPLINE);
 }
 
 int vtkFiberSurfaceRepresentation::GhostLevelsFor(int interpolation)

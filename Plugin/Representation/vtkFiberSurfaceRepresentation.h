@@ -213,8 +213,9 @@ private:
   /// `ownedExtent`: the points of a ghosted piece's non-ghost cells (null without ghosts).
   void PlaceDefaultPolygon(const std::vector<vtkImageData*>& images, const int wholeExtent[6],
     const int ownedExtent[6] = nullptr);
-  /// Ghost points asked for around an MPI piece: 1 for linear interpolation, 3 for the
-  /// cubic B-spline (its support and its gradient).
+  /// Ghost points asked for around an MPI piece: what the cubic B-spline needs (3: its
+  /// support and its gradient; linear interpolation needs 1), whichever filter is set, so
+  /// that switching filters needs no new data.
   int GetGhostLevels() const;
   static int GhostLevelsFor(int interpolation);
   /// The base class's caching for an image piece that has ghost cells, keeping them; the
@@ -244,7 +245,7 @@ private:
 
   vtkNew<vtkFiberPolygonSet> Polygons;
   bool InputValid = false;
-  int Interpolation = 0; // FiberInterpolation as last set (the ghost levels depend on it)
+  int Interpolation = 0; // FiberInterpolation as last set
 
   std::string ArrayNames[2];
   int ArrayAssociations[2] = { 0, 0 };

@@ -206,9 +206,27 @@ foreach (_backend IN ITEMS GPU CPU)
       "${CMAKE_CURRENT_BINARY_DIR}/FiberSurfaceClientServer${_backend}")
   set_tests_properties(Python.${_backend}.FiberSurfaceClientServer PROPERTIES
     PASS_REGULAR_EXPRESSION "TestFiberSurfaceClientServer: ok"
+    FIXTURES_SETUP FiberSurfaceClientServer${_backend}
     ENVIRONMENT "FIBERSURFACES_TEST_BACKEND=${_backend_lower}"
     TIMEOUT 240
     LABELS "python;client-server")
+  if (FIBERSURFACES_MPIEXEC)
+    # The same against a server on 2 MPI ranks: pieces drawn as one volume (issue 21).
+    add_test(NAME Python.${_backend}.FiberSurfaceClientServerTwoRanks
+      COMMAND ParaView::pvpython
+        "${CMAKE_CURRENT_SOURCE_DIR}/TestFiberSurfaceClientServer.py" $<TARGET_FILE:ParaView::pvserver>
+        "${_fibersurfaces_plugin}"
+        "${PROJECT_SOURCE_DIR}/Testing/Baselines/FiberRepresentationRevolution.png"
+        "${CMAKE_CURRENT_BINARY_DIR}/FiberSurfaceClientServerTwoRanks${_backend}"
+        "${FIBERSURFACES_MPIEXEC}" 2
+        "${CMAKE_CURRENT_BINARY_DIR}/FiberSurfaceClientServer${_backend}/FiberClientServer.png")
+    set_tests_properties(Python.${_backend}.FiberSurfaceClientServerTwoRanks PROPERTIES
+      PASS_REGULAR_EXPRESSION "TestFiberSurfaceClientServer: ok"
+      FIXTURES_REQUIRED FiberSurfaceClientServer${_backend}
+      ENVIRONMENT "FIBERSURFACES_TEST_BACKEND=${_backend_lower}"
+      TIMEOUT 240
+      LABELS "python;client-server;mpi")
+  endif ()
 endforeach ()
 
 # The FiberBackend property: its values, both backends drawing the same image in a view,

@@ -138,6 +138,8 @@ struct Record
   double EditFrameMs = NaN; // polygon change -> end of the next frame
   int EditMacrocellBuilds = -1;
   double MacrocellBuildMs = NaN;
+  double CoveragePercent = NaN;    // frame section: pixels with a hit in the still frame
+  double CrossingsPerHitRay = NaN; // frame section: see BenchScene::CrossingsPerHitRay
 
   void SetTiming(const Timing& t)
   {
@@ -214,6 +216,8 @@ public:
     j["interactive"] = Bool(r.Interactive);
     j["threads"] = Int(r.Threads, r.Threads > 0);
     j["memory_added_mib"] = Number(r.MemoryMiB);
+    j["coverage_percent"] = Number(r.CoveragePercent);
+    j["crossings_per_hit_ray"] = Number(r.CrossingsPerHitRay);
     j["interp"] = r.Interp;
     j["band"] = Number(r.Band);
     j["sample_distance"] = Number(r.SampleDistance);
@@ -516,6 +520,56 @@ struct BenchScene
     tracer.RangeMap = fibersurfaces::FiberRangeMap::FromDataRange(r1, r2);
     tracer.SetPolygons(this->Scene.Polygons);
     return tracer.Trace(field, field.GetGrid()).Distance;
+  }
+
+  /// The mean number of surface crossings a ray that hits something meets, up to and with its
+  /// first opaque one (where the compositing stops), from the reference tracer on an n x n
+  /// subsample of the view's rays: what the per-hit work of a frame scales with.
+  double CrossingsPerHitRay(int n, double stepVoxels)
+  {
+    vtkDataArray* a1 = this->Volume->GetPointData()->GetArray(this->Data.Array1.c_str());
+    vtkDataArray* a2 = this->Volume->GetPointData()->GetArray(this->Data.Array2.c_str());
+    const fibersurfaces::ImageSampler field(
+      this->Volume, a1, a2, fibersurfaces::FiberInterpolation::Linear);
+    fibersurfaces::ReferenceTracer tracer;
+    tracer.Camera = this->Scene.TracerCamera();
+    double r1[2], r2[2];
+    a1->GetRange(r1);
+    a2->GetRange(r2);
+    tracer.RangeMap = fibersurfaces::FiberRangeMap::FromDataRange(r1, r2);
+    tracer.SetPolygons(this->Scene.Polygons);
+    const fibersurfaces::TracerGrid& grid = field.GetGrid();
+    const double step = stepVoxels * grid.MinimumSpacing();
+    std::size_t rays = 0, crossings = 0;
+    for (int j = 0; j < n; ++j)
+    {
+      for (int i = 0; i < n; ++i)
+      {
+        fibersurfaces::Vec3 origin, direction;
+        tracer.Camera.Ray(i + 0.5, j + 0.5, n, n, origin, direction);
+        double t0, t1;
+        if (!fibersurfaces::ReferenceTracer::ClipToGrid(grid, origin, direction, &t0, &t1))
+        {
+          continue;
+        }
+        int count = 0, polygon = -1;
+        double t = t0, hit = 0.0;
+        while (t < t1 && tracer.TraceRay(field, origin, direction, t, t1, step, &hit, &polygon))
+        {
+          ++count;
+          double rgba[4];
+          this->Scene.Polygons->GetColor(polygon, rgba);
+          if (rgba[3] >= 1.0)
+          {
+            break;
+          }
+          t = hit + step;
+        }
+        rays += count > 0;
+        crossings += count;
+      }
+    }
+    return rays > 0 ? static_cast<double>(crossings) / rays : 0.0;
   }
 };
 
@@ -879,10 +933,13 @@ struct Suite
     std::printf("## Frame time, default settings (segment 0.25, macrocell 8), %dx%d, the presets' "
                 "own polygons\n\n",
       this->Opt.Image, this->Opt.Image);
+    std::printf("Coverage: the share of pixels with a hit in the still frame; crossings: per ray "
+                "that hits, up to its first opaque one (reference tracer, 64 x 64 of the view's "
+                "rays, step 0.05 voxel).\n\n");
     std::printf(
-      "| data | volume | polygons | method | mode | ms median | ms min | ms max | frames | CPU ms "
-      "median (all "
-      "threads) | subsampling factors |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+      "| data | volume | polygons | coverage %% | crossings per hit ray | method | mode | ms "
+      "median | ms min | ms max | frames | CPU ms median (all threads) | subsampling factors "
+      "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const Dataset& d : datasets)
     {
       const bool standard = d.Preset == vtkFiberTestVolume::MOLECULAR_ORBITAL ||
@@ -893,6 +950,13 @@ struct Suite
       }
       const int size = dims > 0 ? dims : (d.Preset == vtkFiberTestVolume::REVOLUTION ? 128 : 64);
       BenchScene b(d, size, this->Opt.Image, /*opaque=*/false);
+      b.Scene.Render();
+      const std::vector<double> first = b.Scene.CurrentDistances();
+      const double coverage = 100.0 *
+        static_cast<double>(
+          std::count_if(first.begin(), first.end(), [](double v) { return std::isfinite(v); })) /
+        std::max<std::size_t>(first.size(), 1);
+      const double crossings = b.CrossingsPerHitRay(64, 0.05);
       auto emit = [&](const char* method, const char* mode, bool guaranteed, bool interactive,
                     int threads, const Timing& t, const std::string& factors) {
         Record r;
@@ -905,11 +969,14 @@ struct Suite
         r.Guaranteed = guaranteed;
         r.Interactive = interactive;
         r.Threads = threads;
+        r.CoveragePercent = coverage;
+        r.CrossingsPerHitRay = crossings;
         r.SetTiming(t);
         this->Emit(r);
-        std::printf("| %s | %dx%dx%d | %d | %s | %s | %.1f | %.1f | %.1f | %d | %.1f | %s |\n",
-          r.Dataset.c_str(), r.Dims[0], r.Dims[1], r.Dims[2], r.Polygons, method, mode, r.MsMedian,
-          r.MsMin, r.MsMax, r.Frames, t.CpuMedian, factors.c_str());
+        std::printf(
+          "| %s | %dx%dx%d | %d | %.1f | %.2f | %s | %s | %.1f | %.1f | %.1f | %d | %.1f | %s |\n",
+          r.Dataset.c_str(), r.Dims[0], r.Dims[1], r.Dims[2], r.Polygons, coverage, crossings,
+          method, mode, r.MsMedian, r.MsMin, r.MsMax, r.Frames, t.CpuMedian, factors.c_str());
       };
       if (this->Opt.StillOnly)
       {

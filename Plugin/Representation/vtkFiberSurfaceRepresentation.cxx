@@ -778,11 +778,6 @@ vtkDataObject* vtkFiberSurfaceRepresentation::GetRenderedDataObject(int port)
   {
     return this->GetRenderedGrid(port);
   }
-  if (this->SurfaceSamples && this->SamplesGeneration == this->Analysis.Generation &&
-    this->SamplesPolygonsTime == this->Polygons->GetMTime() && this->SamplesColorArray == color)
-  {
-    return this->SurfaceSamples;
-  }
   // The drawn polygons: those that a zero alpha does not hide.
   vtkNew<vtkFiberPolygonSet> drawn;
   for (int p = 0; p < this->Polygons->GetNumberOfPolygons(); ++p)
@@ -795,6 +790,19 @@ vtkDataObject* vtkFiberSurfaceRepresentation::GetRenderedDataObject(int port)
       drawn->AddPolygon(&vertices.front()[0], static_cast<int>(vertices.size()),
         this->Polygons->GetClosed(p), rgba);
     }
+  }
+  // Made again only when the drawn shapes change: a colour or the display's Opacity (an
+  // Opacity slider drag sends many) changes no vertex, and an extraction of a large volume
+  // takes seconds.
+  std::vector<double> key = drawn->GetTriplets();
+  for (int p = 0; p < drawn->GetNumberOfPolygons(); ++p)
+  {
+    key.push_back(drawn->GetClosed(p) ? 1.0 : 0.0);
+  }
+  if (this->SurfaceSamples && this->SamplesGeneration == this->Analysis.Generation &&
+    this->SamplesKey == key && this->SamplesColorArray == color)
+  {
+    return this->SurfaceSamples;
   }
   vtkNew<vtkPolyData> samples;
   if (drawn->GetNumberOfPolygons() > 0)
@@ -821,7 +829,7 @@ vtkDataObject* vtkFiberSurfaceRepresentation::GetRenderedDataObject(int port)
   }
   this->SurfaceSamples = samples;
   this->SamplesGeneration = this->Analysis.Generation;
-  this->SamplesPolygonsTime = this->Polygons->GetMTime();
+  this->SamplesKey = key;
   this->SamplesColorArray = color;
   return this->SurfaceSamples;
 }

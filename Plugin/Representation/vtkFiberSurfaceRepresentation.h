@@ -172,9 +172,10 @@ public:
   /// as Extract Fiber Surface meshes them (the drawn polygons with a non-zero alpha), as a
   /// vtkPolyData of the mesh's vertices carrying only the colour array, so that the colour
   /// range over what is drawn can be read (fibersurfaces.surface_color_range, the panel's
-  /// automatic Color By range). It is made when asked for, once per data, polygon or colour
-  /// array change. Otherwise, the grid that is drawn, without its arrays (ParaView would
-  /// compute the range of every array of a large volume at each data update, for nothing).
+  /// automatic Color By range). It is made when asked for, once per change of the data, the
+  /// drawn polygons' shapes or the colour array (not for a colour or Opacity change). Otherwise,
+  /// the grid that is drawn, without its arrays (ParaView would compute the range of every array of
+  /// a large volume at each data update, for nothing).
   vtkDataObject* GetRenderedDataObject(int port) override;
 
 protected:
@@ -288,7 +289,7 @@ private:
   // made from.
   vtkSmartPointer<vtkPolyData> SurfaceSamples;
   unsigned long SamplesGeneration = 0;
-  vtkMTimeType SamplesPolygonsTime = 0;
+  std::vector<double> SamplesKey; // the drawn polygons' triplets, then their closed flags
   std::string SamplesColorArray;
   vtkSmartPointer<vtkDataObject> RenderedGrid;
   vtkDataObject* RenderedGridSource = nullptr; // what RenderedGrid copies (compared only)

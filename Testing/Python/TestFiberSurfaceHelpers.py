@@ -164,6 +164,18 @@ span = fibersurfaces.color_by(display, 'f1')
 check(span is not None and abs(span[0] - 0.3) < 1e-4 and abs(span[1] - 0.6) < 1e-4 and
       abs(lut.RGBPoints[0] - span[0]) < 1e-9 and abs(lut.RGBPoints[-4] - span[1]) < 1e-9,
       'color_by sets the map to the range over the surfaces, 0.3 to 0.6: %s' % (span,))
+# The surfaces' vertices are kept while only colours or the Opacity change (an Opacity slider
+# sends many changes; an extraction of a large volume takes seconds), and made again for a new
+# shape.
+representation = display.GetClientSideObject().GetActiveRepresentation()
+made = representation.GetRenderedDataObject(0).GetAddressAsString('vtkObject')
+display.Opacity = 0.5
+display.FiberPolygonColors = [0.9, 0.4, 0.2, 0.8]
+kept = fibersurfaces.surface_color_range(display)
+same = representation.GetRenderedDataObject(0).GetAddressAsString('vtkObject') == made
+display.Opacity = 1.0
+display.FiberPolygonColors = [0.25, 0.55, 0.9, 1.0]
+check(same and kept == span, 'a colour or Opacity change keeps the surfaces (no new extraction)')
 # It follows a polygon edit (no data update in between), and a hidden polygon draws nothing.
 display.FiberPolygons = [0, 0.2, -0.5, 0, 0.4, -0.5, 0, 0.4, 0.5, 0, 0.2, 0.5,
                          1, 0.9, -0.5, 1, 1.1, -0.5, 1, 1.1, 0.5, 1, 0.9, 0.5]

@@ -219,7 +219,6 @@ void vtkFiberSurfaceRepresentation::SetFiberInterpolation(int interpolation)
     return;
   }
   this->GetFiberMapper()->SetInterpolation(interpolation);
-  this->Interpolation = interpolation;
 }
 
 void vtkFiberSurfaceRepresentation::SetFiberGuaranteedHits(int guaranteed)
@@ -255,19 +254,14 @@ int vtkFiberSurfaceRepresentation::ProcessViewRequest(
   return 1;
 }
 
-int vtkFiberSurfaceRepresentation::GetGhostLevels() const
+int vtkFiberSurfaceRepresentation::GetGhostLevels()
 {
   // Shading's central differences reach one point past the owned box; the cubic B-spline's
-  // support (-1 .. +2) and its gradient reach three. Always three: asking for more when the
-  // filter changed updated the servers' pieces without the client (only the servers know
-  // they are split), and a 2-rank pvserver then crashed at the next frame; two more layers of
-  // points per piece face cost little.
-  return GhostLevelsFor(vtkFiberSurfaceVolumeMapper::CUBIC_BSPLINE);
-}
-
-int vtkFiberSurfaceRepresentation::GhostLevelsFor(int interpolation)
-{
-  return interpolation == vtkFiberSurfaceVolumeMapper::CUBIC_BSPLINE ? 3 : 1;
+  // support (-1 .. +2) and its gradient reach three. Three whatever the filter: asking for
+  // more when the filter changed updated the servers' pieces without the client (only the
+  // servers know they are split), and a 2-rank pvserver then crashed at the next frame; two
+  // more layers of points per piece face cost little.
+  return 3;
 }
 
 int vtkFiberSurfaceRepresentation::RequestUpdateExtent(
@@ -285,7 +279,7 @@ int vtkFiberSurfaceRepresentation::RequestUpdateExtent(
     for (int i = 0; i < inputVector[0]->GetNumberOfInformationObjects(); ++i)
     {
       inputVector[0]->GetInformationObject(i)->Set(
-        vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), this->GetGhostLevels());
+        vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), GetGhostLevels());
     }
   }
   return 1;
@@ -302,16 +296,11 @@ void vtkFiberSurfaceRepresentation::CacheGhostedPiece(vtkInformation* request,
   this->vtkVolumeRepresentation::RequestData(request, inputVector, outputVector);
   vtkNew<vtkImageData> cache;
   cache->ShallowCopy(piece);
-  double lo[3], hi[3];
   const int first[3] = { ownedExtent[0], ownedExtent[2], ownedExtent[4] };
   const int last[3] = { ownedExtent[1], ownedExtent[3], ownedExtent[5] };
-  piece->TransformIndexToPhysicalPoint(first, lo);
-  piece->TransformIndexToPhysicalPoint(last, hi);
   vtkBoundingBox box;
-  box.AddPoint(lo);
-  box.AddPoint(hi);
-  // Corners of the owned box for a direction matrix that is not diagonal.
-  for (int c = 1; c < 7; ++c)
+  // All eight corners of the owned box, for a direction matrix that is not diagonal.
+  for (int c = 0; c < 8; ++c)
   {
     const int corner[3] = { (c & 1) ? last[0] : first[0], (c & 2) ? last[1] : first[1],
       (c & 4) ? last[2] : first[2] };
@@ -837,9 +826,9 @@ vtkDataObject* vtkFiberSurfaceRepresentation::GetRenderedDataObject(int port)
 vtkDataObject* vtkFiberSurfaceRepresentation::GetRenderedGrid(int port)
 {
   // ParaView computes the range of every array of the rendered data at each data update (the
-  // represented-data information, for the Color By list): 1.8 s of the first frame of a
-  // 512^3 pair. The grid's geometry is all that is drawn on it without Color By, and the
-  // Color By list takes the input's arrays anyway.
+  // represented-data information, for the Color By list): part of a 512^3 pair's first frame
+  // (BENCHMARKS.md, "The first frame of a large volume"). The grid's geometry is all that is
+  // drawn on it without Color By, and the Color By list takes the input's arrays anyway.
   vtkDataObject* input = this->Cache ? this->Cache.Get() : nullptr;
   if (!input)
   {

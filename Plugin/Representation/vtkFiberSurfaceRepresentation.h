@@ -217,8 +217,7 @@ private:
   /// Ghost points asked for around an MPI piece: what the cubic B-spline needs (3: its
   /// support and its gradient; linear interpolation needs 1), whichever filter is set, so
   /// that switching filters needs no new data.
-  int GetGhostLevels() const;
-  static int GhostLevelsFor(int interpolation);
+  static int GetGhostLevels();
   /// The base class's caching for an image piece that has ghost cells, keeping them; the
   /// bounds and outline are the owned points'.
   void CacheGhostedPiece(vtkInformation* request, vtkInformationVector** inputVector,
@@ -246,7 +245,6 @@ private:
 
   vtkNew<vtkFiberPolygonSet> Polygons;
   bool InputValid = false;
-  int Interpolation = 0; // FiberInterpolation as last set
 
   std::string ArrayNames[2];
   int ArrayAssociations[2] = { 0, 0 };

@@ -7,18 +7,14 @@
 #include "vtkFiberHistogramChart.h"
 
 #include <QAbstractButton>
-#include <QDockWidget>
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QScrollArea>
-#include <QScrollBar>
 #include <QStringList>
 #include <QTimer>
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 
 namespace
 {

@@ -15,7 +15,7 @@ import sys
 from paraview.simple import *
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
-from fibertesting import pixels, start_test, style_view
+from fibertesting import off_pixels, start_test, style_view
 
 shared = sys.argv[3] if len(sys.argv) > 3 else ''
 outdir, messages, check = start_test('TestFiberSurfaceBlocks', globals())
@@ -24,11 +24,6 @@ BOUND = 0.0001 * SIZE[0] * SIZE[1]  # 0.01 % of the pixels
 
 view = CreateRenderView()
 style_view(view, SIZE[0])
-
-
-def off_pixels(png, reference):
-    """Pixels that differ from the reference by more than 8 levels in some channel."""
-    return int((abs(pixels(png) - pixels(reference)).max(axis=2) > 8).sum())
 
 
 # The Revolution vase (closed, translucent), an opaque ring inside it and an open polyline.

@@ -18,7 +18,7 @@ import time
 
 from paraview.simple import *
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
-from fibertesting import (VASE, THRESHOLD, fiber_mapper, image_error, load_plugin, output_dir, pixels,
+from fibertesting import (VASE, THRESHOLD, fiber_mapper, image_error, load_plugin, off_pixels, output_dir,
                          place_camera, style_view, use_test_backend)
 
 # Not start_test: pvserver comes first in argv, and the plugin loads after Connect, on both sides.
@@ -103,9 +103,8 @@ try:
     display.FiberPolygonClosed = [1]
     view.CameraPosition, view.CameraFocalPoint, view.CameraViewUp = camera
     if ranks > 1:
-        spline_off = int((abs(pixels(spline) - pixels(
-            os.path.join(os.path.dirname(one_rank_image), 'FiberClientServerBSpline.png')))
-            .max(axis=2) > 8).sum())
+        spline_off = off_pixels(
+            spline, os.path.join(os.path.dirname(one_rank_image), 'FiberClientServerBSpline.png'))
         print('TestFiberSurfaceClientServer: cubic B-spline: %d pixels off by more than 8 levels '
               'against a one-rank server' % spline_off)
         assert spline_off <= 0.0001 * 300 * 300, spline_off
@@ -115,7 +114,7 @@ try:
         print('TestFiberSurfaceClientServer: the server\'s pieces hold %d points together (%d in '
               'the volume)' % (summed, 48 ** 3))
         assert summed > 48 ** 3, summed
-        off = int((abs(pixels(image) - pixels(one_rank_image)).max(axis=2) > 8).sum())
+        off = off_pixels(image, one_rank_image)
         print('TestFiberSurfaceClientServer: %d pixels off by more than 8 levels against a '
               'one-rank server' % off)
         assert off <= 0.0001 * 300 * 300, off

@@ -16,7 +16,7 @@ import sys
 from paraview.simple import *
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
-from fibertesting import VASE, pixels, place_camera, seam_pixels, start_test, style_view
+from fibertesting import VASE, off_pixels, place_camera, seam_pixels, start_test, style_view
 
 outdir, messages, check = start_test('TestFiberSurfaceFXAA', globals())
 
@@ -35,7 +35,7 @@ def shoot(name, fxaa):
 def changed(name):
     """Pixels that FXAA changes by more than 8 levels."""
     off, on = shoot(name, 0), shoot(name, 1)
-    return int((abs(pixels(on) - pixels(off)).max(axis=2) > 8).sum()), off, on
+    return off_pixels(on, off), off, on
 
 
 def fiber_actor_state(key='LastDrawnWithOpaqueGeometry'):

@@ -26,7 +26,7 @@ from paraview import servermanager
 import numpy
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
-from fibertesting import (VASE, THRESHOLD, fiber_mapper, image_error, mapper_state, pixels, place_camera,
+from fibertesting import (VASE, THRESHOLD, fiber_mapper, image_error, mapper_state, off_pixels, place_camera,
                          seam_pixels, start_test, style_view, use_test_backend)
 
 mode = sys.argv[3]
@@ -46,11 +46,6 @@ BOUND = 0.0001 * SIZE[0] * SIZE[1]  # issue 21: 0.01 % of the pixels off by more
 # by more than 8 levels (Isabel, oblique camera, 3 ranks), for 0 to 3 with FXAA off; this is
 # the bound those scenes are held to with FXAA on (0.03 %), BOUND everywhere else.
 FXAA_TRANSLUCENT_BOUND = 0.0003 * SIZE[0] * SIZE[1]
-
-
-def off_pixels(png, reference):
-    """Pixels that differ from the reference by more than 8 levels in some channel."""
-    return int((abs(pixels(png) - pixels(reference)).max(axis=2) > 8).sum())
 
 
 volume = FiberTestVolume(Preset='Revolution', Dimensions=[48, 48, 48])

@@ -129,6 +129,12 @@ def collect_messages():
     return messages
 
 
+def off_pixels(path, reference):
+    """Pixels that differ from the reference by more than 8 levels in some channel (issue 21's
+    measure; seam_pixels leaves out those near edges)."""
+    return int((numpy.abs(pixels(path) - pixels(reference)).max(axis=2) > 8).sum())
+
+
 def seam_pixels(path, reference):
     """Pixels that differ by more than 8 levels away from the reference's edges (silhouettes
     and creases, where sub-pixel differences flip whole pixels). vtkImageDifference forgives a

@@ -13,6 +13,7 @@
 #include "vtkFieldData.h"
 #include "vtkGenericDataObjectReader.h"
 #include "vtkImageData.h"
+#include "vtkImageReader2.h"
 #include "vtkLogger.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMetaImageReader.h"
@@ -138,6 +139,19 @@ vtkSmartPointer<vtkImageData> Run(vtkAlgorithm* reader, const MessageCapture& ca
     return nullptr;
   }
   return image;
+}
+
+/// Run for one of VTK's image readers, after it recognised the file as its `format`.
+vtkSmartPointer<vtkImageData> RunImageReader(vtkImageReader2* reader, const MessageCapture& capture,
+  const std::string& path, const char* format, std::string* error)
+{
+  if (!reader->CanReadFile(path.c_str()))
+  {
+    *error = "'" + path + "' is not a " + format + " file";
+    return nullptr;
+  }
+  reader->SetFileName(path.c_str());
+  return Run(reader, capture, path, format, error);
 }
 
 /// Numeric single-component point arrays of `image`, in order (the candidates of
@@ -293,24 +307,12 @@ vtkSmartPointer<vtkImageData> ReadImage(const std::string& path, std::string* er
   if (extension == ".mha" || extension == ".mhd")
   {
     vtkNew<vtkMetaImageReader> reader;
-    if (!reader->CanReadFile(path.c_str()))
-    {
-      *error = "'" + path + "' is not a MetaImage file";
-      return nullptr;
-    }
-    reader->SetFileName(path.c_str());
-    return Run(reader, capture, path, "MetaImage", error);
+    return RunImageReader(reader, capture, path, "MetaImage", error);
   }
   if (extension == ".nrrd" || extension == ".nhdr")
   {
     vtkNew<vtkNrrdReader> reader;
-    if (!reader->CanReadFile(path.c_str()))
-    {
-      *error = "'" + path + "' is not a NRRD file";
-      return nullptr;
-    }
-    reader->SetFileName(path.c_str());
-    return Run(reader, capture, path, "NRRD", error);
+    return RunImageReader(reader, capture, path, "NRRD", error);
   }
   *error = "'" + path + "': unknown file type '" + extension +
     "'; readable image formats: " + SupportedFormats();

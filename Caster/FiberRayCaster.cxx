@@ -1623,9 +1623,13 @@ void FiberRayCaster::Render(
   Internals& in = *this->Internal;
   const int width = std::max(0, view.Width);
   const int height = std::max(0, view.Height);
-  const std::size_t pixels = static_cast<std::size_t>(width) * height;
-  image.Width = width;
-  image.Height = height;
+  const int stride = std::min(64, std::max(1, settings.PixelStride));
+  const int tracedWidth = (width + stride - 1) / stride;
+  const int tracedHeight = (height + stride - 1) / stride;
+  const bool replicate = settings.ReplicateStride || stride == 1;
+  image.Width = replicate ? width : tracedWidth;
+  image.Height = replicate ? height : tracedHeight;
+  const std::size_t pixels = static_cast<std::size_t>(image.Width) * image.Height;
   image.Color.assign(4 * pixels, 0.0f);
   image.Depth.assign(pixels, 1.0f);
   image.HitPoint.assign(3 * pixels, std::numeric_limits<float>::quiet_NaN());
@@ -1772,9 +1776,6 @@ void FiberRayCaster::Render(
   std::copy(view.IndexToClip, view.IndexToClip + 16, f.IndexToClip);
   vtkMatrix4x4::Invert(view.IndexToClip, f.ClipToIndex);
 
-  const int stride = std::min(64, std::max(1, settings.PixelStride));
-  const int tracedWidth = (width + stride - 1) / stride;
-  const int tracedHeight = (height + stride - 1) / stride;
   const int tilesX = (tracedWidth + TileSize - 1) / TileSize;
   const int tilesY = (tracedHeight + TileSize - 1) / TileSize;
   const bool bspline = settings.Interpolation == FiberInterpolation::CubicBSpline;
@@ -1824,6 +1825,14 @@ void FiberRayCaster::Render(
             localRegion[1] = std::min(localRegion[1], py);
             localRegion[2] = std::max(localRegion[2], std::min(width, px + stride));
             localRegion[3] = std::max(localRegion[3], std::min(height, py + stride));
+            if (!replicate)
+            {
+              const std::size_t pixel = static_cast<std::size_t>(by) * tracedWidth + bx;
+              std::copy(result.Color, result.Color + 4, &image.Color[4 * pixel]);
+              image.Depth[pixel] = result.Depth;
+              std::copy(result.Hit, result.Hit + 3, &image.HitPoint[3 * pixel]);
+              continue;
+            }
             for (int yy = py; yy < std::min(height, py + stride); ++yy)
             {
               for (int xx = px; xx < std::min(width, px + stride); ++xx)

@@ -71,6 +71,11 @@ public:
     /// Interactive subsampling: trace every n-th pixel in each direction and replicate its
     /// colour and depth to its n x n block (1: every pixel).
     int PixelStride = 1;
+    /// False: no replication; the image is the traced pixels alone, ceil(Width / n) x
+    /// ceil(Height / n), pixel (i, j) standing for the block whose lower-left pixel is
+    /// (n i, n j) (HitRegion stays in the viewport's pixels). A renderer that scales the
+    /// image up uploads and writes n^2 times less.
+    bool ReplicateStride = true;
   };
 
   /// The volume property's material and the renderer's lights.
@@ -118,7 +123,8 @@ public:
     const float* OpaqueDepth = nullptr;
   };
 
-  /// One frame. Per pixel, rows from the bottom.
+  /// One frame. Per pixel, rows from the bottom (per traced pixel where
+  /// Settings::ReplicateStride is false).
   struct Image
   {
     int Width = 0;

@@ -47,6 +47,7 @@ struct FiberRenderSettings
   static constexpr double LargestMinimumStep = 1.0;
   static constexpr int MaximumMacrocellSize = 64;
   static constexpr int MaximumSubsamplingFactor = 8;
+  static constexpr double MaximumInteractiveFrameTime = 10.0; // seconds
   ///@}
 
   ///@{
@@ -54,6 +55,7 @@ struct FiberRenderSettings
   static constexpr double DefaultSegmentSize = 0.25;
   static constexpr int DefaultRefinementIterations = 6;
   static constexpr double DefaultMinimumStep = 1e-4;
+  static constexpr double DefaultInteractiveFrameTime = 0.04; // seconds: 25 frames/s
   ///@}
 
   /// March segment (fixed steps), voxels.
@@ -77,6 +79,8 @@ struct FiberRenderSettings
   /// Interactive renders at reduced resolution; factor 0: adaptive.
   bool InteractiveSubsampling = true;
   int InteractiveSubsamplingFactor = 0;
+  /// The adaptive factor's longest frame, seconds (0: the allocated render time alone).
+  double InteractiveFrameTime = DefaultInteractiveFrameTime;
 
   /// Every value within its limits (NaN lengths become the defaults).
   FiberRenderSettings Clamped() const
@@ -100,6 +104,8 @@ struct FiberRenderSettings
     s.Backend = backend >= 0 && backend <= 2 ? s.Backend : FiberBackend::Auto;
     s.InteractiveSubsamplingFactor =
       std::min(MaximumSubsamplingFactor, std::max(0, s.InteractiveSubsamplingFactor));
+    s.InteractiveFrameTime = clamp(
+      s.InteractiveFrameTime, 0.0, MaximumInteractiveFrameTime, defaults.InteractiveFrameTime);
     return s;
   }
 
@@ -112,7 +118,8 @@ struct FiberRenderSettings
       this->Interpolation == o.Interpolation && this->ManualTrilinear == o.ManualTrilinear &&
       this->MacrocellSize == o.MacrocellSize && this->Backend == o.Backend &&
       this->InteractiveSubsampling == o.InteractiveSubsampling &&
-      this->InteractiveSubsamplingFactor == o.InteractiveSubsamplingFactor;
+      this->InteractiveSubsamplingFactor == o.InteractiveSubsamplingFactor &&
+      this->InteractiveFrameTime == o.InteractiveFrameTime;
   }
   bool operator!=(const FiberRenderSettings& o) const { return !(*this == o); }
 
@@ -144,7 +151,7 @@ struct FiberRenderSettings
     }
     else
     {
-      os << "adaptive";
+      os << "adaptive, at most " << this->InteractiveFrameTime << " s a frame";
     }
     os << ")\n";
     os << indent << "Backend: " << Name(this->Backend) << "\n";

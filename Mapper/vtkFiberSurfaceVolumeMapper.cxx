@@ -650,6 +650,12 @@ void vtkFiberSurfaceVolumeMapper::SetInteractiveSubsamplingFactor(int factor)
   this->Settings = this->Settings.Clamped();
 }
 
+void vtkFiberSurfaceVolumeMapper::SetInteractiveFrameTime(double seconds)
+{
+  this->Settings.InteractiveFrameTime = seconds;
+  this->Settings = this->Settings.Clamped();
+}
+
 void vtkFiberSurfaceVolumeMapper::SetMacrocellSize(int voxels)
 {
   this->Settings.MacrocellSize = voxels;
@@ -1369,7 +1375,7 @@ void vtkFiberSurfaceVolumeMapper::RenderOnGPU(vtkRenderer* ren, vtkVolume* vol)
 int vtkFiberSurfaceVolumeMapper::SubsamplingFactorFor(
   vtkRenderer* ren, vtkVolume* vol, bool blitsDepth)
 {
-  const double allocated = vol->GetAllocatedRenderTime();
+  double allocated = vol->GetAllocatedRenderTime();
   if (!this->Settings.InteractiveSubsampling || this->Settings.InteractiveSubsamplingFactor == 1 ||
     !(allocated < 1.0) || ren->GetSelector())
   {
@@ -1401,9 +1407,12 @@ int vtkFiberSurfaceVolumeMapper::SubsamplingFactorFor(
   {
     return this->Settings.InteractiveSubsamplingFactor;
   }
-  // Adaptive: the smallest factor whose frame fits the allocated time. A factor not measured
+  // Adaptive: the smallest factor whose frame fits the allocated time, or the interactive
+  // frame time where that is shorter. A factor not measured
   // yet is estimated from the nearest measured one, frame time being about proportional to
   // the number of rays.
+  const double frameTime = this->Settings.InteractiveFrameTime;
+  allocated = frameTime > 0.0 ? std::min(allocated, frameTime) : allocated;
   const double* seconds = this->Internals->FrameSeconds;
   for (int factor = 1; factor <= MaximumAdaptiveSubsamplingFactor; ++factor)
   {
@@ -1634,6 +1643,7 @@ void vtkFiberSurfaceVolumeMapper::RenderOnCPU(vtkRenderer* ren, vtkVolume* vol)
   static_cast<fibersurfaces::FiberRenderSettings&>(settings) = this->Settings;
   const int factor = this->SubsamplingFactorFor(ren, vol, false);
   settings.PixelStride = factor;
+  settings.ReplicateStride = false; // the compositor scales the traced pixels up
   caster.Render(view, settings, CollectMaterial(ren, vol), in.Frame);
   this->LastSubsamplingFactor = factor;
   this->LastSamples = in.Frame.Samples;
@@ -1651,15 +1661,19 @@ void vtkFiberSurfaceVolumeMapper::RenderOnCPU(vtkRenderer* ren, vtkVolume* vol)
          "is sampled as with GuaranteedHits off.");
   }
 
-  // Only the rectangle with hits is drawn (none: nothing is); the upload stays whole.
+  // Only the rectangle with hits is drawn (none: nothing is); the upload stays whole. A
+  // subsampled frame is uploaded as traced and scaled up with nearest filtering: the
+  // viewport's pixel x reads texel floor((x + 0.5) / factor) = floor(x / factor), the pixel
+  // traced for its block.
   const int* hits = in.Frame.HitRegion;
   if (hits[2] > 0 && hits[3] > 0)
   {
     in.Compositor->UploadFrame(
-      window, size[0], size[1], in.Frame.Color.data(), in.Frame.Depth.data());
+      window, in.Frame.Width, in.Frame.Height, in.Frame.Color.data(), in.Frame.Depth.data());
     const int target[4] = { origin[0], origin[1], size[0], size[1] };
     const int region[4] = { origin[0] + hits[0], origin[1] + hits[1], hits[2], hits[3] };
-    const float scale[2] = { 1.0f, 1.0f };
+    const float scale[2] = { static_cast<float>(size[0]) / (in.Frame.Width * factor),
+      static_cast<float>(size[1]) / (in.Frame.Height * factor) };
     const float offset[2] = { 0.0f, 0.0f };
     in.Compositor->Draw(window, target, scale, offset, region);
   }

@@ -294,7 +294,16 @@ public:
   {
     return this->Settings.InteractiveSubsamplingFactor;
   }
-  static constexpr int MaximumAdaptiveSubsamplingFactor = 4;
+  static constexpr int MaximumAdaptiveSubsamplingFactor =
+    fibersurfaces::FiberRenderSettings::MaximumSubsamplingFactor;
+  /**
+   * The longest an adaptive interactive frame of this mapper should take, in seconds (default
+   * 0.04, 25 frames/s): the factor is chosen to fit the shorter of this and the allocated
+   * render time. The allocated time alone lets a view's 15 frames/s take 67 ms for the
+   * surfaces; 0 keeps it. Still renders are not affected.
+   */
+  void SetInteractiveFrameTime(double seconds);
+  double GetInteractiveFrameTime() const { return this->Settings.InteractiveFrameTime; }
   /// The rays' march samples of the last CPU frame (0 for GPU frames): for benchmarks.
   unsigned long long GetLastSamples() const { return this->LastSamples; }
   /// Guaranteed hits, CPU frames: the rays of the last frame that ran along a polygon

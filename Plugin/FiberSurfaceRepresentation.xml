@@ -193,6 +193,15 @@
           full resolution.</Documentation>
       </IntVectorProperty>
 
+      <DoubleVectorProperty name="FiberInteractiveFrameTime" label="Fiber Interactive Frame Time"
+        command="SetFiberInteractiveFrameTime" number_of_elements="1" default_values="0.04">
+        <DoubleRangeDomain name="range" min="0" max="10"/>
+        <Documentation>The longest an interactive frame of the fiber surfaces should take, in
+          seconds (0.04: 25 frames per second): the reduced resolution is chosen so that the
+          frame fits this or the view's interactive frame time, whichever is shorter. 0 follows
+          the view's time alone.</Documentation>
+      </DoubleVectorProperty>
+
       <IntVectorProperty name="FiberMergeBlocks" label="Fiber Merge Blocks"
         command="SetFiberMergeBlocks" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
@@ -226,6 +235,7 @@
             <Property name="FiberInterpolation"/>
             <Property name="FiberGuaranteedHits" panel_visibility="advanced"/>
             <Property name="FiberInteractiveSubsampling" panel_visibility="advanced"/>
+            <Property name="FiberInteractiveFrameTime" panel_visibility="advanced"/>
             <Property name="FiberBackend" panel_visibility="advanced"/>
             <Property name="FiberMergeBlocks" panel_visibility="advanced"/>
             <Hints>

@@ -181,6 +181,11 @@ void vtkFiberSurfaceRepresentation::SetFiberInteractiveSubsampling(int subsample
   this->GetFiberMapper()->SetInteractiveSubsampling(subsample != 0); // no shader change
 }
 
+void vtkFiberSurfaceRepresentation::SetFiberInteractiveFrameTime(double seconds)
+{
+  this->GetFiberMapper()->SetInteractiveFrameTime(seconds); // no shader change
+}
+
 void vtkFiberSurfaceRepresentation::SetFiberMergeBlocks(int merge)
 {
   this->BlockMapper->SetMergeTilingBlocks(merge != 0); // read at the next render

@@ -20,7 +20,7 @@
  * - FiberPolygonClosed: ClearFiberPolygonClosed + AddFiberPolygonClosed(flag) per polygon
  *   (missing: closed).
  * - FiberSegmentSize, FiberMacrocellSize, FiberInterpolation, FiberGuaranteedHits,
- *   FiberInteractiveSubsampling, FiberBackend: forwarded.
+ *   FiberInteractiveSubsampling, FiberInteractiveFrameTime, FiberBackend: forwarded.
  * - FiberMergeBlocks: composite input whose image blocks tile one volume is drawn as that
  *   volume (vtkFiberSurfaceBlockMapper::MergeTilingBlocks, default on).
  *
@@ -123,6 +123,8 @@ public:
   void SetFiberGuaranteedHits(int guaranteed);
   /// Reduced resolution (with depth) during interactive renders; full resolution on still ones.
   void SetFiberInteractiveSubsampling(int subsample);
+  /// The longest interactive frame of the surfaces, seconds (0: the view's allocated time).
+  void SetFiberInteractiveFrameTime(double seconds);
   /// Blocks that tile one volume are drawn as that volume (a copy of the arrays it reads).
   void SetFiberMergeBlocks(int merge);
   /// 0: Auto (the CPU on a software rasteriser), 1: GPU, 2: CPU

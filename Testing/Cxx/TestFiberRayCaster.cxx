@@ -1006,6 +1006,40 @@ TEST(FiberRayCaster, PixelStrideReplicatesEveryNthPixel)
   EXPECT_GT(HitCount(coarse), 500u);
 }
 
+TEST(FiberRayCaster, PixelStrideWithoutReplicationKeepsTheTracedPixels)
+{
+  // ReplicateStride false: the image is the traced pixels alone, the same values as the
+  // replicated frame's at each block's lower-left pixel; the hit region stays in the
+  // viewport's pixels.
+  CasterScene scene(vtkFiberTestVolume::MOLECULAR_ORBITAL, 48, 100, 70);
+  scene.Settings.PixelStride = 3;
+  const Caster::Image replicated = scene.Render();
+  scene.Settings.ReplicateStride = false;
+  const Caster::Image compact = scene.Render();
+  ASSERT_EQ(compact.Width, 34);
+  ASSERT_EQ(compact.Height, 24);
+  ASSERT_EQ(compact.Color.size(), 4u * 34 * 24);
+  EXPECT_EQ(compact.Samples, replicated.Samples);
+  for (int a = 0; a < 4; ++a)
+  {
+    EXPECT_EQ(compact.HitRegion[a], replicated.HitRegion[a]);
+  }
+  int mismatches = 0;
+  for (int j = 0; j < compact.Height; ++j)
+  {
+    for (int i = 0; i < compact.Width; ++i)
+    {
+      const std::size_t traced = static_cast<std::size_t>(j) * compact.Width + i;
+      const std::size_t pixel = static_cast<std::size_t>(3 * j) * scene.Width + 3 * i;
+      mismatches += std::memcmp(&compact.Color[4 * traced], &replicated.Color[4 * pixel],
+                      4 * sizeof(float)) != 0 ||
+        compact.Depth[traced] != replicated.Depth[pixel];
+    }
+  }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_GT(HitCount(compact), 50u);
+}
+
 TEST(FiberRayCaster, OpaqueGeometryDepthStopsTheRays)
 {
   // An opaque plane at the median depth of the surface: hits in front of it stay (up to the

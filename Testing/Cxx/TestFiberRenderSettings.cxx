@@ -58,6 +58,7 @@ TEST(RenderSettings, ClampedKeepsEveryValueWithinItsLimits)
   wild.MinimumStep = 0.0;
   wild.MacrocellSize = 1000;
   wild.InteractiveSubsamplingFactor = 99;
+  wild.InteractiveFrameTime = -1.0;
   wild.Interpolation = static_cast<fs::FiberInterpolation>(7);
   wild.Backend = static_cast<fs::FiberBackend>(-1);
   const fs::FiberRenderSettings clamped = wild.Clamped();
@@ -67,10 +68,13 @@ TEST(RenderSettings, ClampedKeepsEveryValueWithinItsLimits)
   EXPECT_EQ(clamped.MacrocellSize, fs::FiberRenderSettings::MaximumMacrocellSize);
   EXPECT_EQ(
     clamped.InteractiveSubsamplingFactor, fs::FiberRenderSettings::MaximumSubsamplingFactor);
+  EXPECT_EQ(clamped.InteractiveFrameTime, 0.0);
   EXPECT_EQ(clamped.Interpolation, fs::FiberInterpolation::Linear);
   EXPECT_EQ(clamped.Backend, fs::FiberBackend::Auto);
   wild.SegmentSize = NAN;
   EXPECT_EQ(wild.Clamped().SegmentSize, defaults.SegmentSize) << "NaN: the default";
+  wild.InteractiveFrameTime = NAN;
+  EXPECT_EQ(wild.Clamped().InteractiveFrameTime, defaults.InteractiveFrameTime);
   wild.SegmentSize = 1e-9;
   EXPECT_EQ(wild.Clamped().SegmentSize, fs::FiberRenderSettings::MinimumSegmentSize);
   EXPECT_NE(wild.Clamped(), defaults);
@@ -103,6 +107,10 @@ TEST(RenderSettings, ParaViewDomainsQuoteTheLimits)
     static_cast<int>(defaults.Backend));
   EXPECT_EQ(Attribute(PropertyElement(representation, "FiberGuaranteedHits"), "default_values"),
     defaults.GuaranteedHits ? 1 : 0);
+  const std::string frameTime = PropertyElement(representation, "FiberInteractiveFrameTime");
+  EXPECT_EQ(Attribute(frameTime, "min"), 0.0);
+  EXPECT_EQ(Attribute(frameTime, "max"), Limits::MaximumInteractiveFrameTime);
+  EXPECT_EQ(Attribute(frameTime, "default_values"), defaults.InteractiveFrameTime);
 
   // The Fiber Macrocell Grid filter shows the renderer's cells: the same limit and default.
   const std::string filters = ReadFile(FIBERSURFACES_SOURCE_DIR "/Plugin/FiberSurfaces.xml");

@@ -209,6 +209,7 @@ TEST(FiberSurfaceInteractive, AdaptiveFactorFitsTheAllocatedTime)
   // time, the coarsest factor when nothing does; still frames are always full resolution.
   FiberScene scene(vtkFiberTestVolume::PRISM, 24, 96, 96);
   ASSERT_EQ(scene.Mapper->GetInteractiveSubsamplingFactor(), 0);
+  scene.Mapper->SetInteractiveFrameTime(0.0); // the allocated time alone
   Render(scene, false);
   EXPECT_EQ(scene.Mapper->GetLastSubsamplingFactor(), 1);
   scene.Window->SetDesiredUpdateRate(1.05); // about 0.95 s for the volume
@@ -218,6 +219,30 @@ TEST(FiberSurfaceInteractive, AdaptiveFactorFitsTheAllocatedTime)
   scene.Render();
   EXPECT_EQ(scene.Mapper->GetLastSubsamplingFactor(),
     vtkFiberSurfaceVolumeMapper::MaximumAdaptiveSubsamplingFactor);
+  Render(scene, false);
+  EXPECT_EQ(scene.Mapper->GetLastSubsamplingFactor(), 1);
+}
+
+TEST(FiberSurfaceInteractive, InteractiveFrameTimeCapsTheAllocatedTime)
+{
+  // The mapper's own interactive frame time applies where it is shorter than the allocated
+  // time: with 0.95 s allocated, a frame time that no frame fits gives the coarsest factor,
+  // a generous one full resolution; still frames stay full resolution.
+  FiberScene scene(vtkFiberTestVolume::PRISM, 24, 96, 96);
+  EXPECT_EQ(scene.Mapper->GetInteractiveFrameTime(),
+    fibersurfaces::FiberRenderSettings::DefaultInteractiveFrameTime);
+  Render(scene, false);
+  scene.Window->SetDesiredUpdateRate(1.05);
+  scene.Mapper->SetInteractiveFrameTime(1e-6);
+  scene.Render();
+  EXPECT_EQ(scene.Mapper->GetLastSubsamplingFactor(),
+    vtkFiberSurfaceVolumeMapper::MaximumAdaptiveSubsamplingFactor);
+  scene.Mapper->SetInteractiveFrameTime(5.0); // longer than allocated: the allocated time
+  scene.Render();
+  EXPECT_EQ(scene.Mapper->GetLastSubsamplingFactor(), 1);
+  scene.Mapper->SetInteractiveFrameTime(-2.0);
+  EXPECT_EQ(scene.Mapper->GetInteractiveFrameTime(), 0.0) << "clamped to its limits";
+  scene.Mapper->SetInteractiveFrameTime(1e-6);
   Render(scene, false);
   EXPECT_EQ(scene.Mapper->GetLastSubsamplingFactor(), 1);
 }

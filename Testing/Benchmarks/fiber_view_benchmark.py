@@ -1,0 +1,116 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""Issue 22's ParaView views at 1024x1024: a surface that fills the view, still frames and
+interactive frames (a camera drag: the camera turns half a degree before every frame), the two
+kinds interleaved frame by frame so that both see the same machine load. Medians after 2
+warm-up frames; the coverage (share of pixels the fiber surfaces cover) is read from a still
+frame on a black background (the frame is written as fiber-view-SCENE.png to
+$FIBER_VIEW_SCREENSHOTS, else the temporary folder). A measuring script: it asserts nothing.
+
+  pvpython --force-offscreen-rendering fiber_view_benchmark.py PLUGIN.so [FRAMES] [SIZE]
+
+Scenes: the analytic Revolution pair at 128^3 with its one polygon, zoomed until its surface
+fills the view; the Isabel pair of ../shared/data (two time steps of the wind speed) with two
+box polygons, one translucent, zoomed likewise (left out when the data are absent)."""
+import os
+import statistics
+import sys
+import tempfile
+import time
+
+from paraview.simple import *
+from paraview import servermanager
+from vtkmodules.util import numpy_support
+from vtkmodules.vtkIOImage import vtkPNGReader
+
+plugin = sys.argv[1]
+frames = int(sys.argv[2]) if len(sys.argv) > 2 else 7
+size = int(sys.argv[3]) if len(sys.argv) > 3 else 1024
+LoadPlugin(plugin, remote=False, ns=globals())
+import fibersurfaces
+
+shared = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', '..', 'shared', 'data')
+
+view = CreateRenderView()
+view.OrientationAxesVisibility = 0
+view.UseColorPaletteForBackground = 0
+view.Background = [0.0, 0.0, 0.0]
+view.ViewSize = [size, size]
+
+
+def coverage(path):
+    """Share of pixels that are not the black background, in a still frame (saved to path)."""
+    SaveScreenshot(path, view, ImageResolution=[size, size])
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    values = numpy_support.vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())
+    hit = (values[:, :3].max(axis=1) > 0).sum()
+    return 100.0 * hit / (size * size)
+
+
+def fiber_mapper():
+    volumes = view.GetRenderer().GetVolumes()
+    for i in range(volumes.GetNumberOfItems()):
+        mapper = volumes.GetItemAsObject(i).GetMapper()
+        if mapper is not None and mapper.GetClassName() == 'vtkFiberSurfaceVolumeMapper':
+            return mapper
+
+
+def last_subsampling_factor(mapper):
+    """From the mapper's PrintSelf (the plugin's classes are not Python-wrapped)."""
+    for line in str(mapper).splitlines():
+        if line.strip().startswith('LastSubsamplingFactor:'):
+            return int(line.split(':')[1])
+
+
+def measure(name, source, names, polygons, colors, zoom, elevation=0.0):
+    display = Show(source, view)
+    display.Representation = 'Fiber Surface'
+    display.FiberArray1 = ['POINTS', names[0]]
+    display.FiberArray2 = ['POINTS', names[1]]
+    if polygons is not None:
+        fibersurfaces.set_polygons(display, polygons, colors)
+    ResetCamera(view)
+    camera = GetActiveCamera()
+    camera.Elevation(elevation)
+    camera.OrthogonalizeViewUp()
+    camera.Zoom(zoom)
+    Render(view)
+    folder = os.environ.get('FIBER_VIEW_SCREENSHOTS', tempfile.gettempdir())
+    covered = coverage(os.path.join(folder, 'fiber-view-' + name.split(',')[0].split()[0] + '.png'))
+    mapper = fiber_mapper()
+    times = {'still': [], 'interactive': []}
+    factors = []
+    for k in range(frames + 2):
+        for mode in ('still', 'interactive'):
+            camera.Azimuth(0.5)
+            start = time.perf_counter()
+            if mode == 'still':
+                view.SMProxy.StillRender()
+            else:
+                view.SMProxy.InteractiveRender()
+            elapsed = 1e3 * (time.perf_counter() - start)
+            if k >= 2:
+                times[mode].append(elapsed)
+                if mode == 'interactive':
+                    factors.append(last_subsampling_factor(mapper))
+    Hide(source, view)
+    print('| %s | %dx%d | %.0f | %.0f | %.0f | %s |' % (name, size, size, covered,
+                                                      statistics.median(times['still']),
+                                                      statistics.median(times['interactive']),
+                                                      ' '.join(str(f) for f in sorted(set(factors)))))
+    sys.stdout.flush()
+
+
+print('| scene | view | coverage % | still frame ms | interactive frame ms | subsampling |')
+print('|---|---|---|---|---|---|')
+revolution = FiberTestVolume(Preset='Revolution', Dimensions=[128, 128, 128])
+measure('Revolution 128^3, its polygon', revolution, ('f1', 'f2'), None, None, 2.5, 60.0)
+if os.path.exists(os.path.join(shared, 'isabel_30.vti')):
+    source, names = fibersurfaces.pair_files(os.path.join(shared, 'isabel_30.vti'),
+                                             os.path.join(shared, 'isabel_31.vti'))
+    boxes = [[(8.0, 8.0), (30.0, 8.0), (30.0, 30.0), (8.0, 30.0)],
+             [(30.0, 30.0), (55.0, 30.0), (55.0, 55.0), (30.0, 55.0)]]
+    colors = [(0.23, 0.51, 0.93, 1.0), (0.93, 0.55, 0.2, 0.5)]
+    measure('Isabel pair, two boxes (one translucent)', source, names, boxes, colors, 2.0)
+print('fiber_view_benchmark: done')

@@ -1727,6 +1727,7 @@ void FiberRayCaster::Render(
   f.Policy.MinimumStep = static_cast<float>(limited.MinimumStep);
   f.Policy.RefinementIterations = limited.RefinementIterations;
   f.Policy.Secant = true;
+  f.Policy.RefinementTolerance = static_cast<float>(FiberRenderSettings::RefinementTolerance);
   // Fixed steps leave out samples that no crossing can be near (same brackets, same frame).
   f.Policy.SkipByDistance = !f.Policy.Guaranteed && settings.SkipWithinMacrocells;
   // With exact distances every d is a lower bound on the distance to the boundary: the

@@ -31,7 +31,8 @@
  *   falls back to the minimum step once a step is longer than the floor again. Such a
  *   stretch is sampled as fixed steps would; RanAlongBoundary() says that it happened;
  * - refinement runs on real samples: secant steps kept inside the bracket alternating with
- *   bisection, then a final secant (Secant); or plain bisection returning the first point past
+ *   bisection, until the bracket is shorter than RefinementTolerance or the iterations are
+ *   spent, then a final secant (Secant); or plain bisection returning the first point past
  *   the crossing (the reference tracer's oracle).
  *
  * The caller drives the stretches: March() for a stretch where crossings may happen,
@@ -96,6 +97,10 @@ struct MarchPolicy
   Real MinimumStep = Real(FiberRenderSettings::DefaultMinimumStep);
   int RefinementIterations = FiberRenderSettings::DefaultRefinementIterations;
   bool Secant = true; // secant/bisection + final secant; false: bisection, first point past
+  /// Secant refinement stops early once the bracket is this short (units of t): the final
+  /// secant lies inside it, so the crossing is then within this of the result. 0: always
+  /// RefinementIterations steps.
+  Real RefinementTolerance = Real(0);
   /// Fixed steps: leave out the grid samples that no crossing can be near (RayMarch::March).
   /// Needs a model whose d[] are, for every polygon, lower bounds on the distance to its
   /// boundary (signed for closed polygons, unsigned for open ones) that change sign only on
@@ -441,7 +446,8 @@ private:
   /// looked for between it and b.
   Real Refine(int polygon, int segment, Real ta, Real va, Real tb, Real vb) const
   {
-    for (int i = 0; i < this->Policy.RefinementIterations; ++i)
+    const Real tolerance = this->Policy.Secant ? this->Policy.RefinementTolerance : Real(0);
+    for (int i = 0; i < this->Policy.RefinementIterations && !(tb - ta <= tolerance); ++i)
     {
       const Real w = (this->Policy.Secant && i % 2 == 0)
         ? std::min(Real(0.95), std::max(Real(0.05), va / (va - vb)))

@@ -56,6 +56,10 @@ struct FiberRenderSettings
   static constexpr int DefaultRefinementIterations = 6;
   static constexpr double DefaultMinimumStep = 1e-4;
   static constexpr double DefaultInteractiveFrameTime = 0.04; // seconds: 25 frames/s
+  /// Both backends' secant refinement stops once the bracket is shorter than this (voxels):
+  /// the crossing is then within 1e-4 voxel of the hit, far below a pixel at any zoom that
+  /// shows voxels as more than 1e-3 of the view.
+  static constexpr double RefinementTolerance = 1e-4;
   ///@}
 
   /// March segment (fixed steps), voxels.

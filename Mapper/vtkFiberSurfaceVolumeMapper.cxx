@@ -1179,6 +1179,8 @@ void vtkFiberSurfaceVolumeMapper::UpdateUniforms(vtkRenderer* ren, vtkVolume* vo
   uniforms->SetUniformf("fiber_macrocellSize", static_cast<float>(in.Layout.CellSize));
   uniforms->SetUniformf("fiber_segment", static_cast<float>(this->Settings.SegmentSize));
   uniforms->SetUniformi("fiber_refineSteps", this->Settings.RefinementIterations);
+  uniforms->SetUniformf("fiber_refineTolerance",
+    static_cast<float>(fibersurfaces::FiberRenderSettings::RefinementTolerance));
   uniforms->SetUniformi("fiber_skipEmpty", this->Settings.SkipEmptySpace ? 1 : 0);
   uniforms->SetUniformi("fiber_guaranteed", this->Settings.GuaranteedHits ? 1 : 0);
   uniforms->SetUniformi("fiber_exact", in.ExactMask);

@@ -38,6 +38,7 @@ uniform vec3 fiber_macrocellCount;    // macrocells per axis
 uniform float fiber_macrocellSize;    // voxels per macrocell edge
 uniform float fiber_segment;          // march segment in voxels
 uniform int fiber_refineSteps;        // secant/bisection iterations per bracket
+uniform float fiber_refineTolerance;  // ... or fewer, once the bracket is this short (voxels)
 uniform int fiber_skipEmpty;          // 1: skip macrocells no boundary can cross
 uniform int fiber_polygonCount;
 uniform vec4 fiber_closed;            // per polygon: 1 closed, 0 open polyline

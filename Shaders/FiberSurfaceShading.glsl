@@ -21,10 +21,11 @@ float fiberBoundaryValue(int poly, int segment, float t)
 }
 
 /// Refines a sign change of the boundary function in [ta, tb] on real samples: secant steps
-/// (kept inside the bracket) alternating with bisection, then a final secant.
+/// (kept inside the bracket) alternating with bisection until the bracket is shorter than
+/// fiber_refineTolerance, then a final secant (FiberRayMarch.h RayMarch::Refine).
 float fiberRefine(int poly, int segment, float ta, float va, float tb, float vb)
 {
-  for (int i = 0; i < fiber_refineSteps; ++i)
+  for (int i = 0; i < fiber_refineSteps && !(tb - ta <= fiber_refineTolerance); ++i)
   {
     float w = (i % 2 == 0) ? clamp(va / (va - vb), 0.05, 0.95) : 0.5;
     float tm = mix(ta, tb, w);

@@ -84,3 +84,16 @@ set_tests_properties(Benchmarks.DragQuick PROPERTIES
   TIMEOUT 240
   RUN_SERIAL TRUE
   LABELS "benchmark;python")
+
+# Issue 22's ParaView views (a surface filling the view), still and interactive frames:
+# pvpython, the Isabel view when ../shared/data is present. Smoke test at 256^2, one frame.
+add_test(NAME Benchmarks.ViewQuick
+  COMMAND ParaView::pvpython --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/fiber_view_benchmark.py"
+    "${CMAKE_BINARY_DIR}/lib/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/FiberSurfaces/FiberSurfaces.so"
+    1 256)
+set_tests_properties(Benchmarks.ViewQuick PROPERTIES
+  PASS_REGULAR_EXPRESSION "\\| Revolution 128\\^3, its polygon \\| 256x256 \\| [1-9][0-9]* \\| [0-9]+ \\| [0-9]+ \\| [1-8].*fiber_view_benchmark: done"
+  TIMEOUT 240
+  RUN_SERIAL TRUE
+  LABELS "benchmark;python")

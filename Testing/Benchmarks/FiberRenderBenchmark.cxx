@@ -590,6 +590,35 @@ struct BenchScene
 // the RenderToImage::Impl tag records the position where the composited alpha first reaches
 // 0.5, and RenderToImage::Exit maps it with inverse(in_cellToPoint). Frames are timed in the
 // normal mode, without these replacements and without RenderToImage.
+/// The stock 2D-TF caster's setting with its least missed + false fraction per data set, as
+/// the stock section measured it at 192^2 against the reference tracer
+/// (results/render-full.jsonl; BENCHMARKS.md, Speed II, "At the stock caster's least error").
+/// Band 0: not measured there. Its sample distance is in voxels, so it carries over to other
+/// grid sizes of a preset.
+struct StockSetting
+{
+  double Band = 0.0;
+  double SampleDistance = 0.0;
+};
+
+StockSetting StockLeastErrorSetting(const std::string& dataset)
+{
+  if (dataset == "Revolution")
+  {
+    return { 0.0025, 0.1 };
+  }
+  if (dataset == "Marschner-Lobb")
+  {
+    return { 0.005, 0.05 };
+  }
+  if (dataset == "Molecular Orbital" || dataset == "Isabel speed t30/t31" ||
+    dataset == "Viscous fingers t40/t60")
+  {
+    return { 0.0025, 0.05 };
+  }
+  return {};
+}
+
 struct StockVolume
 {
   vtkNew<vtkOpenGLGPUVolumeRayCastMapper> Mapper;
@@ -1002,6 +1031,42 @@ struct Suite
         }
       }
       b.Scene.Mapper->SetGuaranteedHits(false);
+      // The stock 2D-TF caster at its least error (StockLeastErrorSetting), its frames
+      // interleaved with the CPU backend's still frames (the stock one, then the fiber one).
+      const StockSetting least = StockLeastErrorSetting(d.Name);
+      if (least.Band > 0.0 &&
+        std::find(backends.begin(), backends.end(), vtkFiberSurfaceVolumeMapper::BACKEND_CPU) !=
+          backends.end())
+      {
+        b.Scene.Mapper->SetBackendToCPU();
+        StockVolume stock(b);
+        stock.SetBand(b, least.Band);
+        stock.Mapper->SetSampleDistance(least.SampleDistance * b.Voxel());
+        std::vector<double> ms[2], cpu[2];
+        for (int f = -2; f < 2 * this->Frames; ++f) // the first two: warm-up
+        {
+          const int fiber = (f + 2) % 2;
+          stock.Volume->SetVisibility(!fiber);
+          b.Scene.Volume->SetVisibility(fiber);
+          const auto start = Clock::now();
+          const double cpuStart = ProcessCpuMilliseconds();
+          b.Scene.Render();
+          if (f >= 0)
+          {
+            ms[fiber].push_back(MillisecondsSince(start));
+            cpu[fiber].push_back(ProcessCpuMilliseconds() - cpuStart);
+          }
+        }
+        stock.Volume->VisibilityOff();
+        b.Scene.Volume->VisibilityOn();
+        b.Scene.Renderer->RemoveVolume(stock.Volume);
+        emit("stock_2dtf",
+          Format("stock, band %g, sample %g voxel (interleaved)", least.Band, least.SampleDistance)
+            .c_str(),
+          false, false, -1, Summarise(ms[0], cpu[0]), "1");
+        emit("fiber_cpu", "fixed, still (interleaved with stock)", false, false, -1,
+          Summarise(ms[1], cpu[1]), "1");
+      }
       // Still and interactive frames interleaved (S I S I ...), per backend: an interactive
       // frame is one at vtkRenderWindowInteractor's desired update rate while dragging (15/s).
       vtkCamera* camera = b.Scene.Renderer->GetActiveCamera();

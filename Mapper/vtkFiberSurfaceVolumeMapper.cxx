@@ -1795,6 +1795,7 @@ void vtkFiberSurfaceVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
           static_cast<fibersurfaces::FiberBackend>(this->LastBackend))
      << "\n";
   os << indent << "LastSubsamplingFactor: " << this->LastSubsamplingFactor << "\n";
+  os << indent << "LastSamples: " << this->LastSamples << "\n";
   os << indent << "ColorArray: "
      << (this->Internals->ColorArray.empty() ? "(none)" : this->Internals->ColorArray)
      << (this->Internals->ColorByActive ? " (colouring)" : "") << "\n";

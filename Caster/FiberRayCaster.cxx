@@ -52,6 +52,10 @@ struct alignas(16) SegmentChunk
   float Ax[4], Ay[4], By[4], Ex[4], Ey[4], Len2[4];
 };
 
+/// Guaranteed steps in pieces: how far below a shared plane the border between the pieces'
+/// hits lies, in voxels (Frame::KeepLo; FiberSurfaceRayCast.glsl uses the same 1e-3).
+constexpr float ShareOffset = 1e-3f;
+
 /// Everything one frame reads, prepared once per Render() in the layout the loops want.
 struct Frame
 {
@@ -68,6 +72,24 @@ struct Frame
   double WholeLo[3] = { 0, 0, 0 };
   double WholeHi[3] = { 0, 0, 0 };
   bool Piece = false;
+  /// Where rays enter and leave: the owned box, or with guaranteed steps in a piece the owned
+  /// box grown into the ghost points (up to one point, where the reconstruction there reads
+  /// only ghost points) across every face shared with another piece. The hits kept are then
+  /// those in the half-open owned box (OwnsPoint): each crossing is the piece's that holds
+  /// its position.
+  float MarchLo[3] = { 0, 0, 0 };
+  float MarchHi[3] = { 0, 0, 0 };
+  bool OwnHits = false;
+  /// OwnsPoint's box: the owned box's faces shared with another piece, -inf / +inf elsewhere
+  /// (a whole volume's face keeps every hit, as one process does).
+  float KeepLo[3] = { 0, 0, 0 };
+  float KeepHi[3] = { 0, 0, 0 };
+  /// Whether index-space point q is this piece's: KeepLo <= q < KeepHi on every axis.
+  bool OwnsPoint(const float q[3]) const
+  {
+    return q[0] >= this->KeepLo[0] && q[0] < this->KeepHi[0] && q[1] >= this->KeepLo[1] &&
+      q[1] < this->KeepHi[1] && q[2] >= this->KeepLo[2] && q[2] < this->KeepHi[2];
+  }
   int BaseLimitIndex[3] = { 0, 0, 0 }; // max(dims - 2, 0): the last cell's base point
   std::size_t Stride[3] = { 2, 0, 0 };
 
@@ -587,6 +609,17 @@ struct FastCompositor
   bool Composite(const MarchHit<float>& hit)
   {
     const Frame& f = this->Range.F;
+    if (f.OwnHits)
+    {
+      // Guaranteed steps in a piece march into the ghost points: a crossing there is the
+      // neighbour's, and this ray goes on.
+      float at[3];
+      this->Range.At(hit.T, at);
+      if (!f.OwnsPoint(at))
+      {
+        return false;
+      }
+    }
     if (this->FirstHit < 0.0f)
     {
       // Most rays hit nothing: the view vector is made for those that do.
@@ -1124,7 +1157,8 @@ bool SetupRay(const Frame& f, double x, double y, float opaqueDepth, PixelRay& r
   {
     return false;
   }
-  // Entry into the owned box (all of [0, dims - 1] unless SetOwnedBox said less) in double:
+  // Entry into the owned box (all of [0, dims - 1] unless SetOwnedBox said less; with
+  // guaranteed steps in a piece, the march box around it, Frame::MarchLo) in double:
   // the ray starts there, as the GPU's starts on the
   // volume's bounding box (or at the near plane inside it), so that float positions along it
   // keep their precision however far the camera is.
@@ -1135,15 +1169,15 @@ bool SetupRay(const Frame& f, double x, double y, float opaqueDepth, PixelRay& r
     dir[a] *= inverseLength;
     if (dir[a] == 0.0)
     {
-      if (nearPoint[a] < f.OwnedLo[a] || nearPoint[a] > f.OwnedHi[a])
+      if (nearPoint[a] < f.MarchLo[a] || nearPoint[a] > f.MarchHi[a])
       {
         return false;
       }
       continue;
     }
     const double inverse = 1.0 / dir[a];
-    double ta = (f.OwnedLo[a] - nearPoint[a]) * inverse;
-    double tb = (f.OwnedHi[a] - nearPoint[a]) * inverse;
+    double ta = (f.MarchLo[a] - nearPoint[a]) * inverse;
+    double tb = (f.MarchHi[a] - nearPoint[a]) * inverse;
     if (ta > tb)
     {
       std::swap(ta, tb);
@@ -1175,8 +1209,8 @@ bool SetupRay(const Frame& f, double x, double y, float opaqueDepth, PixelRay& r
   for (int a = 0; a < 3; ++a)
   {
     const float safe = std::abs(ray.Dir[a]) > 1e-12f ? ray.Dir[a] : 1e-12f;
-    const float ta = (f.OwnedLo[a] - ray.Q0[a]) / safe;
-    const float tb = (f.OwnedHi[a] - ray.Q0[a]) / safe;
+    const float ta = (f.MarchLo[a] - ray.Q0[a]) / safe;
+    const float tb = (f.MarchHi[a] - ray.Q0[a]) / safe;
     tStart = std::max(tStart, std::min(ta, tb));
     tExit = std::min(tExit, std::max(ta, tb));
   }
@@ -1733,6 +1767,31 @@ void FiberRayCaster::Render(
   // One slope for all polygons: sqrt(2) as soon as one of them is on its lookup alone.
   f.Policy.DistanceSlope = f.ExactMask == (1u << f.PolygonCount) - 1u ? 1.0f : 1.41421356f;
   f.SubcellSkipping = f.Policy.SkipByDistance && f.SkipEmpty && f.Split > 1;
+  // Guaranteed steps in a piece: each crossing is the piece's whose half-open owned box holds
+  // it (Frame::OwnsPoint), and the march reaches up to one point into the ghost points
+  // across a shared face, so that the steps around a crossing next to the face are a
+  // continuous march as in one process (none stops or starts at the plane). The reach stays
+  // where the field reads ghost points only: the cubic B-spline reads 1 point below and 2
+  // above a sample.
+  f.OwnHits = f.Piece && f.Policy.Guaranteed;
+  const bool cubic = settings.Interpolation == FiberInterpolation::CubicBSpline;
+  const float stencilBelow = cubic ? 1.0f : 0.0f, stencilAbove = cubic ? 2.0f : 0.0f;
+  constexpr float infinity = std::numeric_limits<float>::infinity();
+  for (int a = 0; a < 3; ++a)
+  {
+    const bool lowShared = f.OwnHits && static_cast<double>(f.OwnedLo[a]) != f.WholeLo[a];
+    const bool highShared = f.OwnHits && static_cast<double>(f.OwnedHi[a]) != f.WholeHi[a];
+    const float below = std::min(std::max(f.OwnedLo[a] - stencilBelow, 0.0f), 1.0f);
+    const float above = std::min(std::max(f.Last[a] - f.OwnedHi[a] - stencilAbove, 0.0f), 1.0f);
+    f.MarchLo[a] = lowShared ? f.OwnedLo[a] - below : f.OwnedLo[a];
+    f.MarchHi[a] = highShared ? f.OwnedHi[a] + above : f.OwnedHi[a];
+    // The border between two pieces' hits lies ShareOffset below the shared plane when the
+    // march reaches across it: off the lattice plane, where an axis-aligned camera puts whole
+    // rows of rays, so that pieces whose rays differ by rounding (the GPU's) decide such a ray
+    // alike.
+    f.KeepLo[a] = lowShared ? f.OwnedLo[a] - (below > 0.0f ? ShareOffset : 0.0f) : -infinity;
+    f.KeepHi[a] = highShared ? f.OwnedHi[a] - (above > 0.0f ? ShareOffset : 0.0f) : infinity;
+  }
   f.Material[0] = material.Ambient;
   f.Material[1] = material.Diffuse;
   f.Material[2] = material.Specular;

@@ -1294,3 +1294,90 @@ TEST(FiberRayCaster, PiecesWithGhostPointsDrawTheWholeVolume)
     }
   }
 }
+
+TEST(FiberRayCaster, GuaranteedPiecesFindEachCrossingOnce)
+{
+  // Guaranteed steps in MPI pieces (DESIGN.md section 8): translucent polygons, so that a
+  // crossing found by two pieces (both sampling the shared plane) composites twice and one
+  // found by none leaves a hole. The pieces' frames are composited front to back per pixel
+  // (slabs along z: along a ray they come in the order of their hits) and compared with the
+  // whole volume's frame: at most 0.01 % of the pixels more than 8 levels off (issue 21).
+  // Cameras: oblique through both cuts, grazing along the plane z index 23 (the middle row
+  // of an odd height runs inside it), and looking along the plane's normal.
+  for (const bool bspline : { false, true })
+  {
+    CasterScene scene(vtkFiberTestVolume::REVOLUTION, 48, 200, 201);
+    scene.Settings.Interpolation = bspline ? Linear::CubicBSpline : Linear::Linear;
+    scene.Settings.GuaranteedHits = true;
+    for (int p = 0; p < scene.Polygons->GetNumberOfPolygons(); ++p)
+    {
+      double rgba[4];
+      scene.Polygons->GetColor(p, rgba);
+      scene.Polygons->SetColor(p, rgba[0], rgba[1], rgba[2], 0.45);
+    }
+    scene.Prepare();
+    const double z23 = -1.0 + 2.0 * 23.0 / 47.0; // the plane z index 23
+    for (const int camera : { 0, 1, 2 })
+    {
+      if (camera == 1)
+      {
+        scene.Camera.Position = { -5.5, 0.3, z23 };
+        scene.Camera.FocalPoint = { 0.0, 0.0, z23 };
+      }
+      else if (camera == 2)
+      {
+        scene.Camera.Position = { 0.4, -0.3, 6.0 };
+        scene.Camera.FocalPoint = { 0.0, 0.0, 0.0 };
+        scene.Camera.ViewUp = { 0.0, 1.0, 0.0 };
+      }
+      const Caster::Image whole = scene.Render();
+      const int cuts[][2] = { { 0, 23 }, { 23, 31 }, { 31, 47 } };
+      std::vector<PieceFrame> pieces;
+      for (const auto& cut : cuts)
+      {
+        const int owned[6] = { 0, 47, 0, 47, cut[0], cut[1] };
+        pieces.push_back(RenderPiece(scene, owned, bspline ? 3 : 1, true));
+      }
+      const std::size_t n = whole.Color.size() / 4;
+      std::size_t off = 0, covered = 0;
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        std::vector<std::size_t> order;
+        for (std::size_t k = 0; k < pieces.size(); ++k)
+        {
+          if (std::isfinite(pieces[k].Distances[i]))
+          {
+            order.push_back(k);
+          }
+        }
+        std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+          return pieces[a].Distances[i] < pieces[b].Distances[i];
+        });
+        float color[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
+        for (const std::size_t k : order)
+        {
+          const float* c = &pieces[k].Image.Color[4 * i];
+          for (int ch = 0; ch < 4; ++ch)
+          {
+            color[ch] += (1.0f - color[3]) * c[ch];
+          }
+        }
+        float worst = 0.0f;
+        for (int ch = 0; ch < 4; ++ch)
+        {
+          worst = std::max(worst, std::abs(color[ch] - whole.Color[4 * i + ch]));
+        }
+        off += worst > 8.0f / 255.0f ? 1 : 0;
+        covered += whole.Color[4 * i + 3] > 0.0f ? 1 : 0;
+      }
+      std::cout << (bspline ? "B-spline" : "linear")
+                << (camera == 0      ? ", oblique"
+                       : camera == 1 ? ", grazing z23"
+                                     : ", along the normal")
+                << ": " << covered << " pixels covered, " << off
+                << " more than 8 levels off the whole volume" << std::endl;
+      EXPECT_GT(covered, 3000u);
+      EXPECT_LE(off, n / 10000);
+    }
+  }
+}

@@ -13,8 +13,37 @@
     // less the ghost points around a piece of a split image) and where opaque geometry stops it.
     vec3 safeDir = vec3(abs(g_fiberDir.x) > 1e-12 ? g_fiberDir.x : 1e-12,
       abs(g_fiberDir.y) > 1e-12 ? g_fiberDir.y : 1e-12, abs(g_fiberDir.z) > 1e-12 ? g_fiberDir.z : 1e-12);
-    vec3 ta = (fiber_ownedLo - g_fiberQ0) / safeDir;
-    vec3 tb = (fiber_ownedHi - g_fiberQ0) / safeDir;
+    // Guaranteed steps in a piece march up to one point into the ghost points across the
+    // faces shared with other pieces (the B-spline reads 1 point below and 2 above a sample)
+    // and keep the hits in the half-open owned box: each crossing is found once, by the piece
+    // that holds it, with the steps around it one continuous march (FiberRayCaster's
+    // Frame::MarchLo).
+    g_fiberOwnHits = fiber_piece == 1 && fiber_guaranteed == 1;
+    bvec3 lowFaces = g_fiberOwnHits ? notEqual(fiber_ownedLo, fiber_wholeLo) : bvec3(false);
+    bvec3 highFaces = g_fiberOwnHits ? notEqual(fiber_ownedHi, fiber_wholeHi) : bvec3(false);
+    vec3 lowShared = vec3(lowFaces);
+    vec3 highShared = vec3(highFaces);
+#if FIBER_BSPLINE
+    vec3 stencilBelow = vec3(1.0);
+    vec3 stencilAbove = vec3(2.0);
+#else
+    vec3 stencilBelow = vec3(0.0);
+    vec3 stencilAbove = vec3(0.0);
+#endif
+    vec3 marchLo = fiber_ownedLo - lowShared * clamp(fiber_ownedLo - stencilBelow, 0.0, 1.0);
+    vec3 marchHi = fiber_ownedHi +
+      highShared * clamp(fiber_dims - vec3(1.0) - fiber_ownedHi - stencilAbove, 0.0, 1.0);
+    // The border between two pieces' hits lies 1e-3 voxel below the shared plane where the
+    // march reaches across it (FiberRayCaster's ShareOffset): off the lattice plane, where an
+    // axis-aligned camera puts whole rows of rays, whose positions differ between pieces by
+    // the rounding of VTK's per-piece entry points. (A selecting mix: the blending one
+    // computes 1e30 + (23 - 1e30) = 0 in float.)
+    vec3 offsetLo = mix(vec3(0.0), vec3(1e-3), greaterThan(fiber_ownedLo - marchLo, vec3(0.0)));
+    vec3 offsetHi = mix(vec3(0.0), vec3(1e-3), greaterThan(marchHi - fiber_ownedHi, vec3(0.0)));
+    g_fiberKeepLo = mix(vec3(-1e30), fiber_ownedLo - offsetLo, lowFaces);
+    g_fiberKeepHi = mix(vec3(1e30), fiber_ownedHi - offsetHi, highFaces);
+    vec3 ta = (marchLo - g_fiberQ0) / safeDir;
+    vec3 tb = (marchHi - g_fiberQ0) / safeDir;
     vec3 tFar = max(ta, tb);
     vec3 tNear = min(ta, tb);
     float tStart = max(0.0, max(max(tNear.x, tNear.y), tNear.z));

@@ -198,6 +198,12 @@ void fiberResolveBracket()
   }
   for (int i = 0; i < hits && !g_fiberDone; ++i)
   {
-    fiberComposite(hitPoly[i], hitSeg[i], hitT[i]);
+    // Guaranteed steps in a piece march into the ghost points: a crossing there is the
+    // neighbour's (FiberRayCaster's Frame::OwnsPoint).
+    vec3 q = g_fiberQ0 + hitT[i] * g_fiberDir;
+    if (!g_fiberOwnHits || (all(greaterThanEqual(q, g_fiberKeepLo)) && all(lessThan(q, g_fiberKeepHi))))
+    {
+      fiberComposite(hitPoly[i], hitSeg[i], hitT[i]);
+    }
   }
 }

@@ -41,6 +41,9 @@ float g_fiberStepFloor;   // guaranteed hits: the step floor (grows along a boun
 int g_fiberFloorRun;      // guaranteed hits: steps in a row at the floor
 bool g_fiberFinalTaken;   // the closing sample at the end of the ray was taken
 bool g_fiberCloseAtEnd;   // take it: not where a piece's ray leaves into the next piece
+bool g_fiberOwnHits;      // guaranteed steps in a piece: keep only the hits in g_fiberKeep*
+vec3 g_fiberKeepLo;       // the half-open owned box [lo, hi) across faces shared with other
+vec3 g_fiberKeepHi;       // pieces (-/+1e30 at the whole volume's faces)
 int g_fiberIterations;
 
 // The bracket: the previous and the current sample.

@@ -18,6 +18,7 @@ Revolution volume with a translucent closed vase, an opaque ring and an open pol
 Isabel pair with two boxes, one translucent), with an oblique camera and cameras grazing along
 the pieces' border planes, each with the view's FXAA off and on, drawn on N ranks differ from
 the one-process image in at most 0.01 % of the pixels by more than 8 levels."""
+import math
 import os
 import sys
 
@@ -111,13 +112,13 @@ for index in (23, 15, 31):
                                       [0.0, 0.0, 1.0])
 
 
-def issue21_scene(tag, cameras, translucent):
+def issue21_scene(tag, cameras, translucent, fxaa_modes=(0, 1)):
     """Shoots the scene on every camera with FXAA off and on; in compare mode counts the pixels
     off against the serial images."""
     for camera in cameras:
         view.CameraPosition, view.CameraFocalPoint, view.CameraViewUp = CAMERAS[camera]
         view.CameraViewAngle = 30.0
-        for fxaa in (0, 1):
+        for fxaa in fxaa_modes:
             view.UseFXAA = fxaa
             name = '%s-%s-fxaa%d' % (tag, camera, fxaa)
             path = os.path.join(outdir, '%s-%s.png' % ('serial' if mode == 'reference' else 'ranks%d' % ranks,
@@ -137,6 +138,19 @@ display.FiberPolygons = REVOLUTION_POLYGONS
 display.FiberPolygonColors = REVOLUTION_COLORS
 display.FiberPolygonClosed = [1, 1, 0]
 issue21_scene('revolution', ['oblique', 'grazing-z23', 'grazing-z15', 'grazing-z31'], True)
+# Guaranteed steps (range-space sphere tracing): every crossing found by exactly one piece.
+# The in-plane cameras sit in a piece plane, tilted down by half a pixel row so that the row
+# of pixels just above the middle looks along the plane: those rays lie in both pieces'
+# owned boxes, and both pieces used to find every crossing on them.
+for index in (23, 15, 31):
+    half_row = math.tan(math.radians(15.0)) / SIZE[1]
+    CAMERAS['inplane-z%d' % index] = ([-5.5, 0.3, plane_z(index)],
+                                      [0.0, 0.0, plane_z(index) - math.hypot(5.5, 0.3) * half_row],
+                                      [0.0, 0.0, 1.0])
+display.FiberGuaranteedHits = 1
+issue21_scene('revolution-guaranteed', ['oblique', 'grazing-z23', 'inplane-z23', 'inplane-z15', 'inplane-z31'],
+              True, fxaa_modes=(0,))
+display.FiberGuaranteedHits = 0
 display.FiberPolygonColors = REVOLUTION_COLORS[:3] + [1.0] + REVOLUTION_COLORS[4:]
 issue21_scene('revolution-opaque', ['oblique', 'grazing-z23'], False)
 # The cubic B-spline reads 3 points beyond a piece's border (more ghost levels).

@@ -60,13 +60,18 @@
       // shaded and composited here, once, and the loop goes on behind translucent ones.
       // A piece of a split volume marches the whole volume's fixed-step grid, from where
       // the ray enters the whole box, so that pieces take the samples one process takes.
-      float tGrid = tStart;
+      // The grid starts where the ray enters the whole box, or at the camera's near plane
+      // when that lies inside it (the camera in the volume), as FiberRayCaster::SetupRay does:
+      // VTK's entry point is then its near plane moved forward a little, and a piece's entry
+      // into the whole box lies behind the camera.
+      float tNearPlane = fiberNearPlaneT(g_fiberQ0, g_fiberDir);
+      float tGrid = min(tStart, max(max(max(tNear.x, tNear.y), tNear.z), tNearPlane));
       if (fiber_piece == 1)
       {
         vec3 wa = (fiber_wholeLo - g_fiberQ0) / safeDir;
         vec3 wb = (fiber_wholeHi - g_fiberQ0) / safeDir;
         vec3 wNear = min(wa, wb);
-        tGrid = min(tStart, max(max(wNear.x, wNear.y), wNear.z));
+        tGrid = min(tStart, max(max(max(wNear.x, wNear.y), wNear.z), tNearPlane));
         if (fiber_guaranteed == 0)
         {
           // The whole volume's brackets are shared out by their end sample (FiberRayCaster's

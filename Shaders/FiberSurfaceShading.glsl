@@ -55,6 +55,19 @@ float fiberWindowDepth(vec3 q)
   return (ndcZ * gl_DepthRange.diff + gl_DepthRange.near + gl_DepthRange.far) * 0.5;
 }
 
+/// Where the ray q0 + t dir (index space) crosses the camera's near plane: the t at which
+/// clip z + clip w, affine along the ray, is 0 (negative: behind q0).
+float fiberNearPlaneT(vec3 q0, vec3 dir)
+{
+  mat4 indexToClip = in_projectionMatrix * in_modelViewMatrix * in_volumeMatrix[0] *
+    in_textureDatasetMatrix[0] * inverse(in_cellToPoint[0]);
+  vec4 c0 = indexToClip * vec4((q0 + vec3(0.5)) / fiber_dims, 1.0);
+  vec4 c1 = indexToClip * vec4((q0 + dir + vec3(0.5)) / fiber_dims, 1.0);
+  float f0 = c0.z + c0.w;
+  float f1 = c1.z + c1.w;
+  return f1 != f0 ? -f0 / (f1 - f0) : -1e30;
+}
+
 #if FIBER_COLOR_BY
 /// The colouring array's colour at index-space point q, through the lookup table.
 vec3 fiberColorByArray(vec3 q)

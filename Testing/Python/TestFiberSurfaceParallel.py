@@ -112,6 +112,13 @@ for index in (23, 15, 31):
                                       [0.0, 0.0, 1.0])
 
 
+# Cameras inside the volume (issue 21): the fixed-step grid must start at the near plane in
+# every piece, as in one process, not at the whole box's entry behind the camera. The first
+# sits in the upper piece on 2 ranks and looks down through the plane z index 23.
+CAMERAS['inside'] = ([0.15, -0.75, 0.3], [-0.1, 0.4, -0.6], [0.0, 0.0, 1.0])
+CAMERAS['inside-low'] = ([-0.2, 0.7, -0.55], [0.1, -0.3, 0.5], [0.0, 0.0, 1.0])
+
+
 def issue21_scene(tag, cameras, translucent, fxaa_modes=(0, 1)):
     """Shoots the scene on every camera with FXAA off and on; in compare mode counts the pixels
     off against the serial images."""
@@ -138,6 +145,7 @@ display.FiberPolygons = REVOLUTION_POLYGONS
 display.FiberPolygonColors = REVOLUTION_COLORS
 display.FiberPolygonClosed = [1, 1, 0]
 issue21_scene('revolution', ['oblique', 'grazing-z23', 'grazing-z15', 'grazing-z31'], True)
+issue21_scene('revolution', ['inside', 'inside-low'], True, fxaa_modes=(0,))
 # Guaranteed steps (range-space sphere tracing): every crossing found by exactly one piece.
 # The in-plane cameras sit in a piece plane, tilted down by half a pixel row so that the row
 # of pixels just above the middle looks along the plane: those rays lie in both pieces'

@@ -451,6 +451,79 @@ void FiberFieldRanges::Include(vtkDataArray* field1, vtkDataArray* field2)
   }
 }
 
+void FiberFieldRanges::Include(
+  vtkDataArray* field1, vtkDataArray* field2, vtkImageData* image, const int wholeExtent[6])
+{
+  const double before[2] = { this->NonFinite[0], this->NonFinite[1] };
+  this->Include(field1, field2);
+  if (!image || (this->NonFinite[0] == before[0] && this->NonFinite[1] == before[1]))
+  {
+    return; // no value without data (the usual case): nothing to count again
+  }
+  int extent[6], counted[6];
+  image->GetExtent(extent);
+  CountedPointExtent(image, wholeExtent, counted);
+  auto ghosts = vtkUnsignedCharArray::SafeDownCast(
+    image->GetPointData()->GetArray(vtkDataSetAttributes::GhostArrayName()));
+  vtkDataArray* fields[2] = { field1, field2 };
+  for (int c = 0; c < 2; ++c)
+  {
+    if (this->NonFinite[c] != before[c])
+    {
+      this->NonFinite[c] =
+        before[c] + static_cast<double>(CountNonFinite(fields[c], extent, counted, ghosts));
+    }
+  }
+}
+
+void CountedPointExtent(vtkImageData* image, const int wholeExtent[6], int counted[6])
+{
+  OwnedPointExtent(image, counted);
+  for (int a = 0; a < 3; ++a)
+  {
+    const bool knownWhole = wholeExtent[2 * a] <= wholeExtent[2 * a + 1];
+    if (knownWhole && counted[2 * a + 1] < wholeExtent[2 * a + 1] &&
+      counted[2 * a + 1] > counted[2 * a])
+    {
+      --counted[2 * a + 1];
+    }
+  }
+}
+
+vtkIdType CountNonFinite(
+  vtkDataArray* field, const int extent[6], const int counted[6], vtkUnsignedCharArray* pointGhosts)
+{
+  const vtkIdType nx = extent[1] - extent[0] + 1, ny = extent[3] - extent[2] + 1;
+  const vtkIdType points = nx * ny * (extent[5] - extent[4] + 1);
+  if (!field || field->GetNumberOfTuples() < points)
+  {
+    return 0;
+  }
+  const unsigned char* ghosts = pointGhosts && pointGhosts->GetNumberOfTuples() == points
+    ? pointGhosts->GetPointer(0)
+    : nullptr;
+  constexpr unsigned char notCounted =
+    vtkDataSetAttributes::DUPLICATEPOINT | vtkDataSetAttributes::HIDDENPOINT;
+  vtkIdType bad = 0;
+  for (int k = std::max(counted[4], extent[4]); k <= std::min(counted[5], extent[5]); ++k)
+  {
+    for (int j = std::max(counted[2], extent[2]); j <= std::min(counted[3], extent[3]); ++j)
+    {
+      const vtkIdType row = ((k - extent[4]) * ny + (j - extent[2])) * nx - extent[0];
+      for (int i = std::max(counted[0], extent[0]); i <= std::min(counted[1], extent[1]); ++i)
+      {
+        const vtkIdType id = row + i;
+        if (ghosts && (ghosts[id] & notCounted) != 0)
+        {
+          continue;
+        }
+        bad += std::isfinite(field->GetComponent(id, 0)) ? 0 : 1;
+      }
+    }
+  }
+  return bad;
+}
+
 void FiberFieldRanges::Include(const FiberFieldRanges& other)
 {
   for (int c = 0; c < 2; ++c)

@@ -33,6 +33,7 @@
 class vtkAlgorithm;
 class vtkDataArray;
 class vtkImageData;
+class vtkUnsignedCharArray;
 class vtkDataObject;
 class vtkDataSet;
 
@@ -139,6 +140,24 @@ FIBERSURFACESFILTERS_EXPORT void AddToJointCounts(vtkDataArray* f1, vtkDataArray
   const int extent[6], const int owned[6], const double range1[2], const double range2[2], int bins,
   double* counts, double cornerCounts[4]);
 
+/**
+ * The points of `image` that a piece of a split volume counts once (`counted`, an extent):
+ * its owned points (OwnedPointExtent), less an upper border plane that lies inside
+ * `wholeExtent` (that plane is the next piece's too, which counts it). `wholeExtent` empty
+ * (lo > hi on an axis): that axis is counted whole. The rule of the default polygon's and
+ * Fiber Joint Histogram's counts.
+ */
+FIBERSURFACESFILTERS_EXPORT void CountedPointExtent(
+  vtkImageData* image, const int wholeExtent[6], int counted[6]);
+
+/**
+ * NaN and infinite values of component 0 of `field` (the point array of an image with point
+ * extent `extent`) at the points whose indices lie in `counted`, leaving out the points that
+ * `pointGhosts` (the points' vtkGhostType, or null) marks DUPLICATEPOINT or HIDDENPOINT.
+ */
+FIBERSURFACESFILTERS_EXPORT vtkIdType CountNonFinite(vtkDataArray* field, const int extent[6],
+  const int counted[6], vtkUnsignedCharArray* pointGhosts);
+
 /// The finite ranges of the two fields over one or more datasets (blocks, ranks).
 struct FIBERSURFACESFILTERS_EXPORT FiberFieldRanges
 {
@@ -151,6 +170,13 @@ struct FIBERSURFACESFILTERS_EXPORT FiberFieldRanges
   bool HasValues() const { return this->HasValues(0) && this->HasValues(1); }
   /// Adds the two arrays' finite ranges.
   void Include(vtkDataArray* field1, vtkDataArray* field2);
+  /// Adds the finite ranges of two point arrays of `image` (all its points: ghost points
+  /// hold other pieces' values, which leave the extremes alone) and counts the non-finite
+  /// values of the points a piece counts once (CountedPointExtent of `wholeExtent`, without
+  /// the points its point ghost array marks duplicate or hidden), so that the counts of the
+  /// pieces of a split volume sum to one process's.
+  void Include(
+    vtkDataArray* field1, vtkDataArray* field2, vtkImageData* image, const int wholeExtent[6]);
   /// Adds another set's ranges (another block or rank).
   void Include(const FiberFieldRanges& other);
 

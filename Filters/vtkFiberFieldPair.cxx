@@ -225,7 +225,7 @@ bool vtkFiberFieldPair::Update()
   for (int c = 0; c < 2; ++c)
   {
     *nonFinite[c] = worker.NonFinite[c];
-    if (*nonFinite[c] > 0)
+    if (*nonFinite[c] > 0 && this->ReportNonFinite)
     {
       vtkWarningMacro(<< "Field " << c + 1 << " has " << *nonFinite[c]
                       << " NaN or infinite values; they are treated as 'no data' (packed as "

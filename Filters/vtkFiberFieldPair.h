@@ -62,6 +62,11 @@ public:
   /// Packed value for NaN/inf samples (default NaN, "no data").
   vtkSetMacro(NonFiniteValue, float);
   vtkGetMacro(NonFiniteValue, float);
+  /// Warn about the values without data at each pack (default on). Off where a caller
+  /// reports them itself: the Fiber Surface representation counts each point of a split
+  /// volume once over all pieces, where a piece's pack sees its ghost points too.
+  vtkSetMacro(ReportNonFinite, bool);
+  vtkGetMacro(ReportNonFinite, bool);
   ///@}
 
   /// Packs the arrays if anything changed (between a StartEvent and an EndEvent, so that a
@@ -95,6 +100,7 @@ private:
   double UsedRange1[2] = { 0.0, 1.0 };
   double UsedRange2[2] = { 0.0, 1.0 };
   float NonFiniteValue = std::numeric_limits<float>::quiet_NaN();
+  bool ReportNonFinite = true;
   vtkIdType NumberOfNonFinite1 = 0;
   vtkIdType NumberOfNonFinite2 = 0;
   vtkMTimeType PackTime = 0;

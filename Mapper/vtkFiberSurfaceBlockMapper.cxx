@@ -266,6 +266,7 @@ void vtkFiberSurfaceBlockMapper::CopySettings(vtkFiberSurfaceVolumeMapper* mappe
   mapper->SetFiberArray1(from->GetFiberArray1());
   mapper->SetFiberArray2(from->GetFiberArray2());
   mapper->SetUseCustomRanges(from->GetUseCustomRanges());
+  mapper->SetReportNoData(from->GetReportNoData());
   double range[2];
   from->GetRange1(range);
   mapper->SetRange1(range[0], range[1]);

@@ -339,6 +339,16 @@ vtkFiberSurfaceVolumeMapper::vtkFiberSurfaceVolumeMapper()
     vtkCommand::StartEvent, this, &vtkFiberSurfaceVolumeMapper::OnPackingStarted);
 }
 
+void vtkFiberSurfaceVolumeMapper::SetReportNoData(bool report)
+{
+  this->Internals->Pair->SetReportNonFinite(report);
+}
+
+bool vtkFiberSurfaceVolumeMapper::GetReportNoData()
+{
+  return this->Internals->Pair->GetReportNonFinite();
+}
+
 void vtkFiberSurfaceVolumeMapper::OnPackingStarted()
 {
   this->ReportSetUp(SetUpStage::Packing);

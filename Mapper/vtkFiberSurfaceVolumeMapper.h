@@ -132,6 +132,13 @@ public:
   void GetWholeExtent(int extent[6]);
 
   ///@{
+  /// Warn about NaN and infinite values of the fields when packing them (default on; the
+  /// representation turns it off and reports the count over all pieces itself).
+  void SetReportNoData(bool report);
+  bool GetReportNoData();
+  ///@}
+
+  ///@{
   /// All the settings below in one struct (FiberRenderSettings.h: defaults and limits), as
   /// the block mapper copies them and both backends read them; set clamped.
   void SetRenderSettings(const fibersurfaces::FiberRenderSettings& settings)

@@ -29,6 +29,8 @@
         information_only="1" number_of_elements="4" default_values="0 1 0 1"/>
       <DoubleVectorProperty name="FiberDefaultPolygon" command="GetFiberDefaultPolygon"
         information_only="1" number_of_elements="12" default_values="0 0 0 0 0 0 0 0 0 0 0 0"/>
+      <DoubleVectorProperty name="FiberNoDataCounts" command="GetFiberNoDataCounts"
+        information_only="1" number_of_elements="2" default_values="0 0"/>
     </Proxy>
   </ProxyGroup>
 
@@ -108,6 +110,11 @@
         <Documentation>The polygon drawn while FiberPolygons is empty, as (polygon index,
           value1, value2) triplets: a box around the densest region of the joint
           histogram.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="FiberNoDataCounts" command="GetFiberNoDataCounts"
+        information_only="1" number_of_elements="2" default_values="0 0" panel_visibility="never">
+        <Documentation>The points without data (NaN or infinite) of the two fields over the
+          whole dataset, each point counted once however it is split over ranks.</Documentation>
       </DoubleVectorProperty>
 
       <StringVectorProperty name="FiberPolygonsProblems" command="GetFiberPolygonsProblems"

@@ -111,6 +111,14 @@ def get_ranges(display):
     return (r[0], r[1]), (r[2], r[3])
 
 
+def get_no_data_counts(display):
+    """The points without data (NaN or infinite values) of the two fields drawn, over the
+    whole dataset, each point counted once however the volume is split over ranks:
+    (count1, count2)."""
+    c = list(_information(display, 'FiberNoDataCounts'))
+    return int(c[0]), int(c[1])
+
+
 def get_arrays(display):
     """The two point arrays drawn: FiberArray1/FiberArray2, or the ones the representation
     chose for them."""

@@ -57,6 +57,12 @@ double* vtkFiberSurfacePublished::GetFiberDefaultPolygon()
   return fiber ? fiber->GetFiberDefaultPolygon() : this->NoPolygon;
 }
 
+double* vtkFiberSurfacePublished::GetFiberNoDataCounts()
+{
+  vtkFiberSurfaceRepresentation* fiber = this->Fiber();
+  return fiber ? fiber->GetFiberNoDataCounts() : this->NoCounts;
+}
+
 void vtkFiberSurfacePublished::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);

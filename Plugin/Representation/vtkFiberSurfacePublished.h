@@ -39,6 +39,7 @@ public:
   const char* GetResolvedFiberArray2();
   double* GetFiberRanges() VTK_SIZEHINT(4);
   double* GetFiberDefaultPolygon() VTK_SIZEHINT(12);
+  double* GetFiberNoDataCounts() VTK_SIZEHINT(2);
   ///@}
 
 protected:
@@ -54,6 +55,7 @@ private:
   vtkWeakPointer<vtkObject> Representation;
   double NoRanges[4];
   double NoPolygon[12];
+  double NoCounts[2] = { 0.0, 0.0 };
 };
 
 #endif

@@ -54,6 +54,9 @@ vtkFiberSurfaceRepresentation::vtkFiberSurfaceRepresentation()
 {
   vtkNew<vtkFiberSurfaceVolumeMapper> mapper;
   mapper->SetPolygons(this->Polygons);
+  // The values without data are reported here, counted once over all pieces and ranks
+  // (a piece's own pack also sees its ghost points, which are other pieces' points).
+  mapper->SetReportNoData(false);
   this->VolumeMapper = mapper;
   this->BlockMapper->SetPrototype(mapper);
   // The fiber mapper shades with the volume property's ambient/diffuse/specular and ignores
@@ -489,12 +492,17 @@ int vtkFiberSurfaceRepresentation::RequestDataOnPreferredBackend(
   // and rank must normalise alike and place the same default polygon, or they would disagree
   // at their borders. Collective: every rank gets here whenever the representation executes,
   // data or not.
+  const int noExtent[6] = { 0, -1, 0, -1, 0, -1 };
   for (vtkImageData* image : images)
   {
-    // (A ghosted piece's ghost points are other pieces' points: they leave the maxima
-    // alone, but its non-finite count includes them.)
+    // A ghosted piece's ghost points are other pieces' points: they leave the extremes
+    // alone, and the values without data are counted at the points each piece counts once
+    // (its owned points less an upper border plane shared with the next piece, without the
+    // points marked duplicate or hidden), so that the ranks' counts sum to one process's.
+    // Composite blocks are counted whole (less their marked ghost points).
     analysis.Ranges.Include(image->GetPointData()->GetArray(analysis.Arrays[0].c_str()),
-      image->GetPointData()->GetArray(analysis.Arrays[1].c_str()));
+      image->GetPointData()->GetArray(analysis.Arrays[1].c_str()), image,
+      analysis.Composite ? noExtent : wholeExtent);
   }
   if (vtkMultiProcessController* controller = ParallelController())
   {
@@ -506,11 +514,11 @@ int vtkFiberSurfaceRepresentation::RequestDataOnPreferredBackend(
     controller->AllReduce(counts, analysis.Ranges.NonFinite, 2, vtkCommunicator::SUM_OP);
   }
   this->Analysis = analysis;
+  this->WarnAboutValuesWithoutData();
   this->SetProgressText("Fiber Surface: joint histogram for the default polygon");
   this->UpdateProgress(0.5);
   // A plain image may be one piece of a split dataset: its owned points end one plane short
   // of the whole extent's border. Composite blocks are counted whole.
-  const int noExtent[6] = { 0, -1, 0, -1, 0, -1 };
   this->PlaceDefaultPolygon(
     images, analysis.Composite ? noExtent : wholeExtent, ghosted ? ownedExtent : nullptr);
   this->ReportError(this->Analysis.InputError);
@@ -868,6 +876,40 @@ vtkDataObject* vtkFiberSurfaceRepresentation::GetRenderedGrid(int port)
   this->RenderedGridSource = input;
   this->RenderedGridTime = input->GetMTime();
   return this->RenderedGrid;
+}
+
+void vtkFiberSurfaceRepresentation::WarnAboutValuesWithoutData()
+{
+  // The counts are global (reduced over the ranks): one warning, from the first rank.
+  vtkMultiProcessController* controller = ParallelController();
+  const fibersurfaces::FiberFieldRanges& ranges = this->Analysis.Ranges;
+  std::string text;
+  for (int c = 0; c < 2; ++c)
+  {
+    if (ranges.NonFinite[c] > 0.0)
+    {
+      text += std::string(text.empty() ? "" : " ") + "FiberArray" + std::to_string(c + 1) + " '" +
+        this->Analysis.Arrays[c] + "' has " +
+        std::to_string(static_cast<long long>(ranges.NonFinite[c])) +
+        " NaN or infinite values (points without data): no surface passes there, and they are "
+        "left out of its range.";
+    }
+  }
+  if (!text.empty() && text != this->NoDataWarned &&
+    (!controller || controller->GetLocalProcessId() == 0))
+  {
+    vtkWarningMacro(<< "Fiber Surface: " << text);
+  }
+  this->NoDataWarned = text;
+}
+
+double* vtkFiberSurfaceRepresentation::GetFiberNoDataCounts()
+{
+  for (int c = 0; c < 2; ++c)
+  {
+    this->PublishedNoData[c] = this->Analysis.Ranges.NonFinite[c];
+  }
+  return this->PublishedNoData;
 }
 
 double* vtkFiberSurfaceRepresentation::GetFiberRanges()

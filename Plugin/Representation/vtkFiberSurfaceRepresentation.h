@@ -165,6 +165,11 @@ public:
     return this->Analysis.HasData && !this->Analysis.Usable ? "" : this->Analysis.Arrays[c].c_str();
   }
   double* GetFiberDefaultPolygon() VTK_SIZEHINT(12);
+  /// The points without data (a NaN or infinite value) of FiberArray1 and FiberArray2 over
+  /// the whole dataset, each point counted once however the volume is split over ranks
+  /// (ghost points and shared border planes are not counted twice); information property
+  /// FiberNoDataCounts.
+  double* GetFiberNoDataCounts() VTK_SIZEHINT(2);
   ///@}
 
   /// What ParaView's represented data information (the display's data, gathered over the
@@ -234,6 +239,8 @@ private:
   void UpdateColorBy(vtkFiberSurfaceVolumeMapper* mapper);
   /// Warns about each polygon whose boundary misses the fields' global ranges (it draws nothing).
   void WarnAboutPolygonsOutsideTheRanges();
+  /// One warning (first rank) with the global counts of values without data, when they change.
+  void WarnAboutValuesWithoutData();
   /// Fills the polygon set from `triplets` and the staged colours/flags; the error, or empty.
   /// `listNotes`: warn about colour and flag lists that do not match the polygons (not for the
   /// default polygon, which FiberPolygonColors left from earlier polygons need not fit).
@@ -266,6 +273,8 @@ private:
   vtkNew<vtkFiberSurfaceBlockMapper> BlockMapper;
   std::string SkippedBlocksWarned;
   double PublishedRanges[4];
+  double PublishedNoData[2] = { 0.0, 0.0 };
+  std::string NoDataWarned;
   double PublishedDefaultPolygon[12];
 
   // Staged property values.

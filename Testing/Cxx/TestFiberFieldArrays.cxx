@@ -11,6 +11,7 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <gtest/gtest.h>
 
@@ -265,4 +266,86 @@ TEST(FieldArrays, JointCountsMatchAPlainCountOverTheOwnedPoints)
   const int negative[6] = { -5, 1, -3, 2, -2, 2 };
   const int ownedNegative[6] = { -5, 0, -3, 2, -2, 1 };
   CheckJointCounts(negative, ownedNegative);
+}
+
+namespace
+{
+/// Points z0..z1 of a 4 x 4 x 10 volume split along z, as ParaView delivers a piece with one
+/// ghost level: cells outside owned z0o..z1o marked DUPLICATECELL, points outside them
+/// DUPLICATEPOINT (vtkDataSet::GenerateGhostArray's rule: the shared plane is in both pieces);
+/// f1 is NaN from z index 3 up, f2 +inf at z index 9.
+vtkSmartPointer<vtkImageData> GhostedPiece(int z0, int z1, int z0o, int z1o)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetExtent(0, 3, 0, 3, z0, z1);
+  vtkNew<vtkFloatArray> f1, f2;
+  f1->SetName("f1");
+  f2->SetName("f2");
+  vtkNew<vtkUnsignedCharArray> pointGhosts, cellGhosts;
+  pointGhosts->SetName(vtkDataSetAttributes::GhostArrayName());
+  cellGhosts->SetName(vtkDataSetAttributes::GhostArrayName());
+  for (int k = z0; k <= z1; ++k)
+  {
+    for (int p = 0; p < 16; ++p)
+    {
+      f1->InsertNextValue(k >= 3 ? std::nanf("") : 0.1f * k);
+      f2->InsertNextValue(k == 9 ? std::numeric_limits<float>::infinity() : 0.2f * k);
+      pointGhosts->InsertNextValue(
+        k < z0o || k > z1o ? static_cast<unsigned char>(vtkDataSetAttributes::DUPLICATEPOINT) : 0);
+    }
+  }
+  for (int k = z0; k < z1; ++k)
+  {
+    for (int c = 0; c < 9; ++c)
+    {
+      cellGhosts->InsertNextValue(
+        k < z0o || k >= z1o ? static_cast<unsigned char>(vtkDataSetAttributes::DUPLICATECELL) : 0);
+    }
+  }
+  image->GetPointData()->AddArray(f1);
+  image->GetPointData()->AddArray(f2);
+  image->GetPointData()->AddArray(pointGhosts);
+  image->GetCellData()->AddArray(cellGhosts);
+  return image;
+}
+}
+
+TEST(FieldArrays, NonFiniteCountsOfPiecesSumToTheWholeVolumes)
+{
+  // Two pieces of z [0, 9] sharing the plane z = 4, each with a ghost level: every point
+  // without data is counted once (issue 21), where counting every value of the pieces counts
+  // the ghost points and the shared plane twice.
+  const int whole[6] = { 0, 3, 0, 3, 0, 9 };
+  const auto below = GhostedPiece(0, 5, 0, 4);
+  const auto above = GhostedPiece(3, 9, 4, 9);
+  int counted[6];
+  fibersurfaces::CountedPointExtent(below, whole, counted);
+  EXPECT_EQ(counted[4], 0);
+  EXPECT_EQ(counted[5], 3); // the shared plane is the next piece's
+  fibersurfaces::CountedPointExtent(above, whole, counted);
+  EXPECT_EQ(counted[4], 4);
+  EXPECT_EQ(counted[5], 9); // the whole extent's face is kept
+  fibersurfaces::FiberFieldRanges pieces, everything;
+  for (vtkImageData* piece : { below.Get(), above.Get() })
+  {
+    pieces.Include(
+      piece->GetPointData()->GetArray("f1"), piece->GetPointData()->GetArray("f2"), piece, whole);
+    everything.Include(
+      piece->GetPointData()->GetArray("f1"), piece->GetPointData()->GetArray("f2"));
+  }
+  EXPECT_EQ(pieces.NonFinite[0], 7 * 16); // z index 3 to 9, once
+  EXPECT_EQ(pieces.NonFinite[1], 16);
+  EXPECT_EQ(everything.NonFinite[0], 3 * 16 + 7 * 16); // z 3, 4, 5 twice
+  EXPECT_EQ(pieces.Range[0][0], everything.Range[0][0]);
+  EXPECT_EQ(pieces.Range[1][1], everything.Range[1][1]);
+  // Points a ghost array marks hidden (blanked) are not counted either.
+  auto ghosts = vtkUnsignedCharArray::SafeDownCast(
+    above->GetPointData()->GetArray(vtkDataSetAttributes::GhostArrayName()));
+  ghosts->SetValue(ghosts->GetNumberOfTuples() - 1, vtkDataSetAttributes::HIDDENPOINT);
+  int extent[6];
+  above->GetExtent(extent);
+  fibersurfaces::CountedPointExtent(above, whole, counted);
+  EXPECT_EQ(
+    fibersurfaces::CountNonFinite(above->GetPointData()->GetArray("f1"), extent, counted, ghosts),
+    6 * 16 - 1);
 }

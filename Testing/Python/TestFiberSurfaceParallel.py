@@ -33,7 +33,7 @@ from fibertesting import (VASE, THRESHOLD, fiber_mapper, image_error, mapper_sta
 mode = sys.argv[3]
 baseline = sys.argv[4] if len(sys.argv) > 4 and sys.argv[4] != '-' else None
 shared = sys.argv[5] if len(sys.argv) > 5 else ''
-outdir, _, _ = start_test('TestFiberSurfaceParallel', globals())
+outdir, messages, _ = start_test('TestFiberSurfaceParallel', globals())
 ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
 # Seams are counted with fibertesting.seam_pixels (vtkImageDifference forgives one).
 # Measured: 0-1 such pixels with correct gradients at piece borders, 172 with the clamped
@@ -235,6 +235,54 @@ if mode == 'compare':
         print('TestFiberSurfaceParallel: save_histogram vs the builtin baseline: error %g' % error)
         if error > THRESHOLD:
             failures.append('save_histogram')
+# Points without data (issue 21): the NaN and infinite values of a field are counted once
+# per point over the ranks (ghost points and the shared border planes are not counted twice),
+# as one process counts them. The slab of NaN, f2 > -0.1 (z index 22 and up), reaches into
+# the ghost points of the pieces below it on 2 and 3 ranks.
+import fibersurfaces
+from vtkmodules.util import numpy_support
+holes = PythonCalculator(Input=volume, Expression="numpy.where(inputs[0].PointData['f2'] > -0.1, "
+                         "numpy.nan, inputs[0].PointData['f1'])", ArrayName='f1holes')
+shown_holes = Show(holes, view)
+shown_holes.Representation = 'Fiber Surface'
+use_test_backend(shown_holes)
+shown_holes.FiberArray1 = ['POINTS', 'f1holes']
+shown_holes.FiberArray2 = ['POINTS', 'f2']
+shown_holes.FiberPolygons = VASE
+Hide(volume, view)
+before = len(messages)
+Render(view)
+counts = fibersurfaces.get_no_data_counts(shown_holes)
+warned = [m for m in messages[before:] if 'NaN or infinite' in m]
+counts_file = os.path.join(outdir, 'serial-no-data-counts.txt')
+if mode == 'reference':
+    # The independent count: the whole volume, in this one process.
+    whole = servermanager.Fetch(holes)
+    values = numpy_support.vtk_to_numpy(whole.GetPointData().GetArray('f1holes'))
+    expected = int((~numpy.isfinite(values)).sum())
+    print('TestFiberSurfaceParallel: one process counts %s points without data, the volume holds %d'
+          % (counts, expected))
+    if counts != (expected, 0) or expected == 0:
+        failures.append('no-data count %s, expected (%d, 0)' % (counts, expected))
+    with open(counts_file, 'w') as f:
+        f.write('%d %d\n' % counts)
+else:
+    with open(counts_file) as f:
+        serial_counts = tuple(int(v) for v in f.read().split())
+    volumes = view.GetRenderer().GetVolumes()
+    local = [volumes.GetItemAsObject(i).GetMapper().GetDataSetInput() for i in range(volumes.GetNumberOfItems())
+             if volumes.GetItemAsObject(i).GetVisibility()][0].GetPointData().GetArray('f1holes')
+    local_bad = int((~numpy.isfinite(numpy_support.vtk_to_numpy(local))).sum()) if local else 0
+    print('TestFiberSurfaceParallel: %d ranks count %s points without data, one process %s '
+          '(rank 0 holds %d such values, ghost points included); warned: %s'
+          % (ranks, counts, serial_counts, local_bad, warned))
+    if counts != serial_counts:
+        failures.append('no-data count %s on %d ranks, %s in one process' % (counts, ranks, serial_counts))
+if len(warned) != 1 or ('has %d NaN or infinite' % counts[0]) not in warned[0]:
+    failures.append('no-data warning %s' % warned)
+Delete(shown_holes)
+Delete(holes)
+Show(volume, view)
 for v in GetViews():
     Delete(v)
 # Never sys.exit() under pvbatch on one rank only: report and let the script end.

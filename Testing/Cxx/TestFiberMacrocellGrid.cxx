@@ -274,6 +274,73 @@ double Trilinear(const std::vector<float>& pair, const int dims[3], const double
 }
 }
 
+TEST(MacrocellGrid, DirectionalSpeedBoundHoldsAlongEachRayAndIsTighter)
+{
+  // The per-axis edge bounds give a bound along one direction: it holds for the trilinear
+  // motion along that direction in every macrocell, and is below the any-direction bound for
+  // most directions (the per-cell eigenvalue can be tighter for some: the caster takes the
+  // smaller). The same pass gives the same any-direction bounds as without axisOut.
+  const int dims[3] = { 9, 7, 6 };
+  const std::vector<float> pair = RandomPair(dims, 17);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  for (const int halo : { 0, 1 })
+    for (int n : { 1, 2, 3 })
+    {
+      const auto layout = fs::MacrocellLayout::Make(dims, n, halo);
+      const std::size_t cells = layout.NumberOfMacrocells();
+      std::vector<float> bound(cells), alone(cells), axis(fs::AxisBoundsPerMacrocell * cells);
+      fs::ComputeMacrocellSpeedBounds(pair.data(), layout, bound.data(), axis.data());
+      fs::ComputeMacrocellSpeedBounds(pair.data(), layout, alone.data());
+      EXPECT_EQ(bound, alone);
+      int tighter = 0, trials = 0;
+      double tightest = 0.0;
+      for (int trial = 0; trial < 4000; ++trial)
+      {
+        const int m[3] = { static_cast<int>(unit(rng) * layout.Cells[0]),
+          static_cast<int>(unit(rng) * layout.Cells[1]),
+          static_cast<int>(unit(rng) * layout.Cells[2]) };
+        int lo[3], hi[3];
+        double p[3], q[3], s[3];
+        double norm = 0.0;
+        for (int a = 0; a < 3; ++a)
+        {
+          layout.PointRange(a, m[a], &lo[a], &hi[a]);
+          s[a] = gauss(rng);
+          norm += s[a] * s[a];
+        }
+        norm = std::sqrt(norm);
+        const double step = 1e-4;
+        bool inside = true;
+        float absDir[3];
+        for (int a = 0; a < 3; ++a)
+        {
+          s[a] /= norm;
+          absDir[a] = static_cast<float>(std::abs(s[a]));
+          p[a] = lo[a] + unit(rng) * (hi[a] - lo[a]);
+          q[a] = p[a] + step * s[a];
+          inside = inside && q[a] >= lo[a] && q[a] <= hi[a];
+        }
+        if (!inside)
+          continue;
+        const double du1 = Trilinear(pair, dims, q, 0) - Trilinear(pair, dims, p, 0);
+        const double du2 = Trilinear(pair, dims, q, 1) - Trilinear(pair, dims, p, 1);
+        const double speed = std::hypot(du1, du2) / step;
+        const std::size_t cell =
+          (static_cast<std::size_t>(m[2]) * layout.Cells[1] + m[1]) * layout.Cells[0] + m[0];
+        const float directional =
+          fs::DirectionalSpeedBound(axis.data() + fs::AxisBoundsPerMacrocell * cell, absDir);
+        ASSERT_LE(speed, directional * (1 + 1e-6)) << "macrocell size " << n << ", halo " << halo;
+        tightest = std::max(tightest, speed / directional);
+        tighter += directional < bound[cell];
+        ++trials;
+      }
+      EXPECT_GT(tightest, 0.33) << "macrocell size " << n << ", halo " << halo;
+      EXPECT_GT(tighter, trials / 2) << "macrocell size " << n << ", halo " << halo;
+    }
+}
+
 TEST(MacrocellGrid, SpeedBoundHoldsForTrilinearMotionInAnyDirection)
 {
   const int dims[3] = { 9, 7, 6 };

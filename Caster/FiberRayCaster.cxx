@@ -101,9 +101,6 @@ struct Frame
   /// capped at 255): the empty-space leaps of TraverseMacrocells.
   const std::uint8_t* EmptyRadius = nullptr;
   const float* Speeds = nullptr;
-  /// Per macrocell, the per-axis edge bounds (ComputeMacrocellSpeedBounds' axisOut): along a
-  /// ray, the smaller of Speeds[m] and DirectionalSpeedBound bounds |du/dt|.
-  const float* AxisSpeeds = nullptr;
   // Subcells (FiberMacrocellGrid.h SubcellGrid): finer empty-space skipping in the live
   // macrocells of fixed steps, their must-sample bits computed on first use after each edit.
   const SubcellGrid* Subcells = nullptr;
@@ -905,7 +902,7 @@ void TraverseMacrocells(const Frame& f, March& march, const float q0[3], const f
   float tStart, float tEnd, bool closeAtEnd = true)
 {
   const float n = f.CellSize;
-  float inv[3], cell[3], face[3], absDir[3];
+  float inv[3], cell[3], face[3];
   int index[3], step[3];
   std::ptrdiff_t stride[3];
   stride[0] = 1;
@@ -915,7 +912,6 @@ void TraverseMacrocells(const Frame& f, March& march, const float q0[3], const f
   {
     const float safe = std::abs(dir[a]) > 1e-12f ? dir[a] : 1e-12f;
     inv[a] = 1.0f / safe;
-    absDir[a] = std::abs(dir[a]);
     step[a] = safe > 0.0f ? 1 : -1;
     face[a] = safe > 0.0f ? 1.0f : 0.0f; // the exit face of a cell: its index plus this
     index[a] = static_cast<int>(std::min(
@@ -941,14 +937,8 @@ void TraverseMacrocells(const Frame& f, March& march, const float q0[3], const f
       }
       // Fixed steps skip samples by distance (RayMarch::MarchGrid) only where all have data.
       const bool noData = f.Subcells->NoData[m] != 0;
-      // Fixed steps skip by distance with the tighter of the macrocell's bound along any
-      // direction and its bound along this ray (fewer samples, the same brackets: the same
-      // frame). Guaranteed steps keep the any-direction bound, which the GLSL's speed texture
-      // holds, so that both backends take the same guaranteed steps.
-      const float* axis = f.AxisSpeeds + AxisBoundsPerMacrocell * m;
-      const float speed = f.Policy.Guaranteed ? f.Speeds[m]
-        : noData                              ? std::numeric_limits<float>::infinity()
-                 : std::min(f.Speeds[m], DirectionalSpeedBound(axis, absDir));
+      const float speed =
+        !f.Policy.Guaranteed && noData ? std::numeric_limits<float>::infinity() : f.Speeds[m];
       if (f.SubcellSkipping)
       {
         MarchSubcells(
@@ -1387,7 +1377,6 @@ struct FiberRayCaster::Internals
   int WholeHi[3] = { -1, -1, -1 }; // empty: the grid
   std::vector<float> Ranges;
   std::vector<float> Speeds;
-  std::vector<float> AxisSpeeds; // AxisBoundsPerMacrocell per macrocell; +inf: not given
   std::vector<std::uint8_t> LiveMask;
   std::vector<std::uint8_t> EmptyRadius; // see Frame::EmptyRadius
   bool LiveDirty = true;
@@ -1451,21 +1440,13 @@ void FiberRayCaster::SetWholeBox(const int lo[3], const int hi[3])
 }
 
 void FiberRayCaster::SetMacrocells(
-  const MacrocellLayout& layout, const float* ranges, const float* speeds, const float* axisSpeeds)
+  const MacrocellLayout& layout, const float* ranges, const float* speeds)
 {
   Internals& in = *this->Internal;
   this->Layout = layout;
   const std::size_t cells = layout.NumberOfMacrocells();
   in.Ranges.assign(ranges, ranges + 4 * cells);
   in.Speeds.assign(speeds, speeds + cells);
-  if (axisSpeeds)
-  {
-    in.AxisSpeeds.assign(axisSpeeds, axisSpeeds + AxisBoundsPerMacrocell * cells);
-  }
-  else
-  {
-    in.AxisSpeeds.assign(AxisBoundsPerMacrocell * cells, std::numeric_limits<float>::infinity());
-  }
   in.LiveDirty = true;
   in.SubcellsDirty = true;
 }
@@ -1480,9 +1461,8 @@ void FiberRayCaster::BuildMacrocells(int cellSize, int halo)
   this->Layout = MacrocellLayout::Make(in.Dims, cellSize, halo);
   in.Ranges.resize(4 * this->Layout.NumberOfMacrocells());
   in.Speeds.resize(this->Layout.NumberOfMacrocells());
-  in.AxisSpeeds.resize(AxisBoundsPerMacrocell * this->Layout.NumberOfMacrocells());
   ComputeMacrocellRanges(in.Pair, this->Layout, in.Ranges.data());
-  ComputeMacrocellSpeedBounds(in.Pair, this->Layout, in.Speeds.data(), in.AxisSpeeds.data());
+  ComputeMacrocellSpeedBounds(in.Pair, this->Layout, in.Speeds.data());
   in.LiveDirty = true;
   in.SubcellsDirty = true;
 }
@@ -1692,7 +1672,6 @@ void FiberRayCaster::Render(
   const std::size_t cells = this->Layout.NumberOfMacrocells();
   const bool ready = in.Pair && in.Resolution >= 2 && !in.Polygons.empty() && pixels > 0 &&
     in.Ranges.size() == 4 * cells && in.Speeds.size() == cells &&
-    in.AxisSpeeds.size() == AxisBoundsPerMacrocell * cells &&
     std::equal(in.Dims, in.Dims + 3, this->Layout.PointDims);
   if (!ready)
   {
@@ -1747,7 +1726,6 @@ void FiberRayCaster::Render(
   f.LiveMask = in.LiveMask.data();
   f.EmptyRadius = in.EmptyRadius.data();
   f.Speeds = in.Speeds.data();
-  f.AxisSpeeds = in.AxisSpeeds.data();
   f.Subcells = &in.Subcells;
   f.Split = in.Subcells.Split;
   f.SubcellSize = static_cast<float>(in.Subcells.SubcellSize());

@@ -165,12 +165,8 @@ public:
   /// Empty (the default) or not containing the grid: the grid.
   void SetWholeBox(const int lo[3], const int hi[3]);
   /// Copies macrocell ranges (4 per macrocell) and speed bounds (1 per macrocell), as the
-  /// mapper computes them for its textures, and optionally the per-axis edge bounds
-  /// (AxisBoundsPerMacrocell per macrocell, ComputeMacrocellSpeedBounds' axisOut), with which
-  /// each ray of fixed steps skips by the tighter bound along its own direction (fewer
-  /// samples, the same frame).
-  void SetMacrocells(const MacrocellLayout& layout, const float* ranges, const float* speeds,
-    const float* axisSpeeds = nullptr);
+  /// mapper computes them for its textures.
+  void SetMacrocells(const MacrocellLayout& layout, const float* ranges, const float* speeds);
   /// Computes them from the volume: `halo` 0 for trilinear, 1 for the cubic B-spline.
   void BuildMacrocells(int cellSize, int halo);
   const MacrocellLayout& GetMacrocellLayout() const { return this->Layout; }

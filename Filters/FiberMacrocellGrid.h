@@ -20,7 +20,6 @@
 #include "FiberSurfacesFiltersModule.h" // for export macro
 
 #include <cstddef>
-#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -67,27 +66,9 @@ FIBERSURFACESFILTERS_EXPORT void ComputeMacrocellRanges(
  * A 1-Lipschitz distance d in range space can then change by at most G per voxel, so a step
  * of |d| / G never jumps over a boundary crossing (the guaranteed-hit mode). `out` receives
  * NumberOfMacrocells() values; `pair` is as for ComputeMacrocellRanges.
- *
- * `axisOut` (optional, AxisBoundsPerMacrocell values per macrocell) receives E itself, taken
- * over the whole macrocell (halo included where there is one): E_ca at 3 c + a. Along one
- * ray, of unit index-space direction s, |du/dt| <= sqrt(sum_c (E_c . |s|)^2)
- * (DirectionalSpeedBound), which is tighter than G for rays that do not run along the
- * fields' steepest direction; the CPU caster's fixed steps skip by the smaller of the two
- * per ray and macrocell. The same pass computes both.
  */
-constexpr int AxisBoundsPerMacrocell = 6;
 FIBERSURFACESFILTERS_EXPORT void ComputeMacrocellSpeedBounds(
-  const float* pair, const MacrocellLayout& layout, float* out, float* axisOut = nullptr);
-
-/// sqrt(sum_c (E_c . |s|)^2) for a macrocell's AxisBoundsPerMacrocell values and the absolute
-/// components of a unit direction, rounded up over float rounding: a bound on |du/dt| along it.
-inline float DirectionalSpeedBound(const float* axis, const float absDirection[3])
-{
-  const float a = axis[0] * absDirection[0] + axis[1] * absDirection[1] + axis[2] * absDirection[2];
-  const float b = axis[3] * absDirection[0] + axis[4] * absDirection[1] + axis[5] * absDirection[2];
-  // A relative 1e-5 covers the rounding of these 8 operations and the square root (~1e-6).
-  return std::sqrt(a * a + b * b) * (1.0f + 1e-5f);
-}
+  const float* pair, const MacrocellLayout& layout, float* out);
 
 /**
  * Each macrocell of a layout split into Split^3 subcells of edge CellSize / Split, each with

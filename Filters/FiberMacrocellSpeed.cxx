@@ -52,7 +52,7 @@ struct PairGrid
 
 /// The cubic B-spline's derivatives inside a cell mix the edges of the cells around it, so its
 /// edge bounds are the macrocell's (halo included) for all of it: one eigenvalue.
-double MacrocellWideEigenvalue(const PairGrid& grid, const Span span[3], float axis[6])
+double MacrocellWideEigenvalue(const PairGrid& grid, const Span span[3])
 {
   float edge[2][3] = { { 0, 0, 0 }, { 0, 0, 0 } };
   for (int k = span[2].Lo; k <= span[2].Hi; ++k)
@@ -76,13 +76,6 @@ double MacrocellWideEigenvalue(const PairGrid& grid, const Span span[3], float a
   }
   const double e[2][3] = { { edge[0][0], edge[0][1], edge[0][2] },
     { edge[1][0], edge[1][1], edge[1][2] } };
-  for (int c = 0; c < 2; ++c)
-  {
-    for (int a = 0; a < 3; ++a)
-    {
-      axis[3 * c + a] = edge[c][a];
-    }
-  }
   return LargestEigenvalue(e);
 }
 
@@ -92,9 +85,8 @@ double MacrocellWideEigenvalue(const PairGrid& grid, const Span span[3], float a
 /// per point layer, axis (x, y) and field, every cell's x-edge bound (its 2 x-edges in that
 /// layer) and y-edge bound; the cell layer between two point layers reads both.
 double LargestCellEigenvalue(
-  const PairGrid& grid, const Span span[3], std::vector<float> (&layers)[2][2][2], float axis[6])
+  const PairGrid& grid, const Span span[3], std::vector<float> (&layers)[2][2][2])
 {
-  std::fill(axis, axis + 6, 0.0f);
   const int cx = span[0].Cells(), cy = span[1].Cells(), cz = span[2].Cells();
   for (auto& layer : layers)
   {
@@ -154,10 +146,6 @@ double LargestCellEigenvalue(
           z = Fold(z, w[farX + c], v[farX + c]);
           z = Fold(z, w[farY + c], v[farY + c]);
           e[c][2] = Fold(z, w[farY + farX + c], v[farY + farX + c]);
-          for (int a = 0; a < 3; ++a)
-          {
-            axis[3 * c + a] = std::max(axis[3 * c + a], e[c][a]);
-          }
         }
         // The trace bounds the eigenvalue, so most cells need no square root; in float, with
         // a margin over its rounding, only to pass over those.
@@ -177,8 +165,7 @@ double LargestCellEigenvalue(
 }
 }
 
-void ComputeMacrocellSpeedBounds(
-  const float* pair, const MacrocellLayout& layout, float* out, float* axisOut)
+void ComputeMacrocellSpeedBounds(const float* pair, const MacrocellLayout& layout, float* out)
 {
   const PairGrid grid{ pair, static_cast<std::size_t>(layout.PointDims[0]),
     static_cast<std::size_t>(layout.PointDims[1]) };
@@ -195,15 +182,10 @@ void ComputeMacrocellSpeedBounds(
         {
           layout.PointRange(a, index[a], &span[a].Lo, &span[a].Hi);
         }
-        float axis[AxisBoundsPerMacrocell];
-        const double largest = layout.Halo > 0 ? MacrocellWideEigenvalue(grid, span, axis)
-                                               : LargestCellEigenvalue(grid, span, layers, axis);
+        const double largest = layout.Halo > 0 ? MacrocellWideEigenvalue(grid, span)
+                                               : LargestCellEigenvalue(grid, span, layers);
         // Rounded up so that float rounding never makes the bound smaller than the truth.
         out[m] = std::nextafter(static_cast<float>(std::sqrt(largest)), HUGE_VALF);
-        if (axisOut)
-        {
-          std::copy(axis, axis + AxisBoundsPerMacrocell, axisOut + AxisBoundsPerMacrocell * m);
-        }
       }
     });
 }

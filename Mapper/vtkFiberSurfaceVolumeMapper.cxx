@@ -211,10 +211,9 @@ struct vtkFiberSurfaceVolumeMapper::vtkInternals
   vtkSmartPointer<vtkTextureObject> SpeedTexture;
   // What both backends draw from, built on the CPU when it changed; a version counts builds.
   fibersurfaces::MacrocellLayout Layout;
-  std::vector<float> MacrocellRanges;     // 4 per macrocell: min1, max1, min2, max2
-  std::vector<float> MacrocellSpeeds;     // 1 per macrocell
-  std::vector<float> MacrocellAxisSpeeds; // AxisBoundsPerMacrocell per macrocell (CPU backend)
-  vtkMTimeType MacrocellPairTime = 0;     // MTime of the packed array the macrocells came from
+  std::vector<float> MacrocellRanges; // 4 per macrocell: min1, max1, min2, max2
+  std::vector<float> MacrocellSpeeds; // 1 per macrocell
+  vtkMTimeType MacrocellPairTime = 0; // MTime of the packed array the macrocells came from
   int MacrocellSizeBuilt = 0;
   unsigned long MacrocellVersion = 0;
   vtkMTimeType DistanceBuiltTime = 0;
@@ -925,10 +924,8 @@ void vtkFiberSurfaceVolumeMapper::UpdateSharedData()
       packed->GetPointer(0), in.Layout, in.MacrocellRanges.data());
     this->ReportSetUp(SetUpStage::MacrocellSpeeds);
     in.MacrocellSpeeds.assign(in.Layout.NumberOfMacrocells(), 0.0f);
-    in.MacrocellAxisSpeeds.assign(
-      fibersurfaces::AxisBoundsPerMacrocell * in.Layout.NumberOfMacrocells(), 0.0f);
     fibersurfaces::ComputeMacrocellSpeedBounds(
-      packed->GetPointer(0), in.Layout, in.MacrocellSpeeds.data(), in.MacrocellAxisSpeeds.data());
+      packed->GetPointer(0), in.Layout, in.MacrocellSpeeds.data());
     this->ReportSetUp(SetUpStage::Done);
     in.MacrocellPairTime = packed->GetMTime();
     in.MacrocellSizeBuilt = this->Settings.MacrocellSize;
@@ -1575,8 +1572,7 @@ void vtkFiberSurfaceVolumeMapper::RenderOnCPU(vtkRenderer* ren, vtkVolume* vol)
     in.CasterMacrocellVersion != in.MacrocellVersion)
   {
     caster.SetVolume(packed->GetPointer(0), in.Dims);
-    caster.SetMacrocells(in.Layout, in.MacrocellRanges.data(), in.MacrocellSpeeds.data(),
-      in.MacrocellAxisSpeeds.data());
+    caster.SetMacrocells(in.Layout, in.MacrocellRanges.data(), in.MacrocellSpeeds.data());
     in.CasterPair = packed->GetPointer(0);
     in.CasterPairTime = packed->GetMTime();
     in.CasterMacrocellVersion = in.MacrocellVersion;

@@ -37,11 +37,13 @@
 #include VTK_NLOHMANN_JSON(json.hpp)
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <limits>
 #include <map>
@@ -957,6 +959,33 @@ struct Suite
   // Frame time of the default settings, fixed segments and guaranteed hits, per data set
   // (by default Molecular Orbital 64^3 with its 3 polygons, one translucent, Revolution 128^3
   // and the real pairs).
+  /// Frames of two variants interleaved (0 1 0 1 ..., two warm-up frames first): `prepare`
+  /// sets variant k up before frame f (f < 0: warm-up), `after` runs after each timed frame.
+  std::array<Timing, 2> TimeTwoInterleaved(BenchScene& b,
+    const std::function<void(int k, int f)>& prepare,
+    const std::function<void(int k)>& after = nullptr)
+  {
+    std::vector<double> ms[2], cpu[2];
+    for (int f = -2; f < 2 * this->Frames; ++f)
+    {
+      const int k = (f + 2) % 2;
+      prepare(k, f);
+      const auto start = Clock::now();
+      const double cpuStart = ProcessCpuMilliseconds();
+      b.Scene.Render();
+      if (f >= 0)
+      {
+        ms[k].push_back(MillisecondsSince(start));
+        cpu[k].push_back(ProcessCpuMilliseconds() - cpuStart);
+        if (after)
+        {
+          after(k);
+        }
+      }
+    }
+    return { Summarise(ms[0], cpu[0]), Summarise(ms[1], cpu[1]) };
+  }
+
   void FrameRows(const std::vector<Dataset>& datasets, int dims)
   {
     std::printf("## Frame time, default settings (segment 0.25, macrocell 8), %dx%d, the presets' "
@@ -1042,30 +1071,18 @@ struct Suite
         StockVolume stock(b);
         stock.SetBand(b, least.Band);
         stock.Mapper->SetSampleDistance(least.SampleDistance * b.Voxel());
-        std::vector<double> ms[2], cpu[2];
-        for (int f = -2; f < 2 * this->Frames; ++f) // the first two: warm-up
-        {
-          const int fiber = (f + 2) % 2;
+        const std::array<Timing, 2> t = this->TimeTwoInterleaved(b, [&](int fiber, int) {
           stock.Volume->SetVisibility(!fiber);
           b.Scene.Volume->SetVisibility(fiber);
-          const auto start = Clock::now();
-          const double cpuStart = ProcessCpuMilliseconds();
-          b.Scene.Render();
-          if (f >= 0)
-          {
-            ms[fiber].push_back(MillisecondsSince(start));
-            cpu[fiber].push_back(ProcessCpuMilliseconds() - cpuStart);
-          }
-        }
+        });
         stock.Volume->VisibilityOff();
         b.Scene.Volume->VisibilityOn();
         b.Scene.Renderer->RemoveVolume(stock.Volume);
         emit("stock_2dtf",
           Format("stock, band %g, sample %g voxel (interleaved)", least.Band, least.SampleDistance)
             .c_str(),
-          false, false, -1, Summarise(ms[0], cpu[0]), "1");
-        emit("fiber_cpu", "fixed, still (interleaved with stock)", false, false, -1,
-          Summarise(ms[1], cpu[1]), "1");
+          false, false, -1, t[0], "1");
+        emit("fiber_cpu", "fixed, still (interleaved with stock)", false, false, -1, t[1], "1");
       }
       // Still and interactive frames interleaved (S I S I ...), per backend: an interactive
       // frame is one at vtkRenderWindowInteractor's desired update rate while dragging (15/s).
@@ -1073,34 +1090,26 @@ struct Suite
       for (int backend : backends)
       {
         b.Scene.Mapper->SetBackend(backend);
-        std::vector<double> ms[2], cpu[2];
         std::string factors;
-        for (int f = -2; f < 2 * this->Frames; ++f) // the first two: warm-up
-        {
-          const bool interactive = (f + 2) % 2 == 1;
-          b.Scene.Window->SetDesiredUpdateRate(interactive ? 15.0 : 0.0001);
-          camera->Azimuth(f % 4 < 2 ? 0.5 : -0.5);
-          const auto start = Clock::now();
-          const double cpuStart = ProcessCpuMilliseconds();
-          b.Scene.Render();
-          if (f >= 0)
-          {
-            ms[interactive].push_back(MillisecondsSince(start));
-            cpu[interactive].push_back(ProcessCpuMilliseconds() - cpuStart);
+        const std::array<Timing, 2> t = this->TimeTwoInterleaved(
+          b,
+          [&](int interactive, int f) {
+            b.Scene.Window->SetDesiredUpdateRate(interactive ? 15.0 : 0.0001);
+            camera->Azimuth(f % 4 < 2 ? 0.5 : -0.5);
+          },
+          [&](int interactive) {
             if (interactive)
             {
               factors += (factors.empty() ? "" : ",") +
                 std::to_string(b.Scene.Mapper->GetLastSubsamplingFactor());
             }
-          }
-        }
+          });
         b.Scene.Window->SetDesiredUpdateRate(0.0001);
         for (int interactive : { 0, 1 })
         {
-          const Timing t = Summarise(ms[interactive], cpu[interactive]);
           emit(MethodOf(backend),
             interactive ? "fixed, interactive (interleaved)" : "fixed, still (interleaved)", false,
-            interactive, -1, t, interactive ? factors : "1");
+            interactive, -1, t[interactive], interactive ? factors : "1");
         }
       }
       // The CPU backend on 1 and 2 threads, interleaved (vtkSMPTools::Initialize).
@@ -1108,27 +1117,16 @@ struct Suite
         backends.end())
       {
         b.Scene.Mapper->SetBackendToCPU();
-        std::vector<double> ms[2], cpu[2];
-        for (int f = -2; f < 2 * this->Frames; ++f)
-        {
-          const int threads = (f + 2) % 2 + 1;
-          vtkSMPTools::Initialize(threads);
+        const std::array<Timing, 2> t = this->TimeTwoInterleaved(b, [&](int k, int f) {
+          vtkSMPTools::Initialize(k + 1);
           camera->Azimuth(f % 4 < 2 ? 0.5 : -0.5);
-          const auto start = Clock::now();
-          const double cpuStart = ProcessCpuMilliseconds();
-          b.Scene.Render();
-          if (f >= 0)
-          {
-            ms[threads - 1].push_back(MillisecondsSince(start));
-            cpu[threads - 1].push_back(ProcessCpuMilliseconds() - cpuStart);
-          }
-        }
+        });
         vtkSMPTools::Initialize(0);
         for (int threads : { 1, 2 })
         {
           emit("fiber_cpu",
             threads == 1 ? "fixed, 1 thread (interleaved)" : "fixed, 2 threads (interleaved)",
-            false, false, threads, Summarise(ms[threads - 1], cpu[threads - 1]), "1");
+            false, false, threads, t[threads - 1], "1");
         }
       }
     }

@@ -1113,6 +1113,55 @@ void OwnGridBrackets(const Frame& f, PixelRay& ray, bool leavesThroughFace)
   }
 }
 
+/// Fixed steps in a piece of a split volume: a ray that lies in a plane shared with another
+/// piece (within ShareOffset of it all through the piece's slabs along the other two axes,
+/// and nearly parallel to it) neither enters nor leaves either piece through that plane, so
+/// OwnGridBrackets does not split it, and both pieces' boxes hold it. It is moved into the
+/// plane and drawn by the piece above it, whose half-open owned box [lo, hi) holds the plane.
+/// Returns false when that is the next piece (this one leaves the ray). The band is far wider
+/// than the rounding by which the pieces' rays differ (the GPU's, from VTK's per-piece entry
+/// points), so both pieces decide alike; FiberSurfaceRayCast.glsl has the same rule.
+bool TakeRayInSharedPlane(const Frame& f, PixelRay& ray)
+{
+  bool mine = true;
+  for (int a = 0; a < 3; ++a)
+  {
+    float t0 = 0.0f, t1 = 1e30f;
+    for (int b = 0; b < 3; ++b)
+    {
+      if (b != a && std::abs(ray.Dir[b]) > 1e-12f)
+      {
+        const float tb0 = (f.OwnedLo[b] - ray.Q0[b]) / ray.Dir[b];
+        const float tb1 = (f.OwnedHi[b] - ray.Q0[b]) / ray.Dir[b];
+        t0 = std::max(t0, std::min(tb0, tb1));
+        t1 = std::min(t1, std::max(tb0, tb1));
+      }
+    }
+    const float q0 = ray.Q0[a] + t0 * ray.Dir[a];
+    const float q1 = ray.Q0[a] + t1 * ray.Dir[a];
+    const float lo = f.OwnedLo[a], hi = f.OwnedHi[a];
+    const bool inLow = static_cast<double>(lo) != f.WholeLo[a] &&
+      std::abs(q0 - lo) <= ShareOffset && std::abs(q1 - lo) <= ShareOffset;
+    const bool inHigh = static_cast<double>(hi) != f.WholeHi[a] &&
+      std::abs(q0 - hi) <= ShareOffset && std::abs(q1 - hi) <= ShareOffset;
+    if ((inLow || inHigh) && std::abs(ray.Dir[a]) <= 1e-3f)
+    {
+      ray.Q0[a] = inLow ? lo : hi;
+      ray.Dir[a] = 0.0f;
+      ray.Direction[a] = 0.0;
+      const double length = std::sqrt(ray.Direction[0] * ray.Direction[0] +
+        ray.Direction[1] * ray.Direction[1] + ray.Direction[2] * ray.Direction[2]);
+      for (int c = 0; c < 3; ++c)
+      {
+        ray.Direction[c] /= length;
+        ray.Dir[c] = static_cast<float>(ray.Direction[c]);
+      }
+      mine = mine && inLow;
+    }
+  }
+  return mine;
+}
+
 /// The ray through normalised device point (x, y), from the near plane to the far plane or
 /// the opaque geometry's depth; false when it misses the grid. Unprojection is affine in x
 /// and y before the perspective division: per frame, ClipToIndex's columns give the near
@@ -1204,6 +1253,11 @@ bool SetupRay(const Frame& f, double x, double y, float opaqueDepth, PixelRay& r
     ray.Q0[a] = static_cast<float>(q0d[a]);
     ray.Dir[a] = static_cast<float>(dir[a]);
   }
+  std::copy(dir, dir + 3, ray.Direction);
+  if (f.Piece && !f.Policy.Guaranteed && !TakeRayInSharedPlane(f, ray))
+  {
+    return false;
+  }
   // Clip to the grid and the opaque geometry in float, as the shader does.
   float tStart = 0.0f, tExit = std::numeric_limits<float>::infinity();
   for (int a = 0; a < 3; ++a)
@@ -1218,7 +1272,6 @@ bool SetupRay(const Frame& f, double x, double y, float opaqueDepth, PixelRay& r
   ray.TEnd = std::min(tExit, static_cast<float>(term));
   ray.GridOrigin = tStart;
   ray.CloseAtEnd = true;
-  std::copy(dir, dir + 3, ray.Direction);
   if (f.Piece)
   {
     // A piece of a split volume: its grid is the whole volume's, t0 + k * segment from

@@ -9,6 +9,48 @@
     g_fiberRayDirDs = computeRayDirection();
     fiberPolygonMasks();
 
+    // Fixed steps in a piece: a ray that lies in a plane shared with another piece (within
+    // 1e-3 voxel of it all through the piece's slabs along the other two axes, and nearly
+    // parallel to it) neither enters
+    // nor leaves either piece through that plane, so the sharing out of the grid's brackets
+    // below does not split it, and both pieces' boxes hold it. It is moved into the plane and
+    // drawn by the piece above it, whose half-open owned box [lo, hi) holds the plane; the
+    // piece below leaves it. The pieces' rays differ by the rounding of VTK's per-piece entry
+    // points, far less than the band, so both decide alike (FiberRayCaster's SetupRay does
+    // the same).
+    bool fiberOtherPiece = false;
+    if (fiber_piece == 1 && fiber_guaranteed == 0)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        float t0 = 0.0;
+        float t1 = 1e30;
+        for (int b = 0; b < 3; ++b)
+        {
+          if (b != a && abs(g_fiberDir[b]) > 1e-12)
+          {
+            float tb0 = (fiber_ownedLo[b] - g_fiberQ0[b]) / g_fiberDir[b];
+            float tb1 = (fiber_ownedHi[b] - g_fiberQ0[b]) / g_fiberDir[b];
+            t0 = max(t0, min(tb0, tb1));
+            t1 = min(t1, max(tb0, tb1));
+          }
+        }
+        float q0 = g_fiberQ0[a] + t0 * g_fiberDir[a];
+        float q1 = g_fiberQ0[a] + t1 * g_fiberDir[a];
+        bool inLow = fiber_ownedLo[a] != fiber_wholeLo[a] && abs(q0 - fiber_ownedLo[a]) <= 1e-3 &&
+          abs(q1 - fiber_ownedLo[a]) <= 1e-3;
+        bool inHigh = fiber_ownedHi[a] != fiber_wholeHi[a] && abs(q0 - fiber_ownedHi[a]) <= 1e-3 &&
+          abs(q1 - fiber_ownedHi[a]) <= 1e-3;
+        if ((inLow || inHigh) && abs(g_fiberDir[a]) <= 1e-3)
+        {
+          g_fiberQ0[a] = inLow ? fiber_ownedLo[a] : fiber_ownedHi[a];
+          g_fiberDir[a] = 0.0;
+          g_fiberDir = normalize(g_fiberDir);
+          fiberOtherPiece = fiberOtherPiece || !inLow;
+        }
+      }
+    }
+
     // Where the ray enters and leaves the points this volume owns (the grid [0, dims - 1],
     // less the ghost points around a piece of a split image) and where opaque geometry stops it.
     vec3 safeDir = vec3(abs(g_fiberDir.x) > 1e-12 ? g_fiberDir.x : 1e-12,
@@ -54,7 +96,7 @@
 
     g_fragColor = vec4(0.0);
     g_fiberCloseAtEnd = true;
-    if (tEnd > tStart && fiber_polygonCount > 0)
+    if (tEnd > tStart && fiber_polygonCount > 0 && !fiberOtherPiece)
     {
       // The sample loop stops at each bracket a boundary crosses; its crossings are located,
       // shaded and composited here, once, and the loop goes on behind translucent ones.

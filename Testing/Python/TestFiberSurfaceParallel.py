@@ -159,6 +159,10 @@ display.FiberGuaranteedHits = 1
 issue21_scene('revolution-guaranteed', ['oblique', 'grazing-z23', 'inplane-z23', 'inplane-z15', 'inplane-z31'],
               True, fxaa_modes=(0,))
 display.FiberGuaranteedHits = 0
+# The same in-plane cameras with fixed steps: a ray lying in a shared plane neither enters nor
+# leaves a piece through it, so the grid's brackets are not shared out on it; it must still be
+# drawn by one piece only (the GPU's rays differ between pieces by rounding).
+issue21_scene('revolution-fixed', ['inplane-z23', 'inplane-z15', 'inplane-z31'], True, fxaa_modes=(0,))
 display.FiberPolygonColors = REVOLUTION_COLORS[:3] + [1.0] + REVOLUTION_COLORS[4:]
 issue21_scene('revolution-opaque', ['oblique', 'grazing-z23'], False)
 # The cubic B-spline reads 3 points beyond a piece's border (more ghost levels).

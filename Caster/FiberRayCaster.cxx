@@ -1114,12 +1114,12 @@ void OwnGridBrackets(const Frame& f, PixelRay& ray, bool leavesThroughFace)
 }
 
 /// Fixed steps in a piece of a split volume: a ray that lies in a plane shared with another
-/// piece (within ShareOffset of it all through the piece's slabs along the other two axes,
-/// and nearly parallel to it) neither enters nor leaves either piece through that plane, so
-/// OwnGridBrackets does not split it, and both pieces' boxes hold it. It is moved into the
-/// plane and drawn by the piece above it, whose half-open owned box [lo, hi) holds the plane.
-/// Returns false when that is the next piece (this one leaves the ray). The band is far wider
-/// than the rounding by which the pieces' rays differ (the GPU's, from VTK's per-piece entry
+/// piece (within ShareOffset of it all through the whole volume's slabs along the other two
+/// axes, the same in every piece, and nearly parallel to it) neither enters nor leaves either piece
+/// through that plane, so OwnGridBrackets does not split it, and both pieces' boxes hold it. It is
+/// moved into the plane and drawn by the piece above it, whose half-open owned box [lo, hi) holds
+/// the plane. Returns false when that is the next piece (this one leaves the ray). The band is far
+/// wider than the rounding by which the pieces' rays differ (the GPU's, from VTK's per-piece entry
 /// points), so both pieces decide alike; FiberSurfaceRayCast.glsl has the same rule.
 bool TakeRayInSharedPlane(const Frame& f, PixelRay& ray)
 {
@@ -1131,8 +1131,8 @@ bool TakeRayInSharedPlane(const Frame& f, PixelRay& ray)
     {
       if (b != a && std::abs(ray.Dir[b]) > 1e-12f)
       {
-        const float tb0 = (f.OwnedLo[b] - ray.Q0[b]) / ray.Dir[b];
-        const float tb1 = (f.OwnedHi[b] - ray.Q0[b]) / ray.Dir[b];
+        const float tb0 = (static_cast<float>(f.WholeLo[b]) - ray.Q0[b]) / ray.Dir[b];
+        const float tb1 = (static_cast<float>(f.WholeHi[b]) - ray.Q0[b]) / ray.Dir[b];
         t0 = std::max(t0, std::min(tb0, tb1));
         t1 = std::min(t1, std::max(tb0, tb1));
       }

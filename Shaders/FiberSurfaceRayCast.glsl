@@ -10,8 +10,8 @@
     fiberPolygonMasks();
 
     // Fixed steps in a piece: a ray that lies in a plane shared with another piece (within
-    // 1e-3 voxel of it all through the piece's slabs along the other two axes, and nearly
-    // parallel to it) neither enters
+    // 1e-3 voxel of it all through the whole volume's slabs along the other two axes, the
+    // same in every piece, and nearly parallel to it) neither enters
     // nor leaves either piece through that plane, so the sharing out of the grid's brackets
     // below does not split it, and both pieces' boxes hold it. It is moved into the plane and
     // drawn by the piece above it, whose half-open owned box [lo, hi) holds the plane; the
@@ -29,8 +29,8 @@
         {
           if (b != a && abs(g_fiberDir[b]) > 1e-12)
           {
-            float tb0 = (fiber_ownedLo[b] - g_fiberQ0[b]) / g_fiberDir[b];
-            float tb1 = (fiber_ownedHi[b] - g_fiberQ0[b]) / g_fiberDir[b];
+            float tb0 = (fiber_wholeLo[b] - g_fiberQ0[b]) / g_fiberDir[b];
+            float tb1 = (fiber_wholeHi[b] - g_fiberQ0[b]) / g_fiberDir[b];
             t0 = max(t0, min(tb0, tb1));
             t1 = min(t1, max(tb0, tb1));
           }

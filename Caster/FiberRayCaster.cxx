@@ -1114,19 +1114,20 @@ void OwnGridBrackets(const Frame& f, PixelRay& ray, bool leavesThroughFace)
 }
 
 /// Fixed steps in a piece of a split volume: a ray that lies in a plane shared with another
-/// piece (within ShareOffset of it all through the whole volume's slabs along the other two
-/// axes, the same in every piece, and nearly parallel to it) neither enters nor leaves either piece
-/// through that plane, so OwnGridBrackets does not split it, and both pieces' boxes hold it. It is
-/// moved into the plane and drawn by the piece above it, whose half-open owned box [lo, hi) holds
-/// the plane. Returns false when that is the next piece (this one leaves the ray). The band is far
-/// wider than the rounding by which the pieces' rays differ (the GPU's, from VTK's per-piece entry
-/// points), so both pieces decide alike; FiberSurfaceRayCast.glsl has the same rule.
+/// piece (within ShareOffset of it where its line crosses the whole volume's slabs along the
+/// other two axes, the same in every piece, and nearly parallel to it) neither enters nor leaves
+/// either piece through that plane, so OwnGridBrackets does not split it, and both pieces' boxes
+/// hold it. It is moved into the plane and drawn by the piece above it, whose half-open owned box
+/// [lo, hi) holds the plane. Returns false when that is the next piece (this one leaves the ray).
+/// The band is far wider than the rounding by which the pieces' rays differ (the GPU's, from VTK's
+/// per-piece entry points), so both pieces decide alike; FiberSurfaceRayCast.glsl has the same
+/// rule.
 bool TakeRayInSharedPlane(const Frame& f, PixelRay& ray)
 {
   bool mine = true;
   for (int a = 0; a < 3; ++a)
   {
-    float t0 = 0.0f, t1 = 1e30f;
+    float t0 = -1e30f, t1 = 1e30f;
     for (int b = 0; b < 3; ++b)
     {
       if (b != a && std::abs(ray.Dir[b]) > 1e-12f)

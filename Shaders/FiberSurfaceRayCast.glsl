@@ -10,9 +10,9 @@
     fiberPolygonMasks();
 
     // Fixed steps in a piece: a ray that lies in a plane shared with another piece (within
-    // 1e-3 voxel of it all through the whole volume's slabs along the other two axes, the
-    // same in every piece, and nearly parallel to it) neither enters
-    // nor leaves either piece through that plane, so the sharing out of the grid's brackets
+    // 1e-3 voxel of it where its line crosses the whole volume's slabs along the other two
+    // axes, the same in every piece, and nearly parallel to it) neither enters nor leaves
+    // either piece through that plane, so the sharing out of the grid's brackets
     // below does not split it, and both pieces' boxes hold it. It is moved into the plane and
     // drawn by the piece above it, whose half-open owned box [lo, hi) holds the plane; the
     // piece below leaves it. The pieces' rays differ by the rounding of VTK's per-piece entry
@@ -23,7 +23,7 @@
     {
       for (int a = 0; a < 3; ++a)
       {
-        float t0 = 0.0;
+        float t0 = -1e30;
         float t1 = 1e30;
         for (int b = 0; b < 3; ++b)
         {

@@ -1833,8 +1833,8 @@ void FiberRayCaster::Render(
   // where the field reads ghost points only: the cubic B-spline reads 1 point below and 2
   // above a sample.
   f.OwnHits = f.Piece && f.Policy.Guaranteed;
-  const bool cubic = settings.Interpolation == FiberInterpolation::CubicBSpline;
-  const float stencilBelow = cubic ? 1.0f : 0.0f, stencilAbove = cubic ? 2.0f : 0.0f;
+  const bool bspline = settings.Interpolation == FiberInterpolation::CubicBSpline;
+  const float stencilBelow = bspline ? 1.0f : 0.0f, stencilAbove = bspline ? 2.0f : 0.0f;
   constexpr float infinity = std::numeric_limits<float>::infinity();
   for (int a = 0; a < 3; ++a)
   {
@@ -1892,7 +1892,6 @@ void FiberRayCaster::Render(
 
   const int tilesX = (tracedWidth + TileSize - 1) / TileSize;
   const int tilesY = (tracedHeight + TileSize - 1) / TileSize;
-  const bool bspline = settings.Interpolation == FiberInterpolation::CubicBSpline;
   std::atomic<std::uint64_t> samples(0);
   std::atomic<std::uint64_t> alongBoundaries(0);
   std::mutex regionMutex;
@@ -1939,19 +1938,15 @@ void FiberRayCaster::Render(
             localRegion[1] = std::min(localRegion[1], py);
             localRegion[2] = std::max(localRegion[2], std::min(width, px + stride));
             localRegion[3] = std::max(localRegion[3], std::min(height, py + stride));
-            if (!replicate)
+            // The image's pixels this ray stands for: its block, or itself alone.
+            const int fromX = replicate ? px : bx, fromY = replicate ? py : by;
+            const int toX = replicate ? std::min(width, px + stride) : bx + 1;
+            const int toY = replicate ? std::min(height, py + stride) : by + 1;
+            for (int yy = fromY; yy < toY; ++yy)
             {
-              const std::size_t pixel = static_cast<std::size_t>(by) * tracedWidth + bx;
-              std::copy(result.Color, result.Color + 4, &image.Color[4 * pixel]);
-              image.Depth[pixel] = result.Depth;
-              std::copy(result.Hit, result.Hit + 3, &image.HitPoint[3 * pixel]);
-              continue;
-            }
-            for (int yy = py; yy < std::min(height, py + stride); ++yy)
-            {
-              for (int xx = px; xx < std::min(width, px + stride); ++xx)
+              for (int xx = fromX; xx < toX; ++xx)
               {
-                const std::size_t pixel = static_cast<std::size_t>(yy) * width + xx;
+                const std::size_t pixel = static_cast<std::size_t>(yy) * image.Width + xx;
                 std::copy(result.Color, result.Color + 4, &image.Color[4 * pixel]);
                 image.Depth[pixel] = result.Depth;
                 std::copy(result.Hit, result.Hit + 3, &image.HitPoint[3 * pixel]);

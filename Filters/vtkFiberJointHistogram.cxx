@@ -196,27 +196,22 @@ int vtkFiberJointHistogram::RequestDataOnPreferredBackend(
     vtkDataArray* const* fields = usable[b].Array;
     const vtkIdType n = fields[0]->GetNumberOfTuples();
     // A piece of an image split over MPI ranks shares its upper border planes with the next
-    // piece: count a point on one of them only in the piece that ends at the whole extent,
-    // so that the ranks' histograms sum to the whole image's; and the ghost points around a
-    // piece (OwnedPointExtent) are other pieces' points. `counted` is the box of points this
-    // block counts, in its own indices.
+    // piece, and the ghost points around it are other pieces' points: it counts the points
+    // of CountedPointExtent, so that the ranks' histograms sum to the whole image's.
+    // `counted` is that box in the block's own indices.
     int dims[3] = { 1, 1, 1 };
     int counted[6] = { 0, 0, 0, 0, 0, 0 };
     const bool piece = usable[b].Image && wholeExtent[0] <= wholeExtent[1];
     if (piece)
     {
-      int extent[6], owned[6];
+      int extent[6];
       usable[b].Image->GetExtent(extent);
-      fibersurfaces::OwnedPointExtent(usable[b].Image, owned);
+      fibersurfaces::CountedPointExtent(usable[b].Image, wholeExtent, counted);
       for (int a = 0; a < 3; ++a)
       {
         dims[a] = extent[2 * a + 1] - extent[2 * a] + 1;
-        counted[2 * a] = owned[2 * a] - extent[2 * a];
-        counted[2 * a + 1] = owned[2 * a + 1] - extent[2 * a];
-        if (owned[2 * a + 1] < wholeExtent[2 * a + 1] && owned[2 * a + 1] > owned[2 * a])
-        {
-          --counted[2 * a + 1];
-        }
+        counted[2 * a] -= extent[2 * a];
+        counted[2 * a + 1] -= extent[2 * a];
       }
     }
     // Rows with a NaN/inf in either field are masked: vtkExtractHistogram2D would otherwise

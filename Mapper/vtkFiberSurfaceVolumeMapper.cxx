@@ -1387,7 +1387,7 @@ void vtkFiberSurfaceVolumeMapper::RenderOnGPU(vtkRenderer* ren, vtkVolume* vol)
 int vtkFiberSurfaceVolumeMapper::SubsamplingFactorFor(
   vtkRenderer* ren, vtkVolume* vol, bool blitsDepth)
 {
-  double allocated = vol->GetAllocatedRenderTime();
+  const double allocated = vol->GetAllocatedRenderTime();
   if (!this->Settings.InteractiveSubsampling || this->Settings.InteractiveSubsamplingFactor == 1 ||
     !(allocated < 1.0) || ren->GetSelector())
   {
@@ -1420,11 +1420,10 @@ int vtkFiberSurfaceVolumeMapper::SubsamplingFactorFor(
     return this->Settings.InteractiveSubsamplingFactor;
   }
   // Adaptive: the smallest factor whose frame fits the allocated time, or the interactive
-  // frame time where that is shorter. A factor not measured
-  // yet is estimated from the nearest measured one, frame time being about proportional to
-  // the number of rays.
+  // frame time where that is shorter. A factor not measured yet is estimated from the
+  // nearest measured one, frame time being about proportional to the number of rays.
   const double frameTime = this->Settings.InteractiveFrameTime;
-  allocated = frameTime > 0.0 ? std::min(allocated, frameTime) : allocated;
+  const double budget = frameTime > 0.0 ? std::min(allocated, frameTime) : allocated;
   const double* seconds = this->Internals->FrameSeconds;
   for (int factor = 1; factor <= MaximumAdaptiveSubsamplingFactor; ++factor)
   {
@@ -1444,7 +1443,7 @@ int vtkFiberSurfaceVolumeMapper::SubsamplingFactorFor(
     {
       return 2; // nothing measured yet: the first frame is an interactive one
     }
-    if (estimate <= allocated)
+    if (estimate <= budget)
     {
       return factor;
     }

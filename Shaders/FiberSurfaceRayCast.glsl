@@ -125,17 +125,17 @@
           vec3 entryWhole = mix(fiber_wholeHi, fiber_wholeLo, step(0.0, g_fiberDir));
           vec3 exitPlane = mix(fiber_ownedLo, fiber_ownedHi, step(0.0, g_fiberDir));
           vec3 exitWhole = mix(fiber_wholeLo, fiber_wholeHi, step(0.0, g_fiberDir));
-          float tol = 1e-5 * max(1.0, abs(tStart));
+          float entryTol = 1e-5 * max(1.0, abs(tStart));
+          float exitTol = 1e-5 * max(1.0, abs(tExit));
           bool interiorEntry = false;
-          bool interiorExit = false;
+          bvec3 interiorExitFaces = bvec3(false);
           for (int a = 0; a < 3; ++a)
           {
             interiorEntry = interiorEntry ||
-              (abs(tNear[a] - tStart) <= tol && entryPlane[a] != entryWhole[a]);
-            interiorExit = interiorExit ||
-              (abs(tFar[a] - tExit) <= 1e-5 * max(1.0, abs(tExit)) && exitPlane[a] != exitWhole[a]);
+              (abs(tNear[a] - tStart) <= entryTol && entryPlane[a] != entryWhole[a]);
+            interiorExitFaces[a] = abs(tFar[a] - tExit) <= exitTol && exitPlane[a] != exitWhole[a];
           }
-          if (interiorExit && tExit < tTerm)
+          if (any(interiorExitFaces) && tExit < tTerm)
           {
             // Only if the next piece's ghost points (as many as this piece has beyond the
             // face) reach back to the last grid sample before it.
@@ -146,8 +146,7 @@
             bool reached = false;
             for (int a = 0; a < 3; ++a)
             {
-              reached = reached || (abs(tFar[a] - tExit) <= 1e-5 * max(1.0, abs(tExit)) &&
-                exitPlane[a] != exitWhole[a] && ghosts[a] > 0.0 && reach[a] <= ghosts[a]);
+              reached = reached || (interiorExitFaces[a] && ghosts[a] > 0.0 && reach[a] <= ghosts[a]);
             }
             g_fiberCloseAtEnd = !reached;
           }

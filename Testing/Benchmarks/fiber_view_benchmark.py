@@ -18,9 +18,10 @@ import tempfile
 import time
 
 from paraview.simple import *
-from paraview import servermanager
-from vtkmodules.util import numpy_support
-from vtkmodules.vtkIOImage import vtkPNGReader
+
+# The tests' helpers: the mapper in the view, its PrintSelf values, PNG pixels.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'Python'))
+import fibertesting
 
 plugin = sys.argv[1]
 frames = int(sys.argv[2]) if len(sys.argv) > 2 else 7
@@ -40,27 +41,7 @@ view.ViewSize = [size, size]
 def coverage(path):
     """Share of pixels that are not the black background, in a still frame (saved to path)."""
     SaveScreenshot(path, view, ImageResolution=[size, size])
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    values = numpy_support.vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())
-    hit = (values[:, :3].max(axis=1) > 0).sum()
-    return 100.0 * hit / (size * size)
-
-
-def fiber_mapper():
-    volumes = view.GetRenderer().GetVolumes()
-    for i in range(volumes.GetNumberOfItems()):
-        mapper = volumes.GetItemAsObject(i).GetMapper()
-        if mapper is not None and mapper.GetClassName() == 'vtkFiberSurfaceVolumeMapper':
-            return mapper
-
-
-def last_subsampling_factor(mapper):
-    """From the mapper's PrintSelf (the plugin's classes are not Python-wrapped)."""
-    for line in str(mapper).splitlines():
-        if line.strip().startswith('LastSubsamplingFactor:'):
-            return int(line.split(':')[1])
+    return 100.0 * (fibertesting.pixels(path).max(axis=2) > 0).mean()
 
 
 def measure(name, source, names, polygons, colors, zoom, elevation=0.0):
@@ -78,7 +59,7 @@ def measure(name, source, names, polygons, colors, zoom, elevation=0.0):
     Render(view)
     folder = os.environ.get('FIBER_VIEW_SCREENSHOTS', tempfile.gettempdir())
     covered = coverage(os.path.join(folder, 'fiber-view-' + name.split(',')[0].split()[0] + '.png'))
-    mapper = fiber_mapper()
+    mapper = fibertesting.fiber_mapper(view)
     times = {'still': [], 'interactive': []}
     factors = []
     for k in range(frames + 2):
@@ -93,7 +74,7 @@ def measure(name, source, names, polygons, colors, zoom, elevation=0.0):
             if k >= 2:
                 times[mode].append(elapsed)
                 if mode == 'interactive':
-                    factors.append(last_subsampling_factor(mapper))
+                    factors.append(int(fibertesting.mapper_state(mapper, 'LastSubsamplingFactor')))
     Hide(source, view)
     print('| %s | %dx%d | %.0f | %.0f | %.0f | %s |' % (name, size, size, covered,
                                                       statistics.median(times['still']),

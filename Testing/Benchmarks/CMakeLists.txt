@@ -97,3 +97,20 @@ set_tests_properties(Benchmarks.ViewQuick PROPERTIES
   TIMEOUT 240
   RUN_SERIAL TRUE
   LABELS "benchmark;python")
+
+# Issue 21: how far N MPI ranks' images are from one process's, for fiber surfaces beside
+# ParaView's own translucent Surface and Volume of the same data (IceT blends in 8 bits).
+# Smoke test: 2 ranks, the built-in volume only; the full table adds 3 ranks and the Isabel pair.
+find_program(FIBERSURFACES_MPIEXEC NAMES mpiexec mpirun)
+if (FIBERSURFACES_MPIEXEC)
+  add_test(NAME Benchmarks.RanksAgreementQuick
+    COMMAND ParaView::pvpython --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/fiber_ranks_agreement.py"
+      "${CMAKE_BINARY_DIR}/lib/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/FiberSurfaces/FiberSurfaces.so"
+      "${CMAKE_CURRENT_BINARY_DIR}/RanksAgreement" - "${FIBERSURFACES_MPIEXEC}" 2)
+  set_tests_properties(Benchmarks.RanksAgreementQuick PROPERTIES
+    PASS_REGULAR_EXPRESSION "\\| Fiber Surface: translucent vase[^|]*\\| 2 \\| on \\| [1-9][0-9]* \\|.*\\| Volume of f1[^|]*\\| 2 \\| on \\|.*fiber_ranks_agreement: done"
+    TIMEOUT 240
+    RUN_SERIAL TRUE
+    LABELS "benchmark;python;mpi")
+endif ()

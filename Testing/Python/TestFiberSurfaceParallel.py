@@ -45,7 +45,9 @@ BOUND = 0.0001 * SIZE[0] * SIZE[1]  # issue 21: 0.01 % of the pixels off by more
 # hundred pixels of those scenes differ from one process by 1 to 3 levels before FXAA, and
 # FXAA's edge thresholds turn some of them into larger changes. Measured: 0 to 15 pixels off
 # by more than 8 levels (Isabel, oblique camera, 3 ranks), for 0 to 3 with FXAA off; this is
-# the bound those scenes are held to with FXAA on (0.03 %), BOUND everywhere else.
+# the bound those scenes are held to with FXAA on (0.03 %), BOUND everywhere else. ParaView's
+# own translucent Surface gives 2 to 15 in the same views (Testing/Benchmarks/
+# fiber_ranks_agreement.py, BENCHMARKS.md).
 FXAA_TRANSLUCENT_BOUND = 0.0003 * SIZE[0] * SIZE[1]
 
 

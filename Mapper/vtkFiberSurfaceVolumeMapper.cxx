@@ -1295,6 +1295,8 @@ void vtkFiberSurfaceVolumeMapper::RenderOnGPU(vtkRenderer* ren, vtkVolume* vol)
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   this->LastSamples = 0;
   this->LastRaysAlongBoundaries = 0;
+  this->LastCasterMilliseconds = 0.0;
+  this->LastMapperMilliseconds = 0.0;
   // The base class uploads the field pair as one 3D texture and, unlike its partitioned
   // mode, does not split it: refuse (once per input size) instead of letting the upload fail.
   const int* dims = this->Internals->Dims;
@@ -1656,6 +1658,7 @@ void vtkFiberSurfaceVolumeMapper::RenderOnCPU(vtkRenderer* ren, vtkVolume* vol)
   settings.PixelStride = factor;
   settings.ReplicateStride = false; // the compositor scales the traced pixels up
   caster.Render(view, settings, CollectMaterial(ren, vol), in.Frame);
+  this->LastCasterMilliseconds = in.Frame.Milliseconds;
   this->LastSubsamplingFactor = factor;
   this->LastSamples = in.Frame.Samples;
   this->LastRaysAlongBoundaries = in.Frame.RaysAlongBoundaries;
@@ -1688,9 +1691,10 @@ void vtkFiberSurfaceVolumeMapper::RenderOnCPU(vtkRenderer* ren, vtkVolume* vol)
     const float offset[2] = { 0.0f, 0.0f };
     in.Compositor->Draw(window, target, scale, offset, region);
   }
+  this->LastMapperMilliseconds = MillisecondsSince(start);
   if (factor <= MaximumAdaptiveSubsamplingFactor)
   {
-    in.FrameSeconds[factor] = 1e-3 * MillisecondsSince(start);
+    in.FrameSeconds[factor] = 1e-3 * this->LastMapperMilliseconds;
   }
 }
 
@@ -1805,6 +1809,8 @@ void vtkFiberSurfaceVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "LastSubsamplingFactor: " << this->LastSubsamplingFactor << "\n";
   os << indent << "LastSamples: " << this->LastSamples << "\n";
+  os << indent << "LastCasterMilliseconds: " << this->LastCasterMilliseconds << "\n";
+  os << indent << "LastMapperMilliseconds: " << this->LastMapperMilliseconds << "\n";
   os << indent << "ColorArray: "
      << (this->Internals->ColorArray.empty() ? "(none)" : this->Internals->ColorArray)
      << (this->Internals->ColorByActive ? " (colouring)" : "") << "\n";

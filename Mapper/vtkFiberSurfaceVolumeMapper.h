@@ -320,6 +320,11 @@ public:
   unsigned long long GetLastRaysAlongBoundaries() const { return this->LastRaysAlongBoundaries; }
   /// The subsampling factor of the last frame drawn (1: full resolution).
   int GetLastSubsamplingFactor() const { return this->LastSubsamplingFactor; }
+  /// CPU frames: wall milliseconds of the last frame's rays (FiberRayCaster::Render), and of
+  /// the mapper's whole part of it (depth read, rays, upload, draw); 0 for GPU frames. What a
+  /// view's frame takes beyond the second is the renderer's and the application's.
+  double GetLastCasterMilliseconds() const { return this->LastCasterMilliseconds; }
+  double GetLastMapperMilliseconds() const { return this->LastMapperMilliseconds; }
   ///@}
 
   /// Milliseconds the last SDF rebuild + upload took (the cost of a polygon edit), and the
@@ -405,6 +410,8 @@ protected:
   fibersurfaces::FiberRenderSettings Settings;
   double LastDistanceFieldMilliseconds = 0.0;
   double LastMacrocellMilliseconds = 0.0;
+  double LastCasterMilliseconds = 0.0;
+  double LastMapperMilliseconds = 0.0;
   int DistanceFieldBuildCount = 0;
   int MacrocellBuildCount = 0;
   bool LastInputValid = false;

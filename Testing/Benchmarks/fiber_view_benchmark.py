@@ -62,6 +62,7 @@ def measure(name, source, names, polygons, colors, zoom, elevation=0.0):
     mapper = fibertesting.fiber_mapper(view)
     times = {'still': [], 'interactive': []}
     factors = []
+    parts = {'caster': [], 'mapper': []}  # of the still frames (CPU backend; 0 on the GPU)
     for k in range(frames + 2):
         for mode in ('still', 'interactive'):
             camera.Azimuth(0.5)
@@ -75,16 +76,23 @@ def measure(name, source, names, polygons, colors, zoom, elevation=0.0):
                 times[mode].append(elapsed)
                 if mode == 'interactive':
                     factors.append(int(fibertesting.mapper_state(mapper, 'LastSubsamplingFactor')))
+                else:
+                    for part in parts:
+                        parts[part].append(float(fibertesting.mapper_state(
+                            mapper, 'Last%sMilliseconds' % part.capitalize())))
     Hide(source, view)
-    print('| %s | %dx%d | %.0f | %.0f | %.0f | %s |' % (name, size, size, covered,
-                                                      statistics.median(times['still']),
-                                                      statistics.median(times['interactive']),
-                                                      ' '.join(str(f) for f in sorted(set(factors)))))
+    print('| %s | %dx%d | %.0f | %.0f | %.0f | %.0f | %.0f | %s |'
+          % (name, size, size, covered, statistics.median(times['still']), statistics.median(parts['mapper']),
+             statistics.median(parts['caster']), statistics.median(times['interactive']),
+             ' '.join(str(f) for f in sorted(set(factors)))))
     sys.stdout.flush()
 
 
-print('| scene | view | coverage % | still frame ms | interactive frame ms | subsampling |')
-print('|---|---|---|---|---|---|')
+# The still frame's parts: the mapper's whole share (depth read, rays, upload, draw) and its
+# rays alone (FiberRayCaster::Render); the rest of the frame is ParaView's.
+print('| scene | view | coverage % | still frame ms | of it the mapper ms | of that the rays ms | '
+      'interactive frame ms | subsampling |')
+print('|---|---|---|---|---|---|---|---|')
 revolution = FiberTestVolume(Preset='Revolution', Dimensions=[128, 128, 128])
 measure('Revolution 128^3, its polygon', revolution, ('f1', 'f2'), None, None, 2.5, 60.0)
 if os.path.exists(os.path.join(shared, 'isabel_30.vti')):

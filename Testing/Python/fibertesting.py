@@ -64,13 +64,15 @@ def surface_pixels(png):
 
 
 def fiber_mapper(view):
-    """The view's vtkFiberSurfaceVolumeMapper (this process's copy)."""
+    """The view's vtkFiberSurfaceVolumeMapper (this process's copy): a shown one before one
+    whose representation is hidden (Hide keeps its volume in the renderer)."""
     volumes = view.GetRenderer().GetVolumes()
-    for i in range(volumes.GetNumberOfItems()):
-        mapper = volumes.GetItemAsObject(i).GetMapper()
-        if mapper is not None and mapper.GetClassName() == 'vtkFiberSurfaceVolumeMapper':
-            return mapper
-    raise AssertionError('no vtkFiberSurfaceVolumeMapper in the view')
+    found = [volumes.GetItemAsObject(i) for i in range(volumes.GetNumberOfItems())]
+    found = [v for v in found if v.GetMapper() is not None
+             and v.GetMapper().GetClassName() == 'vtkFiberSurfaceVolumeMapper']
+    if not found:
+        raise AssertionError('no vtkFiberSurfaceVolumeMapper in the view')
+    return ([v for v in found if v.GetVisibility()] or found)[0].GetMapper()
 
 
 def style_view(view, size=300):

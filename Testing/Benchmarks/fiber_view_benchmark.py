@@ -80,10 +80,11 @@ def measure(name, source, names, polygons, colors, zoom, elevation=0.0):
                     for part in parts:
                         parts[part].append(float(fibertesting.mapper_state(
                             mapper, 'Last%sMilliseconds' % part.capitalize())))
+                    samples = int(fibertesting.mapper_state(mapper, 'LastSamples'))
     Hide(source, view)
-    print('| %s | %dx%d | %.0f | %.0f | %.0f | %.0f | %.0f | %s |'
+    print('| %s | %dx%d | %.0f | %.0f | %.0f | %.0f | %.1f | %.0f | %s |'
           % (name, size, size, covered, statistics.median(times['still']), statistics.median(parts['mapper']),
-             statistics.median(parts['caster']), statistics.median(times['interactive']),
+             statistics.median(parts['caster']), samples / float(size * size), statistics.median(times['interactive']),
              ' '.join(str(f) for f in sorted(set(factors)))))
     sys.stdout.flush()
 
@@ -91,8 +92,8 @@ def measure(name, source, names, polygons, colors, zoom, elevation=0.0):
 # The still frame's parts: the mapper's whole share (depth read, rays, upload, draw) and its
 # rays alone (FiberRayCaster::Render); the rest of the frame is ParaView's.
 print('| scene | view | coverage % | still frame ms | of it the mapper ms | of that the rays ms | '
-      'interactive frame ms | subsampling |')
-print('|---|---|---|---|---|---|---|---|')
+      'march samples per pixel | interactive frame ms | subsampling |')
+print('|---|---|---|---|---|---|---|---|---|')
 revolution = FiberTestVolume(Preset='Revolution', Dimensions=[128, 128, 128])
 measure('Revolution 128^3, its polygon', revolution, ('f1', 'f2'), None, None, 2.5, 60.0)
 if os.path.exists(os.path.join(shared, 'isabel_30.vti')):

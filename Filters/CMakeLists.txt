@@ -10,12 +10,14 @@ set(classes
 
 # Plain C++ cores (no VTK object model) that the VTK classes wrap and the tests drive directly.
 set(sources
+  FiberBlockTiling.cxx
   FiberDefaultPolygon.cxx
   FiberFieldArrays.cxx
   FiberMacrocellGrid.cxx
   FiberMacrocellSpeed.cxx
   FiberTestFunctions.cxx)
 set(headers
+  FiberBlockTiling.h
   FiberCLI.h
   FiberDefaultPolygon.h
   FiberFieldArrays.h

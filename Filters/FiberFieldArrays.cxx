@@ -482,8 +482,9 @@ void CountedPointExtent(vtkImageData* image, const int wholeExtent[6], int count
   for (int a = 0; a < 3; ++a)
   {
     const bool knownWhole = wholeExtent[2 * a] <= wholeExtent[2 * a + 1];
-    if (knownWhole && counted[2 * a + 1] < wholeExtent[2 * a + 1] &&
-      counted[2 * a + 1] > counted[2 * a])
+    // A piece one plane thick inside the whole extent holds no cells: its plane is the next
+    // piece's too, and it counts nothing.
+    if (knownWhole && counted[2 * a + 1] < wholeExtent[2 * a + 1])
     {
       --counted[2 * a + 1];
     }

@@ -143,9 +143,12 @@ FIBERSURFACESFILTERS_EXPORT void AddToJointCounts(vtkDataArray* f1, vtkDataArray
 /**
  * The points of `image` that a piece of a split volume counts once (`counted`, an extent):
  * its owned points (OwnedPointExtent), less an upper border plane that lies inside
- * `wholeExtent` (that plane is the next piece's too, which counts it). `wholeExtent` empty
- * (lo > hi on an axis): that axis is counted whole. The rule of the default polygon's and
- * Fiber Joint Histogram's counts.
+ * `wholeExtent` (that plane is the next piece's too, which counts it; a piece one plane thick
+ * there counts nothing). `wholeExtent` empty (lo > hi on an axis): that axis is counted whole.
+ * Exact when the pieces' owned boxes tile `wholeExtent` cell for cell sharing their border
+ * planes (an MPI split, or composite blocks DescribeBlockTiling finds TILES). The one rule of
+ * the ranges' counts of values without data, the default polygon's histogram and Fiber Joint
+ * Histogram's counts.
  */
 FIBERSURFACESFILTERS_EXPORT void CountedPointExtent(
   vtkImageData* image, const int wholeExtent[6], int counted[6]);

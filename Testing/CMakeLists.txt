@@ -3,6 +3,7 @@ include(GoogleTest)
 
 # Unit tests of the range-space math: no OpenGL, no render window.
 add_executable(FiberFiltersTests
+  Cxx/TestFiberBlockTiling.cxx
   Cxx/TestFiberCLI.cxx
   Cxx/TestFiberFieldArrays.cxx
   Cxx/TestFiberCompositeFilters.cxx

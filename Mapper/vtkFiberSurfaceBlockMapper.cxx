@@ -2,6 +2,7 @@
 #include "vtkFiberSurfaceBlockMapper.h"
 
 #include "vtkCamera.h"
+#include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkDataObjectTree.h"
@@ -10,9 +11,11 @@
 #include "vtkImageData.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkRenderer.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkVolume.h"
 
 #include <algorithm>
@@ -23,6 +26,90 @@
 
 namespace
 {
+/// A block's ghost cell array when it has a usable one (one value per cell), else null.
+vtkUnsignedCharArray* GhostCells(vtkImageData* block)
+{
+  auto ghosts = vtkUnsignedCharArray::SafeDownCast(
+    block->GetCellData()->GetArray(vtkDataSetAttributes::GhostArrayName()));
+  return ghosts && ghosts->GetNumberOfTuples() == block->GetNumberOfCells() ? ghosts : nullptr;
+}
+
+/**
+ * The ghost cells of the merged image (`whole`, point extent; `extents`, the blocks' in the
+ * same frame): a cell is a ghost unless some block holds it and does not mark it
+ * DUPLICATECELL. No array when no block has ghost cells. False when the owned cells do not
+ * form a box (the merged image's owned box would take in cells no block owns).
+ */
+bool MergeGhostCells(const std::vector<vtkImageData*>& blocks,
+  const std::vector<std::array<int, 6>>& extents, const int whole[6], vtkImageData* merged)
+{
+  if (std::none_of(blocks.begin(), blocks.end(), GhostCells))
+  {
+    return true;
+  }
+  const vtkIdType cx = whole[1] - whole[0], cy = whole[3] - whole[2], cz = whole[5] - whole[4];
+  vtkNew<vtkUnsignedCharArray> ghosts;
+  ghosts->SetName(vtkDataSetAttributes::GhostArrayName());
+  ghosts->SetNumberOfTuples(cx * cy * cz);
+  ghosts->FillValue(vtkDataSetAttributes::DUPLICATECELL);
+  unsigned char* to = ghosts->GetPointer(0);
+  for (std::size_t b = 0; b < blocks.size(); ++b)
+  {
+    const auto& e = extents[b];
+    const unsigned char* from =
+      GhostCells(blocks[b]) ? GhostCells(blocks[b])->GetPointer(0) : nullptr;
+    for (int k = e[4]; k < e[5]; ++k)
+    {
+      for (int j = e[2]; j < e[3]; ++j)
+      {
+        const vtkIdType row = ((k - whole[4]) * cy + (j - whole[2])) * cx - whole[0];
+        for (int i = e[0]; i < e[1]; ++i, from = from ? from + 1 : nullptr)
+        {
+          if (!from || (*from & vtkDataSetAttributes::DUPLICATECELL) == 0)
+          {
+            to[row + i] = 0;
+          }
+        }
+      }
+    }
+  }
+  // The owned cells' bounding box must hold owned cells only.
+  int lo[3] = { whole[1], whole[3], whole[5] },
+      hi[3] = { whole[0] - 1, whole[2] - 1, whole[4] - 1 };
+  vtkIdType owned = 0;
+  for (int k = whole[4]; k < whole[5]; ++k)
+  {
+    for (int j = whole[2]; j < whole[3]; ++j)
+    {
+      const vtkIdType row = ((k - whole[4]) * cy + (j - whole[2])) * cx - whole[0];
+      for (int i = whole[0]; i < whole[1]; ++i)
+      {
+        if (to[row + i] == 0)
+        {
+          const int ijk[3] = { i, j, k };
+          for (int a = 0; a < 3; ++a)
+          {
+            lo[a] = std::min(lo[a], ijk[a]);
+            hi[a] = std::max(hi[a], ijk[a]);
+          }
+          ++owned;
+        }
+      }
+    }
+  }
+  vtkIdType box = 1;
+  for (int a = 0; a < 3; ++a)
+  {
+    box *= std::max(0, hi[a] - lo[a] + 1);
+  }
+  if (owned == 0 || owned != box)
+  {
+    return false;
+  }
+  merged->GetCellData()->AddArray(ghosts);
+  return true;
+}
+
 /**
  * The blocks as one image, when they are pieces of one: the same spacing and direction,
  * origins a whole number of spacings apart (the same lattice), and extents whose union is a
@@ -32,6 +119,10 @@ namespace
  * they were cut from). The box must be covered cell for cell: blocks that share their border
  * planes do, blocks whose points merely abut (24 | 25) leave the cells between them without
  * data. Null when the blocks are not such pieces, or when there are fewer than 2.
+ *
+ * Blocks with ghost cells (vtkGhostType cell arrays, DUPLICATECELL) give the image a ghost
+ * cell array: a cell is a ghost where no block holds it as its own. The owned cells must then
+ * form a box (the image's owned box, fibersurfaces::OwnedPointExtent), else null.
  */
 vtkSmartPointer<vtkImageData> MergeIntoOneImage(
   const std::vector<vtkImageData*>& blocks, const std::vector<std::string>& names)
@@ -153,6 +244,10 @@ vtkSmartPointer<vtkImageData> MergeIntoOneImage(
       }
     }
     merged->GetPointData()->AddArray(array);
+  }
+  if (!MergeGhostCells(blocks, extents, whole, merged))
+  {
+    return nullptr;
   }
   return merged;
 }

@@ -20,7 +20,10 @@
  * no crossing is lost or doubled at the shared planes and the shading there is the whole
  * volume's. The copy costs the arrays' memory once more. Blocks with a gap between them (cells
  * no block holds, as between blocks whose points abut without a shared plane) or of other
- * lattices are drawn block by block: nothing is drawn in the gap.
+ * lattices are drawn block by block: nothing is drawn in the gap. Blocks with ghost cells (a
+ * rank's part of composite data split over MPI ranks) merge with their ghost marks: a cell of
+ * the image is a ghost where no block owns it, so the image owns what the blocks own; when
+ * the owned cells do not form a box, the blocks are drawn block by block.
  *
  * A subclass of vtkMultiBlockVolumeMapper only so that ParaView's vtkPVLODVolume renders it
  * (its CanRender accepts that class for composite input); the superclass's own block mappers

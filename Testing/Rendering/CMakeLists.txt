@@ -4,6 +4,7 @@
 fibersurfaces_add_rendering_program(FiberRenderingTests
   TestFiberSurfaceAccuracy.cxx
   TestFiberSurfaceBackends.cxx
+  TestFiberSurfaceBlockMapper.cxx
   TestFiberSurfaceDepthCoverage.cxx
   TestFiberSurfaceHardCases.cxx
   TestFiberSurfaceInteractive.cxx

@@ -431,6 +431,16 @@ void vtkFiberSurfaceBlockMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   for (std::size_t b : order)
   {
     this->CopySettings(this->Mappers[b]);
+    // The whole volume all ranks' blocks tile, in this block's index frame (empty: none).
+    fibersurfaces::ImageBlockFrame frame;
+    vtkImageData* block = this->Blocks[b];
+    block->GetOrigin(frame.Origin);
+    block->GetSpacing(frame.Spacing);
+    std::copy(block->GetDirectionMatrix()->GetData(), block->GetDirectionMatrix()->GetData() + 9,
+      frame.Direction);
+    int whole[6];
+    this->Tiling.WholeExtentOf(frame, whole);
+    this->Mappers[b]->SetWholeExtent(whole);
     this->Mappers[b]->Render(ren, vol);
   }
 }
@@ -451,4 +461,6 @@ void vtkFiberSurfaceBlockMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfBlockMappers: " << this->Mappers.size() << "\n";
   os << indent << "MergeTilingBlocks: " << this->MergeTilingBlocks << "\n";
   os << indent << "DrawsMergedBlocks: " << (this->Merged ? 1 : 0) << "\n";
+  os << indent
+     << "BlocksTileOneVolume: " << (this->Tiling.Kind == fibersurfaces::BlockTiling::TILES) << "\n";
 }

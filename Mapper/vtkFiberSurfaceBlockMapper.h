@@ -25,6 +25,10 @@
  * the image is a ghost where no block owns it, so the image owns what the blocks own; when
  * the owned cells do not form a box, the blocks are drawn block by block.
  *
+ * Composite data spread over MPI ranks: each rank's blocks are pieces of the volume that all
+ * ranks' blocks tile (SetBlockTiling, from the representation), and the block mappers march
+ * that volume's grid, as MPI pieces of an image do (DESIGN.md section 8).
+ *
  * A subclass of vtkMultiBlockVolumeMapper only so that ParaView's vtkPVLODVolume renders it
  * (its CanRender accepts that class for composite input); the superclass's own block mappers
  * are never created.
@@ -32,6 +36,7 @@
 #ifndef vtkFiberSurfaceBlockMapper_h
 #define vtkFiberSurfaceBlockMapper_h
 
+#include "FiberBlockTiling.h"          // for BlockTiling
 #include "FiberSurfacesMapperModule.h" // for export macro
 #include "vtkMultiBlockVolumeMapper.h"
 #include "vtkSmartPointer.h" // for vtkSmartPointer
@@ -65,6 +70,18 @@ public:
   /// Whether the last render drew the blocks merged into one image.
   bool GetDrawsMergedBlocks() const { return this->Merged != nullptr; }
 
+  /**
+   * The volume the blocks are pieces of, as the representation found it over all ranks'
+   * blocks (fibersurfaces::DescribeBlockTiling; ParaView gives composite input no whole
+   * extent). With TILES every block mapper gets that whole extent in its own block's index
+   * frame (vtkFiberSurfaceVolumeMapper::SetWholeExtent), as an image piece gets the
+   * pipeline's: blocks march the whole volume's fixed-step grid and share out the brackets at
+   * shared faces through their ghost points. Otherwise (the default) each block is a volume
+   * of its own. Read at each render: no Modified.
+   */
+  void SetBlockTiling(const fibersurfaces::BlockTiling& tiling) { this->Tiling = tiling; }
+  const fibersurfaces::BlockTiling& GetBlockTiling() const { return this->Tiling; }
+
   /// The block mappers of the last render, in the input's block order (one when merged).
   int GetNumberOfBlockMappers() const { return static_cast<int>(this->Mappers.size()); }
   vtkFiberSurfaceVolumeMapper* GetBlockMapper(int block);
@@ -95,6 +112,7 @@ private:
   std::vector<vtkImageData*> MergedFrom; // the blocks and arrays Merged was made of
   std::vector<std::string> MergedArrays;
   vtkMTimeType MergedTime = 0;
+  fibersurfaces::BlockTiling Tiling;
 };
 
 #endif

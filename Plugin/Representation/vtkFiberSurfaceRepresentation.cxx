@@ -3,6 +3,7 @@
 
 #include "FiberThreads.h"
 
+#include "FiberBlockTiling.h"
 #include "FiberDefaultPolygon.h"
 #include "FiberFieldArrays.h"
 #include "vtkCommand.h"
@@ -35,6 +36,7 @@
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -45,6 +47,67 @@ vtkMultiProcessController* ParallelController()
 {
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   return controller && controller->GetNumberOfProcesses() > 1 ? controller : nullptr;
+}
+
+/**
+ * The image blocks of every rank (`images` on this one), described by their lattices and
+ * extents, and whether they are pieces of one volume (fibersurfaces::DescribeBlockTiling).
+ * Every rank gets the same list, in rank order, and so the same answer. `ranksWithBlocks`:
+ * how many ranks hold blocks. Collective: every rank, every execution, data or not.
+ */
+fibersurfaces::BlockTiling GatherBlockTiling(
+  const std::vector<vtkImageData*>& images, int& ranksWithBlocks)
+{
+  constexpr int packed = fibersurfaces::ImageBlockFrame::PackedSize;
+  std::vector<double> local(images.size() * packed);
+  for (std::size_t b = 0; b < images.size(); ++b)
+  {
+    fibersurfaces::DescribeImageBlock(images[b]).Pack(local.data() + b * packed);
+  }
+  std::vector<double> all = local;
+  ranksWithBlocks = images.empty() ? 0 : 1;
+  if (vtkMultiProcessController* controller = ParallelController())
+  {
+    const int ranks = controller->GetNumberOfProcesses();
+    long long length = static_cast<long long>(local.size());
+    std::vector<long long> lengths(ranks, 0);
+    controller->AllGather(&length, lengths.data(), 1);
+    std::vector<vtkIdType> counts(ranks), offsets(ranks);
+    vtkIdType total = 0;
+    ranksWithBlocks = 0;
+    for (int r = 0; r < ranks; ++r)
+    {
+      counts[r] = static_cast<vtkIdType>(lengths[r]);
+      offsets[r] = total;
+      total += counts[r];
+      ranksWithBlocks += counts[r] > 0 ? 1 : 0;
+    }
+    all.assign(static_cast<std::size_t>(total), 0.0);
+    // A rank without blocks sends no elements but takes part.
+    double none = 0.0;
+    controller->AllGatherV(local.empty() ? &none : local.data(), all.empty() ? &none : all.data(),
+      static_cast<vtkIdType>(local.size()), counts.data(), offsets.data());
+  }
+  std::vector<fibersurfaces::ImageBlockFrame> frames;
+  for (std::size_t at = 0; at + packed <= all.size(); at += packed)
+  {
+    frames.push_back(fibersurfaces::ImageBlockFrame::Unpack(all.data() + at));
+  }
+  return fibersurfaces::DescribeBlockTiling(frames);
+}
+
+/// The world bounds of the points of `image` in `extent` (all eight corners, for a direction
+/// matrix that is not diagonal), added to `box`.
+void AddExtentBounds(vtkImageData* image, const int extent[6], vtkBoundingBox& box)
+{
+  for (int c = 0; c < 8; ++c)
+  {
+    const int corner[3] = { extent[(c & 1) ? 1 : 0], extent[(c & 2) ? 3 : 2],
+      extent[(c & 4) ? 5 : 4] };
+    double p[3];
+    image->TransformIndexToPhysicalPoint(corner, p);
+    box.AddPoint(p);
+  }
 }
 }
 
@@ -304,18 +367,8 @@ void vtkFiberSurfaceRepresentation::CacheGhostedPiece(vtkInformation* request,
   this->vtkVolumeRepresentation::RequestData(request, inputVector, outputVector);
   vtkNew<vtkImageData> cache;
   cache->ShallowCopy(piece);
-  const int first[3] = { ownedExtent[0], ownedExtent[2], ownedExtent[4] };
-  const int last[3] = { ownedExtent[1], ownedExtent[3], ownedExtent[5] };
   vtkBoundingBox box;
-  // All eight corners of the owned box, for a direction matrix that is not diagonal.
-  for (int c = 0; c < 8; ++c)
-  {
-    const int corner[3] = { (c & 1) ? last[0] : first[0], (c & 2) ? last[1] : first[1],
-      (c & 4) ? last[2] : first[2] };
-    double p[3];
-    piece->TransformIndexToPhysicalPoint(corner, p);
-    box.AddPoint(p);
-  }
+  AddExtentBounds(piece, ownedExtent, box);
   box.GetBounds(this->DataBounds);
   this->OutlineSource->SetBounds(this->DataBounds);
   this->OutlineSource->Update();
@@ -361,8 +414,10 @@ int vtkFiberSurfaceRepresentation::RequestDataOnPreferredBackend(
   else
   {
     // Composite data: the base class would warn for a vtkPartitionedDataSet (its mapper is not
-    // a vtkMultiBlockVolumeMapper). Its bounds and outline are those of the whole tree; the
-    // cache, the blocks that can be drawn, is made below.
+    // a vtkMultiBlockVolumeMapper). Its bounds and outline are those of the whole tree's
+    // owned points (ghost cells, which reach a block split over ranks, left out, so that the
+    // ranks' boxes in IceT's ordered compositing do not overlap); the cache, the blocks that
+    // can be drawn, is made below.
     if (!this->vtkVolumeRepresentation::RequestData(request, inputVector, outputVector))
     {
       return 0;
@@ -372,7 +427,15 @@ int vtkFiberSurfaceRepresentation::RequestDataOnPreferredBackend(
     for (const fibersurfaces::FieldBlock& block : fibersurfaces::CollectFieldBlocks(given))
     {
       auto image = vtkImageData::SafeDownCast(block.Data);
-      if (image && image->GetNumberOfPoints() > 0)
+      int owned[6];
+      if (image && image->GetNumberOfPoints() > 0 && fibersurfaces::OwnedPointExtent(image, owned))
+      {
+        if (owned[0] <= owned[1] && owned[2] <= owned[3] && owned[4] <= owned[5])
+        {
+          AddExtentBounds(image, owned, box);
+        }
+      }
+      else if (image && image->GetNumberOfPoints() > 0)
       {
         box.AddBounds(image->GetBounds());
       }
@@ -493,21 +556,46 @@ int vtkFiberSurfaceRepresentation::RequestDataOnPreferredBackend(
       ? static_cast<vtkAbstractVolumeMapper*>(this->BlockMapper.Get())
       : static_cast<vtkAbstractVolumeMapper*>(this->VolumeMapper.Get()));
 
+  // Composite data has no whole extent: the drawn blocks of all ranks say whether they are
+  // pieces of one volume, and which (collective, on every rank whatever its input). Each
+  // block's whole extent, in its own index frame, is what the block mappers march and what
+  // its points are counted against; blocks that are not such pieces get none (each its own
+  // volume, its owned points counted whole).
+  int ranksWithBlocks = 0;
+  const fibersurfaces::BlockTiling tiling =
+    GatherBlockTiling(analysis.Composite ? images : std::vector<vtkImageData*>(), ranksWithBlocks);
+  this->BlockMapper->SetBlockTiling(tiling);
+  if (analysis.Composite)
+  {
+    this->WarnAboutBlocksOverRanks(tiling, ranksWithBlocks);
+  }
+  std::vector<std::array<int, 6>> wholeExtents(images.size());
+  for (std::size_t b = 0; b < images.size(); ++b)
+  {
+    if (analysis.Composite)
+    {
+      tiling.WholeExtentOf(fibersurfaces::DescribeImageBlock(images[b]), wholeExtents[b].data());
+    }
+    else
+    {
+      std::copy(wholeExtent, wholeExtent + 6, wholeExtents[b].data());
+    }
+  }
+
   // This rank's finite ranges, then the whole dataset's (all blocks, all ranks): every block
   // and rank must normalise alike and place the same default polygon, or they would disagree
   // at their borders. Collective: every rank gets here whenever the representation executes,
   // data or not.
-  const int noExtent[6] = { 0, -1, 0, -1, 0, -1 };
-  for (vtkImageData* image : images)
+  for (std::size_t b = 0; b < images.size(); ++b)
   {
     // A ghosted piece's ghost points are other pieces' points: they leave the extremes
-    // alone, and the values without data are counted at the points each piece counts once
-    // (its owned points less an upper border plane shared with the next piece, without the
-    // points marked duplicate or hidden), so that the ranks' counts sum to one process's.
-    // Composite blocks are counted whole (less their marked ghost points).
+    // alone, and the values without data are counted at the points each piece or block
+    // counts once (fibersurfaces::CountedPointExtent: its owned points less an upper border
+    // plane shared with the next piece, without the points marked duplicate or hidden), so
+    // that the ranks' counts sum to one process's.
+    vtkImageData* image = images[b];
     analysis.Ranges.Include(image->GetPointData()->GetArray(analysis.Arrays[0].c_str()),
-      image->GetPointData()->GetArray(analysis.Arrays[1].c_str()), image,
-      analysis.Composite ? noExtent : wholeExtent);
+      image->GetPointData()->GetArray(analysis.Arrays[1].c_str()), image, wholeExtents[b].data());
   }
   if (vtkMultiProcessController* controller = ParallelController())
   {
@@ -522,13 +610,38 @@ int vtkFiberSurfaceRepresentation::RequestDataOnPreferredBackend(
   this->WarnAboutValuesWithoutData();
   this->SetProgressText("Fiber Surface: joint histogram for the default polygon");
   this->UpdateProgress(0.5);
-  // A plain image may be one piece of a split dataset: its owned points end one plane short
-  // of the whole extent's border. Composite blocks are counted whole.
-  this->PlaceDefaultPolygon(
-    images, analysis.Composite ? noExtent : wholeExtent, ghosted ? ownedExtent : nullptr);
+  // The same points as the counts above (CountedPointExtent of each block's whole extent).
+  this->PlaceDefaultPolygon(images, wholeExtents);
   this->ReportError(this->Analysis.InputError);
   this->UpdateProgress(1.0);
   return 1;
+}
+
+void vtkFiberSurfaceRepresentation::WarnAboutBlocksOverRanks(
+  const fibersurfaces::BlockTiling& tiling, int ranksWithBlocks)
+{
+  using Tiling = fibersurfaces::BlockTiling;
+  std::string text;
+  if (ranksWithBlocks > 1 &&
+    (tiling.Kind == Tiling::OTHER_LATTICES || tiling.Kind == Tiling::NOT_TILING))
+  {
+    text = std::string("Fiber Surface: the image blocks spread over ") +
+      std::to_string(ranksWithBlocks) + " ranks are not pieces of one volume (" +
+      (tiling.Kind == Tiling::OTHER_LATTICES
+          ? "they lie on different lattices: spacing, direction or origins off by a fraction "
+            "of a spacing"
+          : "their owned cells leave gaps or overlap") +
+      "): each block is drawn as a volume of its own, so the surfaces can show seams where "
+      "blocks meet, and a point two blocks share is counted by both in the default polygon's "
+      "histogram.";
+  }
+  vtkMultiProcessController* controller = ParallelController();
+  const bool first = !controller || controller->GetLocalProcessId() == 0;
+  if (!text.empty() && text != this->BlocksOverRanksWarned && first)
+  {
+    vtkWarningMacro(<< text);
+  }
+  this->BlocksOverRanksWarned = text;
 }
 
 void vtkFiberSurfaceRepresentation::ChooseArrays(vtkImageData* image, std::string names[2]) const
@@ -581,12 +694,13 @@ void vtkFiberSurfaceRepresentation::WarnAboutTheSameArray(
 }
 
 void vtkFiberSurfaceRepresentation::PlaceDefaultPolygon(
-  const std::vector<vtkImageData*>& images, const int wholeExtent[6], const int ownedExtent[6])
+  const std::vector<vtkImageData*>& images, const std::vector<std::array<int, 6>>& wholeExtents)
 {
   // A box around the densest region of a coarse joint histogram of the whole dataset (all
-  // ranks), so that a surface shows at once. Each rank bins only the points it owns: pieces
-  // share their border planes, and a plane counted twice can tip the densest bin of a nearly
-  // flat histogram. Collective (the SUM below) on every rank, data or not.
+  // ranks), so that a surface shows at once. Each rank bins only the points it counts once
+  // (CountedPointExtent): pieces share their border planes, and a plane counted twice can tip
+  // the densest bin of a nearly flat histogram. Collective (the SUM below) on every rank,
+  // data or not.
   const fibersurfaces::FiberFieldRanges& ranges = this->Analysis.Ranges;
   std::vector<double> counts(
     fibersurfaces::DefaultPolygonBins * fibersurfaces::DefaultPolygonBins, 0.0);
@@ -596,21 +710,10 @@ void vtkFiberSurfaceRepresentation::PlaceDefaultPolygon(
     vtkImageData* image = images[b];
     vtkDataArray* a1 = image->GetPointData()->GetArray(this->Analysis.Arrays[0].c_str());
     vtkDataArray* a2 = image->GetPointData()->GetArray(this->Analysis.Arrays[1].c_str());
-    int extent[6];
+    int extent[6], counted[6];
     image->GetExtent(extent);
-    // Without ghosts, the piece's points; with them, the points of its non-ghost cells.
-    // Either way an upper border plane inside the whole extent is the next piece's.
-    int owned[6];
-    const int* from = ownedExtent ? ownedExtent : extent;
-    for (int a = 0; a < 3; ++a)
-    {
-      const bool knownWhole = wholeExtent[2 * a] <= wholeExtent[2 * a + 1];
-      owned[2 * a] = from[2 * a];
-      owned[2 * a + 1] = knownWhole && from[2 * a + 1] < wholeExtent[2 * a + 1]
-        ? from[2 * a + 1] - 1
-        : from[2 * a + 1];
-    }
-    fibersurfaces::AddToJointCounts(a1, a2, extent, owned, ranges.Range[0], ranges.Range[1],
+    fibersurfaces::CountedPointExtent(image, wholeExtents[b].data(), counted);
+    fibersurfaces::AddToJointCounts(a1, a2, extent, counted, ranges.Range[0], ranges.Range[1],
       fibersurfaces::DefaultPolygonBins, counts.data(), corners.Count);
     this->UpdateProgress(0.5 + 0.5 * (b + 1.0) / images.size());
   }

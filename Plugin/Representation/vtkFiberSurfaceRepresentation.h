@@ -54,12 +54,14 @@
 #ifndef vtkFiberSurfaceRepresentation_h
 #define vtkFiberSurfaceRepresentation_h
 
+#include "FiberBlockTiling.h"                  // for BlockTiling
 #include "FiberFieldArrays.h"                  // for FiberFieldRanges
 #include "FiberSurfacesRepresentationModule.h" // for export macro
 #include "vtkImageVolumeRepresentation.h"
 #include "vtkNew.h"          // for vtkNew
 #include "vtkSmartPointer.h" // for vtkSmartPointer
 
+#include <array>  // for std::array
 #include <string> // for std::string
 #include <vector> // for std::vector
 
@@ -216,11 +218,15 @@ private:
   std::string CheckArrays(vtkImageData* image, const std::string names[2]) const;
   /// Warns once when both fields are one array.
   void WarnAboutTheSameArray(vtkImageData* image, const std::string names[2]);
-  /// The 32 x 32 joint histogram of this rank's owned points of `images` over the global
-  /// ranges, summed over the ranks (collective), and the box around its densest region.
-  /// `ownedExtent`: the points of a ghosted piece's non-ghost cells (null without ghosts).
-  void PlaceDefaultPolygon(const std::vector<vtkImageData*>& images, const int wholeExtent[6],
-    const int ownedExtent[6] = nullptr);
+  /// The 32 x 32 joint histogram of the points of `images` that this rank counts once
+  /// (fibersurfaces::CountedPointExtent of each image's whole extent, `wholeExtents`, in its
+  /// own index frame; empty where unknown) over the global ranges, summed over the ranks
+  /// (collective), and the box around its densest region.
+  void PlaceDefaultPolygon(
+    const std::vector<vtkImageData*>& images, const std::vector<std::array<int, 6>>& wholeExtents);
+  /// One warning (first rank) when composite data is spread over several ranks whose blocks
+  /// are not pieces of one volume (`tiling`): each block is then drawn as a volume of its own.
+  void WarnAboutBlocksOverRanks(const fibersurfaces::BlockTiling& tiling, int ranksWithBlocks);
   /// Ghost points asked for around an MPI piece: what the cubic B-spline needs (3: its
   /// support and its gradient; linear interpolation needs 1), whichever filter is set, so
   /// that switching filters needs no new data.
@@ -274,6 +280,7 @@ private:
   DataAnalysis Analysis;
   vtkNew<vtkFiberSurfaceBlockMapper> BlockMapper;
   std::string SkippedBlocksWarned;
+  std::string BlocksOverRanksWarned;
   double PublishedRanges[4];
   double PublishedNoData[2] = { 0.0, 0.0 };
   std::string NoDataWarned;

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkFiberSurfaceBlockMapper with a rank's part of composite data split over MPI ranks
-// (issue 21): blocks with ghost cells merge with their ghost marks.
+// (issue 21): blocks with ghost cells merge with their ghost marks, and every block mapper
+// gets the whole volume's extent in its own block's index frame.
 #include "FiberRenderHelpers.h"
 
+#include "FiberBlockTiling.h"
 #include "vtkCellData.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkFiberSurfaceBlockMapper.h"
@@ -104,4 +106,47 @@ TEST(FiberSurfaceBlockMapper, BlocksWithGhostCellsMergeWithTheirGhostMarks)
   scene.Render();
   EXPECT_FALSE(scene.Mapper->GetDrawsMergedBlocks());
   EXPECT_EQ(scene.Mapper->GetNumberOfBlockMappers(), 2);
+}
+
+TEST(FiberSurfaceBlockMapper, EveryBlockMarchesTheWholeVolumeInItsOwnFrame)
+{
+  // The blocks of all ranks (here rank 0's two partitions and the other rank's slab above)
+  // tile the volume; the block mappers get its whole extent in their blocks' frames, the
+  // second block's index 0 lying 11 spacings along x from the first block's.
+  BlockScene scene;
+  scene.Mapper->MergeTilingBlocksOff();
+  auto low = Block(scene.Volume24(), { 0, 11, 0, 23, 0, 14 }, 11);
+  auto high = Block(scene.Volume24(), { 11, 23, 0, 23, 0, 14 }, 11);
+  double origin[3];
+  high->GetOrigin(origin);
+  origin[0] += 11 * high->GetSpacing()[0];
+  high->SetOrigin(origin);
+  high->SetExtent(0, 12, 0, 23, 0, 14);
+  auto above = Block(scene.Volume24(), { 0, 23, 0, 23, 11, 23 }, -1);
+  std::vector<fibersurfaces::ImageBlockFrame> all;
+  for (vtkImageData* block : { low.Get(), high.Get(), above.Get() })
+  {
+    all.push_back(fibersurfaces::DescribeImageBlock(block));
+  }
+  const fibersurfaces::BlockTiling tiling = fibersurfaces::DescribeBlockTiling(all);
+  ASSERT_EQ(tiling.Kind, fibersurfaces::BlockTiling::TILES);
+  scene.Mapper->SetBlockTiling(tiling);
+  scene.Blocks->SetPartition(0, low);
+  scene.Blocks->SetPartition(1, high);
+  scene.Render();
+  ASSERT_EQ(scene.Mapper->GetNumberOfBlockMappers(), 2);
+  int whole[6];
+  scene.Mapper->GetBlockMapper(0)->GetWholeExtent(whole);
+  const int first[6] = { 0, 23, 0, 23, 0, 23 };
+  EXPECT_TRUE(std::equal(whole, whole + 6, first));
+  scene.Mapper->GetBlockMapper(1)->GetWholeExtent(whole);
+  const int second[6] = { -11, 12, 0, 23, 0, 23 };
+  EXPECT_TRUE(std::equal(whole, whole + 6, second))
+    << whole[0] << " " << whole[1] << " " << whole[2] << " " << whole[3] << " " << whole[4] << " "
+    << whole[5];
+  // Blocks that are not pieces of one volume: none (each block is its own volume).
+  scene.Mapper->SetBlockTiling(fibersurfaces::BlockTiling());
+  scene.Render();
+  scene.Mapper->GetBlockMapper(1)->GetWholeExtent(whole);
+  EXPECT_GT(whole[0], whole[1]);
 }

@@ -17,7 +17,10 @@ One image however the volume is cut (issue 21, MPI): the scenes of TestFiberSurf
 Revolution volume with a translucent closed vase, an opaque ring and an open polyline; the
 Isabel pair with two boxes, one translucent), with an oblique camera and cameras grazing along
 the pieces' border planes, each with the view's FXAA off and on, drawn on N ranks differ from
-the one-process image in at most 0.01 % of the pixels by more than 8 levels."""
+the one-process image in at most 0.01 % of the pixels by more than 8 levels. The same holds for
+the volume delivered as composite data over the ranks (Group Datasets over each rank's piece;
+a vtkPartitionedDataSet of two partitions per rank), whose values without data and default
+polygon are also one process's."""
 import math
 import os
 import sys
@@ -174,6 +177,72 @@ display.FiberPolygons = VASE
 display.FiberPolygonColors = [0.25, 0.55, 0.9, 1.0]
 Hide(volume, view)
 
+# Composite data over the ranks (issue 21): the same volume as a vtkMultiBlockDataSet of one
+# block per rank (Group Datasets over the rank's piece, which arrives with its ghost cells),
+# and as a vtkPartitionedDataSet of two partitions per rank (the piece cut at its middle x
+# plane, both halves keeping the piece's ghost marks: the block mapper merges them into one
+# image). Drawn with the translucent Revolution polygons; one process draws the whole volume
+# as one block (two partitions), the same picture as the plain image.
+PARTITION_SCRIPT = """
+from vtkmodules.vtkCommonDataModel import vtkImageData
+piece = self.GetInputDataObject(0, 0)
+out = self.GetOutputDataObject(0)
+e = piece.GetExtent()
+middle = (e[0] + e[1]) // 2
+for n, (lo, hi) in enumerate(((e[0], middle), (middle, e[1]))):
+    part = vtkImageData()
+    part.ShallowCopy(piece)
+    part.Crop([lo, hi, e[2], e[3], e[4], e[5]])
+    out.SetPartition(n, part)
+"""
+# ParaView runs a Programmable Filter's script in this script's namespace, after 'from numpy
+# import *' (which replaces all, any, sum, min, max...): the names are put back after it.
+names_before = dict(globals())
+for tag, composite in (('group', GroupDatasets(Input=[volume])),
+                       ('partitions', ProgrammableFilter(Input=volume, OutputDataSetType='vtkPartitionedDataSet',
+                                                         Script=PARTITION_SCRIPT))):
+    shown_composite = Show(composite, view)
+    shown_composite.Representation = 'Fiber Surface'
+    use_test_backend(shown_composite)
+    shown_composite.Ambient = 0.25
+    shown_composite.Diffuse = 0.75
+    shown_composite.Specular = 0.25
+    shown_composite.SpecularPower = 24.0
+    shown_composite.FiberSegmentSize = 0.2
+    shown_composite.FiberMacrocellSize = 2
+    shown_composite.FiberPolygons = REVOLUTION_POLYGONS
+    shown_composite.FiberPolygonColors = REVOLUTION_COLORS
+    shown_composite.FiberPolygonClosed = [1, 1, 0]
+    Render(view)
+    volumes = view.GetRenderer().GetVolumes()
+    blocks = [volumes.GetItemAsObject(i).GetMapper() for i in range(volumes.GetNumberOfItems())
+              if volumes.GetItemAsObject(i).GetVisibility()][0]
+    tiles = mapper_state(blocks, 'BlocksTileOneVolume')
+    merged = mapper_state(blocks, 'DrawsMergedBlocks')
+    print('TestFiberSurfaceParallel: %s on %d rank(s): %s, blocks tile one volume %s, merged %s'
+          % (tag, ranks, blocks.GetClassName(), tiles, merged))
+    # Every rank's blocks are pieces of the one volume; the two partitions of a rank are drawn
+    # as one image (with their ghost marks).
+    if tiles != '1' or merged != ('1' if tag == 'partitions' else '0'):
+        failures.append('%s: blocks tile %s, merged %s' % (tag, tiles, merged))
+    # The default polygon's histogram counts each point once over the blocks and ranks, as
+    # for the plain pieces (ghost points and shared planes once).
+    import fibersurfaces
+    placed = fibersurfaces.get_default_polygon(shown_composite)
+    plain = fibersurfaces.get_default_polygon(display)
+    if len(placed) != 4 or len(plain) != 4 or numpy.abs(numpy.array(placed) - numpy.array(plain)).max() > 1e-9:
+        failures.append('%s: default polygon %s, the plain volume\'s %s' % (tag, placed, plain))
+    if tag == 'group':
+        issue21_scene(tag, ['oblique', 'grazing-z23', 'grazing-z15'], True, fxaa_modes=(0,))
+        issue21_scene(tag, ['oblique'], True, fxaa_modes=(1,))
+    else:
+        issue21_scene(tag, ['oblique', 'grazing-z23', 'grazing-z31'], True, fxaa_modes=(0,))
+    Hide(composite, view)
+    Delete(composite)
+for added in [n for n in globals() if n not in names_before and n != 'names_before']:
+    del globals()[added]
+globals().update(names_before)
+
 # The Isabel pair (125 x 125 x 25 points), two time steps paired with Append Attributes.
 isabel = [os.path.join(shared, 'isabel_%d.vti' % step) for step in (30, 31)]
 if all(os.path.exists(p) for p in isabel):
@@ -284,6 +353,24 @@ else:
         failures.append('no-data count %s on %d ranks, %s in one process' % (counts, ranks, serial_counts))
 if len(warned) != 1 or ('has %d NaN or infinite' % counts[0]) not in warned[0]:
     failures.append('no-data warning %s' % warned)
+# The same counts for the volume as composite data over the ranks (Group Datasets: one block
+# per rank with its ghost cells): each point once, the shared border planes too.
+grouped_holes = GroupDatasets(Input=[holes])
+shown_grouped = Show(grouped_holes, view)
+shown_grouped.Representation = 'Fiber Surface'
+use_test_backend(shown_grouped)
+shown_grouped.FiberArray1 = ['POINTS', 'f1holes']
+shown_grouped.FiberArray2 = ['POINTS', 'f2']
+shown_grouped.FiberPolygons = VASE
+Hide(holes, view)
+Render(view)
+grouped_counts = fibersurfaces.get_no_data_counts(shown_grouped)
+print('TestFiberSurfaceParallel: Group Datasets on %d rank(s) counts %s points without data, the image %s'
+      % (ranks, grouped_counts, counts))
+if grouped_counts != counts:
+    failures.append('no-data count of the grouped volume %s, the image\'s %s' % (grouped_counts, counts))
+Delete(shown_grouped)
+Delete(grouped_holes)
 Delete(shown_holes)
 Delete(holes)
 Show(volume, view)

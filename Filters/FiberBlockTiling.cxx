@@ -4,6 +4,7 @@
 #include "FiberFieldArrays.h"
 #include "vtkImageData.h"
 #include "vtkMatrix3x3.h"
+#include "vtkMultiProcessController.h"
 
 #include <algorithm>
 #include <climits>
@@ -197,5 +198,50 @@ BlockTiling DescribeBlockTiling(const std::vector<ImageBlockFrame>& blocks)
   tiling.Kind = BlockTiling::TILES;
   std::copy(data, data + 6, tiling.WholeExtent);
   return tiling;
+}
+
+BlockTiling GatherBlockTiling(vtkMultiProcessController* controller,
+  const std::vector<vtkImageData*>& images, int* ranksWithBlocks)
+{
+  constexpr int packed = ImageBlockFrame::PackedSize;
+  std::vector<double> local(images.size() * packed);
+  for (std::size_t b = 0; b < images.size(); ++b)
+  {
+    DescribeImageBlock(images[b]).Pack(local.data() + b * packed);
+  }
+  std::vector<double> all = local;
+  int holding = images.empty() ? 0 : 1;
+  if (controller && controller->GetNumberOfProcesses() > 1)
+  {
+    const int ranks = controller->GetNumberOfProcesses();
+    long long length = static_cast<long long>(local.size());
+    std::vector<long long> lengths(ranks, 0);
+    controller->AllGather(&length, lengths.data(), 1);
+    std::vector<vtkIdType> counts(ranks), offsets(ranks);
+    vtkIdType total = 0;
+    holding = 0;
+    for (int r = 0; r < ranks; ++r)
+    {
+      counts[r] = static_cast<vtkIdType>(lengths[r]);
+      offsets[r] = total;
+      total += counts[r];
+      holding += counts[r] > 0 ? 1 : 0;
+    }
+    all.assign(static_cast<std::size_t>(total), 0.0);
+    // A rank without blocks sends no elements but takes part.
+    double none = 0.0;
+    controller->AllGatherV(local.empty() ? &none : local.data(), all.empty() ? &none : all.data(),
+      static_cast<vtkIdType>(local.size()), counts.data(), offsets.data());
+  }
+  if (ranksWithBlocks)
+  {
+    *ranksWithBlocks = holding;
+  }
+  std::vector<ImageBlockFrame> frames;
+  for (std::size_t at = 0; at + packed <= all.size(); at += packed)
+  {
+    frames.push_back(ImageBlockFrame::Unpack(all.data() + at));
+  }
+  return DescribeBlockTiling(frames);
 }
 }

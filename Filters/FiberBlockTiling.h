@@ -5,9 +5,9 @@
  * are pieces of one volume, and that volume's extent.
  *
  * ParaView gives composite input no whole extent and no per-block owned box. The
- * representation gathers every block's lattice and extents over the ranks
- * (ImageBlockFrame, packed as doubles), and every rank decides alike from the same list
- * (DescribeBlockTiling): the blocks are pieces of one volume when they lie on one lattice
+ * representation and Fiber Joint Histogram gather every block's lattice and extents over the
+ * ranks (GatherBlockTiling: ImageBlockFrame, packed as doubles), and every rank decides alike
+ * from the same list (DescribeBlockTiling): the blocks are pieces of one volume when they lie on one lattice
  * (the same spacing and direction, origins a whole number of spacings apart) and their owned
  * boxes (the points of their non-ghost cells, OwnedPointExtent) tile a box cell for cell,
  * each cell in exactly one box (pieces share their border planes). That box's extent is the
@@ -22,6 +22,7 @@
 #include <vector>
 
 class vtkImageData;
+class vtkMultiProcessController;
 
 namespace fibersurfaces
 {
@@ -82,6 +83,17 @@ struct FIBERSURFACESFILTERS_EXPORT BlockTiling
  */
 FIBERSURFACESFILTERS_EXPORT BlockTiling DescribeBlockTiling(
   const std::vector<ImageBlockFrame>& blocks);
+
+/**
+ * DescribeBlockTiling of the image blocks of every rank of `controller` (`images` on this
+ * one), gathered in rank order, so that every rank gets the same list and the same answer.
+ * `ranksWithBlocks` (when given): how many ranks hold blocks. A null or one-process
+ * `controller`: this process's blocks alone, and no communication. Otherwise collective
+ * (AllGather of the lengths, then AllGatherV of the packed frames): every rank of
+ * `controller` must call it, with blocks or without, or the ranks that do wait forever.
+ */
+FIBERSURFACESFILTERS_EXPORT BlockTiling GatherBlockTiling(vtkMultiProcessController* controller,
+  const std::vector<vtkImageData*>& images, int* ranksWithBlocks = nullptr);
 }
 
 #endif

@@ -49,53 +49,6 @@ vtkMultiProcessController* ParallelController()
   return controller && controller->GetNumberOfProcesses() > 1 ? controller : nullptr;
 }
 
-/**
- * The image blocks of every rank (`images` on this one), described by their lattices and
- * extents, and whether they are pieces of one volume (fibersurfaces::DescribeBlockTiling).
- * Every rank gets the same list, in rank order, and so the same answer. `ranksWithBlocks`:
- * how many ranks hold blocks. Collective: every rank, every execution, data or not.
- */
-fibersurfaces::BlockTiling GatherBlockTiling(
-  const std::vector<vtkImageData*>& images, int& ranksWithBlocks)
-{
-  constexpr int packed = fibersurfaces::ImageBlockFrame::PackedSize;
-  std::vector<double> local(images.size() * packed);
-  for (std::size_t b = 0; b < images.size(); ++b)
-  {
-    fibersurfaces::DescribeImageBlock(images[b]).Pack(local.data() + b * packed);
-  }
-  std::vector<double> all = local;
-  ranksWithBlocks = images.empty() ? 0 : 1;
-  if (vtkMultiProcessController* controller = ParallelController())
-  {
-    const int ranks = controller->GetNumberOfProcesses();
-    long long length = static_cast<long long>(local.size());
-    std::vector<long long> lengths(ranks, 0);
-    controller->AllGather(&length, lengths.data(), 1);
-    std::vector<vtkIdType> counts(ranks), offsets(ranks);
-    vtkIdType total = 0;
-    ranksWithBlocks = 0;
-    for (int r = 0; r < ranks; ++r)
-    {
-      counts[r] = static_cast<vtkIdType>(lengths[r]);
-      offsets[r] = total;
-      total += counts[r];
-      ranksWithBlocks += counts[r] > 0 ? 1 : 0;
-    }
-    all.assign(static_cast<std::size_t>(total), 0.0);
-    // A rank without blocks sends no elements but takes part.
-    double none = 0.0;
-    controller->AllGatherV(local.empty() ? &none : local.data(), all.empty() ? &none : all.data(),
-      static_cast<vtkIdType>(local.size()), counts.data(), offsets.data());
-  }
-  std::vector<fibersurfaces::ImageBlockFrame> frames;
-  for (std::size_t at = 0; at + packed <= all.size(); at += packed)
-  {
-    frames.push_back(fibersurfaces::ImageBlockFrame::Unpack(all.data() + at));
-  }
-  return fibersurfaces::DescribeBlockTiling(frames);
-}
-
 /// The world bounds of the points of `image` in `extent` (all eight corners, for a direction
 /// matrix that is not diagonal), added to `box`.
 void AddExtentBounds(vtkImageData* image, const int extent[6], vtkBoundingBox& box)
@@ -562,8 +515,8 @@ int vtkFiberSurfaceRepresentation::RequestDataOnPreferredBackend(
   // its points are counted against; blocks that are not such pieces get none (each its own
   // volume, its owned points counted whole).
   int ranksWithBlocks = 0;
-  const fibersurfaces::BlockTiling tiling =
-    GatherBlockTiling(analysis.Composite ? images : std::vector<vtkImageData*>(), ranksWithBlocks);
+  const fibersurfaces::BlockTiling tiling = fibersurfaces::GatherBlockTiling(ParallelController(),
+    analysis.Composite ? images : std::vector<vtkImageData*>(), &ranksWithBlocks);
   this->BlockMapper->SetBlockTiling(tiling);
   if (analysis.Composite)
   {

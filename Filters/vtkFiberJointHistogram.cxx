@@ -3,8 +3,9 @@
 
 #include "FiberThreads.h"
 
-#include "FiberRangeGeometry.h"
+#include "FiberBlockTiling.h"
 #include "FiberFieldArrays.h"
+#include "FiberRangeGeometry.h"
 
 #include "vtkDataArrayRange.h"
 #include "vtkDataObjectTree.h"
@@ -15,6 +16,7 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
@@ -22,6 +24,7 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 vtkStandardNewMacro(vtkFiberJointHistogram);
@@ -98,7 +101,11 @@ int vtkFiberJointHistogram::RequestDataOnPreferredBackend(
   struct Fields
   {
     vtkDataArray* Array[2];
-    vtkImageData* Image; // the block, when it is a piece of an image
+    vtkImageData* Image; // the block, when it is an image
+    // The volume the block is a piece of, in the block's index frame, when it is a piece of
+    // a split image (the pipeline's WHOLE_EXTENT) or one of composite image blocks that tile
+    // one volume; empty otherwise (the block is counted whole).
+    std::array<int, 6> WholeExtent;
   };
   std::vector<Fields> usable;
   std::vector<std::pair<std::string, std::string>> skipped;
@@ -112,8 +119,12 @@ int vtkFiberJointHistogram::RequestDataOnPreferredBackend(
         block.Name, std::string("not a dataset but ") + block.Data->GetClassName());
       continue;
     }
-    Fields fields = { { nullptr, nullptr },
-      composite ? nullptr : vtkImageData::SafeDownCast(data) };
+    Fields fields = { { nullptr, nullptr }, vtkImageData::SafeDownCast(data),
+      { 0, -1, 0, -1, 0, -1 } };
+    if (fields.Image && !composite)
+    {
+      std::copy(wholeExtent, wholeExtent + 6, fields.WholeExtent.begin());
+    }
     std::string why;
     for (int c = 0; c < 2 && why.empty(); ++c)
     {
@@ -133,6 +144,35 @@ int vtkFiberJointHistogram::RequestDataOnPreferredBackend(
       continue;
     }
     usable.push_back(fields);
+  }
+  // Composite image blocks that are pieces of one volume (Extract Subset halves sharing a
+  // plane, partitions of MPI pieces with their ghost cells) are counted as the pieces of a
+  // split image: each point once over the blocks (and over the ranks when they are gathered),
+  // against the volume's extent in each block's frame. Blocks that do not tile are counted
+  // whole, as before. The gather is collective: before any return, on every rank, data or
+  // not, and only where the caller says every rank executes this filter
+  // (GatherBlocksOverRanks).
+  std::vector<vtkImageData*> images;
+  for (const Fields& fields : usable)
+  {
+    if (composite && fields.Image && fields.Image->GetNumberOfPoints() > 0)
+    {
+      images.push_back(fields.Image);
+    }
+  }
+  const fibersurfaces::BlockTiling tiling = fibersurfaces::GatherBlockTiling(
+    this->GatherBlocksOverRanks ? vtkMultiProcessController::GetGlobalController() : nullptr,
+    images);
+  if (tiling.Kind == fibersurfaces::BlockTiling::TILES)
+  {
+    for (Fields& fields : usable)
+    {
+      if (composite && fields.Image && fields.Image->GetNumberOfPoints() > 0)
+      {
+        tiling.WholeExtentOf(
+          fibersurfaces::DescribeImageBlock(fields.Image), fields.WholeExtent.data());
+      }
+    }
   }
   if (usable.empty())
   {
@@ -195,18 +235,19 @@ int vtkFiberJointHistogram::RequestDataOnPreferredBackend(
   {
     vtkDataArray* const* fields = usable[b].Array;
     const vtkIdType n = fields[0]->GetNumberOfTuples();
-    // A piece of an image split over MPI ranks shares its upper border planes with the next
-    // piece, and the ghost points around it are other pieces' points: it counts the points
-    // of CountedPointExtent, so that the ranks' histograms sum to the whole image's.
-    // `counted` is that box in the block's own indices.
+    // A piece of a split image (over MPI ranks, or composite blocks that tile one volume)
+    // shares its upper border planes with the next piece, and the ghost points around it are
+    // other pieces' points: it counts the points of CountedPointExtent, so that the pieces'
+    // histograms sum to the whole image's. `counted` is that box in the block's own indices.
     int dims[3] = { 1, 1, 1 };
     int counted[6] = { 0, 0, 0, 0, 0, 0 };
-    const bool piece = usable[b].Image && wholeExtent[0] <= wholeExtent[1];
+    const int* pieceOf = usable[b].WholeExtent.data();
+    const bool piece = usable[b].Image && pieceOf[0] <= pieceOf[1];
     if (piece)
     {
       int extent[6];
       usable[b].Image->GetExtent(extent);
-      fibersurfaces::CountedPointExtent(usable[b].Image, wholeExtent, counted);
+      fibersurfaces::CountedPointExtent(usable[b].Image, pieceOf, counted);
       for (int a = 0; a < 3; ++a)
       {
         dims[a] = extent[2 * a + 1] - extent[2 * a] + 1;
@@ -370,6 +411,7 @@ void vtkFiberJointHistogram::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Range1: " << this->Range1[0] << " " << this->Range1[1] << "\n";
   os << indent << "Range2: " << this->Range2[0] << " " << this->Range2[1] << "\n";
   os << indent << "LogScale: " << this->LogScale << "\n";
+  os << indent << "GatherBlocksOverRanks: " << this->GatherBlocksOverRanks << "\n";
   os << indent << "MaximumCount: " << this->MaximumCount << "\n";
   os << indent << "UsedArrays: '" << this->UsedArrayNames[0] << "', '" << this->UsedArrayNames[1]
      << "'\n";

@@ -5,7 +5,8 @@
  *
  * A thin wrapper over VTK's vtkExtractHistogram2D (the statistics filter) that adds what the
  * fiber surface editor needs: one histogram over all blocks of composite data (blocks that
- * lack the arrays are skipped, with one warning naming them); point arrays of any dataset selected
+ * lack the arrays are skipped, with one warning naming them), each point counted once where
+ * the blocks are pieces of one volume (see below); point arrays of any dataset selected
  * with SetInputArrayToProcess(0/1, ...) (empty names: chosen, checked and ranged by the rule of
  * FiberFieldArrays.h, as the representation does), NaN/inf rows masked out instead of binned,
  * constant fields given the same widened range as the renderer (FiberRangeMap), an optional custom
@@ -16,6 +17,19 @@
  * arrays "Count" (double) and "LogCount" = log10(1 + Count). The active scalars are
  * "LogCount" when LogScale is on (default), else "Count". Field data "FiberRange1" and
  * "FiberRange2" hold the binned ranges.
+ *
+ * Which points are counted: the rule of the Fiber Surface representation's default polygon
+ * (fibersurfaces::CountedPointExtent), so that the pieces' histograms, summed over the ranks
+ * (ParaView's Reduction Filter), are the whole volume's.
+ * - An image piece (of an image split over MPI ranks): its owned points (ghost points left
+ *   out) less an upper border plane inside the pipeline's WHOLE_EXTENT (the next piece's).
+ * - Image blocks of composite data that tile one volume (fibersurfaces::DescribeBlockTiling:
+ *   one lattice, owned boxes that cover a box cell for cell, e.g. Extract Subset halves that
+ *   share a plane, or a rank's piece in Group Datasets): the same, against that volume's
+ *   extent in each block's frame. Which blocks tile is decided over this process's blocks, or
+ *   over every rank's with GatherBlocksOverRanks.
+ * - Any other block (blocks with gaps or overlaps between them, other lattices, datasets
+ *   other than images): every point.
  */
 #ifndef vtkFiberJointHistogram_h
 #define vtkFiberJointHistogram_h
@@ -71,6 +85,23 @@ public:
    */
   static vtkSmartPointer<vtkImageData> FromCounts(vtkImageData* counts);
 
+  ///@{
+  /**
+   * Decide whether composite image blocks tile one volume over the blocks of every rank of
+   * the global controller (vtkMultiProcessController::GetGlobalController()) rather than over
+   * this process's alone (default off). On, each execution gathers every rank's block frames
+   * (fibersurfaces::GatherBlockTiling), a collective: every rank must execute the filter at
+   * every update, with data or without, or those that do wait forever. That holds for the
+   * filter's ParaView proxy (it always runs on every rank of the data server, and its XML
+   * turns this on), not for a program that updates the filter on some ranks only (e.g. on
+   * data fetched to the first rank of pvbatch): hence off by default. With one process, on
+   * and off count alike.
+   */
+  vtkSetMacro(GatherBlocksOverRanks, bool);
+  vtkGetMacro(GatherBlocksOverRanks, bool);
+  vtkBooleanMacro(GatherBlocksOverRanks, bool);
+  ///@}
+
   /// Largest bin count and the number of samples skipped as non-finite, after an update.
   vtkGetMacro(MaximumCount, double);
   vtkGetMacro(NumberOfNonFinite, vtkIdType);
@@ -99,6 +130,7 @@ private:
   double Range1[2] = { 0.0, 1.0 };
   double Range2[2] = { 0.0, 1.0 };
   bool LogScale = true;
+  bool GatherBlocksOverRanks = false;
   double MaximumCount = 0.0;
   vtkIdType NumberOfNonFinite = 0;
 };

@@ -78,6 +78,15 @@
         default_values="0 1" panel_visibility="advanced"/>
       <DoubleVectorProperty name="Range2" command="SetRange2" number_of_elements="2"
         default_values="0 1" panel_visibility="advanced"/>
+      <!-- On here (off in C++): this proxy runs on every rank of the data server at every
+           update, so the filter may gather the ranks' image block frames to count composite
+           blocks that tile one volume once over the ranks (a collective). -->
+      <IntVectorProperty name="GatherBlocksOverRanks" command="SetGatherBlocksOverRanks"
+        number_of_elements="1" default_values="1" panel_visibility="never">
+        <BooleanDomain name="bool"/>
+        <Documentation>Decide over the image blocks of every MPI rank whether composite
+          blocks are pieces of one volume, whose points are then counted once.</Documentation>
+      </IntVectorProperty>
     </SourceProxy>
 
     <SourceProxy name="FiberRangeDistance" class="vtkFiberRangeDistance" label="Fiber Range Distance">

@@ -9,19 +9,24 @@
 #include "vtkCellData.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkDoubleArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkPartitionedDataSet.h"
+#include "vtkPartitionedDataSetCollection.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -63,6 +68,111 @@ vtkSmartPointer<vtkMultiBlockDataSet> Blocks()
   blocks->SetBlock(3, bare);
   blocks->GetMetaData(3u)->Set(vtkCompositeDataSet::NAME(), "bare");
   return blocks;
+}
+
+/// A 9 x 7 x 6 volume (spacing 0.5, origin (1, -2, 0.25)) of two fields with few repeated
+/// values, so that a point counted twice or left out changes some bin.
+vtkSmartPointer<vtkImageData> Volume()
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetExtent(0, 8, 0, 6, 0, 5);
+  image->SetSpacing(0.5, 0.5, 0.5);
+  image->SetOrigin(1.0, -2.0, 0.25);
+  vtkNew<vtkDoubleArray> f1, f2;
+  f1->SetName("f1");
+  f2->SetName("f2");
+  for (int k = 0; k <= 5; ++k)
+  {
+    for (int j = 0; j <= 6; ++j)
+    {
+      for (int i = 0; i <= 8; ++i)
+      {
+        f1->InsertNextValue(std::sin(0.9 * i + 0.4 * j) + 0.3 * k);
+        f2->InsertNextValue(std::cos(0.7 * j - 0.5 * k) * (1.0 + 0.1 * i));
+      }
+    }
+  }
+  image->GetPointData()->AddArray(f1);
+  image->GetPointData()->AddArray(f2);
+  return image;
+}
+
+/// The points `extent` of `whole` (its indices kept), as Extract Subset cuts a block; the
+/// cells outside the point box `owned` marked ghost cells (none when `owned` is empty), as
+/// ParaView's ghost levels leave them. With `rebase`, the block's index 0 is its first point
+/// (the origin moved there), as a block with its own origin.
+vtkSmartPointer<vtkImageData> Piece(vtkImageData* whole, const std::array<int, 6>& extent,
+  const std::vector<int>& owned = {}, bool rebase = false)
+{
+  auto piece = vtkSmartPointer<vtkImageData>::New();
+  piece->DeepCopy(whole);
+  piece->Crop(extent.data());
+  if (!owned.empty())
+  {
+    vtkNew<vtkUnsignedCharArray> ghosts;
+    ghosts->SetName(vtkDataSetAttributes::GhostArrayName());
+    for (int k = extent[4]; k < extent[5]; ++k)
+    {
+      for (int j = extent[2]; j < extent[3]; ++j)
+      {
+        for (int i = extent[0]; i < extent[1]; ++i)
+        {
+          const int ijk[3] = { i, j, k };
+          bool mine = true;
+          for (int a = 0; a < 3; ++a)
+          {
+            mine = mine && owned[2 * a] <= ijk[a] && ijk[a] < owned[2 * a + 1];
+          }
+          ghosts->InsertNextValue(mine ? 0 : vtkDataSetAttributes::DUPLICATECELL);
+        }
+      }
+    }
+    piece->GetCellData()->AddArray(ghosts);
+  }
+  if (rebase)
+  {
+    double origin[3];
+    const int first[3] = { extent[0], extent[2], extent[4] };
+    piece->TransformIndexToPhysicalPoint(first, origin);
+    piece->SetExtent(0, extent[1] - extent[0], 0, extent[3] - extent[2], 0, extent[5] - extent[4]);
+    piece->SetOrigin(origin);
+  }
+  return piece;
+}
+
+/// The 8 x 8 counts of Fiber Joint Histogram over `input`, binned over the ranges of
+/// Volume()'s fields (so that any inputs share their bins).
+std::vector<double> JointCounts(vtkDataObject* input, bool gather = false)
+{
+  vtkSmartPointer<vtkImageData> whole = Volume();
+  double r1[2], r2[2];
+  whole->GetPointData()->GetArray("f1")->GetRange(r1);
+  whole->GetPointData()->GetArray("f2")->GetRange(r2);
+  vtkNew<vtkFiberJointHistogram> histogram;
+  histogram->SetInputDataObject(input);
+  histogram->SetNumberOfBins(8, 8);
+  histogram->UseCustomRangesOn();
+  histogram->SetRange1(r1);
+  histogram->SetRange2(r2);
+  histogram->SetGatherBlocksOverRanks(gather);
+  histogram->Update();
+  std::vector<double> counts;
+  vtkDataArray* count = histogram->GetOutput()->GetPointData()->GetArray("Count");
+  for (vtkIdType i = 0; count && i < count->GetNumberOfTuples(); ++i)
+  {
+    counts.push_back(count->GetTuple1(i));
+  }
+  return counts;
+}
+
+double Total(const std::vector<double>& counts)
+{
+  double total = 0.0;
+  for (double c : counts)
+  {
+    total += c;
+  }
+  return total;
 }
 }
 
@@ -166,4 +276,86 @@ TEST(CompositeFilters, MacrocellGridKeepsTheBlockStructure)
   ASSERT_NE(parts, nullptr);
   EXPECT_EQ(parts->GetNumberOfPartitions(), 2u);
   EXPECT_NE(vtkImageData::SafeDownCast(parts->GetPartition(1)), nullptr);
+}
+
+// Blocks that are pieces of one volume (DescribeBlockTiling: TILES) count each point once,
+// as the whole volume: shared border planes once, ghost points not at all, however the blocks
+// are nested, on whatever index frame.
+TEST(CompositeFilters, JointHistogramOfTilingBlocksIsTheWholeVolumes)
+{
+  vtkSmartPointer<vtkImageData> whole = Volume();
+  const std::vector<double> expected = JointCounts(whole);
+  ASSERT_EQ(Total(expected), 9.0 * 7 * 6);
+
+  // Two Extract Subset halves sharing the plane x = 4, grouped (Group Datasets).
+  vtkNew<vtkMultiBlockDataSet> halves;
+  halves->SetBlock(0, Piece(whole, { 0, 4, 0, 6, 0, 5 }));
+  halves->SetBlock(1, Piece(whole, { 4, 8, 0, 6, 0, 5 }));
+  std::vector<double> counts = JointCounts(halves);
+  EXPECT_EQ(Total(counts), 9.0 * 7 * 6) << "two halves sharing a plane";
+  EXPECT_EQ(counts, expected) << "two halves sharing a plane";
+
+  // Three slabs along z sharing two planes, one of them a block with its own origin, as a
+  // vtkPartitionedDataSet inside a vtkPartitionedDataSetCollection; the property that gathers over
+  // ranks on, with no controller (one process).
+  vtkNew<vtkPartitionedDataSet> slabs;
+  slabs->SetPartition(0, Piece(whole, { 0, 8, 0, 6, 0, 2 }));
+  slabs->SetPartition(1, Piece(whole, { 0, 8, 0, 6, 2, 3 }, {}, true));
+  slabs->SetPartition(2, Piece(whole, { 0, 8, 0, 6, 3, 5 }));
+  vtkNew<vtkPartitionedDataSetCollection> nested;
+  nested->SetPartitionedDataSet(0, slabs);
+  counts = JointCounts(nested, true);
+  EXPECT_EQ(Total(counts), 9.0 * 7 * 6) << "three slabs";
+  EXPECT_EQ(counts, expected) << "three slabs";
+
+  // Two blocks with ghost cells, as ParaView delivers a rank's piece with ghost levels: y
+  // [0, 4] owning [0, 3] and [2, 6] owning [3, 6]. Their points overlap in y 2 to 4.
+  vtkNew<vtkPartitionedDataSet> ghosted;
+  ghosted->SetPartition(0, Piece(whole, { 0, 8, 0, 4, 0, 5 }, { 0, 8, 0, 3, 0, 5 }));
+  ghosted->SetPartition(1, Piece(whole, { 0, 8, 2, 6, 0, 5 }, { 0, 8, 3, 6, 0, 5 }));
+  counts = JointCounts(ghosted);
+  EXPECT_EQ(Total(counts), 9.0 * 7 * 6) << "blocks with ghost cells";
+  EXPECT_EQ(counts, expected) << "blocks with ghost cells";
+}
+
+// Blocks that do not tile one volume are counted whole, each point of each block, as before.
+TEST(CompositeFilters, JointHistogramOfBlocksThatDoNotTileCountsEachBlockWhole)
+{
+  vtkSmartPointer<vtkImageData> whole = Volume();
+  const auto sum = [](const std::vector<vtkSmartPointer<vtkImageData>>& blocks) {
+    std::vector<double> total(64, 0.0);
+    for (const auto& block : blocks)
+    {
+      const std::vector<double> counts = JointCounts(block);
+      for (std::size_t i = 0; i < counts.size() && i < total.size(); ++i)
+      {
+        total[i] += counts[i];
+      }
+    }
+    return total;
+  };
+  // A gap: x [0, 3] and [5, 8] leave the cells between x 3 and 5 to no block.
+  const std::vector<vtkSmartPointer<vtkImageData>> gap = { Piece(whole, { 0, 3, 0, 6, 0, 5 }),
+    Piece(whole, { 5, 8, 0, 6, 0, 5 }) };
+  // An overlap: x [0, 5] and [3, 8], no ghost cells.
+  const std::vector<vtkSmartPointer<vtkImageData>> overlap = { Piece(whole, { 0, 5, 0, 6, 0, 5 }),
+    Piece(whole, { 3, 8, 0, 6, 0, 5 }) };
+  // Blocks of different spacings.
+  const std::vector<vtkSmartPointer<vtkImageData>> lattices = { Piece(whole, { 0, 4, 0, 6, 0, 5 }),
+    Piece(whole, { 4, 8, 0, 6, 0, 5 }) };
+  lattices[1]->SetSpacing(0.25, 0.5, 0.5);
+  const double points[3] = { 2.0 * 4 * 7 * 6, 2.0 * 6 * 7 * 6, 2.0 * 5 * 7 * 6 };
+  int c = 0;
+  for (const auto* blocks : { &gap, &overlap, &lattices })
+  {
+    vtkNew<vtkMultiBlockDataSet> group;
+    for (unsigned int b = 0; b < blocks->size(); ++b)
+    {
+      group->SetBlock(b, (*blocks)[b]);
+    }
+    const std::vector<double> counts = JointCounts(group);
+    EXPECT_EQ(Total(counts), points[c]) << "case " << c;
+    EXPECT_EQ(counts, sum(*blocks)) << "case " << c;
+    ++c;
+  }
 }

@@ -19,8 +19,8 @@ Isabel pair with two boxes, one translucent), with an oblique camera and cameras
 the pieces' border planes, each with the view's FXAA off and on, drawn on N ranks differ from
 the one-process image in at most 0.01 % of the pixels by more than 8 levels. The same holds for
 the volume delivered as composite data over the ranks (Group Datasets over each rank's piece;
-a vtkPartitionedDataSet of two partitions per rank), whose values without data and default
-polygon are also one process's."""
+a vtkPartitionedDataSet of two partitions per rank), whose values without data, default
+polygon and Fiber Joint Histogram counts are also one process's."""
 import math
 import os
 import sys
@@ -197,6 +197,12 @@ for n, (lo, hi) in enumerate(((e[0], middle), (middle, e[1]))):
     part.Crop([lo, hi, e[2], e[3], e[4], e[5]])
     out.SetPartition(n, part)
 """
+# Fiber Joint Histogram of the plain volume's display (64 x 64 bins over its global ranges,
+# summed over the ranks): the counts the composite displays' must equal.
+import fibersurfaces
+from vtkmodules.util import numpy_support
+plain_counts = numpy_support.vtk_to_numpy(
+    fibersurfaces.joint_histogram(display, 64).GetPointData().GetArray('Count')).copy()
 # ParaView runs a Programmable Filter's script in this script's namespace, after 'from numpy
 # import *' (which replaces all, any, sum, min, max...): the names are put back after it.
 names_before = dict(globals())
@@ -234,6 +240,15 @@ for tag, composite in (('group', GroupDatasets(Input=[volume])),
     plain = fibersurfaces.get_default_polygon(display)
     if len(placed) != 4 or len(plain) != 4 or numpy.abs(numpy.array(placed) - numpy.array(plain)).max() > 1e-9:
         failures.append('%s: default polygon %s, the plain volume\'s %s' % (tag, placed, plain))
+    # So does Fiber Joint Histogram (fibersurfaces.joint_histogram, the panel's histogram):
+    # every point once over the blocks and ranks, the plain volume's counts bin for bin.
+    counts = numpy_support.vtk_to_numpy(
+        fibersurfaces.joint_histogram(shown_composite, 64).GetPointData().GetArray('Count'))
+    print('TestFiberSurfaceParallel: joint histogram of %s on %d rank(s) counts %d of %d points, '
+          '%d bins differ from the plain volume\'s'
+          % (tag, ranks, counts.sum(), 48 ** 3, (counts != plain_counts).sum()))
+    if counts.sum() != 48 ** 3 or (counts != plain_counts).any():
+        failures.append('%s: joint histogram counts %d points' % (tag, counts.sum()))
     if tag == 'group':
         issue21_scene(tag, ['oblique', 'grazing-z23', 'grazing-z15'], True, fxaa_modes=(0,))
         issue21_scene(tag, ['oblique'], True, fxaa_modes=(1,))

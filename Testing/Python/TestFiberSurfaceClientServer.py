@@ -19,7 +19,7 @@ import time
 from paraview.simple import *
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
 from fibertesting import (VASE, THRESHOLD, fiber_mapper, image_error, load_plugin, off_pixels, output_dir,
-                         place_camera, style_view, use_test_backend)
+                         place_camera, show_fiber_surface, style_view)
 
 # Not start_test: pvserver comes first in argv, and the plugin loads after Connect, on both sides.
 pvserver, baseline = sys.argv[1], sys.argv[3]
@@ -62,17 +62,9 @@ try:
     view = CreateRenderView()
     style_view(view)
     view.RemoteRenderThreshold = 0  # render on the server whatever the data size
-    display = Show(volume, view)
-    display.Representation = 'Fiber Surface'
-    use_test_backend(display)
-    display.Ambient = 0.25
-    display.Diffuse = 0.75
-    display.Specular = 0.25
-    display.SpecularPower = 24.0
+    display = show_fiber_surface(volume, view)
     display.FiberPolygons = VASE
     display.FiberPolygonColors = [0.25, 0.55, 0.9, 1.0]
-    display.FiberSegmentSize = 0.2
-    display.FiberMacrocellSize = 2
     Render(view)
     place_camera(view)
     image = os.path.join(outdir, 'FiberClientServer.png')

@@ -31,7 +31,7 @@ import numpy
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
 from fibertesting import (VASE, THRESHOLD, fiber_mapper, image_error, mapper_state, off_pixels, place_camera,
-                         seam_pixels, start_test, style_view, use_test_backend)
+                         seam_pixels, show_fiber_surface, start_test, style_view, use_test_backend)
 
 mode = sys.argv[3]
 baseline = sys.argv[4] if len(sys.argv) > 4 and sys.argv[4] != '-' else None
@@ -57,15 +57,7 @@ FXAA_TRANSLUCENT_BOUND = 0.0003 * SIZE[0] * SIZE[1]
 volume = FiberTestVolume(Preset='Revolution', Dimensions=[48, 48, 48])
 view = CreateRenderView()
 style_view(view)
-display = Show(volume, view)
-display.Representation = 'Fiber Surface'
-use_test_backend(display)
-display.Ambient = 0.25
-display.Diffuse = 0.75
-display.Specular = 0.25
-display.SpecularPower = 24.0
-display.FiberSegmentSize = 0.2
-display.FiberMacrocellSize = 2
+display = show_fiber_surface(volume, view)
 Render(view)
 place_camera(view)
 
@@ -209,15 +201,7 @@ names_before = dict(globals())
 for tag, composite in (('group', GroupDatasets(Input=[volume])),
                        ('partitions', ProgrammableFilter(Input=volume, OutputDataSetType='vtkPartitionedDataSet',
                                                          Script=PARTITION_SCRIPT))):
-    shown_composite = Show(composite, view)
-    shown_composite.Representation = 'Fiber Surface'
-    use_test_backend(shown_composite)
-    shown_composite.Ambient = 0.25
-    shown_composite.Diffuse = 0.75
-    shown_composite.Specular = 0.25
-    shown_composite.SpecularPower = 24.0
-    shown_composite.FiberSegmentSize = 0.2
-    shown_composite.FiberMacrocellSize = 2
+    shown_composite = show_fiber_surface(composite, view)
     shown_composite.FiberPolygons = REVOLUTION_POLYGONS
     shown_composite.FiberPolygonColors = REVOLUTION_COLORS
     shown_composite.FiberPolygonClosed = [1, 1, 0]

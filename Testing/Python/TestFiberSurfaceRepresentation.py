@@ -13,7 +13,7 @@ from vtkmodules.util.vtkConstants import VTK_STRING
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
 from fibertesting import (VASE, THRESHOLD, fiber_mapper, image_error, place_camera, start_test, style_view,
-                         surface_pixels as non_background_pixels)
+                         surface_pixels as non_background_pixels, use_test_material)
 
 baseline = sys.argv[2]
 write_baseline = '--write-baseline' in sys.argv
@@ -47,10 +47,7 @@ assert display.FiberInterpolation == 'Linear'
 default_pixels = non_background_pixels(shoot(view, 'FiberRepresentationDefault.png'))
 assert default_pixels > 1000, default_pixels
 
-display.Ambient = 0.25
-display.Diffuse = 0.75
-display.Specular = 0.25
-display.SpecularPower = 24.0
+use_test_material(display)
 display.FiberArray1 = ['POINTS', 'f1']
 display.FiberArray2 = ['POINTS', 'f2']
 # The shipped helper module writes the same three properties from nested lists.

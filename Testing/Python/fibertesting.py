@@ -106,6 +106,27 @@ def use_test_backend(display):
     return backend
 
 
+def use_test_material(display):
+    """The C++ rendering tests' material (their baselines' lighting) on a display."""
+    display.Ambient = 0.25
+    display.Diffuse = 0.75
+    display.Specular = 0.25
+    display.SpecularPower = 24.0
+
+
+def show_fiber_surface(source, view, segment=0.2, macrocell=2):
+    """Shows `source` as 'Fiber Surface' on the run's backend with the tests' material, a fine
+    fixed step and small macrocells (the Revolution baselines' settings)."""
+    from paraview.simple import Show
+    display = Show(source, view)
+    display.Representation = 'Fiber Surface'
+    use_test_backend(display)
+    use_test_material(display)
+    display.FiberSegmentSize = segment
+    display.FiberMacrocellSize = macrocell
+    return display
+
+
 def mapper_state(mapper, key):
     """A value from the mapper's PrintSelf (the plugin's classes are not Python-wrapped)."""
     for line in str(mapper).splitlines():

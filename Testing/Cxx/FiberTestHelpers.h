@@ -3,15 +3,47 @@
 #ifndef FiberTestHelpers_h
 #define FiberTestHelpers_h
 
+#include "vtkCellData.h"
 #include "vtkCommand.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
 #include "vtkObject.h"
 #include "vtkOutputWindow.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <string>
 #include <vector>
 
 namespace fibertest
 {
+/// Marks the cells of `image` outside the point box `owned` (lo, hi per axis, in the image's
+/// indices) as ghost cells, as ParaView's ghost levels leave a piece of a split volume.
+inline void MarkGhostCellsOutside(vtkImageData* image, const int owned[6])
+{
+  int extent[6];
+  image->GetExtent(extent);
+  vtkNew<vtkUnsignedCharArray> ghosts;
+  ghosts->SetName(vtkDataSetAttributes::GhostArrayName());
+  for (int k = extent[4]; k < extent[5]; ++k)
+  {
+    for (int j = extent[2]; j < extent[3]; ++j)
+    {
+      for (int i = extent[0]; i < extent[1]; ++i)
+      {
+        const int ijk[3] = { i, j, k };
+        bool mine = true;
+        for (int a = 0; a < 3; ++a)
+        {
+          mine = mine && owned[2 * a] <= ijk[a] && ijk[a] < owned[2 * a + 1];
+        }
+        ghosts->InsertNextValue(mine ? 0 : vtkDataSetAttributes::DUPLICATECELL);
+      }
+    }
+  }
+  image->GetCellData()->AddArray(ghosts);
+}
+
 /// Collects the error and warning messages an object emits while it is attached, so tests
 /// can assert that bad input is reported (and not silently accepted) without console noise.
 class MessageCollector : public vtkCommand

@@ -4,6 +4,7 @@
 // that counts each point once over blocks and ranks (CountedPointExtent).
 #include "FiberBlockTiling.h"
 #include "FiberFieldArrays.h"
+#include "FiberTestHelpers.h"
 
 #include "vtkCellData.h"
 #include "vtkDataSetAttributes.h"
@@ -33,25 +34,7 @@ vtkSmartPointer<vtkImageData> Block(
   image->SetOrigin(originX, -1.0, 2.0);
   if (owned)
   {
-    vtkNew<vtkUnsignedCharArray> ghosts;
-    ghosts->SetName(vtkDataSetAttributes::GhostArrayName());
-    for (int k = extent[4]; k < extent[5]; ++k)
-    {
-      for (int j = extent[2]; j < extent[3]; ++j)
-      {
-        for (int i = extent[0]; i < extent[1]; ++i)
-        {
-          const int ijk[3] = { i, j, k };
-          bool mine = true;
-          for (int a = 0; a < 3; ++a)
-          {
-            mine = mine && (*owned)[2 * a] <= ijk[a] && ijk[a] < (*owned)[2 * a + 1];
-          }
-          ghosts->InsertNextValue(mine ? 0 : vtkDataSetAttributes::DUPLICATECELL);
-        }
-      }
-    }
-    image->GetCellData()->AddArray(ghosts);
+    fibertest::MarkGhostCellsOutside(image, owned->data());
   }
   return image;
 }

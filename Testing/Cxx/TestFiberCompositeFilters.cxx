@@ -109,25 +109,7 @@ vtkSmartPointer<vtkImageData> Piece(vtkImageData* whole, const std::array<int, 6
   piece->Crop(extent.data());
   if (!owned.empty())
   {
-    vtkNew<vtkUnsignedCharArray> ghosts;
-    ghosts->SetName(vtkDataSetAttributes::GhostArrayName());
-    for (int k = extent[4]; k < extent[5]; ++k)
-    {
-      for (int j = extent[2]; j < extent[3]; ++j)
-      {
-        for (int i = extent[0]; i < extent[1]; ++i)
-        {
-          const int ijk[3] = { i, j, k };
-          bool mine = true;
-          for (int a = 0; a < 3; ++a)
-          {
-            mine = mine && owned[2 * a] <= ijk[a] && ijk[a] < owned[2 * a + 1];
-          }
-          ghosts->InsertNextValue(mine ? 0 : vtkDataSetAttributes::DUPLICATECELL);
-        }
-      }
-    }
-    piece->GetCellData()->AddArray(ghosts);
+    fibertest::MarkGhostCellsOutside(piece, owned.data());
   }
   if (rebase)
   {

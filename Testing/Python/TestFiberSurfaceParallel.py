@@ -317,12 +317,20 @@ import fibersurfaces
 from vtkmodules.util import numpy_support
 holes = PythonCalculator(Input=volume, Expression="numpy.where(inputs[0].PointData['f2'] > -0.1, "
                          "numpy.nan, inputs[0].PointData['f1'])", ArrayName='f1holes')
-shown_holes = Show(holes, view)
-shown_holes.Representation = 'Fiber Surface'
-use_test_backend(shown_holes)
-shown_holes.FiberArray1 = ['POINTS', 'f1holes']
-shown_holes.FiberArray2 = ['POINTS', 'f2']
-shown_holes.FiberPolygons = VASE
+
+
+def show_holes(source):
+    """The volume with holes (NaN where f2 > -0.1) as fiber surfaces of f1holes and f2."""
+    shown = Show(source, view)
+    shown.Representation = 'Fiber Surface'
+    use_test_backend(shown)
+    shown.FiberArray1 = ['POINTS', 'f1holes']
+    shown.FiberArray2 = ['POINTS', 'f2']
+    shown.FiberPolygons = VASE
+    return shown
+
+
+shown_holes = show_holes(holes)
 Hide(volume, view)
 before = len(messages)
 Render(view)
@@ -357,12 +365,7 @@ if len(warned) != 1 or ('has %d NaN or infinite' % counts[0]) not in warned[0]:
 # The same counts for the volume as composite data over the ranks (Group Datasets: one block
 # per rank with its ghost cells): each point once, the shared border planes too.
 grouped_holes = GroupDatasets(Input=[holes])
-shown_grouped = Show(grouped_holes, view)
-shown_grouped.Representation = 'Fiber Surface'
-use_test_backend(shown_grouped)
-shown_grouped.FiberArray1 = ['POINTS', 'f1holes']
-shown_grouped.FiberArray2 = ['POINTS', 'f2']
-shown_grouped.FiberPolygons = VASE
+shown_grouped = show_holes(grouped_holes)
 Hide(holes, view)
 Render(view)
 grouped_counts = fibersurfaces.get_no_data_counts(shown_grouped)

@@ -89,6 +89,28 @@ try:
     view.UseFXAA = 0
     spline = os.path.join(outdir, 'FiberClientServerBSpline.png')
     SaveScreenshot(spline, view, ImageResolution=[300, 300])
+    # The same volume as composite data (Group Datasets): on a server of N ranks its blocks
+    # are the ranks' pieces, which must still be drawn, and binned, as the one volume.
+    grouped = GroupDatasets(Input=[volume])
+    shown_group = show_fiber_surface(grouped, view)
+    for name in ('FiberPolygons', 'FiberPolygonColors', 'FiberPolygonClosed', 'FiberInterpolation'):
+        shown_group.GetProperty(name).SetData(display.GetProperty(name).GetData())
+    Hide(volume, view)
+    group_spline = os.path.join(outdir, 'FiberClientServerGroupBSpline.png')
+    SaveScreenshot(group_spline, view, ImageResolution=[300, 300])
+    group_off = off_pixels(group_spline, spline)
+    print('TestFiberSurfaceClientServer: Group Datasets on %d rank(s): %d pixels off by more than 8 '
+          'levels against the volume itself' % (ranks, group_off))
+    assert group_off <= 0.0001 * 300 * 300, group_off
+    import fibersurfaces
+    from vtkmodules.util import numpy_support
+    group_count = numpy_support.vtk_to_numpy(
+        fibersurfaces.joint_histogram(shown_group, 64).GetPointData().GetArray('Count')).sum()
+    print('TestFiberSurfaceClientServer: the Group Datasets histogram counts %d of %d points'
+          % (group_count, 48 ** 3))
+    assert group_count == 48 ** 3, group_count
+    Hide(grouped, view)
+    Show(volume, view)
     display.FiberInterpolation = 'Linear'
     display.FiberPolygons = VASE
     display.FiberPolygonColors = [0.25, 0.55, 0.9, 1.0]

@@ -73,6 +73,14 @@
 
 namespace
 {
+/// Milliseconds as std::ostream writes a double (6 significant digits), for a message part.
+std::string FormatMilliseconds(double milliseconds)
+{
+  std::ostringstream text;
+  text << milliseconds;
+  return text.str();
+}
+
 enum class Mode
 {
   Surface,  // the fiber surfaces, ray cast by vtkFiberSurfaceVolumeMapper
@@ -1018,6 +1026,7 @@ int RenderSurface(const Options& options, Scene& scene)
   const double second =
     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - secondStart)
       .count();
+  const double secondRays = mapper->GetLastCasterMilliseconds(); // CPU backend; 0 on the GPU
   camera->Azimuth(-1.0);
   window->Render();
   if (!WritePNG(window, options.Output))
@@ -1032,7 +1041,10 @@ int RenderSurface(const Options& options, Scene& scene)
             << ", segment " << options.SegmentSize << " voxel"
             << (options.Guaranteed ? ", guaranteed hits" : "") << ")\n"
             << "  first frame " << first
-            << " ms (set-up: macrocells, SDF, shader or caster), next frame " << second << " ms, "
+            << " ms (set-up: macrocells, SDF, shader or caster), next frame " << second << " ms"
+            << (secondRays > 0.0 ? " (of it the rays " + FormatMilliseconds(secondRays) + " ms)"
+                                 : "")
+            << ", "
             << (mapper->GetLastBackend() == vtkFiberSurfaceVolumeMapper::BACKEND_CPU
                    ? "CPU backend"
                    : "GPU backend")

@@ -581,28 +581,55 @@ bool OwnedPointExtent(vtkImageData* image, int owned[6])
   {
     return false;
   }
-  // The bounding box of the cells that are not ghosts, in cell indices of the image.
-  int lo[3] = { cells[0], cells[1], cells[2] };
-  int hi[3] = { -1, -1, -1 };
+  // The bounding box of the cells that are not ghosts, in cell indices of the image, one axis
+  // after the other: the first and the last slab across the axis (within the box found so
+  // far) that holds such a cell. Ghost cells lie in a few layers around a piece, so this reads
+  // those layers and stops at the first owned cell of each side, instead of every cell.
   const unsigned char* g = ghosts->GetPointer(0);
-  for (int k = 0; k < cells[2]; ++k)
-  {
-    for (int j = 0; j < cells[1]; ++j)
+  const auto holdsOwnedCell = [&](const int from[3], const int to[3]) {
+    for (int k = from[2]; k < to[2]; ++k)
     {
-      const unsigned char* row = g + (static_cast<vtkIdType>(k) * cells[1] + j) * cells[0];
-      for (int i = 0; i < cells[0]; ++i)
+      for (int j = from[1]; j < to[1]; ++j)
       {
-        if ((row[i] & vtkDataSetAttributes::DUPLICATECELL) == 0)
+        const unsigned char* row = g + (static_cast<vtkIdType>(k) * cells[1] + j) * cells[0];
+        for (int i = from[0]; i < to[0]; ++i)
         {
-          const int ijk[3] = { i, j, k };
-          for (int a = 0; a < 3; ++a)
+          if ((row[i] & vtkDataSetAttributes::DUPLICATECELL) == 0)
           {
-            lo[a] = std::min(lo[a], ijk[a]);
-            hi[a] = std::max(hi[a], ijk[a]);
+            return true;
           }
         }
       }
     }
+    return false;
+  };
+  int lo[3] = { 0, 0, 0 };
+  int hi[3] = { cells[0] - 1, cells[1] - 1, cells[2] - 1 }; // inclusive
+  for (int a = 2; a >= 0; --a)
+  {
+    const auto holdsSlab = [&](int at) {
+      int from[3] = { lo[0], lo[1], lo[2] }, to[3] = { hi[0] + 1, hi[1] + 1, hi[2] + 1 };
+      from[a] = at;
+      to[a] = at + 1;
+      return holdsOwnedCell(from, to);
+    };
+    int first = lo[a];
+    while (first <= hi[a] && !holdsSlab(first))
+    {
+      ++first;
+    }
+    if (first > hi[a])
+    {
+      hi[a] = lo[a] - 1; // no owned cell at all
+      break;
+    }
+    int last = hi[a];
+    while (last > first && !holdsSlab(last))
+    {
+      --last;
+    }
+    lo[a] = first;
+    hi[a] = last;
   }
   int extent[6];
   image->GetExtent(extent);

@@ -349,3 +349,73 @@ TEST(FieldArrays, NonFiniteCountsOfPiecesSumToTheWholeVolumes)
     fibersurfaces::CountNonFinite(above->GetPointData()->GetArray("f1"), extent, counted, ghosts),
     6 * 16 - 1);
 }
+
+// OwnedPointExtent is the bounding box of the cells without DUPLICATECELL (their points),
+// whatever the ghost pattern: compared with a plain scan of every cell.
+TEST(FieldArrays, OwnedPointExtentIsTheBoxOfTheCellsThatAreNotGhosts)
+{
+  const int extent[6] = { 3, 12, -2, 5, 10, 16 }; // 9 x 7 x 6 cells
+  const int cells[3] = { 9, 7, 6 };
+  struct Case
+  {
+    const char* Name;
+    bool (*Owned)(int i, int j, int k);
+  };
+  const Case cases[] = {
+    { "ghost layers around a box",
+      [](int i, int j, int k) { return i >= 1 && i < 8 && j >= 2 && j < 7 && k >= 1 && k < 4; } },
+    { "one owned cell", [](int i, int j, int k) { return i == 4 && j == 0 && k == 5; } },
+    { "two owned corners",
+      [](int i, int j, int k) {
+        return (i == 0 && j == 6 && k == 2) || (i == 7 && j == 1 && k == 0);
+      } },
+    { "owned box with ghost holes inside",
+      [](int i, int j, int k) { return i < 6 && j < 5 && (i + j + k) % 3 != 0; } },
+    { "no ghosts", [](int, int, int) { return true; } },
+    { "all ghosts", [](int, int, int) { return false; } },
+  };
+  for (const Case& c : cases)
+  {
+    vtkNew<vtkImageData> image;
+    image->SetExtent(extent[0], extent[1], extent[2], extent[3], extent[4], extent[5]);
+    vtkNew<vtkUnsignedCharArray> ghosts;
+    ghosts->SetName(vtkDataSetAttributes::GhostArrayName());
+    int lo[3] = { cells[0], cells[1], cells[2] }, hi[3] = { -1, -1, -1 };
+    for (int k = 0; k < cells[2]; ++k)
+    {
+      for (int j = 0; j < cells[1]; ++j)
+      {
+        for (int i = 0; i < cells[0]; ++i)
+        {
+          const bool owned = c.Owned(i, j, k);
+          // Other ghost bits do not make a cell a ghost here; only DUPLICATECELL does.
+          ghosts->InsertNextValue(owned ? vtkDataSetAttributes::HIDDENCELL * ((i + j) % 2)
+                                        : vtkDataSetAttributes::DUPLICATECELL);
+          if (owned)
+          {
+            const int ijk[3] = { i, j, k };
+            for (int a = 0; a < 3; ++a)
+            {
+              lo[a] = std::min(lo[a], ijk[a]);
+              hi[a] = std::max(hi[a], ijk[a]);
+            }
+          }
+        }
+      }
+    }
+    image->GetCellData()->AddArray(ghosts);
+    int expected[6] = { 0, -1, 0, -1, 0, -1 };
+    if (hi[0] >= lo[0])
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        expected[2 * a] = extent[2 * a] + lo[a];
+        expected[2 * a + 1] = extent[2 * a] + hi[a] + 1;
+      }
+    }
+    int owned[6];
+    EXPECT_TRUE(fibersurfaces::OwnedPointExtent(image, owned)) << c.Name;
+    EXPECT_EQ(std::vector<int>(owned, owned + 6), std::vector<int>(expected, expected + 6))
+      << c.Name;
+  }
+}

@@ -35,13 +35,19 @@ ImageBlockFrame ImageBlockFrame::Unpack(const double* from)
   return frame;
 }
 
-ImageBlockFrame DescribeImageBlock(vtkImageData* image)
+ImageBlockFrame DescribeImageLattice(vtkImageData* image)
 {
   ImageBlockFrame frame;
   image->GetOrigin(frame.Origin);
   image->GetSpacing(frame.Spacing);
   std::copy(image->GetDirectionMatrix()->GetData(), image->GetDirectionMatrix()->GetData() + 9,
     frame.Direction);
+  return frame;
+}
+
+ImageBlockFrame DescribeImageBlock(vtkImageData* image)
+{
+  ImageBlockFrame frame = DescribeImageLattice(image);
   image->GetExtent(frame.Extent);
   OwnedPointExtent(image, frame.Owned);
   return frame;

@@ -7,9 +7,9 @@
  * ParaView gives composite input no whole extent and no per-block owned box. The
  * representation and Fiber Joint Histogram gather every block's lattice and extents over the
  * ranks (GatherBlockTiling: ImageBlockFrame, packed as doubles), and every rank decides alike
- * from the same list (DescribeBlockTiling): the blocks are pieces of one volume when they lie on one lattice
- * (the same spacing and direction, origins a whole number of spacings apart) and their owned
- * boxes (the points of their non-ghost cells, OwnedPointExtent) tile a box cell for cell,
+ * from the same list (DescribeBlockTiling): the blocks are pieces of one volume when they lie on
+ * one lattice (the same spacing and direction, origins a whole number of spacings apart) and their
+ * owned boxes (the points of their non-ghost cells, OwnedPointExtent) tile a box cell for cell,
  * each cell in exactly one box (pieces share their border planes). That box's extent is the
  * whole extent the block mappers march (the whole volume's fixed-step grid) and the points
  * are counted against (CountedPointExtent), as for the pieces of a split image.
@@ -43,6 +43,9 @@ struct FIBERSURFACESFILTERS_EXPORT ImageBlockFrame
 
 /// `image`'s frame (Owned from OwnedPointExtent: the extent itself without ghost cells).
 FIBERSURFACESFILTERS_EXPORT ImageBlockFrame DescribeImageBlock(vtkImageData* image);
+/// `image`'s lattice alone (origin, spacing, direction; the extents left empty): all that
+/// BlockTiling::WholeExtentOf reads, without the scan of the ghost cells.
+FIBERSURFACESFILTERS_EXPORT ImageBlockFrame DescribeImageLattice(vtkImageData* image);
 
 /**
  * The offset of the index frame of a grid with `origin`, `spacing` and `direction` in the

@@ -170,7 +170,7 @@ int vtkFiberJointHistogram::RequestDataOnPreferredBackend(
       if (composite && fields.Image && fields.Image->GetNumberOfPoints() > 0)
       {
         tiling.WholeExtentOf(
-          fibersurfaces::DescribeImageBlock(fields.Image), fields.WholeExtent.data());
+          fibersurfaces::DescribeImageLattice(fields.Image), fields.WholeExtent.data());
       }
     }
   }

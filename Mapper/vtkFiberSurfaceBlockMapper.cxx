@@ -432,14 +432,8 @@ void vtkFiberSurfaceBlockMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     this->CopySettings(this->Mappers[b]);
     // The whole volume all ranks' blocks tile, in this block's index frame (empty: none).
-    fibersurfaces::ImageBlockFrame frame;
-    vtkImageData* block = this->Blocks[b];
-    block->GetOrigin(frame.Origin);
-    block->GetSpacing(frame.Spacing);
-    std::copy(block->GetDirectionMatrix()->GetData(), block->GetDirectionMatrix()->GetData() + 9,
-      frame.Direction);
     int whole[6];
-    this->Tiling.WholeExtentOf(frame, whole);
+    this->Tiling.WholeExtentOf(fibersurfaces::DescribeImageLattice(this->Blocks[b]), whole);
     this->Mappers[b]->SetWholeExtent(whole);
     this->Mappers[b]->Render(ren, vol);
   }

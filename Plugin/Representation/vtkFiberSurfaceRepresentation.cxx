@@ -527,7 +527,7 @@ int vtkFiberSurfaceRepresentation::RequestDataOnPreferredBackend(
   {
     if (analysis.Composite)
     {
-      tiling.WholeExtentOf(fibersurfaces::DescribeImageBlock(images[b]), wholeExtents[b].data());
+      tiling.WholeExtentOf(fibersurfaces::DescribeImageLattice(images[b]), wholeExtents[b].data());
     }
     else
     {

@@ -24,6 +24,9 @@ import shutil
 import subprocess
 import sys
 
+# The tests' helpers (fibertesting: the display, the backend, the PNG reader), beside this folder.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'Python'))
+
 SIZE = [300, 300]
 OFF_LEVELS = 8  # issue 21's measure: a pixel off by more than 8 levels in some channel
 # The Revolution polygons of TestFiberSurfaceParallel: a translucent closed vase, an opaque
@@ -60,6 +63,7 @@ def render(plugin, outdir, data):
     from paraview.simple import (LoadPlugin, CreateRenderView, Show, Hide, Render, SaveScreenshot, Contour,
                                  ColorBy, GetOpacityTransferFunction, XMLImageDataReader, AppendAttributes)
     from paraview import servermanager
+    from fibertesting import show_fiber_surface, use_test_backend
     LoadPlugin(plugin, ns=globals())
     ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
     volume = FiberTestVolume(Preset='Revolution', Dimensions=[48, 48, 48])  # noqa: F821 (the plugin's)
@@ -83,19 +87,8 @@ def render(plugin, outdir, data):
                            ImageResolution=SIZE)
         view.UseFXAA = 0
 
-    backend = os.environ.get('FIBERSURFACES_TEST_BACKEND', '').upper()
-
-    def fiber_display(source):
-        shown = Show(source, view)
-        shown.Representation = 'Fiber Surface'
-        if backend in ('GPU', 'CPU'):
-            shown.FiberBackend = backend
-        return shown
-
-    fiber = fiber_display(volume)
-    fiber.Ambient, fiber.Diffuse, fiber.Specular, fiber.SpecularPower = 0.25, 0.75, 0.25, 24.0
-    fiber.FiberSegmentSize = 0.2
-    fiber.FiberMacrocellSize = 2
+    # The parallel test's display: the tests' material, step 0.2 voxel, macrocells of 2.
+    fiber = show_fiber_surface(volume, view)
     fiber.FiberPolygons = REVOLUTION_POLYGONS
     fiber.FiberPolygonClosed = [1, 1, 0]
     fiber.FiberPolygonColors = REVOLUTION_COLORS
@@ -134,7 +127,9 @@ def render(plugin, outdir, data):
         pair = AppendAttributes(Input=[XMLImageDataReader(FileName=[f]) for f in files])
         arrays = [n for n in pair.PointData.keys() if n.startswith('velocityMag')][:2]
         camera = ([-150.0, -700.0, 450.0], [250.0, 250.0, 50.0])
-        boxes = fiber_display(pair)
+        boxes = Show(pair, view)
+        boxes.Representation = 'Fiber Surface'
+        use_test_backend(boxes)
         boxes.FiberArray1 = ['POINTS', arrays[0]]
         boxes.FiberArray2 = ['POINTS', arrays[1]]
         boxes.FiberPolygons = [0, 6, 10, 0, 50, 54, 0, 45, 70, 0, 2, 20, 1, 10, 6, 1, 54, 50, 1, 70, 45, 1, 20, 2]
@@ -151,21 +146,9 @@ def render(plugin, outdir, data):
     print('fiber_ranks_agreement: drew %d scenes on %d rank(s)' % (drawn, ranks))
 
 
-def pixels(path):
-    import numpy
-    from vtkmodules.util import numpy_support
-    from vtkmodules.vtkIOImage import vtkPNGReader
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    image = reader.GetOutput()
-    nx, ny, _ = image.GetDimensions()
-    values = numpy_support.vtk_to_numpy(image.GetPointData().GetScalars())
-    return values.reshape(ny, nx, -1)[:, :, :3].astype(numpy.int32)
-
-
 def compare(outdir, counts, scenes):
     import numpy
+    from fibertesting import pixels
     print('Pixels of an image on N ranks against one process, %dx%d, the Revolution volume 48^3 cut into '
           'slabs along z, an oblique camera; "off" = more than %d levels in some channel; bound of issue 21: '
           '0.01 %% = %d pixels; fiber surfaces drawn by the %s backend\n'

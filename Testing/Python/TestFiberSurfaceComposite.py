@@ -20,7 +20,8 @@ from vtkmodules.vtkCommonDataModel import (vtkImageData, vtkPartitionedDataSet,
 import numpy
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
-from fibertesting import VASE, THRESHOLD, image_error, pixels, place_camera, seam_pixels, start_test, style_view
+from fibertesting import (VASE, THRESHOLD, image_error, pixels, place_camera, seam_pixels, start_test, style_view,
+                         volume_mappers)
 
 outdir, messages, check = start_test('TestFiberSurfaceComposite', globals())
 import fibersurfaces
@@ -67,10 +68,7 @@ check(fibersurfaces.get_ranges(grouped) == whole_ranges, 'the ranges are the who
       % (fibersurfaces.get_ranges(grouped),))
 check(fibersurfaces.get_default_polygon(grouped) == whole_default,
       'the default polygon is placed on the histogram of all blocks')
-volumes = view.GetRenderer().GetVolumes()
-mappers = [volumes.GetItemAsObject(i).GetMapper().GetClassName()
-           for i in range(volumes.GetNumberOfItems())
-           if volumes.GetItemAsObject(i).GetVisibility()]
+mappers = [m.GetClassName() for m in volume_mappers(view)]
 check(mappers == ['vtkFiberSurfaceBlockMapper'], 'drawn by the block mapper: %s' % mappers)
 path = shoot(grouped, 'grouped')
 error, seams = image_error(path, reference), seam_pixels(path, reference)

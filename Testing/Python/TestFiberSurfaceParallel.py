@@ -31,7 +31,8 @@ import numpy
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # for fibertesting
 from fibertesting import (VASE, THRESHOLD, fiber_mapper, image_error, mapper_state, off_pixels, place_camera,
-                         seam_pixels, show_fiber_surface, start_test, style_view, use_test_backend)
+                         seam_pixels, show_fiber_surface, start_test, style_view, use_test_backend,
+                         volume_mappers)
 
 mode = sys.argv[3]
 baseline = sys.argv[4] if len(sys.argv) > 4 and sys.argv[4] != '-' else None
@@ -206,9 +207,7 @@ for tag, composite in (('group', GroupDatasets(Input=[volume])),
     shown_composite.FiberPolygonColors = REVOLUTION_COLORS
     shown_composite.FiberPolygonClosed = [1, 1, 0]
     Render(view)
-    volumes = view.GetRenderer().GetVolumes()
-    blocks = [volumes.GetItemAsObject(i).GetMapper() for i in range(volumes.GetNumberOfItems())
-              if volumes.GetItemAsObject(i).GetVisibility()][0]
+    blocks = volume_mappers(view)[0]
     tiles = mapper_state(blocks, 'BlocksTileOneVolume')
     merged = mapper_state(blocks, 'DrawsMergedBlocks')
     print('TestFiberSurfaceParallel: %s on %d rank(s): %s, blocks tile one volume %s, merged %s'
@@ -259,9 +258,7 @@ if all(os.path.exists(p) for p in isabel):
     shown.FiberPolygons = [0, 6, 10, 0, 50, 54, 0, 45, 70, 0, 2, 20, 1, 10, 6, 1, 54, 50, 1, 70, 45, 1, 20, 2]
     shown.FiberPolygonColors = [0.9, 0.35, 0.25, 1.0, 0.25, 0.5, 0.9, 0.5]
     Render(view)
-    volumes = view.GetRenderer().GetVolumes()
-    piece = [volumes.GetItemAsObject(i).GetMapper().GetDataSetInput() for i in range(volumes.GetNumberOfItems())
-             if volumes.GetItemAsObject(i).GetVisibility()][0]
+    piece = volume_mappers(view)[0].GetDataSetInput()
     print('TestFiberSurfaceParallel: Isabel, rank 0 holds extent %s' % (piece.GetExtent(),))
     # On 2 and 3 ranks ParaView cuts the 125 x 125 x 25 points along y (rank 0 [0, 62] on 2
     # ranks, [0, 41] on 3); the grazing cameras look along y = 62 and y = 41 (spacing 4.008).
@@ -351,9 +348,7 @@ if mode == 'reference':
 else:
     with open(counts_file) as f:
         serial_counts = tuple(int(v) for v in f.read().split())
-    volumes = view.GetRenderer().GetVolumes()
-    local = [volumes.GetItemAsObject(i).GetMapper().GetDataSetInput() for i in range(volumes.GetNumberOfItems())
-             if volumes.GetItemAsObject(i).GetVisibility()][0].GetPointData().GetArray('f1holes')
+    local = volume_mappers(view)[0].GetDataSetInput().GetPointData().GetArray('f1holes')
     local_bad = int((~numpy.isfinite(numpy_support.vtk_to_numpy(local))).sum()) if local else 0
     print('TestFiberSurfaceParallel: %d ranks count %s points without data, one process %s '
           '(rank 0 holds %d such values, ghost points included); warned: %s'

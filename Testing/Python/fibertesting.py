@@ -63,16 +63,23 @@ def surface_pixels(png):
     return int((p != p[0]).any(axis=1).sum())
 
 
-def fiber_mapper(view):
-    """The view's vtkFiberSurfaceVolumeMapper (this process's copy): a shown one before one
-    whose representation is hidden (Hide keeps its volume in the renderer)."""
+def volume_mappers(view, shown_only=True):
+    """The mappers of the view's volumes (this process's copies), in the renderer's order;
+    shown_only: those of shown representations only (Hide keeps a volume in the renderer)."""
     volumes = view.GetRenderer().GetVolumes()
     found = [volumes.GetItemAsObject(i) for i in range(volumes.GetNumberOfItems())]
-    found = [v for v in found if v.GetMapper() is not None
-             and v.GetMapper().GetClassName() == 'vtkFiberSurfaceVolumeMapper']
-    if not found:
-        raise AssertionError('no vtkFiberSurfaceVolumeMapper in the view')
-    return ([v for v in found if v.GetVisibility()] or found)[0].GetMapper()
+    return [v.GetMapper() for v in found
+            if v.GetMapper() is not None and (v.GetVisibility() or not shown_only)]
+
+
+def fiber_mapper(view):
+    """The view's vtkFiberSurfaceVolumeMapper (this process's copy): a shown one before one
+    whose representation is hidden."""
+    for shown_only in (True, False):
+        found = [m for m in volume_mappers(view, shown_only) if m.GetClassName() == 'vtkFiberSurfaceVolumeMapper']
+        if found:
+            return found[0]
+    raise AssertionError('no vtkFiberSurfaceVolumeMapper in the view')
 
 
 def style_view(view, size=300):

@@ -260,6 +260,35 @@ struct Frame
     return bits;
   }
 
+  /// LiveBits for a subcell's range box, tighter where it can be: a polygon with exact
+  /// distances near its boundary is tested with its exact distance at the box centre, which
+  /// needs no margin for a lookup's error (a relative margin covers the float rounding of the
+  /// distance and the reach). Only the march's skipping reads it, which keeps every bracket
+  /// with a crossing as it is, so the frames stay the same.
+  std::uint8_t SubcellLiveBits(const float box[4]) const
+  {
+    std::uint8_t bits = this->LiveBits(box);
+    const unsigned exact = this->ExactMask & bits;
+    if (exact == 0)
+    {
+      return bits;
+    }
+    const float lo[2] = { box[0], box[2] };
+    const float hi[2] = { box[1], box[3] };
+    const float centre[2] = { 0.5f * (lo[0] + hi[0]), 0.5f * (lo[1] + hi[1]) };
+    const float reach = 0.5f * std::hypot(hi[0] - lo[0], hi[1] - lo[1]);
+    for (unsigned rest = exact; rest != 0; rest &= rest - 1)
+    {
+      const int p = __builtin_ctz(rest);
+      const float d = std::abs(this->ExactDistance(p, centre));
+      if (d > reach * (1.0f + 1e-4f) + 1e-6f)
+      {
+        bits = static_cast<std::uint8_t>(bits & ~(1u << p));
+      }
+    }
+    return bits;
+  }
+
   /// The subcells of live macrocell m whose grid samples the march must take: those a drawn
   /// polygon live in m may cross, and those with no-data points (a skipped no-data sample
   /// would join brackets that the shader keeps apart); all of them where an open polyline is
@@ -282,7 +311,7 @@ struct Frame
       {
         float box[4];
         this->Subcells->SubcellBox(m, sub, box);
-        if ((this->LiveBits(box) & coarse) != 0)
+        if ((this->SubcellLiveBits(box) & coarse) != 0)
         {
           bits |= std::uint64_t(1) << sub;
         }

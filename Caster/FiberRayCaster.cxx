@@ -634,6 +634,7 @@ struct FastCompositor
   float Color[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
   float FirstHit = -1.0f;
   float OpaqueHit = -1.0f;
+  int FirstPolygon = -1;
 
   bool Composite(const MarchHit<float>& hit)
   {
@@ -775,6 +776,7 @@ struct FastCompositor
     if (this->FirstHit < 0.0f)
     {
       this->FirstHit = hit.T;
+      this->FirstPolygon = p;
     }
     if (alpha >= 0.999f || this->Color[3] >= 0.999f)
     {
@@ -1341,6 +1343,9 @@ struct PixelResult
   float Hit[3] = { std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::quiet_NaN(),
     std::numeric_limits<float>::quiet_NaN() };
   bool AlongBoundary = false; // RayMarch::RanAlongBoundary
+  /// The polygon of the first hit when that hit is opaque (it alone makes the pixel), else -1:
+  /// what Settings::InterpolateBetweenHits compares.
+  int OpaquePolygon = -1;
 };
 
 /// One pixel's ray, from the near plane to the far plane or the opaque geometry; returns
@@ -1367,6 +1372,7 @@ std::uint64_t TracePixel(const Frame& f, const PixelRay& ray, PixelResult& out)
   double clip[4];
   Transform(f.IndexToClip, point, clip);
   out.Depth = static_cast<float>(0.5 * (clip[2] / clip[3]) + 0.5);
+  out.OpaquePolygon = compositor.OpaqueHit == compositor.FirstHit ? compositor.FirstPolygon : -1;
   std::copy(compositor.Color, compositor.Color + 4, out.Color);
   std::copy(hit, hit + 3, out.Hit);
   return march.NumberOfSamples();
@@ -1447,6 +1453,192 @@ void ComputeEmptyRadius(
       std::copy(in, in + nx, &radius[(static_cast<std::size_t>(z) * ny + y) * nx]);
     }
   }
+}
+/// RenderBetweenHits: how far apart (voxels, index space) the hits of the traced pixels around
+/// a pixel may lie, and how much their colours (each channel, premultiplied) may differ, for
+/// the pixel to take their mean. Two pixels apart within half a voxel is a view where a voxel
+/// covers four or more pixels; a colour step of 2 levels keeps creases, highlights' edges and
+/// colour-by bands traced.
+constexpr float InterpolationGap = 0.5f;
+constexpr float InterpolationColourStep = 2.0f / 255.0f;
+
+/**
+ * Still frames with FiberRenderSettings::InterpolateBetweenHits: the rays of the even pixels (even
+ * x and even y) first, then each other pixel from the traced ones around it (left and right, below
+ * and above, or the four diagonal ones) where they all hit the same polygon opaquely at points
+ * within InterpolationGap of each other, alike in colour (InterpolationColourStep) and in front of
+ * the pixel's opaque geometry: their mean colour, depth and hit point. Any other pixel traces its
+ * own ray. Where a voxel covers many pixels, the surface between two pixels two apart is flat to
+ * far below a pixel, so the mean is the traced pixel's colour to within a level; what it can miss
+ * is a feature narrower than two pixels that none of them touches (measured in BENCHMARKS.md).
+ */
+void RenderBetweenHits(const Frame& f, const FiberRayCaster::View& view, bool bspline,
+  FiberRayCaster::Image& image, std::atomic<std::uint64_t>& samples, std::mutex& regionMutex,
+  int region[4])
+{
+  const int width = image.Width, height = image.Height;
+  // Per pixel, the polygon of a traced opaque first hit, Miss for a traced ray that hit
+  // nothing with no opaque geometry in its way, else -1.
+  constexpr std::int8_t Miss = -2;
+  std::vector<std::int8_t> opaque(static_cast<std::size_t>(width) * height, -1);
+  auto unoccluded = [&](std::size_t pixel) {
+    return !view.OpaqueDepth || view.OpaqueDepth[pixel] >= 1.0f;
+  };
+  const int tilesX = (width + TileSize - 1) / TileSize;
+  const int tilesY = (height + TileSize - 1) / TileSize;
+  const vtkIdType tiles = static_cast<vtkIdType>(tilesX) * tilesY;
+  auto forTiles = [&](auto&& pixel) {
+    vtkSMPTools::For(0, tiles, 1, [&](vtkIdType begin, vtkIdType end) {
+      std::uint64_t local = 0;
+      int localRegion[4] = { width, height, 0, 0 };
+      for (vtkIdType tile = begin; tile < end; ++tile)
+      {
+        const int tx = static_cast<int>(tile % tilesX);
+        const int ty = static_cast<int>(tile / tilesX);
+        for (int y = ty * TileSize; y < std::min(height, (ty + 1) * TileSize); ++y)
+        {
+          for (int x = tx * TileSize; x < std::min(width, (tx + 1) * TileSize); ++x)
+          {
+            if (pixel(x, y, local))
+            {
+              localRegion[0] = std::min(localRegion[0], x);
+              localRegion[1] = std::min(localRegion[1], y);
+              localRegion[2] = std::max(localRegion[2], x + 1);
+              localRegion[3] = std::max(localRegion[3], y + 1);
+            }
+          }
+        }
+      }
+      samples += local;
+      if (localRegion[2] > localRegion[0])
+      {
+        const std::lock_guard<std::mutex> lock(regionMutex);
+        region[0] = std::min(region[0], localRegion[0]);
+        region[1] = std::min(region[1], localRegion[1]);
+        region[2] = std::max(region[2], localRegion[2]);
+        region[3] = std::max(region[3], localRegion[3]);
+      }
+    });
+  };
+  // Traces pixel (x, y) into the image; whether it hit.
+  auto trace = [&](int x, int y, std::uint64_t& local) {
+    const std::size_t pixel = static_cast<std::size_t>(y) * width + x;
+    const double nx = 2.0 * (x + 0.5) / width - 1.0;
+    const double ny = 2.0 * (y + 0.5) / height - 1.0;
+    PixelRay ray;
+    PixelResult result;
+    if (SetupRay(f, nx, ny, view.OpaqueDepth ? view.OpaqueDepth[pixel] : 1.0f, ray))
+    {
+      local += bspline ? TracePixel<true>(f, ray, result) : TracePixel<false>(f, ray, result);
+    }
+    if (std::isnan(result.Hit[0]))
+    {
+      opaque[pixel] = unoccluded(pixel) ? Miss : -1;
+      return false;
+    }
+    std::copy(result.Color, result.Color + 4, &image.Color[4 * pixel]);
+    image.Depth[pixel] = result.Depth;
+    std::copy(result.Hit, result.Hit + 3, &image.HitPoint[3 * pixel]);
+    opaque[pixel] = static_cast<std::int8_t>(result.OpaquePolygon);
+    return true;
+  };
+  forTiles([&](int x, int y, std::uint64_t& local) {
+    return (x % 2 == 0 && y % 2 == 0) ? trace(x, y, local) : false;
+  });
+  const float gap2 = InterpolationGap * InterpolationGap;
+  const float colourStep = InterpolationColourStep;
+  forTiles([&](int x, int y, std::uint64_t& local) {
+    if (x % 2 == 0 && y % 2 == 0)
+    {
+      return !std::isnan(image.HitPoint[3 * (static_cast<std::size_t>(y) * width + x)]);
+    }
+    // The traced pixels around (x, y): along the odd axis, or the four diagonal ones.
+    int around[4][2];
+    int count = 0;
+    const int dx = x % 2, dy = y % 2;
+    for (int j = -dy; j <= dy; j += 2)
+    {
+      for (int i = -dx; i <= dx; i += 2)
+      {
+        around[count][0] = x + i;
+        around[count][1] = y + j;
+        ++count;
+      }
+    }
+    bool fill = true;
+    std::size_t index[4];
+    for (int k = 0; k < count && fill; ++k)
+    {
+      fill = around[k][0] < width && around[k][1] < height;
+      index[k] = fill ? static_cast<std::size_t>(around[k][1]) * width + around[k][0] : 0;
+      fill = fill && opaque[index[k]] != -1 && opaque[index[k]] == opaque[index[0]];
+    }
+    // A crease, a highlight's edge or a colour-by band between them: the pixel's own ray.
+    for (int c = 0; c < 4 && fill; ++c)
+    {
+      float lo = image.Color[4 * index[0] + c], hi = lo;
+      for (int k = 1; k < count; ++k)
+      {
+        lo = std::min(lo, image.Color[4 * index[k] + c]);
+        hi = std::max(hi, image.Color[4 * index[k] + c]);
+      }
+      fill = hi - lo <= colourStep;
+    }
+    const std::size_t pixel = static_cast<std::size_t>(y) * width + x;
+    if (fill && opaque[index[0]] == Miss)
+    {
+      // Rays that hit nothing all around, and nothing opaque here either: nothing here.
+      if (unoccluded(pixel))
+      {
+        return false;
+      }
+      return trace(x, y, local);
+    }
+    for (int a = 0; a < count && fill; ++a)
+    {
+      for (int b = a + 1; b < count && fill; ++b)
+      {
+        const float* p = &image.HitPoint[3 * index[a]];
+        const float* q = &image.HitPoint[3 * index[b]];
+        const float d2 = (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+          (p[2] - q[2]) * (p[2] - q[2]);
+        fill = d2 <= gap2;
+      }
+    }
+    float depth = 0.0f;
+    for (int k = 0; k < count && fill; ++k)
+    {
+      depth += image.Depth[index[k]];
+    }
+    depth /= static_cast<float>(count);
+    // Opaque geometry in front of the surface there (an occluder's edge): the pixel's own ray.
+    fill = fill && (!view.OpaqueDepth || depth < view.OpaqueDepth[pixel] - 1e-6f);
+    if (!fill)
+    {
+      return trace(x, y, local);
+    }
+    const float w = 1.0f / static_cast<float>(count);
+    for (int c = 0; c < 4; ++c)
+    {
+      float sum = 0.0f;
+      for (int k = 0; k < count; ++k)
+      {
+        sum += image.Color[4 * index[k] + c];
+      }
+      image.Color[4 * pixel + c] = sum * w;
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      float sum = 0.0f;
+      for (int k = 0; k < count; ++k)
+      {
+        sum += image.HitPoint[3 * index[k] + c];
+      }
+      image.HitPoint[3 * pixel + c] = sum * w;
+    }
+    image.Depth[pixel] = depth;
+    return true;
+  });
 }
 } // namespace
 
@@ -1925,76 +2117,84 @@ void FiberRayCaster::Render(
   std::atomic<std::uint64_t> alongBoundaries(0);
   std::mutex regionMutex;
   int region[4] = { width, height, 0, 0 }; // x0, y0, x1, y1 (exclusive)
-  vtkSMPTools::For(
-    0, static_cast<vtkIdType>(tilesX) * tilesY, 1, [&](vtkIdType begin, vtkIdType end) {
-      std::uint64_t local = 0, localAlong = 0;
-      int localRegion[4] = { width, height, 0, 0 };
-      for (vtkIdType tile = begin; tile < end; ++tile)
-      {
-        const int tx = static_cast<int>(tile % tilesX);
-        const int ty = static_cast<int>(tile / tilesX);
-        const int x0 = tx * TileSize, x1 = std::min(tracedWidth, (tx + 1) * TileSize);
-        for (int by = ty * TileSize; by < std::min(tracedHeight, (ty + 1) * TileSize); ++by)
+  if (stride == 1 && !f.Policy.Guaranteed && settings.InterpolateBetweenHits)
+  {
+    RenderBetweenHits(f, view, bspline, image, samples, regionMutex, region);
+  }
+  else
+  {
+    vtkSMPTools::For(
+      0, static_cast<vtkIdType>(tilesX) * tilesY, 1, [&](vtkIdType begin, vtkIdType end) {
+        std::uint64_t local = 0, localAlong = 0;
+        int localRegion[4] = { width, height, 0, 0 };
+        for (vtkIdType tile = begin; tile < end; ++tile)
         {
-          // A row's rays first: their set-ups are independent, so they overlap in the core.
-          PixelRay rays[TileSize];
-          bool valid[TileSize];
-          const int py = by * stride;
-          const double y = 2.0 * (py + 0.5) / height - 1.0;
-          for (int bx = x0; bx < x1; ++bx)
+          const int tx = static_cast<int>(tile % tilesX);
+          const int ty = static_cast<int>(tile / tilesX);
+          const int x0 = tx * TileSize, x1 = std::min(tracedWidth, (tx + 1) * TileSize);
+          for (int by = ty * TileSize; by < std::min(tracedHeight, (ty + 1) * TileSize); ++by)
           {
-            const int px = bx * stride;
-            const double x = 2.0 * (px + 0.5) / width - 1.0;
-            const float opaque =
-              view.OpaqueDepth ? view.OpaqueDepth[static_cast<std::size_t>(py) * width + px] : 1.0f;
-            valid[bx - x0] = SetupRay(f, x, y, opaque, rays[bx - x0]);
-          }
-          for (int bx = x0; bx < x1; ++bx)
-          {
-            const int px = bx * stride;
-            PixelResult result;
-            if (valid[bx - x0])
+            // A row's rays first: their set-ups are independent, so they overlap in the core.
+            PixelRay rays[TileSize];
+            bool valid[TileSize];
+            const int py = by * stride;
+            const double y = 2.0 * (py + 0.5) / height - 1.0;
+            for (int bx = x0; bx < x1; ++bx)
             {
-              local += bspline ? TracePixel<true>(f, rays[bx - x0], result)
-                               : TracePixel<false>(f, rays[bx - x0], result);
-              localAlong += result.AlongBoundary ? 1 : 0;
+              const int px = bx * stride;
+              const double x = 2.0 * (px + 0.5) / width - 1.0;
+              const float opaque = view.OpaqueDepth
+                ? view.OpaqueDepth[static_cast<std::size_t>(py) * width + px]
+                : 1.0f;
+              valid[bx - x0] = SetupRay(f, x, y, opaque, rays[bx - x0]);
             }
-            if (std::isnan(result.Hit[0]))
+            for (int bx = x0; bx < x1; ++bx)
             {
-              continue; // no hit: the frame starts so
-            }
-            localRegion[0] = std::min(localRegion[0], px);
-            localRegion[1] = std::min(localRegion[1], py);
-            localRegion[2] = std::max(localRegion[2], std::min(width, px + stride));
-            localRegion[3] = std::max(localRegion[3], std::min(height, py + stride));
-            // The image's pixels this ray stands for: its block, or itself alone.
-            const int fromX = replicate ? px : bx, fromY = replicate ? py : by;
-            const int toX = replicate ? std::min(width, px + stride) : bx + 1;
-            const int toY = replicate ? std::min(height, py + stride) : by + 1;
-            for (int yy = fromY; yy < toY; ++yy)
-            {
-              for (int xx = fromX; xx < toX; ++xx)
+              const int px = bx * stride;
+              PixelResult result;
+              if (valid[bx - x0])
               {
-                const std::size_t pixel = static_cast<std::size_t>(yy) * image.Width + xx;
-                std::copy(result.Color, result.Color + 4, &image.Color[4 * pixel]);
-                image.Depth[pixel] = result.Depth;
-                std::copy(result.Hit, result.Hit + 3, &image.HitPoint[3 * pixel]);
+                local += bspline ? TracePixel<true>(f, rays[bx - x0], result)
+                                 : TracePixel<false>(f, rays[bx - x0], result);
+                localAlong += result.AlongBoundary ? 1 : 0;
+              }
+              if (std::isnan(result.Hit[0]))
+              {
+                continue; // no hit: the frame starts so
+              }
+              localRegion[0] = std::min(localRegion[0], px);
+              localRegion[1] = std::min(localRegion[1], py);
+              localRegion[2] = std::max(localRegion[2], std::min(width, px + stride));
+              localRegion[3] = std::max(localRegion[3], std::min(height, py + stride));
+              // The image's pixels this ray stands for: its block, or itself alone.
+              const int fromX = replicate ? px : bx, fromY = replicate ? py : by;
+              const int toX = replicate ? std::min(width, px + stride) : bx + 1;
+              const int toY = replicate ? std::min(height, py + stride) : by + 1;
+              for (int yy = fromY; yy < toY; ++yy)
+              {
+                for (int xx = fromX; xx < toX; ++xx)
+                {
+                  const std::size_t pixel = static_cast<std::size_t>(yy) * image.Width + xx;
+                  std::copy(result.Color, result.Color + 4, &image.Color[4 * pixel]);
+                  image.Depth[pixel] = result.Depth;
+                  std::copy(result.Hit, result.Hit + 3, &image.HitPoint[3 * pixel]);
+                }
               }
             }
           }
         }
-      }
-      samples += local;
-      alongBoundaries += localAlong;
-      if (localRegion[2] > localRegion[0])
-      {
-        const std::lock_guard<std::mutex> lock(regionMutex);
-        region[0] = std::min(region[0], localRegion[0]);
-        region[1] = std::min(region[1], localRegion[1]);
-        region[2] = std::max(region[2], localRegion[2]);
-        region[3] = std::max(region[3], localRegion[3]);
-      }
-    });
+        samples += local;
+        alongBoundaries += localAlong;
+        if (localRegion[2] > localRegion[0])
+        {
+          const std::lock_guard<std::mutex> lock(regionMutex);
+          region[0] = std::min(region[0], localRegion[0]);
+          region[1] = std::min(region[1], localRegion[1]);
+          region[2] = std::max(region[2], localRegion[2]);
+          region[3] = std::max(region[3], localRegion[3]);
+        }
+      });
+  }
   image.Samples = samples.load();
   image.RaysAlongBoundaries = alongBoundaries.load();
   if (region[2] > region[0])

@@ -76,6 +76,7 @@ public:
     /// (n i, n j) (HitRegion stays in the viewport's pixels). A renderer that scales the
     /// image up uploads and writes n^2 times less.
     bool ReplicateStride = true;
+    // FiberRenderSettings::InterpolateBetweenHits applies where PixelStride is 1.
   };
 
   /// The volume property's material and the renderer's lights.

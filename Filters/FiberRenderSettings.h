@@ -85,6 +85,12 @@ struct FiberRenderSettings
   int InteractiveSubsamplingFactor = 0;
   /// The adaptive factor's longest frame, seconds (0: the allocated render time alone).
   double InteractiveFrameTime = DefaultInteractiveFrameTime;
+  /// CPU backend, still frames with fixed steps: trace every other pixel in x and y, and
+  /// fill a pixel between traced ones that hit the same polygon opaquely, close together and
+  /// alike in colour, with their mean (FiberRayCaster.cxx RenderBetweenHits). Not the same
+  /// frame: 2-2.4x faster where a surface fills a megapixel view, with 0.0001-0.05 % of the
+  /// pixels off by more than 8 levels (BENCHMARKS.md). Off by default.
+  bool InterpolateBetweenHits = false;
 
   /// Every value within its limits (NaN lengths become the defaults).
   FiberRenderSettings Clamped() const
@@ -123,7 +129,8 @@ struct FiberRenderSettings
       this->MacrocellSize == o.MacrocellSize && this->Backend == o.Backend &&
       this->InteractiveSubsampling == o.InteractiveSubsampling &&
       this->InteractiveSubsamplingFactor == o.InteractiveSubsamplingFactor &&
-      this->InteractiveFrameTime == o.InteractiveFrameTime;
+      this->InteractiveFrameTime == o.InteractiveFrameTime &&
+      this->InterpolateBetweenHits == o.InterpolateBetweenHits;
   }
   bool operator!=(const FiberRenderSettings& o) const { return !(*this == o); }
 
@@ -159,6 +166,7 @@ struct FiberRenderSettings
     }
     os << ")\n";
     os << indent << "Backend: " << Name(this->Backend) << "\n";
+    os << indent << "InterpolateBetweenHits: " << this->InterpolateBetweenHits << "\n";
   }
 };
 }

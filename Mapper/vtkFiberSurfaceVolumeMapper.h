@@ -291,6 +291,22 @@ public:
   /// 1 to MaximumAdaptiveSubsamplingFactor whose frame time, as last measured (or estimated
   /// from another factor's, as the pixel count), fits the allocated render time. A fast GPU
   /// thus stays at full resolution. 1 to 8 fix the factor. Neither is a shader change.
+  /// CPU backend, still frames with fixed steps (FiberRenderSettings::InterpolateBetweenHits):
+  /// trace every other pixel in x and y and fill the pixels between traced ones that hit one
+  /// polygon opaquely, close together and alike in colour, with their mean. Faster where a
+  /// surface fills a large view, not the same frame; off by default. No shader change.
+  void SetInterpolateBetweenHits(bool interpolate)
+  {
+    if (this->Settings.InterpolateBetweenHits != interpolate)
+    {
+      this->Settings.InterpolateBetweenHits = interpolate;
+      this->Modified();
+    }
+  }
+  bool GetInterpolateBetweenHits() const { return this->Settings.InterpolateBetweenHits; }
+  void InterpolateBetweenHitsOn() { this->SetInterpolateBetweenHits(true); }
+  void InterpolateBetweenHitsOff() { this->SetInterpolateBetweenHits(false); }
+
   void SetInteractiveSubsampling(bool subsample)
   {
     this->Settings.InteractiveSubsampling = subsample;

@@ -191,6 +191,16 @@
           GPU otherwise.</Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="FiberInterpolateBetweenHits" label="Fiber Interpolate Between Hits"
+        command="SetFiberInterpolateBetweenHits" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>CPU backend, still frames with fixed steps: ray cast every other pixel
+          in each direction and fill the pixels between them with their mean where they hit
+          the same polygon opaquely, close together and alike in colour. About twice as fast
+          where a surface fills a large view; not the exact frame (a feature narrower than two
+          pixels can be missed).</Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="FiberInteractiveSubsampling" label="Fiber Interactive Subsampling"
         command="SetFiberInteractiveSubsampling" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
@@ -243,6 +253,7 @@
             <Property name="FiberGuaranteedHits" panel_visibility="advanced"/>
             <Property name="FiberInteractiveSubsampling" panel_visibility="advanced"/>
             <Property name="FiberInteractiveFrameTime" panel_visibility="advanced"/>
+            <Property name="FiberInterpolateBetweenHits" panel_visibility="advanced"/>
             <Property name="FiberBackend" panel_visibility="advanced"/>
             <Property name="FiberMergeBlocks" panel_visibility="advanced"/>
             <Hints>

@@ -200,6 +200,11 @@ void vtkFiberSurfaceRepresentation::SetFiberInteractiveSubsampling(int subsample
   this->GetFiberMapper()->SetInteractiveSubsampling(subsample != 0); // no shader change
 }
 
+void vtkFiberSurfaceRepresentation::SetFiberInterpolateBetweenHits(int interpolate)
+{
+  this->GetFiberMapper()->SetInterpolateBetweenHits(interpolate != 0); // no shader change
+}
+
 void vtkFiberSurfaceRepresentation::SetFiberInteractiveFrameTime(double seconds)
 {
   this->GetFiberMapper()->SetInteractiveFrameTime(seconds); // no shader change

@@ -20,7 +20,8 @@
  * - FiberPolygonClosed: ClearFiberPolygonClosed + AddFiberPolygonClosed(flag) per polygon
  *   (missing: closed).
  * - FiberSegmentSize, FiberMacrocellSize, FiberInterpolation, FiberGuaranteedHits,
- *   FiberInteractiveSubsampling, FiberInteractiveFrameTime, FiberBackend: forwarded.
+ *   FiberInteractiveSubsampling, FiberInteractiveFrameTime, FiberBackend,
+ *   FiberInterpolateBetweenHits: forwarded.
  * - FiberMergeBlocks: composite input whose image blocks tile one volume is drawn as that
  *   volume (vtkFiberSurfaceBlockMapper::MergeTilingBlocks, default on).
  *
@@ -125,6 +126,7 @@ public:
   void SetFiberGuaranteedHits(int guaranteed);
   /// Reduced resolution (with depth) during interactive renders; full resolution on still ones.
   void SetFiberInteractiveSubsampling(int subsample);
+  void SetFiberInterpolateBetweenHits(int interpolate);
   /// The longest interactive frame of the surfaces, seconds (0: the view's allocated time).
   void SetFiberInteractiveFrameTime(double seconds);
   /// Blocks that tile one volume are drawn as that volume (a copy of the arrays it reads).

@@ -1084,6 +1084,94 @@ TEST(FiberRayCaster, OpaqueGeometryDepthStopsTheRays)
   EXPECT_LT(blocked.Samples, open.Samples);
 }
 
+TEST(FiberRayCaster, InterpolateBetweenHitsTracesFewerRaysForNearlyTheSameFrame)
+{
+  // A view where a voxel covers several pixels (48^3 at 400^2) of an opaque surface: the
+  // interpolated still frame takes far fewer samples, covers the same pixels and differs by
+  // more than 8 levels in a few pixels at most; the pixels it fills lie on the traced surface.
+  CasterScene scene(vtkFiberTestVolume::REVOLUTION, 48, 400, 400);
+  const Caster::Image traced = scene.Render();
+  scene.Settings.InterpolateBetweenHits = true;
+  const Caster::Image filled = scene.Render();
+  const std::size_t hits = HitCount(traced);
+  ASSERT_GT(hits, 20000u);
+  std::size_t coverage = 0, off = 0, moved = 0;
+  for (std::size_t pixel = 0; pixel < traced.Depth.size(); ++pixel)
+  {
+    const bool a = traced.Depth[pixel] < 1.0f, b = filled.Depth[pixel] < 1.0f;
+    coverage += a != b;
+    float worst = 0.0f;
+    for (int c = 0; c < 4; ++c)
+    {
+      worst = std::max(worst, std::abs(traced.Color[4 * pixel + c] - filled.Color[4 * pixel + c]));
+    }
+    off += worst > 8.0f / 255.0f;
+    if (a && b)
+    {
+      double e2 = 0.0;
+      for (int c = 0; c < 3; ++c)
+      {
+        e2 += std::pow(
+          static_cast<double>(traced.HitPoint[3 * pixel + c] - filled.HitPoint[3 * pixel + c]), 2);
+      }
+      // The mean of hits on a smooth surface lies within a few thousandths of a voxel of it;
+      // a pixel between two that see past a feature one pixel thin (the revolved disk seen
+      // edge-on) does not.
+      moved += e2 > 0.05 * 0.05;
+    }
+  }
+  std::cout << "samples " << traced.Samples << " -> " << filled.Samples << ", coverage differs in "
+            << coverage << ", colour off in " << off << " of " << hits
+            << " pixels, hit moved by more than 0.05 voxel in " << moved << std::endl;
+  EXPECT_LT(filled.Samples, traced.Samples * 2 / 3);
+  EXPECT_LE(coverage, hits / 1000);
+  EXPECT_LE(off, hits / 500);
+  EXPECT_LE(moved, hits / 1000);
+  for (int a = 0; a < 4; ++a)
+  {
+    EXPECT_NEAR(filled.HitRegion[a], traced.HitRegion[a], 2);
+  }
+
+  // Opaque geometry: no pixel filled with a surface behind it.
+  std::vector<float> depths;
+  for (float z : traced.Depth)
+  {
+    if (z < 1.0f)
+    {
+      depths.push_back(z);
+    }
+  }
+  std::nth_element(depths.begin(), depths.begin() + depths.size() / 2, depths.end());
+  const float plane = depths[depths.size() / 2];
+  const std::vector<float> opaque(traced.Depth.size(), plane);
+  scene.OpaqueDepth = opaque.data();
+  const Caster::Image blocked = scene.Render();
+  std::size_t behind = 0, kept = 0;
+  for (float z : blocked.Depth)
+  {
+    behind += z < 1.0f && z > plane + 1e-6f;
+    kept += z < 1.0f;
+  }
+  EXPECT_EQ(behind, 0u);
+  EXPECT_GT(kept, hits / 4);
+  scene.OpaqueDepth = nullptr;
+
+  // Guaranteed hits and subsampled frames trace every pixel as before.
+  scene.Settings.GuaranteedHits = true;
+  const Caster::Image guaranteed = scene.Render();
+  scene.Settings.InterpolateBetweenHits = false;
+  const Caster::Image guaranteedTraced = scene.Render();
+  EXPECT_EQ(guaranteed.Samples, guaranteedTraced.Samples);
+  EXPECT_EQ(guaranteed.Color, guaranteedTraced.Color);
+  scene.Settings.GuaranteedHits = false;
+  scene.Settings.PixelStride = 2;
+  const Caster::Image coarse = scene.Render();
+  scene.Settings.InterpolateBetweenHits = true;
+  const Caster::Image coarseFilled = scene.Render();
+  EXPECT_EQ(coarse.Color, coarseFilled.Color);
+  EXPECT_EQ(coarse.Depth, coarseFilled.Depth);
+}
+
 TEST(FiberRayCaster, NothingToDrawGivesAnEmptyFrame)
 {
   CasterScene scene(vtkFiberTestVolume::MOLECULAR_ORBITAL, 32, 64, 64);

@@ -1454,6 +1454,19 @@ void ComputeEmptyRadius(
     }
   }
 }
+/// Grows the frame's hit rectangle (x0, y0, x1, y1, exclusive) by a thread's own, if it has one.
+void MergeHitRegion(const int local[4], std::mutex& regionMutex, int region[4])
+{
+  if (local[2] > local[0])
+  {
+    const std::lock_guard<std::mutex> lock(regionMutex);
+    region[0] = std::min(region[0], local[0]);
+    region[1] = std::min(region[1], local[1]);
+    region[2] = std::max(region[2], local[2]);
+    region[3] = std::max(region[3], local[3]);
+  }
+}
+
 /// RenderBetweenHits: how far apart (voxels, index space) the hits of the traced pixels around
 /// a pixel may lie, and how much their colours (each channel, premultiplied) may differ, for
 /// the pixel to take their mean. Two pixels apart within half a voxel is a view where a voxel
@@ -1510,14 +1523,7 @@ void RenderBetweenHits(const Frame& f, const FiberRayCaster::View& view, bool bs
         }
       }
       samples += local;
-      if (localRegion[2] > localRegion[0])
-      {
-        const std::lock_guard<std::mutex> lock(regionMutex);
-        region[0] = std::min(region[0], localRegion[0]);
-        region[1] = std::min(region[1], localRegion[1]);
-        region[2] = std::max(region[2], localRegion[2]);
-        region[3] = std::max(region[3], localRegion[3]);
-      }
+      MergeHitRegion(localRegion, regionMutex, region);
     });
   };
   // Traces pixel (x, y) into the image; whether it hit.
@@ -2185,14 +2191,7 @@ void FiberRayCaster::Render(
         }
         samples += local;
         alongBoundaries += localAlong;
-        if (localRegion[2] > localRegion[0])
-        {
-          const std::lock_guard<std::mutex> lock(regionMutex);
-          region[0] = std::min(region[0], localRegion[0]);
-          region[1] = std::min(region[1], localRegion[1]);
-          region[2] = std::max(region[2], localRegion[2]);
-          region[3] = std::max(region[3], localRegion[3]);
-        }
+        MergeHitRegion(localRegion, regionMutex, region);
       });
   }
   image.Samples = samples.load();

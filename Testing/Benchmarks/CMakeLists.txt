@@ -93,7 +93,7 @@ add_test(NAME Benchmarks.ViewQuick
     "${CMAKE_BINARY_DIR}/lib/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/FiberSurfaces/FiberSurfaces.so"
     1 256)
 set_tests_properties(Benchmarks.ViewQuick PROPERTIES
-  PASS_REGULAR_EXPRESSION "\\| Revolution 128\\^3, its polygon \\| 256x256 \\| [1-9][0-9]* \\| [0-9]+ \\| [0-9]+ \\| [0-9]+ \\| [0-9.]+ \\| [0-9]+ \\| [1-8].*fiber_view_benchmark: done"
+  PASS_REGULAR_EXPRESSION "\\| Revolution 128\\^3, its polygon \\| 256x256 \\| [1-9][0-9]* \\| [0-9]+ \\| [0-9]+ \\| [0-9]+ \\| [0-9.]+ \\| [0-9]+ \\| [0-9.]+ \\| [0-9]+ \\| [1-8].*fiber_view_benchmark: done"
   TIMEOUT 240
   RUN_SERIAL TRUE
   LABELS "benchmark;python")

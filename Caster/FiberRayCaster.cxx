@@ -1473,17 +1473,24 @@ void MergeHitRegion(const int local[4], std::mutex& regionMutex, int region[4])
 /// covers four or more pixels; a colour step of 2 levels keeps creases, highlights' edges and
 /// colour-by bands traced.
 constexpr float InterpolationGap = 0.5f;
+/// The first pass traces every InterpolationLattice-th pixel in x and y (a power of 2); each
+/// finer level halves the spacing, filling or tracing the pixels midway between the last
+/// level's. 4 traced 1/16 of the rays of a filled view first: faster than 2 (1/4) by a fifth in
+/// issue 22's Revolution view, while 8 was no faster (BENCHMARKS.md).
+constexpr int InterpolationLattice = 4;
 constexpr float InterpolationColourStep = 2.0f / 255.0f;
 
 /**
- * Still frames with FiberRenderSettings::InterpolateBetweenHits: the rays of the even pixels (even
- * x and even y) first, then each other pixel from the traced ones around it (left and right, below
- * and above, or the four diagonal ones) where they all hit the same polygon opaquely at points
- * within InterpolationGap of each other, alike in colour (InterpolationColourStep) and in front of
- * the pixel's opaque geometry: their mean colour, depth and hit point. Any other pixel traces its
- * own ray. Where a voxel covers many pixels, the surface between two pixels two apart is flat to
- * far below a pixel, so the mean is the traced pixel's colour to within a level; what it can miss
- * is a feature narrower than two pixels that none of them touches (measured in BENCHMARKS.md).
+ * Still frames with FiberRenderSettings::InterpolateBetweenHits: the rays of every fourth pixel
+ * in x and y (InterpolationLattice) first; then, level by level, each pixel midway between the
+ * last level's takes the mean colour, depth and hit point of those around it (left and right,
+ * below and above, or the four diagonal ones) where they all hit the same polygon opaquely at
+ * points within InterpolationGap of each other, alike in colour (InterpolationColourStep) and in
+ * front of the pixel's opaque geometry; where they all hit nothing and nothing opaque is in the
+ * way, it stays empty. Any other pixel traces its own ray. Where a voxel covers many pixels, the
+ * surface between pixels a few apart is flat to far below a pixel, so the mean is the traced
+ * colour to within a level; what it can miss is a feature a few pixels thin that the pixels
+ * around it see past (measured in BENCHMARKS.md).
  */
 void RenderBetweenHits(const Frame& f, const FiberRayCaster::View& view, bool bspline,
   FiberRayCaster::Image& image, std::atomic<std::uint64_t>& samples, std::mutex& regionMutex,
@@ -1548,103 +1555,115 @@ void RenderBetweenHits(const Frame& f, const FiberRayCaster::View& view, bool bs
     opaque[pixel] = static_cast<std::int8_t>(result.OpaquePolygon);
     return true;
   };
+  const int top = InterpolationLattice / 2;
   forTiles([&](int x, int y, std::uint64_t& local) {
-    return (x % 2 == 0 && y % 2 == 0) ? trace(x, y, local) : false;
+    return (x % InterpolationLattice == 0 && y % InterpolationLattice == 0) ? trace(x, y, local)
+                                                                            : false;
   });
   const float gap2 = InterpolationGap * InterpolationGap;
   const float colourStep = InterpolationColourStep;
-  forTiles([&](int x, int y, std::uint64_t& local) {
-    if (x % 2 == 0 && y % 2 == 0)
-    {
-      return !std::isnan(image.HitPoint[3 * (static_cast<std::size_t>(y) * width + x)]);
-    }
-    // The traced pixels around (x, y): along the odd axis, or the four diagonal ones.
-    int around[4][2];
-    int count = 0;
-    const int dx = x % 2, dy = y % 2;
-    for (int j = -dy; j <= dy; j += 2)
-    {
-      for (int i = -dx; i <= dx; i += 2)
+  for (int s = top; s >= 1; s /= 2)
+  {
+    forTiles([&](int x, int y, std::uint64_t& local) {
+      if (x % s != 0 || y % s != 0)
       {
-        around[count][0] = x + i;
-        around[count][1] = y + j;
-        ++count;
+        return false; // a finer level's
       }
-    }
-    bool fill = true;
-    std::size_t index[4];
-    for (int k = 0; k < count && fill; ++k)
-    {
-      fill = around[k][0] < width && around[k][1] < height;
-      index[k] = fill ? static_cast<std::size_t>(around[k][1]) * width + around[k][0] : 0;
-      fill = fill && opaque[index[k]] != -1 && opaque[index[k]] == opaque[index[0]];
-    }
-    // A crease, a highlight's edge or a colour-by band between them: the pixel's own ray.
-    for (int c = 0; c < 4 && fill; ++c)
-    {
-      float lo = image.Color[4 * index[0] + c], hi = lo;
-      for (int k = 1; k < count; ++k)
+      if (x % (2 * s) == 0 && y % (2 * s) == 0)
       {
-        lo = std::min(lo, image.Color[4 * index[k] + c]);
-        hi = std::max(hi, image.Color[4 * index[k] + c]);
+        return !std::isnan(image.HitPoint[3 * (static_cast<std::size_t>(y) * width + x)]);
       }
-      fill = hi - lo <= colourStep;
-    }
-    const std::size_t pixel = static_cast<std::size_t>(y) * width + x;
-    if (fill && opaque[index[0]] == Miss)
-    {
-      // Rays that hit nothing all around, and nothing opaque here either: nothing here.
-      if (unoccluded(pixel))
+      // The pixels of the coarser levels around (x, y): along the axis where it lies between
+      // them, or the four diagonal ones.
+      int around[4][2];
+      int count = 0;
+      const int dx = x % (2 * s) != 0 ? s : 0, dy = y % (2 * s) != 0 ? s : 0;
+      for (int j = -dy; j <= dy; j += std::max(2 * dy, 1))
       {
-        return false;
+        for (int i = -dx; i <= dx; i += std::max(2 * dx, 1))
+        {
+          around[count][0] = x + i;
+          around[count][1] = y + j;
+          ++count;
+        }
       }
-      return trace(x, y, local);
-    }
-    for (int a = 0; a < count && fill; ++a)
-    {
-      for (int b = a + 1; b < count && fill; ++b)
+      bool fill = true;
+      std::size_t index[4];
+      for (int k = 0; k < count && fill; ++k)
       {
-        const float* p = &image.HitPoint[3 * index[a]];
-        const float* q = &image.HitPoint[3 * index[b]];
-        const float d2 = (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
-          (p[2] - q[2]) * (p[2] - q[2]);
-        fill = d2 <= gap2;
+        fill = around[k][0] < width && around[k][1] < height;
+        index[k] = fill ? static_cast<std::size_t>(around[k][1]) * width + around[k][0] : 0;
+        fill = fill && opaque[index[k]] != -1 && opaque[index[k]] == opaque[index[0]];
       }
-    }
-    float depth = 0.0f;
-    for (int k = 0; k < count && fill; ++k)
-    {
-      depth += image.Depth[index[k]];
-    }
-    depth /= static_cast<float>(count);
-    // Opaque geometry in front of the surface there (an occluder's edge): the pixel's own ray.
-    fill = fill && (!view.OpaqueDepth || depth < view.OpaqueDepth[pixel] - 1e-6f);
-    if (!fill)
-    {
-      return trace(x, y, local);
-    }
-    const float w = 1.0f / static_cast<float>(count);
-    for (int c = 0; c < 4; ++c)
-    {
-      float sum = 0.0f;
-      for (int k = 0; k < count; ++k)
+      // A crease, a highlight's edge or a colour-by band between them: the pixel's own ray.
+      for (int c = 0; c < 4 && fill; ++c)
       {
-        sum += image.Color[4 * index[k] + c];
+        float lo = image.Color[4 * index[0] + c], hi = lo;
+        for (int k = 1; k < count; ++k)
+        {
+          lo = std::min(lo, image.Color[4 * index[k] + c]);
+          hi = std::max(hi, image.Color[4 * index[k] + c]);
+        }
+        fill = hi - lo <= colourStep;
       }
-      image.Color[4 * pixel + c] = sum * w;
-    }
-    for (int c = 0; c < 3; ++c)
-    {
-      float sum = 0.0f;
-      for (int k = 0; k < count; ++k)
+      const std::size_t pixel = static_cast<std::size_t>(y) * width + x;
+      if (fill && opaque[index[0]] == Miss)
       {
-        sum += image.HitPoint[3 * index[k] + c];
+        // Rays that hit nothing all around, and nothing opaque here either: nothing here.
+        if (unoccluded(pixel))
+        {
+          opaque[pixel] = Miss;
+          return false;
+        }
+        return trace(x, y, local);
       }
-      image.HitPoint[3 * pixel + c] = sum * w;
-    }
-    image.Depth[pixel] = depth;
-    return true;
-  });
+      for (int a = 0; a < count && fill; ++a)
+      {
+        for (int b = a + 1; b < count && fill; ++b)
+        {
+          const float* p = &image.HitPoint[3 * index[a]];
+          const float* q = &image.HitPoint[3 * index[b]];
+          const float d2 = (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+            (p[2] - q[2]) * (p[2] - q[2]);
+          fill = d2 <= gap2;
+        }
+      }
+      float depth = 0.0f;
+      for (int k = 0; k < count && fill; ++k)
+      {
+        depth += image.Depth[index[k]];
+      }
+      depth /= static_cast<float>(count);
+      // Opaque geometry in front of the surface there (an occluder's edge): the pixel's own ray.
+      fill = fill && (!view.OpaqueDepth || depth < view.OpaqueDepth[pixel] - 1e-6f);
+      if (!fill)
+      {
+        return trace(x, y, local);
+      }
+      const float w = 1.0f / static_cast<float>(count);
+      for (int c = 0; c < 4; ++c)
+      {
+        float sum = 0.0f;
+        for (int k = 0; k < count; ++k)
+        {
+          sum += image.Color[4 * index[k] + c];
+        }
+        image.Color[4 * pixel + c] = sum * w;
+      }
+      for (int c = 0; c < 3; ++c)
+      {
+        float sum = 0.0f;
+        for (int k = 0; k < count; ++k)
+        {
+          sum += image.HitPoint[3 * index[k] + c];
+        }
+        image.HitPoint[3 * pixel + c] = sum * w;
+      }
+      image.Depth[pixel] = depth;
+      opaque[pixel] = opaque[index[0]];
+      return true;
+    });
+  }
 }
 } // namespace
 

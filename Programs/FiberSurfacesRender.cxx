@@ -96,6 +96,7 @@ struct Options
   std::vector<std::vector<fibersurfaces::Point2>> Polygons; // --polygon, in order
   double SegmentSize = 0.25;                                // voxels
   bool Guaranteed = false;
+  bool InterpolateBetweenHits = false;
   std::string Backend = "auto"; // the mapper's backend: auto, gpu or cpu
   fibersurfaces::TestPreset Preset = fibersurfaces::TestPreset::MolecularOrbital;
   int Dimensions = 64;
@@ -236,6 +237,12 @@ bool ParseArguments(int argc, char* argv[], Options* options, int* exitCode)
   app
     .add_flag(
       "--guaranteed", options->Guaranteed, "guaranteed-hit marching (range-space sphere tracing)")
+    ->group("Rendering");
+  app
+    .add_flag("--interpolate-between-hits", options->InterpolateBetweenHits,
+      "CPU backend: trace every fourth pixel first and fill the pixels between traced ones that "
+      "agree (one polygon, opaque, close, alike in colour) with their mean; faster where a "
+      "surface fills a large image, not the exact frame")
     ->group("Rendering");
   app
     .add_option("--backend", options->Backend,
@@ -976,6 +983,7 @@ int RenderSurface(const Options& options, Scene& scene)
   mapper->SetPolygons(scene.Polygons);
   mapper->SetSegmentSize(options.SegmentSize);
   mapper->SetGuaranteedHits(options.Guaranteed);
+  mapper->SetInterpolateBetweenHits(options.InterpolateBetweenHits);
   mapper->SetBackend(options.Backend == "gpu" ? vtkFiberSurfaceVolumeMapper::BACKEND_GPU
       : options.Backend == "cpu"              ? vtkFiberSurfaceVolumeMapper::BACKEND_CPU
                                               : vtkFiberSurfaceVolumeMapper::BACKEND_AUTO);
@@ -1039,7 +1047,8 @@ int RenderSurface(const Options& options, Scene& scene)
             << scene.Name << ", " << scene.Size << ", " << scene.Polygons->GetNumberOfPolygons()
             << (scene.Polygons->GetNumberOfPolygons() == 1 ? " polygon" : " polygons")
             << ", segment " << options.SegmentSize << " voxel"
-            << (options.Guaranteed ? ", guaranteed hits" : "") << ")\n"
+            << (options.Guaranteed ? ", guaranteed hits" : "")
+            << (options.InterpolateBetweenHits ? ", interpolated between hits" : "") << ")\n"
             << "  first frame " << first
             << " ms (set-up: macrocells, SDF, shader or caster), next frame " << second << " ms"
             << (secondRays > 0.0 ? " (of it the rays " + FormatMilliseconds(secondRays) + " ms)"

@@ -85,10 +85,10 @@ struct FiberRenderSettings
   int InteractiveSubsamplingFactor = 0;
   /// The adaptive factor's longest frame, seconds (0: the allocated render time alone).
   double InteractiveFrameTime = DefaultInteractiveFrameTime;
-  /// CPU backend, still frames with fixed steps: trace every other pixel in x and y, and
-  /// fill a pixel between traced ones that hit the same polygon opaquely, close together and
-  /// alike in colour, with their mean (FiberRayCaster.cxx RenderBetweenHits). Not the same
-  /// frame: 2-2.4x faster where a surface fills a megapixel view, with 0.0001-0.05 % of the
+  /// CPU backend, still frames with fixed steps: trace every fourth pixel in x and y first,
+  /// and fill a pixel between traced ones that hit the same polygon opaquely, close together
+  /// and alike in colour, with their mean (FiberRayCaster.cxx RenderBetweenHits). Not the same
+  /// frame: 1.6-2.9x faster where a surface fills a megapixel view, with 0-0.07 % of the
   /// pixels off by more than 8 levels (BENCHMARKS.md). Off by default.
   bool InterpolateBetweenHits = false;
 

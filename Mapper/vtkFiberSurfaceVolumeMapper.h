@@ -292,7 +292,7 @@ public:
   /// from another factor's, as the pixel count), fits the allocated render time. A fast GPU
   /// thus stays at full resolution. 1 to 8 fix the factor. Neither is a shader change.
   /// CPU backend, still frames with fixed steps (FiberRenderSettings::InterpolateBetweenHits):
-  /// trace every other pixel in x and y and fill the pixels between traced ones that hit one
+  /// trace every fourth pixel in x and y first and fill the pixels between traced ones that hit one
   /// polygon opaquely, close together and alike in colour, with their mean. Faster where a
   /// surface fills a large view, not the same frame; off by default. No shader change.
   void SetInterpolateBetweenHits(bool interpolate)

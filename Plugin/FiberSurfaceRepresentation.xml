@@ -194,8 +194,8 @@
       <IntVectorProperty name="FiberInterpolateBetweenHits" label="Fiber Interpolate Between Hits"
         command="SetFiberInterpolateBetweenHits" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
-        <Documentation>CPU backend, still frames with fixed steps: ray cast every other pixel
-          in each direction and fill the pixels between them with their mean where they hit
+        <Documentation>CPU backend, still frames with fixed steps: ray cast every fourth pixel
+          in each direction first and fill the pixels between them with their mean where they hit
           the same polygon opaquely, close together and alike in colour. About twice as fast
           where a surface fills a large view; not the exact frame (a feature narrower than two
           pixels can be missed).</Documentation>

@@ -2,7 +2,8 @@
 """The FiberBackend display property in pvpython: its values (Auto, GPU, CPU; Auto by
 default), the backend each draws with, the same image from both (within the baseline
 tolerance, and with almost no differing pixels), a vertex moved by 0.1 of the range failing
-that comparison, and interactive renders on the CPU backend at reduced resolution.
+that comparison, interactive renders on the CPU backend at reduced resolution, and
+FiberInterpolateBetweenHits (fewer samples, nearly the same image).
 Run as: pvpython TestFiberSurfaceBackend.py PLUGIN.so OUTPUT_DIR"""
 import os
 import sys
@@ -70,6 +71,28 @@ changed_moved = changed_fraction(moved_image, images['GPU'])
 print('TestFiberSurfaceBackend: a moved vertex changes %.2f %% of the drawn pixels' % (100 * changed_moved))
 assert changed_moved > 0.01, changed_moved
 display.FiberPolygons = VASE
+
+# FiberInterpolateBetweenHits (off by default): on the CPU backend a still frame with far fewer
+# samples, nearly the same image (800^2, where a voxel covers a few pixels).
+assert display.FiberInterpolateBetweenHits == 0, display.FiberInterpolateBetweenHits
+display.FiberBackend = 'CPU'
+large = {}
+samples = {}
+size = list(view.ViewSize)
+view.ViewSize = [800, 800]
+for interpolate in (0, 1):
+    display.FiberInterpolateBetweenHits = interpolate
+    Render(view)
+    samples[interpolate] = int(mapper_state(mapper, 'LastSamples'))
+    large[interpolate] = os.path.join(outdir, 'backend-CPU-interpolate-%d.png' % interpolate)
+    SaveScreenshot(large[interpolate], view, ImageResolution=[800, 800])
+display.FiberInterpolateBetweenHits = 0
+view.ViewSize = size
+changed_interpolated = changed_fraction(large[0], large[1])
+print('TestFiberSurfaceBackend: FiberInterpolateBetweenHits %d -> %d samples, %.4f %% of the drawn pixels differ'
+      % (samples[0], samples[1], 100 * changed_interpolated))
+assert samples[1] < 0.8 * samples[0], samples
+assert changed_interpolated <= 0.002, changed_interpolated
 
 # Auto: the CPU on a software rasteriser, the GPU otherwise.
 display.FiberBackend = 'Auto'

@@ -566,18 +566,37 @@ bool FiberFieldRanges::operator==(const FiberFieldRanges& other) const
   return true;
 }
 
-bool OwnedPointExtent(vtkImageData* image, int owned[6])
+namespace
 {
-  image->GetExtent(owned);
+/// Cells per axis of a point extent: a flat axis has one cell layer.
+void CellsOf(const int extent[6], int cells[3])
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    cells[a] = std::max(extent[2 * a + 1] - extent[2 * a], 1);
+  }
+}
+}
+
+vtkUnsignedCharArray* GhostCellArray(vtkImageData* image)
+{
   auto ghosts = vtkUnsignedCharArray::SafeDownCast(
     image->GetCellData()->GetArray(vtkDataSetAttributes::GhostArrayName()));
   int cells[3];
-  for (int a = 0; a < 3; ++a)
-  {
-    cells[a] = std::max(owned[2 * a + 1] - owned[2 * a], 1); // a flat axis has one cell layer
-  }
-  if (!ghosts ||
-    ghosts->GetNumberOfTuples() != static_cast<vtkIdType>(cells[0]) * cells[1] * cells[2])
+  CellsOf(image->GetExtent(), cells);
+  return ghosts &&
+      ghosts->GetNumberOfTuples() == static_cast<vtkIdType>(cells[0]) * cells[1] * cells[2]
+    ? ghosts
+    : nullptr;
+}
+
+bool OwnedPointExtent(vtkImageData* image, int owned[6])
+{
+  image->GetExtent(owned);
+  vtkUnsignedCharArray* ghosts = GhostCellArray(image);
+  int cells[3];
+  CellsOf(owned, cells);
+  if (!ghosts)
   {
     return false;
   }

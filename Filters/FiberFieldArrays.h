@@ -127,6 +127,9 @@ FIBERSURFACESFILTERS_EXPORT vtkIdType ComputeFiniteRange(vtkDataArray* array, do
  * are all ghosts owns nothing (`owned` empty, true).
  */
 FIBERSURFACESFILTERS_EXPORT bool OwnedPointExtent(vtkImageData* image, int owned[6]);
+/// The image's ghost cell array (vtkGhostType) when it is unsigned char with one value per cell
+/// (a flat axis has one cell layer), else null: the array OwnedPointExtent reads.
+FIBERSURFACESFILTERS_EXPORT vtkUnsignedCharArray* GhostCellArray(vtkImageData* image);
 
 /**
  * Adds the points of an image block with extent `extent` whose indices lie in `owned` (a

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFiberSurfaceBlockMapper.h"
 
+#include "FiberFieldArrays.h"
+
 #include "vtkCamera.h"
 #include "vtkCellData.h"
 #include "vtkCommand.h"
@@ -26,14 +28,6 @@
 
 namespace
 {
-/// A block's ghost cell array when it has a usable one (one value per cell), else null.
-vtkUnsignedCharArray* GhostCells(vtkImageData* block)
-{
-  auto ghosts = vtkUnsignedCharArray::SafeDownCast(
-    block->GetCellData()->GetArray(vtkDataSetAttributes::GhostArrayName()));
-  return ghosts && ghosts->GetNumberOfTuples() == block->GetNumberOfCells() ? ghosts : nullptr;
-}
-
 /**
  * The ghost cells of the merged image (`whole`, point extent; `extents`, the blocks' in the
  * same frame): a cell is a ghost unless some block holds it and does not mark it
@@ -43,7 +37,7 @@ vtkUnsignedCharArray* GhostCells(vtkImageData* block)
 bool MergeGhostCells(const std::vector<vtkImageData*>& blocks,
   const std::vector<std::array<int, 6>>& extents, const int whole[6], vtkImageData* merged)
 {
-  if (std::none_of(blocks.begin(), blocks.end(), GhostCells))
+  if (std::none_of(blocks.begin(), blocks.end(), fibersurfaces::GhostCellArray))
   {
     return true;
   }
@@ -56,8 +50,8 @@ bool MergeGhostCells(const std::vector<vtkImageData*>& blocks,
   for (std::size_t b = 0; b < blocks.size(); ++b)
   {
     const auto& e = extents[b];
-    const unsigned char* from =
-      GhostCells(blocks[b]) ? GhostCells(blocks[b])->GetPointer(0) : nullptr;
+    vtkUnsignedCharArray* blockGhosts = fibersurfaces::GhostCellArray(blocks[b]);
+    const unsigned char* from = blockGhosts ? blockGhosts->GetPointer(0) : nullptr;
     for (int k = e[4]; k < e[5]; ++k)
     {
       for (int j = e[2]; j < e[3]; ++j)

@@ -1555,14 +1555,12 @@ void RenderBetweenHits(const Frame& f, const FiberRayCaster::View& view, bool bs
     opaque[pixel] = static_cast<std::int8_t>(result.OpaquePolygon);
     return true;
   };
-  const int top = InterpolationLattice / 2;
   forTiles([&](int x, int y, std::uint64_t& local) {
     return (x % InterpolationLattice == 0 && y % InterpolationLattice == 0) ? trace(x, y, local)
                                                                             : false;
   });
   const float gap2 = InterpolationGap * InterpolationGap;
-  const float colourStep = InterpolationColourStep;
-  for (int s = top; s >= 1; s /= 2)
+  for (int s = InterpolationLattice / 2; s >= 1; s /= 2)
   {
     forTiles([&](int x, int y, std::uint64_t& local) {
       if (x % s != 0 || y % s != 0)
@@ -1604,7 +1602,7 @@ void RenderBetweenHits(const Frame& f, const FiberRayCaster::View& view, bool bs
           lo = std::min(lo, image.Color[4 * index[k] + c]);
           hi = std::max(hi, image.Color[4 * index[k] + c]);
         }
-        fill = hi - lo <= colourStep;
+        fill = hi - lo <= InterpolationColourStep;
       }
       const std::size_t pixel = static_cast<std::size_t>(y) * width + x;
       if (fill && opaque[index[0]] == Miss)

@@ -295,13 +295,11 @@ public:
   /// trace every fourth pixel in x and y first and fill the pixels between traced ones that hit one
   /// polygon opaquely, close together and alike in colour, with their mean. Faster where a
   /// surface fills a large view, not the same frame; off by default. No shader change.
+  /// Like the other render-only settings it leaves the mapper's MTime alone: the base class
+  /// rebuilds the GLSL whenever that is newer than its shader.
   void SetInterpolateBetweenHits(bool interpolate)
   {
-    if (this->Settings.InterpolateBetweenHits != interpolate)
-    {
-      this->Settings.InterpolateBetweenHits = interpolate;
-      this->Modified();
-    }
+    this->Settings.InterpolateBetweenHits = interpolate;
   }
   bool GetInterpolateBetweenHits() const { return this->Settings.InterpolateBetweenHits; }
   void InterpolateBetweenHitsOn() { this->SetInterpolateBetweenHits(true); }
